@@ -1,0 +1,238 @@
+//! The command line: `stepbeam modes`, `stepbeam run`, `stepbeam presets`.
+//! A thin shell: it reads a scenario, applies the flags over it, calls the
+//! library, and prints. Errors go back to `main`, which prints them.
+
+mod modes;
+mod output;
+mod run;
+
+use std::path::PathBuf;
+
+use clap::{Args, CommandFactory, Parser, Subcommand, ValueEnum};
+
+use crate::dynamics::{Kinematics, LoadModel, TransitError};
+use crate::modal::ModalError;
+use crate::model::{BeamTheory, ShearCoefficient};
+use crate::scenario::{Draft, PRESETS, Scenario, ScenarioError};
+
+#[derive(Debug, Parser)]
+#[command(
+    name = "stepbeam",
+    version,
+    about = "Stepped Timoshenko beams under a moving load that carries inertia",
+    long_about = "Stepped Timoshenko beams under a moving load that carries inertia.\n\n\
+        Natural frequencies by the transfer matrix method, the moving-mass transit by \
+        Newmark-β on the modes. Without a scenario file every command uses the paper's \
+        Table 1 beam: a five-step 4 m gun barrel with 10 kg at 100 m/s."
+)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Option<Command>,
+}
+
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Natural frequencies in Hz and rad/s, lowest first (rigid-body modes as 0).
+    Modes(ModesArgs),
+    /// One transit of the load: the muzzle response at exit, inertial and gravity-only.
+    Run(RunArgs),
+    /// The built-in scenarios (the paper's beams).
+    Presets,
+}
+
+/// Where the scenario comes from, and the flags every command shares.
+#[derive(Debug, Args)]
+pub struct ScenarioArgs {
+    /// Scenario file (TOML, SI units); the paper's Table 1 beam when omitted.
+    pub scenario: Option<PathBuf>,
+    /// A built-in scenario instead of a file (see `stepbeam presets`).
+    #[arg(long, conflicts_with = "scenario")]
+    pub preset: Option<String>,
+    /// Number of modes (overrides [solver] modes).
+    #[arg(long, value_name = "N")]
+    pub modes: Option<usize>,
+    /// Beam theory of the transfer matrices.
+    #[arg(long, value_enum, value_name = "MODEL")]
+    pub model: Option<TheoryArg>,
+    /// Shear correction factor k for every segment: a number, or `cowper`.
+    #[arg(long, value_name = "K|cowper", value_parser = parse_shear_coefficient)]
+    pub shear_coefficient: Option<ShearCoefficient>,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = Format::Table)]
+    pub format: Format,
+}
+
+#[derive(Debug, Args)]
+pub struct ModesArgs {
+    #[command(flatten)]
+    pub scenario: ScenarioArgs,
+}
+
+#[derive(Debug, Args)]
+pub struct RunArgs {
+    #[command(flatten)]
+    pub scenario: ScenarioArgs,
+    /// Load model reported as the result (both are computed for λ_I).
+    #[arg(long, value_enum, value_name = "MODEL")]
+    pub load: Option<LoadArg>,
+    /// Path slope in the Coriolis and tangential terms.
+    #[arg(long, value_enum)]
+    pub kinematics: Option<KinematicsArg>,
+    /// Mass of the moving load (kg).
+    #[arg(long, value_name = "KG", allow_negative_numbers = true)]
+    pub mass: Option<f64>,
+    /// Speed of the load at the start (m/s).
+    #[arg(long, value_name = "M_PER_S", allow_negative_numbers = true)]
+    pub speed: Option<f64>,
+    /// Constant acceleration of the load (m/s²).
+    #[arg(long, value_name = "M_PER_S2", allow_negative_numbers = true)]
+    pub acceleration: Option<f64>,
+    /// Start position of the load, from the left end (m).
+    #[arg(long, value_name = "M", allow_negative_numbers = true)]
+    pub start: Option<f64>,
+    /// Time step Δt (s).
+    #[arg(long, value_name = "S", allow_negative_numbers = true)]
+    pub time_step: Option<f64>,
+    /// Modal damping ratio ζ of every mode.
+    #[arg(long, value_name = "ZETA", allow_negative_numbers = true)]
+    pub damping_ratio: Option<f64>,
+    /// Free vibration to follow after the exit (s).
+    #[arg(long, value_name = "S", allow_negative_numbers = true)]
+    pub free_vibration: Option<f64>,
+    /// Write the muzzle time history (deflection, slope, velocity) as CSV.
+    #[arg(long, value_name = "FILE.csv")]
+    pub history: Option<PathBuf>,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum Format {
+    Table,
+    Csv,
+    Json,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum TheoryArg {
+    Timoshenko,
+    Euler,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum LoadArg {
+    Inertial,
+    Gravity,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum KinematicsArg {
+    Paper,
+    Centreline,
+}
+
+fn parse_shear_coefficient(text: &str) -> Result<ShearCoefficient, String> {
+    if text.eq_ignore_ascii_case("cowper") {
+        return Ok(ShearCoefficient::Cowper);
+    }
+    text.parse::<f64>()
+        .map(ShearCoefficient::Value)
+        .map_err(|_| format!("expected a number or \"cowper\", got {text:?}"))
+}
+
+/// What can go wrong in a command.
+#[derive(Debug, thiserror::Error)]
+pub enum CliError {
+    #[error(transparent)]
+    Scenario(#[from] ScenarioError),
+    #[error(transparent)]
+    Modal(#[from] ModalError),
+    #[error(transparent)]
+    Transit(#[from] TransitError),
+    #[error("cannot write {path}")]
+    Write {
+        path: String,
+        #[source]
+        source: std::io::Error,
+    },
+}
+
+impl CliError {
+    /// 2 for bad input (SPEC §7), 1 for anything else.
+    pub fn exit_code(&self) -> u8 {
+        match self {
+            CliError::Scenario(ScenarioError::Write { .. }) | CliError::Write { .. } => 1,
+            CliError::Scenario(_) | CliError::Modal(_) | CliError::Transit(_) => 2,
+        }
+    }
+}
+
+/// Runs the parsed command line.
+pub fn execute(cli: Cli) -> Result<(), CliError> {
+    match cli.command {
+        None => {
+            // The window comes with a later version; until then, help.
+            let _ = Cli::command().print_help();
+            Ok(())
+        }
+        Some(Command::Presets) => {
+            for p in PRESETS {
+                println!("{:<20} {}", p.name, p.description);
+            }
+            Ok(())
+        }
+        Some(Command::Modes(args)) => modes::execute(&args),
+        Some(Command::Run(args)) => run::execute(&args),
+    }
+}
+
+/// The scenario file, preset or default, with the shared flags applied over
+/// it; `extra` applies the command's own flags before the one validation.
+pub(crate) fn load_scenario(
+    args: &ScenarioArgs,
+    extra: impl FnOnce(&mut Draft),
+) -> Result<(Scenario, String), CliError> {
+    let (mut draft, source) = match (&args.scenario, &args.preset) {
+        (Some(path), _) => (Draft::from_file(path)?, path.display().to_string()),
+        (None, Some(name)) => (Draft::preset(name)?, format!("preset {name}")),
+        (None, None) => (
+            Draft::preset("paper")?,
+            "the paper's Table 1 beam (built in)".to_string(),
+        ),
+    };
+    if let Some(n) = args.modes {
+        draft.scenario.solver.mode_count = n;
+        draft.set_origin("solver.modes", "--modes");
+    }
+    if let Some(theory) = args.model {
+        draft.scenario.solver.theory = match theory {
+            TheoryArg::Timoshenko => BeamTheory::Timoshenko,
+            TheoryArg::Euler => BeamTheory::Euler,
+        };
+    }
+    if let Some(k) = args.shear_coefficient {
+        draft.scenario.material.shear_coefficient = k;
+        for s in &mut draft.scenario.beam.segments {
+            s.material.shear_coefficient = k;
+        }
+        draft.set_origin("material.shear_coefficient", "--shear-coefficient");
+    }
+    extra(&mut draft);
+    Ok((draft.validate()?, source))
+}
+
+impl From<LoadArg> for LoadModel {
+    fn from(a: LoadArg) -> LoadModel {
+        match a {
+            LoadArg::Inertial => LoadModel::Inertial,
+            LoadArg::Gravity => LoadModel::GravityOnly,
+        }
+    }
+}
+
+impl From<KinematicsArg> for Kinematics {
+    fn from(a: KinematicsArg) -> Kinematics {
+        match a {
+            KinematicsArg::Paper => Kinematics::Paper,
+            KinematicsArg::Centreline => Kinematics::Centreline,
+        }
+    }
+}

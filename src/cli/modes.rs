@@ -1,0 +1,54 @@
+//! `stepbeam modes`: the natural frequencies.
+
+use std::f64::consts::TAU;
+
+use super::output::{beam_summary, json_number};
+use super::{CliError, Format, ModesArgs, load_scenario};
+use crate::modal::ModeSet;
+
+pub fn execute(args: &ModesArgs) -> Result<(), CliError> {
+    let (scenario, source) = load_scenario(&args.scenario, |_| {})?;
+    let modes = ModeSet::compute(
+        &scenario.beam,
+        scenario.solver.theory,
+        scenario.solver.mode_count,
+    )?;
+    let rigid = modes.rigid_body_mode_count();
+    let hz = modes.frequencies_hz();
+    match args.scenario.format {
+        Format::Table => {
+            println!("Natural frequencies: {}", beam_summary(&scenario));
+            println!("Scenario: {source}");
+            println!();
+            println!(
+                "{:>5}  {:>16}  {:>16}",
+                "mode", "frequency (Hz)", "ω (rad/s)"
+            );
+            for (i, f) in hz.iter().enumerate() {
+                let note = if i < rigid { "  rigid-body" } else { "" };
+                println!("{:>5}  {:>16.4}  {:>16.4}{note}", i + 1, f, f * TAU);
+            }
+        }
+        Format::Csv => {
+            println!("mode,frequency_hz,angular_frequency_rad_per_s,rigid_body");
+            for (i, f) in hz.iter().enumerate() {
+                println!("{},{},{},{}", i + 1, f, f * TAU, i < rigid);
+            }
+        }
+        Format::Json => {
+            let json = serde_json::json!({
+                "model": scenario.solver.theory.name(),
+                "frequencies_hz": hz.iter().map(|&f| json_number(f)).collect::<Vec<_>>(),
+                "angular_frequencies_rad_per_s":
+                    hz.iter().map(|&f| json_number(f * TAU)).collect::<Vec<_>>(),
+                "rigid_body_modes": rigid,
+                "supports": {
+                    "left": scenario.beam.supports.left.name(),
+                    "right": scenario.beam.supports.right.name(),
+                },
+            });
+            println!("{json:#}");
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,40 @@
+//! Formatting shared by the commands.
+
+use std::fmt::Write as _;
+
+use crate::model::Beam;
+use crate::scenario::Scenario;
+
+/// One line describing the beam: theory, segments, length, supports.
+pub fn beam_summary(scenario: &Scenario) -> String {
+    let beam: &Beam = &scenario.beam;
+    format!(
+        "{} beam, {} segment{}, L = {} m, {}–{}",
+        capitalised(scenario.solver.theory.name()),
+        beam.segments.len(),
+        if beam.segments.len() == 1 { "" } else { "s" },
+        trim_number(beam.length_m()),
+        beam.supports.left,
+        beam.supports.right,
+    )
+}
+
+pub fn capitalised(word: &str) -> String {
+    let mut chars = word.chars();
+    chars
+        .next()
+        .map(|c| c.to_uppercase().collect::<String>() + chars.as_str())
+        .unwrap_or_default()
+}
+
+/// A number with no needless trailing zeros: 4, 0.5, 2e-4.
+pub fn trim_number(x: f64) -> String {
+    let mut s = String::new();
+    let _ = write!(s, "{x}");
+    s
+}
+
+/// A JSON number, or null for a value that is not finite (JSON has no NaN).
+pub fn json_number(x: f64) -> serde_json::Value {
+    serde_json::Number::from_f64(x).map_or(serde_json::Value::Null, serde_json::Value::Number)
+}

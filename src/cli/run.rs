@@ -1,0 +1,251 @@
+//! `stepbeam run`: one transit, inertial and gravity-only side by side.
+
+use std::path::Path;
+
+use serde_json::json;
+
+use super::output::{beam_summary, json_number, trim_number};
+use super::{CliError, Format, RunArgs, load_scenario};
+use crate::dynamics::{ExitResponse, LoadComparison, LoadModel, TransitResult};
+use crate::modal::ModeSet;
+use crate::scenario::{Draft, Scenario};
+
+pub fn execute(args: &RunArgs) -> Result<(), CliError> {
+    let (scenario, source) = load_scenario(&args.scenario, |draft| apply_flags(args, draft))?;
+    let modes = ModeSet::compute(
+        &scenario.beam,
+        scenario.solver.theory,
+        scenario.solver.mode_count,
+    )?;
+    let comparison = LoadComparison::run(&modes, &scenario.load, &scenario.solver.transit)?;
+    let selected = comparison.of(scenario.load.model);
+    if let Some(path) = &args.history {
+        write_history(path, selected)?;
+    }
+    let report = Report {
+        scenario: &scenario,
+        comparison: &comparison,
+    };
+    match args.scenario.format {
+        Format::Table => report.print_table(&source),
+        Format::Csv => report.print_csv(),
+        Format::Json => println!("{:#}", report.json()),
+    }
+    Ok(())
+}
+
+/// A numeric flag: scenario field, flag name, value given, and where it goes.
+type NumericFlag = (
+    &'static str,
+    &'static str,
+    Option<f64>,
+    fn(&mut Scenario) -> &mut f64,
+);
+
+fn apply_flags(args: &RunArgs, draft: &mut Draft) {
+    let flags: [NumericFlag; 7] = [
+        ("load.mass", "--mass", args.mass, |s| &mut s.load.mass_kg),
+        ("load.speed", "--speed", args.speed, |s| {
+            &mut s.load.motion.speed_m_per_s
+        }),
+        (
+            "load.acceleration",
+            "--acceleration",
+            args.acceleration,
+            |s| &mut s.load.motion.acceleration_m_per_s2,
+        ),
+        ("load.start", "--start", args.start, |s| {
+            &mut s.load.motion.start_m
+        }),
+        ("solver.time_step", "--time-step", args.time_step, |s| {
+            &mut s.solver.transit.time_step_s
+        }),
+        (
+            "solver.damping_ratio",
+            "--damping-ratio",
+            args.damping_ratio,
+            |s| &mut s.solver.transit.damping_ratio,
+        ),
+        (
+            "solver.free_vibration",
+            "--free-vibration",
+            args.free_vibration,
+            |s| &mut s.solver.transit.free_vibration_s,
+        ),
+    ];
+    for (field, flag, value, target) in flags {
+        if let Some(v) = value {
+            *target(&mut draft.scenario) = v;
+            draft.set_origin(field, flag);
+        }
+    }
+    if let Some(model) = args.load {
+        draft.scenario.load.model = model.into();
+    }
+    if let Some(k) = args.kinematics {
+        draft.scenario.load.kinematics = k.into();
+    }
+}
+
+struct Report<'a> {
+    scenario: &'a Scenario,
+    comparison: &'a LoadComparison,
+}
+
+impl Report<'_> {
+    fn selected(&self) -> ExitResponse {
+        self.comparison.of(self.scenario.load.model).exit()
+    }
+
+    fn print_table(&self, source: &str) {
+        let s = self.scenario;
+        let load = &s.load;
+        let transit = &s.solver.transit;
+        let (inertial, gravity) = (
+            self.comparison.inertial.exit(),
+            self.comparison.gravity_only.exit(),
+        );
+        println!(
+            "Transit: {} kg from x = {} m at {} m/s, a = {} m/s², {} kinematics",
+            trim_number(load.mass_kg),
+            trim_number(load.motion.start_m),
+            trim_number(load.motion.speed_m_per_s),
+            trim_number(load.motion.acceleration_m_per_s2),
+            load.kinematics.name(),
+        );
+        println!(
+            "{}; {} modes, Δt = {} s, Newmark β = {}, γ = {}, ζ = {}",
+            beam_summary(s),
+            s.solver.mode_count,
+            trim_number(transit.time_step_s),
+            trim_number(transit.newmark.beta),
+            trim_number(transit.newmark.gamma),
+            trim_number(transit.damping_ratio),
+        );
+        println!("Scenario: {source}");
+        println!();
+        println!(
+            "Exit at t = {:.4} ms, load speed {:.2} m/s",
+            inertial.time_s * 1e3,
+            inertial.load_speed_m_per_s
+        );
+        let mark = |model: LoadModel| if load.model == model { " *" } else { "  " };
+        println!(
+            "{:<34}{:>14}{}{:>14}{}",
+            "muzzle at exit",
+            "inertial",
+            mark(LoadModel::Inertial),
+            "gravity-only",
+            mark(LoadModel::GravityOnly)
+        );
+        let row = |label: &str, scale: f64, f: fn(&ExitResponse) -> f64| {
+            println!(
+                "{:<34}{:>14.4}  {:>14.4}",
+                label,
+                f(&inertial) * scale,
+                f(&gravity) * scale
+            );
+        };
+        row("  deflection (µm)", 1e6, |e| e.deflection_m);
+        row("  slope (µrad)", 1e6, |e| e.slope_rad);
+        row("  transverse velocity (mm/s)", 1e3, |e| e.velocity_m_per_s);
+        row("  launch-angle disturbance (mrad)", 1e3, |e| {
+            e.launch_angle_disturbance_rad()
+        });
+        println!();
+        match self.comparison.inertia_coefficient_percent() {
+            Some(l) => println!("Inertia coefficient λ_I = |y_I − y_g| / |y_g| = {l:.3} %"),
+            None => println!(
+                "Inertia coefficient λ_I: undefined (the gravity-only exit deflection is 0)"
+            ),
+        }
+        println!("(y positive along gravity; * the load model selected with --load)");
+    }
+
+    fn print_csv(&self) {
+        let e = self.selected();
+        println!(
+            "load_model,exit_time_s,exit_deflection_m,exit_slope_rad,exit_velocity_m_per_s,\
+             gravity_only_exit_deflection_m,inertial_exit_deflection_m,inertia_coefficient_percent,\
+             launch_angle_disturbance_mrad"
+        );
+        println!(
+            "{},{},{},{},{},{},{},{},{}",
+            self.scenario.load.model.name(),
+            e.time_s,
+            e.deflection_m,
+            e.slope_rad,
+            e.velocity_m_per_s,
+            self.comparison.gravity_only.exit().deflection_m,
+            self.comparison.inertial.exit().deflection_m,
+            self.comparison
+                .inertia_coefficient_percent()
+                .map_or(String::new(), |l| l.to_string()),
+            e.launch_angle_disturbance_rad() * 1e3,
+        );
+    }
+
+    fn json(&self) -> serde_json::Value {
+        let s = self.scenario;
+        let exit_json = |e: &ExitResponse| {
+            json!({
+                "time_s": json_number(e.time_s),
+                "deflection_m": json_number(e.deflection_m),
+                "slope_rad": json_number(e.slope_rad),
+                "velocity_m_per_s": json_number(e.velocity_m_per_s),
+                "load_speed_m_per_s": json_number(e.load_speed_m_per_s),
+                "launch_angle_disturbance_mrad": json_number(e.launch_angle_disturbance_rad() * 1e3),
+            })
+        };
+        let selected = self.selected();
+        json!({
+            "model": s.solver.theory.name(),
+            "load_model": s.load.model.name(),
+            "kinematics": s.load.kinematics.name(),
+            "modes": s.solver.mode_count,
+            "time_step_s": s.solver.transit.time_step_s,
+            "exit": exit_json(&selected),
+            "inertial_exit_deflection_m": json_number(self.comparison.inertial.exit().deflection_m),
+            "gravity_only_exit_deflection_m":
+                json_number(self.comparison.gravity_only.exit().deflection_m),
+            "inertia_coefficient_percent":
+                self.comparison.inertia_coefficient_percent().map_or(serde_json::Value::Null, json_number),
+            "launch_angle_disturbance_mrad": json_number(selected.launch_angle_disturbance_rad() * 1e3),
+            "inertial": exit_json(&self.comparison.inertial.exit()),
+            "gravity_only": exit_json(&self.comparison.gravity_only.exit()),
+        })
+    }
+}
+
+/// The muzzle history of one transit, one row per time step.
+fn write_history(path: &Path, result: &TransitResult) -> Result<(), CliError> {
+    let error = |e: std::io::Error| CliError::Write {
+        path: path.display().to_string(),
+        source: e,
+    };
+    let mut writer = csv::Writer::from_path(path).map_err(|e| error(e.into()))?;
+    writer
+        .write_record([
+            "time_s",
+            "load_position_m",
+            "muzzle_deflection_m",
+            "muzzle_slope_rad",
+            "muzzle_velocity_m_per_s",
+        ])
+        .map_err(|e| error(e.into()))?;
+    for (i, (t, m)) in result.times_s.iter().zip(&result.muzzle).enumerate() {
+        let position = result
+            .load_position_m(i)
+            .map_or(String::new(), |s| s.to_string());
+        writer
+            .write_record([
+                t.to_string(),
+                position,
+                m.deflection_m.to_string(),
+                m.slope_rad.to_string(),
+                m.velocity_m_per_s.to_string(),
+            ])
+            .map_err(|e| error(e.into()))?;
+    }
+    writer.flush().map_err(error)
+}

@@ -1,0 +1,341 @@
+//! One transit of the load: Newmark from rest, the last loaded step landing
+//! exactly on the exit time, then free vibration for as long as asked.
+
+use super::moving_load::{ModalLoadSystem, MovingLoad};
+use super::newmark::{Newmark, NewmarkParameters, NewmarkState};
+use crate::modal::{ModalValue, ModeSet};
+
+/// The most time steps one transit may take (with its free vibration).
+pub const MAX_STEPS: usize = 1_000_000;
+
+/// How the transit is integrated.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TransitSettings {
+    pub time_step_s: f64,
+    pub newmark: NewmarkParameters,
+    /// ζ, the same for every mode.
+    pub damping_ratio: f64,
+    /// How long to follow the free vibration after the exit.
+    pub free_vibration_s: f64,
+}
+
+impl Default for TransitSettings {
+    /// The paper's: Δt = 2e-4 s, β = 1/4, γ = 1/2, no damping.
+    fn default() -> Self {
+        TransitSettings {
+            time_step_s: 2e-4,
+            newmark: NewmarkParameters::default(),
+            damping_ratio: 0.0,
+            free_vibration_s: 0.0,
+        }
+    }
+}
+
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum TransitError {
+    #[error("the load never reaches the end of the beam (x = {length_m} m)")]
+    NeverExits { length_m: f64 },
+    #[error(
+        "the transit would take {steps} time steps, more than the limit of {MAX_STEPS}; use a larger time step"
+    )]
+    TooManySteps { steps: f64 },
+    #[error("the time integration diverged at t = {time_s} s")]
+    Diverged { time_s: f64 },
+    #[error("there are no modes to integrate")]
+    NoModes,
+}
+
+/// The muzzle (x = L) at one time.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MuzzleSample {
+    pub deflection_m: f64,
+    /// ∂y/∂x of the centreline.
+    pub slope_rad: f64,
+    /// ∂y/∂t.
+    pub velocity_m_per_s: f64,
+}
+
+/// The muzzle when the load leaves it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ExitResponse {
+    pub time_s: f64,
+    pub deflection_m: f64,
+    pub slope_rad: f64,
+    pub velocity_m_per_s: f64,
+    pub load_speed_m_per_s: f64,
+}
+
+impl ExitResponse {
+    /// The direction the load leaves in, from the bore axis: the muzzle slope
+    /// plus the transverse velocity over the exit speed (positive along y,
+    /// i.e. with gravity).
+    pub fn launch_angle_disturbance_rad(&self) -> f64 {
+        self.slope_rad + self.velocity_m_per_s / self.load_speed_m_per_s
+    }
+}
+
+/// A stepping transit, for callers that advance it themselves (the window's
+/// simulation thread); [`simulate`] runs one to the end.
+pub struct Transit<'m> {
+    modes: &'m ModeSet,
+    load: MovingLoad,
+    settings: TransitSettings,
+    system: ModalLoadSystem<'m>,
+    newmark: Newmark,
+    state: NewmarkState,
+    exit_time_s: f64,
+    end_time_s: f64,
+    muzzle_modes: Vec<ModalValue>,
+}
+
+impl<'m> Transit<'m> {
+    pub fn new(
+        modes: &'m ModeSet,
+        load: &MovingLoad,
+        settings: &TransitSettings,
+    ) -> Result<Transit<'m>, TransitError> {
+        if modes.is_empty() {
+            return Err(TransitError::NoModes);
+        }
+        let length_m = modes.length_m();
+        let exit_time_s = load
+            .motion
+            .exit_time_s(length_m)
+            .ok_or(TransitError::NeverExits { length_m })?;
+        let end_time_s = exit_time_s + settings.free_vibration_s;
+        let steps = (end_time_s / settings.time_step_s).ceil() + 1.0;
+        if steps.is_nan() || steps > MAX_STEPS as f64 {
+            return Err(TransitError::TooManySteps { steps });
+        }
+        let mut system = ModalLoadSystem::new(modes, *load, settings.damping_ratio, exit_time_s);
+        let state = NewmarkState::at_rest(&mut system, 0.0);
+        let mut muzzle_modes = vec![ModalValue::default(); modes.len()];
+        modes.values_at(length_m, &mut muzzle_modes);
+        Ok(Transit {
+            modes,
+            load: *load,
+            settings: *settings,
+            system,
+            newmark: Newmark::new(settings.newmark, modes.len()),
+            state,
+            exit_time_s,
+            end_time_s,
+            muzzle_modes,
+        })
+    }
+
+    pub fn modes(&self) -> &ModeSet {
+        self.modes
+    }
+
+    pub fn state(&self) -> &NewmarkState {
+        &self.state
+    }
+
+    pub fn time_s(&self) -> f64 {
+        self.state.t_s
+    }
+
+    pub fn exit_time_s(&self) -> f64 {
+        self.exit_time_s
+    }
+
+    pub fn end_time_s(&self) -> f64 {
+        self.end_time_s
+    }
+
+    pub fn is_finished(&self) -> bool {
+        self.state.t_s >= self.end_time_s
+    }
+
+    /// The load's position, or `None` once it has left the beam.
+    pub fn load_position_m(&self) -> Option<f64> {
+        (self.state.t_s <= self.exit_time_s).then(|| {
+            self.load
+                .motion
+                .position_m(self.state.t_s)
+                .min(self.modes.length_m())
+        })
+    }
+
+    pub fn muzzle(&self) -> MuzzleSample {
+        muzzle_of(&self.muzzle_modes, &self.state.q, &self.state.v)
+    }
+
+    /// The next time on the grid: Δt steps, with the step that would pass the
+    /// exit (or the end) shortened to land on it. A remainder under 10⁻⁹ Δt
+    /// is merged into the step before it.
+    fn next_time_s(&self) -> f64 {
+        let t = self.state.t_s;
+        let dt = self.settings.time_step_s;
+        let target = if t < self.exit_time_s {
+            self.exit_time_s
+        } else {
+            self.end_time_s
+        };
+        if target - (t + dt) <= 1e-9 * dt {
+            target
+        } else {
+            t + dt
+        }
+    }
+
+    /// One step; `false` (and nothing done) once the transit is finished.
+    pub fn step(&mut self) -> Result<bool, TransitError> {
+        if self.is_finished() {
+            return Ok(false);
+        }
+        let t_next = self.next_time_s();
+        self.newmark.step(&mut self.system, &mut self.state, t_next);
+        if t_next == self.exit_time_s && self.end_time_s > self.exit_time_s {
+            // The load's force vanishes as it leaves: restart the acceleration
+            // for the free beam so the next step does not carry it.
+            self.system.release_load();
+            self.state.recompute_acceleration(&mut self.system);
+        }
+        if !self.state.q.iter().all(|q| q.is_finite()) {
+            return Err(TransitError::Diverged { time_s: t_next });
+        }
+        Ok(true)
+    }
+}
+
+fn muzzle_of(values: &[ModalValue], q: &[f64], v: &[f64]) -> MuzzleSample {
+    let mut sample = MuzzleSample {
+        deflection_m: 0.0,
+        slope_rad: 0.0,
+        velocity_m_per_s: 0.0,
+    };
+    for ((m, qi), vi) in values.iter().zip(q).zip(v) {
+        sample.deflection_m += m.deflection * qi;
+        sample.slope_rad += m.slope * qi;
+        sample.velocity_m_per_s += m.deflection * vi;
+    }
+    sample
+}
+
+/// The whole history of one transit.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TransitResult {
+    pub load: MovingLoad,
+    pub settings: TransitSettings,
+    pub mode_count: usize,
+    pub times_s: Vec<f64>,
+    /// Modal coordinates q, `mode_count` per time.
+    pub displacements: Vec<f64>,
+    /// q̇, `mode_count` per time.
+    pub velocities: Vec<f64>,
+    pub muzzle: Vec<MuzzleSample>,
+    pub exit_index: usize,
+    pub exit_time_s: f64,
+}
+
+/// Runs a transit from rest to its end.
+pub fn simulate(
+    modes: &ModeSet,
+    load: &MovingLoad,
+    settings: &TransitSettings,
+) -> Result<TransitResult, TransitError> {
+    let mut transit = Transit::new(modes, load, settings)?;
+    let n = modes.len();
+    let capacity = (transit.end_time_s / settings.time_step_s).ceil() as usize + 2;
+    let mut result = TransitResult {
+        load: *load,
+        settings: *settings,
+        mode_count: n,
+        times_s: Vec::with_capacity(capacity),
+        displacements: Vec::with_capacity(capacity * n),
+        velocities: Vec::with_capacity(capacity * n),
+        muzzle: Vec::with_capacity(capacity),
+        exit_index: 0,
+        exit_time_s: transit.exit_time_s,
+    };
+    let record = |t: &Transit, r: &mut TransitResult| {
+        r.times_s.push(t.state.t_s);
+        r.displacements.extend_from_slice(&t.state.q);
+        r.velocities.extend_from_slice(&t.state.v);
+        r.muzzle.push(t.muzzle());
+        if t.state.t_s == t.exit_time_s {
+            r.exit_index = r.times_s.len() - 1;
+        }
+    };
+    record(&transit, &mut result);
+    while transit.step()? {
+        record(&transit, &mut result);
+    }
+    Ok(result)
+}
+
+impl TransitResult {
+    /// The muzzle as the load leaves it.
+    pub fn exit(&self) -> ExitResponse {
+        let m = self.muzzle[self.exit_index];
+        ExitResponse {
+            time_s: self.exit_time_s,
+            deflection_m: m.deflection_m,
+            slope_rad: m.slope_rad,
+            velocity_m_per_s: m.velocity_m_per_s,
+            load_speed_m_per_s: self.load.motion.speed_at_m_per_s(self.exit_time_s),
+        }
+    }
+
+    pub fn modal_displacements(&self, index: usize) -> &[f64] {
+        &self.displacements[index * self.mode_count..(index + 1) * self.mode_count]
+    }
+
+    pub fn modal_velocities(&self, index: usize) -> &[f64] {
+        &self.velocities[index * self.mode_count..(index + 1) * self.mode_count]
+    }
+
+    /// q at any time within the transit, by cubic Hermite interpolation of
+    /// (q, q̇) between the two steps around it (exact at the steps).
+    pub fn modal_displacements_at(&self, t_s: f64) -> Vec<f64> {
+        let last = self.times_s.len() - 1;
+        let t = t_s.clamp(self.times_s[0], self.times_s[last]);
+        let k = self
+            .times_s
+            .partition_point(|&ti| ti <= t)
+            .clamp(1, last.max(1));
+        if last == 0 {
+            return self.modal_displacements(0).to_vec();
+        }
+        let (t0, t1) = (self.times_s[k - 1], self.times_s[k]);
+        let h = t1 - t0;
+        let u = (t - t0) / h;
+        let (h00, h10, h01, h11) = (
+            (1.0 + 2.0 * u) * (1.0 - u) * (1.0 - u),
+            u * (1.0 - u) * (1.0 - u),
+            u * u * (3.0 - 2.0 * u),
+            u * u * (u - 1.0),
+        );
+        let (q0, q1) = (self.modal_displacements(k - 1), self.modal_displacements(k));
+        let (v0, v1) = (self.modal_velocities(k - 1), self.modal_velocities(k));
+        (0..self.mode_count)
+            .map(|i| h00 * q0[i] + h10 * h * v0[i] + h01 * q1[i] + h11 * h * v1[i])
+            .collect()
+    }
+
+    /// The deflected shape at time t: (deflection, section rotation) at each x.
+    pub fn shape_at(&self, modes: &ModeSet, t_s: f64, xs_m: &[f64]) -> Vec<(f64, f64)> {
+        let q = self.modal_displacements_at(t_s);
+        let mut values = vec![ModalValue::default(); modes.len()];
+        xs_m.iter()
+            .map(|&x| {
+                modes.values_at(x, &mut values);
+                values.iter().zip(&q).fold((0.0, 0.0), |(y, r), (v, qi)| {
+                    (y + v.deflection * qi, r + v.rotation * qi)
+                })
+            })
+            .collect()
+    }
+
+    /// The load's position at each recorded time (`None` once it has left).
+    pub fn load_position_m(&self, index: usize) -> Option<f64> {
+        (index <= self.exit_index).then(|| self.load.motion.position_m(self.times_s[index]))
+    }
+}
+
+/// λ_I = |y_I − y_g| / |y_g| × 100 % (paper Eq. 38); `None` where y_g = 0.
+pub fn inertia_coefficient_percent(inertial_m: f64, gravity_only_m: f64) -> Option<f64> {
+    (gravity_only_m != 0.0).then(|| ((inertial_m - gravity_only_m) / gravity_only_m).abs() * 100.0)
+}

@@ -1,0 +1,13 @@
+//! stepbeam: the transverse vibration of stepped Timoshenko beams under a
+//! moving load that carries inertia.
+//!
+//! The data flow is the module order: a [`scenario`] file becomes a beam
+//! [`model`]; [`modal`] analysis gives its natural modes; [`dynamics`] steps the
+//! moving-load transit on them; the [`cli`] prints and writes the results.
+
+pub mod cli;
+pub mod dynamics;
+pub mod modal;
+pub mod model;
+pub mod numerics;
+pub mod scenario;

@@ -1,0 +1,58 @@
+//! Rigid-body modes: the motions y = a + b·x, θ = b that the supports allow.
+//! They carry no strain (M = Q = 0), so their frequency is 0; a free–free
+//! beam has two, and the modal model must carry them.
+
+use crate::model::{Support, Supports};
+
+/// (a, b) of each rigid motion y = a + b·x, θ = b allowed by the supports of
+/// a beam of length `length_m`, as an orthonormal basis of the null space of
+/// the support constraints (mass-orthonormalised later).
+pub fn rigid_body_motions(supports: Supports, length_m: f64) -> Vec<[f64; 2]> {
+    // Each held component at an end is one linear constraint on (a, b).
+    let mut rows: Vec<[f64; 2]> = Vec::new();
+    let mut constrain = |support: Support, x: f64| {
+        let [holds_y, holds_theta] = support.holds_displacements();
+        if holds_y {
+            rows.push([1.0, x]);
+        }
+        if holds_theta {
+            rows.push([0.0, 1.0]);
+        }
+    };
+    constrain(supports.left, 0.0);
+    constrain(supports.right, length_m);
+    match rank(&rows) {
+        0 => vec![[1.0, 0.0], [0.0, 1.0]],
+        1 => {
+            let r = rows
+                .iter()
+                .find(|r| r[0] != 0.0 || r[1] != 0.0)
+                .copied()
+                .unwrap_or([1.0, 0.0]);
+            let norm = r[0].hypot(r[1]);
+            vec![[-r[1] / norm, r[0] / norm]]
+        }
+        _ => Vec::new(),
+    }
+}
+
+pub fn rigid_body_mode_count(supports: Supports) -> usize {
+    rigid_body_motions(supports, 1.0).len()
+}
+
+fn rank(rows: &[[f64; 2]]) -> usize {
+    let nonzero: Vec<&[f64; 2]> = rows.iter().filter(|r| r[0] != 0.0 || r[1] != 0.0).collect();
+    match nonzero.as_slice() {
+        [] => 0,
+        [first, rest @ ..] => {
+            if rest
+                .iter()
+                .any(|r| first[0] * r[1] - first[1] * r[0] != 0.0)
+            {
+                2
+            } else {
+                1
+            }
+        }
+    }
+}

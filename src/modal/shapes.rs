@@ -1,0 +1,438 @@
+//! Mode shapes from the state vector, mass-normalised, and their evaluation
+//! anywhere along the beam (SPEC §2).
+//!
+//! At a natural frequency the state at every joint comes from one sweep of
+//! transfer matrices over the pieces with the basis re-orthonormalised after
+//! each piece (Godunov's method), so the growing e^{λx} waves of high modes
+//! never swamp the rest; the null vector at the right end is then carried
+//! back. Inside a piece the state is T(ω, ξ) z = W·[α₀, β₀, α₁, β₁] with
+//! W = [z, Az, A²z, A³z] stored per piece: exact, and cheap enough to run at
+//! every time step of a transit.
+
+use nalgebra::{Matrix2, Matrix4, Matrix4x2, Vector2, Vector4};
+
+use super::ModalError;
+use super::field::{FieldEquations, TabulatedWaves};
+use super::rigid::rigid_body_motions;
+use super::search::natural_frequencies;
+use super::wittrick_williams::{Discretization, SegmentPieces};
+use crate::model::{Beam, BeamTheory, Supports};
+use crate::numerics::GaussLegendre;
+
+/// A mode's (or a modal sum's) values at one point.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct ModalValue {
+    /// φ (m per unit modal coordinate, after mass normalisation).
+    pub deflection: f64,
+    /// ψ, the section rotation.
+    pub rotation: f64,
+    /// M.
+    pub moment: f64,
+    /// Q.
+    pub shear: f64,
+    /// φ′ = ψ + Q/kGA, the slope of the centreline.
+    pub slope: f64,
+    /// φ″ = M/EI − μω²φ/kGA.
+    pub curvature: f64,
+}
+
+impl ModalValue {
+    fn from_state(eq: &FieldEquations, omega: f64, z: &Vector4<f64>) -> ModalValue {
+        let (y, theta, m, q) = (z[0], z[1], z[2], z[3]);
+        ModalValue {
+            deflection: y,
+            rotation: theta,
+            moment: m,
+            shear: q,
+            slope: theta + eq.shear_compliance * q,
+            curvature: eq.bending_compliance * m
+                - eq.shear_compliance * eq.mass_per_length * omega * omega * y,
+        }
+    }
+}
+
+/// One natural mode.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Mode {
+    pub omega_rad_s: f64,
+    /// The wave parameters of each segment at this ω.
+    waves: Vec<TabulatedWaves>,
+    /// Per piece: [z, Az, A²z, A³z] of the normalised mode at the piece's left end.
+    pieces: Vec<Matrix4<f64>>,
+}
+
+impl Mode {
+    pub fn frequency_hz(&self) -> f64 {
+        self.omega_rad_s / std::f64::consts::TAU
+    }
+}
+
+/// Where a point lies: segment, piece (global index) and distance into the piece.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Location {
+    pub segment: usize,
+    pub piece: usize,
+    pub xi_m: f64,
+}
+
+/// The first n natural modes of a beam under one theory.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ModeSet {
+    theory: BeamTheory,
+    supports: Supports,
+    length_m: f64,
+    segments: Vec<SegmentPieces>,
+    /// Global index of each segment's first piece.
+    first_piece: Vec<usize>,
+    modes: Vec<Mode>,
+    rigid_body_modes: usize,
+}
+
+impl ModeSet {
+    /// The first `count` modes, rigid-body modes first (at 0 rad/s).
+    pub fn compute(beam: &Beam, theory: BeamTheory, count: usize) -> Result<ModeSet, ModalError> {
+        let (frequencies, disc) = natural_frequencies(beam, theory, count)?;
+        let mut first_piece = Vec::with_capacity(disc.segments.len());
+        let mut n = 0;
+        for s in &disc.segments {
+            first_piece.push(n);
+            n += s.piece_count;
+        }
+        let length_m = beam.length_m();
+        let mut set = ModeSet {
+            theory,
+            supports: beam.supports,
+            length_m,
+            segments: disc.segments.clone(),
+            first_piece,
+            modes: Vec::with_capacity(count),
+            rigid_body_modes: 0,
+        };
+        let rigid = rigid_body_motions(beam.supports, length_m);
+        let rigid_count = rigid.len().min(count);
+        set.rigid_body_modes = rigid_count;
+        let rigid_modes: Vec<Mode> = rigid.iter().map(|&ab| set.rigid_mode(ab)).collect();
+        for m in set
+            .mass_orthonormalised(rigid_modes)
+            .into_iter()
+            .take(rigid_count)
+        {
+            set.modes.push(m);
+        }
+
+        let mut i = rigid_count;
+        while i < frequencies.len() {
+            let omega = frequencies[i];
+            let cluster = frequencies[i..].iter().take_while(|&&w| w == omega).count();
+            let shapes = set.flexible_modes(&disc, omega, cluster, i + 1)?;
+            for m in set.mass_orthonormalised(shapes).into_iter().take(cluster) {
+                set.modes.push(m);
+            }
+            i += cluster;
+        }
+        for m in &mut set.modes {
+            fix_sign(m, &set.segments);
+        }
+        Ok(set)
+    }
+
+    pub fn theory(&self) -> BeamTheory {
+        self.theory
+    }
+
+    pub fn supports(&self) -> Supports {
+        self.supports
+    }
+
+    pub fn length_m(&self) -> f64 {
+        self.length_m
+    }
+
+    pub fn len(&self) -> usize {
+        self.modes.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.modes.is_empty()
+    }
+
+    pub fn modes(&self) -> &[Mode] {
+        &self.modes
+    }
+
+    pub fn rigid_body_mode_count(&self) -> usize {
+        self.rigid_body_modes
+    }
+
+    pub fn omegas_rad_s(&self) -> Vec<f64> {
+        self.modes.iter().map(|m| m.omega_rad_s).collect()
+    }
+
+    pub fn frequencies_hz(&self) -> Vec<f64> {
+        self.modes.iter().map(Mode::frequency_hz).collect()
+    }
+
+    /// Only the first `count` modes (a cheap truncation for convergence studies).
+    pub fn truncated(&self, count: usize) -> ModeSet {
+        let mut set = self.clone();
+        set.modes.truncate(count);
+        set.rigid_body_modes = set.rigid_body_modes.min(count);
+        set
+    }
+
+    /// Segment and piece holding x; a point on a step belongs to the segment on
+    /// its right, x = L to the last piece.
+    pub fn locate(&self, x_m: f64) -> Location {
+        let last = self.segments.len() - 1;
+        let segment = self
+            .segments
+            .iter()
+            .position(|s| x_m < s.x_start_m + s.piece_length_m * s.piece_count as f64)
+            .unwrap_or(last);
+        let s = &self.segments[segment];
+        let local = (x_m - s.x_start_m).max(0.0);
+        let piece = ((local / s.piece_length_m) as usize).min(s.piece_count - 1);
+        Location {
+            segment,
+            piece: self.first_piece[segment] + piece,
+            xi_m: local - piece as f64 * s.piece_length_m,
+        }
+    }
+
+    /// The values of every mode at x, into `out` (one per mode).
+    pub fn values_at(&self, x_m: f64, out: &mut [ModalValue]) {
+        let loc = self.locate(x_m);
+        let eq = &self.segments[loc.segment].equations;
+        for (mode, o) in self.modes.iter().zip(out.iter_mut()) {
+            let p = mode.waves[loc.segment].propagation(loc.xi_m).as_vector();
+            let z = mode.pieces[loc.piece] * p;
+            *o = ModalValue::from_state(eq, mode.omega_rad_s, &z);
+        }
+    }
+
+    /// The value of mode `index` at x.
+    pub fn value(&self, index: usize, x_m: f64) -> ModalValue {
+        let loc = self.locate(x_m);
+        let mode = &self.modes[index];
+        let eq = &self.segments[loc.segment].equations;
+        let p = mode.waves[loc.segment].propagation(loc.xi_m).as_vector();
+        ModalValue::from_state(eq, mode.omega_rad_s, &(mode.pieces[loc.piece] * p))
+    }
+
+    /// ∫(μφ_iφ_j + ρIψ_iψ_j)dx, by Gauss–Legendre on every piece.
+    pub fn mass_product(&self, i: usize, j: usize) -> f64 {
+        self.inner_product(&self.modes[i], &self.modes[j])
+    }
+
+    /// ∫ (μ y_a y_b + ρI θ_a θ_b) dx of two modes' fields; exact to rounding
+    /// because each piece is shorter than a wavelength and the rule has
+    /// points to spare.
+    fn inner_product(&self, a: &Mode, b: &Mode) -> f64 {
+        let mut total = 0.0;
+        for (si, s) in self.segments.iter().enumerate() {
+            let (wa, wb) = (&a.waves[si], &b.waves[si]);
+            let wavenumber = (-wa.waves.p2).sqrt().max((-wb.waves.p2).sqrt());
+            let points = ((wavenumber * s.piece_length_m).ceil() as usize + 8).clamp(8, 64);
+            let rule = GaussLegendre::get(points);
+            let samples: Vec<(Vector4<f64>, Vector4<f64>, f64)> = rule
+                .on_interval(s.piece_length_m)
+                .map(|(xi, w)| {
+                    (
+                        wa.propagation(xi).as_vector(),
+                        wb.propagation(xi).as_vector(),
+                        w,
+                    )
+                })
+                .collect();
+            let eq = &s.equations;
+            let first = self.first_piece[si];
+            for p in first..first + s.piece_count {
+                let (ma, mb) = (&a.pieces[p], &b.pieces[p]);
+                for (pa, pb, w) in &samples {
+                    let za = ma.fixed_view::<2, 4>(0, 0) * pa;
+                    let zb = mb.fixed_view::<2, 4>(0, 0) * pb;
+                    total += w
+                        * (eq.mass_per_length * za[0] * zb[0] + eq.rotary_inertia * za[1] * zb[1]);
+                }
+            }
+        }
+        total
+    }
+
+    /// Gram–Schmidt in the mass inner product (one pass for a simple mode:
+    /// just the normalisation).
+    fn mass_orthonormalised(&self, modes: Vec<Mode>) -> Vec<Mode> {
+        let mut out: Vec<Mode> = Vec::with_capacity(modes.len());
+        for mut m in modes {
+            for q in &out {
+                let c = self.inner_product(&m, q);
+                for (p, pq) in m.pieces.iter_mut().zip(&q.pieces) {
+                    *p -= pq * c;
+                }
+            }
+            let norm = self.inner_product(&m, &m).sqrt();
+            if norm > 0.0 && norm.is_finite() {
+                for p in &mut m.pieces {
+                    *p /= norm;
+                }
+                out.push(m);
+            }
+        }
+        out
+    }
+
+    fn waves_at(&self, omega: f64) -> Vec<TabulatedWaves> {
+        self.segments
+            .iter()
+            .map(|s| TabulatedWaves::new(s.equations.waves(omega)))
+            .collect()
+    }
+
+    /// The rigid motion y = a + b·x, θ = b as a mode at ω = 0.
+    fn rigid_mode(&self, [a, b]: [f64; 2]) -> Mode {
+        let mut pieces = Vec::new();
+        for s in &self.segments {
+            for p in 0..s.piece_count {
+                let x = s.x_start_m + p as f64 * s.piece_length_m;
+                let z = Vector4::new(a + b * x, b, 0.0, 0.0);
+                pieces.push(s.equations.krylov_basis(0.0, &z));
+            }
+        }
+        Mode {
+            omega_rad_s: 0.0,
+            waves: self.waves_at(0.0),
+            pieces,
+        }
+    }
+
+    /// The (not yet normalised) modes at a natural frequency of multiplicity
+    /// `multiplicity`, by the orthonormalised sweep described in the module notes.
+    fn flexible_modes(
+        &self,
+        disc: &Discretization,
+        omega: f64,
+        multiplicity: usize,
+        mode_number: usize,
+    ) -> Result<Vec<Mode>, ModalError> {
+        // Scale the state to comparable magnitudes: [y, ℓθ, ℓ²M/EI, ℓ³Q/EI].
+        let pieces_total: usize = disc.segments.iter().map(|s| s.piece_count).sum();
+        let ell = self.length_m / pieces_total as f64;
+        let ei = disc.segments[0].equations.bending_stiffness();
+        let scale = Vector4::new(1.0, ell, ell * ell / ei, ell * ell * ell / ei);
+        let scaled = |t: &Matrix4<f64>| Matrix4::from_fn(|r, c| t[(r, c)] * scale[r] / scale[c]);
+
+        let mut basis = Matrix4x2::zeros();
+        for (col, &component) in self.supports.left.free_components().iter().enumerate() {
+            basis[(component, col)] = 1.0;
+        }
+        let mut bases = Vec::with_capacity(pieces_total + 1);
+        let mut triangles: Vec<Matrix2<f64>> = Vec::with_capacity(pieces_total);
+        bases.push(basis);
+        for s in &disc.segments {
+            let t = scaled(&s.equations.field_matrix(omega, s.piece_length_m));
+            for _ in 0..s.piece_count {
+                let (q, r) = orthonormalise(&(t * basis));
+                basis = q;
+                bases.push(q);
+                triangles.push(r);
+            }
+        }
+
+        let not_resolved = |reason: &str| ModalError::NotResolved {
+            mode: mode_number,
+            reason: reason.into(),
+        };
+        let [r0, r1] = self.supports.right.zero_components();
+        let rows = [basis.row(r0).transpose(), basis.row(r1).transpose()];
+        let norms = [rows[0].norm(), rows[1].norm()];
+        let nulls: Vec<Vector2<f64>> = if multiplicity >= 2 && norms[0].max(norms[1]) < 1e-8 {
+            vec![Vector2::new(1.0, 0.0), Vector2::new(0.0, 1.0)]
+        } else {
+            let row = if norms[0] >= norms[1] {
+                rows[0]
+            } else {
+                rows[1]
+            };
+            let n = row.norm();
+            if n == 0.0 || !n.is_finite() {
+                return Err(not_resolved("the sweep of transfer matrices overflowed"));
+            }
+            vec![Vector2::new(-row[1] / n, row[0] / n)]
+        };
+
+        let waves = self.waves_at(omega);
+        let mut modes = Vec::with_capacity(nulls.len());
+        for null in nulls {
+            // Carry the null vector back: z_{p−1} = Z_{p−1} R_p⁻¹ c_p.
+            let mut c = null;
+            let mut states = vec![Vector4::zeros(); pieces_total];
+            for p in (0..pieces_total).rev() {
+                c = triangles[p]
+                    .try_inverse()
+                    .ok_or_else(|| not_resolved("the transfer sweep lost rank"))?
+                    * c;
+                states[p] = (bases[p] * c).component_div(&scale);
+            }
+            let mut pieces = Vec::with_capacity(pieces_total);
+            let mut index = 0;
+            for s in &disc.segments {
+                for _ in 0..s.piece_count {
+                    pieces.push(s.equations.krylov_basis(omega, &states[index]));
+                    index += 1;
+                }
+            }
+            if pieces.iter().any(|p| !p.iter().all(|v| v.is_finite())) {
+                return Err(not_resolved("the mode shape is not finite"));
+            }
+            modes.push(Mode {
+                omega_rad_s: omega,
+                waves: waves.clone(),
+                pieces,
+            });
+        }
+        Ok(modes)
+    }
+}
+
+/// Thin QR of a 4×2 matrix by modified Gram–Schmidt with one re-orthogonalisation.
+fn orthonormalise(w: &Matrix4x2<f64>) -> (Matrix4x2<f64>, Matrix2<f64>) {
+    let a = w.column(0).into_owned();
+    let b = w.column(1).into_owned();
+    let r11 = a.norm();
+    let q1 = a / r11;
+    let mut r12 = q1.dot(&b);
+    let mut v = b - q1 * r12;
+    let again = q1.dot(&v);
+    v -= q1 * again;
+    r12 += again;
+    let r22 = v.norm();
+    let q2 = v / r22;
+    (
+        Matrix4x2::from_columns(&[q1, q2]),
+        Matrix2::new(r11, r12, 0.0, r22),
+    )
+}
+
+/// Signs are arbitrary; fix them so that the right end moves positively (or,
+/// where it is held, the point of largest deflection among the joints).
+fn fix_sign(mode: &mut Mode, segments: &[SegmentPieces]) {
+    let last_segment = segments.len() - 1;
+    let last = segments[last_segment].piece_length_m;
+    let tip = (mode.pieces[mode.pieces.len() - 1]
+        * mode.waves[last_segment].propagation(last).as_vector())[0];
+    let largest = mode
+        .pieces
+        .iter()
+        .map(|p| p[(0, 0)])
+        .fold(0.0_f64, |acc, y| if y.abs() > acc.abs() { y } else { acc });
+    let reference = if tip.abs() > 1e-3 * largest.abs() {
+        tip
+    } else {
+        largest
+    };
+    if reference < 0.0 {
+        for p in &mut mode.pieces {
+            *p = -*p;
+        }
+    }
+}

@@ -1,0 +1,227 @@
+//! The stepped beam: segments from the left end (x = 0, breech) to the right end
+//! (x = L, muzzle), and the support at each end (SPEC §1).
+
+use std::f64::consts::PI;
+use std::fmt;
+
+use super::material::Material;
+
+/// One uniform piece of the beam with a hollow circular section.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Segment {
+    pub length_m: f64,
+    /// 0 for a solid section.
+    pub inner_diameter_m: f64,
+    pub outer_diameter_m: f64,
+    pub material: Material,
+}
+
+/// The constants of one segment that the equations of motion use (SPEC §1).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SectionProperties {
+    /// A = π(D² − d²)/4.
+    pub area_m2: f64,
+    /// I = π(D⁴ − d⁴)/64.
+    pub second_moment_m4: f64,
+    /// EI.
+    pub bending_stiffness_n_m2: f64,
+    /// kGA.
+    pub shear_stiffness_n: f64,
+    /// μ = ρA.
+    pub mass_per_length_kg_per_m: f64,
+    /// ρI, the rotary inertia per unit length.
+    pub rotary_inertia_kg_m: f64,
+    /// The shear correction factor actually used (Cowper's value resolved).
+    pub shear_coefficient: f64,
+}
+
+impl Segment {
+    pub fn section(&self) -> SectionProperties {
+        let (d, outer) = (self.inner_diameter_m, self.outer_diameter_m);
+        let area_m2 = PI * (outer * outer - d * d) / 4.0;
+        let second_moment_m4 = PI * (outer.powi(4) - d.powi(4)) / 64.0;
+        let m = &self.material;
+        let shear_coefficient = m.shear_coefficient.resolve(m.poisson_ratio, d / outer);
+        SectionProperties {
+            area_m2,
+            second_moment_m4,
+            bending_stiffness_n_m2: m.youngs_modulus_pa * second_moment_m4,
+            shear_stiffness_n: shear_coefficient * m.shear_modulus_pa() * area_m2,
+            mass_per_length_kg_per_m: m.density_kg_per_m3 * area_m2,
+            rotary_inertia_kg_m: m.density_kg_per_m3 * second_moment_m4,
+            shear_coefficient,
+        }
+    }
+}
+
+/// The condition at one end of the beam. Each sets two components of the state
+/// z = [y, θ, M, Q] to zero (SPEC §2).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Support {
+    /// y = 0, θ = 0.
+    Clamped,
+    /// y = 0, M = 0.
+    Pinned,
+    /// M = 0, Q = 0.
+    Free,
+    /// Guided: θ = 0, Q = 0.
+    Sliding,
+}
+
+impl Support {
+    pub const ALL: [Support; 4] = [
+        Support::Clamped,
+        Support::Pinned,
+        Support::Free,
+        Support::Sliding,
+    ];
+
+    /// Indices into [y, θ, M, Q] of the two components this support sets to zero.
+    pub fn zero_components(self) -> [usize; 2] {
+        match self {
+            Support::Clamped => [0, 1],
+            Support::Pinned => [0, 2],
+            Support::Free => [2, 3],
+            Support::Sliding => [1, 3],
+        }
+    }
+
+    /// Indices into [y, θ, M, Q] of the two components left free by this support.
+    pub fn free_components(self) -> [usize; 2] {
+        match self {
+            Support::Clamped => [2, 3],
+            Support::Pinned => [1, 3],
+            Support::Free => [0, 1],
+            Support::Sliding => [0, 2],
+        }
+    }
+
+    /// Whether this support holds the deflection y (`[0]`) and the rotation θ (`[1]`).
+    pub fn holds_displacements(self) -> [bool; 2] {
+        match self {
+            Support::Clamped => [true, true],
+            Support::Pinned => [true, false],
+            Support::Free => [false, false],
+            Support::Sliding => [false, true],
+        }
+    }
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Support::Clamped => "clamped",
+            Support::Pinned => "pinned",
+            Support::Free => "free",
+            Support::Sliding => "sliding",
+        }
+    }
+
+    pub fn from_name(name: &str) -> Option<Support> {
+        Support::ALL.into_iter().find(|s| s.name() == name)
+    }
+}
+
+impl fmt::Display for Support {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct Supports {
+    /// At x = 0 (breech).
+    pub left: Support,
+    /// At x = L (muzzle).
+    pub right: Support,
+}
+
+impl Supports {
+    pub const CANTILEVER: Supports = Supports {
+        left: Support::Clamped,
+        right: Support::Free,
+    };
+}
+
+/// Which beam theory the field equations use (SPEC §2).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum BeamTheory {
+    /// Shear deformation and rotary inertia included.
+    Timoshenko,
+    /// Euler–Bernoulli: the same system with 1/(kGA) = 0 and ρI = 0.
+    Euler,
+}
+
+impl BeamTheory {
+    pub fn name(self) -> &'static str {
+        match self {
+            BeamTheory::Timoshenko => "timoshenko",
+            BeamTheory::Euler => "euler",
+        }
+    }
+}
+
+impl fmt::Display for BeamTheory {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Beam {
+    /// From the left end to the right end.
+    pub segments: Vec<Segment>,
+    pub supports: Supports,
+}
+
+impl Beam {
+    pub fn length_m(&self) -> f64 {
+        self.segments.iter().map(|s| s.length_m).sum()
+    }
+
+    /// x of each segment's left end, plus L at the end (`segments.len() + 1` values).
+    pub fn segment_boundaries_m(&self) -> Vec<f64> {
+        let mut x = 0.0;
+        let mut out = Vec::with_capacity(self.segments.len() + 1);
+        out.push(0.0);
+        for s in &self.segments {
+            x += s.length_m;
+            out.push(x);
+        }
+        out
+    }
+
+    /// The paper's Table 1 beam (the "4 m middling" row of Table 4): five steel
+    /// segments, clamped at the breech, free at the muzzle.
+    pub fn paper_table1() -> Beam {
+        let rows = [
+            (1.0, 0.20, 0.40),
+            (1.0, 0.18, 0.35),
+            (1.0, 0.15, 0.30),
+            (0.5, 0.12, 0.25),
+            (0.5, 0.10, 0.20),
+        ];
+        Beam {
+            segments: rows
+                .iter()
+                .map(|&(length_m, inner, outer)| Segment {
+                    length_m,
+                    inner_diameter_m: inner,
+                    outer_diameter_m: outer,
+                    material: Material::PAPER_STEEL,
+                })
+                .collect(),
+            supports: Supports::CANTILEVER,
+        }
+    }
+
+    /// This beam with every length multiplied by `length_factor` and every
+    /// diameter by `diameter_factor` (Table 4's "thick", "slender" and "8 m" beams).
+    pub fn scaled(&self, length_factor: f64, diameter_factor: f64) -> Beam {
+        let mut beam = self.clone();
+        for s in &mut beam.segments {
+            s.length_m *= length_factor;
+            s.inner_diameter_m *= diameter_factor;
+            s.outer_diameter_m *= diameter_factor;
+        }
+        beam
+    }
+}

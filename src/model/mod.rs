@@ -1,0 +1,9 @@
+//! The beam model: segments, sections, material and supports (SPEC §1).
+
+mod beam;
+mod material;
+mod validate;
+
+pub use beam::{Beam, BeamTheory, SectionProperties, Segment, Support, Supports};
+pub use material::{Material, ShearCoefficient, cowper_hollow_circle};
+pub use validate::{FieldError, NumberRule, check_number, validate_material};

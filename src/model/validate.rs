@@ -1,0 +1,182 @@
+//! Checks on a beam before anything is computed from it (SPEC §7).
+//!
+//! Each problem names its field the way the scenario file does
+//! (`segment.3.outer_diameter`, segments counted from 1), so the scenario
+//! loader can point at the line and the window can turn the right field red.
+
+use std::fmt;
+
+use super::beam::Beam;
+use super::material::{Material, ShearCoefficient};
+
+/// One bad value: which field, what it held, and why it is refused.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FieldError {
+    pub field: String,
+    pub value: String,
+    pub reason: String,
+}
+
+impl FieldError {
+    pub fn new(
+        field: impl Into<String>,
+        value: impl fmt::Display,
+        reason: impl Into<String>,
+    ) -> Self {
+        FieldError {
+            field: field.into(),
+            value: value.to_string(),
+            reason: reason.into(),
+        }
+    }
+}
+
+impl fmt::Display for FieldError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{} = {}: {}", self.field, self.value, self.reason)
+    }
+}
+
+/// A check on one number; `None` when it passes.
+pub fn check_number(field: &str, value: f64, rule: NumberRule) -> Option<FieldError> {
+    let bad = |reason: String| Some(FieldError::new(field, value, reason));
+    if !value.is_finite() {
+        return bad("must be a finite number".into());
+    }
+    match rule {
+        NumberRule::Positive if value <= 0.0 => bad("must be greater than 0".into()),
+        NumberRule::NonNegative if value < 0.0 => bad("must not be negative".into()),
+        NumberRule::Range { min, max, .. } if value < min || value > max => bad(rule.describe()),
+        NumberRule::OpenRange { min, max } if value <= min || value >= max => bad(rule.describe()),
+        _ => None,
+    }
+}
+
+#[derive(Debug, Clone, Copy)]
+pub enum NumberRule {
+    Any,
+    Positive,
+    NonNegative,
+    /// min ≤ value ≤ max.
+    Range {
+        min: f64,
+        max: f64,
+    },
+    /// min < value < max.
+    OpenRange {
+        min: f64,
+        max: f64,
+    },
+}
+
+impl NumberRule {
+    fn describe(self) -> String {
+        match self {
+            NumberRule::Range { min, max } => format!("must be between {min} and {max}"),
+            NumberRule::OpenRange { min, max } => {
+                format!("must be strictly between {min} and {max}")
+            }
+            NumberRule::Positive => "must be greater than 0".into(),
+            NumberRule::NonNegative => "must not be negative".into(),
+            NumberRule::Any => "must be a finite number".into(),
+        }
+    }
+}
+
+/// The material checks, reported under `prefix` (`material` or `segment.N`).
+pub fn validate_material(prefix: &str, m: &Material) -> Vec<FieldError> {
+    let mut errors = Vec::new();
+    let field = |name: &str| format!("{prefix}.{name}");
+    errors.extend(check_number(
+        &field("youngs_modulus"),
+        m.youngs_modulus_pa,
+        NumberRule::Positive,
+    ));
+    errors.extend(check_number(
+        &field("poisson_ratio"),
+        m.poisson_ratio,
+        NumberRule::OpenRange {
+            min: -1.0,
+            max: 0.5,
+        },
+    ));
+    errors.extend(check_number(
+        &field("density"),
+        m.density_kg_per_m3,
+        NumberRule::Positive,
+    ));
+    if let ShearCoefficient::Value(k) = m.shear_coefficient {
+        let name = field("shear_coefficient");
+        if let Some(e) = check_number(&name, k, NumberRule::Positive) {
+            errors.push(e);
+        } else if k > 1.0 {
+            errors.push(FieldError::new(
+                name,
+                k,
+                "the shear correction factor k must not exceed 1 (a form factor such as 1.2 is 1/k)",
+            ));
+        }
+    }
+    errors
+}
+
+impl Beam {
+    /// Every problem with this beam, its materials included; empty when it can be analysed.
+    pub fn validate(&self) -> Vec<FieldError> {
+        let mut errors = self.validate_geometry();
+        for (i, s) in self.segments.iter().enumerate() {
+            errors.extend(validate_material(
+                &format!("segment.{}", i + 1),
+                &s.material,
+            ));
+        }
+        errors
+    }
+
+    /// The problems with the segments' lengths and diameters.
+    pub fn validate_geometry(&self) -> Vec<FieldError> {
+        let mut errors = Vec::new();
+        if self.segments.is_empty() {
+            errors.push(FieldError::new(
+                "segment",
+                "[]",
+                "the beam needs at least one segment",
+            ));
+        }
+        for (i, s) in self.segments.iter().enumerate() {
+            let prefix = format!("segment.{}", i + 1);
+            let field = |name: &str| format!("{prefix}.{name}");
+            errors.extend(check_number(
+                &field("length"),
+                s.length_m,
+                NumberRule::Positive,
+            ));
+            errors.extend(check_number(
+                &field("inner_diameter"),
+                s.inner_diameter_m,
+                NumberRule::NonNegative,
+            ));
+            let outer = check_number(
+                &field("outer_diameter"),
+                s.outer_diameter_m,
+                NumberRule::Positive,
+            );
+            let outer_ok = outer.is_none();
+            errors.extend(outer);
+            if outer_ok
+                && s.inner_diameter_m.is_finite()
+                && s.inner_diameter_m >= s.outer_diameter_m
+            {
+                errors.push(FieldError::new(
+                    field("inner_diameter"),
+                    s.inner_diameter_m,
+                    format!(
+                        "must be smaller than the outer diameter ({} m)",
+                        s.outer_diameter_m
+                    ),
+                ));
+            }
+        }
+        errors
+    }
+}

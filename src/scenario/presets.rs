@@ -1,0 +1,48 @@
+//! The scenarios built into the program: the paper's beams (`assets/`).
+
+/// A named scenario compiled into the binary.
+#[derive(Debug, Clone, Copy)]
+pub struct Preset {
+    pub name: &'static str,
+    pub description: &'static str,
+    pub toml: &'static str,
+}
+
+/// `paper` is the default: the Table 1 beam with 10 kg at 100 m/s.
+pub const PRESETS: &[Preset] = &[
+    Preset {
+        name: "paper",
+        description: "the paper's Table 1 beam, 10 kg at 100 m/s (the default)",
+        toml: include_str!("../../assets/paper-table1.toml"),
+    },
+    Preset {
+        name: "table4-4m-thick",
+        description: "Table 4, 4 m beam, Table 1 diameters × 2",
+        toml: include_str!("../../assets/table4-4m-thick.toml"),
+    },
+    Preset {
+        name: "table4-4m-middling",
+        description: "Table 4, 4 m beam, Table 1 as printed",
+        toml: include_str!("../../assets/table4-4m-middling.toml"),
+    },
+    Preset {
+        name: "table4-4m-slender",
+        description: "Table 4, 4 m beam, Table 1 diameters × 0.5",
+        toml: include_str!("../../assets/table4-4m-slender.toml"),
+    },
+    Preset {
+        name: "table4-8m-thick",
+        description: "Table 4, 8 m beam (lengths × 2), diameters × 2",
+        toml: include_str!("../../assets/table4-8m-thick.toml"),
+    },
+    Preset {
+        name: "table4-8m-middling",
+        description: "Table 4, 8 m beam (lengths × 2), Table 1 diameters",
+        toml: include_str!("../../assets/table4-8m-middling.toml"),
+    },
+    Preset {
+        name: "table4-8m-slender",
+        description: "Table 4, 8 m beam (lengths × 2), diameters × 0.5",
+        toml: include_str!("../../assets/table4-8m-slender.toml"),
+    },
+];
