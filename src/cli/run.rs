@@ -114,10 +114,10 @@ impl Report<'_> {
             load.kinematics.name(),
         );
         println!(
-            "{}; {} modes, Δt = {} s, Newmark β = {}, γ = {}, ζ = {}",
+            "{}; {} modes, Δt = {} ms, Newmark β = {}, γ = {}, ζ = {}",
             beam_summary(s),
             s.solver.mode_count,
-            trim_number(transit.time_step_s),
+            trim_number(transit.time_step_s * 1e3),
             trim_number(transit.newmark.beta),
             trim_number(transit.newmark.gamma),
             trim_number(transit.damping_ratio),

@@ -21,7 +21,12 @@ impl LoadMotion {
     /// The time at which the load reaches x = `length_m`, or `None` if it
     /// never does moving forward (it stops, or it does not move at all).
     pub fn exit_time_s(&self, length_m: f64) -> Option<f64> {
-        let distance = length_m - self.start_m;
+        self.arrival_time_s(length_m)
+    }
+
+    /// The time at which the load reaches x = `x_m` (> start), if it does.
+    pub fn arrival_time_s(&self, x_m: f64) -> Option<f64> {
+        let distance = x_m - self.start_m;
         let (v, a) = (self.speed_m_per_s, self.acceleration_m_per_s2);
         if distance.is_nan() || distance <= 0.0 || v < 0.0 {
             return None;

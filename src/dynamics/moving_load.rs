@@ -91,6 +91,10 @@ pub struct ModalLoadSystem<'m> {
     load: MovingLoad,
     /// The load acts while t ≤ this (the exit time).
     on_beam_until_s: f64,
+    /// Where set, the segment whose field the load sees, whatever s says: on
+    /// a step the two sides' fields differ (φ″, φ′ jump), and s(t) at a
+    /// crossing is only known to rounding.
+    pinned_segment: Option<usize>,
     omega_sq: Vec<f64>,
     /// 2ζᵢωᵢ.
     damping: Vec<f64>,
@@ -119,6 +123,7 @@ impl<'m> ModalLoadSystem<'m> {
             modes,
             load,
             on_beam_until_s: exit_time_s,
+            pinned_segment: None,
             omega_sq: omegas.iter().map(|w| w * w).collect(),
             damping: omegas.iter().map(|w| 2.0 * damping_ratio * w).collect(),
             values: vec![ModalValue::default(); n],
@@ -133,14 +138,24 @@ impl<'m> ModalLoadSystem<'m> {
         self.on_beam_until_s = f64::NEG_INFINITY;
     }
 
+    /// Evaluates the load in segment `segment` (a crossing's left or right
+    /// limit) until unpinned with `None`; otherwise the segment holding s(t).
+    pub fn pin_segment(&mut self, segment: Option<usize>) {
+        self.pinned_segment = segment;
+    }
+
     /// Evaluates the modes under the load at t; `None` once it has left.
     fn load_at(&mut self, t_s: f64) -> Option<LoadState> {
         if t_s > self.on_beam_until_s * (1.0 + 1e-12) {
             return None;
         }
         let motion = &self.load.motion;
-        let s = motion.position_m(t_s).min(self.modes.length_m());
-        self.modes.values_at(s, &mut self.values);
+        let s = motion.position_m(t_s);
+        let segment = self
+            .pinned_segment
+            .unwrap_or_else(|| self.modes.segment_at(s));
+        let location = self.modes.locate_in(segment, s);
+        self.modes.values_at_location(location, &mut self.values);
         Some(LoadState {
             mass_kg: self.load.mass_kg,
             speed: motion.speed_at_m_per_s(t_s),

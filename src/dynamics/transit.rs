@@ -74,8 +74,22 @@ impl ExitResponse {
     }
 }
 
+/// A time the grid lands on: where the equations change.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Break {
+    time_s: f64,
+    /// The segment the load enters, or `None` when it leaves the beam.
+    enters: Option<usize>,
+}
+
 /// A stepping transit, for callers that advance it themselves (the window's
 /// simulation thread); [`simulate`] runs one to the end.
+///
+/// The time grid lands exactly on the exit and on every crossing of a step
+/// in the beam: there φ″ (and, for centreline kinematics, φ′) jumps, and a
+/// step straddling the jump would lose an order of accuracy. The step that
+/// ends on a crossing sees the segment being left; the acceleration is then
+/// recomputed in the segment entered.
 pub struct Transit<'m> {
     modes: &'m ModeSet,
     load: MovingLoad,
@@ -85,6 +99,8 @@ pub struct Transit<'m> {
     state: NewmarkState,
     exit_time_s: f64,
     end_time_s: f64,
+    breaks: Vec<Break>,
+    next_break: usize,
     muzzle_modes: Vec<ModalValue>,
 }
 
@@ -107,6 +123,22 @@ impl<'m> Transit<'m> {
         if steps.is_nan() || steps > MAX_STEPS as f64 {
             return Err(TransitError::TooManySteps { steps });
         }
+        let mut breaks: Vec<Break> = modes
+            .steps_m()
+            .into_iter()
+            .enumerate()
+            .filter(|&(_, x)| x > load.motion.start_m)
+            .filter_map(|(k, x)| {
+                load.motion.arrival_time_s(x).map(|time_s| Break {
+                    time_s,
+                    enters: Some(k + 1),
+                })
+            })
+            .collect();
+        breaks.push(Break {
+            time_s: exit_time_s,
+            enters: None,
+        });
         let mut system = ModalLoadSystem::new(modes, *load, settings.damping_ratio, exit_time_s);
         let state = NewmarkState::at_rest(&mut system, 0.0);
         let mut muzzle_modes = vec![ModalValue::default(); modes.len()];
@@ -120,6 +152,8 @@ impl<'m> Transit<'m> {
             state,
             exit_time_s,
             end_time_s,
+            breaks,
+            next_break: 0,
             muzzle_modes,
         })
     }
@@ -163,16 +197,15 @@ impl<'m> Transit<'m> {
     }
 
     /// The next time on the grid: Δt steps, with the step that would pass the
-    /// exit (or the end) shortened to land on it. A remainder under 10⁻⁹ Δt
-    /// is merged into the step before it.
+    /// next crossing, the exit or the end shortened to land on it. A
+    /// remainder under 10⁻⁹ Δt is merged into the step before it.
     fn next_time_s(&self) -> f64 {
         let t = self.state.t_s;
         let dt = self.settings.time_step_s;
-        let target = if t < self.exit_time_s {
-            self.exit_time_s
-        } else {
-            self.end_time_s
-        };
+        let target = self
+            .breaks
+            .get(self.next_break)
+            .map_or(self.end_time_s, |b| b.time_s);
         if target - (t + dt) <= 1e-9 * dt {
             target
         } else {
@@ -186,12 +219,33 @@ impl<'m> Transit<'m> {
             return Ok(false);
         }
         let t_next = self.next_time_s();
+        let landing = self
+            .breaks
+            .get(self.next_break)
+            .copied()
+            .filter(|b| b.time_s == t_next);
+        // A step ending on a crossing sees the segment it leaves.
+        if let Some(Break {
+            enters: Some(segment),
+            ..
+        }) = landing
+        {
+            self.system.pin_segment(Some(segment - 1));
+        }
         self.newmark.step(&mut self.system, &mut self.state, t_next);
-        if t_next == self.exit_time_s && self.end_time_s > self.exit_time_s {
-            // The load's force vanishes as it leaves: restart the acceleration
-            // for the free beam so the next step does not carry it.
-            self.system.release_load();
-            self.state.recompute_acceleration(&mut self.system);
+        if let Some(b) = landing {
+            self.next_break += 1;
+            // The equations change here (the load crosses a step, or its
+            // force vanishes as it leaves): restart the acceleration from
+            // them so the next step does not carry the old one.
+            match b.enters {
+                Some(segment) => self.system.pin_segment(Some(segment)),
+                None => self.system.release_load(),
+            }
+            if !self.is_finished() {
+                self.state.recompute_acceleration(&mut self.system);
+            }
+            self.system.pin_segment(None);
         }
         if !self.state.q.iter().all(|q| q.is_finite()) {
             return Err(TransitError::Diverged { time_s: t_next });

@@ -123,12 +123,38 @@ impl FieldEquations {
     }
 
     /// T(ω, x): z(x) = T z(0). Exact for any x; meant for x up to a few wavelengths.
+    ///
+    /// α₀I + β₀A + α₁A² + β₁A³ written out: with f = 1/kGA, b = 1/EI,
+    /// r = ρIω², m = μω², A² and A³ are sparse and T has the checkerboard
+    /// structure of the paper's Eq. 22.
     pub fn field_matrix(&self, omega: f64, x: f64) -> Matrix4<f64> {
-        let a = self.system_matrix(omega);
-        let a2 = a * a;
-        let a3 = a2 * a;
-        let p = self.waves(omega).propagation(x);
-        Matrix4::identity() * p.alpha0 + a * p.beta0 + a2 * p.alpha1 + a3 * p.beta1
+        let w2 = omega * omega;
+        let (f, b) = (self.shear_compliance, self.bending_compliance);
+        let (r, m) = (self.rotary_inertia * w2, self.mass_per_length * w2);
+        let Propagation {
+            alpha0: a0,
+            beta0: b0,
+            alpha1: a1,
+            beta1: b1,
+        } = self.waves(omega).propagation(x);
+        Matrix4::new(
+            a0 - a1 * f * m,
+            b0 - b1 * (f * m + b * r),
+            a1 * b,
+            b0 * f - b1 * (f * f * m + b),
+            b1 * b * m,
+            a0 - a1 * b * r,
+            b0 * b - b1 * b * b * r,
+            -a1 * b,
+            a1 * m,
+            -b0 * r + b1 * (m + r * r * b),
+            a0 - a1 * r * b,
+            -b0 + b1 * (m * f + r * b),
+            -b0 * m + b1 * m * m * f,
+            -a1 * m,
+            -b1 * m * b,
+            a0 - a1 * m * f,
+        )
     }
 
     /// [z, Az, A²z, A³z]: with it, T(ω, x) z = W·[α₀, β₀, α₁, β₁] costs 16
@@ -175,7 +201,7 @@ impl TabulatedWaves {
     #[inline]
     pub fn propagation(&self, x: f64) -> Propagation {
         if self.waves.uses_series(x) {
-            horner(&self.series[..=self.waves.series_terms(x)], x)
+            horner_fixed(&self.series, self.waves.series_terms(x), x)
         } else {
             self.waves.closed_form(x)
         }
@@ -207,8 +233,9 @@ impl Waves {
 
     pub fn propagation(&self, x: f64) -> Propagation {
         if self.uses_series(x) {
-            horner(
-                &series_coefficients(self.g2, self.a4)[..=self.series_terms(x)],
+            horner_fixed(
+                &series_coefficients(self.g2, self.a4),
+                self.series_terms(x),
                 x,
             )
         } else {
@@ -251,12 +278,25 @@ impl Waves {
     }
 }
 
-/// Horner's rule on (the first terms of) a series from [`series_coefficients`].
+/// Horner's rule on the first `terms` + 1 terms of a series, with the three
+/// lengths [`Waves::series_terms`] gives as constants (so the loops unroll).
 #[inline(always)]
-fn horner(series: &[[f64; 4]], x: f64) -> Propagation {
+fn horner_fixed(series: &Series, terms: usize, x: f64) -> Propagation {
+    match terms {
+        5 => horner::<6>(series, x),
+        7 => horner::<8>(series, x),
+        _ => horner::<{ SERIES_TERMS + 1 }>(series, x),
+    }
+}
+
+/// Horner's rule on the first N terms of a series from [`series_coefficients`].
+#[inline(always)]
+fn horner<const N: usize>(series: &Series, x: f64) -> Propagation {
     let x2 = x * x;
     let mut sum = [0.0; 4];
-    for term in series.iter().rev() {
+    // N is a constant ≤ SERIES_TERMS + 1: the slice is checked away and the
+    // loop unrolled.
+    for term in series[..N].iter().rev() {
         for (s, c) in sum.iter_mut().zip(term) {
             *s = *s * x2 + c;
         }

@@ -8,6 +8,7 @@ mod rigid;
 mod search;
 mod shapes;
 mod stiffness;
+mod transfer_sweep;
 mod wittrick_williams;
 
 pub use field::{FieldEquations, Propagation, TabulatedWaves, Waves};
@@ -15,7 +16,8 @@ pub use rigid::{rigid_body_mode_count, rigid_body_motions};
 pub use search::natural_frequencies;
 pub use shapes::{Location, ModalValue, Mode, ModeSet};
 pub use stiffness::{PieceStiffness, longest_piece_without_clamped_modes_m};
-pub use wittrick_williams::{Discretization, MAX_PIECES, SegmentPieces, Sweep};
+pub use transfer_sweep::boundary_determinant;
+pub use wittrick_williams::{Discretization, MAX_PIECES, SegmentPieces};
 
 /// The most modes the program computes for one beam.
 pub const MAX_MODES: usize = 100;

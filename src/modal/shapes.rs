@@ -1,20 +1,20 @@
 //! Mode shapes from the state vector, mass-normalised, and their evaluation
 //! anywhere along the beam (SPEC §2).
 //!
-//! At a natural frequency the state at every joint comes from one sweep of
-//! transfer matrices over the pieces with the basis re-orthonormalised after
-//! each piece (Godunov's method), so the growing e^{λx} waves of high modes
-//! never swamp the rest; the null vector at the right end is then carried
-//! back. Inside a piece the state is T(ω, ξ) z = W·[α₀, β₀, α₁, β₁] with
+//! At a natural frequency the state at every joint comes from the
+//! orthonormalised transfer sweep ([`transfer_sweep`]), so the growing
+//! e^{λx} waves of high modes never swamp the rest; the null vector at the
+//! right end is then carried back. Inside a piece the state is T(ω, ξ) z = W·[α₀, β₀, α₁, β₁] with
 //! W = [z, Az, A²z, A³z] stored per piece: exact, and cheap enough to run at
 //! every time step of a transit.
 
-use nalgebra::{Matrix2, Matrix4, Matrix4x2, Vector2, Vector4};
+use nalgebra::{Matrix4, Vector2, Vector4};
 
 use super::ModalError;
 use super::field::{FieldEquations, TabulatedWaves};
 use super::rigid::rigid_body_motions;
 use super::search::natural_frequencies;
+use super::transfer_sweep::{self, boundary_block};
 use super::wittrick_williams::{Discretization, SegmentPieces};
 use crate::model::{Beam, BeamTheory, Supports};
 use crate::numerics::GaussLegendre;
@@ -75,6 +75,27 @@ pub struct Location {
     pub xi_m: f64,
 }
 
+/// The pieces the modes are stored on: those of the count, cut further where
+/// needed so that |p₂|ξ² ≤ 1 in every piece for every mode. Every evaluation
+/// then takes the power series, which is cheaper than the exponentials and
+/// runs at every time step of a transit.
+fn evaluation_pieces(disc: &Discretization, omega_max: f64) -> Vec<SegmentPieces> {
+    disc.segments
+        .iter()
+        .map(|s| {
+            let length = s.piece_length_m * s.piece_count as f64;
+            let wavenumber = (-s.equations.waves(omega_max).p2).sqrt();
+            let needed = (length * wavenumber).ceil() as usize;
+            let piece_count = s.piece_count.max(needed);
+            SegmentPieces {
+                piece_length_m: length / piece_count as f64,
+                piece_count,
+                ..s.clone()
+            }
+        })
+        .collect()
+}
+
 /// The first n natural modes of a beam under one theory.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ModeSet {
@@ -92,9 +113,10 @@ impl ModeSet {
     /// The first `count` modes, rigid-body modes first (at 0 rad/s).
     pub fn compute(beam: &Beam, theory: BeamTheory, count: usize) -> Result<ModeSet, ModalError> {
         let (frequencies, disc) = natural_frequencies(beam, theory, count)?;
-        let mut first_piece = Vec::with_capacity(disc.segments.len());
+        let segments = evaluation_pieces(&disc, frequencies.last().copied().unwrap_or(0.0));
+        let mut first_piece = Vec::with_capacity(segments.len());
         let mut n = 0;
-        for s in &disc.segments {
+        for s in &segments {
             first_piece.push(n);
             n += s.piece_count;
         }
@@ -103,7 +125,7 @@ impl ModeSet {
             theory,
             supports: beam.supports,
             length_m,
-            segments: disc.segments.clone(),
+            segments,
             first_piece,
             modes: Vec::with_capacity(count),
             rigid_body_modes: 0,
@@ -183,14 +205,28 @@ impl ModeSet {
     /// Segment and piece holding x; a point on a step belongs to the segment on
     /// its right, x = L to the last piece.
     pub fn locate(&self, x_m: f64) -> Location {
-        let last = self.segments.len() - 1;
-        let segment = self
-            .segments
+        self.locate_in(self.segment_at(x_m), x_m)
+    }
+
+    /// The segment holding x (on a step: the one on its right).
+    pub fn segment_at(&self, x_m: f64) -> usize {
+        self.segments
             .iter()
             .position(|s| x_m < s.x_start_m + s.piece_length_m * s.piece_count as f64)
-            .unwrap_or(last);
+            .unwrap_or(self.segments.len() - 1)
+    }
+
+    /// x of each step between segments (segment count − 1 values).
+    pub fn steps_m(&self) -> Vec<f64> {
+        self.segments[1..].iter().map(|s| s.x_start_m).collect()
+    }
+
+    /// The piece of segment `segment` holding x, x clamped into the segment:
+    /// on a step, the field of either side (its left or right limit).
+    pub fn locate_in(&self, segment: usize, x_m: f64) -> Location {
         let s = &self.segments[segment];
-        let local = (x_m - s.x_start_m).max(0.0);
+        let length = s.piece_length_m * s.piece_count as f64;
+        let local = (x_m - s.x_start_m).clamp(0.0, length);
         let piece = ((local / s.piece_length_m) as usize).min(s.piece_count - 1);
         Location {
             segment,
@@ -201,7 +237,11 @@ impl ModeSet {
 
     /// The values of every mode at x, into `out` (one per mode).
     pub fn values_at(&self, x_m: f64, out: &mut [ModalValue]) {
-        let loc = self.locate(x_m);
+        self.values_at_location(self.locate(x_m), out);
+    }
+
+    /// The values of every mode at a located point.
+    pub fn values_at_location(&self, loc: Location, out: &mut [ModalValue]) {
         let eq = &self.segments[loc.segment].equations;
         for (mode, o) in self.modes.iter().zip(out.iter_mut()) {
             let p = mode.waves[loc.segment].propagation(loc.xi_m).as_vector();
@@ -306,7 +346,8 @@ impl ModeSet {
     }
 
     /// The (not yet normalised) modes at a natural frequency of multiplicity
-    /// `multiplicity`, by the orthonormalised sweep described in the module notes.
+    /// `multiplicity`, from the orthonormalised sweep: the null vector(s) of
+    /// the boundary block, carried back through the R factors.
     fn flexible_modes(
         &self,
         disc: &Discretization,
@@ -314,36 +355,13 @@ impl ModeSet {
         multiplicity: usize,
         mode_number: usize,
     ) -> Result<Vec<Mode>, ModalError> {
-        // Scale the state to comparable magnitudes: [y, ℓθ, ℓ²M/EI, ℓ³Q/EI].
-        let pieces_total: usize = disc.segments.iter().map(|s| s.piece_count).sum();
-        let ell = self.length_m / pieces_total as f64;
-        let ei = disc.segments[0].equations.bending_stiffness();
-        let scale = Vector4::new(1.0, ell, ell * ell / ei, ell * ell * ell / ei);
-        let scaled = |t: &Matrix4<f64>| Matrix4::from_fn(|r, c| t[(r, c)] * scale[r] / scale[c]);
-
-        let mut basis = Matrix4x2::zeros();
-        for (col, &component) in self.supports.left.free_components().iter().enumerate() {
-            basis[(component, col)] = 1.0;
-        }
-        let mut bases = Vec::with_capacity(pieces_total + 1);
-        let mut triangles: Vec<Matrix2<f64>> = Vec::with_capacity(pieces_total);
-        bases.push(basis);
-        for s in &disc.segments {
-            let t = scaled(&s.equations.field_matrix(omega, s.piece_length_m));
-            for _ in 0..s.piece_count {
-                let (q, r) = orthonormalise(&(t * basis));
-                basis = q;
-                bases.push(q);
-                triangles.push(r);
-            }
-        }
-
         let not_resolved = |reason: &str| ModalError::NotResolved {
             mode: mode_number,
             reason: reason.into(),
         };
-        let [r0, r1] = self.supports.right.zero_components();
-        let rows = [basis.row(r0).transpose(), basis.row(r1).transpose()];
+        let sweep = transfer_sweep::sweep(disc, omega, true);
+        let block = boundary_block(disc, sweep.last());
+        let rows = [block.row(0).transpose(), block.row(1).transpose()];
         let norms = [rows[0].norm(), rows[1].norm()];
         let nulls: Vec<Vector2<f64>> = if multiplicity >= 2 && norms[0].max(norms[1]) < 1e-8 {
             vec![Vector2::new(1.0, 0.0), Vector2::new(0.0, 1.0)]
@@ -360,26 +378,37 @@ impl ModeSet {
             vec![Vector2::new(-row[1] / n, row[0] / n)]
         };
 
+        let pieces_total = sweep.triangles.len();
         let waves = self.waves_at(omega);
         let mut modes = Vec::with_capacity(nulls.len());
         for null in nulls {
-            // Carry the null vector back: z_{p−1} = Z_{p−1} R_p⁻¹ c_p.
+            // z_{p−1} = Z_{p−1} R_p⁻¹ c_p, from the right end back.
             let mut c = null;
             let mut states = vec![Vector4::zeros(); pieces_total];
             for p in (0..pieces_total).rev() {
-                c = triangles[p]
+                c = sweep.triangles[p]
                     .try_inverse()
                     .ok_or_else(|| not_resolved("the transfer sweep lost rank"))?
                     * c;
-                states[p] = (bases[p] * c).component_div(&scale);
+                states[p] = (sweep.bases[p] * c).component_div(&sweep.scale);
             }
-            let mut pieces = Vec::with_capacity(pieces_total);
-            let mut index = 0;
-            for s in &disc.segments {
-                for _ in 0..s.piece_count {
-                    pieces.push(s.equations.krylov_basis(omega, &states[index]));
-                    index += 1;
+            // Carry each joint's state forward, within its own piece, to the
+            // start of every evaluation piece it holds.
+            let mut pieces = Vec::with_capacity(self.first_piece.last().map_or(0, |&f| f + 1));
+            let mut first_state = 0;
+            for (coarse, fine) in disc.segments.iter().zip(&self.segments) {
+                let waves = coarse.equations.waves(omega);
+                for p in 0..fine.piece_count {
+                    let local = p as f64 * fine.piece_length_m;
+                    let c = ((local / coarse.piece_length_m) as usize).min(coarse.piece_count - 1);
+                    let xi = local - c as f64 * coarse.piece_length_m;
+                    let basis = coarse
+                        .equations
+                        .krylov_basis(omega, &states[first_state + c]);
+                    let z = basis * waves.propagation(xi).as_vector();
+                    pieces.push(coarse.equations.krylov_basis(omega, &z));
                 }
+                first_state += coarse.piece_count;
             }
             if pieces.iter().any(|p| !p.iter().all(|v| v.is_finite())) {
                 return Err(not_resolved("the mode shape is not finite"));
@@ -392,25 +421,6 @@ impl ModeSet {
         }
         Ok(modes)
     }
-}
-
-/// Thin QR of a 4×2 matrix by modified Gram–Schmidt with one re-orthogonalisation.
-fn orthonormalise(w: &Matrix4x2<f64>) -> (Matrix4x2<f64>, Matrix2<f64>) {
-    let a = w.column(0).into_owned();
-    let b = w.column(1).into_owned();
-    let r11 = a.norm();
-    let q1 = a / r11;
-    let mut r12 = q1.dot(&b);
-    let mut v = b - q1 * r12;
-    let again = q1.dot(&v);
-    v -= q1 * again;
-    r12 += again;
-    let r22 = v.norm();
-    let q2 = v / r22;
-    (
-        Matrix4x2::from_columns(&[q1, q2]),
-        Matrix2::new(r11, r12, 0.0, r22),
-    )
 }
 
 /// Signs are arbitrary; fix them so that the right end moves positively (or,

@@ -79,10 +79,3 @@ pub fn longest_piece_without_clamped_modes_m(eq: &FieldEquations, omega: f64) ->
     };
     PI / x_threshold.sqrt()
 }
-
-/// A static-stiffness scale for a piece's translational and rotational degrees
-/// of freedom (12EI/h³ and 4EI/h), used to keep determinants in range.
-pub fn static_scale(eq: &FieldEquations, h: f64) -> [f64; 2] {
-    let ei = eq.bending_stiffness();
-    [12.0 * ei / (h * h * h), 4.0 * ei / h]
-}

@@ -6,8 +6,14 @@
 //! Williams, 1971). Each segment is cut into equal pieces short enough that
 //! J₀ = 0 for every piece up to `omega_max` (see
 //! [`longest_piece_without_clamped_modes_m`]): the count is then exactly
-//! s{K}, and K(ω) has no poles on [0, omega_max], so det K changes sign
-//! exactly where a natural frequency is crossed.
+//! s{K}.
+//!
+//! The count isolates each frequency; it does not locate it finely. Near a
+//! frequency of a part of the beam (the beam clamped at a joint) a pivot of
+//! the elimination is nearly singular, and for some uniform beams such a
+//! frequency coincides with a natural one (pinned–free and pinned–clamped
+//! share tan βL = tanh βL), where det K is rounding noise. The search refines
+//! on the transfer sweep's boundary determinant instead.
 //!
 //! s{K} is read off a block LDLᵀ elimination of the block-tridiagonal K, one
 //! 2×2 block [y, θ] per joint (Sylvester's law of inertia: the inertia of K is
@@ -16,7 +22,7 @@
 use nalgebra::Matrix2;
 
 use super::field::FieldEquations;
-use super::stiffness::{PieceStiffness, longest_piece_without_clamped_modes_m, static_scale};
+use super::stiffness::{PieceStiffness, longest_piece_without_clamped_modes_m};
 use crate::model::{Beam, BeamTheory, Supports};
 
 /// The most pieces a beam may be cut into; more means a request beyond what
@@ -38,18 +44,6 @@ pub struct Discretization {
     pub segments: Vec<SegmentPieces>,
     pub supports: Supports,
     pub omega_max: f64,
-    /// Per joint: a fixed positive scale for each of (y, θ), to keep det K finite.
-    joint_scales: Vec<[f64; 2]>,
-}
-
-/// The outcome of one elimination at a trial ω.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Sweep {
-    /// s{K(ω)}: for ω ≤ omega_max, the number of natural frequencies below ω.
-    pub count_below: usize,
-    /// det K(ω) divided by fixed positive scales: continuous in ω, changes sign
-    /// at each simple natural frequency.
-    pub scaled_determinant: f64,
 }
 
 impl Discretization {
@@ -79,23 +73,10 @@ impl Discretization {
             });
             x += segment.length_m;
         }
-        let mut joint_scales = vec![[0.0; 2]; total + 1];
-        let mut joint = 0;
-        for s in &segments {
-            let scale = static_scale(&s.equations, s.piece_length_m);
-            for _ in 0..s.piece_count {
-                for j in [joint, joint + 1] {
-                    joint_scales[j][0] += scale[0];
-                    joint_scales[j][1] += scale[1];
-                }
-                joint += 1;
-            }
-        }
         Some(Discretization {
             segments,
             supports: beam.supports,
             omega_max,
-            joint_scales,
         })
     }
 
@@ -103,10 +84,11 @@ impl Discretization {
         self.segments.iter().map(|s| s.piece_count).sum()
     }
 
-    /// Eliminates K(ω) joint by joint. `None` when an intermediate Schur
-    /// complement is singular to rounding (its inverse, and so the inertia of
-    /// what follows, is undefined there): try a nearby ω.
-    pub fn sweep(&self, omega: f64) -> Option<Sweep> {
+    /// s{K(ω)}: for ω ≤ omega_max, the number of natural frequencies below ω.
+    /// `None` when an intermediate Schur complement is singular to rounding
+    /// (its inverse, and so the inertia of what follows, is undefined there):
+    /// try a nearby ω.
+    pub fn count_below(&self, omega: f64) -> Option<usize> {
         let mut stiffness = Vec::with_capacity(self.segments.len());
         for s in &self.segments {
             let t = s.equations.field_matrix(omega, s.piece_length_m);
@@ -116,7 +98,6 @@ impl Discretization {
         let held_right = self.supports.right.holds_displacements();
 
         let mut negatives = 0usize;
-        let mut determinant = 1.0;
         let mut joint = 0usize;
         // The Schur complement at the current joint: its own stiffness less
         // what elimination of the joints to its left has taken.
@@ -137,10 +118,9 @@ impl Discretization {
                 if next_aa.is_none() {
                     clear(&mut coupling, held_right, Axis::Columns);
                 }
-                let (inverse, det, neg) = eliminate(&schur, &self.joint_scales[joint]);
+                let (inverse, neg) = eliminate(&schur);
                 let inverse = inverse?;
                 negatives += neg;
-                determinant *= det;
                 joint += 1;
                 let mut next = k.bb;
                 match next_aa {
@@ -150,11 +130,8 @@ impl Discretization {
                 schur = symmetrise(&(next - coupling.transpose() * inverse * coupling));
             }
         }
-        let (_, det, neg) = eliminate(&schur, &self.joint_scales[joint]);
-        Some(Sweep {
-            count_below: negatives + neg,
-            scaled_determinant: determinant * det,
-        })
+        let (_, neg) = eliminate(&schur);
+        Some(negatives + neg)
     }
 }
 
@@ -191,10 +168,9 @@ fn symmetrise(m: &Matrix2<f64>) -> Matrix2<f64> {
     Matrix2::new(m[(0, 0)], off, off, m[(1, 1)])
 }
 
-/// Inverse (`None` when singular to rounding), scaled determinant and number
-/// of negative eigenvalues of a symmetric 2×2 pivot. The scale is the same at
-/// every ω, so the product of scaled determinants stays continuous.
-fn eliminate(pivot: &Matrix2<f64>, scale: &[f64; 2]) -> (Option<Matrix2<f64>>, f64, usize) {
+/// Inverse (`None` when singular to rounding) and number of negative
+/// eigenvalues of a symmetric 2×2 pivot.
+fn eliminate(pivot: &Matrix2<f64>) -> (Option<Matrix2<f64>>, usize) {
     let (a, b, d) = (pivot[(0, 0)], pivot[(0, 1)], pivot[(1, 1)]);
     let det = a * d - b * b;
     let size = a.abs() * d.abs() + b * b;
@@ -209,5 +185,5 @@ fn eliminate(pivot: &Matrix2<f64>, scale: &[f64; 2]) -> (Option<Matrix2<f64>>, f
     };
     let inverse =
         (det.is_finite() && det.abs() > 1e-13 * size).then(|| Matrix2::new(d, -b, -b, a) / det);
-    (inverse, det / (scale[0] * scale[1]), negatives)
+    (inverse, negatives)
 }

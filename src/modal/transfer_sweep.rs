@@ -1,0 +1,120 @@
+//! The transfer matrices swept over the pieces with the basis of admissible
+//! states re-orthonormalised after each piece (Godunov's method).
+//!
+//! The left support leaves a 2-D space of states z(0); T carries it along
+//! the beam. Multiplied out, its two columns grow like e^{λx} and align; a QR
+//! step after each piece keeps them orthonormal. The frequency equation is
+//! then det B = 0, B the rows of the final basis that the right support sets
+//! to zero: well conditioned at any frequency, and (R having a positive
+//! diagonal) of the sign of the classical det H_block, so it changes sign at
+//! each simple natural frequency. Its null vector, carried back through the
+//! R factors, is the mode.
+
+use nalgebra::{Matrix2, Matrix4, Matrix4x2, Vector4};
+
+use super::wittrick_williams::Discretization;
+
+/// The result of one sweep at one ω.
+pub struct TransferSweep {
+    /// The orthonormal basis at each joint (pieces + 1), in scaled units.
+    pub bases: Vec<Matrix4x2<f64>>,
+    /// R of each piece: T̃ Z_p = Z_{p+1} R_p.
+    pub triangles: Vec<Matrix2<f64>>,
+    /// [y, θ, M, Q] → [y, ℓθ, ℓ²M/EI, ℓ³Q/EI]: comparable magnitudes.
+    pub scale: Vector4<f64>,
+}
+
+impl TransferSweep {
+    /// The final basis.
+    pub fn last(&self) -> &Matrix4x2<f64> {
+        &self.bases[self.bases.len() - 1]
+    }
+}
+
+/// The state scaling of a discretization: ℓ the mean piece length, EI of the
+/// first segment.
+fn state_scale(disc: &Discretization) -> Vector4<f64> {
+    let pieces = disc.piece_count() as f64;
+    let length: f64 = disc
+        .segments
+        .iter()
+        .map(|s| s.piece_length_m * s.piece_count as f64)
+        .sum();
+    let ell = length / pieces;
+    let ei = disc.segments[0].equations.bending_stiffness();
+    Vector4::new(1.0, ell, ell * ell / ei, ell * ell * ell / ei)
+}
+
+/// Sweeps at ω. With `keep` false only the final basis is kept (root finding).
+pub fn sweep(disc: &Discretization, omega: f64, keep: bool) -> TransferSweep {
+    let scale = state_scale(disc);
+    let mut basis = Matrix4x2::zeros();
+    for (col, &component) in disc.supports.left.free_components().iter().enumerate() {
+        basis[(component, col)] = 1.0;
+    }
+    let pieces = disc.piece_count();
+    let capacity = if keep { pieces + 1 } else { 1 };
+    let mut bases = Vec::with_capacity(capacity);
+    let mut triangles = Vec::with_capacity(capacity);
+    if keep {
+        bases.push(basis);
+    }
+    for s in &disc.segments {
+        let t = s.equations.field_matrix(omega, s.piece_length_m);
+        let scaled = Matrix4::from_fn(|r, c| t[(r, c)] * scale[r] / scale[c]);
+        for _ in 0..s.piece_count {
+            let (q, r) = orthonormalise(&(scaled * basis));
+            basis = q;
+            if keep {
+                bases.push(q);
+                triangles.push(r);
+            }
+        }
+    }
+    if !keep {
+        bases.push(basis);
+    }
+    TransferSweep {
+        bases,
+        triangles,
+        scale,
+    }
+}
+
+/// det B(ω), the frequency equation in orthonormalised form.
+pub fn boundary_determinant(disc: &Discretization, omega: f64) -> f64 {
+    let sweep = sweep(disc, omega, false);
+    let b = boundary_block(disc, sweep.last());
+    b.determinant()
+}
+
+/// The rows of a basis that the right support sets to zero.
+pub fn boundary_block(disc: &Discretization, basis: &Matrix4x2<f64>) -> Matrix2<f64> {
+    let [r0, r1] = disc.supports.right.zero_components();
+    Matrix2::new(
+        basis[(r0, 0)],
+        basis[(r0, 1)],
+        basis[(r1, 0)],
+        basis[(r1, 1)],
+    )
+}
+
+/// Thin QR of a 4×2 matrix by modified Gram–Schmidt with one
+/// re-orthogonalisation; R has a positive diagonal.
+fn orthonormalise(w: &Matrix4x2<f64>) -> (Matrix4x2<f64>, Matrix2<f64>) {
+    let a = w.column(0).into_owned();
+    let b = w.column(1).into_owned();
+    let r11 = a.norm();
+    let q1 = a / r11;
+    let mut r12 = q1.dot(&b);
+    let mut v = b - q1 * r12;
+    let again = q1.dot(&v);
+    v -= q1 * again;
+    r12 += again;
+    let r22 = v.norm();
+    let q2 = v / r22;
+    (
+        Matrix4x2::from_columns(&[q1, q2]),
+        Matrix2::new(r11, r12, 0.0, r22),
+    )
+}

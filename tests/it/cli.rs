@@ -1,0 +1,228 @@
+//! The `stepbeam` binary, run as a user runs it.
+
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+fn stepbeam(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_stepbeam"))
+        .args(args)
+        .output()
+        .expect("the binary runs")
+}
+
+fn stdout(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+fn json(o: &Output) -> serde_json::Value {
+    assert!(o.status.success(), "failed: {}", stderr(o));
+    serde_json::from_slice(&o.stdout).expect("valid JSON")
+}
+
+fn temp_path(name: &str) -> PathBuf {
+    std::env::temp_dir().join(format!("stepbeam-cli-{}-{name}", std::process::id()))
+}
+
+/// `stepbeam modes` on the default scenario prints the paper's Table 1 beam,
+/// whose first mode the paper gives as 28.54 Hz (we find 28.5292: see table4.rs).
+#[test]
+fn modes_prints_the_paper_beam_by_default() {
+    let o = stepbeam(&["modes"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = stdout(&o);
+    assert!(
+        text.contains("Timoshenko beam, 5 segments, L = 4 m, clamped–free"),
+        "{text}"
+    );
+    assert!(text.contains("28.5292"), "{text}");
+}
+
+#[test]
+fn modes_json_has_the_model_and_frequencies_lowest_first() {
+    let v = json(&stepbeam(&[
+        "modes", "--format", "json", "--model", "euler", "--modes", "4",
+    ]));
+    assert_eq!(v["model"], "euler");
+    let f: Vec<f64> = v["frequencies_hz"]
+        .as_array()
+        .expect("an array")
+        .iter()
+        .map(|x| x.as_f64().expect("numbers"))
+        .collect();
+    assert_eq!(f.len(), 4);
+    assert!((f[0] - 28.78).abs() < 0.01, "{f:?}");
+    assert!(f.windows(2).all(|w| w[0] < w[1]));
+}
+
+/// Rigid-body modes are in the list, as 0.
+#[test]
+fn modes_json_includes_rigid_body_modes_as_zero() {
+    let path = temp_path("free-free.toml");
+    let text = include_str!("../../assets/paper-table1.toml")
+        .replace("left = \"clamped\"", "left = \"free\"");
+    std::fs::write(&path, text).expect("write");
+    let v = json(&stepbeam(&[
+        "modes",
+        path.to_str().expect("utf-8"),
+        "--format",
+        "json",
+    ]));
+    assert_eq!(v["frequencies_hz"][0], 0.0);
+    assert_eq!(v["frequencies_hz"][1], 0.0);
+    assert_eq!(v["rigid_body_modes"], 2);
+    std::fs::remove_file(&path).expect("cleanup");
+}
+
+#[test]
+fn modes_csv_has_a_header_and_one_row_per_mode() {
+    let o = stepbeam(&[
+        "modes",
+        "--format",
+        "csv",
+        "--modes",
+        "3",
+        "--shear-coefficient",
+        "cowper",
+    ]);
+    let text = stdout(&o);
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!(
+        lines[0],
+        "mode,frequency_hz,angular_frequency_rad_per_s,rigid_body"
+    );
+    assert_eq!(lines.len(), 4, "{text}");
+}
+
+/// `stepbeam run --format json` has the keys the issue names, and its
+/// numbers are the library's: λ_I above 5 % for 50 kg at 120 m/s.
+#[test]
+fn run_json_has_the_exit_response_and_inertia_coefficient() {
+    let v = json(&stepbeam(&[
+        "run", "--format", "json", "--mass", "50", "--speed", "120",
+    ]));
+    for key in ["time_s", "deflection_m", "slope_rad", "velocity_m_per_s"] {
+        assert!(v["exit"][key].is_f64(), "exit.{key} in {v}");
+    }
+    assert!((v["exit"]["time_s"].as_f64().expect("time") - 4.0 / 120.0).abs() < 1e-12);
+    let lambda = v["inertia_coefficient_percent"].as_f64().expect("λ_I");
+    assert!(lambda > 5.0, "{lambda}");
+    assert!(
+        v["gravity_only_exit_deflection_m"].as_f64().expect("y_g")
+            > v["exit"]["deflection_m"].as_f64().expect("y_I")
+    );
+    assert!(v["launch_angle_disturbance_mrad"].is_f64());
+}
+
+/// `--load gravity` makes the gravity-only response the reported one.
+#[test]
+fn run_load_flag_selects_the_reported_model() {
+    let v = json(&stepbeam(&["run", "--format", "json", "--load", "gravity"]));
+    assert_eq!(
+        v["exit"]["deflection_m"],
+        v["gravity_only_exit_deflection_m"]
+    );
+    assert_eq!(v["load_model"], "gravity");
+}
+
+/// `--history` writes one row per time step, from t = 0 to the exit.
+#[test]
+fn run_history_writes_the_muzzle_time_history() {
+    let path = temp_path("history.csv");
+    let o = stepbeam(&["run", "--history", path.to_str().expect("utf-8")]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = std::fs::read_to_string(&path).expect("written");
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!(
+        lines[0],
+        "time_s,load_position_m,muzzle_deflection_m,muzzle_slope_rad,muzzle_velocity_m_per_s"
+    );
+    assert_eq!(lines.len(), 1 + 201, "t = 0 and 200 steps of 0.2 ms");
+    let last: Vec<&str> = lines[201].split(',').collect();
+    assert!((last[0].parse::<f64>().expect("time") - 0.04).abs() < 1e-12);
+    assert_eq!(last[1], "4");
+    std::fs::remove_file(&path).expect("cleanup");
+}
+
+/// Bad input: a message naming the field and value, exit status 2, no panic.
+#[test]
+fn bad_input_exits_with_status_2_and_a_message() {
+    let cases: [(&[&str], &str); 7] = [
+        (
+            &["run", "--mass", "-5"],
+            "--mass: load.mass = -5: must be greater than 0",
+        ),
+        (
+            &["run", "--speed", "NaN"],
+            "--speed: load.speed = NaN: must be a finite number",
+        ),
+        (
+            &["run", "--mass", "abc"],
+            "invalid value 'abc' for '--mass <KG>'",
+        ),
+        (&["modes", "--modes", "0"], "--modes: solver.modes = 0"),
+        (
+            &["run", "--time-step", "0"],
+            "--time-step: solver.time_step = 0",
+        ),
+        (
+            &["modes", "/no/such/scenario.toml"],
+            "cannot read the scenario /no/such/scenario.toml",
+        ),
+        (
+            &["modes", "--preset", "nope"],
+            "there is no preset \"nope\"",
+        ),
+    ];
+    for (args, expected) in cases {
+        let o = stepbeam(args);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {}", stderr(&o));
+        assert!(stderr(&o).contains(expected), "{args:?}: {}", stderr(&o));
+        assert!(!stderr(&o).contains("panicked"), "{args:?}");
+    }
+}
+
+/// A bad file: the message has the file's line and column.
+#[test]
+fn a_bad_scenario_file_is_reported_with_line_and_column() {
+    let path = temp_path("bad.toml");
+    let text = include_str!("../../assets/paper-table1.toml")
+        .replace("outer_diameter = 0.3 ", "outer_diameter = -0.3");
+    std::fs::write(&path, text).expect("write");
+    let o = stepbeam(&["modes", path.to_str().expect("utf-8")]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains(":28:18: segment.3.outer_diameter = -0.3: must be greater than 0"),
+        "{}",
+        stderr(&o)
+    );
+    std::fs::remove_file(&path).expect("cleanup");
+}
+
+/// A history that cannot be written is an error of its own (status 1).
+#[test]
+fn an_unwritable_history_exits_with_status_1() {
+    let o = stepbeam(&["run", "--history", "/no/such/dir/h.csv"]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("cannot write /no/such/dir/h.csv"));
+}
+
+/// Without a subcommand (until the window exists) it prints help.
+#[test]
+fn no_subcommand_prints_help() {
+    let o = stepbeam(&[]);
+    assert!(o.status.success());
+    assert!(stdout(&o).contains("Usage:"), "{}", stdout(&o));
+}
+
+#[test]
+fn presets_lists_the_paper_beams() {
+    let text = stdout(&stepbeam(&["presets"]));
+    assert!(
+        text.contains("paper") && text.contains("table4-8m-slender"),
+        "{text}"
+    );
+}

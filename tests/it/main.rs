@@ -1,0 +1,9 @@
+//! The integration tests, one binary so that CI links the crate once.
+//! Each test states its tolerance and where the reference comes from.
+
+mod cli;
+mod dynamics;
+mod modal;
+mod scenario;
+mod support;
+mod table4;

@@ -1,0 +1,367 @@
+//! Free vibration: the closed-form field matrix, closed forms for uniform
+//! beams, every support combination, orthogonality of the normalised modes.
+
+use std::f64::consts::PI;
+
+use nalgebra::Matrix4;
+use stepbeam::modal::{Discretization, FieldEquations, ModeSet};
+use stepbeam::model::{Beam, BeamTheory, Support, Supports};
+
+use crate::support::{assert_relative, uniform_beam};
+
+fn all_supports() -> impl Iterator<Item = Supports> {
+    Support::ALL.into_iter().flat_map(|left| {
+        Support::ALL
+            .into_iter()
+            .map(move |right| Supports { left, right })
+    })
+}
+
+/// S T S⁻¹ with S = diag(1, ℓ, ℓ²/EI, ℓ³/EI): the field matrix with its
+/// entries made dimensionless and comparable.
+fn dimensionless(t: &Matrix4<f64>, ell: f64, ei: f64) -> Matrix4<f64> {
+    let s = [1.0, ell, ell * ell / ei, ell * ell * ell / ei];
+    Matrix4::from_fn(|r, c| t[(r, c)] * s[r] / s[c])
+}
+
+/// SPEC §2: the closed form against exp(A(ω)·l) (nalgebra's Padé), below
+/// and above the shear cut-off, right at it, and for Euler. Tolerance 1e-10
+/// of the largest dimensionless entry (the Padé exponential itself carries
+/// ~1e-11 at the lowest frequencies).
+#[test]
+fn field_matrix_equals_the_matrix_exponential_below_at_and_above_the_cutoff() {
+    let beam = Beam::paper_table1();
+    for theory in [BeamTheory::Timoshenko, BeamTheory::Euler] {
+        for segment in &beam.segments {
+            let eq = FieldEquations::new(&segment.section(), theory);
+            let cutoff = FieldEquations::new(&segment.section(), BeamTheory::Timoshenko)
+                .cutoff_rad_per_s()
+                .expect("Timoshenko has a cut-off");
+            let fractions = [
+                0.0,
+                1e-3,
+                0.05,
+                0.3,
+                0.9,
+                1.0 - 1e-9,
+                1.0,
+                1.0 + 1e-9,
+                1.2,
+                2.0,
+                3.0,
+            ];
+            for fraction in fractions {
+                let omega = fraction * cutoff;
+                let l = segment.length_m;
+                let closed = eq.field_matrix(omega, l);
+                let exact = (eq.system_matrix(omega) * l).exp();
+                let ei = eq.bending_stiffness();
+                let (c, e) = (dimensionless(&closed, l, ei), dimensionless(&exact, l, ei));
+                let scale = e.amax();
+                let error = (c - e).amax() / scale;
+                assert!(
+                    error < 1e-10,
+                    "{theory}, ω = {fraction} ω_c: relative error {error:.2e}"
+                );
+            }
+        }
+    }
+}
+
+/// The field matrix composes: T(x₁ + x₂) = T(x₂) T(x₁), and T(−x) = T(x)⁻¹.
+#[test]
+fn field_matrix_is_a_one_parameter_group() {
+    let segment = Beam::paper_table1().segments[0];
+    let eq = FieldEquations::new(&segment.section(), BeamTheory::Timoshenko);
+    let omega = 9_000.0;
+    let (a, b) = (0.37, 0.55);
+    let whole = eq.field_matrix(omega, a + b);
+    let composed = eq.field_matrix(omega, b) * eq.field_matrix(omega, a);
+    let ei = eq.bending_stiffness();
+    let error = (dimensionless(&whole, 1.0, ei) - dimensionless(&composed, 1.0, ei)).amax();
+    assert!(error < 1e-12, "T(a + b) − T(b)T(a): {error:.2e}");
+    let identity = eq.field_matrix(omega, -a) * eq.field_matrix(omega, a);
+    let error = (dimensionless(&identity, 1.0, ei) - Matrix4::identity()).amax();
+    assert!(error < 1e-12, "T(−a)T(a) − I: {error:.2e}");
+}
+
+/// β_iL of the uniform Euler cantilever: the roots of cos βL cosh βL = −1.
+/// Printed in the issue as 1.8751, 4.6941, 7.8548, 10.9955 (to 5e-5); to
+/// 1e-10 against the roots to 16 digits.
+#[test]
+fn euler_cantilever_matches_cos_cosh_equal_minus_one() {
+    let roots = [
+        1.875_104_068_711_961,
+        4.694_091_132_974_175,
+        7.854_757_438_237_613,
+        10.995_540_734_875_47,
+    ];
+    let printed = [1.8751, 4.6941, 7.8548, 10.9955];
+    let length_m = 3.0;
+    let beam = uniform_beam(&[length_m], 0.1, 0.3, Supports::CANTILEVER);
+    let modes = ModeSet::compute(&beam, BeamTheory::Euler, 4).expect("modes");
+    let p = beam.segments[0].section();
+    for (i, omega) in modes.omegas_rad_s().into_iter().enumerate() {
+        let beta_l = (p.mass_per_length_kg_per_m * omega * omega / p.bending_stiffness_n_m2)
+            .powf(0.25)
+            * length_m;
+        assert!(
+            (beta_l - printed[i]).abs() <= 5e-5,
+            "mode {}: βL = {beta_l}",
+            i + 1
+        );
+        assert_relative(&format!("βL of mode {}", i + 1), beta_l, roots[i], 1e-10);
+    }
+}
+
+/// The simply supported uniform Timoshenko beam has modes y = sin(nπx/L),
+/// θ = cos(nπx/L) exactly; each n gives a quadratic in ω² whose two roots
+/// are a bending and a shear ("second spectrum") frequency, and n = 0 gives
+/// pure rotation at the cut-off √(kGA/ρI). Sorted together they are the whole
+/// spectrum: the first 16 computed frequencies must be exactly these, none
+/// missed, none doubled, across the cut-off. Tolerance 1e-10.
+#[test]
+fn simply_supported_timoshenko_beam_has_the_whole_spectrum_of_the_formula() {
+    let length_m = 1.0;
+    let supports = Supports {
+        left: Support::Pinned,
+        right: Support::Pinned,
+    };
+    let beam = uniform_beam(&[length_m], 0.2, 0.4, supports);
+    let p = beam.segments[0].section();
+    let (ei, kga, mu, rho_i) = (
+        p.bending_stiffness_n_m2,
+        p.shear_stiffness_n,
+        p.mass_per_length_kg_per_m,
+        p.rotary_inertia_kg_m,
+    );
+    // (ρI μ/kGA) ω⁴ − (μ + ρI α² + μEIα²/kGA) ω² + EI α⁴ = 0, α = nπ/L.
+    let mut expected = vec![(kga / rho_i).sqrt()];
+    for n in 1..=20 {
+        let alpha = n as f64 * PI / length_m;
+        let a = rho_i * mu / kga;
+        let b = -(mu + rho_i * alpha * alpha + mu * ei * alpha * alpha / kga);
+        let c = ei * alpha.powi(4);
+        let root = (b * b - 4.0 * a * c).sqrt();
+        expected.push(((-b - root) / (2.0 * a)).sqrt());
+        expected.push(((-b + root) / (2.0 * a)).sqrt());
+    }
+    expected.sort_by(f64::total_cmp);
+    let count = 16;
+    let modes = ModeSet::compute(&beam, BeamTheory::Timoshenko, count).expect("modes");
+    let cutoff = expected[expected
+        .iter()
+        .position(|&w| w == (kga / rho_i).sqrt())
+        .unwrap_or(0)];
+    assert!(
+        modes.omegas_rad_s().iter().filter(|&&w| w > cutoff).count() >= 4,
+        "the test must reach above the cut-off"
+    );
+    for (i, (w, e)) in modes.omegas_rad_s().iter().zip(&expected).enumerate() {
+        assert_relative(&format!("mode {}", i + 1), *w, *e, 1e-10);
+    }
+}
+
+/// The first two flexible βL of a uniform Euler beam for every pair of
+/// supports, and its rigid-body modes at 0 (16 combinations). Tolerance 1e-9.
+#[test]
+fn uniform_euler_beam_for_all_sixteen_support_combinations() {
+    use Support::*;
+    // Frequency equations: CC and FF cos cosh = 1; CF cos cosh = −1;
+    // CP and PF tan = tanh; CS and FS tan + tanh = 0; PP and SS sin = 0;
+    // PS cos = 0.
+    let cc = [4.730_040_744_862_704, 7.853_204_624_095_838];
+    let cf = [1.875_104_068_711_961, 4.694_091_132_974_175];
+    let cp = [3.926_602_312_047_919, 7.068_582_745_628_732];
+    let cs = [2.365_020_372_431_352, 5.497_803_919_000_836];
+    let pp = [PI, 2.0 * PI];
+    let ps = [0.5 * PI, 1.5 * PI];
+    let expected = |a: Support, b: Support| -> ([f64; 2], usize) {
+        let pair = |x, y| (a == x && b == y) || (a == y && b == x);
+        match () {
+            _ if pair(Clamped, Clamped) => (cc, 0),
+            _ if pair(Free, Free) => (cc, 2),
+            _ if pair(Clamped, Free) => (cf, 0),
+            _ if pair(Clamped, Pinned) => (cp, 0),
+            _ if pair(Pinned, Free) => (cp, 1),
+            _ if pair(Clamped, Sliding) => (cs, 0),
+            _ if pair(Free, Sliding) => (cs, 1),
+            _ if pair(Pinned, Pinned) => (pp, 0),
+            _ if pair(Sliding, Sliding) => (pp, 1),
+            _ => (ps, 0), // pinned–sliding
+        }
+    };
+    let length_m = 2.5;
+    for supports in all_supports() {
+        let beam = uniform_beam(&[length_m], 0.0, 0.2, supports);
+        let p = beam.segments[0].section();
+        let (beta_l, rigid) = expected(supports.left, supports.right);
+        let modes = ModeSet::compute(&beam, BeamTheory::Euler, rigid + 2).expect("modes");
+        let name = format!("{}–{}", supports.left, supports.right);
+        assert_eq!(
+            modes.rigid_body_mode_count(),
+            rigid,
+            "{name}: rigid-body modes"
+        );
+        let omegas = modes.omegas_rad_s();
+        assert!(
+            omegas[..rigid].iter().all(|&w| w == 0.0),
+            "{name}: rigid modes at 0"
+        );
+        for (k, &w) in omegas[rigid..].iter().enumerate() {
+            let ours = (p.mass_per_length_kg_per_m * w * w / p.bending_stiffness_n_m2).powf(0.25)
+                * length_m;
+            assert_relative(
+                &format!("{name}, flexible mode {}", k + 1),
+                ours,
+                beta_l[k],
+                1e-9,
+            );
+        }
+    }
+}
+
+/// SPEC §2: ∫(μφᵢφⱼ + ρIψᵢψⱼ)dx = δᵢⱼ (Euler: ∫μφᵢφⱼ dx), on the stepped
+/// Table 1 beam with every support combination, 12 modes each (rigid-body
+/// modes included). Tolerance 1e-9.
+#[test]
+fn normalised_modes_are_mass_orthonormal_for_every_support_combination() {
+    for theory in [BeamTheory::Timoshenko, BeamTheory::Euler] {
+        for supports in all_supports() {
+            let mut beam = Beam::paper_table1();
+            beam.supports = supports;
+            let modes = ModeSet::compute(&beam, theory, 12).expect("modes");
+            for i in 0..modes.len() {
+                for j in 0..=i {
+                    let product = modes.mass_product(i, j);
+                    let expected = if i == j { 1.0 } else { 0.0 };
+                    assert!(
+                        (product - expected).abs() < 1e-9,
+                        "{theory}, {}–{}: ⟨{i}, {j}⟩ = {product:e}",
+                        supports.left,
+                        supports.right
+                    );
+                }
+            }
+        }
+    }
+}
+
+/// Each mode satisfies its supports: the two state components each end holds
+/// at zero are zero (to 1e-9 of the mode's scale).
+#[test]
+fn mode_shapes_satisfy_the_boundary_conditions() {
+    for supports in all_supports() {
+        let mut beam = Beam::paper_table1();
+        beam.supports = supports;
+        let length_m = beam.length_m();
+        let modes = ModeSet::compute(&beam, BeamTheory::Timoshenko, 8).expect("modes");
+        for i in 0..modes.len() {
+            let scale =
+                |v: &stepbeam::modal::ModalValue| [v.deflection, v.rotation, v.moment, v.shear];
+            let samples: Vec<[f64; 4]> = (0..=40)
+                .map(|k| scale(&modes.value(i, length_m * k as f64 / 40.0)))
+                .collect();
+            let largest: Vec<f64> = (0..4)
+                .map(|c| samples.iter().map(|s| s[c].abs()).fold(0.0, f64::max))
+                .collect();
+            for (support, x) in [(supports.left, 0.0), (supports.right, length_m)] {
+                let state = scale(&modes.value(i, x));
+                for c in support.zero_components() {
+                    assert!(
+                        state[c].abs() <= 1e-9 * largest[c].max(1e-300),
+                        "{}–{}, mode {}: component {c} = {} at x = {x}",
+                        supports.left,
+                        supports.right,
+                        i + 1,
+                        state[c]
+                    );
+                }
+            }
+        }
+    }
+}
+
+/// z is continuous across a step: cutting a uniform beam into unequal
+/// segments changes nothing (frequencies to 1e-10, shapes to 1e-9).
+#[test]
+fn cutting_a_uniform_beam_into_segments_changes_nothing() {
+    let supports = Supports::CANTILEVER;
+    let whole = uniform_beam(&[4.0], 0.15, 0.3, supports);
+    let cut = uniform_beam(&[0.7, 1.9, 0.4, 1.0], 0.15, 0.3, supports);
+    for theory in [BeamTheory::Timoshenko, BeamTheory::Euler] {
+        let a = ModeSet::compute(&whole, theory, 10).expect("modes");
+        let b = ModeSet::compute(&cut, theory, 10).expect("modes");
+        for i in 0..10 {
+            assert_relative("frequency", b.omegas_rad_s()[i], a.omegas_rad_s()[i], 1e-10);
+            let tip = a.value(i, 4.0).deflection.abs();
+            for k in 0..=16 {
+                let x = 4.0 * k as f64 / 16.0;
+                let (va, vb) = (a.value(i, x), b.value(i, x));
+                assert!(
+                    (va.deflection - vb.deflection).abs() < 1e-9 * tip,
+                    "mode {i}, x = {x}"
+                );
+                assert!(
+                    (va.moment - vb.moment).abs() < 1e-9 * a.value(i, 0.0).moment.abs().max(1.0)
+                );
+            }
+        }
+    }
+}
+
+/// SPEC §2: slope and curvature come from the state, not by differencing.
+/// They must still be the derivatives: a central difference of φ and φ′
+/// agrees to 1e-6 inside each segment (the difference's own error).
+#[test]
+fn slope_and_curvature_from_the_state_are_the_derivatives_of_the_deflection() {
+    let beam = Beam::paper_table1();
+    let modes = ModeSet::compute(&beam, BeamTheory::Timoshenko, 6).expect("modes");
+    let h = 1e-5;
+    for i in 0..modes.len() {
+        let scale_slope = (0..=40)
+            .map(|k| modes.value(i, 0.1 * k as f64).slope.abs())
+            .fold(0.0, f64::max);
+        let scale_curv = (0..=40)
+            .map(|k| modes.value(i, 0.1 * k as f64).curvature.abs())
+            .fold(0.0, f64::max);
+        for x in [0.3, 0.77, 1.5, 2.2, 3.25, 3.8] {
+            let v = modes.value(i, x);
+            let slope =
+                (modes.value(i, x + h).deflection - modes.value(i, x - h).deflection) / (2.0 * h);
+            let curvature = (modes.value(i, x + h).slope - modes.value(i, x - h).slope) / (2.0 * h);
+            assert!(
+                (v.slope - slope).abs() < 1e-6 * scale_slope,
+                "mode {i}, x = {x}: slope"
+            );
+            assert!(
+                (v.curvature - curvature).abs() < 1e-6 * scale_curv,
+                "mode {i}, x = {x}: curvature"
+            );
+        }
+    }
+}
+
+/// The Wittrick–Williams count agrees with the frequencies found: at points
+/// between and around them it equals the number below.
+#[test]
+fn the_count_equals_the_number_of_frequencies_found_below() {
+    for supports in all_supports() {
+        let mut beam = Beam::paper_table1().scaled(1.0, 2.0);
+        beam.supports = supports;
+        let modes = ModeSet::compute(&beam, BeamTheory::Timoshenko, 10).expect("modes");
+        let omegas = modes.omegas_rad_s();
+        let top = omegas[9] * 1.01;
+        let disc = Discretization::new(&beam, BeamTheory::Timoshenko, top).expect("pieces");
+        for k in 1..200 {
+            let w = top * k as f64 / 200.0;
+            let below = omegas.iter().filter(|&&f| f < w).count();
+            let count = disc.count_below(w).expect("a regular point");
+            assert_eq!(
+                count, below,
+                "{}–{} at ω = {w}",
+                supports.left, supports.right
+            );
+        }
+    }
+}

@@ -1,0 +1,343 @@
+//! Scenario files: the presets, saving and reading back, and every kind of
+//! bad value (SPEC §7) refused with its field, value, line and column.
+
+use stepbeam::model::{Beam, ShearCoefficient};
+use stepbeam::scenario::{Draft, Origin, PRESETS, Scenario, ScenarioError};
+
+const PAPER: &str = include_str!("../../assets/paper-table1.toml");
+
+/// The built-in default is the paper's Table 1 beam with 10 kg at 100 m/s,
+/// and its file says the same.
+#[test]
+fn the_paper_preset_is_the_built_in_default() {
+    let from_file = Draft::preset("paper")
+        .expect("parses")
+        .validate()
+        .expect("valid");
+    assert_eq!(from_file, Scenario::default());
+}
+
+/// The six Table 4 presets are Table 1 scaled (SPEC §2: thick = diameters
+/// × 2, slender × 0.5, 8 m = lengths × 2), each valid.
+#[test]
+fn table4_presets_are_the_scaled_table1_beam() {
+    for (name, lf, df) in [
+        ("table4-4m-thick", 1.0, 2.0),
+        ("table4-4m-middling", 1.0, 1.0),
+        ("table4-4m-slender", 1.0, 0.5),
+        ("table4-8m-thick", 2.0, 2.0),
+        ("table4-8m-middling", 2.0, 1.0),
+        ("table4-8m-slender", 2.0, 0.5),
+    ] {
+        let scenario = Draft::preset(name)
+            .expect("parses")
+            .validate()
+            .expect("valid");
+        let expected: Beam = Beam::paper_table1().scaled(lf, df);
+        for (a, b) in scenario.beam.segments.iter().zip(&expected.segments) {
+            for (x, y) in [
+                (a.length_m, b.length_m),
+                (a.inner_diameter_m, b.inner_diameter_m),
+                (a.outer_diameter_m, b.outer_diameter_m),
+            ] {
+                assert!((x - y).abs() < 1e-15, "{name}: {x} vs {y}");
+            }
+        }
+    }
+    assert_eq!(PRESETS.len(), 7);
+}
+
+/// Saving writes the same scenario back (atomically, through a temporary
+/// file), per-segment material overrides and Cowper's k included.
+#[test]
+fn saved_scenarios_read_back_equal() {
+    let mut scenario = Scenario::default();
+    scenario.beam.segments[2].material.density_kg_per_m3 = 8000.0;
+    scenario.beam.segments[4].material.shear_coefficient = ShearCoefficient::Cowper;
+    scenario.load.motion.acceleration_m_per_s2 = 1234.5;
+    scenario.solver.transit.free_vibration_s = 0.02;
+    let dir = std::env::temp_dir().join(format!("stepbeam-save-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let path = dir.join("saved.toml");
+    scenario.save(&path).expect("saved");
+    let back = Draft::from_file(&path)
+        .expect("parses")
+        .validate()
+        .expect("valid");
+    assert_eq!(back, scenario);
+    let leftovers: Vec<_> = std::fs::read_dir(&dir).expect("dir").collect();
+    assert_eq!(leftovers.len(), 1, "no temporary file is left behind");
+    std::fs::remove_dir_all(&dir).expect("cleanup");
+}
+
+/// A failed save leaves an existing file as it was.
+#[test]
+fn a_failed_save_does_not_touch_the_target() {
+    let missing = std::env::temp_dir()
+        .join("stepbeam-no-such-dir")
+        .join("x.toml");
+    assert!(matches!(
+        Scenario::default().save(&missing),
+        Err(ScenarioError::Write { .. })
+    ));
+}
+
+/// The problems a scenario text gives: "origin: field = value: reason" lines.
+fn problems(text: &str) -> Vec<String> {
+    match Draft::from_toml(text, "s.toml").and_then(Draft::validate) {
+        Ok(_) => Vec::new(),
+        Err(ScenarioError::Invalid { problems }) => {
+            problems.iter().map(ToString::to_string).collect()
+        }
+        Err(other) => vec![other.to_string()],
+    }
+}
+
+/// The paper's scenario with the first `from` replaced by `to`.
+fn with(from: &str, to: &str) -> String {
+    assert!(PAPER.contains(from), "the preset has {from:?}");
+    PAPER.replacen(from, to, 1)
+}
+
+#[track_caller]
+fn assert_refused(text: &str, expected: &str) {
+    let found = problems(text);
+    assert!(
+        found.iter().any(|p| p.contains(expected)),
+        "expected a problem containing {expected:?}, got {found:?}"
+    );
+}
+
+/// SPEC §7, one kind of bad value at a time; each message names the file,
+/// line and column, the field and the value.
+#[test]
+fn every_kind_of_bad_value_is_refused_with_its_place_field_and_value() {
+    let cases = [
+        (
+            "length = 1.0 ",
+            "length = 0.0 ",
+            "s.toml:16:10: segment.1.length = 0: must be greater than 0",
+        ),
+        (
+            "length = 1.0 ",
+            "length = -2 ",
+            "segment.1.length = -2: must be greater than 0",
+        ),
+        (
+            "outer_diameter = 0.35",
+            "outer_diameter = -0.35",
+            "s.toml:23:18: segment.2.outer_diameter = -0.35",
+        ),
+        (
+            "inner_diameter = 0.15",
+            "inner_diameter = -0.1",
+            "segment.3.inner_diameter = -0.1: must not be negative",
+        ),
+        (
+            "inner_diameter = 0.12",
+            "inner_diameter = 0.25",
+            "segment.4.inner_diameter = 0.25: must be smaller than the outer",
+        ),
+        (
+            "youngs_modulus = 2.1e11",
+            "youngs_modulus = 0.0",
+            "s.toml:6:18: material.youngs_modulus = 0",
+        ),
+        (
+            "density = 7800.0",
+            "density = -7800.0",
+            "material.density = -7800: must be greater than 0",
+        ),
+        (
+            "shear_coefficient = 0.75",
+            "shear_coefficient = -0.75",
+            "material.shear_coefficient = -0.75",
+        ),
+        (
+            "shear_coefficient = 0.75",
+            "shear_coefficient = 1.2",
+            "material.shear_coefficient = 1.2: the shear correction factor k must not exceed 1",
+        ),
+        (
+            "shear_coefficient = 0.75",
+            "shear_coefficient = \"copper\"",
+            "material.shear_coefficient = \"copper\": must be a number or \"cowper\"",
+        ),
+        (
+            "poisson_ratio = 0.3",
+            "poisson_ratio = 0.5",
+            "material.poisson_ratio = 0.5: must be strictly between -1 and 0.5",
+        ),
+        (
+            "poisson_ratio = 0.3",
+            "poisson_ratio = -1.0",
+            "material.poisson_ratio = -1",
+        ),
+        (
+            "youngs_modulus = 2.1e11",
+            "youngs_modulus = nan",
+            "material.youngs_modulus = NaN: must be a finite number",
+        ),
+        (
+            "density = 7800.0",
+            "density = inf",
+            "material.density = inf: must be a finite number",
+        ),
+        (
+            "modes = 8",
+            "modes = 0",
+            "s.toml:50:9: solver.modes = 0: must be a whole number from 1 to 100",
+        ),
+        ("modes = 8", "modes = 101", "solver.modes = 101"),
+        (
+            "time_step = 2e-4",
+            "time_step = 0.0",
+            "solver.time_step = 0: must be greater than 0",
+        ),
+        (
+            "time_step = 2e-4",
+            "time_step = -1e-4",
+            "solver.time_step = -0.0001",
+        ),
+        (
+            "time_step = 2e-4",
+            "time_step = 1e-12",
+            "solver.time_step = 0.000000000001: the transit would take",
+        ),
+        (
+            "speed = 100.0",
+            "speed = 0.0",
+            "load.speed = 0: the load never reaches the end of the beam",
+        ),
+        (
+            "speed = 100.0",
+            "speed = -100.0",
+            "load.speed = -100: must not be negative",
+        ),
+        (
+            "acceleration = 0.0",
+            "acceleration = -2000.0",
+            "load.acceleration = -2000: the load never reaches the end of the beam (x = 4 m); it stops 2.5000 m",
+        ),
+        (
+            "start = 0.0",
+            "start = 4.0",
+            "load.start = 4: must be before the end of the beam",
+        ),
+        (
+            "mass = 10.0",
+            "mass = 0.0",
+            "load.mass = 0: must be greater than 0",
+        ),
+        ("gravity = 9.81", "gravity = -9.81", "load.gravity = -9.81"),
+        (
+            "beta = 0.25",
+            "beta = 0.0",
+            "solver.beta = 0: must be greater than 0",
+        ),
+        (
+            "gamma = 0.5",
+            "gamma = 0.4",
+            "solver.gamma = 0.4: must be between 0.5 and 1",
+        ),
+        (
+            "damping_ratio = 0.0",
+            "damping_ratio = -0.1",
+            "solver.damping_ratio = -0.1",
+        ),
+        (
+            "left = \"clamped\"",
+            "left = \"welded\"",
+            "s.toml:12:8: supports.left = \"welded\": must be one of clamped, pinned, free, sliding",
+        ),
+        (
+            "model = \"inertial\"",
+            "model = \"heavy\"",
+            "load.model = \"heavy\": must be one of inertial, gravity",
+        ),
+        (
+            "kinematics = \"paper\"",
+            "kinematics = \"curved\"",
+            "load.kinematics = \"curved\"",
+        ),
+        (
+            "mass = 10.0",
+            "mass = \"ten\"",
+            "s.toml:41:8: load.mass = \"ten\": invalid type: string \"ten\", expected f64",
+        ),
+        (
+            "modes = 8",
+            "modes = 8.5",
+            "solver.modes = 8.5: invalid type: floating point",
+        ),
+        (
+            "length = 1.0 ",
+            "lenght = 1.0 ",
+            "s.toml:16:1: segment.1.lenght: unknown field `lenght`",
+        ),
+    ];
+    for (from, to, expected) in cases {
+        assert_refused(&with(from, to), expected);
+    }
+}
+
+#[test]
+fn a_scenario_without_segments_is_refused() {
+    let text: String = PAPER
+        .lines()
+        .filter(|l| {
+            !(l.starts_with("[[segment]]") || l.starts_with("length") || l.contains("_diameter"))
+        })
+        .collect::<Vec<_>>()
+        .join("\n");
+    assert_refused(
+        &text,
+        "s.toml: segment = []: the beam needs at least one segment",
+    );
+}
+
+#[test]
+fn a_missing_required_key_or_broken_syntax_is_refused_with_its_place() {
+    assert_refused(
+        &PAPER.replace("density = 7800.0", ""),
+        "s.toml:5:1: material: missing field `density`",
+    );
+    assert_refused("[material\n", "s.toml:1:10:");
+}
+
+/// Several problems are all reported, not just the first.
+#[test]
+fn all_problems_are_reported_at_once() {
+    let text = with("mass = 10.0", "mass = -1.0").replacen("gamma = 0.5", "gamma = 2.0", 1);
+    let found = problems(&text);
+    assert_eq!(found.len(), 2, "{found:?}");
+}
+
+/// A value changed by a command-line flag is reported against the flag.
+#[test]
+fn an_overridden_value_is_reported_against_its_flag() {
+    let mut draft = Draft::preset("paper").expect("parses");
+    draft.scenario.load.mass_kg = f64::NAN;
+    draft.set_origin("load.mass", "--mass");
+    match draft.validate() {
+        Err(ScenarioError::Invalid { problems }) => {
+            assert_eq!(problems.len(), 1);
+            assert_eq!(problems[0].origin, Origin::Flag("--mass".into()));
+            assert_eq!(
+                problems[0].to_string(),
+                "--mass: load.mass = NaN: must be a finite number"
+            );
+        }
+        other => panic!("expected one problem, got {other:?}"),
+    }
+}
+
+/// A per-segment material override is checked under the segment's name.
+#[test]
+fn a_bad_segment_material_is_reported_under_the_segment() {
+    let text = with(
+        "outer_diameter = 0.3 ",
+        "outer_diameter = 0.3\ndensity = -1.0 ",
+    );
+    assert_refused(&text, "segment.3.density = -1: must be greater than 0");
+}
