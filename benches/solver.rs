@@ -7,6 +7,7 @@ use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use stepbeam::dynamics::{LoadComparison, MovingLoad, TransitSettings, simulate};
+use stepbeam::fem::{self, FemBeam, fem_modes};
 use stepbeam::modal::ModeSet;
 use stepbeam::model::{Beam, BeamTheory};
 
@@ -36,5 +37,40 @@ fn transit(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, modal_analysis, transit);
+/// The finite-element reference beside the transfer-matrix path, in one run,
+/// so that the README's ratios compare like with like.
+fn finite_elements(c: &mut Criterion) {
+    let beam = Beam::paper_table1();
+    let load = MovingLoad::paper();
+    let settings = TransitSettings::default();
+    let mut group = c.benchmark_group("transfer matrices vs finite elements, Table 1 beam");
+    group.bench_function("modes, transfer matrices, 8", |b| {
+        b.iter(|| ModeSet::compute(black_box(&beam), BeamTheory::Timoshenko, 8).expect("modes"))
+    });
+    for per_segment in [5, 10, 20, 40] {
+        group.bench_function(
+            format!("modes, FEM, 8 of {} elements", 5 * per_segment),
+            |b| {
+                b.iter(|| {
+                    let model = FemBeam::new(black_box(&beam), BeamTheory::Timoshenko, per_segment)
+                        .expect("mesh");
+                    fem_modes(&model, 8).expect("modes")
+                })
+            },
+        );
+    }
+    let modes = ModeSet::compute(&beam, BeamTheory::Timoshenko, 8).expect("modes");
+    group.bench_function("transit, modal, 8 modes", |b| {
+        b.iter(|| simulate(black_box(&modes), &load, &settings).expect("transit"))
+    });
+    for per_segment in [10, 20] {
+        let model = FemBeam::new(&beam, BeamTheory::Timoshenko, per_segment).expect("mesh");
+        group.bench_function(format!("transit, FEM, {} elements", 5 * per_segment), |b| {
+            b.iter(|| fem::simulate(black_box(&model), &load, &settings).expect("transit"))
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, modal_analysis, transit, finite_elements);
 criterion_main!(benches);

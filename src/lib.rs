@@ -7,6 +7,7 @@
 
 pub mod cli;
 pub mod dynamics;
+pub mod fem;
 pub mod modal;
 pub mod model;
 pub mod numerics;

@@ -2,15 +2,20 @@
 //! A thin shell: it reads a scenario, applies the flags over it, calls the
 //! library, and prints. Errors go back to `main`, which prints them.
 
+mod analysis;
+mod compare;
 mod modes;
 mod output;
 mod run;
+
+pub use analysis::Method;
 
 use std::path::PathBuf;
 
 use clap::{Args, CommandFactory, Parser, Subcommand, ValueEnum};
 
 use crate::dynamics::{Kinematics, LoadModel, TransitError};
+use crate::fem::{DEFAULT_ELEMENTS_PER_SEGMENT, FemError, MAX_ELEMENTS};
 use crate::modal::ModalError;
 use crate::model::{BeamTheory, ShearCoefficient};
 use crate::scenario::{Draft, PRESETS, Scenario, ScenarioError};
@@ -36,6 +41,9 @@ pub enum Command {
     Modes(ModesArgs),
     /// One transit of the load: the muzzle response at exit, inertial and gravity-only.
     Run(RunArgs),
+    /// Every model side by side: frequencies by Timoshenko and Euler transfer
+    /// matrices and by finite elements (the paper's Table 4), and their transits.
+    Compare(CompareArgs),
     /// The built-in scenarios (the paper's beams).
     Presets,
 }
@@ -51,9 +59,12 @@ pub struct ScenarioArgs {
     /// Number of modes (overrides [solver] modes).
     #[arg(long, value_name = "N")]
     pub modes: Option<usize>,
-    /// Beam theory of the transfer matrices.
+    /// Timoshenko or Euler transfer matrices, or Timoshenko finite elements.
     #[arg(long, value_enum, value_name = "MODEL")]
-    pub model: Option<TheoryArg>,
+    pub model: Option<ModelArg>,
+    /// Elements per segment of the finite-element model (default 20).
+    #[arg(long, value_name = "N")]
+    pub elements_per_segment: Option<usize>,
     /// Shear correction factor k for every segment: a number, or `cowper`.
     #[arg(long, value_name = "K|cowper", value_parser = parse_shear_coefficient)]
     pub shear_coefficient: Option<ShearCoefficient>,
@@ -64,6 +75,12 @@ pub struct ScenarioArgs {
 
 #[derive(Debug, Args)]
 pub struct ModesArgs {
+    #[command(flatten)]
+    pub scenario: ScenarioArgs,
+}
+
+#[derive(Debug, Args)]
+pub struct CompareArgs {
     #[command(flatten)]
     pub scenario: ScenarioArgs,
 }
@@ -112,9 +129,10 @@ pub enum Format {
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum TheoryArg {
+pub enum ModelArg {
     Timoshenko,
     Euler,
+    Fem,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -147,6 +165,14 @@ pub enum CliError {
     Modal(#[from] ModalError),
     #[error(transparent)]
     Transit(#[from] TransitError),
+    #[error(transparent)]
+    Fem(#[from] FemError),
+    #[error("{flag} {value}: {reason}")]
+    Flag {
+        flag: &'static str,
+        value: String,
+        reason: String,
+    },
     #[error("cannot write {path}")]
     Write {
         path: String,
@@ -160,7 +186,12 @@ impl CliError {
     pub fn exit_code(&self) -> u8 {
         match self {
             CliError::Scenario(ScenarioError::Write { .. }) | CliError::Write { .. } => 1,
-            CliError::Scenario(_) | CliError::Modal(_) | CliError::Transit(_) => 2,
+            CliError::Fem(FemError::SingularMass) => 1,
+            CliError::Scenario(_)
+            | CliError::Modal(_)
+            | CliError::Transit(_)
+            | CliError::Fem(_)
+            | CliError::Flag { .. } => 2,
         }
     }
 }
@@ -181,6 +212,7 @@ pub fn execute(cli: Cli) -> Result<(), CliError> {
         }
         Some(Command::Modes(args)) => modes::execute(&args),
         Some(Command::Run(args)) => run::execute(&args),
+        Some(Command::Compare(args)) => compare::execute(&args),
     }
 }
 
@@ -189,7 +221,7 @@ pub fn execute(cli: Cli) -> Result<(), CliError> {
 pub(crate) fn load_scenario(
     args: &ScenarioArgs,
     extra: impl FnOnce(&mut Draft),
-) -> Result<(Scenario, String), CliError> {
+) -> Result<Loaded, CliError> {
     let (mut draft, source) = match (&args.scenario, &args.preset) {
         (Some(path), _) => (Draft::from_file(path)?, path.display().to_string()),
         (None, Some(name)) => (Draft::preset(name)?, format!("preset {name}")),
@@ -202,11 +234,13 @@ pub(crate) fn load_scenario(
         draft.scenario.solver.mode_count = n;
         draft.set_origin("solver.modes", "--modes");
     }
-    if let Some(theory) = args.model {
-        draft.scenario.solver.theory = match theory {
-            TheoryArg::Timoshenko => BeamTheory::Timoshenko,
-            TheoryArg::Euler => BeamTheory::Euler,
-        };
+    // The finite elements are Timoshenko's; the transfer matrices either theory.
+    match args.model {
+        Some(ModelArg::Timoshenko | ModelArg::Fem) => {
+            draft.scenario.solver.theory = BeamTheory::Timoshenko
+        }
+        Some(ModelArg::Euler) => draft.scenario.solver.theory = BeamTheory::Euler,
+        None => {}
     }
     if let Some(k) = args.shear_coefficient {
         draft.scenario.material.shear_coefficient = k;
@@ -216,7 +250,39 @@ pub(crate) fn load_scenario(
         draft.set_origin("material.shear_coefficient", "--shear-coefficient");
     }
     extra(&mut draft);
-    Ok((draft.validate()?, source))
+    let scenario = draft.validate()?;
+    let elements_per_segment = args
+        .elements_per_segment
+        .unwrap_or(DEFAULT_ELEMENTS_PER_SEGMENT);
+    let limit = MAX_ELEMENTS / scenario.beam.segments.len();
+    if !(1..=limit).contains(&elements_per_segment) {
+        return Err(CliError::Flag {
+            flag: "--elements-per-segment",
+            value: elements_per_segment.to_string(),
+            reason: format!("must be a whole number from 1 to {limit} for this beam"),
+        });
+    }
+    let method = match args.model {
+        Some(ModelArg::Fem) => Method::FiniteElements {
+            elements_per_segment,
+        },
+        _ => Method::TransferMatrix(scenario.solver.theory),
+    };
+    Ok(Loaded {
+        scenario,
+        source,
+        method,
+        elements_per_segment,
+    })
+}
+
+/// A checked scenario, where it came from, and how to analyse it.
+pub(crate) struct Loaded {
+    pub scenario: Scenario,
+    pub source: String,
+    pub method: Method,
+    /// For the finite elements, whether or not they are the method.
+    pub elements_per_segment: usize,
 }
 
 impl From<LoadArg> for LoadModel {

@@ -2,23 +2,18 @@
 
 use std::f64::consts::TAU;
 
+use super::analysis::frequencies_hz;
 use super::output::{beam_summary, json_number};
 use super::{CliError, Format, ModesArgs, load_scenario};
-use crate::modal::ModeSet;
 
 pub fn execute(args: &ModesArgs) -> Result<(), CliError> {
-    let (scenario, source) = load_scenario(&args.scenario, |_| {})?;
-    let modes = ModeSet::compute(
-        &scenario.beam,
-        scenario.solver.theory,
-        scenario.solver.mode_count,
-    )?;
-    let rigid = modes.rigid_body_mode_count();
-    let hz = modes.frequencies_hz();
+    let loaded = load_scenario(&args.scenario, |_| {})?;
+    let (scenario, method) = (&loaded.scenario, loaded.method);
+    let (hz, rigid) = frequencies_hz(scenario, method)?;
     match args.scenario.format {
         Format::Table => {
-            println!("Natural frequencies: {}", beam_summary(&scenario));
-            println!("Scenario: {source}");
+            println!("Natural frequencies: {}", beam_summary(scenario, method));
+            println!("Scenario: {}", loaded.source);
             println!();
             println!(
                 "{:>5}  {:>16}  {:>16}",
@@ -37,7 +32,7 @@ pub fn execute(args: &ModesArgs) -> Result<(), CliError> {
         }
         Format::Json => {
             let json = serde_json::json!({
-                "model": scenario.solver.theory.name(),
+                "model": method.name(),
                 "frequencies_hz": hz.iter().map(|&f| json_number(f)).collect::<Vec<_>>(),
                 "angular_frequencies_rad_per_s":
                     hz.iter().map(|&f| json_number(f * TAU)).collect::<Vec<_>>(),

@@ -2,29 +2,22 @@
 
 use std::fmt::Write as _;
 
+use super::Method;
 use crate::model::Beam;
 use crate::scenario::Scenario;
 
-/// One line describing the beam: theory, segments, length, supports.
-pub fn beam_summary(scenario: &Scenario) -> String {
+/// One line describing the analysis: method, segments, length, supports.
+pub fn beam_summary(scenario: &Scenario, method: Method) -> String {
     let beam: &Beam = &scenario.beam;
     format!(
-        "{} beam, {} segment{}, L = {} m, {}–{}",
-        capitalised(scenario.solver.theory.name()),
+        "{}, {} segment{}, L = {} m, {}–{}",
+        method.description(),
         beam.segments.len(),
         if beam.segments.len() == 1 { "" } else { "s" },
         trim_number(beam.length_m()),
         beam.supports.left,
         beam.supports.right,
     )
-}
-
-pub fn capitalised(word: &str) -> String {
-    let mut chars = word.chars();
-    chars
-        .next()
-        .map(|c| c.to_uppercase().collect::<String>() + chars.as_str())
-        .unwrap_or_default()
 }
 
 /// A number with no needless trailing zeros: 4, 0.5, 2e-4.

@@ -4,30 +4,26 @@ use std::path::Path;
 
 use serde_json::json;
 
+use super::analysis::load_comparison;
 use super::output::{beam_summary, json_number, trim_number};
-use super::{CliError, Format, RunArgs, load_scenario};
+use super::{CliError, Format, Method, RunArgs, load_scenario};
 use crate::dynamics::{ExitResponse, LoadComparison, LoadModel, TransitResult};
-use crate::modal::ModeSet;
 use crate::scenario::{Draft, Scenario};
 
 pub fn execute(args: &RunArgs) -> Result<(), CliError> {
-    let (scenario, source) = load_scenario(&args.scenario, |draft| apply_flags(args, draft))?;
-    let modes = ModeSet::compute(
-        &scenario.beam,
-        scenario.solver.theory,
-        scenario.solver.mode_count,
-    )?;
-    let comparison = LoadComparison::run(&modes, &scenario.load, &scenario.solver.transit)?;
-    let selected = comparison.of(scenario.load.model);
+    let loaded = load_scenario(&args.scenario, |draft| apply_flags(args, draft))?;
+    let comparison = load_comparison(&loaded.scenario, loaded.method)?;
+    let selected = comparison.of(loaded.scenario.load.model);
     if let Some(path) = &args.history {
         write_history(path, selected)?;
     }
     let report = Report {
-        scenario: &scenario,
+        scenario: &loaded.scenario,
+        method: loaded.method,
         comparison: &comparison,
     };
     match args.scenario.format {
-        Format::Table => report.print_table(&source),
+        Format::Table => report.print_table(&loaded.source),
         Format::Csv => report.print_csv(),
         Format::Json => println!("{:#}", report.json()),
     }
@@ -89,6 +85,7 @@ fn apply_flags(args: &RunArgs, draft: &mut Draft) {
 
 struct Report<'a> {
     scenario: &'a Scenario,
+    method: Method,
     comparison: &'a LoadComparison,
 }
 
@@ -114,9 +111,12 @@ impl Report<'_> {
             load.kinematics.name(),
         );
         println!(
-            "{}; {} modes, Δt = {} ms, Newmark β = {}, γ = {}, ζ = {}",
-            beam_summary(s),
-            s.solver.mode_count,
+            "{}; {}Δt = {} ms, Newmark β = {}, γ = {}, ζ = {}",
+            beam_summary(s, self.method),
+            match self.method {
+                Method::TransferMatrix(_) => format!("{} modes, ", s.solver.mode_count),
+                Method::FiniteElements { .. } => String::new(),
+            },
             trim_number(transit.time_step_s * 1e3),
             trim_number(transit.newmark.beta),
             trim_number(transit.newmark.gamma),
@@ -199,7 +199,7 @@ impl Report<'_> {
         };
         let selected = self.selected();
         json!({
-            "model": s.solver.theory.name(),
+            "model": self.method.name(),
             "load_model": s.load.model.name(),
             "kinematics": s.load.kinematics.name(),
             "modes": s.solver.mode_count,

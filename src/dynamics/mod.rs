@@ -10,8 +10,8 @@ pub use motion::LoadMotion;
 pub use moving_load::{Kinematics, LoadModel, ModalLoadSystem, MovingLoad};
 pub use newmark::{Newmark, NewmarkParameters, NewmarkState, SecondOrderSystem};
 pub use transit::{
-    ExitResponse, MAX_STEPS, MuzzleSample, Transit, TransitError, TransitResult, TransitSettings,
-    inertia_coefficient_percent, simulate,
+    ExitResponse, LoadedModel, MAX_STEPS, MuzzleSample, Transit, TransitError, TransitResult,
+    TransitSettings, inertia_coefficient_percent, run_to_end, simulate,
 };
 
 use crate::modal::ModeSet;

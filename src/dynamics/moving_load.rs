@@ -18,6 +18,7 @@
 
 use super::motion::LoadMotion;
 use super::newmark::SecondOrderSystem;
+use super::transit::{LoadedModel, MuzzleSample};
 use crate::modal::{ModalValue, ModeSet};
 
 /// What the moving load puts on the beam.
@@ -91,6 +92,8 @@ pub struct ModalLoadSystem<'m> {
     load: MovingLoad,
     /// The load acts while t ≤ this (the exit time).
     on_beam_until_s: f64,
+    /// The modes at the muzzle (x = L).
+    muzzle_values: Vec<ModalValue>,
     /// Where set, the segment whose field the load sees, whatever s says: on
     /// a step the two sides' fields differ (φ″, φ′ jump), and s(t) at a
     /// crossing is only known to rounding.
@@ -116,13 +119,19 @@ struct LoadState {
 }
 
 impl<'m> ModalLoadSystem<'m> {
-    pub fn new(modes: &'m ModeSet, load: MovingLoad, damping_ratio: f64, exit_time_s: f64) -> Self {
+    pub fn new(modes: &'m ModeSet, load: MovingLoad, damping_ratio: f64) -> Self {
         let n = modes.len();
         let omegas = modes.omegas_rad_s();
+        let mut muzzle_values = vec![ModalValue::default(); n];
+        modes.values_at(modes.length_m(), &mut muzzle_values);
         ModalLoadSystem {
             modes,
             load,
-            on_beam_until_s: exit_time_s,
+            on_beam_until_s: load
+                .motion
+                .exit_time_s(modes.length_m())
+                .unwrap_or(f64::INFINITY),
+            muzzle_values,
             pinned_segment: None,
             omega_sq: omegas.iter().map(|w| w * w).collect(),
             damping: omegas.iter().map(|w| 2.0 * damping_ratio * w).collect(),
@@ -131,17 +140,6 @@ impl<'m> ModalLoadSystem<'m> {
             inverse_for: (f64::NAN, f64::NAN),
             scratch: vec![0.0; n],
         }
-    }
-
-    /// From now on the load is off the beam (it has left at the exit time).
-    pub fn release_load(&mut self) {
-        self.on_beam_until_s = f64::NEG_INFINITY;
-    }
-
-    /// Evaluates the load in segment `segment` (a crossing's left or right
-    /// limit) until unpinned with `None`; otherwise the segment holding s(t).
-    pub fn pin_segment(&mut self, segment: Option<usize>) {
-        self.pinned_segment = segment;
     }
 
     /// Evaluates the modes under the load at t; `None` once it has left.
@@ -284,5 +282,38 @@ impl SecondOrderSystem for ModalLoadSystem<'_> {
         for (xi, z) in x.iter_mut().zip(&self.scratch) {
             *xi -= factor * z;
         }
+    }
+}
+
+impl LoadedModel for ModalLoadSystem<'_> {
+    fn length_m(&self) -> f64 {
+        self.modes.length_m()
+    }
+
+    /// The steps between segments: φ″ (and φ′) jump there.
+    fn discontinuities_m(&self) -> Vec<f64> {
+        self.modes.steps_m()
+    }
+
+    fn pin_region(&mut self, region: Option<usize>) {
+        self.pinned_segment = region;
+    }
+
+    fn release_load(&mut self) {
+        self.on_beam_until_s = f64::NEG_INFINITY;
+    }
+
+    fn muzzle(&self, q: &[f64], v: &[f64]) -> MuzzleSample {
+        let mut sample = MuzzleSample {
+            deflection_m: 0.0,
+            slope_rad: 0.0,
+            velocity_m_per_s: 0.0,
+        };
+        for ((m, qi), vi) in self.muzzle_values.iter().zip(q).zip(v) {
+            sample.deflection_m += m.deflection * qi;
+            sample.slope_rad += m.slope * qi;
+            sample.velocity_m_per_s += m.deflection * vi;
+        }
+        sample
     }
 }

@@ -1,8 +1,10 @@
 //! One transit of the load: Newmark from rest, the last loaded step landing
 //! exactly on the exit time, then free vibration for as long as asked.
+//! Generic over the model that carries the load ([`LoadedModel`]): the modal
+//! model here, the finite elements in `fem`.
 
 use super::moving_load::{ModalLoadSystem, MovingLoad};
-use super::newmark::{Newmark, NewmarkParameters, NewmarkState};
+use super::newmark::{Newmark, NewmarkParameters, NewmarkState, SecondOrderSystem};
 use crate::modal::{ModalValue, ModeSet};
 
 /// The most time steps one transit may take (with its free vibration).
@@ -74,57 +76,84 @@ impl ExitResponse {
     }
 }
 
+/// A model that carries a moving load and that a transit can step: the
+/// modal model or the finite elements.
+pub trait LoadedModel: SecondOrderSystem {
+    fn length_m(&self) -> f64;
+    /// Where the model's fields jump along the beam, increasing: the steps
+    /// of a stepped beam, a mesh's nodes. They split the beam into regions
+    /// 0 ..= len.
+    fn discontinuities_m(&self) -> Vec<f64>;
+    /// From now on the load sees the field of region `region` (a crossing's
+    /// left or right limit), or, with `None`, that of the region holding s(t).
+    fn pin_region(&mut self, region: Option<usize>);
+    /// From now on the load is off the beam (it has left at the exit).
+    fn release_load(&mut self);
+    fn muzzle(&self, q: &[f64], v: &[f64]) -> MuzzleSample;
+}
+
 /// A time the grid lands on: where the equations change.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct Break {
     time_s: f64,
-    /// The segment the load enters, or `None` when it leaves the beam.
+    /// The region the load enters, or `None` when it leaves the beam.
     enters: Option<usize>,
 }
 
 /// A stepping transit, for callers that advance it themselves (the window's
 /// simulation thread); [`simulate`] runs one to the end.
 ///
-/// The time grid lands exactly on the exit and on every crossing of a step
-/// in the beam: there φ″ (and, for centreline kinematics, φ′) jumps, and a
-/// step straddling the jump would lose an order of accuracy. The step that
-/// ends on a crossing sees the segment being left; the acceleration is then
-/// recomputed in the segment entered.
-pub struct Transit<'m> {
-    modes: &'m ModeSet,
+/// The time grid lands exactly on the exit and on every crossing of a
+/// discontinuity of the model (a step in the beam, where φ″ jumps with EI; a
+/// mesh node): a step straddling a jump would lose an order of accuracy. The
+/// step that ends on a crossing sees the region being left; the acceleration
+/// is then recomputed in the region entered.
+pub struct Transit<S: LoadedModel> {
+    system: S,
     load: MovingLoad,
     settings: TransitSettings,
-    system: ModalLoadSystem<'m>,
     newmark: Newmark,
     state: NewmarkState,
     exit_time_s: f64,
     end_time_s: f64,
     breaks: Vec<Break>,
     next_break: usize,
-    muzzle_modes: Vec<ModalValue>,
 }
 
-impl<'m> Transit<'m> {
-    pub fn new(
+impl<'m> Transit<ModalLoadSystem<'m>> {
+    /// A transit on the modal model.
+    pub fn modal(
         modes: &'m ModeSet,
         load: &MovingLoad,
         settings: &TransitSettings,
-    ) -> Result<Transit<'m>, TransitError> {
+    ) -> Result<Self, TransitError> {
         if modes.is_empty() {
             return Err(TransitError::NoModes);
         }
-        let length_m = modes.length_m();
+        let system = ModalLoadSystem::new(modes, *load, settings.damping_ratio);
+        Transit::new(system, load, settings)
+    }
+}
+
+impl<S: LoadedModel> Transit<S> {
+    pub fn new(
+        mut system: S,
+        load: &MovingLoad,
+        settings: &TransitSettings,
+    ) -> Result<Transit<S>, TransitError> {
+        let length_m = system.length_m();
         let exit_time_s = load
             .motion
             .exit_time_s(length_m)
             .ok_or(TransitError::NeverExits { length_m })?;
         let end_time_s = exit_time_s + settings.free_vibration_s;
-        let steps = (end_time_s / settings.time_step_s).ceil() + 1.0;
+        let discontinuities = system.discontinuities_m();
+        // Every crossing adds at most one step.
+        let steps = (end_time_s / settings.time_step_s).ceil() + 1.0 + discontinuities.len() as f64;
         if steps.is_nan() || steps > MAX_STEPS as f64 {
             return Err(TransitError::TooManySteps { steps });
         }
-        let mut breaks: Vec<Break> = modes
-            .steps_m()
+        let mut breaks: Vec<Break> = discontinuities
             .into_iter()
             .enumerate()
             .filter(|&(_, x)| x > load.motion.start_m)
@@ -139,27 +168,23 @@ impl<'m> Transit<'m> {
             time_s: exit_time_s,
             enters: None,
         });
-        let mut system = ModalLoadSystem::new(modes, *load, settings.damping_ratio, exit_time_s);
         let state = NewmarkState::at_rest(&mut system, 0.0);
-        let mut muzzle_modes = vec![ModalValue::default(); modes.len()];
-        modes.values_at(length_m, &mut muzzle_modes);
+        let dimension = system.dimension();
         Ok(Transit {
-            modes,
+            system,
             load: *load,
             settings: *settings,
-            system,
-            newmark: Newmark::new(settings.newmark, modes.len()),
+            newmark: Newmark::new(settings.newmark, dimension),
             state,
             exit_time_s,
             end_time_s,
             breaks,
             next_break: 0,
-            muzzle_modes,
         })
     }
 
-    pub fn modes(&self) -> &ModeSet {
-        self.modes
+    pub fn system(&self) -> &S {
+        &self.system
     }
 
     pub fn state(&self) -> &NewmarkState {
@@ -188,12 +213,12 @@ impl<'m> Transit<'m> {
             self.load
                 .motion
                 .position_m(self.state.t_s)
-                .min(self.modes.length_m())
+                .min(self.system.length_m())
         })
     }
 
     pub fn muzzle(&self) -> MuzzleSample {
-        muzzle_of(&self.muzzle_modes, &self.state.q, &self.state.v)
+        self.system.muzzle(&self.state.q, &self.state.v)
     }
 
     /// The next time on the grid: Δt steps, with the step that would pass the
@@ -224,28 +249,28 @@ impl<'m> Transit<'m> {
             .get(self.next_break)
             .copied()
             .filter(|b| b.time_s == t_next);
-        // A step ending on a crossing sees the segment it leaves.
+        // A step ending on a crossing sees the region it leaves.
         if let Some(Break {
-            enters: Some(segment),
+            enters: Some(region),
             ..
         }) = landing
         {
-            self.system.pin_segment(Some(segment - 1));
+            self.system.pin_region(Some(region - 1));
         }
         self.newmark.step(&mut self.system, &mut self.state, t_next);
         if let Some(b) = landing {
             self.next_break += 1;
-            // The equations change here (the load crosses a step, or its
-            // force vanishes as it leaves): restart the acceleration from
-            // them so the next step does not carry the old one.
+            // The equations change here (the load crosses a discontinuity,
+            // or its force vanishes as it leaves): restart the acceleration
+            // from them so the next step does not carry the old one.
             match b.enters {
-                Some(segment) => self.system.pin_segment(Some(segment)),
+                Some(region) => self.system.pin_region(Some(region)),
                 None => self.system.release_load(),
             }
             if !self.is_finished() {
                 self.state.recompute_acceleration(&mut self.system);
             }
-            self.system.pin_segment(None);
+            self.system.pin_region(None);
         }
         if !self.state.q.iter().all(|q| q.is_finite()) {
             return Err(TransitError::Diverged { time_s: t_next });
@@ -254,49 +279,40 @@ impl<'m> Transit<'m> {
     }
 }
 
-fn muzzle_of(values: &[ModalValue], q: &[f64], v: &[f64]) -> MuzzleSample {
-    let mut sample = MuzzleSample {
-        deflection_m: 0.0,
-        slope_rad: 0.0,
-        velocity_m_per_s: 0.0,
-    };
-    for ((m, qi), vi) in values.iter().zip(q).zip(v) {
-        sample.deflection_m += m.deflection * qi;
-        sample.slope_rad += m.slope * qi;
-        sample.velocity_m_per_s += m.deflection * vi;
-    }
-    sample
-}
-
 /// The whole history of one transit.
 #[derive(Debug, Clone, PartialEq)]
 pub struct TransitResult {
     pub load: MovingLoad,
     pub settings: TransitSettings,
-    pub mode_count: usize,
+    /// Coordinates per time: modes, or the free dofs of a mesh.
+    pub dimension: usize,
     pub times_s: Vec<f64>,
-    /// Modal coordinates q, `mode_count` per time.
+    /// The coordinates q, `dimension` per time.
     pub displacements: Vec<f64>,
-    /// q̇, `mode_count` per time.
+    /// q̇, `dimension` per time.
     pub velocities: Vec<f64>,
     pub muzzle: Vec<MuzzleSample>,
     pub exit_index: usize,
     pub exit_time_s: f64,
 }
 
-/// Runs a transit from rest to its end.
+/// Runs a transit on the modal model from rest to its end.
 pub fn simulate(
     modes: &ModeSet,
     load: &MovingLoad,
     settings: &TransitSettings,
 ) -> Result<TransitResult, TransitError> {
-    let mut transit = Transit::new(modes, load, settings)?;
-    let n = modes.len();
-    let capacity = (transit.end_time_s / settings.time_step_s).ceil() as usize + 2;
+    run_to_end(Transit::modal(modes, load, settings)?)
+}
+
+/// Runs any transit to its end, recording every step.
+pub fn run_to_end<S: LoadedModel>(mut transit: Transit<S>) -> Result<TransitResult, TransitError> {
+    let n = transit.system.dimension();
+    let capacity = (transit.end_time_s / transit.settings.time_step_s).ceil() as usize + 2;
     let mut result = TransitResult {
-        load: *load,
-        settings: *settings,
-        mode_count: n,
+        load: transit.load,
+        settings: transit.settings,
+        dimension: n,
         times_s: Vec::with_capacity(capacity),
         displacements: Vec::with_capacity(capacity * n),
         velocities: Vec::with_capacity(capacity * n),
@@ -304,7 +320,7 @@ pub fn simulate(
         exit_index: 0,
         exit_time_s: transit.exit_time_s,
     };
-    let record = |t: &Transit, r: &mut TransitResult| {
+    let record = |t: &Transit<S>, r: &mut TransitResult| {
         r.times_s.push(t.state.t_s);
         r.displacements.extend_from_slice(&t.state.q);
         r.velocities.extend_from_slice(&t.state.v);
@@ -333,26 +349,25 @@ impl TransitResult {
         }
     }
 
-    pub fn modal_displacements(&self, index: usize) -> &[f64] {
-        &self.displacements[index * self.mode_count..(index + 1) * self.mode_count]
+    /// The coordinates q at step `index`.
+    pub fn coordinates(&self, index: usize) -> &[f64] {
+        &self.displacements[index * self.dimension..(index + 1) * self.dimension]
     }
 
-    pub fn modal_velocities(&self, index: usize) -> &[f64] {
-        &self.velocities[index * self.mode_count..(index + 1) * self.mode_count]
+    /// q̇ at step `index`.
+    pub fn coordinate_velocities(&self, index: usize) -> &[f64] {
+        &self.velocities[index * self.dimension..(index + 1) * self.dimension]
     }
 
     /// q at any time within the transit, by cubic Hermite interpolation of
     /// (q, q̇) between the two steps around it (exact at the steps).
-    pub fn modal_displacements_at(&self, t_s: f64) -> Vec<f64> {
+    pub fn coordinates_at_time(&self, t_s: f64) -> Vec<f64> {
         let last = self.times_s.len() - 1;
-        let t = t_s.clamp(self.times_s[0], self.times_s[last]);
-        let k = self
-            .times_s
-            .partition_point(|&ti| ti <= t)
-            .clamp(1, last.max(1));
         if last == 0 {
-            return self.modal_displacements(0).to_vec();
+            return self.coordinates(0).to_vec();
         }
+        let t = t_s.clamp(self.times_s[0], self.times_s[last]);
+        let k = self.times_s.partition_point(|&ti| ti <= t).clamp(1, last);
         let (t0, t1) = (self.times_s[k - 1], self.times_s[k]);
         let h = t1 - t0;
         let u = (t - t0) / h;
@@ -362,16 +377,20 @@ impl TransitResult {
             u * u * (3.0 - 2.0 * u),
             u * u * (u - 1.0),
         );
-        let (q0, q1) = (self.modal_displacements(k - 1), self.modal_displacements(k));
-        let (v0, v1) = (self.modal_velocities(k - 1), self.modal_velocities(k));
-        (0..self.mode_count)
+        let (q0, q1) = (self.coordinates(k - 1), self.coordinates(k));
+        let (v0, v1) = (
+            self.coordinate_velocities(k - 1),
+            self.coordinate_velocities(k),
+        );
+        (0..self.dimension)
             .map(|i| h00 * q0[i] + h10 * h * v0[i] + h01 * q1[i] + h11 * h * v1[i])
             .collect()
     }
 
-    /// The deflected shape at time t: (deflection, section rotation) at each x.
+    /// The deflected shape at time t of a modal transit: (deflection, section
+    /// rotation) at each x.
     pub fn shape_at(&self, modes: &ModeSet, t_s: f64, xs_m: &[f64]) -> Vec<(f64, f64)> {
-        let q = self.modal_displacements_at(t_s);
+        let q = self.coordinates_at_time(t_s);
         let mut values = vec![ModalValue::default(); modes.len()];
         xs_m.iter()
             .map(|&x| {

@@ -226,3 +226,72 @@ fn presets_lists_the_paper_beams() {
         "{text}"
     );
 }
+
+/// `--model fem`: the finite-element frequencies, same JSON shape.
+#[test]
+fn modes_with_the_finite_element_model() {
+    let v = json(&stepbeam(&[
+        "modes", "--model", "fem", "--modes", "4", "--format", "json",
+    ]));
+    assert_eq!(v["model"], "fem");
+    let f1 = v["frequencies_hz"][0].as_f64().expect("a number");
+    assert!((f1 - 28.5292).abs() < 1e-3, "{f1}");
+}
+
+/// `compare`: the three columns of the paper's Table 4 and every model's
+/// transit; our FEM (20 elements per segment) is within 0.05 % of the
+/// Timoshenko transfer matrices for the first four modes.
+#[test]
+fn compare_gives_three_columns_and_three_transits() {
+    let v = json(&stepbeam(&["compare", "--modes", "4", "--format", "json"]));
+    for model in ["fem", "timoshenko", "euler"] {
+        assert_eq!(
+            v["frequencies_hz"][model].as_array().expect("list").len(),
+            4
+        );
+        assert!(
+            v["transit"][model]["inertia_coefficient_percent"].is_f64(),
+            "{model}"
+        );
+    }
+    for d in v["deviation_from_fem_percent"]["timoshenko"]
+        .as_array()
+        .expect("list")
+    {
+        assert!(d.as_f64().expect("number").abs() < 0.05, "{d}");
+    }
+    let euler_4 = v["deviation_from_fem_percent"]["euler"][3]
+        .as_f64()
+        .expect("number");
+    assert!(
+        (euler_4 - 13.6).abs() < 0.1,
+        "Euler's 4th is 13.6 % above: {euler_4}"
+    );
+}
+
+#[test]
+fn run_with_the_finite_element_model() {
+    let v = json(&stepbeam(&[
+        "run",
+        "--model",
+        "fem",
+        "--elements-per-segment",
+        "8",
+        "--format",
+        "json",
+    ]));
+    assert_eq!(v["model"], "fem");
+    let lambda = v["inertia_coefficient_percent"].as_f64().expect("λ_I");
+    assert!(lambda > 0.0 && lambda < 2.0, "{lambda}");
+}
+
+#[test]
+fn a_bad_element_count_is_refused() {
+    let o = stepbeam(&["modes", "--model", "fem", "--elements-per-segment", "0"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("--elements-per-segment 0: must be a whole number from 1"),
+        "{}",
+        stderr(&o)
+    );
+}

@@ -110,8 +110,7 @@ fn moving_load_solve_equals_a_dense_solve_of_the_spec_matrices() {
         load.kinematics = kinematics;
         load.motion.acceleration_m_per_s2 = 1500.0;
         let t = 0.021;
-        let exit = load.motion.exit_time_s(beam.length_m()).expect("exits");
-        let mut system = ModalLoadSystem::new(&modes, load, zeta, exit);
+        let mut system = ModalLoadSystem::new(&modes, load, zeta);
 
         let s = load.motion.position_m(t);
         let mut values = vec![ModalValue::default(); n];
@@ -403,7 +402,7 @@ fn last_step_lands_exactly_on_the_exit() {
 }
 
 fn modal_energy(r: &TransitResult, omegas: &[f64], index: usize) -> f64 {
-    let (q, v) = (r.modal_displacements(index), r.modal_velocities(index));
+    let (q, v) = (r.coordinates(index), r.coordinate_velocities(index));
     (0..omegas.len())
         .map(|i| 0.5 * (v[i] * v[i] + omegas[i] * omegas[i] * q[i] * q[i]))
         .sum()
@@ -429,7 +428,7 @@ fn free_vibration_after_the_exit_obeys_the_discrete_energy_identity() {
         let first = modal_energy(&r, &omegas, r.exit_index);
         for n in r.exit_index..r.times_s.len() - 1 {
             let dt = r.times_s[n + 1] - r.times_s[n];
-            let (v0, v1) = (r.modal_velocities(n), r.modal_velocities(n + 1));
+            let (v0, v1) = (r.coordinate_velocities(n), r.coordinate_velocities(n + 1));
             let dissipated: f64 = (0..omegas.len())
                 .map(|i| dt * 2.0 * zeta * omegas[i] * (0.5 * (v0[i] + v1[i])).powi(2))
                 .sum();

@@ -3,6 +3,7 @@
 
 mod cli;
 mod dynamics;
+mod fem;
 mod modal;
 mod scenario;
 mod support;

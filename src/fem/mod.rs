@@ -1,0 +1,16 @@
+//! The finite-element reference (SPEC §5): Timoshenko beam elements for the
+//! natural frequencies and, by direct Newmark integration, for the
+//! moving-mass transit. An independent check of the transfer-matrix modes
+//! and the modal transit, as the paper's ANSYS column was.
+
+mod banded;
+mod element;
+mod modal;
+mod model;
+mod transit;
+
+pub use banded::{BandedCholesky, SymmetricBanded};
+pub use element::Element;
+pub use modal::{FemModes, fem_modes};
+pub use model::{DEFAULT_ELEMENTS_PER_SEGMENT, FemBeam, FemError, MAX_ELEMENTS, PlacedElement};
+pub use transit::{FemLoadSystem, RayleighDamping, compare_load_models, rayleigh_for, simulate};
