@@ -4,4 +4,26 @@
 # tens of thousands of steps; optimised, the whole suite runs in seconds).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+
+# Debian packages the tests need, installed when missing:
+#   mesa-vulkan-drivers  Mesa's llvmpipe, a Vulkan device on the CPU, for the
+#                        render tests and their golden images.
+need=()
+ls /usr/share/vulkan/icd.d/lvp_icd*.json >/dev/null 2>&1 || need+=(mesa-vulkan-drivers)
+if [ ${#need[@]} -gt 0 ]; then
+    sudo=""
+    [ "$(id -u)" -eq 0 ] || sudo="sudo"
+    echo "installing ${need[*]}"
+    $sudo apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${need[@]}"
+fi
+
+# Mesa's device-select layer looks for a Wayland display and complains
+# without a runtime directory; give it one so that the logs stay clean.
+if [ -z "${XDG_RUNTIME_DIR:-}" ]; then
+    XDG_RUNTIME_DIR="$(mktemp -d)"
+    chmod 700 "$XDG_RUNTIME_DIR"
+    export XDG_RUNTIME_DIR
+fi
+
 cargo test --release --locked

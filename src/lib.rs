@@ -11,4 +11,5 @@ pub mod fem;
 pub mod modal;
 pub mod model;
 pub mod numerics;
+pub mod render;
 pub mod scenario;

@@ -4,8 +4,10 @@
 
 mod analysis;
 mod compare;
+mod flags;
 mod modes;
 mod output;
+mod render;
 mod run;
 
 pub use analysis::Method;
@@ -18,6 +20,7 @@ use crate::dynamics::{Kinematics, LoadModel, TransitError};
 use crate::fem::{DEFAULT_ELEMENTS_PER_SEGMENT, FemError, MAX_ELEMENTS};
 use crate::modal::ModalError;
 use crate::model::{BeamTheory, ShearCoefficient};
+use crate::render::headless::RenderError;
 use crate::scenario::{Draft, PRESETS, Scenario, ScenarioError};
 
 #[derive(Debug, Parser)]
@@ -44,6 +47,9 @@ pub enum Command {
     /// Every model side by side: frequencies by Timoshenko and Euler transfer
     /// matrices and by finite elements (the paper's Table 4), and their transits.
     Compare(CompareArgs),
+    /// One frame of the transit drawn to PNG, as the window shows it; any
+    /// adapter, Mesa's software rasteriser included.
+    Render(RenderArgs),
     /// The built-in scenarios (the paper's beams).
     Presets,
 }
@@ -89,9 +95,19 @@ pub struct CompareArgs {
 pub struct RunArgs {
     #[command(flatten)]
     pub scenario: ScenarioArgs,
+    #[command(flatten)]
+    pub load: LoadFlags,
+    /// Write the muzzle time history (deflection, slope, velocity) as CSV.
+    #[arg(long, value_name = "FILE.csv")]
+    pub history: Option<PathBuf>,
+}
+
+/// The load and time-integration flags of `run` and `render`.
+#[derive(Debug, Args)]
+pub struct LoadFlags {
     /// Load model reported as the result (both are computed for λ_I).
-    #[arg(long, value_enum, value_name = "MODEL")]
-    pub load: Option<LoadArg>,
+    #[arg(long = "load", value_enum, value_name = "MODEL")]
+    pub load_model: Option<LoadArg>,
     /// Path slope in the Coriolis and tangential terms.
     #[arg(long, value_enum)]
     pub kinematics: Option<KinematicsArg>,
@@ -116,9 +132,87 @@ pub struct RunArgs {
     /// Free vibration to follow after the exit (s).
     #[arg(long, value_name = "S", allow_negative_numbers = true)]
     pub free_vibration: Option<f64>,
-    /// Write the muzzle time history (deflection, slope, velocity) as CSV.
-    #[arg(long, value_name = "FILE.csv")]
-    pub history: Option<PathBuf>,
+}
+
+/// `stepbeam render`: one frame of the transit as PNG.
+#[derive(Debug, Args)]
+#[command(group(clap::ArgGroup::new("when").required(true).args(["time", "at_exit"])))]
+pub struct RenderArgs {
+    #[command(flatten)]
+    pub scenario: ScenarioArgs,
+    #[command(flatten)]
+    pub load: LoadFlags,
+    /// The time to show (s from the load's start); after the exit the beam
+    /// vibrates freely.
+    #[arg(long, value_name = "T_S", allow_negative_numbers = true)]
+    pub time: Option<f64>,
+    /// Show the moment the load leaves the muzzle.
+    #[arg(long)]
+    pub at_exit: bool,
+    /// The PNG to write.
+    #[arg(long, value_name = "FILE.png")]
+    pub out: PathBuf,
+    /// Image size in pixels.
+    #[arg(long, value_name = "WxH", default_value = "1280x720", value_parser = parse_size)]
+    pub size: [u32; 2],
+    /// How many times deflections are drawn (default: the largest muzzle
+    /// deflection of the transit shown at 8 % of the length).
+    #[arg(long, value_name = "X", allow_negative_numbers = true)]
+    pub exaggeration: Option<f64>,
+    /// Camera yaw and pitch in degrees, and optionally a distance factor
+    /// (1 = the default framing).
+    #[arg(long, value_name = "YAW,PITCH[,DISTANCE]", allow_negative_numbers = true, value_parser = parse_camera)]
+    pub camera: Option<[f32; 3]>,
+    /// Curves of the muzzle plot, from: inertial, gravity, euler.
+    #[arg(long, value_delimiter = ',', value_enum, default_values = ["inertial", "gravity"])]
+    pub curves: Vec<CurveArg>,
+    /// Draw the whole tube instead of the quarter cutaway.
+    #[arg(long)]
+    pub no_cutaway: bool,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum CurveArg {
+    Inertial,
+    Gravity,
+    Euler,
+}
+
+fn parse_size(text: &str) -> Result<[u32; 2], String> {
+    let (w, h) = text
+        .split_once(['x', 'X'])
+        .ok_or_else(|| format!("expected WIDTHxHEIGHT such as 1280x720, got {text:?}"))?;
+    let parse = |s: &str| {
+        s.trim()
+            .parse::<u32>()
+            .map_err(|_| format!("expected WIDTHxHEIGHT in whole pixels, got {text:?}"))
+    };
+    Ok([parse(w)?, parse(h)?])
+}
+
+fn parse_camera(text: &str) -> Result<[f32; 3], String> {
+    let parts: Vec<&str> = text.split(',').collect();
+    if !(2..=3).contains(&parts.len()) {
+        return Err(format!(
+            "expected YAW,PITCH or YAW,PITCH,DISTANCE, got {text:?}"
+        ));
+    }
+    let mut out = [0.0, 0.0, 1.0];
+    for (slot, part) in out.iter_mut().zip(&parts) {
+        *slot = part
+            .trim()
+            .parse::<f32>()
+            .ok()
+            .filter(|v| v.is_finite())
+            .ok_or_else(|| format!("expected numbers in YAW,PITCH[,DISTANCE], got {text:?}"))?;
+    }
+    if out[2] <= 0.0 {
+        return Err(format!(
+            "the distance factor must be greater than 0, got {}",
+            out[2]
+        ));
+    }
+    Ok(out)
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -167,6 +261,8 @@ pub enum CliError {
     Transit(#[from] TransitError),
     #[error(transparent)]
     Fem(#[from] FemError),
+    #[error(transparent)]
+    Render(#[from] RenderError),
     #[error("{flag} {value}: {reason}")]
     Flag {
         flag: &'static str,
@@ -187,6 +283,8 @@ impl CliError {
         match self {
             CliError::Scenario(ScenarioError::Write { .. }) | CliError::Write { .. } => 1,
             CliError::Fem(FemError::SingularMass) => 1,
+            CliError::Render(RenderError::NoAdapter(_) | RenderError::BadSize(..)) => 2,
+            CliError::Render(_) => 1,
             CliError::Scenario(_)
             | CliError::Modal(_)
             | CliError::Transit(_)
@@ -213,6 +311,7 @@ pub fn execute(cli: Cli) -> Result<(), CliError> {
         Some(Command::Modes(args)) => modes::execute(&args),
         Some(Command::Run(args)) => run::execute(&args),
         Some(Command::Compare(args)) => compare::execute(&args),
+        Some(Command::Render(args)) => render::execute(&args),
     }
 }
 

@@ -5,13 +5,14 @@ use std::path::Path;
 use serde_json::json;
 
 use super::analysis::load_comparison;
+use super::flags::apply_load_flags;
 use super::output::{beam_summary, json_number, trim_number};
 use super::{CliError, Format, Method, RunArgs, load_scenario};
 use crate::dynamics::{ExitResponse, LoadComparison, LoadModel, TransitResult};
-use crate::scenario::{Draft, Scenario};
+use crate::scenario::Scenario;
 
 pub fn execute(args: &RunArgs) -> Result<(), CliError> {
-    let loaded = load_scenario(&args.scenario, |draft| apply_flags(args, draft))?;
+    let loaded = load_scenario(&args.scenario, |draft| apply_load_flags(&args.load, draft))?;
     let comparison = load_comparison(&loaded.scenario, loaded.method)?;
     let selected = comparison.of(loaded.scenario.load.model);
     if let Some(path) = &args.history {
@@ -28,59 +29,6 @@ pub fn execute(args: &RunArgs) -> Result<(), CliError> {
         Format::Json => println!("{:#}", report.json()),
     }
     Ok(())
-}
-
-/// A numeric flag: scenario field, flag name, value given, and where it goes.
-type NumericFlag = (
-    &'static str,
-    &'static str,
-    Option<f64>,
-    fn(&mut Scenario) -> &mut f64,
-);
-
-fn apply_flags(args: &RunArgs, draft: &mut Draft) {
-    let flags: [NumericFlag; 7] = [
-        ("load.mass", "--mass", args.mass, |s| &mut s.load.mass_kg),
-        ("load.speed", "--speed", args.speed, |s| {
-            &mut s.load.motion.speed_m_per_s
-        }),
-        (
-            "load.acceleration",
-            "--acceleration",
-            args.acceleration,
-            |s| &mut s.load.motion.acceleration_m_per_s2,
-        ),
-        ("load.start", "--start", args.start, |s| {
-            &mut s.load.motion.start_m
-        }),
-        ("solver.time_step", "--time-step", args.time_step, |s| {
-            &mut s.solver.transit.time_step_s
-        }),
-        (
-            "solver.damping_ratio",
-            "--damping-ratio",
-            args.damping_ratio,
-            |s| &mut s.solver.transit.damping_ratio,
-        ),
-        (
-            "solver.free_vibration",
-            "--free-vibration",
-            args.free_vibration,
-            |s| &mut s.solver.transit.free_vibration_s,
-        ),
-    ];
-    for (field, flag, value, target) in flags {
-        if let Some(v) = value {
-            *target(&mut draft.scenario) = v;
-            draft.set_origin(field, flag);
-        }
-    }
-    if let Some(model) = args.load {
-        draft.scenario.load.model = model.into();
-    }
-    if let Some(k) = args.kinematics {
-        draft.scenario.load.kinematics = k.into();
-    }
 }
 
 struct Report<'a> {

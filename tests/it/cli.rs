@@ -295,3 +295,49 @@ fn a_bad_element_count_is_refused() {
         stderr(&o)
     );
 }
+
+/// `stepbeam render --at-exit --out FILE.png` writes a PNG of the asked size.
+#[test]
+fn render_writes_a_png_of_the_asked_size() {
+    let path = temp_path("shot.png");
+    let o = stepbeam(&["render", "--at-exit", "--out", path.to_str().expect("utf-8"), "--size", "640x360"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stdout(&o).contains("640×360"), "{}", stdout(&o));
+    let image = stepbeam::render::headless::Image::read_png(&path).expect("a PNG");
+    assert_eq!((image.width, image.height), (640, 360));
+    std::fs::remove_file(&path).expect("cleanup");
+}
+
+#[test]
+fn render_refuses_bad_requests_with_status_2() {
+    let out = temp_path("never.png");
+    let out = out.to_str().expect("utf-8");
+    let cases: [(&[&str], &str); 6] = [
+        (&["render", "--out", out], "required arguments were not provided"),
+        (&["render", "--at-exit", "--out", out, "--size", "640"], "expected WIDTHxHEIGHT"),
+        (&["render", "--at-exit", "--out", out, "--size", "4x4"], "outside 16×16"),
+        (&["render", "--time", "-1", "--out", out], "--time -1: must be a time of 0 s or later"),
+        (&["render", "--at-exit", "--out", out, "--exaggeration", "0"], "--exaggeration 0: must be greater than 0"),
+        (&["render", "--at-exit", "--out", out, "--model", "fem"], "render draws the modal model"),
+    ];
+    for (args, expected) in cases {
+        let o = stepbeam(args);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {}", stderr(&o));
+        assert!(stderr(&o).contains(expected), "{args:?}: {}", stderr(&o));
+    }
+}
+
+/// Without any adapter (here: only a backend this OS lacks) a clear message
+/// and exit status 2.
+#[test]
+fn render_without_an_adapter_says_so() {
+    let out = temp_path("no-adapter.png");
+    let o = Command::new(env!("CARGO_BIN_EXE_stepbeam"))
+        .args(["render", "--at-exit", "--out", out.to_str().expect("utf-8")])
+        .env("WGPU_BACKEND", if cfg!(windows) { "metal" } else { "dx12" })
+        .output()
+        .expect("runs");
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("no graphics adapter was found"), "{}", stderr(&o));
+    assert!(stderr(&o).contains("mesa-vulkan-drivers"), "{}", stderr(&o));
+}

@@ -5,6 +5,7 @@ mod cli;
 mod dynamics;
 mod fem;
 mod modal;
+mod render;
 mod scenario;
 mod support;
 mod table4;

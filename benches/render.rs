@@ -1,0 +1,89 @@
+//! The renderer's cost per frame. The CPU part (mesh from a snapshot, plot
+//! shapes, tessellation) must stay well under 4 ms for 20 segments and 200
+//! stations, so that a real GPU holds 60 frames a second; and one whole
+//! 1280×720 frame drawn and read back on this machine's adapter (Mesa's
+//! llvmpipe here).
+//!
+//! cargo bench --bench render
+
+use std::hint::black_box;
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use stepbeam::model::{Beam, Material, Segment, Supports};
+use stepbeam::render::headless::Headless;
+use stepbeam::render::{
+    BeamGeometry, MeshOptions, OrbitCamera, PlotCurve, Scene, Snapshot, build_mesh, colors,
+    prepare_overlay,
+};
+
+/// A 20-segment tapered barrel with a smooth deflection at 200 stations and
+/// two 200-point curves.
+fn scene() -> Scene {
+    let segments = (0..20)
+        .map(|k| Segment {
+            length_m: 0.2,
+            inner_diameter_m: 0.2 - 0.004 * k as f64,
+            outer_diameter_m: 0.4 - 0.01 * k as f64,
+            material: Material::PAPER_STEEL,
+        })
+        .collect();
+    let beam = Beam {
+        segments,
+        supports: Supports::CANTILEVER,
+    };
+    let geometry = BeamGeometry::of(&beam);
+    let snapshot = Snapshot::sample(&geometry, 200, |_, x| (1e-5 * x * x / 16.0, 2e-5 * x / 16.0));
+    let curve = |label: &str, color, scale: f64| PlotCurve {
+        label: label.into(),
+        color,
+        points: (0..200).map(|i| (2e-4 * i as f64, scale * 1e-5 * (i as f64 / 200.0).powi(2))).collect(),
+        ghost: scale < 1.0,
+    };
+    Scene {
+        camera: OrbitCamera::framing(4.0, 0.4, 1280.0 / 432.0),
+        geometry,
+        snapshot,
+        load_position_m: Some(2.5),
+        curves: vec![curve("inertial", colors::INERTIAL, 1.0), curve("gravity only", colors::GRAVITY_ONLY, 0.99)],
+        time_s: 0.04,
+        plot_end_s: 0.04,
+        plot_range_m: (0.0, 1e-5),
+        exaggeration: 2e4,
+        title: "benchmark".into(),
+    }
+}
+
+fn frame_cpu(c: &mut Criterion) {
+    let scene = scene();
+    let context = egui::Context::default();
+    let mut group = c.benchmark_group("frame CPU, 20 segments, 200 stations");
+    group.bench_function("mesh", |b| b.iter(|| build_mesh(black_box(&scene), &MeshOptions::default())));
+    group.bench_function("plot and captions, tessellated", |b| {
+        b.iter(|| prepare_overlay(&context, black_box(&scene), [1280, 720], 1.0))
+    });
+    group.bench_function("mesh + plot (one frame)", |b| {
+        b.iter(|| {
+            (
+                build_mesh(black_box(&scene), &MeshOptions::default()),
+                prepare_overlay(&context, &scene, [1280, 720], 1.0),
+            )
+        })
+    });
+    group.finish();
+}
+
+fn frame_gpu(c: &mut Criterion) {
+    let Ok(mut headless) = Headless::new() else {
+        eprintln!("no adapter: the GPU benchmark is skipped");
+        return;
+    };
+    let scene = scene();
+    let name = format!("1280×720 frame drawn and read back ({})", headless.adapter_name);
+    let mut group = c.benchmark_group("frame");
+    group.sample_size(20);
+    group.bench_function(name, |b| b.iter(|| headless.render(black_box(&scene), [1280, 720]).expect("rendered")));
+    group.finish();
+}
+
+criterion_group!(benches, frame_cpu, frame_gpu);
+criterion_main!(benches);

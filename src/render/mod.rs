@@ -1,0 +1,105 @@
+//! The renderer, with no window in it (SPEC §6): a [`Scene`] of plain data
+//! drawn into any wgpu texture view — a window's surface, or an offscreen
+//! texture read back to PNG ([`headless`]). The shaded 3D stepped tube
+//! deformed by the snapshot, the projectile in the bore, the supports, and
+//! the muzzle plot with axes, units and a legend.
+
+mod camera;
+pub mod headless;
+mod mesh;
+mod overlay;
+mod renderer;
+mod scene;
+
+pub use camera::OrbitCamera;
+pub use mesh::{Mesh, MeshOptions, Vertex, build as build_mesh, linear};
+pub use overlay::{FrameLayout, PlotLayout, nice_ticks};
+pub use renderer::{DEPTH_FORMAT, Renderer, SHADER, prepare_overlay};
+pub use scene::{
+    BeamGeometry, PlotCurve, Scene, SegmentGeometry, Snapshot, Station, colors,
+    default_exaggeration,
+};
+
+use crate::dynamics::TransitResult;
+use crate::modal::ModeSet;
+
+/// Stations along the beam in a snapshot: enough for a smooth curve.
+pub const SNAPSHOT_STATIONS: usize = 200;
+
+/// A transit's curve for the muzzle plot.
+pub struct CurveSource<'a> {
+    pub label: &'a str,
+    pub color: [u8; 3],
+    pub result: &'a TransitResult,
+    pub ghost: bool,
+}
+
+/// How a scene is viewed; `None` takes the default.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct View {
+    pub camera: Option<OrbitCamera>,
+    pub exaggeration: Option<f64>,
+    /// Width over height of the 3D view (for the default framing).
+    pub aspect: f32,
+}
+
+/// The scene of a modal transit at time `t_s`: the deflected shape of
+/// `shown` (on `modes`), the load where it is then, and every curve up to
+/// `t_s`, with the default camera and exaggeration (the largest muzzle
+/// deflection of `shown` at 8 % of the length) unless `view` gives them.
+pub fn transit_scene(
+    geometry: &BeamGeometry,
+    modes: &ModeSet,
+    shown: &TransitResult,
+    curves: &[CurveSource<'_>],
+    t_s: f64,
+    view: View,
+) -> Scene {
+    let q = shown.coordinates_at_time(t_s);
+    let snapshot = Snapshot::from_modes(geometry, modes, &q, SNAPSHOT_STATIONS);
+    let length = geometry.length_m();
+    let largest = shown
+        .muzzle
+        .iter()
+        .map(|m| m.deflection_m.abs())
+        .fold(snapshot.max_abs_deflection_m(), f64::max);
+    let load_position_m = (t_s <= shown.exit_time_s * (1.0 + 1e-12))
+        .then(|| shown.load.motion.position_m(t_s).min(length));
+    let title = match load_position_m {
+        Some(s) => format!(
+            "t = {:.2} ms — load at x = {:.2} m of {} m",
+            t_s * 1e3,
+            s,
+            length
+        ),
+        None => format!(
+            "t = {:.2} ms — {:.2} ms after the exit",
+            t_s * 1e3,
+            (t_s - shown.exit_time_s) * 1e3
+        ),
+    };
+    Scene {
+        geometry: geometry.clone(),
+        snapshot,
+        load_position_m,
+        curves: curves
+            .iter()
+            .map(|c| PlotCurve::muzzle_history(c.label, c.color, c.result, t_s, c.ghost))
+            .collect(),
+        time_s: t_s,
+        plot_end_s: shown.times_s.last().copied().unwrap_or(t_s),
+        plot_range_m: curves
+            .iter()
+            .flat_map(|c| c.result.muzzle.iter())
+            .fold((0.0, 0.0), |(lo, hi), m| {
+                (f64::min(lo, m.deflection_m), f64::max(hi, m.deflection_m))
+            }),
+        camera: view.camera.unwrap_or_else(|| {
+            OrbitCamera::framing(length, geometry.max_outer_diameter_m(), view.aspect)
+        }),
+        exaggeration: view
+            .exaggeration
+            .unwrap_or_else(|| default_exaggeration(length, largest)),
+        title,
+    }
+}

@@ -1,0 +1,364 @@
+//! The renderer on whatever adapter the machine has — Mesa's llvmpipe in CI
+//! (the test script installs mesa-vulkan-drivers). Shaders validated by
+//! naga; semantic checks that fail on a blank or wrong picture; golden images
+//! compared with a tolerance (regenerate with UPDATE_SNAPSHOTS=1).
+
+use std::path::{Path, PathBuf};
+
+use glam::Vec3;
+use stepbeam::dynamics::{LoadComparison, MovingLoad, TransitSettings};
+use stepbeam::modal::ModeSet;
+use stepbeam::model::{Beam, BeamTheory};
+use stepbeam::render::headless::{Headless, Image};
+use stepbeam::render::{
+    BeamGeometry, CurveSource, FrameLayout, Scene, View, colors, transit_scene,
+};
+
+/// Every shader in shaders/ parses and validates (naga, all capabilities).
+#[test]
+fn every_shader_parses_and_validates() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("shaders");
+    let mut count = 0;
+    for entry in std::fs::read_dir(&dir).expect("shaders/") {
+        let path = entry.expect("entry").path();
+        if path.extension().is_some_and(|e| e == "wgsl") {
+            let source = std::fs::read_to_string(&path).expect("readable");
+            let module = naga::front::wgsl::parse_str(&source)
+                .unwrap_or_else(|e| panic!("{}: {}", path.display(), e.emit_to_string(&source)));
+            naga::valid::Validator::new(
+                naga::valid::ValidationFlags::all(),
+                naga::valid::Capabilities::all(),
+            )
+            .validate(&module)
+            .unwrap_or_else(|e| panic!("{}: {e:?}", path.display()));
+            count += 1;
+        }
+    }
+    assert!(count >= 1, "no shaders found in {}", dir.display());
+    assert_eq!(
+        stepbeam::render::SHADER,
+        include_str!("../../shaders/mesh.wgsl")
+    );
+}
+
+/// The software adapter, so that the goldens hold on any machine.
+fn headless() -> Headless {
+    Headless::software().expect(
+        "Mesa's software rasteriser llvmpipe (Debian: mesa-vulkan-drivers, which the test script installs)",
+    )
+}
+
+struct Case {
+    scene: Scene,
+    modes: ModeSet,
+    comparison: LoadComparison,
+}
+
+/// The paper's beam with a load, shown at `t_s` (the exit if `None`).
+fn case(
+    mass_kg: f64,
+    speed: f64,
+    free_vibration_s: f64,
+    t_s: Option<f64>,
+    exaggeration: Option<f64>,
+    size: [u32; 2],
+) -> Case {
+    let beam = Beam::paper_table1();
+    let modes = ModeSet::compute(&beam, BeamTheory::Timoshenko, 8).expect("modes");
+    let mut load = MovingLoad::paper();
+    load.mass_kg = mass_kg;
+    load.motion.speed_m_per_s = speed;
+    let settings = TransitSettings {
+        free_vibration_s,
+        ..TransitSettings::default()
+    };
+    let comparison = LoadComparison::run(&modes, &load, &settings).expect("transit");
+    let t = t_s.unwrap_or(comparison.inertial.exit_time_s);
+    let curves = [
+        CurveSource {
+            label: "inertial",
+            color: colors::INERTIAL,
+            result: &comparison.inertial,
+            ghost: false,
+        },
+        CurveSource {
+            label: "gravity only",
+            color: colors::GRAVITY_ONLY,
+            result: &comparison.gravity_only,
+            ghost: true,
+        },
+    ];
+    let aspect = size[0] as f32 / (0.6 * size[1] as f32);
+    let scene = transit_scene(
+        &BeamGeometry::of(&beam),
+        &modes,
+        &comparison.inertial,
+        &curves,
+        t,
+        View {
+            camera: None,
+            exaggeration,
+            aspect,
+        },
+    );
+    Case {
+        scene,
+        modes,
+        comparison,
+    }
+}
+
+/// Pixels (x, y) matching `predicate`, within a rectangle of pixels.
+fn pixels_where(
+    image: &Image,
+    [x0, y0, x1, y1]: [u32; 4],
+    predicate: impl Fn([u8; 4]) -> bool,
+) -> Vec<(u32, u32)> {
+    let mut out = Vec::new();
+    for y in y0..y1.min(image.height) {
+        for x in x0..x1.min(image.width) {
+            if predicate(image.pixel(x, y)) {
+                out.push((x, y));
+            }
+        }
+    }
+    out
+}
+
+fn viewport_pixels(layout: &FrameLayout) -> [u32; 4] {
+    let [x1, y1] = layout.to_pixels(layout.viewport.max);
+    [0, 0, x1 as u32, y1 as u32]
+}
+
+/// The screen point of a point of the deflected axis, in pixels.
+fn axis_pixel(layout: &FrameLayout, scene: &Scene, x_m: f64) -> [f32; 2] {
+    let (y, _) = scene.snapshot.at(x_m);
+    let world = Vec3::new(x_m as f32, -(scene.exaggeration * y) as f32, 0.0);
+    layout.to_pixels(
+        layout
+            .project(&scene.camera, world)
+            .expect("in front of the camera"),
+    )
+}
+
+/// Pixels of the object (not the background) in column x of the 3D view:
+/// the background is the same across a row, so compare with the row's left edge.
+fn object_rows(image: &Image, layout: &FrameLayout, x: u32) -> Vec<u32> {
+    let [_, _, _, bottom] = viewport_pixels(layout);
+    (0..bottom)
+        .filter(|&y| {
+            let (p, bg) = (image.pixel(x, y), image.pixel(2, y));
+            (0..3).any(|c| (p[c] as i32 - bg[c] as i32).abs() > 40)
+        })
+        .collect()
+}
+
+fn is_projectile(p: [u8; 4]) -> bool {
+    p[0] > 190 && p[1] < 140 && p[2] < 90 && p[0] as i32 - p[1] as i32 > 90
+}
+
+/// The projectile's colour is found at the column its simulated position
+/// maps to (within 2 % of the width), mid-transit, and nowhere else.
+#[test]
+fn projectile_is_drawn_where_the_load_is() {
+    let mut h = headless();
+    let size = [1280, 720];
+    let c = case(10.0, 100.0, 0.0, Some(0.024), None, size);
+    let (image, layout) = h.render(&c.scene, size).expect("rendered");
+    let found = pixels_where(&image, viewport_pixels(&layout), is_projectile);
+    assert!(found.len() > 200, "projectile pixels: {}", found.len());
+    let mean_x = found.iter().map(|p| p.0 as f64).sum::<f64>() / found.len() as f64;
+    let s = c.scene.load_position_m.expect("on the beam");
+    let expected = axis_pixel(&layout, &c.scene, s);
+    assert!(
+        (mean_x - expected[0] as f64).abs() < 0.02 * size[0] as f64,
+        "projectile at column {mean_x:.0}, load at s = {s} m maps to {:.0}",
+        expected[0]
+    );
+    let spread = found
+        .iter()
+        .map(|p| (p.0 as f64 - mean_x).abs())
+        .fold(0.0, f64::max);
+    assert!(
+        spread < 0.06 * size[0] as f64,
+        "projectile pixels spread over {spread:.0} columns"
+    );
+}
+
+/// The Table 1 barrel (D = 0.4 m at the breech, 0.2 m at the muzzle) is
+/// drawn thicker at the breech: more than 1.3 times as many rows.
+#[test]
+fn barrel_is_thicker_at_the_breech_than_at_the_muzzle() {
+    let mut h = headless();
+    let size = [1280, 720];
+    let c = case(10.0, 100.0, 0.0, Some(0.01), Some(1.0), size);
+    let (image, layout) = h.render(&c.scene, size).expect("rendered");
+    let breech = object_rows(
+        &image,
+        &layout,
+        axis_pixel(&layout, &c.scene, 0.7)[0] as u32,
+    )
+    .len();
+    let muzzle = object_rows(
+        &image,
+        &layout,
+        axis_pixel(&layout, &c.scene, 3.8)[0] as u32,
+    )
+    .len();
+    assert!(
+        muzzle > 10,
+        "the barrel is drawn at the muzzle: {muzzle} rows"
+    );
+    assert!(
+        breech as f64 > 1.3 * muzzle as f64,
+        "breech {breech} rows, muzzle {muzzle} rows"
+    );
+}
+
+/// With exaggeration the muzzle end moves in the direction of the simulated
+/// deflection: down at the exit of the paper's load (+13.6 µm), up at
+/// t = 47 ms for 100 kg at 150 m/s (−120 µm). Measured against the same
+/// frame drawn at exaggeration 1, in the same pixel column.
+#[test]
+fn muzzle_moves_with_the_simulated_deflection() {
+    let mut h = headless();
+    let size = [1280, 720];
+    for (mass, speed, free, t) in [(10.0, 100.0, 0.0, None), (100.0, 150.0, 0.03, Some(0.047))] {
+        let exact = case(mass, speed, free, t, Some(1.0), size);
+        let drawn = case(mass, speed, free, t, None, size);
+        let deflection = drawn.scene.snapshot.at(3.9).0;
+        let (plain, layout) = h.render(&exact.scene, size).expect("rendered");
+        let column = axis_pixel(&layout, &exact.scene, 3.9)[0] as u32;
+        let (bent, _) = h.render(&drawn.scene, size).expect("rendered");
+        let centre =
+            |rows: Vec<u32>| rows.iter().map(|&r| r as f64).sum::<f64>() / rows.len().max(1) as f64;
+        let (before, after) = (
+            centre(object_rows(&plain, &layout, column)),
+            centre(object_rows(&bent, &layout, column)),
+        );
+        let shift = after - before;
+        assert!(
+            shift.signum() == deflection.signum() && shift.abs() > 5.0,
+            "deflection {deflection:e} m drawn ×{}: the muzzle moved {shift:.1} px (down is +)",
+            drawn.scene.exaggeration
+        );
+    }
+}
+
+/// The plotted inertial curve ends (its end dot) at the pixel of the exit
+/// response, within 3 pixels.
+#[test]
+fn plotted_curve_ends_at_the_exit_response() {
+    let mut h = headless();
+    let size = [1280, 720];
+    let c = case(10.0, 100.0, 0.0, None, None, size);
+    let (image, layout) = h.render(&c.scene, size).expect("rendered");
+    let exit = c.comparison.inertial.exit();
+    let [ex, ey] = layout.to_pixels(layout.plot.to_screen(exit.time_s, exit.deflection_m));
+    let [x0, y0] = layout.to_pixels(layout.plot.rect.min);
+    let [x1, y1] = layout.to_pixels(layout.plot.rect.max);
+    let blue = colors::INERTIAL;
+    let near = |p: [u8; 4]| (0..3).all(|i| (p[i] as i32 - blue[i] as i32).abs() < 30);
+    let found = pixels_where(
+        &image,
+        [x0 as u32, y0 as u32, x1 as u32 + 6, y1 as u32],
+        near,
+    );
+    let right = found.iter().map(|p| p.0).max().expect("the curve is drawn");
+    let tip: Vec<&(u32, u32)> = found.iter().filter(|p| p.0 + 8 >= right).collect();
+    let (mx, my) = tip
+        .iter()
+        .fold((0.0, 0.0), |(a, b), p| (a + p.0 as f64, b + p.1 as f64));
+    let (mx, my) = (mx / tip.len() as f64, my / tip.len() as f64);
+    assert!(
+        (mx - ex as f64).abs() < 3.0 && (my - ey as f64).abs() < 3.0,
+        "curve ends at ({mx:.1}, {my:.1}), exit response ({ex:.1}, {ey:.1})"
+    );
+    let _ = c.modes;
+}
+
+/// A picture against its golden: at most 0.5 % of pixels may differ by more
+/// than 32 levels in a channel (llvmpipe's rasterisation varies slightly
+/// between versions). On failure the actual image and a difference image
+/// are written beside the golden. UPDATE_SNAPSHOTS=1 rewrites the golden.
+fn assert_matches_golden(name: &str, image: &Image) {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/snapshots");
+    let golden = dir.join(format!("{name}.png"));
+    let sibling = |suffix: &str| -> PathBuf { dir.join(format!("{name}-{suffix}.png")) };
+    if std::env::var_os("UPDATE_SNAPSHOTS").is_some() {
+        std::fs::create_dir_all(&dir).expect("snapshot dir");
+        image.write_png(&golden).expect("golden written");
+        return;
+    }
+    let expected = match Image::read_png(&golden) {
+        Ok(g) => g,
+        Err(e) => {
+            image.write_png(&sibling("actual")).expect("actual written");
+            panic!(
+                "no golden {} ({e}); run the tests with UPDATE_SNAPSHOTS=1 to create it",
+                golden.display()
+            );
+        }
+    };
+    assert_eq!(
+        (expected.width, expected.height),
+        (image.width, image.height),
+        "{name}: size"
+    );
+    let mut differing = 0usize;
+    let mut difference = Image {
+        width: image.width,
+        height: image.height,
+        rgba: vec![255; image.rgba.len()],
+    };
+    for (i, (a, b)) in image
+        .rgba
+        .chunks(4)
+        .zip(expected.rgba.chunks(4))
+        .enumerate()
+    {
+        let d = (0..3)
+            .map(|c| (a[c] as i32 - b[c] as i32).unsigned_abs())
+            .max()
+            .unwrap_or(0);
+        if d > 32 {
+            differing += 1;
+        }
+        let shade = 255 - (4 * d).min(255) as u8;
+        difference.rgba[4 * i..4 * i + 3].copy_from_slice(&[255, shade, shade]);
+    }
+    let fraction = differing as f64 / (image.width * image.height) as f64;
+    if fraction > 0.005 {
+        image.write_png(&sibling("actual")).expect("actual written");
+        difference
+            .write_png(&sibling("difference"))
+            .expect("difference written");
+        panic!(
+            "{name}: {:.2} % of pixels differ from the golden (at most 0.5 %); see {}",
+            100.0 * fraction,
+            sibling("difference").display()
+        );
+    }
+}
+
+/// The paper's load at the exit, the default picture of `stepbeam render --at-exit`.
+#[test]
+fn golden_paper_beam_at_exit() {
+    let mut h = headless();
+    let size = [1280, 720];
+    let c = case(10.0, 100.0, 0.0, None, None, size);
+    let (image, _) = h.render(&c.scene, size).expect("rendered");
+    assert_matches_golden("paper-at-exit-1280x720", &image);
+}
+
+/// A heavy fast load in free vibration after the exit, the whole tube (no
+/// cutaway), at another size.
+#[test]
+fn golden_free_vibration_whole_tube() {
+    let mut h = headless();
+    h.renderer.mesh_options.cutaway = false;
+    let size = [960, 540];
+    let c = case(100.0, 150.0, 0.03, Some(0.047), None, size);
+    let (image, _) = h.render(&c.scene, size).expect("rendered");
+    assert_matches_golden("free-vibration-whole-tube-960x540", &image);
+}
