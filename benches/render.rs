@@ -32,11 +32,15 @@ fn scene() -> Scene {
         supports: Supports::CANTILEVER,
     };
     let geometry = BeamGeometry::of(&beam);
-    let snapshot = Snapshot::sample(&geometry, 200, |_, x| (1e-5 * x * x / 16.0, 2e-5 * x / 16.0));
+    let snapshot = Snapshot::sample(&geometry, 200, |_, x| {
+        (1e-5 * x * x / 16.0, 2e-5 * x / 16.0)
+    });
     let curve = |label: &str, color, scale: f64| PlotCurve {
         label: label.into(),
         color,
-        points: (0..200).map(|i| (2e-4 * i as f64, scale * 1e-5 * (i as f64 / 200.0).powi(2))).collect(),
+        points: (0..200)
+            .map(|i| (2e-4 * i as f64, scale * 1e-5 * (i as f64 / 200.0).powi(2)))
+            .collect(),
         ghost: scale < 1.0,
     };
     Scene {
@@ -44,7 +48,10 @@ fn scene() -> Scene {
         geometry,
         snapshot,
         load_position_m: Some(2.5),
-        curves: vec![curve("inertial", colors::INERTIAL, 1.0), curve("gravity only", colors::GRAVITY_ONLY, 0.99)],
+        curves: vec![
+            curve("inertial", colors::INERTIAL, 1.0),
+            curve("gravity only", colors::GRAVITY_ONLY, 0.99),
+        ],
         time_s: 0.04,
         plot_end_s: 0.04,
         plot_range_m: (0.0, 1e-5),
@@ -57,7 +64,9 @@ fn frame_cpu(c: &mut Criterion) {
     let scene = scene();
     let context = egui::Context::default();
     let mut group = c.benchmark_group("frame CPU, 20 segments, 200 stations");
-    group.bench_function("mesh", |b| b.iter(|| build_mesh(black_box(&scene), &MeshOptions::default())));
+    group.bench_function("mesh", |b| {
+        b.iter(|| build_mesh(black_box(&scene), &MeshOptions::default()))
+    });
     group.bench_function("plot and captions, tessellated", |b| {
         b.iter(|| prepare_overlay(&context, black_box(&scene), [1280, 720], 1.0))
     });
@@ -78,10 +87,19 @@ fn frame_gpu(c: &mut Criterion) {
         return;
     };
     let scene = scene();
-    let name = format!("1280×720 frame drawn and read back ({})", headless.adapter_name);
+    let name = format!(
+        "1280×720 frame drawn and read back ({})",
+        headless.adapter_name
+    );
     let mut group = c.benchmark_group("frame");
     group.sample_size(20);
-    group.bench_function(name, |b| b.iter(|| headless.render(black_box(&scene), [1280, 720]).expect("rendered")));
+    group.bench_function(name, |b| {
+        b.iter(|| {
+            headless
+                .render(black_box(&scene), [1280, 720])
+                .expect("rendered")
+        })
+    });
     group.finish();
 }
 

@@ -7,9 +7,12 @@ cd "$(dirname "$0")/.."
 
 # Debian packages the tests need, installed when missing:
 #   mesa-vulkan-drivers  Mesa's llvmpipe, a Vulkan device on the CPU, for the
-#                        render tests and their golden images.
+#                        render tests and their golden images;
+#   xvfb, xauth          a virtual X display (xvfb-run) for the window's test.
 need=()
 ls /usr/share/vulkan/icd.d/lvp_icd*.json >/dev/null 2>&1 || need+=(mesa-vulkan-drivers)
+command -v xvfb-run >/dev/null 2>&1 || need+=(xvfb)
+command -v xauth >/dev/null 2>&1 || need+=(xauth)
 if [ ${#need[@]} -gt 0 ]; then
     sudo=""
     [ "$(id -u)" -eq 0 ] || sudo="sudo"

@@ -5,8 +5,10 @@
 //! [`model`]; [`modal`] analysis gives its natural modes; [`dynamics`] steps the
 //! moving-load transit on them; the [`cli`] prints and writes the results.
 
+pub mod app;
 pub mod cli;
 pub mod dynamics;
+pub mod export;
 pub mod fem;
 pub mod modal;
 pub mod model;

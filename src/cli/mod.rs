@@ -14,8 +14,9 @@ pub use analysis::Method;
 
 use std::path::PathBuf;
 
-use clap::{Args, CommandFactory, Parser, Subcommand, ValueEnum};
+use clap::{Args, Parser, Subcommand, ValueEnum};
 
+use crate::app::window::{Options as WindowOptions, WindowError};
 use crate::dynamics::{Kinematics, LoadModel, TransitError};
 use crate::fem::{DEFAULT_ELEMENTS_PER_SEGMENT, FemError, MAX_ELEMENTS};
 use crate::modal::ModalError;
@@ -40,6 +41,9 @@ pub struct Cli {
 
 #[derive(Debug, Subcommand)]
 pub enum Command {
+    /// The window (the default): the barrel, the projectile and the muzzle
+    /// plot live, with panels that change everything.
+    Gui(GuiArgs),
     /// Natural frequencies in Hz and rad/s, lowest first (rigid-body modes as 0).
     Modes(ModesArgs),
     /// One transit of the load: the muzzle response at exit, inertial and gravity-only.
@@ -77,6 +81,18 @@ pub struct ScenarioArgs {
     /// Output format.
     #[arg(long, value_enum, default_value_t = Format::Table)]
     pub format: Format,
+}
+
+#[derive(Debug, Args)]
+pub struct GuiArgs {
+    /// Scenario file (TOML, SI units); the paper's Table 1 beam when omitted.
+    pub scenario: Option<PathBuf>,
+    /// A built-in scenario instead of a file (see `stepbeam presets`).
+    #[arg(long, conflicts_with = "scenario")]
+    pub preset: Option<String>,
+    /// Close after this many frames and print what was drawn (for tests).
+    #[arg(long, hide = true, value_name = "N")]
+    pub exit_after_frames: Option<u64>,
 }
 
 #[derive(Debug, Args)]
@@ -263,6 +279,8 @@ pub enum CliError {
     Fem(#[from] FemError),
     #[error(transparent)]
     Render(#[from] RenderError),
+    #[error(transparent)]
+    Window(#[from] WindowError),
     #[error("{flag} {value}: {reason}")]
     Flag {
         flag: &'static str,
@@ -284,7 +302,7 @@ impl CliError {
             CliError::Scenario(ScenarioError::Write { .. }) | CliError::Write { .. } => 1,
             CliError::Fem(FemError::SingularMass) => 1,
             CliError::Render(RenderError::NoAdapter(_) | RenderError::BadSize(..)) => 2,
-            CliError::Render(_) => 1,
+            CliError::Render(_) | CliError::Window(_) => 1,
             CliError::Scenario(_)
             | CliError::Modal(_)
             | CliError::Transit(_)
@@ -297,11 +315,12 @@ impl CliError {
 /// Runs the parsed command line.
 pub fn execute(cli: Cli) -> Result<(), CliError> {
     match cli.command {
-        None => {
-            // The window comes with a later version; until then, help.
-            let _ = Cli::command().print_help();
-            Ok(())
-        }
+        None => gui(&GuiArgs {
+            scenario: None,
+            preset: None,
+            exit_after_frames: None,
+        }),
+        Some(Command::Gui(args)) => gui(&args),
         Some(Command::Presets) => {
             for p in PRESETS {
                 println!("{:<20} {}", p.name, p.description);
@@ -313,6 +332,34 @@ pub fn execute(cli: Cli) -> Result<(), CliError> {
         Some(Command::Compare(args)) => compare::execute(&args),
         Some(Command::Render(args)) => render::execute(&args),
     }
+}
+
+fn gui(args: &GuiArgs) -> Result<(), CliError> {
+    let draft = match (&args.scenario, &args.preset) {
+        (Some(path), _) => Draft::from_file(path)?,
+        (None, Some(name)) => Draft::preset(name)?,
+        (None, None) => Draft::preset("paper")?,
+    };
+    let scenario = draft.validate()?;
+    let options = WindowOptions {
+        exit_after_frames: args.exit_after_frames,
+    };
+    let summary = crate::app::window::run(scenario, options)?;
+    if args.exit_after_frames.is_some() {
+        println!(
+            "drew {} frames on {}, {:.2} ms each on average{}",
+            summary.frames,
+            summary.adapter,
+            summary.mean_frame.as_secs_f64() * 1e3,
+            summary
+                .last_scenario_latency
+                .map_or(String::new(), |l| format!(
+                    "; scenario analysed in {:.3} ms",
+                    l.as_secs_f64() * 1e3
+                ))
+        );
+    }
+    Ok(())
 }
 
 /// The scenario file, preset or default, with the shared flags applied over

@@ -1,14 +1,13 @@
 //! `stepbeam run`: one transit, inertial and gravity-only side by side.
 
-use std::path::Path;
-
 use serde_json::json;
 
 use super::analysis::load_comparison;
 use super::flags::apply_load_flags;
 use super::output::{beam_summary, json_number, trim_number};
 use super::{CliError, Format, Method, RunArgs, load_scenario};
-use crate::dynamics::{ExitResponse, LoadComparison, LoadModel, TransitResult};
+use crate::dynamics::{ExitResponse, LoadComparison, LoadModel};
+use crate::export;
 use crate::scenario::Scenario;
 
 pub fn execute(args: &RunArgs) -> Result<(), CliError> {
@@ -16,7 +15,10 @@ pub fn execute(args: &RunArgs) -> Result<(), CliError> {
     let comparison = load_comparison(&loaded.scenario, loaded.method)?;
     let selected = comparison.of(loaded.scenario.load.model);
     if let Some(path) = &args.history {
-        write_history(path, selected)?;
+        export::write_muzzle_history(path, selected).map_err(|source| CliError::Write {
+            path: path.display().to_string(),
+            source,
+        })?;
     }
     let report = Report {
         scenario: &loaded.scenario,
@@ -163,37 +165,4 @@ impl Report<'_> {
             "gravity_only": exit_json(&self.comparison.gravity_only.exit()),
         })
     }
-}
-
-/// The muzzle history of one transit, one row per time step.
-fn write_history(path: &Path, result: &TransitResult) -> Result<(), CliError> {
-    let error = |e: std::io::Error| CliError::Write {
-        path: path.display().to_string(),
-        source: e,
-    };
-    let mut writer = csv::Writer::from_path(path).map_err(|e| error(e.into()))?;
-    writer
-        .write_record([
-            "time_s",
-            "load_position_m",
-            "muzzle_deflection_m",
-            "muzzle_slope_rad",
-            "muzzle_velocity_m_per_s",
-        ])
-        .map_err(|e| error(e.into()))?;
-    for (i, (t, m)) in result.times_s.iter().zip(&result.muzzle).enumerate() {
-        let position = result
-            .load_position_m(i)
-            .map_or(String::new(), |s| s.to_string());
-        writer
-            .write_record([
-                t.to_string(),
-                position,
-                m.deflection_m.to_string(),
-                m.slope_rad.to_string(),
-                m.velocity_m_per_s.to_string(),
-            ])
-            .map_err(|e| error(e.into()))?;
-    }
-    writer.flush().map_err(error)
 }

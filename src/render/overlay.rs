@@ -208,7 +208,8 @@ pub fn shapes(
         });
         let along = (b - a).normalized();
         let angle = along.y.atan2(along.x);
-        let anchor = b - along * (galley.size().x + 12.0) + along.rot90() * -24.0;
+        // Near the breech end: the projectile is at the muzzle end at exit.
+        let anchor = a + (b - a) * 0.16 + along.rot90() * -24.0;
         out.push(Shape::Text(
             egui::epaint::TextShape::new(anchor, galley, blue).with_angle(angle),
         ));

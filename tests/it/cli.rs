@@ -210,12 +210,30 @@ fn an_unwritable_history_exits_with_status_1() {
     assert!(stderr(&o).contains("cannot write /no/such/dir/h.csv"));
 }
 
-/// Without a subcommand (until the window exists) it prints help.
+/// Without a subcommand it opens the window; where there is no display it
+/// says so and points at the command-line tools (exit status 1).
 #[test]
-fn no_subcommand_prints_help() {
-    let o = stepbeam(&[]);
-    assert!(o.status.success());
-    assert!(stdout(&o).contains("Usage:"), "{}", stdout(&o));
+fn no_subcommand_without_a_display_says_so() {
+    let o = Command::new(env!("CARGO_BIN_EXE_stepbeam"))
+        .env_remove("DISPLAY")
+        .env_remove("WAYLAND_DISPLAY")
+        .output()
+        .expect("runs");
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("cannot open a window"),
+        "{}",
+        stderr(&o)
+    );
+    assert!(stderr(&o).contains("stepbeam --help"), "{}", stderr(&o));
+}
+
+#[test]
+fn help_lists_every_command() {
+    let text = stdout(&stepbeam(&["--help"]));
+    for command in ["gui", "modes", "run", "compare", "render", "presets"] {
+        assert!(text.contains(command), "{command} in {text}");
+    }
 }
 
 #[test]
@@ -300,7 +318,14 @@ fn a_bad_element_count_is_refused() {
 #[test]
 fn render_writes_a_png_of_the_asked_size() {
     let path = temp_path("shot.png");
-    let o = stepbeam(&["render", "--at-exit", "--out", path.to_str().expect("utf-8"), "--size", "640x360"]);
+    let o = stepbeam(&[
+        "render",
+        "--at-exit",
+        "--out",
+        path.to_str().expect("utf-8"),
+        "--size",
+        "640x360",
+    ]);
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(stdout(&o).contains("640×360"), "{}", stdout(&o));
     let image = stepbeam::render::headless::Image::read_png(&path).expect("a PNG");
@@ -313,12 +338,30 @@ fn render_refuses_bad_requests_with_status_2() {
     let out = temp_path("never.png");
     let out = out.to_str().expect("utf-8");
     let cases: [(&[&str], &str); 6] = [
-        (&["render", "--out", out], "required arguments were not provided"),
-        (&["render", "--at-exit", "--out", out, "--size", "640"], "expected WIDTHxHEIGHT"),
-        (&["render", "--at-exit", "--out", out, "--size", "4x4"], "outside 16×16"),
-        (&["render", "--time", "-1", "--out", out], "--time -1: must be a time of 0 s or later"),
-        (&["render", "--at-exit", "--out", out, "--exaggeration", "0"], "--exaggeration 0: must be greater than 0"),
-        (&["render", "--at-exit", "--out", out, "--model", "fem"], "render draws the modal model"),
+        (
+            &["render", "--out", out],
+            "required arguments were not provided",
+        ),
+        (
+            &["render", "--at-exit", "--out", out, "--size", "640"],
+            "expected WIDTHxHEIGHT",
+        ),
+        (
+            &["render", "--at-exit", "--out", out, "--size", "4x4"],
+            "outside 16×16",
+        ),
+        (
+            &["render", "--time", "-1", "--out", out],
+            "--time -1: must be a time of 0 s or later",
+        ),
+        (
+            &["render", "--at-exit", "--out", out, "--exaggeration", "0"],
+            "--exaggeration 0: must be greater than 0",
+        ),
+        (
+            &["render", "--at-exit", "--out", out, "--model", "fem"],
+            "render draws the modal model",
+        ),
     ];
     for (args, expected) in cases {
         let o = stepbeam(args);
@@ -338,6 +381,10 @@ fn render_without_an_adapter_says_so() {
         .output()
         .expect("runs");
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
-    assert!(stderr(&o).contains("no graphics adapter was found"), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("no graphics adapter was found"),
+        "{}",
+        stderr(&o)
+    );
     assert!(stderr(&o).contains("mesa-vulkan-drivers"), "{}", stderr(&o));
 }

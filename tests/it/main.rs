@@ -1,6 +1,7 @@
 //! The integration tests, one binary so that CI links the crate once.
 //! Each test states its tolerance and where the reference comes from.
 
+mod app;
 mod cli;
 mod dynamics;
 mod fem;

@@ -1,0 +1,529 @@
+//! The window: winit's event loop, a wgpu surface that survives resizing,
+//! minimising and outdated or lost surfaces, egui over it, and the 3D view
+//! drawn by the renderer into a texture the central panel shows.
+
+use std::path::Path;
+use std::sync::Arc;
+use std::time::{Duration, Instant};
+
+use winit::application::ApplicationHandler;
+use winit::dpi::PhysicalSize;
+use winit::event::WindowEvent;
+use winit::event_loop::{ActiveEventLoop, ControlFlow, EventLoop};
+use winit::window::{Fullscreen, Window, WindowId};
+
+use super::panels::{Action, AppState};
+use super::simulation::{Event, Simulation};
+use super::view::scene_of;
+use crate::export;
+use crate::render::Renderer;
+use crate::render::headless::{self, RenderError};
+use crate::scenario::{Draft, Scenario};
+
+/// The 3D view's texture format: sRGB, as the renderer wants.
+const VIEW_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
+
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Options {
+    /// Close after this many frames (the smoke test of CI).
+    pub exit_after_frames: Option<u64>,
+}
+
+/// What a session did, for the smoke test and the README's figures.
+#[derive(Debug, Clone, Default)]
+pub struct Summary {
+    pub frames: u64,
+    pub adapter: String,
+    /// Mean wall time of a redraw (UI, 3D view, present).
+    pub mean_frame: Duration,
+    /// From a scenario change to its first frame (the last one seen).
+    pub last_scenario_latency: Option<Duration>,
+}
+
+#[derive(Debug, thiserror::Error)]
+pub enum WindowError {
+    #[error("cannot open a window ({0}); the command-line tools work without one: stepbeam --help")]
+    NoDisplay(String),
+    #[error(transparent)]
+    Render(#[from] RenderError),
+    #[error("the window's surface cannot be used: {0}")]
+    Surface(String),
+}
+
+/// Asks the event loop to redraw: sent by the simulation thread.
+#[derive(Debug, Clone, Copy)]
+struct Wake;
+
+/// Opens the window on `scenario` and runs until it is closed.
+pub fn run(scenario: Scenario, options: Options) -> Result<Summary, WindowError> {
+    let event_loop = EventLoop::<Wake>::with_user_event()
+        .build()
+        .map_err(|e| WindowError::NoDisplay(e.to_string()))?;
+    event_loop.set_control_flow(ControlFlow::Wait);
+    let proxy = event_loop.create_proxy();
+    let simulation = Simulation::spawn(scenario.clone(), move || {
+        let _ = proxy.send_event(Wake);
+    });
+    let mut app = App {
+        state: AppState::new(scenario),
+        simulation,
+        options,
+        context: egui::Context::default(),
+        window: None,
+        gpu: None,
+        egui_winit: None,
+        error: None,
+        summary: Summary::default(),
+        frame_time_total: Duration::ZERO,
+        next_repaint: None,
+    };
+    event_loop
+        .run_app(&mut app)
+        .map_err(|e| WindowError::NoDisplay(e.to_string()))?;
+    match app.error.take() {
+        Some(e) => Err(e),
+        None => Ok(app.summary),
+    }
+}
+
+struct ViewTarget {
+    texture: wgpu::Texture,
+    /// The sRGB view the renderer draws through.
+    view: wgpu::TextureView,
+    id: egui::TextureId,
+    size: [u32; 2],
+}
+
+struct Gpu {
+    surface: wgpu::Surface<'static>,
+    device: wgpu::Device,
+    queue: wgpu::Queue,
+    config: wgpu::SurfaceConfiguration,
+    egui_renderer: egui_wgpu::Renderer,
+    scene: Renderer,
+    view: Option<ViewTarget>,
+}
+
+struct App {
+    state: AppState,
+    simulation: Simulation,
+    options: Options,
+    context: egui::Context,
+    window: Option<Arc<Window>>,
+    gpu: Option<Gpu>,
+    egui_winit: Option<egui_winit::State>,
+    error: Option<WindowError>,
+    summary: Summary,
+    frame_time_total: Duration,
+    next_repaint: Option<Instant>,
+}
+
+impl App {
+    fn open(&mut self, event_loop: &ActiveEventLoop) -> Result<(), WindowError> {
+        let attributes = Window::default_attributes()
+            .with_title("stepbeam — stepped beam under a moving load")
+            .with_inner_size(PhysicalSize::new(1440, 900))
+            .with_min_inner_size(PhysicalSize::new(640, 400));
+        let window = Arc::new(
+            event_loop
+                .create_window(attributes)
+                .map_err(|e| WindowError::NoDisplay(e.to_string()))?,
+        );
+        let instance =
+            wgpu::Instance::new(wgpu::InstanceDescriptor::new_without_display_handle_from_env());
+        let surface = instance
+            .create_surface(window.clone())
+            .map_err(|e| WindowError::Surface(e.to_string()))?;
+        let adapter = pollster::block_on(instance.request_adapter(&wgpu::RequestAdapterOptions {
+            power_preference: wgpu::PowerPreference::HighPerformance,
+            force_fallback_adapter: false,
+            compatible_surface: Some(&surface),
+            ..Default::default()
+        }))
+        .map_err(|e| RenderError::NoAdapter(e.to_string()))?;
+        let info = adapter.get_info();
+        self.summary.adapter = format!("{} ({:?})", info.name, info.backend);
+        let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
+            label: Some("stepbeam window"),
+            required_limits: wgpu::Limits::downlevel_defaults().using_resolution(adapter.limits()),
+            ..Default::default()
+        }))
+        .map_err(|e| RenderError::NoDevice(e.to_string()))?;
+        let caps = surface.get_capabilities(&adapter);
+        // An sRGB format: the renderer writes linear colour.
+        let format = caps
+            .formats
+            .iter()
+            .copied()
+            .find(|f| f.is_srgb())
+            .or_else(|| caps.formats.first().copied())
+            .ok_or_else(|| WindowError::Surface("no surface format".into()))?;
+        let size = window.inner_size();
+        let config = wgpu::SurfaceConfiguration {
+            usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
+            format,
+            color_space: wgpu::SurfaceColorSpace::Auto,
+            width: size.width.max(1),
+            height: size.height.max(1),
+            present_mode: wgpu::PresentMode::AutoVsync,
+            desired_maximum_frame_latency: 2,
+            alpha_mode: caps
+                .alpha_modes
+                .first()
+                .copied()
+                .unwrap_or(wgpu::CompositeAlphaMode::Auto),
+            view_formats: vec![],
+        };
+        if size.width > 0 && size.height > 0 {
+            surface.configure(&device, &config);
+        }
+        let samples = if adapter
+            .get_texture_format_features(VIEW_FORMAT)
+            .flags
+            .sample_count_supported(4)
+        {
+            4
+        } else {
+            1
+        };
+        let egui_renderer =
+            egui_wgpu::Renderer::new(&device, format, egui_wgpu::RendererOptions::default());
+        let scene = Renderer::new(&device, VIEW_FORMAT, samples);
+        self.egui_winit = Some(egui_winit::State::new(
+            self.context.clone(),
+            egui::ViewportId::ROOT,
+            &window,
+            Some(window.scale_factor() as f32),
+            None,
+            Some(device.limits().max_texture_dimension_2d as usize),
+        ));
+        self.gpu = Some(Gpu {
+            surface,
+            device,
+            queue,
+            config,
+            egui_renderer,
+            scene,
+            view: None,
+        });
+        self.window = Some(window);
+        Ok(())
+    }
+
+    /// Reconfigures the surface; never at 0×0 (a minimised window).
+    fn resize(&mut self, size: PhysicalSize<u32>) {
+        if let Some(gpu) = &mut self.gpu
+            && size.width > 0
+            && size.height > 0
+        {
+            gpu.config.width = size.width;
+            gpu.config.height = size.height;
+            gpu.surface.configure(&gpu.device, &gpu.config);
+        }
+    }
+
+    fn redraw(&mut self, event_loop: &ActiveEventLoop) {
+        let started = Instant::now();
+        let (Some(window), Some(gpu), Some(egui_winit)) =
+            (&self.window, &mut self.gpu, &mut self.egui_winit)
+        else {
+            return;
+        };
+        if let Some(frame) = self.simulation.latest_frame() {
+            self.state.frame = Some(frame);
+        }
+        for event in self.simulation.events() {
+            match event {
+                Event::Prepared { latency, .. } => {
+                    self.summary.last_scenario_latency = Some(latency);
+                }
+                Event::Failed(reason) => self.state.status = format!("not run: {reason}"),
+                Event::Done(_) => {}
+            }
+        }
+        let size = window.inner_size();
+        if size.width == 0 || size.height == 0 {
+            return;
+        }
+
+        // The UI.
+        let input = egui_winit.take_egui_input(window);
+        let view_id = gpu.view.as_ref().map(|v| v.id);
+        let output = self.context.run_ui(input, |ui| self.state.ui(ui, view_id));
+        egui_winit.handle_platform_output(window, output.platform_output);
+        for action in self.state.take_actions() {
+            handle(action, &mut self.state, &self.simulation, window, gpu);
+        }
+
+        // The 3D view, into its texture.
+        let ppp = output.pixels_per_point;
+        let view_size = self.state.view_size_px;
+        ensure_view(gpu, view_size);
+        if let (Some(frame), Some(view)) = (&self.state.frame, &gpu.view) {
+            let aspect = view.size[0] as f32 / (0.6 * view.size[1] as f32).max(1.0);
+            let exaggeration = (!self.state.playback.auto_exaggeration)
+                .then_some(self.state.playback.exaggeration);
+            let scene = scene_of(frame, self.state.camera, exaggeration, aspect);
+            gpu.scene
+                .render(&gpu.device, &gpu.queue, &view.view, view.size, ppp, &scene);
+        }
+
+        // The window.
+        let target = match gpu.surface.get_current_texture() {
+            wgpu::CurrentSurfaceTexture::Success(t) => t,
+            wgpu::CurrentSurfaceTexture::Suboptimal(t) => {
+                gpu.surface.configure(&gpu.device, &gpu.config);
+                t
+            }
+            wgpu::CurrentSurfaceTexture::Outdated | wgpu::CurrentSurfaceTexture::Lost => {
+                gpu.surface.configure(&gpu.device, &gpu.config);
+                window.request_redraw();
+                return;
+            }
+            wgpu::CurrentSurfaceTexture::Timeout
+            | wgpu::CurrentSurfaceTexture::Occluded
+            | wgpu::CurrentSurfaceTexture::Validation => return,
+        };
+        let target_view = target.texture.create_view(&Default::default());
+        let jobs = self.context.tessellate(output.shapes, ppp);
+        let screen = egui_wgpu::ScreenDescriptor {
+            size_in_pixels: [gpu.config.width, gpu.config.height],
+            pixels_per_point: ppp,
+        };
+        for (id, deltas) in &output.textures_delta.set {
+            for delta in deltas {
+                gpu.egui_renderer
+                    .update_texture(&gpu.device, &gpu.queue, *id, delta);
+            }
+        }
+        let mut encoder = gpu
+            .device
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+                label: Some("window"),
+            });
+        let extra =
+            gpu.egui_renderer
+                .update_buffers(&gpu.device, &gpu.queue, &mut encoder, &jobs, &screen);
+        {
+            let pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("egui"),
+                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                    view: &target_view,
+                    depth_slice: None,
+                    resolve_target: None,
+                    ops: wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(wgpu::Color::WHITE),
+                        store: wgpu::StoreOp::Store,
+                    },
+                })],
+                depth_stencil_attachment: None,
+                timestamp_writes: None,
+                occlusion_query_set: None,
+                multiview_mask: None,
+            });
+            gpu.egui_renderer
+                .render(&mut pass.forget_lifetime(), &jobs, &screen);
+        }
+        for id in &output.textures_delta.free {
+            gpu.egui_renderer.free_texture(id);
+        }
+        gpu.queue
+            .submit(extra.into_iter().chain(std::iter::once(encoder.finish())));
+        window.pre_present_notify();
+        gpu.queue.present(target);
+
+        self.summary.frames += 1;
+        self.frame_time_total += started.elapsed();
+        self.summary.mean_frame = self.frame_time_total / self.summary.frames as u32;
+        self.state.status = format!(
+            "{} · frame {:.1} ms{}",
+            self.summary.adapter,
+            self.summary.mean_frame.as_secs_f64() * 1e3,
+            self.summary
+                .last_scenario_latency
+                .map_or(String::new(), |l| format!(
+                    " · last change analysed in {:.2} ms",
+                    l.as_secs_f64() * 1e3
+                ))
+        );
+        if self
+            .options
+            .exit_after_frames
+            .is_some_and(|n| self.summary.frames >= n)
+        {
+            event_loop.exit();
+            return;
+        }
+        // egui asks for repaints (animations, tooltips) with a delay.
+        let delay = output
+            .viewport_output
+            .get(&egui::ViewportId::ROOT)
+            .map_or(Duration::MAX, |v| v.repaint_delay);
+        if delay.is_zero() || self.options.exit_after_frames.is_some() {
+            window.request_redraw();
+        } else if delay < Duration::from_secs(3600) {
+            self.next_repaint = Some(Instant::now() + delay);
+        }
+    }
+}
+
+/// A view texture of the central panel's size (re-made when it changes).
+fn ensure_view(gpu: &mut Gpu, size: [u32; 2]) {
+    let size = [size[0].clamp(16, 8192), size[1].clamp(16, 8192)];
+    if gpu.view.as_ref().is_some_and(|v| v.size == size) {
+        return;
+    }
+    let texture = gpu.device.create_texture(&wgpu::TextureDescriptor {
+        label: Some("3d view"),
+        size: wgpu::Extent3d {
+            width: size[0],
+            height: size[1],
+            depth_or_array_layers: 1,
+        },
+        mip_level_count: 1,
+        sample_count: 1,
+        dimension: wgpu::TextureDimension::D2,
+        format: VIEW_FORMAT,
+        usage: wgpu::TextureUsages::RENDER_ATTACHMENT
+            | wgpu::TextureUsages::TEXTURE_BINDING
+            | wgpu::TextureUsages::COPY_SRC,
+        view_formats: &[wgpu::TextureFormat::Rgba8Unorm],
+    });
+    let view = texture.create_view(&Default::default());
+    // egui samples native textures as gamma-encoded values: give it a plain
+    // (non-sRGB) view of the same sRGB bytes, or midtones would darken twice.
+    let for_egui = texture.create_view(&wgpu::TextureViewDescriptor {
+        format: Some(wgpu::TextureFormat::Rgba8Unorm),
+        ..Default::default()
+    });
+    let id = match gpu.view.take() {
+        Some(old) => {
+            gpu.egui_renderer.update_egui_texture_from_wgpu_texture(
+                &gpu.device,
+                &for_egui,
+                wgpu::FilterMode::Linear,
+                old.id,
+            );
+            old.id
+        }
+        None => gpu.egui_renderer.register_native_texture(
+            &gpu.device,
+            &for_egui,
+            wgpu::FilterMode::Linear,
+        ),
+    };
+    gpu.view = Some(ViewTarget {
+        texture,
+        view,
+        id,
+        size,
+    });
+}
+
+fn handle(
+    action: Action,
+    state: &mut AppState,
+    simulation: &Simulation,
+    window: &Window,
+    gpu: &mut Gpu,
+) {
+    match action {
+        Action::Simulate(command) => simulation.send(command),
+        Action::SaveScenario(path) => {
+            state.status = match state.editor.running.save(&path) {
+                Ok(()) => format!("saved {}", path.display()),
+                Err(e) => format!(
+                    "{e}: {}",
+                    std::error::Error::source(&e).map_or(String::new(), |s| s.to_string())
+                ),
+            };
+        }
+        Action::LoadScenario(path) => match Draft::from_file(&path).and_then(Draft::validate) {
+            Ok(scenario) => {
+                state.status = format!("loaded {}", path.display());
+                state.set_scenario(scenario);
+            }
+            Err(e) => state.status = e.to_string(),
+        },
+        Action::ExportCsv(path) => {
+            state.status = match &state.frame {
+                Some(frame) => match export::write_muzzle_history(&path, &frame.prepared.history) {
+                    Ok(()) => format!("wrote {}", path.display()),
+                    Err(e) => format!("cannot write {}: {e}", path.display()),
+                },
+                None => "nothing to export yet".into(),
+            };
+        }
+        Action::Screenshot(path) => {
+            state.status = screenshot(&path, gpu).unwrap_or_else(|e| e.to_string())
+        }
+        Action::Fullscreen(on) => window.set_fullscreen(on.then_some(Fullscreen::Borderless(None))),
+    }
+}
+
+/// The 3D view as last drawn (the same drawing as `stepbeam render`), to PNG.
+fn screenshot(path: &Path, gpu: &Gpu) -> Result<String, RenderError> {
+    let Some(view) = &gpu.view else {
+        return Ok("nothing drawn yet".into());
+    };
+    let image = headless::read_back(&gpu.device, &gpu.queue, &view.texture, view.size)?;
+    image.write_png(path)?;
+    Ok(format!(
+        "wrote {} ({}×{})",
+        path.display(),
+        view.size[0],
+        view.size[1]
+    ))
+}
+
+impl ApplicationHandler<Wake> for App {
+    fn resumed(&mut self, event_loop: &ActiveEventLoop) {
+        if self.window.is_none()
+            && let Err(e) = self.open(event_loop)
+        {
+            self.error = Some(e);
+            event_loop.exit();
+        }
+    }
+
+    fn user_event(&mut self, _event_loop: &ActiveEventLoop, _: Wake) {
+        if let Some(window) = &self.window {
+            window.request_redraw();
+        }
+    }
+
+    fn window_event(&mut self, event_loop: &ActiveEventLoop, _id: WindowId, event: WindowEvent) {
+        let (Some(window), Some(egui_winit)) = (&self.window, &mut self.egui_winit) else {
+            return;
+        };
+        let response = egui_winit.on_window_event(window, &event);
+        match event {
+            WindowEvent::CloseRequested => event_loop.exit(),
+            WindowEvent::Resized(size) => {
+                self.resize(size);
+                if let Some(w) = &self.window {
+                    w.request_redraw();
+                }
+            }
+            WindowEvent::RedrawRequested => self.redraw(event_loop),
+            _ => {
+                if response.repaint {
+                    window.request_redraw();
+                }
+            }
+        }
+    }
+
+    fn about_to_wait(&mut self, event_loop: &ActiveEventLoop) {
+        match self.next_repaint {
+            Some(at) if at <= Instant::now() => {
+                self.next_repaint = None;
+                if let Some(w) = &self.window {
+                    w.request_redraw();
+                }
+            }
+            Some(at) => event_loop.set_control_flow(ControlFlow::WaitUntil(at)),
+            None => event_loop.set_control_flow(ControlFlow::Wait),
+        }
+    }
+}

@@ -1,0 +1,297 @@
+//! The window's parts: the simulation thread's channel protocol, the panels
+//! (driven by egui_kittest, no window), and the real window under Xvfb.
+
+use std::time::Duration;
+
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable;
+use stepbeam::app::panels::{Action, AppState};
+use stepbeam::app::simulation::{Command, Comparisons, Event, Simulation};
+use stepbeam::scenario::Scenario;
+
+const WAIT: Duration = Duration::from_secs(10);
+
+fn simulation() -> Simulation {
+    Simulation::spawn(Scenario::default(), || {})
+}
+
+fn done(sim: &Simulation, kind: &'static str) {
+    assert!(
+        sim.wait_for_event(WAIT, |e| *e == Event::Done(kind))
+            .is_some(),
+        "no answer to {kind}"
+    );
+}
+
+/// Every command gets its answer.
+#[test]
+fn the_simulation_answers_every_command() {
+    let sim = simulation();
+    let mut lighter = Scenario::default();
+    lighter.load.mass_kg = 5.0;
+    let commands = [
+        Command::Pause,
+        Command::Play,
+        Command::Step,
+        Command::Reset,
+        Command::SetSlowMotion(0.05),
+        Command::SetLooping(false),
+        Command::ShowMode(Some(1)),
+        Command::ShowMode(None),
+        Command::SetComparisons(Comparisons {
+            gravity_only: true,
+            euler: true,
+            fem: false,
+        }),
+        Command::SetScenario(Box::new(lighter)),
+    ];
+    for command in commands {
+        let kind = command.kind();
+        sim.send(command);
+        done(&sim, kind);
+    }
+}
+
+/// While playing, frames keep coming, their time moving forward.
+#[test]
+fn frames_keep_flowing_while_playing() {
+    let sim = simulation();
+    sim.send(Command::SetSlowMotion(0.05));
+    let first = sim
+        .wait_for_frame(WAIT, |f| f.time_s > 0.0)
+        .expect("a frame");
+    let later = sim
+        .wait_for_frame(WAIT, |f| f.time_s > first.time_s + 1e-3)
+        .expect("frames keep flowing");
+    assert!(later.curve.len() > first.curve.len(), "the curve grows");
+    assert!(later.load_position_m.expect("on the beam") > 0.0);
+}
+
+/// A new scenario is analysed, its transit restarts at t = 0, and its frames
+/// carry it.
+#[test]
+fn a_new_scenario_restarts_the_transit() {
+    let sim = simulation();
+    sim.send(Command::SetSlowMotion(0.1));
+    sim.wait_for_frame(WAIT, |f| f.time_s > 5e-3)
+        .expect("running");
+    let mut heavy = Scenario::default();
+    heavy.load.mass_kg = 50.0;
+    sim.send(Command::SetScenario(Box::new(heavy)));
+    let prepared = sim.wait_for_event(WAIT, |e| matches!(e, Event::Prepared { generation: 2, .. }));
+    assert!(prepared.is_some(), "the new scenario is analysed");
+    let frame = sim
+        .wait_for_frame(WAIT, |f| f.prepared.generation == 2)
+        .expect("a frame of the new scenario");
+    assert_eq!(frame.prepared.scenario.load.mass_kg, 50.0);
+    assert!(
+        frame.time_s < 5e-3,
+        "restarted near t = 0: {}",
+        frame.time_s
+    );
+}
+
+/// A scenario that cannot be analysed is refused and the previous one keeps running.
+#[test]
+fn a_bad_scenario_keeps_the_previous_one_running() {
+    let sim = simulation();
+    sim.wait_for_frame(WAIT, |_| true).expect("running");
+    let mut bad = Scenario::default();
+    bad.beam.segments[0].outer_diameter_m = -1.0;
+    sim.send(Command::SetScenario(Box::new(bad)));
+    let failed = sim.wait_for_event(WAIT, |e| matches!(e, Event::Failed(_)));
+    assert!(
+        matches!(failed, Some(Event::Failed(reason)) if reason.contains("segment.1.outer_diameter"))
+    );
+    let frame = sim.wait_for_frame(WAIT, |_| true).expect("still running");
+    assert_eq!(frame.prepared.generation, 1);
+}
+
+/// Step pauses and advances exactly one time step; reset goes back to 0.
+#[test]
+fn step_advances_one_time_step_and_reset_returns_to_zero() {
+    let sim = simulation();
+    sim.send(Command::Pause);
+    done(&sim, "pause");
+    sim.send(Command::Reset);
+    done(&sim, "reset");
+    let before = sim
+        .wait_for_frame(WAIT, |f| !f.playing && f.time_s == 0.0)
+        .expect("paused at 0");
+    sim.send(Command::Step);
+    done(&sim, "step");
+    let after = sim
+        .wait_for_frame(WAIT, |f| f.time_s > before.time_s)
+        .expect("a frame after the step");
+    assert!(
+        (after.time_s - 2e-4).abs() < 1e-12,
+        "one step of Δt: {}",
+        after.time_s
+    );
+    sim.send(Command::Reset);
+    sim.wait_for_frame(WAIT, |f| f.time_s == 0.0)
+        .expect("back at 0");
+}
+
+/// The mode viewer animates the chosen mode.
+#[test]
+fn the_mode_viewer_shows_the_chosen_mode() {
+    let sim = simulation();
+    sim.send(Command::ShowMode(Some(2)));
+    let frame = sim
+        .wait_for_frame(WAIT, |f| f.mode == Some(2))
+        .expect("mode frames");
+    assert!(
+        frame.load_position_m.is_none(),
+        "no load in the mode viewer"
+    );
+}
+
+/// Frames the window does not read are dropped: the thread never blocks
+/// on them and keeps answering.
+#[test]
+fn an_unread_frame_channel_never_blocks_the_simulation() {
+    let sim = simulation();
+    sim.send(Command::SetSlowMotion(0.2));
+    std::thread::sleep(Duration::from_millis(400));
+    sim.send(Command::Pause);
+    done(&sim, "pause");
+}
+
+fn panels() -> Harness<'static, AppState> {
+    Harness::builder()
+        .with_size(egui::vec2(1400.0, 1000.0))
+        .build_ui_state(
+            |ui, state: &mut AppState| state.ui(ui, None),
+            AppState::new(Scenario::default()),
+        )
+}
+
+fn sent_scenarios(actions: &[Action]) -> Vec<Scenario> {
+    actions
+        .iter()
+        .filter_map(|a| match a {
+            Action::Simulate(Command::SetScenario(s)) => Some((**s).clone()),
+            _ => None,
+        })
+        .collect()
+}
+
+/// Editing a segment in the table sends the edited scenario to the simulation.
+#[test]
+fn editing_a_segment_changes_the_scenario_the_simulation_receives() {
+    let mut harness = panels();
+    harness.run();
+    harness.state_mut().take_actions();
+    harness
+        .get_by_label("segment 1 length")
+        .set_value_accesskit(1.5);
+    harness.run();
+    let sent = sent_scenarios(&harness.state_mut().take_actions());
+    assert_eq!(sent.len(), 1, "one new scenario");
+    assert_eq!(sent[0].beam.segments[0].length_m, 1.5);
+    assert_eq!(harness.state().editor.running.beam.length_m(), 4.5);
+}
+
+/// An invalid value shows its reason and keeps the last valid scenario.
+#[test]
+fn an_invalid_value_shows_its_error_and_keeps_the_old_scenario() {
+    let mut harness = panels();
+    harness.run();
+    harness.state_mut().take_actions();
+    // An outer diameter below the bore (0.18 m).
+    harness
+        .get_by_label("segment 2 outer diameter")
+        .set_value_accesskit(0.1);
+    harness.run();
+    assert!(
+        sent_scenarios(&harness.state_mut().take_actions()).is_empty(),
+        "nothing sent"
+    );
+    assert_eq!(
+        harness.state().editor.running,
+        Scenario::default(),
+        "the old scenario keeps running"
+    );
+    assert!(
+        harness
+            .state()
+            .editor
+            .error("segment.2.inner_diameter")
+            .is_some()
+    );
+    harness.get_by_label_contains("must be smaller than the outer diameter");
+    // Fixing it sends the fixed scenario.
+    harness
+        .get_by_label("segment 2 outer diameter")
+        .set_value_accesskit(0.3);
+    harness.run();
+    let sent = sent_scenarios(&harness.state_mut().take_actions());
+    assert_eq!(
+        sent.last().map(|s| s.beam.segments[1].outer_diameter_m),
+        Some(0.3)
+    );
+}
+
+/// A load slider sends its value.
+#[test]
+fn the_mass_slider_changes_the_load() {
+    let mut harness = panels();
+    harness.run();
+    harness.state_mut().take_actions();
+    harness
+        .get_by_role_and_label(egui::accesskit::Role::Slider, "mass m")
+        .set_value_accesskit(42.0);
+    harness.run();
+    let sent = sent_scenarios(&harness.state_mut().take_actions());
+    assert_eq!(sent.last().map(|s| s.load.mass_kg), Some(42.0));
+}
+
+/// Space pauses, and → steps.
+#[test]
+fn keyboard_shortcuts_drive_the_playback() {
+    let mut harness = panels();
+    harness.run();
+    harness.state_mut().take_actions();
+    harness.key_press(egui::Key::Space);
+    harness.run();
+    let actions = harness.state_mut().take_actions();
+    assert!(
+        actions.contains(&Action::Simulate(Command::Pause)),
+        "{actions:?}"
+    );
+    harness.key_press(egui::Key::ArrowRight);
+    harness.run();
+    let actions = harness.state_mut().take_actions();
+    assert!(
+        actions.contains(&Action::Simulate(Command::Step)),
+        "{actions:?}"
+    );
+}
+
+/// The real window under Xvfb: it opens, draws frames and closes cleanly.
+/// Needs xvfb-run (the test script installs xvfb and xauth).
+#[test]
+fn the_window_opens_draws_and_closes_under_xvfb() {
+    let output = std::process::Command::new("xvfb-run")
+        .args([
+            "-a",
+            "-s",
+            "-screen 0 1280x800x24",
+            env!("CARGO_BIN_EXE_stepbeam"),
+            "gui",
+            "--exit-after-frames",
+            "20",
+        ])
+        .output()
+        .expect("xvfb-run (Debian: xvfb and xauth, which the test script installs)");
+    let stdout = String::from_utf8_lossy(&output.stdout);
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(
+        output.status.success(),
+        "exit {:?}\n{stdout}\n{stderr}",
+        output.status
+    );
+    assert!(stdout.contains("drew 20 frames"), "{stdout}\n{stderr}");
+    assert!(!stderr.contains("panicked"), "{stderr}");
+}
