@@ -799,10 +799,13 @@ fn material(ui: &mut Ui, editor: &mut ScenarioEditor) -> bool {
         ShearCoefficient::Cowper => 0.75,
     };
     egui::Grid::new("material").num_columns(2).show(ui, |ui| {
-        // Shown in GPa, kept in Pa.
+        // Shown in GPa, kept in Pa; written back only when edited, as the
+        // round trip through GPa is not exact.
         let mut e_gpa = m.youngs_modulus_pa * 1e-9;
-        changed |= row(ui, editor, "material.youngs_modulus", "Young's modulus E", "E — Young's modulus (GPa here, Pa in files): the steel's stiffness; frequencies grow as √E", drag(&mut e_gpa, 1.0, " GPa"));
-        m.youngs_modulus_pa = e_gpa * 1e9;
+        if row(ui, editor, "material.youngs_modulus", "Young's modulus E", "E — Young's modulus (GPa here, Pa in files): the steel's stiffness; frequencies grow as √E", drag(&mut e_gpa, 1.0, " GPa")) {
+            m.youngs_modulus_pa = e_gpa * 1e9;
+            changed = true;
+        }
         changed |= row(ui, editor, "material.poisson_ratio", "Poisson's ratio ν", "ν — Poisson's ratio (–), in (−1, 0.5): sets the shear modulus G = E/(2(1+ν))", drag(&mut m.poisson_ratio, 0.005, ""));
         changed |= row(ui, editor, "material.density", "density ρ", "ρ — density (kg/m³): the mass per length μ = ρA and the rotary inertia ρI", drag(&mut m.density_kg_per_m3, 10.0, " kg/m³"));
         let label = ui.label("shear factor k").on_hover_text("k — shear correction factor (–): the paper uses 3/4; Cowper's value depends on d/D and ν");

@@ -177,6 +177,18 @@ fn sent_scenarios(actions: &[Action]) -> Vec<Scenario> {
         .collect()
 }
 
+/// Frames without input send nothing and leave the draft as it was: no
+/// widget rewrites a value on its own (E is shown in GPa, kept in Pa).
+#[test]
+fn an_idle_ui_sends_nothing_and_changes_nothing() {
+    let mut harness = panels();
+    harness.run();
+    harness.state_mut().take_actions();
+    harness.run_steps(10);
+    assert!(harness.state_mut().take_actions().is_empty());
+    assert_eq!(harness.state().editor.draft, Scenario::default());
+}
+
 /// Editing a segment in the table sends the edited scenario to the simulation.
 #[test]
 fn editing_a_segment_changes_the_scenario_the_simulation_receives() {
