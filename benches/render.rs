@@ -12,8 +12,8 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use stepbeam::model::{Beam, Material, Segment, Supports};
 use stepbeam::render::headless::Headless;
 use stepbeam::render::{
-    BeamGeometry, MeshOptions, OrbitCamera, PlotCurve, Scene, Snapshot, build_mesh, colors,
-    prepare_overlay,
+    BeamGeometry, MeshOptions, OrbitCamera, PlotCurve, ProbeMarker, Scene, Snapshot, build_mesh,
+    colors, prepare_overlay,
 };
 
 /// A 20-segment tapered barrel with a smooth deflection at 200 stations and
@@ -52,6 +52,8 @@ fn scene() -> Scene {
             curve("inertial", colors::INERTIAL, 1.0),
             curve("gravity only", colors::GRAVITY_ONLY, 0.99),
         ],
+        // Two observation points, pinned and labelled, as a user adds them.
+        probes: ProbeMarker::at(&[1.5, 3.0]),
         time_s: 0.04,
         plot_end_s: 0.04,
         plot_range_m: (0.0, 1e-5),

@@ -6,7 +6,9 @@
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use stepbeam::dynamics::{LoadComparison, MovingLoad, TransitSettings, simulate};
+use stepbeam::dynamics::{
+    Envelope, LoadComparison, MovingLoad, ProbeHistory, TransitSettings, simulate,
+};
 use stepbeam::fem::{self, FemBeam, fem_modes};
 use stepbeam::modal::ModeSet;
 use stepbeam::model::{Beam, BeamTheory};
@@ -72,5 +74,32 @@ fn finite_elements(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, modal_analysis, transit, finite_elements);
+/// Results along the beam from one transit (what `stepbeam run` adds to
+/// it): one probe's five histories, the 200-station envelope, both with the
+/// mode-acceleration recovery; and the plain transit beside them.
+fn along_the_beam(c: &mut Criterion) {
+    let beam = Beam::paper_table1();
+    let modes = ModeSet::compute(&beam, BeamTheory::Timoshenko, 8).expect("modes");
+    let load = MovingLoad::paper();
+    let result = simulate(&modes, &load, &TransitSettings::default()).expect("transit");
+    let mut group = c.benchmark_group("along the beam, 8 modes, 200 steps");
+    group.bench_function("transit", |b| {
+        b.iter(|| simulate(black_box(&modes), &load, &TransitSettings::default()).expect("transit"))
+    });
+    group.bench_function("one probe history", |b| {
+        b.iter(|| ProbeHistory::of(black_box(&result), &modes, 2.0))
+    });
+    group.bench_function("envelope, 201 stations", |b| {
+        b.iter(|| Envelope::of(black_box(&result), &modes, 200))
+    });
+    group.finish();
+}
+
+criterion_group!(
+    benches,
+    modal_analysis,
+    transit,
+    finite_elements,
+    along_the_beam
+);
 criterion_main!(benches);

@@ -2,32 +2,111 @@
 
 use std::path::Path;
 
-use crate::dynamics::TransitResult;
+use crate::dynamics::{Envelope, ProbeHistory, TransitResult};
 
 /// The muzzle history of one transit as CSV, one row per time step: time,
 /// load position (empty once it has left), deflection, slope, velocity.
 pub fn write_muzzle_history(path: &Path, result: &TransitResult) -> std::io::Result<()> {
+    write_history(path, result, &[])
+}
+
+/// The header of the columns of one observation point at x.
+pub fn probe_columns(x_m: f64) -> [String; 5] {
+    [
+        format!("deflection_at_{x_m}m_m"),
+        format!("rotation_at_{x_m}m_rad"),
+        format!("velocity_at_{x_m}m_m_per_s"),
+        format!("moment_at_{x_m}m_n_m"),
+        format!("shear_at_{x_m}m_n"),
+    ]
+}
+
+/// The muzzle history and the histories at the observation points, one row
+/// per time step: the muzzle's columns, then five per point, named by its x
+/// (`deflection_at_2m_m`, `rotation_at_2m_rad`, `velocity_at_2m_m_per_s`,
+/// `moment_at_2m_n_m`, `shear_at_2m_n`).
+pub fn write_history(
+    path: &Path,
+    result: &TransitResult,
+    probes: &[ProbeHistory],
+) -> std::io::Result<()> {
+    let mut writer = csv::Writer::from_path(path).map_err(std::io::Error::from)?;
+    let mut header: Vec<String> = [
+        "time_s",
+        "load_position_m",
+        "muzzle_deflection_m",
+        "muzzle_slope_rad",
+        "muzzle_velocity_m_per_s",
+    ]
+    .map(String::from)
+    .to_vec();
+    for p in probes {
+        header.extend(probe_columns(p.x_m));
+    }
+    writer.write_record(&header).map_err(std::io::Error::from)?;
+    let mut row = Vec::with_capacity(header.len());
+    for (i, (t, m)) in result.times_s.iter().zip(&result.muzzle).enumerate() {
+        row.clear();
+        row.push(t.to_string());
+        row.push(
+            result
+                .load_position_m(i)
+                .map_or(String::new(), |s| s.to_string()),
+        );
+        row.extend([m.deflection_m, m.slope_rad, m.velocity_m_per_s].map(|v| v.to_string()));
+        for p in probes {
+            row.extend(
+                [
+                    p.deflection_m[i],
+                    p.rotation_rad[i],
+                    p.velocity_m_per_s[i],
+                    p.moment_n_m[i],
+                    p.shear_n[i],
+                ]
+                .map(|v| v.to_string()),
+            );
+        }
+        writer.write_record(&row).map_err(std::io::Error::from)?;
+    }
+    writer.flush()
+}
+
+/// The envelope as CSV, one row per point along the beam: the largest
+/// |deflection| and |bending moment| and when they occur, the largest static
+/// deflection with the load anywhere on its path (empty where the beam is
+/// not held statically) and the dynamic amplification, their ratio.
+pub fn write_envelope(
+    path: &Path,
+    envelope: &Envelope,
+    static_deflection_m: Option<&[f64]>,
+) -> std::io::Result<()> {
     let mut writer = csv::Writer::from_path(path).map_err(std::io::Error::from)?;
     writer
         .write_record([
-            "time_s",
-            "load_position_m",
-            "muzzle_deflection_m",
-            "muzzle_slope_rad",
-            "muzzle_velocity_m_per_s",
+            "x_m",
+            "max_abs_deflection_m",
+            "time_of_max_deflection_s",
+            "max_abs_moment_n_m",
+            "time_of_max_moment_s",
+            "static_max_deflection_m",
+            "dynamic_amplification",
         ])
         .map_err(std::io::Error::from)?;
-    for (i, (t, m)) in result.times_s.iter().zip(&result.muzzle).enumerate() {
-        let position = result
-            .load_position_m(i)
-            .map_or(String::new(), |s| s.to_string());
+    for (i, p) in envelope.points.iter().enumerate() {
+        let statics = static_deflection_m.map(|s| s[i]);
+        let ratio = statics
+            .filter(|s| *s > 0.0)
+            .map(|s| p.max_abs_deflection_m / s);
+        let text = |v: Option<f64>| v.map_or(String::new(), |v| v.to_string());
         writer
             .write_record([
-                t.to_string(),
-                position,
-                m.deflection_m.to_string(),
-                m.slope_rad.to_string(),
-                m.velocity_m_per_s.to_string(),
+                p.x_m.to_string(),
+                p.max_abs_deflection_m.to_string(),
+                p.deflection_time_s.to_string(),
+                p.max_abs_moment_n_m.to_string(),
+                p.moment_time_s.to_string(),
+                text(statics),
+                text(ratio),
             ])
             .map_err(std::io::Error::from)?;
     }

@@ -3,8 +3,11 @@
 //!
 //! The data flow is the module order: a [`scenario`] file becomes a beam
 //! [`model`]; [`modal`] analysis gives its natural modes; [`dynamics`] steps the
-//! moving-load transit on them; the [`cli`] prints and writes the results.
+//! moving-load transit on them and reads results anywhere along the beam,
+//! with [`statics`] for the exact static solution; [`analysis`] runs either
+//! method for the front ends; the [`cli`] prints and writes the results.
 
+pub mod analysis;
 pub mod app;
 pub mod cli;
 pub mod dynamics;
@@ -15,3 +18,4 @@ pub mod model;
 pub mod numerics;
 pub mod render;
 pub mod scenario;
+pub mod statics;

@@ -14,9 +14,10 @@ use egui::{Color32, RichText, Sense, SliderClamping, Stroke, Ui, vec2};
 
 use super::editor::ScenarioEditor;
 use super::simulation::{Command, Comparisons, DEFAULT_SLOW_MOTION, Frame};
+use super::view::scene_of;
 use crate::dynamics::{Kinematics, LoadModel};
 use crate::model::{BeamTheory, Material, Segment, ShearCoefficient, Support};
-use crate::render::OrbitCamera;
+use crate::render::{FrameLayout, OrbitCamera, beam_x_at, default_exaggeration, probe_label};
 use crate::scenario::{Draft, PRESETS, Scenario};
 
 const ERROR: Color32 = Color32::from_rgb(200, 30, 30);
@@ -113,6 +114,25 @@ impl AppState {
         let s = self.editor.replace(scenario);
         self.camera = None;
         self.send(Command::SetScenario(Box::new(s)));
+    }
+
+    /// Adds an observation point at x (snapped to a round step of about
+    /// L/100), after the ones shown so far (the defaults if none were set).
+    pub fn add_probe(&mut self, x_m: f64) {
+        let draft = &mut self.editor.draft;
+        let length = draft.beam.length_m();
+        let snap = 10f64.powf((length / 100.0).log10().floor());
+        let x = ((x_m / snap).round() * snap).clamp(0.0, length);
+        let mut probes = draft.probe_positions_m();
+        if probes.iter().any(|p| (p - x).abs() < 0.5 * snap) {
+            return;
+        }
+        probes.push(x);
+        draft.probes_m = probes;
+        self.status = format!("observation point added at x = {x} m");
+        if let Some(scenario) = self.editor.commit() {
+            self.send(Command::SetScenario(Box::new(scenario)));
+        }
     }
 
     /// The whole window: panels around the 3D view. `view` is the texture
@@ -267,6 +287,11 @@ impl AppState {
             .show(ui, |ui| {
                 changed |= load(ui, &mut self.editor);
             });
+        egui::CollapsingHeader::new("Observation points")
+            .default_open(true)
+            .show(ui, |ui| {
+                changed |= probes(ui, &mut self.editor);
+            });
         egui::CollapsingHeader::new("Solver")
             .default_open(false)
             .show(ui, |ui| {
@@ -386,6 +411,15 @@ impl AppState {
         {
             self.send(Command::SetLooping(self.playback.looping));
         }
+        // While automatic, the slider shows (and a switch to manual starts
+        // from) the value in use.
+        if self.playback.auto_exaggeration
+            && let Some(frame) = &self.frame
+        {
+            let p = &frame.prepared;
+            self.playback.exaggeration =
+                default_exaggeration(p.geometry.length_m(), p.max_deflection_m);
+        }
         ui.horizontal(|ui| {
             ui.checkbox(&mut self.playback.auto_exaggeration, "auto")
                 .on_hover_text(
@@ -407,12 +441,20 @@ impl AppState {
             return;
         };
         let p = &frame.prepared;
+        // A held right end has no deflection to report, only 0 and rounding.
+        let deflection = |y: f64| {
+            if p.muzzle_moves {
+                format!("{:.4} µm", y * 1e6)
+            } else {
+                "— (right end held)".into()
+            }
+        };
         egui::Grid::new("results").num_columns(2).striped(true).show(ui, |ui| {
             ui.label("deflection, inertial").on_hover_text("y_I: muzzle deflection at exit under the inertial load (+ along gravity)");
-            ui.label(format!("{:.4} µm", p.inertial_exit.deflection_m * 1e6));
+            ui.label(deflection(p.inertial_exit.deflection_m));
             ui.end_row();
             ui.label("deflection, gravity only").on_hover_text("y_g: the same under gravity alone (a moving constant force)");
-            ui.label(format!("{:.4} µm", p.gravity_exit.deflection_m * 1e6));
+            ui.label(deflection(p.gravity_exit.deflection_m));
             ui.end_row();
             ui.label("inertia coefficient λ_I").on_hover_text("λ_I = |y_I − y_g| / |y_g| (paper Eq. 38): how much the load's inertia matters");
             ui.label(p.inertia_coefficient_percent.map_or("—".into(), |l| format!("{l:.3} %")));
@@ -430,6 +472,17 @@ impl AppState {
             ui.label("exit time");
             ui.label(format!("{:.3} ms", p.exit_time_s * 1e3));
             ui.end_row();
+            for s in &p.probe_summaries {
+                let (unit, scale) = if s.max_abs_deflection_m >= 1e-3 { ("mm", 1e3) } else { ("µm", 1e6) };
+                ui.label(format!("max |y| at {}", probe_label(s.x_m)))
+                    .on_hover_text("The largest deflection at this point over the transit (and the free vibration after it), and when");
+                ui.label(format!("{:.4} {unit} at {:.2} ms", s.max_abs_deflection_m * scale, s.time_of_max_s * 1e3));
+                ui.end_row();
+                ui.label("   dynamic amplification")
+                    .on_hover_text("Largest dynamic deflection over the largest static one, with the load's weight standing anywhere on its path (exact static solution)");
+                ui.label(s.dynamic_amplification.map_or("— (not held statically)".into(), |d| format!("{d:.4}")));
+                ui.end_row();
+            }
         });
     }
 
@@ -546,6 +599,18 @@ impl AppState {
             OrbitCamera::framing(geometry.length_m(), geometry.max_outer_diameter_m(), aspect);
         if response.double_clicked() {
             self.camera = None;
+        } else if response.clicked()
+            && let Some(pointer) = response.interact_pointer_pos()
+        {
+            // A click on the beam adds an observation point there.
+            let exaggeration =
+                (!self.playback.auto_exaggeration).then_some(self.playback.exaggeration);
+            let scene = scene_of(frame, self.camera, exaggeration, aspect);
+            let layout = FrameLayout::new(self.view_size_px, ppp);
+            let local = (pointer - response.rect.min).to_pos2();
+            if let Some(x) = beam_x_at(&scene, &layout, local, 6.0) {
+                self.add_probe(x);
+            }
         } else if response.dragged() {
             let d = response.drag_delta();
             self.camera.get_or_insert(default).orbit(d.x, d.y);
@@ -898,6 +963,73 @@ fn load(ui: &mut Ui, editor: &mut ScenarioEditor) -> bool {
         ui.end_row();
     });
     editor.draft.load = l;
+    changed
+}
+
+/// The observation points: each one's x, a button to remove it, one to add
+/// a point; the defaults (free end, else midspan) while none are set.
+fn probes(ui: &mut Ui, editor: &mut ScenarioEditor) -> bool {
+    let mut changed = false;
+    let length = editor.draft.beam.length_m().max(1e-3);
+    if editor.draft.probes_m.is_empty() {
+        let defaults: Vec<String> = editor
+            .draft
+            .probe_positions_m()
+            .iter()
+            .map(|&x| probe_label(x))
+            .collect();
+        ui.label(format!("the default: {}", defaults.join(", ")))
+            .on_hover_text("With none set: the free end if there is one, else midspan");
+    }
+    let mut remove = None;
+    let count = editor.draft.probes_m.len();
+    for i in 0..count {
+        let field = format!("probes.{}", i + 1);
+        let problem = editor.error(&field).map(|e| e.reason.clone());
+        ui.horizontal(|ui| {
+            ui.label(format!("P{}", i + 1));
+            let response = ui
+                .add(
+                    egui::DragValue::new(&mut editor.draft.probes_m[i])
+                        .speed(length / 500.0)
+                        .suffix(" m")
+                        .max_decimals(4),
+                )
+                .on_hover_text("x — metres from the left end; the history, envelope and amplification are read here");
+            if problem.is_some() {
+                ui.painter().rect_stroke(
+                    response.rect.expand(1.0),
+                    2.0,
+                    Stroke::new(1.5, ERROR),
+                    egui::StrokeKind::Outside,
+                );
+            }
+            changed |= response.changed();
+            if ui.small_button("×").on_hover_text("Remove this point").clicked() {
+                remove = Some(i);
+            }
+        });
+        if let Some(reason) = problem {
+            ui.colored_label(ERROR, reason);
+        }
+    }
+    if let Some(i) = remove {
+        editor.draft.probes_m.remove(i);
+        changed = true;
+    }
+    ui.horizontal(|ui| {
+        if ui
+            .button("Add")
+            .on_hover_text("A point at midspan, to drag where you want it")
+            .clicked()
+        {
+            let mut probes = editor.draft.probe_positions_m();
+            probes.push(0.5 * length);
+            editor.draft.probes_m = probes;
+            changed = true;
+        }
+        ui.weak("or click on the beam");
+    });
     changed
 }
 

@@ -13,13 +13,15 @@ use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
 
 use crate::dynamics::{
-    ExitResponse, LoadComparison, LoadModel, MuzzleSample, Transit, TransitResult,
+    ExitResponse, LoadComparison, LoadModel, MuzzleSample, ProbeHistory, ProbeSummary, Transit,
+    TransitResult, summarise,
 };
 use crate::fem::{self, DEFAULT_ELEMENTS_PER_SEGMENT, FemBeam};
 use crate::modal::{ModalValue, ModeSet};
 use crate::model::BeamTheory;
-use crate::render::{BeamGeometry, PlotCurve, SNAPSHOT_STATIONS, Snapshot, colors};
+use crate::render::{BeamGeometry, PlotCurve, SNAPSHOT_STATIONS, Snapshot, colors, probes_to_plot};
 use crate::scenario::Scenario;
+use crate::statics::StaticBeam;
 
 /// Simulated seconds per wall second by default: a 40 ms transit in 4 s.
 pub const DEFAULT_SLOW_MOTION: f64 = 0.01;
@@ -107,6 +109,13 @@ pub struct Prepared {
     pub inertia_coefficient_percent: Option<f64>,
     /// The comparison curves, whole; the plot cuts them at the frame's time.
     pub ghosts: Vec<PlotCurve>,
+    /// Whether the right end moves: where it is held, the muzzle curves are
+    /// flat at 0 and left out.
+    pub muzzle_moves: bool,
+    /// The observation points' deflection curves of the shown transit, whole.
+    pub probe_curves: Vec<PlotCurve>,
+    /// Every observation point's peak, static maximum and amplification.
+    pub probe_summaries: Vec<ProbeSummary>,
     /// The largest muzzle deflection of the shown transit (for the exaggeration).
     pub max_deflection_m: f64,
     /// The shown transit's muzzle history, whole (for CSV export).
@@ -353,7 +362,7 @@ impl Worker {
             LoadModel::Inertial => (&both.gravity_only, "gravity only", colors::GRAVITY_ONLY),
             LoadModel::GravityOnly => (&both.inertial, "inertial", colors::INERTIAL),
         };
-        if c.gravity_only {
+        if c.gravity_only && both.muzzle_moves {
             ghosts.push(PlotCurve::muzzle_history(
                 other.1,
                 other.2,
@@ -362,7 +371,7 @@ impl Worker {
                 true,
             ));
         }
-        if c.euler && scenario.solver.theory != BeamTheory::Euler {
+        if c.euler && scenario.solver.theory != BeamTheory::Euler && both.muzzle_moves {
             let euler = ModeSet::compute(
                 &scenario.beam,
                 BeamTheory::Euler,
@@ -379,7 +388,7 @@ impl Worker {
                 true,
             ));
         }
-        if c.fem {
+        if c.fem && both.muzzle_moves {
             let model = FemBeam::new(
                 &scenario.beam,
                 BeamTheory::Timoshenko,
@@ -397,10 +406,35 @@ impl Worker {
             ));
         }
         self.generation += 1;
+        let histories: Vec<ProbeHistory> = scenario
+            .probe_positions_m()
+            .into_iter()
+            .map(|x| ProbeHistory::of(&shown, &modes, x))
+            .collect();
+        let statics = StaticBeam::new(&scenario.beam, scenario.solver.theory);
+        let probe_summaries = summarise(&shown, &histories, &statics);
+        let probe_curves: Vec<PlotCurve> = probes_to_plot(
+            &scenario.probe_positions_m(),
+            modes.length_m(),
+            both.muzzle_moves,
+        )
+        .into_iter()
+        .enumerate()
+        .map(|(i, x)| {
+            let history = ProbeHistory::of(&shown, &modes, x);
+            PlotCurve::probe_history(colors::probe(i), &shown, &history, f64::INFINITY)
+        })
+        .collect();
+        // For the exaggeration: the muzzle, or the probes where it is held.
         let max_deflection_m = shown
             .muzzle
             .iter()
             .map(|m| m.deflection_m.abs())
+            .chain(
+                probe_curves
+                    .iter()
+                    .flat_map(|c| c.points.iter().map(|p| p.1.abs())),
+            )
             .fold(0.0, f64::max);
         let prepared = Prepared {
             generation: self.generation,
@@ -412,6 +446,9 @@ impl Worker {
             gravity_exit: both.gravity_only.exit(),
             inertia_coefficient_percent: both.inertia_coefficient_percent(),
             ghosts,
+            muzzle_moves: both.muzzle_moves,
+            probe_curves,
+            probe_summaries,
             max_deflection_m,
             history: Arc::new(shown),
             scenario,

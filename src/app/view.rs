@@ -2,7 +2,9 @@
 
 use super::simulation::Frame;
 use crate::dynamics::LoadModel;
-use crate::render::{OrbitCamera, PlotCurve, Scene, colors, default_exaggeration};
+use crate::render::{
+    OrbitCamera, PlotCurve, ProbeMarker, Scene, colors, default_exaggeration, probes_to_plot,
+};
 
 /// The scene of a frame: its deflection, the shown curve so far and the
 /// ghosts up to the same time; the camera and exaggeration if given, else the
@@ -20,21 +22,26 @@ pub fn scene_of(
         LoadModel::Inertial => ("inertial", colors::INERTIAL),
         LoadModel::GravityOnly => ("gravity only", colors::GRAVITY_ONLY),
     };
-    let mut curves = vec![PlotCurve {
-        label: label.into(),
-        color,
-        points: frame.curve.to_vec(),
-        ghost: false,
-    }];
-    for ghost in &prepared.ghosts {
+    let mut curves = Vec::new();
+    if prepared.muzzle_moves {
         curves.push(PlotCurve {
-            points: ghost
+            label: label.into(),
+            color,
+            points: frame.curve.to_vec(),
+            ghost: false,
+        });
+    }
+    // The precomputed curves, up to the frame's time (in mode view, the
+    // transit's time stands still).
+    for whole in prepared.ghosts.iter().chain(&prepared.probe_curves) {
+        curves.push(PlotCurve {
+            points: whole
                 .points
                 .iter()
                 .copied()
                 .take_while(|&(t, _)| t <= frame.time_s * (1.0 + 1e-12))
                 .collect(),
-            ..ghost.clone()
+            ..whole.clone()
         });
     }
     let range = prepared
@@ -46,6 +53,7 @@ pub fn scene_of(
             prepared
                 .ghosts
                 .iter()
+                .chain(&prepared.probe_curves)
                 .flat_map(|g| g.points.iter().map(|p| p.1)),
         )
         .fold((0.0_f64, 0.0_f64), |(lo, hi), y| (lo.min(y), hi.max(y)));
@@ -73,6 +81,11 @@ pub fn scene_of(
         snapshot: frame.snapshot.clone(),
         load_position_m: frame.load_position_m,
         curves,
+        probes: ProbeMarker::at(&probes_to_plot(
+            &prepared.scenario.probe_positions_m(),
+            length,
+            prepared.muzzle_moves,
+        )),
         time_s: frame.time_s,
         plot_end_s: prepared.end_time_s,
         plot_range_m: range,

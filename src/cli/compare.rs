@@ -4,9 +4,9 @@
 
 use serde_json::json;
 
-use super::analysis::{frequencies_hz, load_comparison};
 use super::output::{json_number, trim_number};
 use super::{CliError, CompareArgs, Format, Method, load_scenario};
+use crate::analysis::{frequencies_hz, load_comparison};
 use crate::dynamics::LoadComparison;
 use crate::model::BeamTheory;
 

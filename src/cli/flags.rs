@@ -49,6 +49,12 @@ pub fn apply_load_flags(args: &LoadFlags, draft: &mut Draft) {
             draft.set_origin(field, flag);
         }
     }
+    if !args.probes.is_empty() {
+        draft.scenario.probes_m = args.probes.clone();
+        for i in 0..args.probes.len() {
+            draft.set_origin(&format!("probes.{}", i + 1), "--probe");
+        }
+    }
     if let Some(model) = args.load_model {
         draft.scenario.load.model = model.into();
     }

@@ -2,7 +2,6 @@
 //! A thin shell: it reads a scenario, applies the flags over it, calls the
 //! library, and prints. Errors go back to `main`, which prints them.
 
-mod analysis;
 mod compare;
 mod flags;
 mod modes;
@@ -10,12 +9,13 @@ mod output;
 mod render;
 mod run;
 
-pub use analysis::Method;
+pub use crate::analysis::Method;
 
 use std::path::PathBuf;
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
 
+use crate::analysis::AnalysisError;
 use crate::app::window::{Options as WindowOptions, WindowError};
 use crate::dynamics::{Kinematics, LoadModel, TransitError};
 use crate::fem::{DEFAULT_ELEMENTS_PER_SEGMENT, FemError, MAX_ELEMENTS};
@@ -113,9 +113,15 @@ pub struct RunArgs {
     pub scenario: ScenarioArgs,
     #[command(flatten)]
     pub load: LoadFlags,
-    /// Write the muzzle time history (deflection, slope, velocity) as CSV.
+    /// Write the time history as CSV: the muzzle (deflection, slope,
+    /// velocity) and each observation point (deflection, rotation, velocity,
+    /// bending moment, shear force).
     #[arg(long, value_name = "FILE.csv")]
     pub history: Option<PathBuf>,
+    /// Write the envelope as CSV: the largest deflection and bending moment
+    /// at points along the beam, with the static deflection and their ratio.
+    #[arg(long, value_name = "FILE.csv")]
+    pub envelope: Option<PathBuf>,
 }
 
 /// The load and time-integration flags of `run` and `render`.
@@ -148,6 +154,10 @@ pub struct LoadFlags {
     /// Free vibration to follow after the exit (s).
     #[arg(long, value_name = "S", allow_negative_numbers = true)]
     pub free_vibration: Option<f64>,
+    /// An observation point, m from the left end (repeatable; replaces the
+    /// scenario's `probes`). Default: the free end, else midspan.
+    #[arg(long = "probe", value_name = "X_M", allow_negative_numbers = true)]
+    pub probes: Vec<f64>,
 }
 
 /// `stepbeam render`: one frame of the transit as PNG.
@@ -179,7 +189,9 @@ pub struct RenderArgs {
     /// (1 = the default framing).
     #[arg(long, value_name = "YAW,PITCH[,DISTANCE]", allow_negative_numbers = true, value_parser = parse_camera)]
     pub camera: Option<[f32; 3]>,
-    /// Curves of the muzzle plot, from: inertial, gravity, euler.
+    /// Curves of the muzzle plot, from: inertial, gravity, euler (none where
+    /// the right end is held and does not move). The observation points'
+    /// curves (`--probe`) follow them.
     #[arg(long, value_delimiter = ',', value_enum, default_values = ["inertial", "gravity"])]
     pub curves: Vec<CurveArg>,
     /// Draw the whole tube instead of the quarter cutaway.
@@ -271,12 +283,9 @@ fn parse_shear_coefficient(text: &str) -> Result<ShearCoefficient, String> {
 pub enum CliError {
     #[error(transparent)]
     Scenario(#[from] ScenarioError),
+    /// Modes, transits, finite elements.
     #[error(transparent)]
-    Modal(#[from] ModalError),
-    #[error(transparent)]
-    Transit(#[from] TransitError),
-    #[error(transparent)]
-    Fem(#[from] FemError),
+    Analysis(#[from] AnalysisError),
     #[error(transparent)]
     Render(#[from] RenderError),
     #[error(transparent)]
@@ -300,15 +309,30 @@ impl CliError {
     pub fn exit_code(&self) -> u8 {
         match self {
             CliError::Scenario(ScenarioError::Write { .. }) | CliError::Write { .. } => 1,
-            CliError::Fem(FemError::SingularMass) => 1,
+            CliError::Analysis(AnalysisError::Fem(FemError::SingularMass)) => 1,
             CliError::Render(RenderError::NoAdapter(_) | RenderError::BadSize(..)) => 2,
             CliError::Render(_) | CliError::Window(_) => 1,
-            CliError::Scenario(_)
-            | CliError::Modal(_)
-            | CliError::Transit(_)
-            | CliError::Fem(_)
-            | CliError::Flag { .. } => 2,
+            CliError::Scenario(_) | CliError::Analysis(_) | CliError::Flag { .. } => 2,
         }
+    }
+}
+
+// The analyses' errors, wherever a command meets them directly.
+impl From<ModalError> for CliError {
+    fn from(e: ModalError) -> CliError {
+        CliError::Analysis(e.into())
+    }
+}
+
+impl From<TransitError> for CliError {
+    fn from(e: TransitError) -> CliError {
+        CliError::Analysis(e.into())
+    }
+}
+
+impl From<FemError> for CliError {
+    fn from(e: FemError) -> CliError {
+        CliError::Analysis(e.into())
     }
 }
 

@@ -2,9 +2,9 @@
 
 use std::f64::consts::TAU;
 
-use super::analysis::frequencies_hz;
 use super::output::{beam_summary, json_number};
 use super::{CliError, Format, ModesArgs, load_scenario};
+use crate::analysis::frequencies_hz;
 
 pub fn execute(args: &ModesArgs) -> Result<(), CliError> {
     let loaded = load_scenario(&args.scenario, |_| {})?;

@@ -31,3 +31,13 @@ pub fn trim_number(x: f64) -> String {
 pub fn json_number(x: f64) -> serde_json::Value {
     serde_json::Number::from_f64(x).map_or(serde_json::Value::Null, serde_json::Value::Number)
 }
+
+/// A unit for deflections of this size: µm for a barrel's, mm for a
+/// bridge's (from 1 mm up), and its scale from metres.
+pub fn deflection_unit(largest_m: f64) -> (&'static str, f64) {
+    if largest_m.abs() >= 1e-3 {
+        ("mm", 1e3)
+    } else {
+        ("µm", 1e6)
+    }
+}

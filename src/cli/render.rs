@@ -3,11 +3,13 @@
 
 use super::flags::apply_load_flags;
 use super::{CliError, CurveArg, Method, RenderArgs, load_scenario};
-use crate::dynamics::{LoadComparison, LoadModel, TransitResult};
+use crate::dynamics::{LoadComparison, LoadModel, ProbeHistory, TransitResult};
 use crate::modal::ModeSet;
 use crate::model::BeamTheory;
 use crate::render::headless::Headless;
-use crate::render::{BeamGeometry, CurveSource, OrbitCamera, View, colors, transit_scene};
+use crate::render::{
+    BeamGeometry, CurveSource, OrbitCamera, View, colors, probes_to_plot, transit_scene,
+};
 
 pub fn execute(args: &RenderArgs) -> Result<(), CliError> {
     let loaded = load_scenario(&args.scenario, |draft| apply_load_flags(&args.load, draft))?;
@@ -70,7 +72,13 @@ pub fn execute(args: &RenderArgs) -> Result<(), CliError> {
         None
     };
     let mut curves = Vec::new();
-    for curve in &args.curves {
+    // A held right end does not move: its curves would be flat lines at 0.
+    let muzzle_curves = if comparison.muzzle_moves {
+        args.curves.as_slice()
+    } else {
+        &[]
+    };
+    for curve in muzzle_curves {
         let source = match curve {
             CurveArg::Inertial => CurveSource {
                 label: "inertial",
@@ -106,11 +114,17 @@ pub fn execute(args: &RenderArgs) -> Result<(), CliError> {
         camera.pitch_deg = pitch.clamp(-89.0, 89.0);
         camera.distance_m *= distance;
     }
+    let probes: Vec<ProbeHistory> =
+        probes_to_plot(&scenario.probe_positions_m(), length_m, !curves.is_empty())
+            .into_iter()
+            .map(|x| ProbeHistory::of(shown, &modes, x))
+            .collect();
     let scene = transit_scene(
         &geometry,
         &modes,
         shown,
         &curves,
+        &probes,
         t_s,
         View {
             camera: Some(camera),

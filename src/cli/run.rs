@@ -2,28 +2,60 @@
 
 use serde_json::json;
 
-use super::analysis::load_comparison;
 use super::flags::apply_load_flags;
-use super::output::{beam_summary, json_number, trim_number};
+use super::output::{beam_summary, deflection_unit, json_number, trim_number};
 use super::{CliError, Format, Method, RunArgs, load_scenario};
-use crate::dynamics::{ExitResponse, LoadComparison, LoadModel};
+use crate::analysis::TransitAnalysis;
+use crate::dynamics::{
+    Envelope, ExitResponse, LoadComparison, LoadModel, ProbeSummary, inertia_coefficient_percent,
+};
 use crate::export;
 use crate::scenario::Scenario;
 
 pub fn execute(args: &RunArgs) -> Result<(), CliError> {
     let loaded = load_scenario(&args.scenario, |draft| apply_load_flags(&args.load, draft))?;
-    let comparison = load_comparison(&loaded.scenario, loaded.method)?;
-    let selected = comparison.of(loaded.scenario.load.model);
+    let scenario = &loaded.scenario;
+    let analysis = TransitAnalysis::run(scenario, loaded.method)?;
+    let selected = analysis.comparison.of(scenario.load.model);
+    let model = scenario.load.model;
+    let histories = analysis.probe_histories(scenario, model);
+    let probes = analysis.probe_summaries(model, &histories);
+    // The other load model at the same points, for the inertia's share there.
+    let other = match model {
+        LoadModel::Inertial => LoadModel::GravityOnly,
+        LoadModel::GravityOnly => LoadModel::Inertial,
+    };
+    let other_probes = analysis.probe_summaries(other, &analysis.probe_histories(scenario, other));
+    let probe_inertia: Vec<Option<f64>> = probes
+        .iter()
+        .zip(&other_probes)
+        .map(|(p, o)| {
+            let (inertial, gravity) = match model {
+                LoadModel::Inertial => (p, o),
+                LoadModel::GravityOnly => (o, p),
+            };
+            inertia_coefficient_percent(inertial.max_abs_deflection_m, gravity.max_abs_deflection_m)
+        })
+        .collect();
+    let envelope = analysis.envelope(selected);
+    let write_error = |path: &std::path::Path| {
+        let path = path.display().to_string();
+        move |source| CliError::Write { path, source }
+    };
     if let Some(path) = &args.history {
-        export::write_muzzle_history(path, selected).map_err(|source| CliError::Write {
-            path: path.display().to_string(),
-            source,
-        })?;
+        export::write_history(path, selected, &histories).map_err(write_error(path))?;
+    }
+    if let Some(path) = &args.envelope {
+        let statics = analysis.static_envelope_m(selected, &envelope);
+        export::write_envelope(path, &envelope, statics.as_deref()).map_err(write_error(path))?;
     }
     let report = Report {
-        scenario: &loaded.scenario,
+        scenario,
         method: loaded.method,
-        comparison: &comparison,
+        comparison: &analysis.comparison,
+        probes: &probes,
+        probe_inertia: &probe_inertia,
+        envelope: &envelope,
     };
     match args.scenario.format {
         Format::Table => report.print_table(&loaded.source),
@@ -37,6 +69,10 @@ struct Report<'a> {
     scenario: &'a Scenario,
     method: Method,
     comparison: &'a LoadComparison,
+    probes: &'a [ProbeSummary],
+    /// λ_I at each probe, on the largest |deflection|.
+    probe_inertia: &'a [Option<f64>],
+    envelope: &'a Envelope,
 }
 
 impl Report<'_> {
@@ -82,7 +118,11 @@ impl Report<'_> {
         let mark = |model: LoadModel| if load.model == model { " *" } else { "  " };
         println!(
             "{:<34}{:>14}{}{:>14}{}",
-            "muzzle at exit",
+            if s.beam.supports.right == crate::model::Support::Free {
+                "muzzle (x = L) at exit"
+            } else {
+                "right end (x = L) at exit"
+            },
             "inertial",
             mark(LoadModel::Inertial),
             "gravity-only",
@@ -96,43 +136,161 @@ impl Report<'_> {
                 f(&gravity) * scale
             );
         };
-        row("  deflection (µm)", 1e6, |e| e.deflection_m);
+        // A held right end has only its slope to show (y and ẏ are 0).
+        let moves = self.comparison.muzzle_moves;
+        if moves {
+            row("  deflection (µm)", 1e6, |e| e.deflection_m);
+        }
         row("  slope (µrad)", 1e6, |e| e.slope_rad);
-        row("  transverse velocity (mm/s)", 1e3, |e| e.velocity_m_per_s);
-        row("  launch-angle disturbance (mrad)", 1e3, |e| {
-            e.launch_angle_disturbance_rad()
-        });
+        if moves {
+            row("  transverse velocity (mm/s)", 1e3, |e| e.velocity_m_per_s);
+            row("  launch-angle disturbance (mrad)", 1e3, |e| {
+                e.launch_angle_disturbance_rad()
+            });
+        }
         println!();
         match self.comparison.inertia_coefficient_percent() {
             Some(l) => println!("Inertia coefficient λ_I = |y_I − y_g| / |y_g| = {l:.3} %"),
+            None if !self.comparison.muzzle_moves => {
+                println!("Inertia coefficient λ_I: undefined (the right end is held: y(L) = 0)")
+            }
             None => println!(
                 "Inertia coefficient λ_I: undefined (the gravity-only exit deflection is 0)"
             ),
         }
         println!("(y positive along gravity; * the load model selected with --load)");
+        self.print_probes();
+        self.print_envelope();
+    }
+
+    fn print_probes(&self) {
+        println!();
+        println!(
+            "Observation points ({} load):",
+            self.scenario.load.model.name()
+        );
+        let largest = self
+            .probes
+            .iter()
+            .map(|p| p.max_abs_deflection_m)
+            .fold(0.0, f64::max);
+        let (unit, scale) = deflection_unit(largest);
+        println!(
+            "{:>10}{:>16}{:>12}{:>16}{:>18}{:>15}{:>10}",
+            "x (m)",
+            format!("max |y| ({unit})"),
+            "at t (ms)",
+            format!("y at exit ({unit})"),
+            format!("static max ({unit})"),
+            "amplification",
+            "λ_I (%)",
+        );
+        for (p, lambda) in self.probes.iter().zip(self.probe_inertia) {
+            let optional = |v: Option<f64>, scale: f64, digits: usize| {
+                v.map_or("—".into(), |v| format!("{:.digits$}", v * scale))
+            };
+            println!(
+                "{:>10}{:>16.4}{:>12.4}{:>16.4}{:>18}{:>15}{:>10}",
+                trim_number(p.x_m),
+                p.max_abs_deflection_m * scale,
+                p.time_of_max_s * 1e3,
+                p.exit_deflection_m * scale,
+                optional(p.static_max_deflection_m, scale, 4),
+                optional(p.dynamic_amplification, 1.0, 4),
+                optional(*lambda, 1.0, 3),
+            );
+        }
+        println!("(λ_I here on max |y|: inertial against gravity-only)");
+        if self
+            .probes
+            .iter()
+            .any(|p| p.static_max_deflection_m.is_none())
+        {
+            println!("(— the supports let the beam move as a rigid body: no static deflection)");
+        }
+    }
+
+    fn print_envelope(&self) {
+        let free = self.scenario.solver.transit.free_vibration_s;
+        println!();
+        println!(
+            "Envelope over the transit{}:",
+            if free > 0.0 {
+                format!(" and {} s of free vibration", trim_number(free))
+            } else {
+                String::new()
+            }
+        );
+        if let Some(p) = self.envelope.max_deflection() {
+            let (unit, scale) = deflection_unit(p.max_abs_deflection_m);
+            println!(
+                "  largest |deflection|      {:>12.4} {unit:<4} at x = {:.4} m, t = {:.4} ms",
+                p.max_abs_deflection_m * scale,
+                p.x_m,
+                p.deflection_time_s * 1e3
+            );
+        }
+        if let Some(p) = self.envelope.max_moment() {
+            println!(
+                "  largest |bending moment|  {:>12.4} kN·m at x = {:.4} m, t = {:.4} ms",
+                p.max_abs_moment_n_m * 1e-3,
+                p.x_m,
+                p.moment_time_s * 1e3
+            );
+        }
     }
 
     fn print_csv(&self) {
         let e = self.selected();
-        println!(
-            "load_model,exit_time_s,exit_deflection_m,exit_slope_rad,exit_velocity_m_per_s,\
-             gravity_only_exit_deflection_m,inertial_exit_deflection_m,inertia_coefficient_percent,\
-             launch_angle_disturbance_mrad"
-        );
-        println!(
-            "{},{},{},{},{},{},{},{},{}",
-            self.scenario.load.model.name(),
-            e.time_s,
-            e.deflection_m,
-            e.slope_rad,
-            e.velocity_m_per_s,
-            self.comparison.gravity_only.exit().deflection_m,
-            self.comparison.inertial.exit().deflection_m,
-            self.comparison
-                .inertia_coefficient_percent()
-                .map_or(String::new(), |l| l.to_string()),
-            e.launch_angle_disturbance_rad() * 1e3,
-        );
+        let mut header: Vec<String> = [
+            "load_model",
+            "exit_time_s",
+            "exit_deflection_m",
+            "exit_slope_rad",
+            "exit_velocity_m_per_s",
+            "gravity_only_exit_deflection_m",
+            "inertial_exit_deflection_m",
+            "inertia_coefficient_percent",
+            "launch_angle_disturbance_mrad",
+        ]
+        .map(String::from)
+        .to_vec();
+        let optional = |v: Option<f64>| v.map_or(String::new(), |v| v.to_string());
+        let mut row = vec![
+            self.scenario.load.model.name().to_string(),
+            e.time_s.to_string(),
+            e.deflection_m.to_string(),
+            e.slope_rad.to_string(),
+            e.velocity_m_per_s.to_string(),
+            self.comparison.gravity_only.exit().deflection_m.to_string(),
+            self.comparison.inertial.exit().deflection_m.to_string(),
+            optional(self.comparison.inertia_coefficient_percent()),
+            (e.launch_angle_disturbance_rad() * 1e3).to_string(),
+        ];
+        for (i, p) in self.probes.iter().enumerate() {
+            let n = i + 1;
+            header.extend(
+                [
+                    "x_m",
+                    "max_abs_deflection_m",
+                    "time_of_max_s",
+                    "exit_deflection_m",
+                    "static_max_deflection_m",
+                    "dynamic_amplification",
+                ]
+                .map(|k| format!("probe{n}_{k}")),
+            );
+            row.extend([
+                p.x_m.to_string(),
+                p.max_abs_deflection_m.to_string(),
+                p.time_of_max_s.to_string(),
+                p.exit_deflection_m.to_string(),
+                optional(p.static_max_deflection_m),
+                optional(p.dynamic_amplification),
+            ]);
+        }
+        println!("{}", header.join(","));
+        println!("{}", row.join(","));
     }
 
     fn json(&self) -> serde_json::Value {
@@ -163,6 +321,42 @@ impl Report<'_> {
             "launch_angle_disturbance_mrad": json_number(selected.launch_angle_disturbance_rad() * 1e3),
             "inertial": exit_json(&self.comparison.inertial.exit()),
             "gravity_only": exit_json(&self.comparison.gravity_only.exit()),
+            "probes": self
+                .probes
+                .iter()
+                .zip(self.probe_inertia)
+                .map(|(p, lambda)| probe_json(p, *lambda))
+                .collect::<Vec<_>>(),
+            "envelope": envelope_json(self.envelope),
         })
     }
+}
+
+fn optional_number(v: Option<f64>) -> serde_json::Value {
+    v.map_or(serde_json::Value::Null, json_number)
+}
+
+fn probe_json(p: &ProbeSummary, inertia_percent: Option<f64>) -> serde_json::Value {
+    json!({
+        "inertia_coefficient_percent": optional_number(inertia_percent),
+        "x_m": json_number(p.x_m),
+        "max_abs_deflection_m": json_number(p.max_abs_deflection_m),
+        "time_of_max_s": json_number(p.time_of_max_s),
+        "exit_deflection_m": json_number(p.exit_deflection_m),
+        "static_max_deflection_m": optional_number(p.static_max_deflection_m),
+        "dynamic_amplification": optional_number(p.dynamic_amplification),
+    })
+}
+
+fn envelope_json(envelope: &Envelope) -> serde_json::Value {
+    let deflection = envelope.max_deflection();
+    let moment = envelope.max_moment();
+    json!({
+        "max_abs_deflection_m": optional_number(deflection.map(|p| p.max_abs_deflection_m)),
+        "max_deflection_x_m": optional_number(deflection.map(|p| p.x_m)),
+        "max_deflection_time_s": optional_number(deflection.map(|p| p.deflection_time_s)),
+        "max_abs_moment_n_m": optional_number(moment.map(|p| p.max_abs_moment_n_m)),
+        "max_moment_x_m": optional_number(moment.map(|p| p.x_m)),
+        "max_moment_time_s": optional_number(moment.map(|p| p.moment_time_s)),
+    })
 }

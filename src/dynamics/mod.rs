@@ -4,11 +4,16 @@
 mod motion;
 mod moving_load;
 mod newmark;
+mod probes;
 mod transit;
 
 pub use motion::LoadMotion;
 pub use moving_load::{Kinematics, LoadModel, ModalLoadSystem, MovingLoad};
 pub use newmark::{Newmark, NewmarkParameters, NewmarkState, SecondOrderSystem};
+pub use probes::{
+    Envelope, EnvelopePoint, FieldWeight, PointFields, ProbeHistory, ProbeSummary, default_probes,
+    summarise,
+};
 pub use transit::{
     ExitResponse, LoadedModel, MAX_STEPS, MuzzleSample, Transit, TransitError, TransitResult,
     TransitSettings, inertia_coefficient_percent, run_to_end, simulate,
@@ -22,6 +27,9 @@ use crate::modal::ModeSet;
 pub struct LoadComparison {
     pub inertial: TransitResult,
     pub gravity_only: TransitResult,
+    /// Whether the right end's deflection is free (a muzzle), so that λ_I
+    /// at it means something.
+    pub muzzle_moves: bool,
 }
 
 impl LoadComparison {
@@ -34,12 +42,17 @@ impl LoadComparison {
         Ok(LoadComparison {
             inertial: simulate(modes, &with(LoadModel::Inertial), settings)?,
             gravity_only: simulate(modes, &with(LoadModel::GravityOnly), settings)?,
+            muzzle_moves: !modes.supports().right.holds_displacements()[0],
         })
     }
 
-    /// λ_I at the muzzle at exit, in percent; `None` where the gravity-only
-    /// exit deflection is zero (a held right end).
+    /// λ_I at the muzzle at exit, in percent; `None` where the right end is
+    /// held (its deflection is 0 but for rounding) or the gravity-only exit
+    /// deflection is 0.
     pub fn inertia_coefficient_percent(&self) -> Option<f64> {
+        if !self.muzzle_moves {
+            return None;
+        }
         inertia_coefficient_percent(
             self.inertial.exit().deflection_m,
             self.gravity_only.exit().deflection_m,

@@ -103,6 +103,9 @@ pub struct ModalLoadSystem<'m> {
     damping: Vec<f64>,
     /// The modes under the load, refreshed at each evaluation.
     values: Vec<ModalValue>,
+    /// The (time, segment) `values` were evaluated for: the load's force
+    /// after a step is asked at the time the step's solve just used.
+    values_for: Option<(f64, usize)>,
     /// D⁻¹ = (ωᵢ² + c_m + 2ζᵢωᵢc_c)⁻¹ for the (c_m, c_c) in `inverse_for`:
     /// recomputed only when the step length changes.
     inverse_diagonal: Vec<f64>,
@@ -136,6 +139,7 @@ impl<'m> ModalLoadSystem<'m> {
             omega_sq: omegas.iter().map(|w| w * w).collect(),
             damping: omegas.iter().map(|w| 2.0 * damping_ratio * w).collect(),
             values: vec![ModalValue::default(); n],
+            values_for: None,
             inverse_diagonal: vec![0.0; n],
             inverse_for: (f64::NAN, f64::NAN),
             scratch: vec![0.0; n],
@@ -152,8 +156,11 @@ impl<'m> ModalLoadSystem<'m> {
         let segment = self
             .pinned_segment
             .unwrap_or_else(|| self.modes.segment_at(s));
-        let location = self.modes.locate_in(segment, s);
-        self.modes.values_at_location(location, &mut self.values);
+        if self.values_for != Some((t_s, segment)) {
+            let location = self.modes.locate_in(segment, s);
+            self.modes.values_at_location(location, &mut self.values);
+            self.values_for = Some((t_s, segment));
+        }
         Some(LoadState {
             mass_kg: self.load.mass_kg,
             speed: motion.speed_at_m_per_s(t_s),
@@ -301,6 +308,27 @@ impl LoadedModel for ModalLoadSystem<'_> {
 
     fn release_load(&mut self) {
         self.on_beam_until_s = f64::NEG_INFINITY;
+    }
+
+    fn load_force_n(&mut self, t_s: f64, q: &[f64], v: &[f64], a: &[f64]) -> f64 {
+        let Some(load) = self.load_at(t_s) else {
+            return 0.0;
+        };
+        let m = load.mass_kg;
+        let mut force = m * self.load.gravity_m_per_s2;
+        if load.inertial {
+            // ÿ at the load = φ·q̈ + 2ṡψ·q̇ + ṡ²φ″·q + s̈ψ·q.
+            let mut y_dd = 0.0;
+            for (i, value) in self.values.iter().enumerate() {
+                let psi = self.path_slope(value);
+                y_dd += value.deflection * a[i]
+                    + 2.0 * load.speed * psi * v[i]
+                    + load.speed * load.speed * value.curvature * q[i]
+                    + load.acceleration * psi * q[i];
+            }
+            force -= m * y_dd;
+        }
+        force
     }
 
     fn muzzle(&self, q: &[f64], v: &[f64]) -> MuzzleSample {

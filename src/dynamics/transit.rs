@@ -90,6 +90,11 @@ pub trait LoadedModel: SecondOrderSystem {
     /// From now on the load is off the beam (it has left at the exit).
     fn release_load(&mut self);
     fn muzzle(&self, q: &[f64], v: &[f64]) -> MuzzleSample;
+    /// The force the load presses on the beam with at t, along y, from the
+    /// state and its acceleration: m g, less m times the load's transverse
+    /// acceleration where the load is inertial; 0 once it has left. A
+    /// negative value means the load would lift off the beam.
+    fn load_force_n(&mut self, t_s: f64, q: &[f64], v: &[f64], a: &[f64]) -> f64;
 }
 
 /// A time the grid lands on: where the equations change.
@@ -118,6 +123,8 @@ pub struct Transit<S: LoadedModel> {
     end_time_s: f64,
     breaks: Vec<Break>,
     next_break: usize,
+    /// The load's force on the beam at the current time (0 once it has left).
+    load_force_n: f64,
 }
 
 impl<'m> Transit<ModalLoadSystem<'m>> {
@@ -169,6 +176,7 @@ impl<S: LoadedModel> Transit<S> {
             enters: None,
         });
         let state = NewmarkState::at_rest(&mut system, 0.0);
+        let load_force_n = system.load_force_n(0.0, &state.q, &state.v, &state.a);
         let dimension = system.dimension();
         Ok(Transit {
             system,
@@ -180,6 +188,7 @@ impl<S: LoadedModel> Transit<S> {
             end_time_s,
             breaks,
             next_break: 0,
+            load_force_n,
         })
     }
 
@@ -221,6 +230,11 @@ impl<S: LoadedModel> Transit<S> {
         self.system.muzzle(&self.state.q, &self.state.v)
     }
 
+    /// The load's force on the beam now (0 once it has left).
+    pub fn load_force_n(&self) -> f64 {
+        self.load_force_n
+    }
+
     /// The next time on the grid: Δt steps, with the step that would pass the
     /// next crossing, the exit or the end shortened to land on it. A
     /// remainder under 10⁻⁹ Δt is merged into the step before it.
@@ -258,6 +272,9 @@ impl<S: LoadedModel> Transit<S> {
             self.system.pin_region(Some(region - 1));
         }
         self.newmark.step(&mut self.system, &mut self.state, t_next);
+        // Before the load is released at the exit: the force it left with.
+        let s = &self.state;
+        self.load_force_n = self.system.load_force_n(t_next, &s.q, &s.v, &s.a);
         if let Some(b) = landing {
             self.next_break += 1;
             // The equations change here (the load crosses a discontinuity,
@@ -292,6 +309,8 @@ pub struct TransitResult {
     /// q̇, `dimension` per time.
     pub velocities: Vec<f64>,
     pub muzzle: Vec<MuzzleSample>,
+    /// The load's force on the beam at each time (0 after the exit).
+    pub load_force_n: Vec<f64>,
     pub exit_index: usize,
     pub exit_time_s: f64,
 }
@@ -317,6 +336,7 @@ pub fn run_to_end<S: LoadedModel>(mut transit: Transit<S>) -> Result<TransitResu
         displacements: Vec::with_capacity(capacity * n),
         velocities: Vec::with_capacity(capacity * n),
         muzzle: Vec::with_capacity(capacity),
+        load_force_n: Vec::with_capacity(capacity),
         exit_index: 0,
         exit_time_s: transit.exit_time_s,
     };
@@ -325,6 +345,7 @@ pub fn run_to_end<S: LoadedModel>(mut transit: Transit<S>) -> Result<TransitResu
         r.displacements.extend_from_slice(&t.state.q);
         r.velocities.extend_from_slice(&t.state.v);
         r.muzzle.push(t.muzzle());
+        r.load_force_n.push(t.load_force_n);
         if t.state.t_s == t.exit_time_s {
             r.exit_index = r.times_s.len() - 1;
         }

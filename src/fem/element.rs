@@ -22,6 +22,7 @@ pub struct Element {
     coefficients: Matrix4<f64>,
     /// 6·EI/kGA (0 for Euler): the constant part of θ − w′.
     shear_term: f64,
+    pub bending_stiffness_n_m2: f64,
     pub stiffness: Matrix4<f64>,
     pub mass: Matrix4<f64>,
 }
@@ -56,6 +57,7 @@ impl Element {
             length_m,
             coefficients,
             shear_term: 6.0 * s,
+            bending_stiffness_n_m2: ei,
             stiffness: Matrix4::zeros(),
             mass: Matrix4::zeros(),
         };
@@ -97,6 +99,17 @@ impl Element {
     /// N_w″(x) = N_θ′(x).
     pub fn curvature(&self, x: f64) -> RowVector4<f64> {
         RowVector4::new(0.0, 0.0, 2.0, 6.0 * x) * self.coefficients
+    }
+
+    /// The bending moment M = EIθ′.
+    pub fn moment(&self, x: f64) -> RowVector4<f64> {
+        self.curvature(x) * self.bending_stiffness_n_m2
+    }
+
+    /// The shear force Q = kGA(w′ − θ) = −M′ = −6EI·a₃, constant in the
+    /// element (the form that holds for Euler too, where kGA is infinite).
+    pub fn shear(&self) -> RowVector4<f64> {
+        RowVector4::new(0.0, 0.0, 0.0, -6.0 * self.bending_stiffness_n_m2) * self.coefficients
     }
 }
 

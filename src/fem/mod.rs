@@ -5,6 +5,7 @@
 
 mod banded;
 mod element;
+mod fields;
 mod modal;
 mod model;
 mod transit;

@@ -282,6 +282,23 @@ impl LoadedModel for FemLoadSystem<'_> {
         self.on_beam_until_s = f64::NEG_INFINITY;
     }
 
+    fn load_force_n(&mut self, t_s: f64, q: &[f64], v: &[f64], a: &[f64]) -> f64 {
+        let Some(u) = self.under_load(t_s) else {
+            return 0.0;
+        };
+        let m = self.load.mass_kg;
+        let mut force = m * self.load.gravity_m_per_s2;
+        if self.load.model == LoadModel::Inertial {
+            // ÿ at the load = N_w·q̈ + 2ṡN_ψ·q̇ + ṡ²N_w″·q + s̈N_ψ·q.
+            force -= m
+                * (gather(&u.dofs, &u.deflection, a)
+                    + 2.0 * u.speed * gather(&u.dofs, &u.path_slope, v)
+                    + u.speed * u.speed * gather(&u.dofs, &u.curvature, q)
+                    + u.acceleration * gather(&u.dofs, &u.path_slope, q));
+        }
+        force
+    }
+
     fn muzzle(&self, q: &[f64], v: &[f64]) -> MuzzleSample {
         let last = &self.model.elements[self.model.elements.len() - 1];
         let h = last.element.length_m;
@@ -331,5 +348,6 @@ pub fn compare_load_models(
     Ok(LoadComparison {
         inertial: simulate(model, &with(LoadModel::Inertial), settings)?,
         gravity_only: simulate(model, &with(LoadModel::GravityOnly), settings)?,
+        muzzle_moves: !model.supports.right.holds_displacements()[0],
     })
 }

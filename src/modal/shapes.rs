@@ -18,6 +18,7 @@ use super::transfer_sweep::{self, boundary_block};
 use super::wittrick_williams::{Discretization, SegmentPieces};
 use crate::model::{Beam, BeamTheory, Supports};
 use crate::numerics::GaussLegendre;
+use crate::statics::StaticBeam;
 
 /// A mode's (or a modal sum's) values at one point.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
@@ -107,6 +108,9 @@ pub struct ModeSet {
     first_piece: Vec<usize>,
     modes: Vec<Mode>,
     rigid_body_modes: usize,
+    /// The exact static solution, where the supports hold the beam: what
+    /// the truncated modes leave out of a point force's response.
+    statics: Option<StaticBeam>,
 }
 
 impl ModeSet {
@@ -129,8 +133,10 @@ impl ModeSet {
             first_piece,
             modes: Vec::with_capacity(count),
             rigid_body_modes: 0,
+            statics: None,
         };
         let rigid = rigid_body_motions(beam.supports, length_m);
+        set.statics = rigid.is_empty().then(|| StaticBeam::new(beam, theory));
         let rigid_count = rigid.len().min(count);
         set.rigid_body_modes = rigid_count;
         let rigid_modes: Vec<Mode> = rigid.iter().map(|&ab| set.rigid_mode(ab)).collect();
@@ -184,6 +190,11 @@ impl ModeSet {
 
     pub fn rigid_body_mode_count(&self) -> usize {
         self.rigid_body_modes
+    }
+
+    /// The beam's exact static solution; `None` where it can move as a rigid body.
+    pub fn statics(&self) -> Option<&StaticBeam> {
+        self.statics.as_ref()
     }
 
     pub fn omegas_rad_s(&self) -> Vec<f64> {

@@ -23,13 +23,31 @@ impl OrbitCamera {
         let fov_y_deg: f32 = 30.0;
         let half_width = 0.56 * length_m as f32 + diameter_m as f32;
         let half_fov_x = ((fov_y_deg.to_radians() / 2.0).tan() * aspect).atan();
-        OrbitCamera {
+        let mut camera = OrbitCamera {
             target: Vec3::new(0.5 * length_m as f32, 0.0, 0.0),
             yaw_deg: 22.0,
             pitch_deg: 24.0,
             distance_m: half_width / half_fov_x.tan(),
             fov_y_deg,
+        };
+        // Seen from in front of the muzzle, its end looms larger: a slender
+        // beam (a girder) can run off the side. Back off until both ends,
+        // their tops and bottoms, are inside 92 % of the view.
+        let (length, radius) = (length_m as f32, 0.5 * diameter_m as f32);
+        let corners =
+            [0.0, length].map(|x| [Vec3::new(x, radius, 0.0), Vec3::new(x, -radius, 0.0)]);
+        for _ in 0..40 {
+            let clip_from_world = camera.clip_from_world(aspect);
+            let inside = corners.iter().flatten().all(|&p| {
+                let clip = clip_from_world * p.extend(1.0);
+                clip.w > 0.0 && (clip.x / clip.w).abs() <= 0.92 && (clip.y / clip.w).abs() <= 0.92
+            });
+            if inside {
+                break;
+            }
+            camera.distance_m *= 1.05;
         }
+        camera
     }
 
     pub fn eye(&self) -> Vec3 {

@@ -39,7 +39,9 @@ impl FrameLayout {
             plot: PlotLayout {
                 rect: plot,
                 time_ms: (0.0, 1.0),
-                deflection_um: (-1.0, 1.0),
+                deflection: (-1.0, 1.0),
+                unit: "µm",
+                unit_per_m: 1e6,
             },
         }
     }
@@ -63,25 +65,71 @@ impl FrameLayout {
     }
 }
 
+/// The x along the beam under a point of the 3D view (points), if the point
+/// lies on the deflected beam as drawn: within the tube's projected radius
+/// of its centreline, and `slack_points` more.
+pub fn beam_x_at(
+    scene: &Scene,
+    layout: &FrameLayout,
+    point: Pos2,
+    slack_points: f32,
+) -> Option<f64> {
+    if !layout.viewport.contains(point) {
+        return None;
+    }
+    let length = scene.geometry.length_m();
+    let stations = 400;
+    let mut best: Option<(f32, f64)> = None;
+    for k in 0..=stations {
+        let x = length * k as f64 / stations as f64;
+        let (y, _) = scene.snapshot.at(x);
+        let drop = (scene.exaggeration * y) as f32;
+        let radius = 0.5 * scene.geometry.segment_at(x).outer_diameter_m as f32;
+        let centre = Vec3::new(x as f32, -drop, 0.0);
+        let (Some(c), Some(top)) = (
+            layout.project(&scene.camera, centre),
+            layout.project(&scene.camera, centre + Vec3::new(0.0, radius, 0.0)),
+        ) else {
+            continue;
+        };
+        let reach = (top - c).length() + slack_points;
+        let distance = (point - c).length();
+        if distance <= reach && best.is_none_or(|(d, _)| distance < d) {
+            best = Some((distance, x));
+        }
+    }
+    best.map(|(_, x)| x)
+}
+
 /// The plot's frame and ranges.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PlotLayout {
     pub rect: Rect,
     pub time_ms: (f64, f64),
-    pub deflection_um: (f64, f64),
+    /// The deflection axis, in `unit`.
+    pub deflection: (f64, f64),
+    /// µm for a barrel's deflections, mm from 1 mm up (a bridge's).
+    pub unit: &'static str,
+    pub unit_per_m: f64,
 }
 
 impl PlotLayout {
     /// Ranges that hold every curve (and 0), padded, on nice ticks.
     pub fn fit(rect: Rect, scene: &Scene) -> PlotLayout {
         let end_ms = (scene.plot_end_s * 1e3).max(1e-6);
-        let (mut lo, mut hi) = (scene.plot_range_m.0 * 1e6, scene.plot_range_m.1 * 1e6);
+        let (mut lo, mut hi) = scene.plot_range_m;
         for c in &scene.curves {
             for &(_, y) in &c.points {
-                lo = lo.min(y * 1e6);
-                hi = hi.max(y * 1e6);
+                lo = lo.min(y);
+                hi = hi.max(y);
             }
         }
+        let (unit, unit_per_m) = if lo.abs().max(hi.abs()) >= 1e-3 {
+            ("mm", 1e3)
+        } else {
+            ("µm", 1e6)
+        };
+        let (mut lo, mut hi) = (lo * unit_per_m, hi * unit_per_m);
         if hi - lo <= 0.0 {
             (lo, hi) = (-1.0, 1.0);
         }
@@ -97,16 +145,18 @@ impl PlotLayout {
         PlotLayout {
             rect,
             time_ms: (0.0, end_ms),
-            deflection_um: (lo.min(hi - step), hi.max(lo + step)),
+            deflection: (lo.min(hi - step), hi.max(lo + step)),
+            unit,
+            unit_per_m,
         }
     }
 
     /// The point of (t, y) in the frame, in points.
     pub fn to_screen(&self, t_s: f64, deflection_m: f64) -> Pos2 {
         let (t0, t1) = self.time_ms;
-        let (y0, y1) = self.deflection_um;
+        let (y0, y1) = self.deflection;
         let u = ((t_s * 1e3 - t0) / (t1 - t0)) as f32;
-        let v = ((deflection_m * 1e6 - y0) / (y1 - y0)) as f32;
+        let v = ((deflection_m * self.unit_per_m - y0) / (y1 - y0)) as f32;
         pos2(
             self.rect.left() + u * self.rect.width(),
             self.rect.bottom() - v * self.rect.height(),
@@ -215,6 +265,38 @@ pub fn shapes(
         ));
     }
 
+    // The observation points: a pin on top of the deflected tube, its head
+    // in the colour of the point's curve, and its x.
+    let head_height = 1.2 * scene.geometry.max_outer_diameter_m();
+    for probe in &scene.probes {
+        let (y, _) = scene.snapshot.at(probe.x_m);
+        let radius = 0.5 * scene.geometry.segment_at(probe.x_m).outer_diameter_m;
+        let x = probe.x_m as f32;
+        let top = (-scene.exaggeration * y + radius) as f32;
+        let ends = (
+            layout.project(&scene.camera, Vec3::new(x, top, 0.0)),
+            layout.project(&scene.camera, Vec3::new(x, top + head_height as f32, 0.0)),
+        );
+        if let (Some(base), Some(head)) = ends {
+            let c = color(probe.color);
+            out.push(Shape::line_segment([base, head], Stroke::new(2.0, c)));
+            out.push(Shape::Circle(CircleShape::filled(head, 5.0, c)));
+            out.push(Shape::Circle(CircleShape::stroke(
+                head,
+                5.0,
+                Stroke::new(1.0, INK),
+            )));
+            painter_text(
+                &mut out,
+                head + vec2(0.0, -8.0),
+                Align2::CENTER_BOTTOM,
+                &probe.label,
+                12.0,
+                INK,
+            );
+        }
+    }
+
     // The plot panel.
     let p = layout.plot;
     let panel = Rect::from_min_max(
@@ -227,7 +309,7 @@ pub fn shapes(
         Stroke::new(1.0, Color32::from_rgb(200, 205, 214)),
     ));
     let x_ticks = nice_ticks(p.time_ms.0, p.time_ms.1, 8);
-    let y_ticks = nice_ticks(p.deflection_um.0, p.deflection_um.1, 5);
+    let y_ticks = nice_ticks(p.deflection.0, p.deflection.1, 5);
     let x_step = step_of(&x_ticks);
     let y_step = step_of(&y_ticks);
     for &t in &x_ticks {
@@ -250,7 +332,7 @@ pub fn shapes(
         );
     }
     for &y in &y_ticks {
-        let py = p.to_screen(0.0, y * 1e-6).y;
+        let py = p.to_screen(0.0, y / p.unit_per_m).y;
         out.push(Shape::line_segment(
             [pos2(p.rect.left(), py), pos2(p.rect.right(), py)],
             Stroke::new(1.0, GRID),
@@ -269,7 +351,7 @@ pub fn shapes(
         );
     }
     // Zero line, frame.
-    if p.deflection_um.0 < 0.0 && p.deflection_um.1 > 0.0 {
+    if p.deflection.0 < 0.0 && p.deflection.1 > 0.0 {
         let py = p.to_screen(0.0, 0.0).y;
         out.push(Shape::line_segment(
             [pos2(p.rect.left(), py), pos2(p.rect.right(), py)],
@@ -290,9 +372,23 @@ pub fn shapes(
         13.0,
         INK,
     );
+    // The muzzle's alone, or with (or without) the observation points'.
+    let only_muzzle = scene.probes.is_empty()
+        || !scene
+            .curves
+            .iter()
+            .any(|c| scene.probes.iter().any(|p| p.label == c.label));
     let y_title = fonts.fonts_mut(|f| {
         f.layout_no_wrap(
-            "muzzle deflection (µm)".into(),
+            format!(
+                "{} ({})",
+                if only_muzzle {
+                    "muzzle deflection"
+                } else {
+                    "deflection"
+                },
+                p.unit
+            ),
             FontId::proportional(13.0),
             INK,
         )
@@ -351,15 +447,21 @@ pub fn shapes(
             } else {
                 out.push(Shape::line_segment([pos2(x, y), pos2(x + 26.0, y)], stroke));
             }
-            let value = c
-                .points
-                .last()
-                .map_or(String::new(), |&(_, d)| format!("  {:.3} µm", d * 1e6));
+            let value = c.points.last().map_or(String::new(), |&(_, d)| {
+                format!("  {:.3} {}", d * p.unit_per_m, p.unit)
+            });
+            // Beside the points' curves, say which are the muzzle's.
+            let is_probe = scene.probes.iter().any(|p| p.label == c.label);
+            let prefix = if only_muzzle || is_probe {
+                ""
+            } else {
+                "muzzle, "
+            };
             painter_text(
                 &mut out,
                 pos2(x + 32.0, y),
                 Align2::LEFT_CENTER,
-                &format!("{}{value}", c.label),
+                &format!("{prefix}{}{value}", c.label),
                 12.0,
                 INK,
             );

@@ -4,7 +4,7 @@
 //! `stepbeam render` both build one; the renderer draws it.
 
 use super::camera::OrbitCamera;
-use crate::dynamics::TransitResult;
+use crate::dynamics::{ProbeHistory, TransitResult};
 use crate::modal::{ModalValue, ModeSet};
 use crate::model::{Beam, Supports};
 
@@ -168,6 +168,27 @@ pub struct PlotCurve {
 }
 
 impl PlotCurve {
+    /// The deflection at an observation point up to time `until_s`.
+    pub fn probe_history(
+        color: [u8; 3],
+        result: &TransitResult,
+        history: &ProbeHistory,
+        until_s: f64,
+    ) -> PlotCurve {
+        PlotCurve {
+            label: probe_label(history.x_m),
+            color,
+            points: result
+                .times_s
+                .iter()
+                .zip(&history.deflection_m)
+                .take_while(|(t, _)| **t <= until_s * (1.0 + 1e-12))
+                .map(|(t, y)| (*t, *y))
+                .collect(),
+            ghost: false,
+        }
+    }
+
     /// The muzzle deflection of a transit up to time `until_s`.
     pub fn muzzle_history(
         label: &str,
@@ -191,6 +212,35 @@ impl PlotCurve {
     }
 }
 
+/// An observation point as drawn: a pin on the beam, in its curve's colour.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ProbeMarker {
+    pub x_m: f64,
+    pub color: [u8; 3],
+    pub label: String,
+}
+
+impl ProbeMarker {
+    /// The markers of these points, coloured as their curves.
+    pub fn at(xs_m: &[f64]) -> Vec<ProbeMarker> {
+        xs_m.iter()
+            .enumerate()
+            .map(|(i, &x_m)| ProbeMarker {
+                x_m,
+                color: colors::probe(i),
+                label: probe_label(x_m),
+            })
+            .collect()
+    }
+}
+
+/// "x = 2 m", "x = 7.5 m": at most millimetres.
+pub fn probe_label(x_m: f64) -> String {
+    let text = format!("{x_m:.3}");
+    let text = text.trim_end_matches('0').trim_end_matches('.');
+    format!("x = {text} m")
+}
+
 /// Everything one frame shows.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Scene {
@@ -199,6 +249,8 @@ pub struct Scene {
     /// Where the load is, or `None` once it has left.
     pub load_position_m: Option<f64>,
     pub curves: Vec<PlotCurve>,
+    /// The observation points, marked on the beam.
+    pub probes: Vec<ProbeMarker>,
     pub time_s: f64,
     /// The plot's time axis: 0 to this.
     pub plot_end_s: f64,
@@ -246,4 +298,17 @@ pub mod colors {
     pub const SUPPORT: [u8; 3] = [70, 70, 78];
     pub const BACKGROUND_TOP: [u8; 3] = [250, 251, 253];
     pub const BACKGROUND_BOTTOM: [u8; 3] = [222, 228, 236];
+    /// Observation points, in turn (Okabe–Ito colours the others do not use).
+    pub const PROBES: [[u8; 3]; 5] = [
+        [0, 158, 115],
+        [204, 121, 167],
+        [230, 159, 0],
+        [86, 180, 233],
+        [60, 60, 60],
+    ];
+
+    /// The colour of observation point i.
+    pub fn probe(i: usize) -> [u8; 3] {
+        PROBES[i % PROBES.len()]
+    }
 }

@@ -39,7 +39,13 @@ pub struct Scenario {
     pub beam: Beam,
     pub load: MovingLoad,
     pub solver: SolverSettings,
+    /// Observation points, m from the left end; empty for the default ones
+    /// (see [`Scenario::probe_positions_m`]).
+    pub probes_m: Vec<f64>,
 }
+
+/// The most observation points a scenario may have.
+pub const MAX_PROBES: usize = 64;
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SolverSettings {
@@ -66,6 +72,7 @@ impl Default for Scenario {
             beam: Beam::paper_table1(),
             load: MovingLoad::paper(),
             solver: SolverSettings::default(),
+            probes_m: Vec::new(),
         }
     }
 }
@@ -187,7 +194,14 @@ impl Draft {
     /// Reads TOML text; `source` names it in messages (a path, usually).
     pub fn from_toml(text: &str, source: &str) -> Result<Draft, ScenarioError> {
         let file: FileScenario = toml::from_str(text).map_err(|e| {
-            let message = e.message().trim();
+            let mut message = e.message().trim().to_string();
+            // TOML puts a key under the last [table] above it: a probes list
+            // written below one lands in that table.
+            if message.starts_with("unknown field `probes`") {
+                message.push_str(
+                    "; `probes = [..]` is a top-level key: write it above the first [table]",
+                );
+            }
             match e.span() {
                 Some(span) => ScenarioError::Syntax {
                     origin: file_origin(text, source, span.clone()),
@@ -533,12 +547,20 @@ impl Reader<'_> {
                 }
             }
         };
+        let probes_m = file
+            .probes
+            .iter()
+            .flatten()
+            .enumerate()
+            .map(|(i, x)| self.number(&format!("probes.{}", i + 1), x))
+            .collect();
         (
             Scenario {
                 material,
                 beam,
                 load,
                 solver,
+                probes_m,
             },
             overrides,
         )
@@ -625,6 +647,7 @@ impl Scenario {
         }
         errors.extend(self.validate_load());
         errors.extend(self.validate_solver());
+        errors.extend(self.validate_probes());
         if errors.is_empty() {
             errors.extend(self.validate_transit());
         }
@@ -702,6 +725,44 @@ impl Scenario {
         errors
     }
 
+    fn validate_probes(&self) -> Vec<FieldError> {
+        let length_m = self.beam.length_m();
+        if self.probes_m.len() > MAX_PROBES {
+            return vec![FieldError::new(
+                "probes",
+                format!("{} points", self.probes_m.len()),
+                format!("at most {MAX_PROBES} observation points"),
+            )];
+        }
+        self.probes_m
+            .iter()
+            .enumerate()
+            .filter_map(|(i, &x)| {
+                let field = format!("probes.{}", i + 1);
+                check_number(&field, x, NumberRule::NonNegative).or_else(|| {
+                    // A beam with bad lengths has no L to hold the point against.
+                    (length_m.is_finite() && x > length_m).then(|| {
+                        FieldError::new(
+                            &field,
+                            x,
+                            format!("must lie on the beam, from 0 to L = {length_m} m"),
+                        )
+                    })
+                })
+            })
+            .collect()
+    }
+
+    /// The observation points: those asked for, else the free end if there
+    /// is one, else midspan.
+    pub fn probe_positions_m(&self) -> Vec<f64> {
+        if self.probes_m.is_empty() {
+            crate::dynamics::default_probes(self.beam.supports, self.beam.length_m())
+        } else {
+            self.probes_m.clone()
+        }
+    }
+
     /// Checks that need the other values valid: the load's start, that it
     /// reaches the exit, and the number of time steps.
     fn validate_transit(&self) -> Vec<FieldError> {
@@ -754,6 +815,7 @@ impl Scenario {
         };
         let m = &self.material;
         let saved = SavedScenario {
+            probes: self.probes_m.clone(),
             material: SavedMaterial {
                 youngs_modulus: m.youngs_modulus_pa,
                 poisson_ratio: m.poisson_ratio,

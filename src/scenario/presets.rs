@@ -45,4 +45,14 @@ pub const PRESETS: &[Preset] = &[
         description: "Table 4, 8 m beam (lengths × 2), diameters × 0.5",
         toml: include_str!("../../assets/table4-8m-slender.toml"),
     },
+    Preset {
+        name: "fryba",
+        description: "Frýba's moving force on a simply supported Euler beam, α = 0.5 (DAF 1.705)",
+        toml: include_str!("../../assets/fryba-moving-force.toml"),
+    },
+    Preset {
+        name: "stepped-girder",
+        description: "a 30 m stepped girder on two bearings, 20 t at 40 m/s",
+        toml: include_str!("../../assets/stepped-girder.toml"),
+    },
 ];

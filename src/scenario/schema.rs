@@ -8,6 +8,9 @@ use toml::Spanned;
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct FileScenario {
+    /// Observation points, m from the left end (a top-level key).
+    #[serde(default)]
+    pub probes: Option<Vec<Spanned<f64>>>,
     pub material: FileMaterial,
     #[serde(default)]
     pub supports: Option<FileSupports>,
@@ -111,6 +114,8 @@ impl<'de> Deserialize<'de> for NumberOrName {
 /// The scenario as it is saved: plain values, the same keys.
 #[derive(Debug, Serialize)]
 pub struct SavedScenario {
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub probes: Vec<f64>,
     pub material: SavedMaterial,
     pub supports: SavedSupports,
     pub segment: Vec<SavedSegment>,

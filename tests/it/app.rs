@@ -259,6 +259,50 @@ fn the_mass_slider_changes_the_load() {
     assert_eq!(sent.last().map(|s| s.load.mass_kg), Some(42.0));
 }
 
+/// Observation points: "Add" puts one at midspan after the default (the
+/// muzzle), a click on the beam adds one there (snapped to 1 cm on a 4 m
+/// beam), and "×" removes one; each change is sent as a new scenario.
+#[test]
+fn observation_points_are_added_and_removed() {
+    let mut harness = panels();
+    harness.run();
+    harness.state_mut().take_actions();
+    harness.get_by_label("Add").click();
+    harness.run();
+    let sent = sent_scenarios(&harness.state_mut().take_actions());
+    assert_eq!(
+        sent.last().map(|s| s.probes_m.clone()),
+        Some(vec![4.0, 2.0])
+    );
+
+    harness.state_mut().add_probe(2.9468);
+    harness.run();
+    let sent = sent_scenarios(&harness.state_mut().take_actions());
+    assert_eq!(
+        sent.last().map(|s| s.probes_m.clone()),
+        Some(vec![4.0, 2.0, 2.95])
+    );
+    // The same point again adds nothing.
+    harness.state_mut().add_probe(2.951);
+    assert!(sent_scenarios(&harness.state_mut().take_actions()).is_empty());
+
+    harness.get_by_label("P2").hover();
+    let remove = harness.get_all_by_label("×").count();
+    assert!(remove >= 3, "a remove button per point (and per segment)");
+    // The last "×" is the last point's.
+    harness
+        .get_all_by_label("×")
+        .last()
+        .expect("a button")
+        .click();
+    harness.run();
+    let sent = sent_scenarios(&harness.state_mut().take_actions());
+    assert_eq!(
+        sent.last().map(|s| s.probes_m.clone()),
+        Some(vec![4.0, 2.0])
+    );
+}
+
 /// Space pauses, and → steps.
 #[test]
 fn keyboard_shortcuts_drive_the_playback() {

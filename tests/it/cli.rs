@@ -136,21 +136,140 @@ fn run_history_writes_the_muzzle_time_history() {
     assert!(o.status.success(), "{}", stderr(&o));
     let text = std::fs::read_to_string(&path).expect("written");
     let lines: Vec<&str> = text.lines().collect();
+    // The muzzle's columns, then those of the default probe, the free end.
     assert_eq!(
         lines[0],
-        "time_s,load_position_m,muzzle_deflection_m,muzzle_slope_rad,muzzle_velocity_m_per_s"
+        "time_s,load_position_m,muzzle_deflection_m,muzzle_slope_rad,muzzle_velocity_m_per_s,\
+         deflection_at_4m_m,rotation_at_4m_rad,velocity_at_4m_m_per_s,moment_at_4m_n_m,shear_at_4m_n"
     );
     assert_eq!(lines.len(), 1 + 201, "t = 0 and 200 steps of 0.2 ms");
-    let last: Vec<&str> = lines[201].split(',').collect();
-    assert!((last[0].parse::<f64>().expect("time") - 0.04).abs() < 1e-12);
-    assert_eq!(last[1], "4");
+    let last: Vec<f64> = lines[201]
+        .split(',')
+        .map(|v| v.parse().expect("a number"))
+        .collect();
+    assert!((last[0] - 0.04).abs() < 1e-12);
+    assert_eq!(last[1], 4.0);
+    // The probe at the muzzle adds the static part the 8 modes leave out
+    // (mode-acceleration recovery): within 0.2 % of the plain modal sum.
+    assert!(
+        ((last[5] - last[2]) / last[2]).abs() < 2e-3,
+        "{} vs {}",
+        last[5],
+        last[2]
+    );
+    // A free end carries no moment or shear.
+    assert!(last[8].abs() < 1e-6 && last[9].abs() < 1e-6, "{last:?}");
     std::fs::remove_file(&path).expect("cleanup");
+}
+
+/// Frýba's moving force from the program: the preset at α = 0.5 reports
+/// the midspan amplification 1.705 (Frýba's printed value, to its digit).
+#[test]
+fn run_reports_fryba_amplification_at_midspan() {
+    let v = json(&stepbeam(&["run", "--preset", "fryba", "--format", "json"]));
+    let probe = &v["probes"][0];
+    assert_eq!(
+        probe["x_m"], 5.0,
+        "the default probe of a pinned–pinned beam is midspan"
+    );
+    let daf = probe["dynamic_amplification"].as_f64().expect("a number");
+    assert!((daf - 1.705).abs() < 1e-3, "{daf}");
+    // The right end is held: λ_I at it means nothing.
+    assert!(v["inertia_coefficient_percent"].is_null());
+}
+
+/// A stepped simply supported girder: the midspan history and the envelope
+/// in CSV, the amplification in the table.
+#[test]
+fn run_on_a_stepped_girder_writes_its_envelope_and_probe_history() {
+    let (envelope, history) = (temp_path("envelope.csv"), temp_path("girder-history.csv"));
+    let o = stepbeam(&[
+        "run",
+        "--preset",
+        "stepped-girder",
+        "--probe",
+        "15",
+        "--probe",
+        "7.5",
+        "--envelope",
+        envelope.to_str().expect("utf-8"),
+        "--history",
+        history.to_str().expect("utf-8"),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let table = stdout(&o);
+    assert!(
+        table.contains("Observation points (inertial load):"),
+        "{table}"
+    );
+    assert!(table.contains("amplification"), "{table}");
+    assert!(
+        table.contains("Envelope over the transit and 0.5 s of free vibration:"),
+        "{table}"
+    );
+
+    let text = std::fs::read_to_string(&envelope).expect("written");
+    let rows: Vec<Vec<String>> = text
+        .lines()
+        .map(|l| l.split(',').map(String::from).collect())
+        .collect();
+    assert_eq!(
+        rows[0].join(","),
+        "x_m,max_abs_deflection_m,time_of_max_deflection_s,max_abs_moment_n_m,\
+         time_of_max_moment_s,static_max_deflection_m,dynamic_amplification"
+    );
+    // 201 stations and the two steps (at 8 m and 22 m), from 0 to L.
+    assert_eq!(rows.len(), 1 + 203);
+    let number = |r: &[String], c: usize| r[c].parse::<f64>().expect("a number");
+    assert_eq!(number(&rows[1], 0), 0.0);
+    assert_eq!(number(&rows[203], 0), 30.0);
+    assert!(rows.iter().any(|r| r[0] == "8") && rows.iter().any(|r| r[0] == "22"));
+    let midspan = rows
+        .iter()
+        .find(|r| r[0] == "15")
+        .expect("a station at midspan");
+    let largest = rows[1..].iter().map(|r| number(r, 1)).fold(0.0, f64::max);
+    assert!(
+        number(midspan, 1) > 0.99 * largest,
+        "midspan deflects (nearly) most"
+    );
+    assert!(
+        number(midspan, 6) > 1.0,
+        "the crossing amplifies the static deflection"
+    );
+
+    let text = std::fs::read_to_string(&history).expect("written");
+    let header = text.lines().next().expect("a header");
+    assert!(header.ends_with(
+        "deflection_at_15m_m,rotation_at_15m_rad,velocity_at_15m_m_per_s,moment_at_15m_n_m,shear_at_15m_n,\
+         deflection_at_7.5m_m,rotation_at_7.5m_rad,velocity_at_7.5m_m_per_s,moment_at_7.5m_n_m,shear_at_7.5m_n"
+    ), "{header}");
+    // The probe's largest |deflection| in the history is the table's.
+    let column: Vec<f64> = text
+        .lines()
+        .skip(1)
+        .map(|l| {
+            l.split(',')
+                .nth(5)
+                .expect("column")
+                .parse()
+                .expect("a number")
+        })
+        .collect();
+    let peak = column.iter().fold(0.0_f64, |m, y| m.max(y.abs()));
+    assert!(
+        (peak - number(midspan, 1)).abs() <= 1e-12 * peak,
+        "{peak} vs the envelope at midspan {}",
+        number(midspan, 1)
+    );
+    std::fs::remove_file(&envelope).expect("cleanup");
+    std::fs::remove_file(&history).expect("cleanup");
 }
 
 /// Bad input: a message naming the field and value, exit status 2, no panic.
 #[test]
 fn bad_input_exits_with_status_2_and_a_message() {
-    let cases: [(&[&str], &str); 7] = [
+    let cases: [(&[&str], &str); 9] = [
         (
             &["run", "--mass", "-5"],
             "--mass: load.mass = -5: must be greater than 0",
@@ -175,6 +294,14 @@ fn bad_input_exits_with_status_2_and_a_message() {
         (
             &["modes", "--preset", "nope"],
             "there is no preset \"nope\"",
+        ),
+        (
+            &["run", "--probe", "1", "--probe", "5"],
+            "--probe: probes.2 = 5: must lie on the beam, from 0 to L = 4 m",
+        ),
+        (
+            &["run", "--probe", "-0.5"],
+            "--probe: probes.1 = -0.5: must not be negative",
         ),
     ];
     for (args, expected) in cases {

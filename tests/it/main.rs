@@ -6,6 +6,7 @@ mod cli;
 mod dynamics;
 mod fem;
 mod modal;
+mod probes;
 mod render;
 mod scenario;
 mod support;

@@ -6,13 +6,14 @@
 use std::path::{Path, PathBuf};
 
 use glam::Vec3;
-use stepbeam::dynamics::{LoadComparison, MovingLoad, TransitSettings};
+use stepbeam::dynamics::{LoadComparison, MovingLoad, ProbeHistory, TransitSettings};
 use stepbeam::modal::ModeSet;
 use stepbeam::model::{Beam, BeamTheory};
 use stepbeam::render::headless::{Headless, Image};
 use stepbeam::render::{
-    BeamGeometry, CurveSource, FrameLayout, Scene, View, colors, transit_scene,
+    BeamGeometry, CurveSource, FrameLayout, Scene, View, beam_x_at, colors, transit_scene,
 };
+use stepbeam::scenario::Draft;
 
 /// Every shader in shaders/ parses and validates (naga, all capabilities).
 #[test]
@@ -94,6 +95,7 @@ fn case(
         &modes,
         &comparison.inertial,
         &curves,
+        &[],
         t,
         View {
             camera: None,
@@ -361,4 +363,142 @@ fn golden_free_vibration_whole_tube() {
     let c = case(100.0, 150.0, 0.03, Some(0.047), None, size);
     let (image, _) = h.render(&c.scene, size).expect("rendered");
     assert_matches_golden("free-vibration-whole-tube-960x540", &image);
+}
+
+/// The stepped girder preset with observation points at 7.5 m and 15 m, at
+/// t = 0.42 s (the load past midspan): no muzzle curves (its right end is
+/// held), the points' curves and pins instead.
+struct GirderCase {
+    scene: Scene,
+    histories: Vec<ProbeHistory>,
+    time_s: f64,
+    shown: stepbeam::dynamics::TransitResult,
+}
+
+fn girder_case(size: [u32; 2]) -> GirderCase {
+    let scenario = Draft::preset("stepped-girder")
+        .and_then(Draft::validate)
+        .expect("the preset");
+    let modes = ModeSet::compute(
+        &scenario.beam,
+        scenario.solver.theory,
+        scenario.solver.mode_count,
+    )
+    .expect("modes");
+    let comparison =
+        LoadComparison::run(&modes, &scenario.load, &scenario.solver.transit).expect("transit");
+    assert!(!comparison.muzzle_moves);
+    let shown = comparison.inertial.clone();
+    let histories: Vec<ProbeHistory> = [7.5, 15.0]
+        .iter()
+        .map(|&x| ProbeHistory::of(&shown, &modes, x))
+        .collect();
+    let time_s = 0.42;
+    let scene = transit_scene(
+        &BeamGeometry::of(&scenario.beam),
+        &modes,
+        &shown,
+        &[],
+        &histories,
+        time_s,
+        View {
+            camera: None,
+            exaggeration: None,
+            aspect: size[0] as f32 / (0.6 * size[1] as f32),
+        },
+    );
+    GirderCase {
+        scene,
+        histories,
+        time_s,
+        shown,
+    }
+}
+
+/// Each observation point: a pin of its colour above the beam at its x, and
+/// its curve in the plot ending at its deflection now, within 3 pixels, on
+/// a millimetre axis (a bridge's deflections).
+#[test]
+fn probes_are_pinned_on_the_beam_and_plotted() {
+    let mut h = headless();
+    let size = [1280, 720];
+    let c = girder_case(size);
+    let (image, layout) = h.render(&c.scene, size).expect("rendered");
+    assert_eq!(layout.plot.unit, "mm");
+    let k = c.shown.times_s.partition_point(|&t| t <= c.time_s) - 1;
+    for (i, history) in c.histories.iter().enumerate() {
+        let color = colors::probe(i);
+        let near = |p: [u8; 4]| (0..3).all(|ch| (p[ch] as i32 - color[ch] as i32).abs() < 30);
+        // The pin: its colour straight above the beam's axis at x.
+        let [ax, ay] = axis_pixel(&layout, &c.scene, history.x_m);
+        let pin = pixels_where(
+            &image,
+            [
+                ax as u32 - 12,
+                (ay as u32).saturating_sub(120),
+                ax as u32 + 12,
+                ay as u32,
+            ],
+            near,
+        );
+        assert!(
+            pin.len() > 20,
+            "pin {i} at x = {}: {} pixels",
+            history.x_m,
+            pin.len()
+        );
+        // The curve: its rightmost pixels at (t, y) of the history.
+        let [ex, ey] = layout.to_pixels(
+            layout
+                .plot
+                .to_screen(c.shown.times_s[k], history.deflection_m[k]),
+        );
+        let [x0, y0] = layout.to_pixels(layout.plot.rect.min);
+        let [x1, y1] = layout.to_pixels(layout.plot.rect.max);
+        // (The legend's sample of the colour is at the left: the tip is right of it.)
+        let found = pixels_where(
+            &image,
+            [x0 as u32, y0 as u32, x1 as u32 + 6, y1 as u32],
+            near,
+        );
+        let right = found.iter().map(|p| p.0).max().expect("the curve is drawn");
+        let tip: Vec<_> = found.iter().filter(|p| p.0 + 6 >= right).collect();
+        let my = tip.iter().map(|p| p.1 as f64).sum::<f64>() / tip.len() as f64;
+        assert!(
+            (right as f64 - ex as f64).abs() < 6.0 && (my - ey as f64).abs() < 4.0,
+            "curve {i} ends at ({right}, {my:.1}), expected ({ex:.1}, {ey:.1})"
+        );
+    }
+    // No muzzle curve: the inertial blue is nowhere in the plot.
+    let blue = colors::INERTIAL;
+    let [x0, y0] = layout.to_pixels(layout.plot.rect.min);
+    let [x1, y1] = layout.to_pixels(layout.plot.rect.max);
+    let muzzle = pixels_where(&image, [x0 as u32, y0 as u32, x1 as u32, y1 as u32], |p| {
+        (0..3).all(|ch| (p[ch] as i32 - blue[ch] as i32).abs() < 20)
+    });
+    assert!(muzzle.is_empty(), "{} muzzle-blue pixels", muzzle.len());
+    assert_matches_golden("stepped-girder-probes-1280x720", &image);
+}
+
+/// A point of the drawn beam picks its x (the window adds an observation
+/// point where it is clicked); a point off the beam picks nothing.
+#[test]
+fn a_point_on_the_drawn_beam_picks_its_x() {
+    let size = [1280, 720];
+    let c = girder_case(size);
+    let layout = FrameLayout::new(size, 1.0);
+    for x in [2.0, 9.3, 21.7] {
+        let [px, py] = axis_pixel(&layout, &c.scene, x);
+        let picked = beam_x_at(&c.scene, &layout, egui::pos2(px, py), 6.0).expect("on the beam");
+        assert!((picked - x).abs() <= 0.1, "picked {picked} for {x}");
+    }
+    assert_eq!(
+        beam_x_at(&c.scene, &layout, egui::pos2(640.0, 30.0), 6.0),
+        None
+    );
+    assert_eq!(
+        beam_x_at(&c.scene, &layout, egui::pos2(640.0, 600.0), 6.0),
+        None,
+        "the plot"
+    );
 }

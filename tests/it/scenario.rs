@@ -44,7 +44,18 @@ fn table4_presets_are_the_scaled_table1_beam() {
             }
         }
     }
-    assert_eq!(PRESETS.len(), 7);
+    // Every preset, the paper's and the others, is a valid scenario, under a
+    // name of its own.
+    for (i, p) in PRESETS.iter().enumerate() {
+        Draft::preset(p.name)
+            .and_then(Draft::validate)
+            .unwrap_or_else(|e| panic!("preset {}: {e}", p.name));
+        assert!(
+            PRESETS[..i].iter().all(|q| q.name != p.name),
+            "{} twice",
+            p.name
+        );
+    }
 }
 
 /// Saving writes the same scenario back (atomically, through a temporary

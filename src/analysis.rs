@@ -1,0 +1,168 @@
+//! The analyses every front end runs (the command line, the studies), for
+//! whichever method was chosen: transfer-matrix modes or finite elements.
+
+use crate::dynamics::{
+    Envelope, LoadComparison, LoadModel, PointFields, ProbeHistory, ProbeSummary, TransitError,
+    TransitResult, summarise,
+};
+use crate::fem::{FemBeam, FemError, compare_load_models, fem_modes};
+use crate::modal::{ModalError, ModeSet, rigid_body_mode_count};
+use crate::model::BeamTheory;
+use crate::scenario::Scenario;
+use crate::statics::StaticBeam;
+
+/// What can stop an analysis.
+#[derive(Debug, thiserror::Error)]
+pub enum AnalysisError {
+    #[error(transparent)]
+    Modal(#[from] ModalError),
+    #[error(transparent)]
+    Transit(#[from] TransitError),
+    #[error(transparent)]
+    Fem(#[from] FemError),
+}
+
+/// How the beam is analysed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Method {
+    /// Modes by transfer matrices, the transit on them.
+    TransferMatrix(BeamTheory),
+    /// Timoshenko finite elements, the transit by direct integration.
+    FiniteElements { elements_per_segment: usize },
+}
+
+impl Method {
+    /// As `--model` spells it.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Method::TransferMatrix(theory) => theory.name(),
+            Method::FiniteElements { .. } => "fem",
+        }
+    }
+
+    /// For headings: "Timoshenko beam" or "Timoshenko finite elements (20 per segment)".
+    pub fn description(&self) -> String {
+        match self {
+            Method::TransferMatrix(BeamTheory::Timoshenko) => "Timoshenko beam".into(),
+            Method::TransferMatrix(BeamTheory::Euler) => "Euler–Bernoulli beam".into(),
+            Method::FiniteElements {
+                elements_per_segment,
+            } => format!("Timoshenko finite elements ({elements_per_segment} per segment)"),
+        }
+    }
+}
+
+/// The first `scenario.solver.mode_count` natural frequencies (Hz) and how
+/// many of them are rigid-body modes.
+pub fn frequencies_hz(
+    scenario: &Scenario,
+    method: Method,
+) -> Result<(Vec<f64>, usize), AnalysisError> {
+    let count = scenario.solver.mode_count;
+    match method {
+        Method::TransferMatrix(theory) => {
+            let modes = ModeSet::compute(&scenario.beam, theory, count)?;
+            Ok((modes.frequencies_hz(), modes.rigid_body_mode_count()))
+        }
+        Method::FiniteElements {
+            elements_per_segment,
+        } => {
+            let model = FemBeam::new(&scenario.beam, BeamTheory::Timoshenko, elements_per_segment)?;
+            let modes = fem_modes(&model, count)?;
+            let rigid = rigid_body_mode_count(scenario.beam.supports).min(count);
+            Ok((modes.frequencies_hz(), rigid))
+        }
+    }
+}
+
+/// Points of the envelope along the beam besides the steps.
+pub const ENVELOPE_STATIONS: usize = 200;
+
+/// Load positions along the path for the static envelope.
+const STATIC_PATH_SAMPLES: usize = 400;
+
+/// The scenario's transit under both load models, and what turns its
+/// coordinates into fields anywhere along the beam.
+pub struct TransitAnalysis {
+    pub comparison: LoadComparison,
+    /// The modes, or the finite-element mesh.
+    pub fields: Box<dyn PointFields>,
+    pub statics: StaticBeam,
+}
+
+impl TransitAnalysis {
+    pub fn run(scenario: &Scenario, method: Method) -> Result<TransitAnalysis, AnalysisError> {
+        let transit = &scenario.solver.transit;
+        let (comparison, fields, theory): (_, Box<dyn PointFields>, _) = match method {
+            Method::TransferMatrix(theory) => {
+                let modes = ModeSet::compute(&scenario.beam, theory, scenario.solver.mode_count)?;
+                let comparison = LoadComparison::run(&modes, &scenario.load, transit)?;
+                (comparison, Box::new(modes), theory)
+            }
+            Method::FiniteElements {
+                elements_per_segment,
+            } => {
+                let model =
+                    FemBeam::new(&scenario.beam, BeamTheory::Timoshenko, elements_per_segment)?;
+                let comparison = compare_load_models(&model, &scenario.load, transit)?;
+                (comparison, Box::new(model), BeamTheory::Timoshenko)
+            }
+        };
+        Ok(TransitAnalysis {
+            comparison,
+            fields,
+            statics: StaticBeam::new(&scenario.beam, theory),
+        })
+    }
+
+    /// The histories at the scenario's observation points under one load model.
+    pub fn probe_histories(&self, scenario: &Scenario, model: LoadModel) -> Vec<ProbeHistory> {
+        let result = self.comparison.of(model);
+        scenario
+            .probe_positions_m()
+            .into_iter()
+            .map(|x| ProbeHistory::of(result, self.fields.as_ref(), x))
+            .collect()
+    }
+
+    pub fn probe_summaries(
+        &self,
+        model: LoadModel,
+        histories: &[ProbeHistory],
+    ) -> Vec<ProbeSummary> {
+        summarise(self.comparison.of(model), histories, &self.statics)
+    }
+
+    pub fn envelope(&self, result: &TransitResult) -> Envelope {
+        Envelope::of(result, self.fields.as_ref(), ENVELOPE_STATIONS)
+    }
+
+    /// The largest static deflection at each point of `envelope` with the
+    /// load's weight anywhere on its path; `None` where the supports do not
+    /// hold the beam statically.
+    pub fn static_envelope_m(
+        &self,
+        result: &TransitResult,
+        envelope: &Envelope,
+    ) -> Option<Vec<f64>> {
+        let load = &result.load;
+        let xs: Vec<f64> = envelope.points.iter().map(|p| p.x_m).collect();
+        self.statics
+            .deflection_envelope_m(
+                load.mass_kg * load.gravity_m_per_s2,
+                &xs,
+                load.motion.start_m,
+                self.statics.length_m(),
+                STATIC_PATH_SAMPLES,
+            )
+            .ok()
+    }
+}
+
+/// The scenario's transit under the inertial and the gravity-only load.
+pub fn load_comparison(
+    scenario: &Scenario,
+    method: Method,
+) -> Result<LoadComparison, AnalysisError> {
+    Ok(TransitAnalysis::run(scenario, method)?.comparison)
+}

@@ -1,0 +1,345 @@
+//! Results anywhere along the beam: the histories at observation points
+//! (deflection, rotation, velocity, bending moment, shear force, all from the
+//! modal state, no differencing), the envelope over the whole beam, and the
+//! dynamic amplification over the exact static response.
+
+use super::transit::TransitResult;
+use crate::modal::{ModalValue, ModeSet};
+use crate::model::{Support, Supports};
+use crate::statics::{StaticBeam, StaticError};
+
+/// The observation points when none are asked for: the free end if there is
+/// one (the muzzle first), else midspan.
+pub fn default_probes(supports: Supports, length_m: f64) -> Vec<f64> {
+    if supports.right == Support::Free {
+        vec![length_m]
+    } else if supports.left == Support::Free {
+        vec![0.0]
+    } else {
+        vec![0.5 * length_m]
+    }
+}
+
+/// The fields at a point as linear functions of a transit's coordinates:
+/// the mode shapes' values for the modal model, the shape functions of the
+/// element holding the point for the finite elements.
+pub trait PointFields {
+    fn length_m(&self) -> f64;
+    /// Where the section changes (the steps), increasing.
+    fn steps_m(&self) -> Vec<f64>;
+    /// y, θ, M and Q at x: y(x) = Σ w.deflection·q[w.coordinate] over the
+    /// weights, and so on (every mode; the few dofs of one element).
+    fn weights_at(&self, x_m: f64) -> Vec<FieldWeight>;
+    /// Where the coordinates are a truncated modal basis: the exact static
+    /// solution, to complete them by the mode-acceleration method (see
+    /// [`ProbeHistory::of`]). `None` where they are complete (the finite
+    /// elements) or the beam has no static solution.
+    fn static_completion(&self) -> Option<&StaticBeam> {
+        None
+    }
+    /// Each coordinate's static response to a unit force at s (φᵢ(s)/ωᵢ²);
+    /// used only where [`PointFields::static_completion`] is `Some`.
+    fn unit_static_coordinates(&self, _s_m: f64, _out: &mut [f64]) {}
+}
+
+/// What one coordinate contributes to the fields at a point.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct FieldWeight {
+    pub coordinate: usize,
+    pub deflection: f64,
+    pub rotation: f64,
+    pub moment: f64,
+    pub shear: f64,
+}
+
+impl PointFields for ModeSet {
+    fn length_m(&self) -> f64 {
+        ModeSet::length_m(self)
+    }
+
+    fn steps_m(&self) -> Vec<f64> {
+        ModeSet::steps_m(self)
+    }
+
+    fn weights_at(&self, x_m: f64) -> Vec<FieldWeight> {
+        let mut values = vec![ModalValue::default(); self.len()];
+        self.values_at(x_m.clamp(0.0, ModeSet::length_m(self)), &mut values);
+        values
+            .iter()
+            .enumerate()
+            .map(|(coordinate, v)| FieldWeight {
+                coordinate,
+                deflection: v.deflection,
+                rotation: v.rotation,
+                moment: v.moment,
+                shear: v.shear,
+            })
+            .collect()
+    }
+
+    fn static_completion(&self) -> Option<&StaticBeam> {
+        self.statics()
+    }
+
+    fn unit_static_coordinates(&self, s_m: f64, out: &mut [f64]) {
+        let mut values = vec![ModalValue::default(); self.len()];
+        self.values_at(s_m.clamp(0.0, ModeSet::length_m(self)), &mut values);
+        for ((o, mode), v) in out.iter_mut().zip(self.modes()).zip(&values) {
+            let w = mode.omega_rad_s;
+            *o = if w > 0.0 { v.deflection / (w * w) } else { 0.0 };
+        }
+    }
+}
+
+/// The fields at some points, step by step, with the static completion:
+/// a truncated modal sum misses the quasi-static response of the modes it
+/// leaves out, which under a point force is most of the error in the moment
+/// (a kink under the load) and the shear (a jump). The mode-acceleration
+/// method puts it back: with the force F at s,
+///     field(x) = Σ wᵢ(x)·(qᵢ − F φᵢ(s)/ωᵢ²) + S(x; s)·F,
+/// S the exact static solution, so the sum carries only the dynamic part.
+/// Velocities are left as the modal sum.
+struct Recovery<'a> {
+    result: &'a TransitResult,
+    fields: &'a dyn PointFields,
+    xs_m: Vec<f64>,
+    weights: Vec<Vec<FieldWeight>>,
+    unit: Vec<f64>,
+    shifted: Vec<f64>,
+}
+
+/// y, θ, M, Q and ẏ at a point at one time.
+#[derive(Debug, Clone, Copy, Default)]
+struct Sample {
+    deflection: f64,
+    rotation: f64,
+    velocity: f64,
+    moment: f64,
+    shear: f64,
+}
+
+impl<'a> Recovery<'a> {
+    /// `xs_m` increasing.
+    fn new(result: &'a TransitResult, fields: &'a dyn PointFields, xs_m: Vec<f64>) -> Self {
+        let weights = xs_m.iter().map(|&x| fields.weights_at(x)).collect();
+        Recovery {
+            result,
+            fields,
+            xs_m,
+            weights,
+            unit: vec![0.0; result.dimension],
+            shifted: vec![0.0; result.dimension],
+        }
+    }
+
+    /// Every point's fields at step k, into `out`.
+    fn at_step(&mut self, k: usize, out: &mut [Sample]) {
+        let r = self.result;
+        let (mut q, v) = (r.coordinates(k), r.coordinate_velocities(k));
+        let force = r.load_force_n.get(k).copied().unwrap_or(0.0);
+        let mut statics = None;
+        if let (Some(beam), Some(s)) = (self.fields.static_completion(), r.load_position_m(k))
+            && force != 0.0
+            && let Ok(line) = beam.states_along(force, s, &self.xs_m)
+        {
+            self.fields.unit_static_coordinates(s, &mut self.unit);
+            for ((o, qi), ui) in self.shifted.iter_mut().zip(q).zip(&self.unit) {
+                *o = qi - force * ui;
+            }
+            q = &self.shifted;
+            statics = Some(line);
+        }
+        for (j, (weights, o)) in self.weights.iter().zip(out.iter_mut()).enumerate() {
+            let mut sample = Sample::default();
+            for w in weights {
+                let (qi, vi) = (q[w.coordinate], v[w.coordinate]);
+                sample.deflection += w.deflection * qi;
+                sample.rotation += w.rotation * qi;
+                sample.velocity += w.deflection * vi;
+                sample.moment += w.moment * qi;
+                sample.shear += w.shear * qi;
+            }
+            if let Some(z) = statics.as_ref().map(|line| line[j]) {
+                sample.deflection += z[0];
+                sample.rotation += z[1];
+                sample.moment += z[2];
+                sample.shear += z[3];
+            }
+            *o = sample;
+        }
+    }
+}
+
+/// The history at one point, one value per recorded time.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ProbeHistory {
+    pub x_m: f64,
+    pub deflection_m: Vec<f64>,
+    pub rotation_rad: Vec<f64>,
+    pub velocity_m_per_s: Vec<f64>,
+    pub moment_n_m: Vec<f64>,
+    pub shear_n: Vec<f64>,
+}
+
+impl ProbeHistory {
+    /// The fields at x for every recorded time of a transit: for the modal
+    /// model by the mode-acceleration method where the beam is held (see
+    /// [`Recovery`]), else as the plain sum over the coordinates.
+    pub fn of(result: &TransitResult, fields: &dyn PointFields, x_m: f64) -> ProbeHistory {
+        let x = x_m.clamp(0.0, fields.length_m());
+        let steps = result.times_s.len();
+        let mut recovery = Recovery::new(result, fields, vec![x]);
+        let mut h = ProbeHistory {
+            x_m,
+            deflection_m: Vec::with_capacity(steps),
+            rotation_rad: Vec::with_capacity(steps),
+            velocity_m_per_s: Vec::with_capacity(steps),
+            moment_n_m: Vec::with_capacity(steps),
+            shear_n: Vec::with_capacity(steps),
+        };
+        let mut sample = [Sample::default()];
+        for k in 0..steps {
+            recovery.at_step(k, &mut sample);
+            let s = sample[0];
+            h.deflection_m.push(s.deflection);
+            h.rotation_rad.push(s.rotation);
+            h.velocity_m_per_s.push(s.velocity);
+            h.moment_n_m.push(s.moment);
+            h.shear_n.push(s.shear);
+        }
+        h
+    }
+
+    /// The largest |deflection| and the index of the step where it occurs.
+    pub fn peak(&self) -> (f64, usize) {
+        peak_of(&self.deflection_m)
+    }
+}
+
+/// The largest |value| and its index (the first, on a tie).
+fn peak_of(values: &[f64]) -> (f64, usize) {
+    values
+        .iter()
+        .enumerate()
+        .fold((0.0, 0), |(best, at), (k, y)| {
+            if y.abs() > best {
+                (y.abs(), k)
+            } else {
+                (best, at)
+            }
+        })
+}
+
+/// What a probe reports.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ProbeSummary {
+    pub x_m: f64,
+    pub max_abs_deflection_m: f64,
+    pub time_of_max_s: f64,
+    pub exit_deflection_m: f64,
+    /// The largest |static deflection| at x with the load (m g) standing
+    /// anywhere on its path; `None` where the beam is not held statically.
+    pub static_max_deflection_m: Option<f64>,
+    /// max |dynamic| / max |static|.
+    pub dynamic_amplification: Option<f64>,
+}
+
+/// The probes' summaries, the static solution by the exact field matrix.
+pub fn summarise(
+    result: &TransitResult,
+    histories: &[ProbeHistory],
+    statics: &StaticBeam,
+) -> Vec<ProbeSummary> {
+    let load = &result.load;
+    let force = load.mass_kg * load.gravity_m_per_s2;
+    histories
+        .iter()
+        .map(|h| {
+            let (peak, at) = h.peak();
+            let statics: Result<(f64, f64), StaticError> = statics.max_deflection_over_path(
+                force,
+                h.x_m,
+                load.motion.start_m,
+                statics.length_m(),
+            );
+            let static_max = statics.ok().map(|s| s.0);
+            ProbeSummary {
+                x_m: h.x_m,
+                max_abs_deflection_m: peak,
+                time_of_max_s: result.times_s[at],
+                exit_deflection_m: h.deflection_m[result.exit_index],
+                static_max_deflection_m: static_max,
+                dynamic_amplification: static_max.filter(|s| *s > 0.0).map(|s| peak / s),
+            }
+        })
+        .collect()
+}
+
+/// The largest deflection and moment at one point over the history.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EnvelopePoint {
+    pub x_m: f64,
+    pub max_abs_deflection_m: f64,
+    pub deflection_time_s: f64,
+    pub max_abs_moment_n_m: f64,
+    pub moment_time_s: f64,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Envelope {
+    pub points: Vec<EnvelopePoint>,
+}
+
+impl Envelope {
+    /// Over every recorded step (the free vibration too, where asked for),
+    /// at `stations` + 1 evenly spaced points and at every step in the beam;
+    /// the fields as [`ProbeHistory::of`] recovers them.
+    pub fn of(result: &TransitResult, fields: &dyn PointFields, stations: usize) -> Envelope {
+        let length = fields.length_m();
+        let stations = stations.max(1);
+        let mut xs: Vec<f64> = (0..=stations)
+            .map(|k| length * k as f64 / stations as f64)
+            .collect();
+        xs.extend(fields.steps_m());
+        xs.sort_by(f64::total_cmp);
+        xs.dedup();
+        let mut points: Vec<EnvelopePoint> = xs
+            .iter()
+            .map(|&x_m| EnvelopePoint {
+                x_m,
+                max_abs_deflection_m: 0.0,
+                deflection_time_s: result.times_s[0],
+                max_abs_moment_n_m: 0.0,
+                moment_time_s: result.times_s[0],
+            })
+            .collect();
+        let mut recovery = Recovery::new(result, fields, xs);
+        let mut samples = vec![Sample::default(); points.len()];
+        for (k, &t) in result.times_s.iter().enumerate() {
+            recovery.at_step(k, &mut samples);
+            for (p, s) in points.iter_mut().zip(&samples) {
+                if s.deflection.abs() > p.max_abs_deflection_m {
+                    (p.max_abs_deflection_m, p.deflection_time_s) = (s.deflection.abs(), t);
+                }
+                if s.moment.abs() > p.max_abs_moment_n_m {
+                    (p.max_abs_moment_n_m, p.moment_time_s) = (s.moment.abs(), t);
+                }
+            }
+        }
+        Envelope { points }
+    }
+
+    /// The point of the largest deflection.
+    pub fn max_deflection(&self) -> Option<&EnvelopePoint> {
+        self.points
+            .iter()
+            .max_by(|a, b| a.max_abs_deflection_m.total_cmp(&b.max_abs_deflection_m))
+    }
+
+    /// The point of the largest bending moment.
+    pub fn max_moment(&self) -> Option<&EnvelopePoint> {
+        self.points
+            .iter()
+            .max_by(|a, b| a.max_abs_moment_n_m.total_cmp(&b.max_abs_moment_n_m))
+    }
+}

@@ -1,0 +1,225 @@
+//! The exact static solution under a point force, by the transfer matrix at
+//! ω = 0. There A(0) is nilpotent, so T(0, x) = I + Ax + A²x²/2 + A³x³/6 is
+//! the exact static field matrix (shear included for Timoshenko): no modal
+//! truncation. The force enters as a jump in the shear force.
+
+use nalgebra::{Matrix2, Vector2, Vector4};
+
+use crate::modal::FieldEquations;
+use crate::model::{Beam, BeamTheory, Supports};
+
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum StaticError {
+    #[error(
+        "the supports ({left}–{right}) let the beam move as a rigid body, so a static load has no static deflection"
+    )]
+    NotHeld { left: String, right: String },
+}
+
+/// A beam's static response to a point force.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StaticBeam {
+    /// (equations, x at the left end, length) of each segment.
+    segments: Vec<(FieldEquations, f64, f64)>,
+    supports: Supports,
+    length_m: f64,
+}
+
+impl StaticBeam {
+    pub fn new(beam: &Beam, theory: BeamTheory) -> StaticBeam {
+        let mut x = 0.0;
+        let segments = beam
+            .segments
+            .iter()
+            .map(|s| {
+                let entry = (FieldEquations::new(&s.section(), theory), x, s.length_m);
+                x += s.length_m;
+                entry
+            })
+            .collect();
+        StaticBeam {
+            segments,
+            supports: beam.supports,
+            length_m: x,
+        }
+    }
+
+    pub fn length_m(&self) -> f64 {
+        self.length_m
+    }
+
+    /// Carries the state from x = `from` to `to` (from ≤ to) through the segments.
+    fn carry(&self, mut z: Vector4<f64>, from: f64, to: f64) -> Vector4<f64> {
+        for (eq, start, length) in &self.segments {
+            let (a, b) = (from.max(*start), to.min(start + length));
+            if b > a {
+                z = eq.field_matrix(0.0, b - a) * z;
+            }
+        }
+        z
+    }
+
+    /// The state [y, θ, M, Q] at x with a force `force_n` (along y) at `a_m`.
+    pub fn state_at(&self, force_n: f64, a_m: f64, x_m: f64) -> Result<Vector4<f64>, StaticError> {
+        let a = a_m.clamp(0.0, self.length_m);
+        let z0 = self.left_state(force_n, a)?;
+        let x = x_m.clamp(0.0, self.length_m);
+        Ok(if x < a {
+            self.carry(z0, 0.0, x)
+        } else {
+            self.carry(self.carry(z0, 0.0, a) + shear_jump(force_n), a, x)
+        })
+    }
+
+    /// The state at each of `xs_m` (increasing) with the force at `a_m`:
+    /// one boundary solve, then one sweep along the beam. At x = a, the
+    /// state just right of the force.
+    pub fn states_along(
+        &self,
+        force_n: f64,
+        a_m: f64,
+        xs_m: &[f64],
+    ) -> Result<Vec<Vector4<f64>>, StaticError> {
+        let a = a_m.clamp(0.0, self.length_m);
+        let mut z = self.left_state(force_n, a)?;
+        let (mut at, mut loaded) = (0.0, false);
+        let mut line = Vec::with_capacity(xs_m.len());
+        for &x in xs_m {
+            let x = x.clamp(at, self.length_m);
+            if !loaded && x >= a {
+                z = self.carry(z, at, a) + shear_jump(force_n);
+                (at, loaded) = (a, true);
+            }
+            z = self.carry(z, at, x);
+            at = x;
+            line.push(z);
+        }
+        Ok(line)
+    }
+
+    /// The static envelope: the largest |deflection| at each of `xs_m`
+    /// (increasing) as the force stands at `samples` + 1 evenly spaced points
+    /// of [from, to] and at the steps between. Sampled, not refined: for one
+    /// point's exact maximum use [`StaticBeam::max_deflection_over_path`].
+    pub fn deflection_envelope_m(
+        &self,
+        force_n: f64,
+        xs_m: &[f64],
+        from_m: f64,
+        to_m: f64,
+        samples: usize,
+    ) -> Result<Vec<f64>, StaticError> {
+        let mut envelope = vec![0.0_f64; xs_m.len()];
+        for a in self.load_positions(from_m, to_m, samples, None) {
+            let line = self.states_along(force_n, a, xs_m)?;
+            for (e, z) in envelope.iter_mut().zip(line) {
+                *e = e.max(z[0].abs());
+            }
+        }
+        Ok(envelope)
+    }
+
+    /// Evenly spaced positions over [from, to] with the steps (and `x_m`)
+    /// between, where the influence line has kinks; sorted.
+    fn load_positions(&self, from_m: f64, to_m: f64, samples: usize, x_m: Option<f64>) -> Vec<f64> {
+        let (from, to) = (
+            from_m.clamp(0.0, self.length_m),
+            to_m.clamp(0.0, self.length_m),
+        );
+        let samples = samples.max(1);
+        let mut positions: Vec<f64> = (0..=samples)
+            .map(|k| from + (to - from) * k as f64 / samples as f64)
+            .collect();
+        positions.extend(
+            self.segments
+                .iter()
+                .map(|s| s.1)
+                .filter(|&x| x > from && x < to),
+        );
+        positions.extend(x_m.filter(|&x| x > from && x < to));
+        positions.sort_by(f64::total_cmp);
+        positions
+    }
+
+    /// The state at x = 0 that meets both supports with the force at `a`.
+    fn left_state(&self, force_n: f64, a: f64) -> Result<Vector4<f64>, StaticError> {
+        let free = self.supports.left.free_components();
+        let basis = |k: usize| {
+            let mut e = Vector4::zeros();
+            e[free[k]] = 1.0;
+            e
+        };
+        let jump = shear_jump(force_n);
+        let to_end = |z0: Vector4<f64>, with_jump: bool| {
+            let before = self.carry(z0, 0.0, a);
+            let after = if with_jump { before + jump } else { before };
+            self.carry(after, a, self.length_m)
+        };
+        let [r0, r1] = self.supports.right.zero_components();
+        let pick = |z: Vector4<f64>| Vector2::new(z[r0], z[r1]);
+        let (c0, c1) = (pick(to_end(basis(0), false)), pick(to_end(basis(1), false)));
+        let particular = pick(to_end(Vector4::zeros(), true));
+        let b = Matrix2::from_columns(&[c0, c1]);
+        let scale = b.abs().max();
+        let coefficients = b
+            .lu()
+            .solve(&(-particular))
+            .filter(|_| b.determinant().abs() > 1e-12 * scale * scale)
+            .ok_or_else(|| StaticError::NotHeld {
+                left: self.supports.left.name().into(),
+                right: self.supports.right.name().into(),
+            })?;
+        Ok(basis(0) * coefficients[0] + basis(1) * coefficients[1])
+    }
+
+    /// The deflection at x for a force at a.
+    pub fn deflection_m(&self, force_n: f64, a_m: f64, x_m: f64) -> Result<f64, StaticError> {
+        Ok(self.state_at(force_n, a_m, x_m)?[0])
+    }
+
+    /// The largest |deflection| at `x_m` as the force stands anywhere in
+    /// [from, to], and the force's position then: the influence line sampled
+    /// (steps and x itself included, where it has kinks) and refined by a
+    /// golden-section search around the best sample.
+    pub fn max_deflection_over_path(
+        &self,
+        force_n: f64,
+        x_m: f64,
+        from_m: f64,
+        to_m: f64,
+    ) -> Result<(f64, f64), StaticError> {
+        let positions = self.load_positions(from_m, to_m, 256, Some(x_m));
+        let from = positions[0];
+        let value = |a: f64| self.deflection_m(force_n, a, x_m).map(f64::abs);
+        let mut best = (0.0, from);
+        for &a in &positions {
+            let v = value(a)?;
+            if v > best.0 {
+                best = (v, a);
+            }
+        }
+        // Refine between the neighbours of the best sample.
+        let k = positions.partition_point(|&a| a < best.1);
+        let (mut lo, mut hi) = (
+            positions[k.saturating_sub(1)],
+            positions[(k + 1).min(positions.len() - 1)],
+        );
+        let phi = 0.5 * (5.0_f64.sqrt() - 1.0);
+        for _ in 0..60 {
+            let (c, d) = (hi - phi * (hi - lo), lo + phi * (hi - lo));
+            if value(c)? > value(d)? {
+                hi = d;
+            } else {
+                lo = c;
+            }
+        }
+        let mid = 0.5 * (lo + hi);
+        let v = value(mid)?;
+        Ok(if v > best.0 { (v, mid) } else { best })
+    }
+}
+
+/// Q jumps by −F across a force F along y (Q′ = −p).
+fn shear_jump(force_n: f64) -> Vector4<f64> {
+    Vector4::new(0.0, 0.0, 0.0, -force_n)
+}
