@@ -2,8 +2,8 @@
 //! whichever method was chosen: transfer-matrix modes or finite elements.
 
 use crate::dynamics::{
-    Envelope, LoadComparison, LoadModel, PointFields, ProbeHistory, ProbeSummary, TransitError,
-    TransitResult, summarise,
+    Envelope, LoadComparison, LoadModel, MovingLoad, PointFields, ProbeHistory, ProbeSummary,
+    TransitError, TransitResult, TransitSettings, summarise,
 };
 use crate::fem::{FemBeam, FemError, compare_load_models, fem_modes};
 use crate::modal::{ModalError, ModeSet, rigid_body_mode_count};
@@ -81,37 +81,77 @@ pub const ENVELOPE_STATIONS: usize = 200;
 /// Load positions along the path for the static envelope.
 const STATIC_PATH_SAMPLES: usize = 400;
 
+/// A beam ready for transits: its modes, or its finite-element mesh. What
+/// a study keeps while only the load changes.
+#[derive(Debug, Clone)]
+pub enum BeamModel {
+    Modes(ModeSet),
+    Elements(FemBeam),
+}
+
+impl BeamModel {
+    /// The model of the scenario's beam (its theory and number of modes, or
+    /// Timoshenko elements).
+    pub fn build(scenario: &Scenario, method: Method) -> Result<BeamModel, AnalysisError> {
+        Ok(match method {
+            Method::TransferMatrix(theory) => BeamModel::Modes(ModeSet::compute(
+                &scenario.beam,
+                theory,
+                scenario.solver.mode_count,
+            )?),
+            Method::FiniteElements {
+                elements_per_segment,
+            } => BeamModel::Elements(FemBeam::new(
+                &scenario.beam,
+                BeamTheory::Timoshenko,
+                elements_per_segment,
+            )?),
+        })
+    }
+
+    /// The transit of `load` under the inertial and the gravity-only model.
+    pub fn transits(
+        &self,
+        load: &MovingLoad,
+        settings: &TransitSettings,
+    ) -> Result<LoadComparison, AnalysisError> {
+        Ok(match self {
+            BeamModel::Modes(modes) => LoadComparison::run(modes, load, settings)?,
+            BeamModel::Elements(mesh) => compare_load_models(mesh, load, settings)?,
+        })
+    }
+
+    /// The fields anywhere along the beam from a transit's coordinates.
+    pub fn fields(&self) -> &dyn PointFields {
+        match self {
+            BeamModel::Modes(modes) => modes,
+            BeamModel::Elements(mesh) => mesh,
+        }
+    }
+
+    pub fn theory(&self) -> BeamTheory {
+        match self {
+            BeamModel::Modes(modes) => modes.theory(),
+            BeamModel::Elements(mesh) => mesh.theory,
+        }
+    }
+}
+
 /// The scenario's transit under both load models, and what turns its
 /// coordinates into fields anywhere along the beam.
 pub struct TransitAnalysis {
     pub comparison: LoadComparison,
-    /// The modes, or the finite-element mesh.
-    pub fields: Box<dyn PointFields>,
+    pub model: BeamModel,
     pub statics: StaticBeam,
 }
 
 impl TransitAnalysis {
     pub fn run(scenario: &Scenario, method: Method) -> Result<TransitAnalysis, AnalysisError> {
-        let transit = &scenario.solver.transit;
-        let (comparison, fields, theory): (_, Box<dyn PointFields>, _) = match method {
-            Method::TransferMatrix(theory) => {
-                let modes = ModeSet::compute(&scenario.beam, theory, scenario.solver.mode_count)?;
-                let comparison = LoadComparison::run(&modes, &scenario.load, transit)?;
-                (comparison, Box::new(modes), theory)
-            }
-            Method::FiniteElements {
-                elements_per_segment,
-            } => {
-                let model =
-                    FemBeam::new(&scenario.beam, BeamTheory::Timoshenko, elements_per_segment)?;
-                let comparison = compare_load_models(&model, &scenario.load, transit)?;
-                (comparison, Box::new(model), BeamTheory::Timoshenko)
-            }
-        };
+        let model = BeamModel::build(scenario, method)?;
         Ok(TransitAnalysis {
-            comparison,
-            fields,
-            statics: StaticBeam::new(&scenario.beam, theory),
+            comparison: model.transits(&scenario.load, &scenario.solver.transit)?,
+            statics: StaticBeam::new(&scenario.beam, model.theory()),
+            model,
         })
     }
 
@@ -121,7 +161,7 @@ impl TransitAnalysis {
         scenario
             .probe_positions_m()
             .into_iter()
-            .map(|x| ProbeHistory::of(result, self.fields.as_ref(), x))
+            .map(|x| ProbeHistory::of(result, self.model.fields(), x))
             .collect()
     }
 
@@ -134,7 +174,7 @@ impl TransitAnalysis {
     }
 
     pub fn envelope(&self, result: &TransitResult) -> Envelope {
-        Envelope::of(result, self.fields.as_ref(), ENVELOPE_STATIONS)
+        Envelope::of(result, self.model.fields(), ENVELOPE_STATIONS)
     }
 
     /// The largest static deflection at each point of `envelope` with the

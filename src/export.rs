@@ -3,6 +3,7 @@
 use std::path::Path;
 
 use crate::dynamics::{Envelope, ProbeHistory, TransitResult};
+use crate::studies::SweepResult;
 
 /// The muzzle history of one transit as CSV, one row per time step: time,
 /// load position (empty once it has left), deflection, slope, velocity.
@@ -111,4 +112,43 @@ pub fn write_envelope(
             .map_err(std::io::Error::from)?;
     }
     writer.flush()
+}
+
+/// A sweep as CSV: one row per point, in grid order (the first parameter
+/// outer), a column per parameter and per result, units in the names; an
+/// undefined result (λ_I at a held end) is left empty.
+pub fn write_sweep(path: &Path, result: &SweepResult) -> std::io::Result<()> {
+    let mut writer = csv::Writer::from_path(path).map_err(std::io::Error::from)?;
+    write_sweep_to(&mut writer, result)?;
+    writer.flush()
+}
+
+/// The same rows into any CSV writer (stdout for `--format csv`).
+pub fn write_sweep_to<W: std::io::Write>(
+    writer: &mut csv::Writer<W>,
+    result: &SweepResult,
+) -> std::io::Result<()> {
+    let header: Vec<String> = result
+        .axes
+        .iter()
+        .map(|a| a.parameter.column())
+        .chain(result.columns.iter().map(|c| c.name.clone()))
+        .collect();
+    writer.write_record(&header).map_err(std::io::Error::from)?;
+    for p in &result.points {
+        let row: Vec<String> = p
+            .values
+            .iter()
+            .chain(&p.outputs)
+            .map(|v| {
+                if v.is_finite() {
+                    v.to_string()
+                } else {
+                    String::new()
+                }
+            })
+            .collect();
+        writer.write_record(&row).map_err(std::io::Error::from)?;
+    }
+    Ok(())
 }

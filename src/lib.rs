@@ -19,3 +19,4 @@ pub mod numerics;
 pub mod render;
 pub mod scenario;
 pub mod statics;
+pub mod studies;

@@ -14,6 +14,7 @@ use egui::{Color32, RichText, Sense, SliderClamping, Stroke, Ui, vec2};
 
 use super::editor::ScenarioEditor;
 use super::simulation::{Command, Comparisons, DEFAULT_SLOW_MOTION, Frame};
+use super::studies::StudyPanel;
 use super::view::scene_of;
 use crate::dynamics::{Kinematics, LoadModel};
 use crate::model::{BeamTheory, Material, Segment, ShearCoefficient, Support};
@@ -78,6 +79,8 @@ pub struct AppState {
     pub presentation: bool,
     /// The 3D view's size in pixels, as the central panel last laid it out.
     pub view_size_px: [u32; 2],
+    /// A parameter study of the running scenario.
+    pub study: StudyPanel,
     actions: Vec<Action>,
 }
 
@@ -96,6 +99,7 @@ impl AppState {
             status: String::new(),
             presentation: false,
             view_size_px: [1, 1],
+            study: StudyPanel::default(),
             actions: Vec::new(),
         }
     }
@@ -363,6 +367,17 @@ impl AppState {
         ui.separator();
         ui.heading("Results at exit");
         self.results(ui);
+        ui.separator();
+        egui::CollapsingHeader::new(egui::RichText::new("Study").heading())
+            .id_salt("study")
+            .default_open(false)
+            .show(ui, |ui| {
+                let scenario = self.editor.running.clone();
+                if self.study.ui(ui, &scenario) {
+                    let ctx = ui.ctx().clone();
+                    self.study.start(&scenario, move || ctx.request_repaint());
+                }
+            });
         ui.separator();
         ui.heading("Natural frequencies");
         self.frequencies(ui);

@@ -6,8 +6,11 @@ mod compare;
 mod flags;
 mod modes;
 mod output;
+mod paper;
+mod progress;
 mod render;
 mod run;
+mod sweep;
 
 pub use crate::analysis::Method;
 
@@ -23,6 +26,8 @@ use crate::modal::ModalError;
 use crate::model::{BeamTheory, ShearCoefficient};
 use crate::render::headless::RenderError;
 use crate::scenario::{Draft, PRESETS, Scenario, ScenarioError};
+use crate::studies::SweepError;
+use crate::studies::plot::PlotError;
 
 #[derive(Debug, Parser)]
 #[command(
@@ -54,7 +59,15 @@ pub enum Command {
     /// One frame of the transit drawn to PNG, as the window shows it; any
     /// adapter, Mesa's software rasteriser included.
     Render(RenderArgs),
-    /// The built-in scenarios (the paper's beams).
+    /// A study over one or two parameters: every point's exit response
+    /// under both loads, λ_I, the launch-angle disturbance (and the
+    /// observation points' results), as CSV and PNG plots.
+    Sweep(SweepArgs),
+    /// The paper's studies regenerated into a folder (Table 4, the mass,
+    /// speed and acceleration sweeps, the two grids, convergence), with a
+    /// report that checks each of its claims against our numbers.
+    Paper(PaperArgs),
+    /// The built-in scenarios (the paper's beams, and others).
     Presets,
 }
 
@@ -158,6 +171,44 @@ pub struct LoadFlags {
     /// scenario's `probes`). Default: the free end, else midspan.
     #[arg(long = "probe", value_name = "X_M", allow_negative_numbers = true)]
     pub probes: Vec<f64>,
+}
+
+/// `stepbeam sweep`: a one- or two-parameter study.
+#[derive(Debug, Args)]
+pub struct SweepArgs {
+    #[command(flatten)]
+    pub scenario: ScenarioArgs,
+    #[command(flatten)]
+    pub load: LoadFlags,
+    /// A parameter and its values: NAME=FROM:TO:STEP (TO included) or
+    /// NAME=V1,V2,…; once or twice (a grid). NAME is mass, speed,
+    /// acceleration, start, gravity, segment.N.length,
+    /// segment.N.inner_diameter, segment.N.outer_diameter, shear_coefficient
+    /// (k), youngs_modulus, density, modes, time_step (dt) or damping_ratio.
+    #[arg(long = "vary", value_name = "NAME=FROM:TO:STEP", required = true)]
+    pub vary: Vec<String>,
+    /// The folder for sweep.csv and the plots (made if missing).
+    #[arg(long, value_name = "DIR", default_value = "sweep")]
+    pub output: PathBuf,
+    /// Plot this result column (repeatable), e.g. probe1_dynamic_amplification,
+    /// instead of the default figures.
+    #[arg(long = "plot", value_name = "COLUMN")]
+    pub plots: Vec<String>,
+    /// Write the CSV only.
+    #[arg(long)]
+    pub no_plots: bool,
+}
+
+/// `stepbeam paper`: the paper's studies and a report of its claims.
+#[derive(Debug, Args)]
+pub struct PaperArgs {
+    /// The folder for the report, the CSVs and the figures (made if missing).
+    #[arg(long, value_name = "DIR", default_value = "paper")]
+    pub output: PathBuf,
+    /// Modes of the transfer-matrix transits (the paper does not say; SPEC's
+    /// reference figures use 6).
+    #[arg(long, value_name = "N", default_value_t = 8)]
+    pub modes: usize,
 }
 
 /// `stepbeam render`: one frame of the transit as PNG.
@@ -289,6 +340,12 @@ pub enum CliError {
     #[error(transparent)]
     Render(#[from] RenderError),
     #[error(transparent)]
+    Sweep(#[from] SweepError),
+    #[error(transparent)]
+    Plot(#[from] PlotError),
+    #[error("interrupted: {done} of {total} points done; their results are written")]
+    Interrupted { done: usize, total: usize },
+    #[error(transparent)]
     Window(#[from] WindowError),
     #[error("{flag} {value}: {reason}")]
     Flag {
@@ -311,7 +368,14 @@ impl CliError {
             CliError::Scenario(ScenarioError::Write { .. }) | CliError::Write { .. } => 1,
             CliError::Analysis(AnalysisError::Fem(FemError::SingularMass)) => 1,
             CliError::Render(RenderError::NoAdapter(_) | RenderError::BadSize(..)) => 2,
-            CliError::Render(_) | CliError::Window(_) => 1,
+            CliError::Render(_) | CliError::Window(_) | CliError::Plot(_) => 1,
+            CliError::Sweep(SweepError::Analysis { source, .. }) => match source {
+                AnalysisError::Fem(FemError::SingularMass) => 1,
+                _ => 2,
+            },
+            CliError::Sweep(_) => 2,
+            // As a shell reports a program ended by SIGINT.
+            CliError::Interrupted { .. } => 130,
             CliError::Scenario(_) | CliError::Analysis(_) | CliError::Flag { .. } => 2,
         }
     }
@@ -355,6 +419,8 @@ pub fn execute(cli: Cli) -> Result<(), CliError> {
         Some(Command::Run(args)) => run::execute(&args),
         Some(Command::Compare(args)) => compare::execute(&args),
         Some(Command::Render(args)) => render::execute(&args),
+        Some(Command::Sweep(args)) => sweep::execute(&args),
+        Some(Command::Paper(args)) => paper::execute(&args),
     }
 }
 

@@ -20,6 +20,24 @@ pub fn beam_summary(scenario: &Scenario, method: Method) -> String {
     )
 }
 
+/// The analysis and its time integration: the beam summary, then modes,
+/// Δt, Newmark's β and γ, ζ.
+pub fn transit_summary(scenario: &Scenario, method: Method) -> String {
+    let transit = &scenario.solver.transit;
+    format!(
+        "{}; {}Δt = {} ms, Newmark β = {}, γ = {}, ζ = {}",
+        beam_summary(scenario, method),
+        match method {
+            Method::TransferMatrix(_) => format!("{} modes, ", scenario.solver.mode_count),
+            Method::FiniteElements { .. } => String::new(),
+        },
+        trim_number(transit.time_step_s * 1e3),
+        trim_number(transit.newmark.beta),
+        trim_number(transit.newmark.gamma),
+        trim_number(transit.damping_ratio),
+    )
+}
+
 /// A number with no needless trailing zeros: 4, 0.5, 2e-4.
 pub fn trim_number(x: f64) -> String {
     let mut s = String::new();

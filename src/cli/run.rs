@@ -3,7 +3,7 @@
 use serde_json::json;
 
 use super::flags::apply_load_flags;
-use super::output::{beam_summary, deflection_unit, json_number, trim_number};
+use super::output::{deflection_unit, json_number, transit_summary, trim_number};
 use super::{CliError, Format, Method, RunArgs, load_scenario};
 use crate::analysis::TransitAnalysis;
 use crate::dynamics::{
@@ -83,7 +83,6 @@ impl Report<'_> {
     fn print_table(&self, source: &str) {
         let s = self.scenario;
         let load = &s.load;
-        let transit = &s.solver.transit;
         let (inertial, gravity) = (
             self.comparison.inertial.exit(),
             self.comparison.gravity_only.exit(),
@@ -96,18 +95,7 @@ impl Report<'_> {
             trim_number(load.motion.acceleration_m_per_s2),
             load.kinematics.name(),
         );
-        println!(
-            "{}; {}Δt = {} ms, Newmark β = {}, γ = {}, ζ = {}",
-            beam_summary(s, self.method),
-            match self.method {
-                Method::TransferMatrix(_) => format!("{} modes, ", s.solver.mode_count),
-                Method::FiniteElements { .. } => String::new(),
-            },
-            trim_number(transit.time_step_s * 1e3),
-            trim_number(transit.newmark.beta),
-            trim_number(transit.newmark.gamma),
-            trim_number(transit.damping_ratio),
-        );
+        println!("{}", transit_summary(s, self.method));
         println!("Scenario: {source}");
         println!();
         println!(

@@ -303,6 +303,28 @@ fn observation_points_are_added_and_removed() {
     );
 }
 
+/// The study panel sweeps the running scenario in the background and its
+/// plot fills in: 41 points of λ_I against the mass, rising.
+#[test]
+fn the_study_panel_runs_a_sweep_in_the_background() {
+    let mut harness = panels();
+    harness.run();
+    harness.get_by_label("Study").click();
+    harness.run();
+    harness.get_by_label("Run study").click();
+    harness.run();
+    let deadline = std::time::Instant::now() + WAIT;
+    // The study's thread asks for repaints as points arrive: step, not run.
+    while harness.state().study.is_running() && std::time::Instant::now() < deadline {
+        std::thread::sleep(Duration::from_millis(20));
+        harness.step();
+    }
+    harness.step();
+    assert!(!harness.state().study.is_running(), "the study finished");
+    assert_eq!(harness.state().study.points_done(), 41);
+    harness.get_by_label_contains("41 of 41 points");
+}
+
 /// Space pauses, and → steps.
 #[test]
 fn keyboard_shortcuts_drive_the_playback() {

@@ -1,31 +1,8 @@
 //! The `stepbeam` binary, run as a user runs it.
 
-use std::path::PathBuf;
-use std::process::{Command, Output};
+use std::process::Command;
 
-fn stepbeam(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_stepbeam"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
-
-fn stdout(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stdout).into_owned()
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
-
-fn json(o: &Output) -> serde_json::Value {
-    assert!(o.status.success(), "failed: {}", stderr(o));
-    serde_json::from_slice(&o.stdout).expect("valid JSON")
-}
-
-fn temp_path(name: &str) -> PathBuf {
-    std::env::temp_dir().join(format!("stepbeam-cli-{}-{name}", std::process::id()))
-}
+use crate::support::{json, stderr, stdout, stepbeam, temp_path};
 
 /// `stepbeam modes` on the default scenario prints the paper's Table 1 beam,
 /// whose first mode the paper gives as 28.54 Hz (we find 28.5292: see table4.rs).

@@ -9,5 +9,6 @@ mod modal;
 mod probes;
 mod render;
 mod scenario;
+mod studies;
 mod support;
 mod table4;

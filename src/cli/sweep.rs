@@ -1,0 +1,225 @@
+//! `stepbeam sweep`: one or two parameters varied over a grid; a CSV with a
+//! row per point and PNG plots.
+
+use std::path::Path;
+
+use serde_json::json;
+
+use super::flags::apply_load_flags;
+use super::output::{json_number, transit_summary};
+use super::{CliError, Format, SweepArgs, load_scenario, progress};
+use crate::export;
+use crate::studies::{Axis, Metric, Sweep, SweepResult, default_metrics, write_figures};
+
+pub fn execute(args: &SweepArgs) -> Result<(), CliError> {
+    progress::catch_interrupt();
+    let loaded = load_scenario(&args.scenario, |draft| apply_load_flags(&args.load, draft))?;
+    let axes = args
+        .vary
+        .iter()
+        .map(|spec| {
+            Axis::parse(spec).map_err(|e| CliError::Flag {
+                flag: "--vary",
+                value: spec.clone(),
+                reason: e.to_string(),
+            })
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    let sweep = Sweep::new(loaded.scenario.clone(), loaded.method, axes)?;
+    let columns = sweep.columns();
+    let metrics: Vec<Metric> = args
+        .plots
+        .iter()
+        .map(|name| {
+            if let Some(c) = columns.iter().find(|c| &c.name == name) {
+                Ok(Metric::column(c))
+            } else {
+                Err(CliError::Flag {
+                    flag: "--plot",
+                    value: name.clone(),
+                    reason: format!(
+                        "no such result column; the columns are: {}",
+                        columns
+                            .iter()
+                            .map(|c| c.name.as_str())
+                            .collect::<Vec<_>>()
+                            .join(", ")
+                    ),
+                })
+            }
+        })
+        .collect::<Result<_, _>>()?;
+
+    let (result, took) = progress::run(&sweep, "sweep")?;
+    let written = write_outputs(&result, &metrics, args.no_plots, &args.output)?;
+    match args.scenario.format {
+        Format::Table => {
+            println!("Sweep: {}", describe_axes(&result));
+            println!("{}", transit_summary(&loaded.scenario, loaded.method));
+            println!("Scenario: {}", loaded.source);
+            println!(
+                "{} points in {:.2} s ({:.0} points/s on {} threads)",
+                result.points.len(),
+                took.as_secs_f64(),
+                result.points.len() as f64 / took.as_secs_f64().max(1e-9),
+                rayon::current_num_threads()
+            );
+            if result.axes.len() == 1 && result.points.len() <= 30 {
+                println!();
+                print_table(&result);
+            }
+            println!();
+            for path in &written {
+                println!("wrote {}", path.display());
+            }
+        }
+        Format::Csv => {
+            let mut writer = csv::Writer::from_writer(std::io::stdout());
+            export::write_sweep_to(&mut writer, &result).map_err(|source| CliError::Write {
+                path: "standard output".into(),
+                source,
+            })?;
+        }
+        Format::Json => println!("{:#}", sweep_json(&result)),
+    }
+    if result.cancelled {
+        return Err(CliError::Interrupted {
+            done: result.points.len(),
+            total: result.total,
+        });
+    }
+    Ok(())
+}
+
+/// The CSV, then the plots (unless `no_plots`), into `dir`; the files written.
+pub(crate) fn write_outputs(
+    result: &SweepResult,
+    metrics: &[Metric],
+    no_plots: bool,
+    dir: &Path,
+) -> Result<Vec<std::path::PathBuf>, CliError> {
+    let write_error = |source| CliError::Write {
+        path: dir.display().to_string(),
+        source,
+    };
+    std::fs::create_dir_all(dir).map_err(write_error)?;
+    let csv = dir.join("sweep.csv");
+    export::write_sweep(&csv, result).map_err(|source| CliError::Write {
+        path: csv.display().to_string(),
+        source,
+    })?;
+    let mut written = vec![csv];
+    if !no_plots && !result.points.is_empty() {
+        let metrics = if metrics.is_empty() {
+            default_metrics(result)
+        } else {
+            metrics.to_vec()
+        };
+        written.extend(write_figures(result, &metrics, dir)?);
+    }
+    Ok(written)
+}
+
+/// "load.mass = 5 … 500 (100 values)", one per axis.
+fn describe_axes(result: &SweepResult) -> String {
+    result
+        .axes
+        .iter()
+        .map(|a| {
+            let (first, last) = (a.values[0], a.values[a.values.len() - 1]);
+            if a.values.len() == 1 {
+                format!("{} = {first}", a.parameter)
+            } else {
+                format!(
+                    "{} = {first} … {last} ({} values)",
+                    a.parameter,
+                    a.values.len()
+                )
+            }
+        })
+        .collect::<Vec<_>>()
+        .join(" × ")
+}
+
+/// A row per point: the parameter, then the muzzle's exit deflections and
+/// λ_I, or where the right end is held the first observation point's
+/// largest deflection and amplification.
+fn print_table(result: &SweepResult) {
+    let columns: Vec<(&str, &str, f64)> = if result.muzzle_moves {
+        vec![
+            ("inertial_exit_deflection_m", "y_I at exit (µm)", 1e6),
+            ("gravity_only_exit_deflection_m", "y_g at exit (µm)", 1e6),
+            ("inertia_coefficient_percent", "λ_I (%)", 1.0),
+        ]
+    } else {
+        vec![
+            (
+                "probe1_max_abs_deflection_m",
+                "max |y| at probe 1 (mm)",
+                1e3,
+            ),
+            ("probe1_dynamic_amplification", "amplification", 1.0),
+            ("probe1_inertia_coefficient_percent", "λ_I there (%)", 1.0),
+        ]
+    };
+    let found: Vec<(usize, &str, f64)> = columns
+        .iter()
+        .filter_map(|&(name, title, scale)| result.column(name).map(|k| (k, title, scale)))
+        .collect();
+    print!("{:>22}", result.axes[0].parameter.column());
+    for (_, title, _) in &found {
+        print!("{title:>26}");
+    }
+    println!();
+    for p in &result.points {
+        print!("{:>22}", short(p.values[0]));
+        for &(k, _, scale) in &found {
+            let v = p.outputs[k] * scale;
+            if v.is_finite() {
+                print!("{v:>26.4}");
+            } else {
+                print!("{:>26}", "—");
+            }
+        }
+        println!();
+    }
+}
+
+/// Up to 9 significant digits, no trailing zeros: a grid value as typed.
+fn short(v: f64) -> String {
+    let text = format!("{v:.9}");
+    let text = text.trim_end_matches('0').trim_end_matches('.');
+    let digits = text.chars().filter(char::is_ascii_digit).count();
+    if digits > 12 {
+        format!("{v:.6e}")
+    } else {
+        text.to_string()
+    }
+}
+
+fn sweep_json(result: &SweepResult) -> serde_json::Value {
+    let names: Vec<String> = result
+        .axes
+        .iter()
+        .map(|a| a.parameter.column())
+        .chain(result.columns.iter().map(|c| c.name.clone()))
+        .collect();
+    let points: Vec<serde_json::Value> = result
+        .points
+        .iter()
+        .map(|p| {
+            let object: serde_json::Map<String, serde_json::Value> = names
+                .iter()
+                .cloned()
+                .zip(p.values.iter().chain(&p.outputs).map(|&v| json_number(v)))
+                .collect();
+            serde_json::Value::Object(object)
+        })
+        .collect();
+    json!({
+        "parameters": result.axes.iter().map(|a| a.parameter.name()).collect::<Vec<_>>(),
+        "points_total": result.total,
+        "cancelled": result.cancelled,
+        "points": points,
+    })
+}

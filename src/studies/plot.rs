@@ -1,0 +1,419 @@
+//! Study plots as PNG, on the CPU (plotters' bitmap backend, egui's Ubuntu
+//! font through ab_glyph, our png encoder): line charts, one curve per
+//! series, and heat maps with a colour bar. No GPU and no system fonts, so a
+//! sweep plots on any machine.
+
+use std::io::BufWriter;
+use std::ops::Range;
+use std::path::Path;
+use std::sync::Once;
+
+use plotters::coord::ranged1d::{AsRangedCoord, ValueFormatter};
+use plotters::prelude::*;
+
+/// Pixels of every plot.
+pub const SIZE: (u32, u32) = (1200, 760);
+
+#[derive(Debug, thiserror::Error)]
+pub enum PlotError {
+    #[error("cannot draw {path}: {message}")]
+    Draw { path: String, message: String },
+    #[error("cannot write {path}")]
+    Write {
+        path: String,
+        #[source]
+        source: std::io::Error,
+    },
+}
+
+/// One curve.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Series {
+    pub label: String,
+    /// sRGB.
+    pub color: [u8; 3],
+    /// (x, y); a NaN y breaks the curve.
+    pub points: Vec<(f64, f64)>,
+    pub dashed: bool,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct LineChart {
+    pub title: String,
+    pub x_label: String,
+    pub y_label: String,
+    pub series: Vec<Series>,
+    /// A logarithmic x axis (a time step over decades).
+    pub log_x: bool,
+}
+
+/// Values on a grid: `values[row * xs.len() + column]`, row along `ys`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct HeatMap {
+    pub title: String,
+    pub x_label: String,
+    pub y_label: String,
+    pub value_label: String,
+    pub xs: Vec<f64>,
+    pub ys: Vec<f64>,
+    pub values: Vec<f64>,
+}
+
+const FONT: &str = "sans-serif";
+const INK: RGBColor = RGBColor(40, 44, 52);
+const GRID: RGBColor = RGBColor(226, 230, 236);
+
+/// Registers egui's Ubuntu Light as plotters' sans-serif font, once.
+fn fonts() {
+    static ONCE: Once = Once::new();
+    ONCE.call_once(|| {
+        // The bytes are a valid TTF, shipped with egui: this cannot fail.
+        let _ = plotters::style::register_font(
+            FONT,
+            FontStyle::Normal,
+            epaint_default_fonts::UBUNTU_LIGHT,
+        );
+    });
+}
+
+fn draw_error(path: &Path, e: impl std::fmt::Display) -> PlotError {
+    PlotError::Draw {
+        path: path.display().to_string(),
+        message: e.to_string(),
+    }
+}
+
+/// Draws into an RGB buffer and writes it as PNG.
+fn render(
+    path: &Path,
+    draw: impl FnOnce(DrawingArea<BitMapBackend<'_>, plotters::coord::Shift>) -> Result<(), String>,
+) -> Result<(), PlotError> {
+    fonts();
+    let (w, h) = SIZE;
+    let mut pixels = vec![255u8; (w * h * 3) as usize];
+    {
+        let root = BitMapBackend::with_buffer(&mut pixels, (w, h)).into_drawing_area();
+        draw(root).map_err(|e| draw_error(path, e))?;
+    }
+    let write = |source| PlotError::Write {
+        path: path.display().to_string(),
+        source,
+    };
+    let file = std::fs::File::create(path).map_err(write)?;
+    let mut encoder = png::Encoder::new(BufWriter::new(file), w, h);
+    encoder.set_color(png::ColorType::Rgb);
+    encoder.set_depth(png::BitDepth::Eight);
+    let mut writer = encoder
+        .write_header()
+        .map_err(|e| write(std::io::Error::other(e)))?;
+    writer
+        .write_image_data(&pixels)
+        .map_err(|e| write(std::io::Error::other(e)))?;
+    writer.finish().map_err(|e| write(std::io::Error::other(e)))
+}
+
+/// The finite range of some values, padded by 6 %, never empty.
+fn padded_range(values: impl Iterator<Item = f64>) -> Range<f64> {
+    let (lo, hi) = values
+        .filter(|v| v.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
+            (lo.min(v), hi.max(v))
+        });
+    if !lo.is_finite() {
+        return 0.0..1.0;
+    }
+    let span = hi - lo;
+    let pad = if span > 0.0 {
+        0.06 * span
+    } else {
+        0.1 * lo.abs().max(1e-12)
+    };
+    (lo - pad)..(hi + pad)
+}
+
+/// A tick label with up to 4 significant digits, exponent form when small or large.
+fn tick(v: f64) -> String {
+    if v == 0.0 {
+        "0".into()
+    } else if v.abs() >= 1e5 || v.abs() < 1e-2 {
+        format!("{v:.2e}")
+    } else {
+        let text = format!("{v:.4}");
+        let text = text.trim_end_matches('0').trim_end_matches('.');
+        text.to_string()
+    }
+}
+
+pub fn write_line_chart(path: &Path, chart: &LineChart) -> Result<(), PlotError> {
+    let xs = chart
+        .series
+        .iter()
+        .flat_map(|s| s.points.iter().map(|p| p.0));
+    let x = padded_range(xs.clone());
+    let y = padded_range(
+        chart
+            .series
+            .iter()
+            .flat_map(|s| s.points.iter().map(|p| p.1)),
+    );
+    render(path, |root| {
+        if chart.log_x {
+            let lo = xs
+                .clone()
+                .filter(|v| *v > 0.0)
+                .fold(f64::INFINITY, f64::min);
+            let hi = xs.fold(0.0_f64, f64::max);
+            let x = (lo / 1.2..hi * 1.2).log_scale();
+            line_chart_on(root, chart, x, y)
+        } else {
+            line_chart_on(root, chart, x, y)
+        }
+    })
+}
+
+fn line_chart_on<X>(
+    root: DrawingArea<BitMapBackend<'_>, plotters::coord::Shift>,
+    chart: &LineChart,
+    x: X,
+    y: Range<f64>,
+) -> Result<(), String>
+where
+    X: AsRangedCoord<Value = f64>,
+    X::CoordDescType: ValueFormatter<f64>,
+{
+    root.fill(&WHITE).map_err(|e| e.to_string())?;
+    let mut c = ChartBuilder::on(&root)
+        .caption(&chart.title, (FONT, 30).into_font().color(&INK))
+        .margin(24)
+        .x_label_area_size(64)
+        .y_label_area_size(110)
+        .build_cartesian_2d(x, y)
+        .map_err(|e| e.to_string())?;
+    c.configure_mesh()
+        .light_line_style(TRANSPARENT)
+        .bold_line_style(GRID)
+        .axis_style(INK)
+        .x_desc(&chart.x_label)
+        .y_desc(&chart.y_label)
+        .label_style((FONT, 18).into_font().color(&INK))
+        .axis_desc_style((FONT, 21).into_font().color(&INK))
+        .x_label_formatter(&|v| tick(*v))
+        .y_label_formatter(&|v| tick(*v))
+        .draw()
+        .map_err(|e| e.to_string())?;
+    for s in &chart.series {
+        let color = RGBColor(s.color[0], s.color[1], s.color[2]);
+        let style = ShapeStyle::from(color).stroke_width(if s.dashed { 2 } else { 3 });
+        // Runs of finite points: a NaN (an undefined result) breaks the line.
+        let runs: Vec<Vec<(f64, f64)>> = s
+            .points
+            .split(|p| !p.1.is_finite())
+            .filter(|r| !r.is_empty())
+            .map(<[_]>::to_vec)
+            .collect();
+        for (k, run) in runs.iter().enumerate() {
+            if run.len() == 1 {
+                // A lone point (its neighbours undefined): a dot.
+                c.draw_series(std::iter::once(Circle::new(run[0], 4, style.filled())))
+                    .map_err(|e| e.to_string())?;
+            }
+            let drawn = if s.dashed {
+                c.draw_series(DashedLineSeries::new(run.clone(), 10, 6, style))
+            } else {
+                c.draw_series(LineSeries::new(run.clone(), style))
+            }
+            .map_err(|e| e.to_string())?;
+            if k == 0 {
+                drawn
+                    .label(&s.label)
+                    .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 28, y)], style));
+            }
+        }
+    }
+    if chart.series.len() > 1 {
+        c.configure_series_labels()
+            .background_style(WHITE.mix(0.9))
+            .border_style(GRID)
+            .label_font((FONT, 18).into_font().color(&INK))
+            .position(legend_corner(chart, chart.series.len()))
+            .draw()
+            .map_err(|e| e.to_string())?;
+    }
+    root.present().map_err(|e| e.to_string())
+}
+
+/// The corner of the plot the curves leave emptiest, for the legend (about
+/// 30 % of the width, and 6 % of the height per entry).
+fn legend_corner(chart: &LineChart, entries: usize) -> SeriesLabelPosition {
+    let points: Vec<(f64, f64)> = chart
+        .series
+        .iter()
+        .flat_map(|s| s.points.iter().copied())
+        .filter(|p| p.0.is_finite() && p.1.is_finite())
+        .collect();
+    let x = padded_range(points.iter().map(|p| p.0));
+    let y = padded_range(points.iter().map(|p| p.1));
+    let (w, h) = (0.3, (0.06 * entries as f64).min(0.9));
+    let share = |p: &(f64, f64)| {
+        (
+            (p.0 - x.start) / (x.end - x.start),
+            (p.1 - y.start) / (y.end - y.start),
+        )
+    };
+    let corners = [
+        (SeriesLabelPosition::UpperLeft, (0.0, w), (1.0 - h, 1.0)),
+        (
+            SeriesLabelPosition::UpperRight,
+            (1.0 - w, 1.0),
+            (1.0 - h, 1.0),
+        ),
+        (SeriesLabelPosition::LowerRight, (1.0 - w, 1.0), (0.0, h)),
+        (SeriesLabelPosition::LowerLeft, (0.0, w), (0.0, h)),
+    ];
+    let mut best = (usize::MAX, SeriesLabelPosition::UpperRight);
+    for (corner, (x0, x1), (y0, y1)) in corners {
+        let inside = points
+            .iter()
+            .map(share)
+            .filter(|&(u, v)| u >= x0 && u <= x1 && v >= y0 && v <= y1)
+            .count();
+        if inside < best.0 {
+            best = (inside, corner);
+        }
+    }
+    best.1
+}
+
+/// Viridis at t ∈ [0, 1], by linear interpolation of nine of its samples.
+pub fn viridis(t: f64) -> [u8; 3] {
+    const STOPS: [[u8; 3]; 9] = [
+        [68, 1, 84],
+        [71, 44, 122],
+        [59, 81, 139],
+        [44, 113, 142],
+        [33, 144, 141],
+        [39, 173, 129],
+        [92, 200, 99],
+        [170, 220, 50],
+        [253, 231, 37],
+    ];
+    let t = if t.is_finite() {
+        t.clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    let f = t * (STOPS.len() - 1) as f64;
+    let k = (f.floor() as usize).min(STOPS.len() - 2);
+    let u = f - k as f64;
+    let (a, b) = (STOPS[k], STOPS[k + 1]);
+    [0, 1, 2].map(|c| (a[c] as f64 + u * (b[c] as f64 - a[c] as f64)).round() as u8)
+}
+
+/// The cell edges around sorted centres: midway between neighbours.
+fn edges(centres: &[f64]) -> Vec<f64> {
+    match centres.len() {
+        0 => vec![0.0, 1.0],
+        1 => {
+            let c = centres[0];
+            let h = 0.5 * c.abs().max(1.0);
+            vec![c - h, c + h]
+        }
+        n => {
+            let mut e = Vec::with_capacity(n + 1);
+            e.push(centres[0] - 0.5 * (centres[1] - centres[0]));
+            for w in centres.windows(2) {
+                e.push(0.5 * (w[0] + w[1]));
+            }
+            e.push(centres[n - 1] + 0.5 * (centres[n - 1] - centres[n - 2]));
+            e
+        }
+    }
+}
+
+pub fn write_heat_map(path: &Path, map: &HeatMap) -> Result<(), PlotError> {
+    let (lo, hi) = map
+        .values
+        .iter()
+        .filter(|v| v.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &v| {
+            (lo.min(v), hi.max(v))
+        });
+    let (lo, hi) = if lo.is_finite() {
+        (lo, if hi > lo { hi } else { lo + 1.0 })
+    } else {
+        (0.0, 1.0)
+    };
+    let (xe, ye) = (edges(&map.xs), edges(&map.ys));
+    render(path, |root| {
+        root.fill(&WHITE).map_err(|e| e.to_string())?;
+        let (main, bar) = root.split_horizontally(SIZE.0 - 180);
+        let mut c = ChartBuilder::on(&main)
+            .caption(&map.title, (FONT, 30).into_font().color(&INK))
+            .margin(24)
+            .x_label_area_size(64)
+            .y_label_area_size(110)
+            .build_cartesian_2d(xe[0]..xe[xe.len() - 1], ye[0]..ye[ye.len() - 1])
+            .map_err(|e| e.to_string())?;
+        c.configure_mesh()
+            .disable_mesh()
+            .axis_style(INK)
+            .x_desc(&map.x_label)
+            .y_desc(&map.y_label)
+            .label_style((FONT, 18).into_font().color(&INK))
+            .axis_desc_style((FONT, 21).into_font().color(&INK))
+            .x_label_formatter(&|v| tick(*v))
+            .y_label_formatter(&|v| tick(*v))
+            .draw()
+            .map_err(|e| e.to_string())?;
+        let nx = map.xs.len();
+        c.draw_series(map.values.iter().enumerate().map(|(k, &v)| {
+            let (row, col) = (k / nx, k % nx);
+            let color = if v.is_finite() {
+                let [r, g, b] = viridis((v - lo) / (hi - lo));
+                RGBColor(r, g, b)
+            } else {
+                RGBColor(200, 200, 200)
+            };
+            Rectangle::new(
+                [(xe[col], ye[row]), (xe[col + 1], ye[row + 1])],
+                color.filled(),
+            )
+        }))
+        .map_err(|e| e.to_string())?;
+
+        // The colour bar, its scale and what it shows.
+        let mut b = ChartBuilder::on(&bar)
+            .margin_top(80)
+            .margin_bottom(88)
+            .margin_right(40)
+            .y_label_area_size(80)
+            .build_cartesian_2d(0.0..1.0, lo..hi)
+            .map_err(|e| e.to_string())?;
+        b.configure_mesh()
+            .disable_mesh()
+            .disable_x_axis()
+            .axis_style(INK)
+            .label_style((FONT, 16).into_font().color(&INK))
+            .y_label_formatter(&|v| tick(*v))
+            .draw()
+            .map_err(|e| e.to_string())?;
+        let steps = 120;
+        b.draw_series((0..steps).map(|k| {
+            let (a, z) = (k as f64 / steps as f64, (k + 1) as f64 / steps as f64);
+            let [r, g, bl] = viridis(a);
+            Rectangle::new(
+                [(0.0, lo + a * (hi - lo)), (1.0, lo + z * (hi - lo))],
+                RGBColor(r, g, bl).filled(),
+            )
+        }))
+        .map_err(|e| e.to_string())?;
+        // What the colours mean, along the bar.
+        let style = (FONT, 18)
+            .into_font()
+            .transform(FontTransform::Rotate270)
+            .color(&INK);
+        bar.draw_text(&map.value_label, &style, (150, (SIZE.1 / 2 + 160) as i32))
+            .map_err(|e| e.to_string())?;
+        root.present().map_err(|e| e.to_string())
+    })
+}

@@ -1,0 +1,449 @@
+//! One- and two-parameter sweeps (SPEC §4): every point of the grid is a
+//! scenario, its exit response under both load models, λ_I, the
+//! launch-angle disturbance and the observation points' results. Points run
+//! in parallel (rayon); a beam is analysed once for all the points that
+//! share it (a load sweep computes the modes once); a cancel flag stops the
+//! sweep between points and keeps those done.
+
+use std::collections::HashMap;
+use std::sync::atomic::{AtomicBool, Ordering};
+
+use rayon::prelude::*;
+
+use super::parameter::{Axis, Parameter, ParameterError};
+use crate::analysis::{AnalysisError, BeamModel, Method};
+use crate::dynamics::{LoadModel, ProbeHistory, default_probes, inertia_coefficient_percent};
+use crate::model::FieldError;
+use crate::scenario::Scenario;
+use crate::statics::StaticBeam;
+
+/// The most points a sweep may have.
+pub const MAX_POINTS: usize = 250_000;
+
+#[derive(Debug, thiserror::Error)]
+pub enum SweepError {
+    #[error(transparent)]
+    Parameter(#[from] ParameterError),
+    #[error("a sweep varies one or two parameters, got {0}")]
+    AxisCount(usize),
+    #[error("{0} is varied twice")]
+    Repeated(String),
+    #[error("{points} points, more than the limit of {MAX_POINTS}")]
+    TooManyPoints { points: usize },
+    #[error("at {at}: {problem}")]
+    Invalid { at: String, problem: FieldError },
+    #[error("at {at}: {source}")]
+    Analysis {
+        at: String,
+        #[source]
+        source: AnalysisError,
+    },
+}
+
+/// A result column: its CSV name (units in it) and an axis title.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Column {
+    pub name: String,
+    pub label: String,
+}
+
+impl Column {
+    fn new(name: impl Into<String>, label: impl Into<String>) -> Column {
+        Column {
+            name: name.into(),
+            label: label.into(),
+        }
+    }
+}
+
+/// One computed point: the axes' values and one number per result column
+/// (NaN where a result is undefined, such as λ_I at a held end).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Point {
+    /// Its place in the grid: the first axis outer, the second inner.
+    pub index: usize,
+    pub values: Vec<f64>,
+    pub outputs: Vec<f64>,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct SweepResult {
+    pub axes: Vec<Axis>,
+    pub columns: Vec<Column>,
+    /// In grid order; only the points done when a sweep is cancelled.
+    pub points: Vec<Point>,
+    pub total: usize,
+    pub cancelled: bool,
+    /// Whether the right end (the muzzle) moves; where it is held its
+    /// results are 0 and the observation points' are the ones to read.
+    pub muzzle_moves: bool,
+}
+
+impl SweepResult {
+    /// The index of a result column by name.
+    pub fn column(&self, name: &str) -> Option<usize> {
+        self.columns.iter().position(|c| c.name == name)
+    }
+}
+
+/// A sweep, checked: every point is a valid scenario.
+#[derive(Debug, Clone)]
+pub struct Sweep {
+    base: Scenario,
+    method: Method,
+    axes: Vec<Axis>,
+    probes_m: Vec<f64>,
+}
+
+impl Sweep {
+    /// Over `axes` (one or two) from `base`. The observation points are the
+    /// scenario's, or midspan where the right end is held (the muzzle's
+    /// results are then 0); none otherwise: the muzzle columns cover it.
+    pub fn new(base: Scenario, method: Method, axes: Vec<Axis>) -> Result<Sweep, SweepError> {
+        if !(1..=2).contains(&axes.len()) {
+            return Err(SweepError::AxisCount(axes.len()));
+        }
+        if axes.len() == 2 && axes[0].parameter == axes[1].parameter {
+            return Err(SweepError::Repeated(axes[0].parameter.name()));
+        }
+        for axis in &axes {
+            axis.check(&base)?;
+        }
+        let points = axes.iter().map(|a| a.values.len()).product::<usize>();
+        if points > MAX_POINTS {
+            return Err(SweepError::TooManyPoints { points });
+        }
+        let probes_m = if !base.probes_m.is_empty() {
+            base.probes_m.clone()
+        } else if base.beam.supports.right.holds_displacements()[0] {
+            default_probes(base.beam.supports, base.beam.length_m())
+        } else {
+            Vec::new()
+        };
+        let sweep = Sweep {
+            base,
+            method,
+            axes,
+            probes_m,
+        };
+        for index in 0..sweep.len() {
+            let scenario = sweep.scenario(index);
+            if let Some(problem) = scenario.validate().into_iter().next() {
+                return Err(SweepError::Invalid {
+                    at: sweep.describe(index),
+                    problem,
+                });
+            }
+        }
+        Ok(sweep)
+    }
+
+    pub fn axes(&self) -> &[Axis] {
+        &self.axes
+    }
+
+    pub fn len(&self) -> usize {
+        self.axes.iter().map(|a| a.values.len()).product()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    pub fn probes_m(&self) -> &[f64] {
+        &self.probes_m
+    }
+
+    /// The axes' values at point `index`.
+    pub fn values(&self, index: usize) -> Vec<f64> {
+        match self.axes.as_slice() {
+            [a] => vec![a.values[index]],
+            [a, b] => {
+                let n = b.values.len();
+                vec![a.values[index / n], b.values[index % n]]
+            }
+            _ => Vec::new(),
+        }
+    }
+
+    /// The scenario of point `index`.
+    pub fn scenario(&self, index: usize) -> Scenario {
+        let mut s = self.base.clone();
+        for (axis, value) in self.axes.iter().zip(self.values(index)) {
+            axis.parameter.set(&mut s, value);
+        }
+        s
+    }
+
+    /// "load.mass = 50, load.speed = 120".
+    pub fn describe(&self, index: usize) -> String {
+        self.axes
+            .iter()
+            .zip(self.values(index))
+            .map(|(a, v)| format!("{} = {v}", a.parameter))
+            .collect::<Vec<_>>()
+            .join(", ")
+    }
+
+    /// The result columns, in order.
+    pub fn columns(&self) -> Vec<Column> {
+        let mut c = vec![
+            Column::new("exit_time_s", "exit time (s)"),
+            Column::new(
+                "inertial_exit_deflection_m",
+                "muzzle deflection at exit, inertial (m)",
+            ),
+            Column::new(
+                "gravity_only_exit_deflection_m",
+                "muzzle deflection at exit, gravity only (m)",
+            ),
+            Column::new("inertia_coefficient_percent", "inertia coefficient λ_I (%)"),
+            Column::new(
+                "inertial_exit_slope_rad",
+                "muzzle slope at exit, inertial (rad)",
+            ),
+            Column::new(
+                "gravity_only_exit_slope_rad",
+                "muzzle slope at exit, gravity only (rad)",
+            ),
+            Column::new(
+                "inertial_exit_velocity_m_per_s",
+                "muzzle velocity at exit, inertial (m/s)",
+            ),
+            Column::new(
+                "gravity_only_exit_velocity_m_per_s",
+                "muzzle velocity at exit, gravity only (m/s)",
+            ),
+            Column::new(
+                "inertial_launch_angle_disturbance_mrad",
+                "launch-angle disturbance, inertial (mrad)",
+            ),
+            Column::new(
+                "gravity_only_launch_angle_disturbance_mrad",
+                "launch-angle disturbance, gravity only (mrad)",
+            ),
+        ];
+        let model = match self.base.load.model {
+            LoadModel::Inertial => "inertial load",
+            LoadModel::GravityOnly => "gravity-only load",
+        };
+        for (j, x) in self.probes_m.iter().enumerate() {
+            let p = format!("probe{}", j + 1);
+            let at = format!("at x = {x} m");
+            c.extend([
+                Column::new(
+                    format!("{p}_max_abs_deflection_m"),
+                    format!("largest |deflection| {at}, {model} (m)"),
+                ),
+                Column::new(
+                    format!("{p}_time_of_max_s"),
+                    format!("time of the largest deflection {at} (s)"),
+                ),
+                Column::new(
+                    format!("{p}_exit_deflection_m"),
+                    format!("deflection {at} at exit, {model} (m)"),
+                ),
+                Column::new(
+                    format!("{p}_static_max_deflection_m"),
+                    format!("largest static deflection {at} (m)"),
+                ),
+                Column::new(
+                    format!("{p}_dynamic_amplification"),
+                    format!("dynamic amplification {at}, {model}"),
+                ),
+                Column::new(
+                    format!("{p}_inertia_coefficient_percent"),
+                    format!("λ_I on the largest |deflection| {at} (%)"),
+                ),
+            ]);
+        }
+        c
+    }
+
+    /// Runs every point; `done` is given each one as it is computed (from
+    /// any thread, in no particular order); once `cancel` is set no new
+    /// point starts, and the result holds the points done.
+    pub fn run(
+        &self,
+        done: &(dyn Fn(&Point) + Sync),
+        cancel: &AtomicBool,
+    ) -> Result<SweepResult, SweepError> {
+        // The beams: one per distinct value of the axes that change it.
+        let beam_axes: Vec<usize> = (0..self.axes.len())
+            .filter(|&a| self.axes[a].parameter.changes_the_beam())
+            .collect();
+        let beam_key = |index: usize| -> Vec<u64> {
+            let values = self.values(index);
+            beam_axes.iter().map(|&a| values[a].to_bits()).collect()
+        };
+        let mut first_of: HashMap<Vec<u64>, usize> = HashMap::new();
+        let mut group_of = Vec::with_capacity(self.len());
+        let mut representatives = Vec::new();
+        for index in 0..self.len() {
+            let next = representatives.len();
+            let group = *first_of.entry(beam_key(index)).or_insert(next);
+            if group == next {
+                representatives.push(index);
+            }
+            group_of.push(group);
+        }
+        let beams: Vec<Option<Result<Beam, SweepError>>> = representatives
+            .par_iter()
+            .map(|&index| (!cancel.load(Ordering::Relaxed)).then(|| self.beam(index)))
+            .collect();
+        let mut ready = Vec::with_capacity(beams.len());
+        for b in beams {
+            match b {
+                Some(Ok(beam)) => ready.push(Some(beam)),
+                Some(Err(e)) => return Err(e),
+                None => ready.push(None),
+            }
+        }
+        let outcomes: Vec<Option<Result<Point, SweepError>>> = (0..self.len())
+            .into_par_iter()
+            .map(|index| {
+                if cancel.load(Ordering::Relaxed) {
+                    return None;
+                }
+                let beam = ready[group_of[index]].as_ref()?;
+                let point = self.point(index, beam);
+                if let Ok(p) = &point {
+                    done(p);
+                }
+                Some(point)
+            })
+            .collect();
+        let mut points = Vec::with_capacity(outcomes.len());
+        for outcome in outcomes.into_iter().flatten() {
+            points.push(outcome?);
+        }
+        Ok(SweepResult {
+            axes: self.axes.clone(),
+            columns: self.columns(),
+            cancelled: points.len() < self.len(),
+            total: self.len(),
+            muzzle_moves: !self.base.beam.supports.right.holds_displacements()[0],
+            points,
+        })
+    }
+
+    /// The model of point `index`'s beam, with each probe's static maximum
+    /// for a unit force from the base start.
+    fn beam(&self, index: usize) -> Result<Beam, SweepError> {
+        let scenario = self.scenario(index);
+        let model =
+            BeamModel::build(&scenario, self.method).map_err(|source| SweepError::Analysis {
+                at: self.describe(index),
+                source,
+            })?;
+        let statics = StaticBeam::new(&scenario.beam, model.theory());
+        let unit_static_m = self.unit_static_m(&statics, scenario.load.motion.start_m);
+        Ok(Beam {
+            model,
+            statics,
+            unit_static_m,
+        })
+    }
+
+    /// Each probe's largest static deflection under a unit force anywhere
+    /// from `start_m` to the end (`None` where the beam is not held).
+    fn unit_static_m(&self, statics: &StaticBeam, start_m: f64) -> Vec<Option<f64>> {
+        self.probes_m
+            .iter()
+            .map(|&x| {
+                statics
+                    .max_deflection_over_path(1.0, x, start_m, statics.length_m())
+                    .ok()
+                    .map(|m| m.0)
+            })
+            .collect()
+    }
+
+    fn point(&self, index: usize, beam: &Beam) -> Result<Point, SweepError> {
+        let s = self.scenario(index);
+        let comparison = beam
+            .model
+            .transits(&s.load, &s.solver.transit)
+            .map_err(|source| SweepError::Analysis {
+                at: self.describe(index),
+                source,
+            })?;
+        let (inertial, gravity) = (comparison.inertial.exit(), comparison.gravity_only.exit());
+        let lambda = comparison.inertia_coefficient_percent().unwrap_or(f64::NAN);
+        let mut outputs = vec![
+            inertial.time_s,
+            inertial.deflection_m,
+            gravity.deflection_m,
+            lambda,
+            inertial.slope_rad,
+            gravity.slope_rad,
+            inertial.velocity_m_per_s,
+            gravity.velocity_m_per_s,
+            inertial.launch_angle_disturbance_rad() * 1e3,
+            gravity.launch_angle_disturbance_rad() * 1e3,
+        ];
+        if !self.probes_m.is_empty() {
+            let base_start = self.base.load.motion.start_m;
+            let unit_static = if s.load.motion.start_m == base_start {
+                beam.unit_static_m.clone()
+            } else {
+                self.unit_static_m(&beam.statics, s.load.motion.start_m)
+            };
+            let force = s.load.mass_kg * s.load.gravity_m_per_s2;
+            let selected = s.load.model;
+            let other = match selected {
+                LoadModel::Inertial => LoadModel::GravityOnly,
+                LoadModel::GravityOnly => LoadModel::Inertial,
+            };
+            for (j, &x) in self.probes_m.iter().enumerate() {
+                let result = comparison.of(selected);
+                let h = ProbeHistory::of(result, beam.model.fields(), x);
+                let (peak, at) = h.peak();
+                let (other_peak, _) =
+                    ProbeHistory::of(comparison.of(other), beam.model.fields(), x).peak();
+                let (with_inertia, gravity_only) = match selected {
+                    LoadModel::Inertial => (peak, other_peak),
+                    LoadModel::GravityOnly => (other_peak, peak),
+                };
+                let statics = unit_static[j].map(|u| u * force);
+                outputs.extend([
+                    peak,
+                    result.times_s[at],
+                    h.deflection_m[result.exit_index],
+                    statics.unwrap_or(f64::NAN),
+                    statics.filter(|v| *v > 0.0).map_or(f64::NAN, |v| peak / v),
+                    inertia_coefficient_percent(with_inertia, gravity_only).unwrap_or(f64::NAN),
+                ]);
+            }
+        }
+        Ok(Point {
+            index,
+            values: self.values(index),
+            outputs,
+        })
+    }
+}
+
+/// A beam's model and statics, shared by the points on it.
+struct Beam {
+    model: BeamModel,
+    statics: StaticBeam,
+    unit_static_m: Vec<Option<f64>>,
+}
+
+/// The parameters a sweep may vary, for help texts.
+pub fn parameter_names() -> &'static str {
+    "mass, speed, acceleration, start, gravity, segment.N.length, segment.N.inner_diameter, \
+     segment.N.outer_diameter, shear_coefficient (k), youngs_modulus, density, modes, \
+     time_step (dt), damping_ratio"
+}
+
+/// Whether a parameter is worth a log axis when plotted (Δt spans decades).
+pub fn log_axis(parameter: Parameter, values: &[f64]) -> bool {
+    let (lo, hi) = values
+        .iter()
+        .fold((f64::INFINITY, 0.0_f64), |(lo, hi), &v| {
+            (lo.min(v), hi.max(v))
+        });
+    parameter == Parameter::TimeStep && lo > 0.0 && hi / lo >= 20.0
+}
