@@ -5,7 +5,8 @@
 //! [`model`]; [`modal`] analysis gives its natural modes; [`dynamics`] steps the
 //! moving-load transit on them and reads results anywhere along the beam,
 //! with [`statics`] for the exact static solution; [`analysis`] runs either
-//! method for the front ends; the [`cli`] prints and writes the results.
+//! method for the front ends; [`studies`] sweeps parameters over grids; the
+//! [`cli`] prints and writes the results, the [`app`] shows them live.
 
 pub mod analysis;
 pub mod app;

@@ -490,7 +490,7 @@ impl AppState {
             for s in &p.probe_summaries {
                 let (unit, scale) = if s.max_abs_deflection_m >= 1e-3 { ("mm", 1e3) } else { ("µm", 1e6) };
                 ui.label(format!("max |y| at {}", probe_label(s.x_m)))
-                    .on_hover_text("The largest deflection at this point over the transit (and the free vibration after it), and when");
+                    .on_hover_text("The largest deflection at this point over the transit (and the free vibration after it), and when. Fields at a point add the static share of the modes left out (mode-acceleration method), so at the muzzle this can differ slightly from the plain modal sum above");
                 ui.label(format!("{:.4} {unit} at {:.2} ms", s.max_abs_deflection_m * scale, s.time_of_max_s * 1e3));
                 ui.end_row();
                 ui.label("   dynamic amplification")
