@@ -5,12 +5,6 @@ use std::path::Path;
 use crate::dynamics::{Envelope, ProbeHistory, TransitResult};
 use crate::studies::SweepResult;
 
-/// The muzzle history of one transit as CSV, one row per time step: time,
-/// load position (empty once it has left), deflection, slope, velocity.
-pub fn write_muzzle_history(path: &Path, result: &TransitResult) -> std::io::Result<()> {
-    write_history(path, result, &[])
-}
-
 /// The header of the columns of one observation point at x.
 pub fn probe_columns(x_m: f64) -> [String; 5] {
     [

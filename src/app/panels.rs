@@ -9,6 +9,7 @@
 
 use std::ops::RangeInclusive;
 use std::path::PathBuf;
+use std::sync::Arc;
 
 use egui::{Color32, RichText, Sense, SliderClamping, Stroke, Ui, vec2};
 
@@ -93,7 +94,7 @@ impl AppState {
             camera: None,
             files: FilePaths {
                 scenario: "scenario.toml".into(),
-                csv: "muzzle-history.csv".into(),
+                csv: "history.csv".into(),
                 screenshot: "stepbeam.png".into(),
             },
             status: String::new(),
@@ -505,19 +506,67 @@ impl AppState {
         let Some(frame) = &self.frame else {
             return;
         };
-        let hz = frame.prepared.frequencies_hz.clone();
+        let prepared = Arc::clone(&frame.prepared);
+        let theory = match prepared.scenario.solver.theory {
+            BeamTheory::Timoshenko => "Timoshenko",
+            BeamTheory::Euler => "Euler",
+        };
+        let euler = prepared.euler_frequencies_hz.as_deref();
+        let fem = prepared.fem_frequencies_hz.as_deref();
+        // With a comparison column, ω moves into the tooltip to keep the
+        // table within the panel.
+        let compared = euler.is_some() || fem.is_some();
         let mut mode = self.playback.mode;
         ui.radio_value(&mut mode, None, "the transit")
             .on_hover_text("Show the transit of the load");
         egui::Grid::new("frequencies")
-            .num_columns(3)
+            .num_columns(
+                2 + usize::from(!compared)
+                    + usize::from(euler.is_some())
+                    + usize::from(fem.is_some()),
+            )
             .striped(true)
             .show(ui, |ui| {
-                for (i, f) in hz.iter().enumerate() {
+                ui.label("");
+                ui.strong(format!("{theory} (Hz)"))
+                    .on_hover_text("The transfer matrix method: exact for the stepped beam");
+                if !compared {
+                    ui.strong("ω (rad/s)");
+                }
+                if euler.is_some() {
+                    ui.strong("Euler (Hz)")
+                        .on_hover_text("The same beam without shear and rotary inertia");
+                }
+                if fem.is_some() {
+                    ui.strong("FEM (Hz)").on_hover_text(
+                        "The finite-element reference: Timoshenko elements, 20 per segment",
+                    );
+                }
+                ui.end_row();
+                for (i, &f) in prepared.frequencies_hz.iter().enumerate() {
                     ui.radio_value(&mut mode, Some(i), format!("mode {}", i + 1))
                         .on_hover_text("Animate this natural mode (not to time)");
-                    ui.label(format!("{f:.3} Hz"));
-                    ui.label(format!("{:.1} rad/s", f * std::f64::consts::TAU));
+                    let omega = f * std::f64::consts::TAU;
+                    let value = ui.label(format!("{f:.3}"));
+                    if compared {
+                        value.on_hover_text(format!("ω = {omega:.1} rad/s"));
+                    } else {
+                        ui.label(format!("{omega:.1}"));
+                    }
+                    let reference = fem.and_then(|m| m.get(i).copied());
+                    if let Some(e) = euler {
+                        let e = e.get(i).copied();
+                        let label = ui.label(e.map_or("–".into(), |e| format!("{e:.3}")));
+                        if let Some(d) = e.and_then(|e| percent_from(e, reference?)) {
+                            label.on_hover_text(format!("{d:+.2} % from the FEM"));
+                        }
+                    }
+                    if fem.is_some() {
+                        let label = ui.label(reference.map_or("–".into(), |r| format!("{r:.3}")));
+                        if let Some(d) = reference.and_then(|r| percent_from(f, r)) {
+                            label.on_hover_text(format!("{theory}: {d:+.2} % from the FEM"));
+                        }
+                    }
                     ui.end_row();
                 }
             });
@@ -548,8 +597,16 @@ impl AppState {
             }
         });
         ui.horizontal(|ui| {
-            field(ui, &mut self.files.csv, "Muzzle history (CSV)");
-            if ui.button("Export CSV").clicked() {
+            field(ui, &mut self.files.csv, "History (CSV)");
+            if ui
+                .button("Export CSV")
+                .on_hover_text(
+                    "The shown transit, one row per time step: the muzzle's deflection, \
+                     slope and velocity, then each observation point's deflection, rotation, \
+                     velocity, bending moment and shear force (the columns of `stepbeam run --history`)",
+                )
+                .clicked()
+            {
                 self.actions
                     .push(Action::ExportCsv(PathBuf::from(&self.files.csv)));
             }
@@ -1121,4 +1178,10 @@ fn solver(ui: &mut Ui, editor: &mut ScenarioEditor) -> bool {
     s.mode_count = modes.round().max(0.0) as usize;
     editor.draft.solver = s;
     changed
+}
+
+/// How far `value` is from `reference`, in per cent (none for a rigid-body
+/// mode, whose reference is 0).
+fn percent_from(value: f64, reference: f64) -> Option<f64> {
+    (reference > 0.0).then(|| 100.0 * (value - reference) / reference)
 }

@@ -102,6 +102,11 @@ pub struct Prepared {
     pub scenario: Scenario,
     pub geometry: BeamGeometry,
     pub frequencies_hz: Vec<f64>,
+    /// The same modes on an Euler–Bernoulli beam, when that comparison is
+    /// on (and the scenario's own theory is not Euler already).
+    pub euler_frequencies_hz: Option<Vec<f64>>,
+    /// The finite-element reference's, when that comparison is on.
+    pub fem_frequencies_hz: Option<Vec<f64>>,
     pub exit_time_s: f64,
     pub end_time_s: f64,
     pub inertial_exit: ExitResponse,
@@ -120,6 +125,16 @@ pub struct Prepared {
     pub max_deflection_m: f64,
     /// The shown transit's muzzle history, whole (for CSV export).
     pub history: Arc<TransitResult>,
+    /// Every observation point's histories of the shown transit (for CSV export).
+    pub probe_histories: Vec<ProbeHistory>,
+}
+
+impl Prepared {
+    /// The shown transit as CSV: the muzzle's history, then every
+    /// observation point's (the columns of `stepbeam run --history`).
+    pub fn write_history(&self, path: &std::path::Path) -> std::io::Result<()> {
+        crate::export::write_history(path, &self.history, &self.probe_histories)
+    }
 }
 
 /// One frame's worth of state.
@@ -371,60 +386,70 @@ impl Worker {
                 true,
             ));
         }
-        if c.euler && scenario.solver.theory != BeamTheory::Euler && both.muzzle_moves {
+        // A comparison adds its column to the frequency table, and its ghost
+        // curve where the muzzle moves.
+        let mut euler_frequencies_hz = None;
+        if c.euler && scenario.solver.theory != BeamTheory::Euler {
             let euler = ModeSet::compute(
                 &scenario.beam,
                 BeamTheory::Euler,
                 scenario.solver.mode_count,
             )
             .map_err(|e| e.to_string())?;
-            let result = crate::dynamics::simulate(&euler, &scenario.load, transit)
-                .map_err(|e| e.to_string())?;
-            ghosts.push(PlotCurve::muzzle_history(
-                "Euler–Bernoulli",
-                colors::EULER,
-                &result,
-                f64::INFINITY,
-                true,
-            ));
+            euler_frequencies_hz = Some(euler.frequencies_hz());
+            if both.muzzle_moves {
+                let result = crate::dynamics::simulate(&euler, &scenario.load, transit)
+                    .map_err(|e| e.to_string())?;
+                ghosts.push(PlotCurve::muzzle_history(
+                    "Euler–Bernoulli",
+                    colors::EULER,
+                    &result,
+                    f64::INFINITY,
+                    true,
+                ));
+            }
         }
-        if c.fem && both.muzzle_moves {
+        let mut fem_frequencies_hz = None;
+        if c.fem {
             let model = FemBeam::new(
                 &scenario.beam,
                 BeamTheory::Timoshenko,
                 DEFAULT_ELEMENTS_PER_SEGMENT,
             )
             .map_err(|e| e.to_string())?;
-            let result =
-                fem::simulate(&model, &scenario.load, transit).map_err(|e| e.to_string())?;
-            ghosts.push(PlotCurve::muzzle_history(
-                "finite elements",
-                colors::FEM,
-                &result,
-                f64::INFINITY,
-                true,
-            ));
+            fem_frequencies_hz = Some(
+                fem::fem_modes(&model, scenario.solver.mode_count)
+                    .map_err(|e| e.to_string())?
+                    .frequencies_hz(),
+            );
+            if both.muzzle_moves {
+                let result =
+                    fem::simulate(&model, &scenario.load, transit).map_err(|e| e.to_string())?;
+                ghosts.push(PlotCurve::muzzle_history(
+                    "finite elements",
+                    colors::FEM,
+                    &result,
+                    f64::INFINITY,
+                    true,
+                ));
+            }
         }
         self.generation += 1;
-        let histories: Vec<ProbeHistory> = scenario
-            .probe_positions_m()
-            .into_iter()
-            .map(|x| ProbeHistory::of(&shown, &modes, x))
+        let positions_m = scenario.probe_positions_m();
+        let probe_histories: Vec<ProbeHistory> = positions_m
+            .iter()
+            .map(|&x| ProbeHistory::of(&shown, &modes, x))
             .collect();
         let statics = StaticBeam::new(&scenario.beam, scenario.solver.theory);
-        let probe_summaries = summarise(&shown, &histories, &statics);
-        let probe_curves: Vec<PlotCurve> = probes_to_plot(
-            &scenario.probe_positions_m(),
-            modes.length_m(),
-            both.muzzle_moves,
-        )
-        .into_iter()
-        .enumerate()
-        .map(|(i, x)| {
-            let history = ProbeHistory::of(&shown, &modes, x);
-            PlotCurve::probe_history(colors::probe(i), &shown, &history, f64::INFINITY)
-        })
-        .collect();
+        let probe_summaries = summarise(&shown, &probe_histories, &statics);
+        // The same points, in the same order, as the renderer's pins.
+        let plotted_m = probes_to_plot(&positions_m, modes.length_m(), both.muzzle_moves);
+        let probe_curves: Vec<PlotCurve> = probe_histories
+            .iter()
+            .filter(|h| plotted_m.contains(&h.x_m))
+            .enumerate()
+            .map(|(i, h)| PlotCurve::probe_history(colors::probe(i), &shown, h, f64::INFINITY))
+            .collect();
         // For the exaggeration: the muzzle, or the probes where it is held.
         let max_deflection_m = shown
             .muzzle
@@ -440,6 +465,8 @@ impl Worker {
             generation: self.generation,
             geometry: BeamGeometry::of(&scenario.beam),
             frequencies_hz: modes.frequencies_hz(),
+            euler_frequencies_hz,
+            fem_frequencies_hz,
             exit_time_s: shown.exit_time_s,
             end_time_s: shown.times_s.last().copied().unwrap_or(shown.exit_time_s),
             inertial_exit: both.inertial.exit(),
@@ -451,6 +478,7 @@ impl Worker {
             probe_summaries,
             max_deflection_m,
             history: Arc::new(shown),
+            probe_histories,
             scenario,
         };
         Ok((Arc::new(prepared), modes))

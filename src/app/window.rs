@@ -15,7 +15,6 @@ use winit::window::{Fullscreen, Window, WindowId};
 use super::panels::{Action, AppState};
 use super::simulation::{Event, Simulation};
 use super::view::scene_of;
-use crate::export;
 use crate::render::Renderer;
 use crate::render::headless::{self, RenderError};
 use crate::scenario::{Draft, Scenario};
@@ -447,7 +446,7 @@ fn handle(
         },
         Action::ExportCsv(path) => {
             state.status = match &state.frame {
-                Some(frame) => match export::write_muzzle_history(&path, &frame.prepared.history) {
+                Some(frame) => match frame.prepared.write_history(&path) {
                     Ok(()) => format!("wrote {}", path.display()),
                     Err(e) => format!("cannot write {}: {e}", path.display()),
                 },

@@ -18,11 +18,15 @@ pub fn execute(args: &SweepArgs) -> Result<(), CliError> {
         .vary
         .iter()
         .map(|spec| {
-            Axis::parse(spec).map_err(|e| CliError::Flag {
-                flag: "--vary",
-                value: spec.clone(),
-                reason: e.to_string(),
-            })
+            // Parsed and checked against the scenario here, so that an
+            // error names the flag it came from.
+            Axis::parse(spec)
+                .and_then(|axis| axis.check(&loaded.scenario).map(|()| axis))
+                .map_err(|e| CliError::Flag {
+                    flag: "--vary",
+                    value: spec.clone(),
+                    reason: e.to_string(),
+                })
         })
         .collect::<Result<Vec<_>, _>>()?;
     let sweep = Sweep::new(loaded.scenario.clone(), loaded.method, axes)?;

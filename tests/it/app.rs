@@ -107,6 +107,47 @@ fn a_bad_scenario_keeps_the_previous_one_running() {
     assert_eq!(frame.prepared.generation, 1);
 }
 
+/// The window's CSV export is the file `stepbeam run --history` writes for
+/// the same scenario: the muzzle's columns, then every observation point's.
+#[test]
+fn the_exported_history_is_the_command_lines() {
+    let scenario = Scenario {
+        probes_m: vec![2.0, 4.0],
+        ..Default::default()
+    };
+    let sim = Simulation::spawn(scenario, || {});
+    let frame = sim.wait_for_frame(WAIT, |_| true).expect("running");
+    let exported = crate::support::temp_path("window-history.csv");
+    frame
+        .prepared
+        .write_history(&exported)
+        .expect("writes the CSV");
+    let from_cli = crate::support::temp_path("run-history.csv");
+    let cli = from_cli.to_str().expect("a UTF-8 temp path");
+    let out = crate::support::stepbeam(&["run", "--probe", "2", "--probe", "4", "--history", cli]);
+    assert!(out.status.success(), "{}", crate::support::stderr(&out));
+
+    let window_csv = std::fs::read_to_string(&exported).expect("the export");
+    let header = window_csv.lines().next().expect("a header");
+    for column in ["muzzle_deflection_m", "deflection_at_2m_m", "shear_at_4m_n"] {
+        assert!(
+            header.split(',').any(|c| c == column),
+            "{column} in {header}"
+        );
+    }
+    assert_eq!(
+        window_csv.lines().count(),
+        frame.prepared.history.times_s.len() + 1,
+        "a row per time step"
+    );
+    assert_eq!(
+        window_csv,
+        std::fs::read_to_string(&from_cli).expect("run's file")
+    );
+    let _ = std::fs::remove_file(exported);
+    let _ = std::fs::remove_file(from_cli);
+}
+
 /// Step pauses and advances exactly one time step; reset goes back to 0.
 #[test]
 fn step_advances_one_time_step_and_reset_returns_to_zero() {
@@ -301,6 +342,58 @@ fn observation_points_are_added_and_removed() {
         sent.last().map(|s| s.probes_m.clone()),
         Some(vec![4.0, 2.0])
     );
+}
+
+/// Turning the Euler and FEM comparisons on adds their columns to the
+/// frequency table: the Table 1 beam's Euler modes as the paper prints them
+/// (Table 4, 28.78 Hz first), the finite elements within 0.05 % of the
+/// transfer matrices (Table 4's agreement is 0.01 %).
+#[test]
+fn the_comparisons_add_their_columns_to_the_frequency_table() {
+    let sim = simulation();
+    sim.send(Command::SetComparisons(Comparisons {
+        gravity_only: true,
+        euler: true,
+        fem: true,
+    }));
+    let frame = sim
+        .wait_for_frame(WAIT, |f| f.prepared.generation == 2)
+        .expect("the comparisons prepared");
+    let prepared = &frame.prepared;
+    let euler = prepared
+        .euler_frequencies_hz
+        .clone()
+        .expect("Euler's column");
+    let fem = prepared
+        .fem_frequencies_hz
+        .clone()
+        .expect("the FEM's column");
+    assert_eq!(euler.len(), prepared.frequencies_hz.len());
+    assert_eq!(fem.len(), prepared.frequencies_hz.len());
+    assert!(
+        (euler[0] - 28.78).abs() < 0.005,
+        "Euler mode 1: {}",
+        euler[0]
+    );
+    for (i, (&t, &m)) in prepared.frequencies_hz.iter().zip(&fem).take(4).enumerate() {
+        assert!(
+            ((t - m) / m).abs() < 5e-4,
+            "mode {}: transfer matrices {t} Hz, FEM {m} Hz",
+            i + 1
+        );
+    }
+
+    let mut harness = panels();
+    harness.state_mut().frame = Some(frame.clone());
+    harness.run();
+    harness.get_by_label("FEM (Hz)");
+    harness.get_by_label("Euler (Hz)");
+    // The highest mode, where the three differ in the printed digits.
+    let last = fem.len() - 1;
+    let shown = |f: f64| format!("{f:.3}");
+    assert_ne!(shown(fem[last]), shown(prepared.frequencies_hz[last]));
+    harness.get_by_label(&shown(fem[last]));
+    harness.get_by_label(&shown(euler[last]));
 }
 
 /// The study panel sweeps the running scenario in the background and its
