@@ -12,8 +12,8 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use stepbeam::model::{Beam, Material, Segment, Supports};
 use stepbeam::render::headless::Headless;
 use stepbeam::render::{
-    BeamGeometry, MeshOptions, OrbitCamera, PlotCurve, ProbeMarker, Scene, Snapshot, build_mesh,
-    colors, prepare_overlay,
+    BeamGeometry, MeshOptions, OrbitCamera, PlotCurve, ProbeMarker, Scene, Snapshot, ViewShape,
+    build_mesh, colors, prepare_overlay,
 };
 
 /// A 20-segment tapered barrel with a smooth deflection at 200 stations and
@@ -44,7 +44,14 @@ fn scene() -> Scene {
         ghost: scale < 1.0,
     };
     Scene {
-        camera: OrbitCamera::framing(4.0, 0.4, 1280.0 / 432.0),
+        camera: OrbitCamera::framing(
+            4.0,
+            0.4,
+            ViewShape {
+                width_points: 1280.0,
+                height_points: 432.0,
+            },
+        ),
         geometry,
         snapshot,
         load_position_m: Some(2.5),

@@ -159,6 +159,10 @@ impl AppState {
                 .show(ui, |ui| {
                     egui::ScrollArea::vertical().show(ui, |ui| self.control_panel(ui));
                 });
+        } else {
+            // The classroom: the view fills the screen, and the teacher keeps
+            // the sliders the class watches the barrel answer.
+            egui::Panel::bottom("presentation").show(ui, |ui| self.presentation_bar(ui));
         }
         egui::CentralPanel::default().show(ui, |ui| self.central(ui, view));
     }
@@ -210,6 +214,60 @@ impl AppState {
         self.presentation = on;
         ctx.set_zoom_factor(if on { 1.6 } else { 1.0 });
         self.actions.push(Action::Fullscreen(on));
+    }
+
+    /// Play, reset, the load's mass, speed and acceleration, and λ_I.
+    fn presentation_bar(&mut self, ui: &mut Ui) {
+        let mut changed = false;
+        let mut problem = None;
+        ui.horizontal_wrapped(|ui| {
+            // Short sliders: the whole bar fits one line of a 1280 px projector.
+            ui.spacing_mut().slider_width = 50.0;
+            let label = if self.playback.playing {
+                "Pause"
+            } else {
+                "Play"
+            };
+            if ui.button(label).clicked() {
+                self.toggle_play();
+            }
+            if ui.button("Reset").clicked() {
+                self.send(Command::Reset);
+            }
+            ui.separator();
+            let mut l = self.editor.draft.load;
+            for (spec, value) in [
+                (&MASS, &mut l.mass_kg),
+                (&SPEED, &mut l.motion.speed_m_per_s),
+                (&ACCELERATION, &mut l.motion.acceleration_m_per_s2),
+            ] {
+                let label = ui.label(spec.label).on_hover_text(spec.help);
+                let response = spec.slider(value)(ui)
+                    .labelled_by(label.id)
+                    .on_hover_text(spec.help);
+                changed |= response.changed();
+                if let Some(e) = self.editor.error(spec.path) {
+                    problem = Some(format!("{}: {}", spec.label, e.reason));
+                }
+            }
+            self.editor.draft.load = l;
+            ui.separator();
+            if let Some(frame) = &self.frame {
+                let text = match frame.prepared.inertia_coefficient_percent {
+                    Some(lambda) => format!("λ_I = {lambda:.2} %"),
+                    None => "λ_I undefined (the right end is held)".into(),
+                };
+                ui.strong(text).on_hover_text(
+                    "The inertia coefficient at exit: how far the inertial response is from the gravity-only one",
+                );
+            }
+        });
+        if let Some(problem) = problem {
+            ui.colored_label(ERROR, problem);
+        }
+        if changed && let Some(scenario) = self.editor.commit() {
+            self.send(Command::SetScenario(Box::new(scenario)));
+        }
     }
 
     fn top_bar(&mut self, ui: &mut Ui) {
@@ -666,9 +724,10 @@ impl AppState {
             return;
         };
         let geometry = &frame.prepared.geometry;
-        let aspect = size.x / (0.6 * size.y).max(1.0);
+        let layout = FrameLayout::new(self.view_size_px, ppp);
+        let shape = layout.view_shape();
         let default =
-            OrbitCamera::framing(geometry.length_m(), geometry.max_outer_diameter_m(), aspect);
+            OrbitCamera::framing(geometry.length_m(), geometry.max_outer_diameter_m(), shape);
         if response.double_clicked() {
             self.camera = None;
         } else if response.clicked()
@@ -677,8 +736,7 @@ impl AppState {
             // A click on the beam adds an observation point there.
             let exaggeration =
                 (!self.playback.auto_exaggeration).then_some(self.playback.exaggeration);
-            let scene = scene_of(frame, self.camera, exaggeration, aspect);
-            let layout = FrameLayout::new(self.view_size_px, ppp);
+            let scene = scene_of(frame, self.camera, exaggeration, shape);
             let local = (pointer - response.rect.min).to_pos2();
             if let Some(x) = beam_x_at(&scene, &layout, local, 6.0) {
                 self.add_probe(x);
@@ -1000,14 +1058,59 @@ fn supports(ui: &mut Ui, scenario: &mut Scenario) -> bool {
     changed
 }
 
+/// A slider of the load, the same in the Load panel and the presentation bar.
+struct LoadSlider {
+    path: &'static str,
+    label: &'static str,
+    help: &'static str,
+    range: RangeInclusive<f64>,
+    logarithmic: bool,
+    suffix: &'static str,
+}
+
+impl LoadSlider {
+    fn slider<'a>(&self, value: &'a mut f64) -> impl FnOnce(&mut Ui) -> egui::Response + 'a {
+        slider(value, self.range.clone(), self.logarithmic, self.suffix)
+    }
+}
+
+const MASS: LoadSlider = LoadSlider {
+    path: "load.mass",
+    label: "mass m",
+    help: "m — mass of the moving load (kg): its weight mg drives the beam, its inertia changes the answer",
+    range: 0.1..=1000.0,
+    logarithmic: true,
+    suffix: " kg",
+};
+const SPEED: LoadSlider = LoadSlider {
+    path: "load.speed",
+    label: "speed v₀",
+    help: "v₀ — speed at the start (m/s): faster loads leave before the beam can follow",
+    range: 1.0..=2000.0,
+    logarithmic: true,
+    suffix: " m/s",
+};
+const ACCELERATION: LoadSlider = LoadSlider {
+    path: "load.acceleration",
+    label: "acceleration a",
+    help: "a — constant acceleration (m/s²): a gun's projectile accelerates down the bore",
+    range: -2000.0..=20000.0,
+    logarithmic: false,
+    suffix: " m/s²",
+};
+
 fn load(ui: &mut Ui, editor: &mut ScenarioEditor) -> bool {
     let mut changed = false;
     let length = editor.draft.beam.length_m().max(1e-3);
     let mut l = editor.draft.load;
     egui::Grid::new("load").num_columns(2).show(ui, |ui| {
-        changed |= row(ui, editor, "load.mass", "mass m", "m — mass of the moving load (kg): its weight mg drives the beam, its inertia changes the answer", slider(&mut l.mass_kg, 0.1..=1000.0, true, " kg"));
-        changed |= row(ui, editor, "load.speed", "speed v₀", "v₀ — speed at the start (m/s): faster loads leave before the beam can follow", slider(&mut l.motion.speed_m_per_s, 1.0..=2000.0, true, " m/s"));
-        changed |= row(ui, editor, "load.acceleration", "acceleration a", "a — constant acceleration (m/s²): a gun's projectile accelerates down the bore", slider(&mut l.motion.acceleration_m_per_s2, -2000.0..=20000.0, false, " m/s²"));
+        for (spec, value) in [
+            (&MASS, &mut l.mass_kg),
+            (&SPEED, &mut l.motion.speed_m_per_s),
+            (&ACCELERATION, &mut l.motion.acceleration_m_per_s2),
+        ] {
+            changed |= row(ui, editor, spec.path, spec.label, spec.help, spec.slider(value));
+        }
         changed |= row(ui, editor, "load.start", "start s₀", "s₀ — where the load starts (m from the breech)", slider(&mut l.motion.start_m, 0.0..=length, false, " m"));
         changed |= row(ui, editor, "load.gravity", "gravity g", "g — gravitational acceleration (m/s²); y is positive along it", drag(&mut l.gravity_m_per_s2, 0.01, " m/s²"));
         let label = ui.label("model").on_hover_text("Inertial: gravity plus the transverse, Coriolis, centripetal and tangential inertia of the mass. Gravity only: a moving constant force.");

@@ -3,17 +3,18 @@
 use super::simulation::Frame;
 use crate::dynamics::LoadModel;
 use crate::render::{
-    OrbitCamera, PlotCurve, ProbeMarker, Scene, colors, default_exaggeration, probes_to_plot,
+    OrbitCamera, PlotCurve, ProbeMarker, Scene, ViewShape, colors, default_exaggeration,
+    probes_to_plot,
 };
 
 /// The scene of a frame: its deflection, the shown curve so far and the
 /// ghosts up to the same time; the camera and exaggeration if given, else the
-/// defaults for a view of `aspect`.
+/// defaults for a 3D view of `shape`.
 pub fn scene_of(
     frame: &Frame,
     camera: Option<OrbitCamera>,
     exaggeration: Option<f64>,
-    aspect: f32,
+    shape: ViewShape,
 ) -> Scene {
     let prepared = &frame.prepared;
     let geometry = &prepared.geometry;
@@ -90,7 +91,7 @@ pub fn scene_of(
         plot_end_s: prepared.end_time_s,
         plot_range_m: range,
         camera: camera.unwrap_or_else(|| {
-            OrbitCamera::framing(length, geometry.max_outer_diameter_m(), aspect)
+            OrbitCamera::framing(length, geometry.max_outer_diameter_m(), shape)
         }),
         exaggeration: exaggeration
             .unwrap_or_else(|| default_exaggeration(length, prepared.max_deflection_m)),

@@ -7,7 +7,7 @@ use std::sync::Arc;
 use std::time::{Duration, Instant};
 
 use winit::application::ApplicationHandler;
-use winit::dpi::PhysicalSize;
+use winit::dpi::{LogicalSize, PhysicalSize};
 use winit::event::WindowEvent;
 use winit::event_loop::{ActiveEventLoop, ControlFlow, EventLoop};
 use winit::window::{Fullscreen, Window, WindowId};
@@ -15,8 +15,8 @@ use winit::window::{Fullscreen, Window, WindowId};
 use super::panels::{Action, AppState};
 use super::simulation::{Event, Simulation};
 use super::view::scene_of;
-use crate::render::Renderer;
 use crate::render::headless::{self, RenderError};
+use crate::render::{FrameLayout, Renderer};
 use crate::scenario::{Draft, Scenario};
 
 /// The 3D view's texture format: sRGB, as the renderer wants.
@@ -121,8 +121,11 @@ impl App {
     fn open(&mut self, event_loop: &ActiveEventLoop) -> Result<(), WindowError> {
         let attributes = Window::default_attributes()
             .with_title("stepbeam — stepped beam under a moving load")
-            .with_inner_size(PhysicalSize::new(1440, 900))
-            .with_min_inner_size(PhysicalSize::new(640, 400));
+            // Logical sizes, so that a HiDPI screen gets the same layout. Below
+            // the minimum the two side panels would cover the view (F11 folds
+            // them away for a small projector).
+            .with_inner_size(LogicalSize::new(1440.0, 900.0))
+            .with_min_inner_size(LogicalSize::new(1000.0, 620.0));
         let window = Arc::new(
             event_loop
                 .create_window(attributes)
@@ -259,10 +262,10 @@ impl App {
         let view_size = self.state.view_size_px;
         ensure_view(gpu, view_size);
         if let (Some(frame), Some(view)) = (&self.state.frame, &gpu.view) {
-            let aspect = view.size[0] as f32 / (0.6 * view.size[1] as f32).max(1.0);
+            let shape = FrameLayout::new(view.size, ppp).view_shape();
             let exaggeration = (!self.state.playback.auto_exaggeration)
                 .then_some(self.state.playback.exaggeration);
-            let scene = scene_of(frame, self.state.camera, exaggeration, aspect);
+            let scene = scene_of(frame, self.state.camera, exaggeration, shape);
             gpu.scene
                 .render(&gpu.device, &gpu.queue, &view.view, view.size, ppp, &scene);
         }

@@ -8,7 +8,8 @@ use crate::modal::ModeSet;
 use crate::model::BeamTheory;
 use crate::render::headless::Headless;
 use crate::render::{
-    BeamGeometry, CurveSource, OrbitCamera, View, colors, probes_to_plot, transit_scene,
+    BeamGeometry, CurveSource, FrameLayout, OrbitCamera, Renderer, View, colors, probes_to_plot,
+    transit_scene,
 };
 
 pub fn execute(args: &RenderArgs) -> Result<(), CliError> {
@@ -106,9 +107,8 @@ pub fn execute(args: &RenderArgs) -> Result<(), CliError> {
 
     let geometry = BeamGeometry::of(&scenario.beam);
     let [width, height] = args.size;
-    let viewport_aspect = width as f32 / (0.6 * height as f32).max(1.0);
-    let mut camera =
-        OrbitCamera::framing(length_m, geometry.max_outer_diameter_m(), viewport_aspect);
+    let shape = FrameLayout::new(args.size, Renderer::pixels_per_point_for(args.size)).view_shape();
+    let mut camera = OrbitCamera::framing(length_m, geometry.max_outer_diameter_m(), shape);
     if let Some([yaw, pitch, distance]) = args.camera {
         camera.yaw_deg = yaw;
         camera.pitch_deg = pitch.clamp(-89.0, 89.0);
@@ -129,7 +129,7 @@ pub fn execute(args: &RenderArgs) -> Result<(), CliError> {
         View {
             camera: Some(camera),
             exaggeration: args.exaggeration,
-            aspect: viewport_aspect,
+            shape,
         },
     );
     let mut headless = Headless::new()?;

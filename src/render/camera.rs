@@ -4,6 +4,28 @@
 
 use glam::{Mat4, Vec3};
 
+use super::overlay::CAPTION_HEIGHT_POINTS;
+
+/// The 3D view a camera is framed for, in points (egui's logical pixels):
+/// its aspect, and how much of its top the captions take.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ViewShape {
+    pub width_points: f32,
+    pub height_points: f32,
+}
+
+impl ViewShape {
+    pub fn aspect(self) -> f32 {
+        self.width_points / self.height_points.max(1.0)
+    }
+
+    /// The share of the height kept clear at the top for the captions: more
+    /// in a short view, or with the larger text of the presentation mode.
+    pub fn caption_share(self) -> f32 {
+        (CAPTION_HEIGHT_POINTS / self.height_points.max(1.0)).min(0.35)
+    }
+}
+
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct OrbitCamera {
     pub target: Vec3,
@@ -17,9 +39,10 @@ pub struct OrbitCamera {
 
 impl OrbitCamera {
     /// A three-quarter view of a beam of length `length_m` and largest
-    /// diameter `diameter_m`, framed to fill a view of aspect `aspect` (width
-    /// over height), from slightly in front of the muzzle and above.
-    pub fn framing(length_m: f64, diameter_m: f64, aspect: f32) -> OrbitCamera {
+    /// diameter `diameter_m`, framed to fill `view` below its captions, from
+    /// slightly in front of the muzzle and above.
+    pub fn framing(length_m: f64, diameter_m: f64, view: ViewShape) -> OrbitCamera {
+        let aspect = view.aspect();
         let fov_y_deg: f32 = 30.0;
         let half_width = 0.56 * length_m as f32 + diameter_m as f32;
         let half_fov_x = ((fov_y_deg.to_radians() / 2.0).tan() * aspect).atan();
@@ -31,23 +54,61 @@ impl OrbitCamera {
             fov_y_deg,
         };
         // Seen from in front of the muzzle, its end looms larger: a slender
-        // beam (a girder) can run off the side. Back off until both ends,
-        // their tops and bottoms, are inside 92 % of the view.
-        let (length, radius) = (length_m as f32, 0.5 * diameter_m as f32);
-        let corners =
-            [0.0, length].map(|x| [Vec3::new(x, radius, 0.0), Vec3::new(x, -radius, 0.0)]);
-        for _ in 0..40 {
+        // beam (a girder) can run off the side, and the breech, high on the
+        // left, can run under the captions. Keep both ends, their tops and
+        // bottoms, and the top of a wall at the breech inside 92 % of the
+        // view and below the captions: slide the view down where the beam
+        // fits in height, else back off.
+        let (length, radius, d) = (length_m as f32, 0.5 * diameter_m as f32, diameter_m as f32);
+        let corners = [
+            Vec3::new(0.0, radius, 0.0),
+            Vec3::new(0.0, -radius, 0.0),
+            Vec3::new(length, radius, 0.0),
+            Vec3::new(length, -radius, 0.0),
+            Vec3::new(-0.24 * d, 0.75 * d, 0.75 * d),
+            Vec3::new(-0.24 * d, 0.75 * d, -0.75 * d),
+        ];
+        let (bottom, top) = (-0.92, 0.92 - 2.0 * view.caption_share());
+        for _ in 0..80 {
             let clip_from_world = camera.clip_from_world(aspect);
-            let inside = corners.iter().flatten().all(|&p| {
+            let mut ndc = corners.iter().map(|&p| {
                 let clip = clip_from_world * p.extend(1.0);
-                clip.w > 0.0 && (clip.x / clip.w).abs() <= 0.92 && (clip.y / clip.w).abs() <= 0.92
+                (clip.w > 0.0).then(|| (clip.x / clip.w, clip.y / clip.w))
             });
-            if inside {
+            let Some((x_max, y_min, y_max)) = ndc.try_fold(
+                (0.0_f32, f32::INFINITY, f32::NEG_INFINITY),
+                |(x_max, y_min, y_max), p| {
+                    p.map(|(x, y)| (x_max.max(x.abs()), y_min.min(y), y_max.max(y)))
+                },
+            ) else {
+                camera.distance_m *= 1.05;
+                continue;
+            };
+            if x_max <= 0.92 && y_min >= bottom && y_max <= top {
                 break;
             }
-            camera.distance_m *= 1.05;
+            if x_max <= 0.92 && y_max - y_min <= top - bottom {
+                // NDC to metres at the target's depth; moving the target up
+                // along the camera's up moves the picture down.
+                let shift_ndc = if y_max > top {
+                    y_max - top
+                } else {
+                    y_min - bottom
+                };
+                let metres_per_ndc =
+                    camera.distance_m * (camera.fov_y_deg.to_radians() / 2.0).tan();
+                camera.target += camera.up() * (shift_ndc * metres_per_ndc);
+            } else {
+                camera.distance_m *= 1.05;
+            }
         }
         camera
+    }
+
+    /// The camera's up direction in the world (perpendicular to its line of sight).
+    fn up(&self) -> Vec3 {
+        let forward = (self.target - self.eye()).normalize();
+        forward.cross(Vec3::Y).normalize().cross(forward)
     }
 
     pub fn eye(&self) -> Vec3 {

@@ -11,7 +11,7 @@ mod overlay;
 mod renderer;
 mod scene;
 
-pub use camera::OrbitCamera;
+pub use camera::{OrbitCamera, ViewShape};
 pub use mesh::{Mesh, MeshOptions, Vertex, build as build_mesh, linear};
 pub use overlay::{FrameLayout, PlotLayout, beam_x_at, nice_ticks};
 pub use renderer::{DEPTH_FORMAT, Renderer, SHADER, prepare_overlay};
@@ -49,8 +49,8 @@ pub struct CurveSource<'a> {
 pub struct View {
     pub camera: Option<OrbitCamera>,
     pub exaggeration: Option<f64>,
-    /// Width over height of the 3D view (for the default framing).
-    pub aspect: f32,
+    /// The 3D view's shape (for the default framing).
+    pub shape: ViewShape,
 }
 
 /// The scene of a modal transit at time `t_s`: the deflected shape of
@@ -117,7 +117,7 @@ pub fn transit_scene(
             .chain(probe_values())
             .fold((0.0, 0.0), |(lo, hi), y| (f64::min(lo, y), f64::max(hi, y))),
         camera: view.camera.unwrap_or_else(|| {
-            OrbitCamera::framing(length, geometry.max_outer_diameter_m(), view.aspect)
+            OrbitCamera::framing(length, geometry.max_outer_diameter_m(), view.shape)
         }),
         exaggeration: view
             .exaggeration

@@ -8,7 +8,7 @@ use egui::{Align2, Color32, FontId, Pos2, Rect, Shape, Stroke, Vec2, pos2, vec2}
 
 use glam::Vec3;
 
-use super::camera::OrbitCamera;
+use super::camera::{OrbitCamera, ViewShape};
 use super::scene::{PlotCurve, Scene};
 
 /// Where the parts of a frame are, in points (pixels / pixels_per_point).
@@ -20,6 +20,10 @@ pub struct FrameLayout {
     pub viewport: Rect,
     pub plot: PlotLayout,
 }
+
+/// How far the two caption lines over the 3D view reach down from its top,
+/// with a margin (points).
+pub const CAPTION_HEIGHT_POINTS: f32 = 58.0;
 
 impl FrameLayout {
     /// The 3D view on top, the plot below, sized for a frame of `size_px`.
@@ -52,6 +56,14 @@ impl FrameLayout {
     }
 
     /// Where a world point lands in the 3D view (points), if in front of the camera.
+    /// The 3D view's shape, for framing a camera.
+    pub fn view_shape(&self) -> ViewShape {
+        ViewShape {
+            width_points: self.viewport.width(),
+            height_points: self.viewport.height(),
+        }
+    }
+
     pub fn project(&self, camera: &OrbitCamera, world: Vec3) -> Option<Pos2> {
         let vp = self.viewport;
         let clip = camera.clip_from_world(vp.width() / vp.height()) * world.extend(1.0);

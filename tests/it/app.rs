@@ -300,6 +300,42 @@ fn the_mass_slider_changes_the_load() {
     assert_eq!(sent.last().map(|s| s.load.mass_kg), Some(42.0));
 }
 
+/// F11: presentation, full screen with the panels folded away, but the
+/// load's sliders kept in a bar below the view; a slider there changes the
+/// scenario as the Load panel's does. F11 again brings the panels back.
+#[test]
+fn presentation_keeps_the_load_sliders() {
+    let mut harness = panels();
+    harness.run();
+    harness.state_mut().take_actions();
+    harness.key_press(egui::Key::F11);
+    harness.run();
+    assert!(harness.state().presentation);
+    assert!(
+        harness
+            .state_mut()
+            .take_actions()
+            .contains(&Action::Fullscreen(true))
+    );
+    assert!(
+        harness.query_by_label("Segments").is_none(),
+        "the panels are folded away"
+    );
+    harness
+        .get_by_role_and_label(egui::accesskit::Role::Slider, "speed v₀")
+        .set_value_accesskit(150.0);
+    harness.run();
+    let sent = sent_scenarios(&harness.state_mut().take_actions());
+    assert_eq!(
+        sent.last().map(|s| s.load.motion.speed_m_per_s),
+        Some(150.0)
+    );
+    harness.key_press(egui::Key::F11);
+    harness.run();
+    assert!(!harness.state().presentation);
+    harness.get_by_label("Segments");
+}
+
 /// Observation points: "Add" puts one at midspan after the default (the
 /// muzzle), a click on the beam adds one there (snapped to 1 cm on a 4 m
 /// beam), and "×" removes one; each change is sent as a new scenario.
@@ -405,9 +441,10 @@ fn the_study_panel_runs_a_sweep_in_the_background() {
     harness.get_by_label("Study").click();
     harness.run();
     harness.get_by_label("Run study").click();
-    harness.run();
+    // From here the study's thread asks for repaints as points arrive, so
+    // the UI does not settle while it runs: step, never run.
+    harness.step();
     let deadline = std::time::Instant::now() + WAIT;
-    // The study's thread asks for repaints as points arrive: step, not run.
     while harness.state().study.is_running() && std::time::Instant::now() < deadline {
         std::thread::sleep(Duration::from_millis(20));
         harness.step();

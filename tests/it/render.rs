@@ -11,7 +11,8 @@ use stepbeam::modal::ModeSet;
 use stepbeam::model::{Beam, BeamTheory};
 use stepbeam::render::headless::{Headless, Image};
 use stepbeam::render::{
-    BeamGeometry, CurveSource, FrameLayout, Scene, View, beam_x_at, colors, transit_scene,
+    BeamGeometry, CurveSource, FrameLayout, Renderer, Scene, View, ViewShape, beam_x_at, colors,
+    transit_scene,
 };
 use stepbeam::scenario::Draft;
 
@@ -89,7 +90,6 @@ fn case(
             ghost: true,
         },
     ];
-    let aspect = size[0] as f32 / (0.6 * size[1] as f32);
     let scene = transit_scene(
         &BeamGeometry::of(&beam),
         &modes,
@@ -100,7 +100,7 @@ fn case(
         View {
             camera: None,
             exaggeration,
-            aspect,
+            shape: image_view_shape(size),
         },
     );
     Case {
@@ -404,7 +404,7 @@ fn girder_case(size: [u32; 2]) -> GirderCase {
         View {
             camera: None,
             exaggeration: None,
-            aspect: size[0] as f32 / (0.6 * size[1] as f32),
+            shape: image_view_shape(size),
         },
     );
     GirderCase {
@@ -501,4 +501,9 @@ fn a_point_on_the_drawn_beam_picks_its_x() {
         None,
         "the plot"
     );
+}
+
+/// The 3D view of a headless image of `size` pixels.
+fn image_view_shape(size: [u32; 2]) -> ViewShape {
+    FrameLayout::new(size, Renderer::pixels_per_point_for(size)).view_shape()
 }
