@@ -13,7 +13,7 @@ mod scene;
 
 pub use camera::{OrbitCamera, ViewShape};
 pub use mesh::{Mesh, MeshOptions, Vertex, build as build_mesh, linear};
-pub use overlay::{FrameLayout, PlotLayout, beam_x_at, nice_ticks};
+pub use overlay::{CAPTION_HEIGHT_POINTS, FrameLayout, PlotLayout, beam_x_at, nice_ticks};
 pub use renderer::{DEPTH_FORMAT, Renderer, SHADER, prepare_overlay};
 pub use scene::{
     BeamGeometry, PlotCurve, ProbeMarker, Scene, SegmentGeometry, Snapshot, Station, colors,

@@ -11,8 +11,8 @@ use stepbeam::modal::ModeSet;
 use stepbeam::model::{Beam, BeamTheory};
 use stepbeam::render::headless::{Headless, Image};
 use stepbeam::render::{
-    BeamGeometry, CurveSource, FrameLayout, Renderer, Scene, View, ViewShape, beam_x_at, colors,
-    transit_scene,
+    BeamGeometry, CAPTION_HEIGHT_POINTS, CurveSource, FrameLayout, OrbitCamera, Renderer, Scene,
+    View, ViewShape, beam_x_at, colors, transit_scene,
 };
 use stepbeam::scenario::Draft;
 
@@ -501,6 +501,49 @@ fn a_point_on_the_drawn_beam_picks_its_x() {
         None,
         "the plot"
     );
+}
+
+/// The default camera keeps the beam's ends and the breech wall inside the
+/// 3D view and below its captions, for the window's usual view, a short
+/// wide one, the presentation mode's (larger text, 1.6 pixels per point),
+/// a narrow one, and a 30 m girder.
+#[test]
+fn the_default_framing_keeps_the_beam_below_the_captions() {
+    for (size_px, ppp, length_m, diameter_m) in [
+        ([1280, 720], 1.0, 4.0, 0.4),
+        ([1400, 420], 1.0, 4.0, 0.4),
+        ([1254, 617], 1.6, 4.0, 0.4),
+        ([520, 760], 1.0, 4.0, 0.4),
+        ([1280, 720], 1.0, 30.0, 1.6),
+    ] {
+        let layout = FrameLayout::new(size_px, ppp);
+        let camera = OrbitCamera::framing(length_m, diameter_m, layout.view_shape());
+        let (l, r, d) = (length_m as f32, 0.5 * diameter_m as f32, diameter_m as f32);
+        let viewport = layout.viewport;
+        for corner in [
+            Vec3::new(0.0, r, 0.0),
+            Vec3::new(0.0, -r, 0.0),
+            Vec3::new(l, r, 0.0),
+            Vec3::new(l, -r, 0.0),
+            Vec3::new(-0.24 * d, 0.75 * d, 0.75 * d),
+            Vec3::new(-0.24 * d, 0.75 * d, -0.75 * d),
+        ] {
+            let p = layout
+                .project(&camera, corner)
+                .expect("in front of the camera");
+            assert!(
+                p.y >= viewport.min.y + CAPTION_HEIGHT_POINTS && p.y <= viewport.max.y,
+                "{size_px:?} at {ppp}: {corner} drawn at y = {} (captions to {CAPTION_HEIGHT_POINTS}, view to {})",
+                p.y,
+                viewport.max.y
+            );
+            assert!(
+                p.x >= viewport.min.x && p.x <= viewport.max.x,
+                "{size_px:?} at {ppp}: {corner} drawn at x = {}",
+                p.x
+            );
+        }
+    }
 }
 
 /// The 3D view of a headless image of `size` pixels.
