@@ -17,7 +17,7 @@ use super::editor::ScenarioEditor;
 use super::simulation::{Command, Comparisons, DEFAULT_SLOW_MOTION, Frame};
 use super::studies::StudyPanel;
 use super::view::scene_of;
-use crate::dynamics::{Kinematics, LoadModel};
+use crate::dynamics::{Kinematics, LoadModel, MovingLoad};
 use crate::model::{BeamTheory, Material, Segment, ShearCoefficient, Support};
 use crate::render::{FrameLayout, OrbitCamera, beam_x_at, default_exaggeration, probe_label};
 use crate::scenario::{Draft, PRESETS, Scenario};
@@ -223,24 +223,11 @@ impl AppState {
         ui.horizontal_wrapped(|ui| {
             // Short sliders: the whole bar fits one line of a 1280 px projector.
             ui.spacing_mut().slider_width = 50.0;
-            let label = if self.playback.playing {
-                "Pause"
-            } else {
-                "Play"
-            };
-            if ui.button(label).clicked() {
-                self.toggle_play();
-            }
-            if ui.button("Reset").clicked() {
-                self.send(Command::Reset);
-            }
+            self.play_button(ui);
+            self.reset_button(ui);
             ui.separator();
             let mut l = self.editor.draft.load;
-            for (spec, value) in [
-                (&MASS, &mut l.mass_kg),
-                (&SPEED, &mut l.motion.speed_m_per_s),
-                (&ACCELERATION, &mut l.motion.acceleration_m_per_s2),
-            ] {
+            for (spec, value) in load_sliders(&mut l) {
                 let label = ui.label(spec.label).on_hover_text(spec.help);
                 let response = spec.slider(value)(ui)
                     .labelled_by(label.id)
@@ -274,33 +261,9 @@ impl AppState {
         ui.horizontal(|ui| {
             ui.strong("stepbeam");
             ui.separator();
-            let label = if self.playback.playing {
-                "Pause"
-            } else {
-                "Play"
-            };
-            if ui
-                .button(label)
-                .on_hover_text("Space: play or pause the transit")
-                .clicked()
-            {
-                self.toggle_play();
-            }
-            if ui
-                .button("Step")
-                .on_hover_text("→: one time step")
-                .clicked()
-            {
-                self.playback.playing = false;
-                self.send(Command::Step);
-            }
-            if ui
-                .button("Reset")
-                .on_hover_text("R: back to t = 0")
-                .clicked()
-            {
-                self.send(Command::Reset);
-            }
+            self.play_button(ui);
+            self.step_button(ui);
+            self.reset_button(ui);
             ui.separator();
             if ui
                 .button("Presentation")
@@ -445,23 +408,50 @@ impl AppState {
         self.files(ui);
     }
 
+    /// Play or pause, as Space does.
+    fn play_button(&mut self, ui: &mut Ui) {
+        let label = if self.playback.playing {
+            "Pause"
+        } else {
+            "Play"
+        };
+        if ui
+            .button(label)
+            .on_hover_text("Space: play or pause the transit")
+            .clicked()
+        {
+            self.toggle_play();
+        }
+    }
+
+    /// One time step, as → does.
+    fn step_button(&mut self, ui: &mut Ui) {
+        if ui
+            .button("Step")
+            .on_hover_text("→: one time step")
+            .clicked()
+        {
+            self.playback.playing = false;
+            self.send(Command::Step);
+        }
+    }
+
+    /// Back to t = 0, as R does.
+    fn reset_button(&mut self, ui: &mut Ui) {
+        if ui
+            .button("Reset")
+            .on_hover_text("R: back to t = 0")
+            .clicked()
+        {
+            self.send(Command::Reset);
+        }
+    }
+
     fn playback_controls(&mut self, ui: &mut Ui) {
         ui.horizontal(|ui| {
-            let label = if self.playback.playing {
-                "Pause"
-            } else {
-                "Play"
-            };
-            if ui.button(label).clicked() {
-                self.toggle_play();
-            }
-            if ui.button("Step").clicked() {
-                self.playback.playing = false;
-                self.send(Command::Step);
-            }
-            if ui.button("Reset").clicked() {
-                self.send(Command::Reset);
-            }
+            self.play_button(ui);
+            self.step_button(ui);
+            self.reset_button(ui);
         });
         let mut slow = self.playback.slow_motion;
         let response = ui
@@ -1099,16 +1089,21 @@ const ACCELERATION: LoadSlider = LoadSlider {
     suffix: " m/s²",
 };
 
+/// The load's sliders, each with the value it moves.
+fn load_sliders(load: &mut MovingLoad) -> [(&'static LoadSlider, &mut f64); 3] {
+    [
+        (&MASS, &mut load.mass_kg),
+        (&SPEED, &mut load.motion.speed_m_per_s),
+        (&ACCELERATION, &mut load.motion.acceleration_m_per_s2),
+    ]
+}
+
 fn load(ui: &mut Ui, editor: &mut ScenarioEditor) -> bool {
     let mut changed = false;
     let length = editor.draft.beam.length_m().max(1e-3);
     let mut l = editor.draft.load;
     egui::Grid::new("load").num_columns(2).show(ui, |ui| {
-        for (spec, value) in [
-            (&MASS, &mut l.mass_kg),
-            (&SPEED, &mut l.motion.speed_m_per_s),
-            (&ACCELERATION, &mut l.motion.acceleration_m_per_s2),
-        ] {
+        for (spec, value) in load_sliders(&mut l) {
             changed |= row(ui, editor, spec.path, spec.label, spec.help, spec.slider(value));
         }
         changed |= row(ui, editor, "load.start", "start s₀", "s₀ — where the load starts (m from the breech)", slider(&mut l.motion.start_m, 0.0..=length, false, " m"));

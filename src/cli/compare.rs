@@ -4,7 +4,7 @@
 
 use serde_json::json;
 
-use super::output::{json_number, trim_number};
+use super::output::{json_number, load_summary, trim_number};
 use super::{CliError, CompareArgs, Format, Method, load_scenario};
 use crate::analysis::{frequencies_hz, load_comparison};
 use crate::dynamics::LoadComparison;
@@ -81,14 +81,9 @@ pub fn execute(args: &CompareArgs) -> Result<(), CliError> {
                 );
             }
             println!();
-            let load = &scenario.load;
             println!(
-                "Transit: {} kg from x = {} m at {} m/s, a = {} m/s², {} kinematics, {} modes",
-                trim_number(load.mass_kg),
-                trim_number(load.motion.start_m),
-                trim_number(load.motion.speed_m_per_s),
-                trim_number(load.motion.acceleration_m_per_s2),
-                load.kinematics.name(),
+                "{}, {} modes",
+                load_summary(scenario),
                 scenario.solver.mode_count
             );
             println!(

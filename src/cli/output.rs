@@ -38,6 +38,19 @@ pub fn transit_summary(scenario: &Scenario, method: Method) -> String {
     )
 }
 
+/// The load: mass, start, speed, acceleration and kinematics.
+pub fn load_summary(scenario: &Scenario) -> String {
+    let load = &scenario.load;
+    format!(
+        "Transit: {} kg from x = {} m at {} m/s, a = {} m/s², {} kinematics",
+        trim_number(load.mass_kg),
+        trim_number(load.motion.start_m),
+        trim_number(load.motion.speed_m_per_s),
+        trim_number(load.motion.acceleration_m_per_s2),
+        load.kinematics.name(),
+    )
+}
+
 /// A number with no needless trailing zeros: 4, 0.5, 2e-4.
 pub fn trim_number(x: f64) -> String {
     let mut s = String::new();

@@ -3,7 +3,7 @@
 use serde_json::json;
 
 use super::flags::apply_load_flags;
-use super::output::{deflection_unit, json_number, transit_summary, trim_number};
+use super::output::{deflection_unit, json_number, load_summary, transit_summary, trim_number};
 use super::{CliError, Format, Method, RunArgs, load_scenario};
 use crate::analysis::TransitAnalysis;
 use crate::dynamics::{
@@ -87,14 +87,7 @@ impl Report<'_> {
             self.comparison.inertial.exit(),
             self.comparison.gravity_only.exit(),
         );
-        println!(
-            "Transit: {} kg from x = {} m at {} m/s, a = {} m/s², {} kinematics",
-            trim_number(load.mass_kg),
-            trim_number(load.motion.start_m),
-            trim_number(load.motion.speed_m_per_s),
-            trim_number(load.motion.acceleration_m_per_s2),
-            load.kinematics.name(),
-        );
+        println!("{}", load_summary(s));
         println!("{}", transit_summary(s, self.method));
         println!("Scenario: {source}");
         println!();

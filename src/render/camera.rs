@@ -4,6 +4,7 @@
 
 use glam::{Mat4, Vec3};
 
+use super::mesh::clamped_wall_half_size;
 use super::overlay::CAPTION_HEIGHT_POINTS;
 
 /// The 3D view a camera is framed for, in points (egui's logical pixels):
@@ -55,19 +56,10 @@ impl OrbitCamera {
         };
         // Seen from in front of the muzzle, its end looms larger: a slender
         // beam (a girder) can run off the side, and the breech, high on the
-        // left, can run under the captions. Keep both ends, their tops and
-        // bottoms, and the top of a wall at the breech inside 92 % of the
-        // view and below the captions: slide the view down where the beam
-        // fits in height, else back off.
-        let (length, radius, d) = (length_m as f32, 0.5 * diameter_m as f32, diameter_m as f32);
-        let corners = [
-            Vec3::new(0.0, radius, 0.0),
-            Vec3::new(0.0, -radius, 0.0),
-            Vec3::new(length, radius, 0.0),
-            Vec3::new(length, -radius, 0.0),
-            Vec3::new(-0.24 * d, 0.75 * d, 0.75 * d),
-            Vec3::new(-0.24 * d, 0.75 * d, -0.75 * d),
-        ];
+        // left, can run under the captions. Keep the framed points inside
+        // 92 % of the view and below the captions: slide the view down where
+        // the beam fits in height, else back off.
+        let corners = Self::framed_points(length_m, diameter_m);
         let (bottom, top) = (-0.92, 0.92 - 2.0 * view.caption_share());
         for _ in 0..80 {
             let clip_from_world = camera.clip_from_world(aspect);
@@ -103,6 +95,22 @@ impl OrbitCamera {
             }
         }
         camera
+    }
+
+    /// What the default framing keeps in view: both ends of the beam, their
+    /// tops and bottoms, and the top of the largest wall a clamped breech
+    /// gets.
+    fn framed_points(length_m: f64, diameter_m: f64) -> [Vec3; 6] {
+        let (length, radius, d) = (length_m as f32, 0.5 * diameter_m as f32, diameter_m as f32);
+        let wall = clamped_wall_half_size(d, radius);
+        [
+            Vec3::new(0.0, radius, 0.0),
+            Vec3::new(0.0, -radius, 0.0),
+            Vec3::new(length, radius, 0.0),
+            Vec3::new(length, -radius, 0.0),
+            Vec3::new(-2.0 * wall.x, wall.y, wall.z),
+            Vec3::new(-2.0 * wall.x, wall.y, -wall.z),
+        ]
     }
 
     /// The camera's up direction in the world (perpendicular to its line of sight).

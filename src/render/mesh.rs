@@ -447,6 +447,14 @@ fn projectile(mesh: &mut Mesh, scene: &Scene, s_m: f64) {
     }
 }
 
+/// Half the size of the wall drawn at a clamped end of outer radius
+/// `end_radius_m`, on a beam whose largest diameter is `max_diameter_m`.
+pub fn clamped_wall_half_size(max_diameter_m: f32, end_radius_m: f32) -> Vec3 {
+    let d = max_diameter_m;
+    let half_height = 1.5 * end_radius_m.max(0.35 * d);
+    Vec3::new(0.12 * d, half_height, half_height)
+}
+
 /// A wall for a clamped end, a wedge for a pinned one, guides for a sliding
 /// one; nothing for a free end.
 fn supports(
@@ -468,7 +476,7 @@ fn supports(
         match support {
             Support::Free => {}
             Support::Clamped => {
-                let half = Vec3::new(0.12 * d, 1.5 * r.max(0.35 * d), 1.5 * r.max(0.35 * d));
+                let half = clamped_wall_half_size(d, r);
                 mesh.cuboid(Vec3::new(end.x + outward * half.x, 0.0, 0.0), half, color);
             }
             Support::Pinned => {
