@@ -716,8 +716,9 @@ impl AppState {
         let geometry = &frame.prepared.geometry;
         let layout = FrameLayout::new(self.view_size_px, ppp);
         let shape = layout.view_shape();
-        let default =
-            OrbitCamera::framing(geometry.length_m(), geometry.max_outer_diameter_m(), shape);
+        // Framed only when a drag or a scroll takes the camera over.
+        let (length_m, diameter_m) = (geometry.length_m(), geometry.max_outer_diameter_m());
+        let default = move || OrbitCamera::framing(length_m, diameter_m, shape);
         if response.double_clicked() {
             self.camera = None;
         } else if response.clicked()
@@ -733,13 +734,13 @@ impl AppState {
             }
         } else if response.dragged() {
             let d = response.drag_delta();
-            self.camera.get_or_insert(default).orbit(d.x, d.y);
+            self.camera.get_or_insert_with(default).orbit(d.x, d.y);
         }
         if response.hovered() {
             let scroll = ui.input(|i| i.smooth_scroll_delta.y);
             if scroll != 0.0 {
                 self.camera
-                    .get_or_insert(default)
+                    .get_or_insert_with(default)
                     .zoom((-scroll * 0.002).exp());
             }
         }
