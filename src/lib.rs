@@ -21,3 +21,4 @@ pub mod render;
 pub mod scenario;
 pub mod statics;
 pub mod studies;
+pub mod text;

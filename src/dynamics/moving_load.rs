@@ -331,6 +331,33 @@ impl LoadedModel for ModalLoadSystem<'_> {
         force
     }
 
+    fn highest_frequency_rad_s(&self) -> f64 {
+        self.omega_sq
+            .iter()
+            .fold(0.0_f64, |a, &w2| a.max(w2))
+            .sqrt()
+    }
+
+    fn energy(&mut self, q: &[f64], v: &[f64]) -> f64 {
+        let mut e = 0.0;
+        for ((w2, qi), vi) in self.omega_sq.iter().zip(q).zip(v) {
+            e += vi * vi + w2 * qi * qi;
+        }
+        0.5 * e
+    }
+
+    /// |φ(s)|: M is the identity in modal coordinates.
+    fn load_vector_norm(&mut self, t_s: f64) -> f64 {
+        if self.load_at(t_s).is_none() {
+            return 0.0;
+        }
+        self.values
+            .iter()
+            .map(|v| v.deflection * v.deflection)
+            .sum::<f64>()
+            .sqrt()
+    }
+
     fn muzzle(&self, q: &[f64], v: &[f64]) -> MuzzleSample {
         let mut sample = MuzzleSample {
             deflection_m: 0.0,

@@ -10,6 +10,28 @@ pub struct NewmarkParameters {
     pub gamma: f64,
 }
 
+impl NewmarkParameters {
+    /// 2β ≥ γ ≥ ½: stable for every time step (Hughes, *The Finite Element
+    /// Method*, §9.1).
+    pub fn is_unconditionally_stable(&self) -> bool {
+        self.gamma >= 0.5 && 2.0 * self.beta >= self.gamma
+    }
+
+    /// The largest Ω = ωΔt at which the scheme is stable for a mode of
+    /// damping ratio ζ (infinite where it is unconditionally stable):
+    /// Ω_crit = [ζ(γ − ½) + √(γ/2 − β + ζ²(γ − ½)²)] / (γ/2 − β).
+    /// The ζ = 0 value bounds the others from below.
+    pub fn stability_limit(&self, damping_ratio: f64) -> f64 {
+        if self.is_unconditionally_stable() {
+            return f64::INFINITY;
+        }
+        let (beta, gamma, zeta) = (self.beta, self.gamma, damping_ratio.max(0.0));
+        let excess = 0.5 * gamma - beta;
+        let shift = zeta * (gamma - 0.5);
+        (shift + (excess + shift * shift).sqrt()) / excess
+    }
+}
+
 impl Default for NewmarkParameters {
     fn default() -> Self {
         NewmarkParameters {

@@ -6,6 +6,7 @@
 use super::moving_load::{ModalLoadSystem, MovingLoad};
 use super::newmark::{Newmark, NewmarkParameters, NewmarkState, SecondOrderSystem};
 use crate::modal::{ModalValue, ModeSet};
+use crate::text;
 
 /// The most time steps one transit may take (with its free vibration).
 pub const MAX_STEPS: usize = 1_000_000;
@@ -33,16 +34,43 @@ impl Default for TransitSettings {
     }
 }
 
+/// How far the response may exceed the energy the load can put in (see
+/// [`Transit::step`]): 100 times in amplitude.
+const DIVERGENCE_MARGIN: f64 = 100.0;
+
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum TransitError {
-    #[error("the load never reaches the end of the beam (x = {length_m} m)")]
+    #[error("the load never reaches the end of the beam (x = {} m)", text::number(*length_m))]
     NeverExits { length_m: f64 },
     #[error(
-        "the transit would take {steps} time steps, more than the limit of {MAX_STEPS}; use a larger time step"
+        "the transit would take {} time steps, more than the limit of {MAX_STEPS}; use a larger time step",
+        text::number(*steps)
     )]
     TooManySteps { steps: f64 },
-    #[error("the time integration diverged at t = {time_s} s")]
-    Diverged { time_s: f64 },
+    #[error(
+        "the response grows without bound: at t = {} s the beam's energy is {} times what the load's weight could have put in; the moving mass makes the coupled system unstable here (a speed beyond a critical one, or Δt too large for the load's inertia terms), so there is no result to give",
+        text::number(*time_s),
+        text::number(*ratio)
+    )]
+    Diverged { time_s: f64, ratio: f64 },
+    #[error(
+        "Newmark β = {}, γ = {} is stable for every time step only where 2β ≥ γ ≥ ½; otherwise Δt must keep ω·Δt below {} for the highest mode in use ({} Hz), and Δt = {} s does not: the largest stable time step is {} s. Use a smaller time step, or β = 0.25, γ = 0.5 (the average acceleration rule)",
+        text::number(*beta),
+        text::number(*gamma),
+        text::number(*limit),
+        text::number(*highest_hz),
+        text::number(*time_step_s),
+        text::number(*largest_stable_time_step_s)
+    )]
+    Unstable {
+        beta: f64,
+        gamma: f64,
+        time_step_s: f64,
+        /// The largest stable ω·Δt.
+        limit: f64,
+        highest_hz: f64,
+        largest_stable_time_step_s: f64,
+    },
     #[error("there are no modes to integrate")]
     NoModes,
 }
@@ -90,6 +118,15 @@ pub trait LoadedModel: SecondOrderSystem {
     /// From now on the load is off the beam (it has left at the exit).
     fn release_load(&mut self);
     fn muzzle(&self, q: &[f64], v: &[f64]) -> MuzzleSample;
+    /// The highest natural frequency of the model (rad/s), or a bound on it:
+    /// what the time step must resolve for Newmark to be stable.
+    fn highest_frequency_rad_s(&self) -> f64;
+    /// ½q̇ᵀMq̇ + ½qᵀKq of the beam alone (the load's mass not counted).
+    fn energy(&mut self, q: &[f64], v: &[f64]) -> f64;
+    /// ‖N(s)‖ in the M⁻¹ norm of the load's vector at t (φ(s) for the
+    /// modes, the element's N_w for the mesh), or a bound on it; 0 once the
+    /// load has left. With it, √E(t) ≤ ∫ m g ‖N‖ dt / √2 for a moving weight.
+    fn load_vector_norm(&mut self, t_s: f64) -> f64;
     /// The force the load presses on the beam with at t, along y, from the
     /// state and its acceleration: m g, less m times the load's transverse
     /// acceleration where the load is inertial; 0 once it has left. A
@@ -125,6 +162,11 @@ pub struct Transit<S: LoadedModel> {
     next_break: usize,
     /// The load's force on the beam at the current time (0 once it has left).
     load_force_n: f64,
+    /// ∫ m g ‖N(s)‖ dt / √2 so far: the most √energy a moving weight can
+    /// have put in.
+    energy_bound: f64,
+    /// ‖N(s)‖ at the current time.
+    load_norm: f64,
 }
 
 impl<'m> Transit<ModalLoadSystem<'m>> {
@@ -154,6 +196,19 @@ impl<S: LoadedModel> Transit<S> {
             .exit_time_s(length_m)
             .ok_or(TransitError::NeverExits { length_m })?;
         let end_time_s = exit_time_s + settings.free_vibration_s;
+        let newmark = settings.newmark;
+        let limit = newmark.stability_limit(0.0);
+        let highest = system.highest_frequency_rad_s();
+        if highest * settings.time_step_s > limit {
+            return Err(TransitError::Unstable {
+                beta: newmark.beta,
+                gamma: newmark.gamma,
+                time_step_s: settings.time_step_s,
+                limit,
+                highest_hz: highest / std::f64::consts::TAU,
+                largest_stable_time_step_s: limit / highest,
+            });
+        }
         let discontinuities = system.discontinuities_m();
         // Every crossing adds at most one step.
         let steps = (end_time_s / settings.time_step_s).ceil() + 1.0 + discontinuities.len() as f64;
@@ -177,6 +232,7 @@ impl<S: LoadedModel> Transit<S> {
         });
         let state = NewmarkState::at_rest(&mut system, 0.0);
         let load_force_n = system.load_force_n(0.0, &state.q, &state.v, &state.a);
+        let load_norm = system.load_vector_norm(0.0);
         let dimension = system.dimension();
         Ok(Transit {
             system,
@@ -189,6 +245,8 @@ impl<S: LoadedModel> Transit<S> {
             breaks,
             next_break: 0,
             load_force_n,
+            energy_bound: 0.0,
+            load_norm,
         })
     }
 
@@ -258,6 +316,7 @@ impl<S: LoadedModel> Transit<S> {
             return Ok(false);
         }
         let t_next = self.next_time_s();
+        let t_before = self.state.t_s;
         let landing = self
             .breaks
             .get(self.next_break)
@@ -289,8 +348,21 @@ impl<S: LoadedModel> Transit<S> {
             }
             self.system.pin_region(None);
         }
-        if !self.state.q.iter().all(|q| q.is_finite()) {
-            return Err(TransitError::Diverged { time_s: t_next });
+        // Divergence, caught as it starts: the energy against the most a
+        // moving weight could have put in (trapezoidal in time, 100 times
+        // in amplitude to spare). The inertia terms may add some, not that.
+        let norm = self.system.load_vector_norm(t_next);
+        let weight = self.load.mass_kg * self.load.gravity_m_per_s2;
+        self.energy_bound +=
+            weight * 0.5 * (self.load_norm + norm) * (t_next - t_before) / std::f64::consts::SQRT_2;
+        self.load_norm = norm;
+        let energy = self.system.energy(&self.state.q, &self.state.v);
+        let allowed = (DIVERGENCE_MARGIN * self.energy_bound).powi(2);
+        if !(energy <= allowed) {
+            return Err(TransitError::Diverged {
+                time_s: t_next,
+                ratio: energy / (self.energy_bound * self.energy_bound),
+            });
         }
         Ok(true)
     }

@@ -47,6 +47,18 @@ impl SymmetricBanded {
         out
     }
 
+    /// D A D for D = diag(d): the same pencil in the coordinates x = D x′.
+    pub fn scaled(&self, d: &[f64]) -> SymmetricBanded {
+        let mut out = self.clone();
+        let w = self.half_bandwidth + 1;
+        for i in 0..self.size {
+            for k in 0..=self.half_bandwidth.min(i) {
+                out.band[i * w + k] *= d[i] * d[i - k];
+            }
+        }
+        out
+    }
+
     /// y = A x.
     pub fn multiply(&self, x: &[f64], y: &mut [f64]) {
         let b = self.half_bandwidth;

@@ -5,9 +5,20 @@
 //! EI/kGA → 0, which gives the Hermite cubic.
 //!
 //! With no distributed load, kGA(w″ − θ′) = 0 and EIθ″ + kGA(w′ − θ) = 0
-//! give, for w = a₀ + a₁x + a₂x² + a₃x³, θ = w′ + 6(EI/kGA)a₃. The four
-//! coefficients follow from the nodal values [w₁, θ₁, w₂, θ₂]; the stiffness
-//! and consistent mass (rotary inertia included) are integrated exactly.
+//! give, for w = a₀ + a₁x + a₂x² + a₃x³, θ = w′ + 6(EI/kGA)a₃. The element
+//! is written in ξ = x/l ∈ [0, 1], w = Σ bₖξᵏ (bₖ = aₖlᵏ), with the
+//! dimensionless nodal values d̂ = [w₁, lθ₁, w₂, lθ₂] and Φ = 12EI/(kGA l²):
+//!
+//! ```text
+//! b₀ = w₁,  b₃ = (2w₁ + lθ₁ − 2w₂ + lθ₂)/(1 + Φ),
+//! b₁ = lθ₁ − (Φ/2)b₃,  b₂ = w₂ − w₁ − b₁ − b₃,
+//! lθ = b₁ + 2b₂ξ + (3ξ² + Φ/2)b₃,  l(w′ − θ) = −(Φ/2)b₃.
+//! ```
+//!
+//! Every coefficient stays bounded for any l, however short (Φ → ∞) or
+//! long (Φ → 0): the matrices of a micrometre element come out as exact as
+//! those of a metre one. The stiffness and consistent mass (rotary inertia
+//! included) are integrated exactly.
 
 use nalgebra::{Matrix4, RowVector4};
 
@@ -18,10 +29,10 @@ use crate::numerics::GaussLegendre;
 #[derive(Debug, Clone, PartialEq)]
 pub struct Element {
     pub length_m: f64,
-    /// Maps nodal values to the coefficients a₀…a₃.
+    /// Maps nodal values [w₁, θ₁, w₂, θ₂] to the coefficients b₀…b₃ in ξ.
     coefficients: Matrix4<f64>,
-    /// 6·EI/kGA (0 for Euler): the constant part of θ − w′.
-    shear_term: f64,
+    /// Φ/2 = 6EI/(kGA l²) (0 for Euler): the constant part of l(θ − w′).
+    half_phi: f64,
     pub bending_stiffness_n_m2: f64,
     pub stiffness: Matrix4<f64>,
     pub mass: Matrix4<f64>,
@@ -31,74 +42,79 @@ impl Element {
     pub fn new(eq: &FieldEquations, length_m: f64) -> Element {
         let l = length_m;
         let ei = eq.bending_stiffness();
-        // EI/kGA; the shear compliance is 0 for Euler.
-        let s = ei * eq.shear_compliance;
-        let nodal = Matrix4::new(
-            1.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            1.0,
-            0.0,
-            6.0 * s,
-            1.0,
-            l,
-            l * l,
-            l * l * l,
-            0.0,
-            1.0,
-            2.0 * l,
-            3.0 * l * l + 6.0 * s,
-        );
-        // Invertible for every l > 0: det = l⁴(l² + 12 EI/kGA) (up to sign).
-        let coefficients = nodal.try_inverse().unwrap_or_else(Matrix4::zeros);
+        // Φ = 12EI/(kGA l²); the shear compliance is 0 for Euler.
+        let phi = 12.0 * ei * eq.shear_compliance / (l * l);
+        let half_phi = 0.5 * phi;
+        // Rows b₀…b₃ in the dimensionless nodal values d̂ (module notes).
+        let b3 = RowVector4::new(2.0, 1.0, -2.0, 1.0) / (1.0 + phi);
+        let b0 = RowVector4::new(1.0, 0.0, 0.0, 0.0);
+        let b1 = RowVector4::new(0.0, 1.0, 0.0, 0.0) - b3 * half_phi;
+        let b2 = RowVector4::new(-1.0, 0.0, 1.0, 0.0) - b1 - b3;
+        let dimensionless = Matrix4::from_rows(&[b0, b1, b2, b3]);
+        // d̂ = diag(1, l, 1, l)·d.
+        let coefficients =
+            dimensionless * Matrix4::from_diagonal(&nalgebra::Vector4::new(1.0, l, 1.0, l));
         let mut element = Element {
             length_m,
             coefficients,
-            shear_term: 6.0 * s,
+            half_phi,
             bending_stiffness_n_m2: ei,
             stiffness: Matrix4::zeros(),
             mass: Matrix4::zeros(),
         };
-        // Degree ≤ 6 integrands: 4 Gauss points are exact.
+        // Degree ≤ 6 integrands in ξ: 4 Gauss points are exact.
         let rule = GaussLegendre::get(4);
-        // w′ − θ = −6(EI/kGA)a₃ = s·g: the shear strain per unit s.
-        let g = RowVector4::new(0.0, 0.0, 0.0, -6.0) * coefficients;
-        let mut stiffness = Matrix4::zeros();
-        let mut mass = Matrix4::zeros();
-        for (x, w) in rule.on_interval(l) {
-            let bending = element.curvature(x); // θ′ = w″
-            stiffness += bending.transpose() * bending * (ei * w);
-            let (nw, nt) = (element.deflection(x), element.rotation(x));
-            mass += nw.transpose() * nw * (eq.mass_per_length * w)
-                + nt.transpose() * nt * (eq.rotary_inertia * w);
+        let mut bending = Matrix4::zeros();
+        let mut translation = Matrix4::zeros();
+        let mut rotation = Matrix4::zeros();
+        for (xi, w) in rule.on_interval(1.0) {
+            let curvature = RowVector4::new(0.0, 0.0, 2.0, 6.0 * xi) * coefficients;
+            let deflection = RowVector4::new(1.0, xi, xi * xi, xi * xi * xi) * coefficients;
+            let turn = RowVector4::new(0.0, 1.0, 2.0 * xi, 3.0 * xi * xi + half_phi) * coefficients;
+            bending += curvature.transpose() * curvature * w;
+            translation += deflection.transpose() * deflection * w;
+            rotation += turn.transpose() * turn * w;
         }
-        // ∫kGA(w′ − θ)² = kGA·s²·l·gᵀg = EI·s·l·gᵀg (constant strain; 0 for Euler).
-        stiffness += g.transpose() * g * (ei * s * l);
+        // ∫EI w″² dx = (EI/l³)∫(b″)²dξ; ∫kGA(w′ − θ)² dx = kGA (Φ/2)² b₃²/l
+        // = (EI/l³)·3Φ b₃²; ∫μw² dx = μl∫w²dξ; ∫ρIθ² dx = (ρI/l)∫(lθ)²dξ.
+        let shear_row = coefficients.row(3).into_owned();
+        let scale = ei / (l * l * l);
+        let stiffness = (bending + shear_row.transpose() * shear_row * (3.0 * phi)) * scale;
+        let mass = translation * (eq.mass_per_length * l) + rotation * (eq.rotary_inertia / l);
         element.stiffness = symmetric(&stiffness);
         element.mass = symmetric(&mass);
         element
     }
 
+    /// ξ = x/l.
+    fn xi(&self, x: f64) -> f64 {
+        x / self.length_m
+    }
+
     /// N_w(x): w(x) = N_w · [w₁, θ₁, w₂, θ₂].
     pub fn deflection(&self, x: f64) -> RowVector4<f64> {
-        RowVector4::new(1.0, x, x * x, x * x * x) * self.coefficients
+        let xi = self.xi(x);
+        RowVector4::new(1.0, xi, xi * xi, xi * xi * xi) * self.coefficients
     }
 
     /// N_θ(x), the section rotation.
     pub fn rotation(&self, x: f64) -> RowVector4<f64> {
-        RowVector4::new(0.0, 1.0, 2.0 * x, 3.0 * x * x + self.shear_term) * self.coefficients
+        let xi = self.xi(x);
+        RowVector4::new(0.0, 1.0, 2.0 * xi, 3.0 * xi * xi + self.half_phi) * self.coefficients
+            / self.length_m
     }
 
     /// N_w′(x), the slope of the centreline.
     pub fn slope(&self, x: f64) -> RowVector4<f64> {
-        RowVector4::new(0.0, 1.0, 2.0 * x, 3.0 * x * x) * self.coefficients
+        let xi = self.xi(x);
+        RowVector4::new(0.0, 1.0, 2.0 * xi, 3.0 * xi * xi) * self.coefficients / self.length_m
     }
 
     /// N_w″(x) = N_θ′(x).
     pub fn curvature(&self, x: f64) -> RowVector4<f64> {
-        RowVector4::new(0.0, 0.0, 2.0, 6.0 * x) * self.coefficients
+        let xi = self.xi(x);
+        RowVector4::new(0.0, 0.0, 2.0, 6.0 * xi) * self.coefficients
+            / (self.length_m * self.length_m)
     }
 
     /// The bending moment M = EIθ′.
@@ -106,10 +122,11 @@ impl Element {
         self.curvature(x) * self.bending_stiffness_n_m2
     }
 
-    /// The shear force Q = kGA(w′ − θ) = −M′ = −6EI·a₃, constant in the
+    /// The shear force Q = kGA(w′ − θ) = −M′ = −6EI·b₃/l³, constant in the
     /// element (the form that holds for Euler too, where kGA is infinite).
     pub fn shear(&self) -> RowVector4<f64> {
-        RowVector4::new(0.0, 0.0, 0.0, -6.0 * self.bending_stiffness_n_m2) * self.coefficients
+        let l = self.length_m;
+        self.coefficients.row(3) * (-6.0 * self.bending_stiffness_n_m2 / (l * l * l))
     }
 }
 

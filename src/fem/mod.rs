@@ -4,6 +4,7 @@
 //! and the modal transit, as the paper's ANSYS column was.
 
 mod banded;
+mod eigen;
 mod element;
 mod fields;
 mod modal;
@@ -11,7 +12,11 @@ mod model;
 mod transit;
 
 pub use banded::{BandedCholesky, SymmetricBanded};
+pub use eigen::{EigenError, Eigenpairs, count_below, lowest_eigenpairs};
 pub use element::Element;
-pub use modal::{FemModes, fem_modes};
-pub use model::{DEFAULT_ELEMENTS_PER_SEGMENT, FemBeam, FemError, MAX_ELEMENTS, PlacedElement};
+pub use modal::{FemModes, MAX_ROUND_OFF, fem_modes, highest_eigenvalue_bound};
+pub use model::{
+    DEFAULT_ELEMENTS_PER_SEGMENT, FemBeam, FemError, MAX_ELEMENTS, PlacedElement,
+    elements_by_length,
+};
 pub use transit::{FemLoadSystem, RayleighDamping, compare_load_models, rayleigh_for, simulate};

@@ -1,10 +1,18 @@
 //! The assembled finite-element beam: elements along each segment, two
 //! degrees of freedom (w, θ) per node, the supports' held ones removed.
+//!
+//! The mesh is by element length: a segment of the mean length gets the
+//! number of elements asked, others in proportion to their length, and
+//! every segment at least one. A short segment then gets one element, not
+//! as many slivers as its long neighbours; its element may still be far
+//! stiffer than the rest, which the eigen-solve measures and refuses
+//! (`modal`).
 
 use super::banded::SymmetricBanded;
 use super::element::Element;
 use crate::modal::FieldEquations;
 use crate::model::{Beam, BeamTheory, Supports};
+use crate::text;
 
 /// Elements per segment when nothing else is asked.
 pub const DEFAULT_ELEMENTS_PER_SEGMENT: usize = 20;
@@ -24,6 +32,8 @@ pub struct PlacedElement {
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct FemBeam {
+    /// The beam meshed, for the transfer-matrix check of the frequencies.
+    pub beam: Beam,
     pub theory: BeamTheory,
     pub supports: Supports,
     pub length_m: f64,
@@ -38,17 +48,90 @@ pub struct FemBeam {
 pub enum FemError {
     #[error("the model needs at least one element per segment")]
     NoElements,
-    #[error("{0} elements are more than the limit of {MAX_ELEMENTS}")]
+    #[error(
+        "{0} elements are more than the limit of {MAX_ELEMENTS}; ask for fewer (--elements-per-segment)"
+    )]
     TooManyElements(usize),
     #[error("{requested} modes asked of a model with {available} degrees of freedom")]
     TooFewDegreesOfFreedom { requested: usize, available: usize },
     #[error("the mass matrix is not positive definite")]
     SingularMass,
+    #[error(
+        "the finite-element frequencies are not reliable in double precision: solving the same model twice with different rounding moves mode {mode} by {} of itself, which leaves fewer than seven correct digits; {}",
+        text::number(*spread),
+        advice(*shortest_element_m, *mean_element_m)
+    )]
+    RoundOff {
+        mode: usize,
+        spread: f64,
+        shortest_element_m: f64,
+        mean_element_m: f64,
+    },
+    #[error(
+        "the finite elements give mode {mode} at {} Hz, below the exact {} Hz of the transfer matrices by {} of it: a consistent-mass model can only lie above, so this is round-off, not an answer; {}",
+        text::number_to(*fem_hz, 9),
+        text::number_to(*exact_hz, 9),
+        text::number(1.0 - fem_hz / exact_hz),
+        advice(*shortest_element_m, *mean_element_m)
+    )]
+    BelowExact {
+        mode: usize,
+        fem_hz: f64,
+        exact_hz: f64,
+        shortest_element_m: f64,
+        mean_element_m: f64,
+    },
+    #[error("the finite-element eigen-solve failed: {0}")]
+    Eigen(String),
     #[error(transparent)]
     Transit(#[from] crate::dynamics::TransitError),
 }
 
+/// Elements per segment for a mesh by length: `per_mean_segment` on a
+/// segment of the mean length, others in proportion (rounded), at least one.
+pub fn elements_by_length(beam: &Beam, per_mean_segment: usize) -> Vec<usize> {
+    let mean = beam.length_m() / beam.segments.len().max(1) as f64;
+    let element_m = mean / per_mean_segment.max(1) as f64;
+    beam.segments
+        .iter()
+        .map(|s| {
+            let n = (s.length_m / element_m).round();
+            if n.is_finite() && n >= 1.0 {
+                n.min(MAX_ELEMENTS as f64 + 1.0) as usize
+            } else {
+                1
+            }
+        })
+        .collect()
+}
+
+/// What would make an ill-conditioned mesh work.
+fn advice(shortest_element_m: f64, mean_element_m: f64) -> String {
+    if shortest_element_m < 1e-3 * mean_element_m {
+        format!(
+            "an element of {} m among elements of {} m makes the stiffness span too many orders: merge the short segment into a neighbour, or use the transfer matrices (--model timoshenko), which take any segment length",
+            text::number(shortest_element_m),
+            text::number(mean_element_m)
+        )
+    } else {
+        "use fewer elements (--elements-per-segment), or the transfer matrices (--model timoshenko)"
+            .into()
+    }
+}
+
 impl FemBeam {
+    /// The shortest element's length and the mean one's.
+    pub fn element_lengths_m(&self) -> (f64, f64) {
+        let shortest = self
+            .elements
+            .iter()
+            .map(|e| e.element.length_m)
+            .fold(f64::INFINITY, f64::min);
+        (shortest, self.length_m / self.elements.len() as f64)
+    }
+
+    /// The mesh by length (see the module notes): `elements_per_segment`
+    /// elements on a segment of the mean length.
     pub fn new(
         beam: &Beam,
         theory: BeamTheory,
@@ -57,7 +140,26 @@ impl FemBeam {
         if elements_per_segment == 0 {
             return Err(FemError::NoElements);
         }
-        let count = elements_per_segment * beam.segments.len();
+        if elements_per_segment > MAX_ELEMENTS {
+            return Err(FemError::TooManyElements(elements_per_segment));
+        }
+        FemBeam::with_elements(
+            beam,
+            theory,
+            &elements_by_length(beam, elements_per_segment),
+        )
+    }
+
+    /// `counts[k]` equal elements on segment k.
+    pub fn with_elements(
+        beam: &Beam,
+        theory: BeamTheory,
+        counts: &[usize],
+    ) -> Result<FemBeam, FemError> {
+        if counts.len() != beam.segments.len() || counts.contains(&0) {
+            return Err(FemError::NoElements);
+        }
+        let count: usize = counts.iter().fold(0usize, |a, &e| a.saturating_add(e));
         if count > MAX_ELEMENTS {
             return Err(FemError::TooManyElements(count));
         }
@@ -85,9 +187,10 @@ impl FemBeam {
         let mut x = 0.0;
         for (si, segment) in beam.segments.iter().enumerate() {
             let eq = FieldEquations::new(&segment.section(), theory);
-            let length = segment.length_m / elements_per_segment as f64;
+            let per_segment = counts[si];
+            let length = segment.length_m / per_segment as f64;
             let element = Element::new(&eq, length);
-            for k in 0..elements_per_segment {
+            for k in 0..per_segment {
                 let node = elements.len();
                 let dofs = [0, 1, 2, 3].map(|d| reduced[2 * node + d]);
                 elements.push(PlacedElement {
@@ -114,6 +217,7 @@ impl FemBeam {
         }
         Ok(FemBeam {
             theory,
+            beam: beam.clone(),
             supports: beam.supports,
             length_m: x,
             elements,

@@ -19,7 +19,7 @@
 use nalgebra::RowVector4;
 
 use super::banded::{BandedCholesky, SymmetricBanded};
-use super::modal::fem_modes;
+use super::modal::{fem_modes, highest_eigenvalue_bound};
 use super::model::{FemBeam, FemError};
 use crate::dynamics::{
     Kinematics, LoadComparison, LoadModel, LoadedModel, MovingLoad, MuzzleSample,
@@ -71,6 +71,10 @@ pub struct FemLoadSystem<'a> {
     effective: Option<((f64, f64), BandedCholesky)>,
     /// Work vectors, taken out of the struct while a call uses them.
     work: [Vec<f64>; 3],
+    /// √ of Irons' bound on the highest eigenvalue.
+    highest_frequency_rad_s: f64,
+    /// A lower bound on M's least eigenvalue: the least of its elements'.
+    least_mass_eigenvalue: f64,
 }
 
 impl<'a> FemLoadSystem<'a> {
@@ -92,6 +96,12 @@ impl<'a> FemLoadSystem<'a> {
             mass_factor,
             effective: None,
             work: std::array::from_fn(|_| vec![0.0; model.size]),
+            highest_frequency_rad_s: highest_eigenvalue_bound(model).0.sqrt(),
+            least_mass_eigenvalue: model
+                .elements
+                .iter()
+                .map(|e| e.element.mass.symmetric_eigenvalues().min())
+                .fold(f64::INFINITY, f64::min),
         })
     }
 
@@ -299,6 +309,35 @@ impl LoadedModel for FemLoadSystem<'_> {
         force
     }
 
+    fn highest_frequency_rad_s(&self) -> f64 {
+        self.highest_frequency_rad_s
+    }
+
+    fn energy(&mut self, q: &[f64], v: &[f64]) -> f64 {
+        let [mut kq, mut mv, z] = std::mem::take(&mut self.work);
+        self.model.stiffness.multiply(q, &mut kq);
+        self.model.mass.multiply(v, &mut mv);
+        let e = 0.5
+            * (q.iter().zip(&kq).map(|(a, b)| a * b).sum::<f64>()
+                + v.iter().zip(&mv).map(|(a, b)| a * b).sum::<f64>());
+        self.work = [kq, mv, z];
+        e
+    }
+
+    /// ‖N_w‖_{M⁻¹} ≤ |N_w| / √λ_min(M).
+    fn load_vector_norm(&mut self, t_s: f64) -> f64 {
+        let Some(u) = self.under_load(t_s) else {
+            return 0.0;
+        };
+        let squared: f64 = u
+            .dofs
+            .iter()
+            .zip(u.deflection.iter())
+            .filter_map(|(d, n)| d.map(|_| n * n))
+            .sum();
+        (squared / self.least_mass_eigenvalue).sqrt()
+    }
+
     fn muzzle(&self, q: &[f64], v: &[f64]) -> MuzzleSample {
         let last = &self.model.elements[self.model.elements.len() - 1];
         let h = last.element.length_m;
@@ -311,12 +350,14 @@ impl LoadedModel for FemLoadSystem<'_> {
 }
 
 /// Rayleigh damping giving ζ at the model's first two flexible frequencies.
+/// The modes are computed whatever ζ: their solve checks that the mesh is
+/// well conditioned (see `modal`), which a transit needs as much.
 pub fn rayleigh_for(model: &FemBeam, zeta: f64) -> Result<RayleighDamping, FemError> {
-    if zeta == 0.0 {
+    let rigid = rigid_body_mode_count(model.supports);
+    let modes = fem_modes(model, (rigid + 2).min(model.size))?;
+    if zeta == 0.0 || modes.omegas_rad_s.len() < rigid + 2 {
         return Ok(RayleighDamping::NONE);
     }
-    let rigid = rigid_body_mode_count(model.supports);
-    let modes = fem_modes(model, rigid + 2)?;
     Ok(RayleighDamping::matching(
         zeta,
         modes.omegas_rad_s[rigid],

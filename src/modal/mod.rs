@@ -4,6 +4,7 @@
 //! from the state vector.
 
 mod field;
+mod pieces;
 mod rigid;
 mod search;
 mod shapes;
@@ -11,13 +12,15 @@ mod stiffness;
 mod transfer_sweep;
 mod wittrick_williams;
 
+use crate::text;
+
 pub use field::{FieldEquations, Propagation, TabulatedWaves, Waves};
+pub use pieces::{Discretization, MAX_PIECES, SegmentPieces, TooManyPieces};
 pub use rigid::{rigid_body_mode_count, rigid_body_motions};
 pub use search::natural_frequencies;
 pub use shapes::{Location, ModalValue, Mode, ModeSet};
 pub use stiffness::{PieceStiffness, longest_piece_without_clamped_modes_m};
 pub use transfer_sweep::boundary_determinant;
-pub use wittrick_williams::{Discretization, MAX_PIECES, SegmentPieces};
 
 /// The most modes the program computes for one beam.
 pub const MAX_MODES: usize = 100;
@@ -25,9 +28,38 @@ pub const MAX_MODES: usize = 100;
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum ModalError {
     #[error(
-        "{requested} modes of this beam need a finer subdivision than the program supports; ask for fewer modes"
+        "{requested} mode{} of this beam reach {} Hz, where segment {segment} ({} m long) alone would have to be cut into {} pieces to count the modes exactly (at most {MAX_PIECES} in all); {}",
+        if *requested == 1 { "" } else { "s" },
+        text::number(*frequency_hz),
+        text::number(*segment_length_m),
+        text::number(*pieces),
+        if *requested > 1 {
+            "ask for fewer modes"
+        } else {
+            "the segment is too long and slender for its neighbours to be resolved: check its length and diameters (SI units: m)"
+        }
     )]
-    TooFine { requested: usize },
-    #[error("mode {mode} could not be resolved: {reason}")]
-    NotResolved { mode: usize, reason: String },
+    TooFine {
+        requested: usize,
+        /// The trial frequency the cut was needed for.
+        frequency_hz: f64,
+        /// From 1, as the scenario file counts.
+        segment: usize,
+        segment_length_m: f64,
+        pieces: f64,
+    },
+    #[error(
+        "mode {mode} (near {} Hz) could not be resolved: {reason}",
+        text::number(*frequency_hz)
+    )]
+    NotResolved {
+        mode: usize,
+        frequency_hz: f64,
+        reason: String,
+    },
+    #[error(
+        "no natural frequency above {} Hz was found while looking for mode {mode}: the beam's properties are outside what the solver can represent (check the units: SI, m, Pa, kg/m³)",
+        text::number(*frequency_hz)
+    )]
+    NoUpperBound { mode: usize, frequency_hz: f64 },
 }

@@ -7,9 +7,9 @@
 //! is found twice, however close two frequencies are.
 
 use super::ModalError;
+use super::pieces::Discretization;
 use super::rigid::rigid_body_mode_count;
 use super::transfer_sweep::boundary_determinant;
-use super::wittrick_williams::Discretization;
 use crate::model::{Beam, BeamTheory};
 use crate::numerics::brent;
 
@@ -25,17 +25,16 @@ pub fn natural_frequencies(
     // Grow the bracket until it holds `count` frequencies; the pieces are
     // re-cut for each trial so that the count is exact up to it.
     let (disc, top) = loop {
-        let disc = Discretization::new(beam, theory, omega_hi)
-            .ok_or(ModalError::TooFine { requested: count })?;
-        let top = count_near(&disc, omega_hi)?;
+        let disc = cut(beam, theory, omega_hi, count)?;
+        let top = count_near(&disc, omega_hi, count)?;
         if top.1 >= count {
             break (disc, top);
         }
         omega_hi *= 2.0;
         if !omega_hi.is_finite() {
-            return Err(ModalError::NotResolved {
+            return Err(ModalError::NoUpperBound {
                 mode: count,
-                reason: "no upper bound on the frequencies was found".into(),
+                frequency_hz: omega_hi / std::f64::consts::TAU,
             });
         }
     };
@@ -54,7 +53,7 @@ pub fn natural_frequencies(
         } else {
             (lo_w * hi_w).sqrt()
         };
-        let evaluated = count_near(&disc, mid)?;
+        let evaluated = count_near(&disc, mid, count)?;
         known.insert(known.partition_point(|(w, _)| *w < evaluated.0), evaluated);
         if evaluated.1 >= count {
             hi_w = evaluated.0;
@@ -62,8 +61,7 @@ pub fn natural_frequencies(
             lo_w = evaluated.0;
         }
     }
-    let disc =
-        Discretization::new(beam, theory, hi_w).ok_or(ModalError::TooFine { requested: count })?;
+    let disc = cut(beam, theory, hi_w, count)?;
     known.retain(|&(w, _)| w <= hi_w);
     let mut frequencies = vec![0.0; rigid.min(count)];
     let mut mode = rigid + 1;
@@ -92,7 +90,7 @@ pub fn natural_frequencies(
             mode += multiplicity;
             continue;
         }
-        let evaluated = count_near(&disc, 0.5 * (lo_w + hi_w))?;
+        let evaluated = count_near(&disc, 0.5 * (lo_w + hi_w), mode)?;
         let at = known.partition_point(|(w, _)| *w < evaluated.0);
         known.insert(at, evaluated);
     }
@@ -113,19 +111,40 @@ fn bracket(known: &[(f64, usize)], mode: usize) -> (usize, usize) {
     (lo, hi)
 }
 
-/// The count at ω, or at ω nudged by a few parts in 10¹² where the
-/// elimination meets a singular pivot (a set of measure zero).
-fn count_near(disc: &Discretization, omega: f64) -> Result<(f64, usize), ModalError> {
+/// The pieces valid up to `omega`, or why there would be too many.
+fn cut(
+    beam: &Beam,
+    theory: BeamTheory,
+    omega: f64,
+    requested: usize,
+) -> Result<Discretization, ModalError> {
+    Discretization::new(beam, theory, omega).map_err(|e| ModalError::TooFine {
+        requested,
+        frequency_hz: omega / std::f64::consts::TAU,
+        segment: e.segment + 1,
+        segment_length_m: beam.segments[e.segment].length_m,
+        pieces: e.pieces,
+    })
+}
+
+/// The count at ω, or at ω nudged by a few parts in 10¹² to 10⁹ where a
+/// part of the beam clamped at a joint is at a natural frequency to
+/// rounding (a set of measure zero); `mode` names the mode sought.
+fn count_near(disc: &Discretization, omega: f64, mode: usize) -> Result<(f64, usize), ModalError> {
     let mut w = omega;
-    for attempt in 0..8 {
+    for attempt in 0..12 {
         if let Some(c) = disc.count_below(w) {
             return Ok((w, c));
         }
-        w = omega * (1.0 + 3e-12 * (attempt as f64 + 1.0));
+        // Alternating sides, growing: 3e-12, −6e-12, 1.2e-11, … 6e-9.
+        let size = 3e-12 * 2f64.powi(attempt);
+        let side = if attempt % 2 == 0 { 1.0 } else { -1.0 };
+        w = omega * (1.0 + side * size);
     }
     Err(ModalError::NotResolved {
-        mode: 0,
-        reason: format!("the dynamic stiffness stays singular near ω = {omega} rad/s"),
+        mode,
+        frequency_hz: omega / std::f64::consts::TAU,
+        reason: "a part of the beam, clamped at a joint, stays at a natural frequency there to rounding, so the modes below cannot be counted; changing a length or diameter by a part in a million moves it away".into(),
     })
 }
 

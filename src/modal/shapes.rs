@@ -12,10 +12,10 @@ use nalgebra::{Matrix4, Vector2, Vector4};
 
 use super::ModalError;
 use super::field::{FieldEquations, TabulatedWaves};
+use super::pieces::{Discretization, SegmentPieces};
 use super::rigid::rigid_body_motions;
 use super::search::natural_frequencies;
 use super::transfer_sweep::{self, boundary_block};
-use super::wittrick_williams::{Discretization, SegmentPieces};
 use crate::model::{Beam, BeamTheory, Supports};
 use crate::numerics::GaussLegendre;
 use crate::statics::StaticBeam;
@@ -368,6 +368,7 @@ impl ModeSet {
     ) -> Result<Vec<Mode>, ModalError> {
         let not_resolved = |reason: &str| ModalError::NotResolved {
             mode: mode_number,
+            frequency_hz: omega / std::f64::consts::TAU,
             reason: reason.into(),
         };
         let sweep = transfer_sweep::sweep(disc, omega, true);

@@ -12,7 +12,7 @@
 
 use nalgebra::{Matrix2, Matrix4, Matrix4x2, Vector4};
 
-use super::wittrick_williams::Discretization;
+use super::pieces::Discretization;
 
 /// The result of one sweep at one ω.
 pub struct TransferSweep {
@@ -33,14 +33,8 @@ impl TransferSweep {
 
 /// The state scaling of a discretization: ℓ the mean piece length, EI of the
 /// first segment.
-fn state_scale(disc: &Discretization) -> Vector4<f64> {
-    let pieces = disc.piece_count() as f64;
-    let length: f64 = disc
-        .segments
-        .iter()
-        .map(|s| s.piece_length_m * s.piece_count as f64)
-        .sum();
-    let ell = length / pieces;
+pub(super) fn state_scale(disc: &Discretization) -> Vector4<f64> {
+    let ell = disc.length_m() / disc.piece_count() as f64;
     let ei = disc.segments[0].equations.bending_stiffness();
     Vector4::new(1.0, ell, ell * ell / ei, ell * ell * ell / ei)
 }
@@ -48,10 +42,7 @@ fn state_scale(disc: &Discretization) -> Vector4<f64> {
 /// Sweeps at ω. With `keep` false only the final basis is kept (root finding).
 pub fn sweep(disc: &Discretization, omega: f64, keep: bool) -> TransferSweep {
     let scale = state_scale(disc);
-    let mut basis = Matrix4x2::zeros();
-    for (col, &component) in disc.supports.left.free_components().iter().enumerate() {
-        basis[(component, col)] = 1.0;
-    }
+    let mut basis = left_basis(disc);
     let pieces = disc.piece_count();
     let capacity = if keep { pieces + 1 } else { 1 };
     let mut bases = Vec::with_capacity(capacity);
@@ -60,8 +51,7 @@ pub fn sweep(disc: &Discretization, omega: f64, keep: bool) -> TransferSweep {
         bases.push(basis);
     }
     for s in &disc.segments {
-        let t = s.equations.field_matrix(omega, s.piece_length_m);
-        let scaled = Matrix4::from_fn(|r, c| t[(r, c)] * scale[r] / scale[c]);
+        let scaled = scaled_field_matrix(s, omega, &scale);
         for _ in 0..s.piece_count {
             let (q, r) = orthonormalise(&(scaled * basis));
             basis = q;
@@ -79,6 +69,26 @@ pub fn sweep(disc: &Discretization, omega: f64, keep: bool) -> TransferSweep {
         triangles,
         scale,
     }
+}
+
+/// The states the left support admits: the unit vectors of its two free
+/// components.
+pub(super) fn left_basis(disc: &Discretization) -> Matrix4x2<f64> {
+    let mut basis = Matrix4x2::zeros();
+    for (col, &component) in disc.supports.left.free_components().iter().enumerate() {
+        basis[(component, col)] = 1.0;
+    }
+    basis
+}
+
+/// The field matrix of a piece of segment `s` at ω in the scaled units.
+pub(super) fn scaled_field_matrix(
+    s: &super::pieces::SegmentPieces,
+    omega: f64,
+    scale: &Vector4<f64>,
+) -> Matrix4<f64> {
+    let t = s.equations.field_matrix(omega, s.piece_length_m);
+    Matrix4::from_fn(|r, c| t[(r, c)] * scale[r] / scale[c])
 }
 
 /// det B(ω), the frequency equation in orthonormalised form.
@@ -101,7 +111,7 @@ pub fn boundary_block(disc: &Discretization, basis: &Matrix4x2<f64>) -> Matrix2<
 
 /// Thin QR of a 4×2 matrix by modified Gram–Schmidt with one
 /// re-orthogonalisation; R has a positive diagonal.
-fn orthonormalise(w: &Matrix4x2<f64>) -> (Matrix4x2<f64>, Matrix2<f64>) {
+pub(super) fn orthonormalise(w: &Matrix4x2<f64>) -> (Matrix4x2<f64>, Matrix2<f64>) {
     let a = w.column(0).into_owned();
     let b = w.column(1).into_owned();
     let r11 = a.norm();

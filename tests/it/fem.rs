@@ -15,7 +15,8 @@ fn relative_errors(beam: &Beam, theory: BeamTheory, per_segment: usize, count: u
     let exact = ModeSet::compute(beam, theory, count)
         .expect("modes")
         .omegas_rad_s();
-    let model = FemBeam::new(beam, theory, per_segment).expect("mesh");
+    let uniform = vec![per_segment; beam.segments.len()];
+    let model = FemBeam::with_elements(beam, theory, &uniform).expect("mesh");
     let fem = fem_modes(&model, count).expect("fem modes").omegas_rad_s;
     fem.iter().zip(&exact).map(|(f, e)| (f - e) / e).collect()
 }
@@ -175,7 +176,8 @@ proptest! {
         let tmm = ModeSet::compute(&beam, BeamTheory::Timoshenko, count).expect("modes").omegas_rad_s();
         prop_assert_eq!(tmm.len(), count);
         let elements = mesh_for(&beam, tmm[count - 1] * 1.05);
-        let model = FemBeam::new(&refined(&beam, &elements), BeamTheory::Timoshenko, 1).expect("mesh");
+        let fine = refined(&beam, &elements);
+        let model = FemBeam::with_elements(&fine, BeamTheory::Timoshenko, &vec![1; fine.segments.len()]).expect("mesh");
         let fem = fem_modes(&model, count + 1).expect("fem").omegas_rad_s;
         for i in 0..count {
             if tmm[i] == 0.0 || fem[i] == 0.0 {

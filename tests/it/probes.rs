@@ -163,7 +163,7 @@ fn stepped_static_deflection_matches_the_finite_elements_when_indeterminate() {
         right: Support::Pinned,
     };
     let beam = stepped_girder(supports);
-    let model = FemBeam::new(&beam, BeamTheory::Timoshenko, 10).unwrap();
+    let model = FemBeam::with_elements(&beam, BeamTheory::Timoshenko, &[10, 10, 10]).unwrap();
     let (force, a) = (5.0e4, 3.0 + 1.2); // a node: 3 elements into segment 2
     let at_node = |x: f64, k: usize| {
         let e = &model.elements[model.element_at(x)];

@@ -1,0 +1,106 @@
+//! The beam cut into pieces short enough for the Wittrick–Williams count to
+//! be exact up to a given ω: no piece, clamped at both ends, has a natural
+//! frequency below it (J₀ = 0, see [`longest_piece_without_clamped_modes_m`]).
+//! The transfer sweep, the count and the stored mode shapes all walk these
+//! pieces.
+
+use super::field::FieldEquations;
+use super::stiffness::longest_piece_without_clamped_modes_m;
+use crate::model::{Beam, BeamTheory, Supports};
+
+/// The most pieces a beam may be cut into; more means a request beyond what
+/// the program resolves (an absurd number of modes for the geometry).
+pub const MAX_PIECES: usize = 200_000;
+
+/// One segment's equations and how it is cut.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SegmentPieces {
+    pub equations: FieldEquations,
+    pub x_start_m: f64,
+    pub piece_length_m: f64,
+    pub piece_count: usize,
+}
+
+/// The beam cut into pieces that are valid for every ω ≤ `omega_max`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Discretization {
+    pub segments: Vec<SegmentPieces>,
+    pub supports: Supports,
+    pub omega_max: f64,
+}
+
+/// Why a beam cannot be cut for a given ω.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TooManyPieces {
+    /// The segment (from 0) that needs the most pieces.
+    pub segment: usize,
+    /// The pieces it alone would need.
+    pub pieces: f64,
+}
+
+impl Discretization {
+    /// Every segment cut into equal pieces strictly shorter than the
+    /// longest admissible one; an error naming the worst segment when the
+    /// beam would need more than [`MAX_PIECES`] pieces.
+    pub fn new(
+        beam: &Beam,
+        theory: BeamTheory,
+        omega_max: f64,
+    ) -> Result<Discretization, TooManyPieces> {
+        let mut segments = Vec::with_capacity(beam.segments.len());
+        let mut x = 0.0;
+        let mut total = 0.0_f64;
+        let mut worst = TooManyPieces {
+            segment: 0,
+            pieces: 0.0,
+        };
+        for (index, segment) in beam.segments.iter().enumerate() {
+            let equations = FieldEquations::new(&segment.section(), theory);
+            let longest = longest_piece_without_clamped_modes_m(&equations, omega_max);
+            let ratio = segment.length_m / longest;
+            let pieces = if ratio.is_finite() {
+                ratio.floor() + 1.0
+            } else {
+                f64::INFINITY
+            };
+            if pieces > worst.pieces {
+                worst = TooManyPieces {
+                    segment: index,
+                    pieces,
+                };
+            }
+            total += pieces;
+            segments.push(SegmentPieces {
+                equations,
+                x_start_m: x,
+                piece_length_m: 0.0,
+                piece_count: 0,
+            });
+            x += segment.length_m;
+        }
+        if !(total <= MAX_PIECES as f64) {
+            return Err(worst);
+        }
+        for (s, segment) in segments.iter_mut().zip(&beam.segments) {
+            let longest = longest_piece_without_clamped_modes_m(&s.equations, omega_max);
+            s.piece_count = (segment.length_m / longest).floor() as usize + 1;
+            s.piece_length_m = segment.length_m / s.piece_count as f64;
+        }
+        Ok(Discretization {
+            segments,
+            supports: beam.supports,
+            omega_max,
+        })
+    }
+
+    pub fn piece_count(&self) -> usize {
+        self.segments.iter().map(|s| s.piece_count).sum()
+    }
+
+    pub fn length_m(&self) -> f64 {
+        self.segments
+            .iter()
+            .map(|s| s.piece_length_m * s.piece_count as f64)
+            .sum()
+    }
+}

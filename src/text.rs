@@ -1,0 +1,58 @@
+//! Numbers as people read them, in messages and headings: at most six
+//! significant digits, no rounding noise (`4`, not `4.000000000000003`),
+//! an exponent for the very large and the very small (`1e300`, `2.5e-9`).
+//! Files keep full precision; this is for text meant to be read.
+
+/// `x` to at most six significant digits, in the shortest form that shows
+/// them: plain between 1e-4 and 1e6, else with an exponent. `-0` is `0`;
+/// NaN and the infinities are spelled out.
+pub fn number(x: f64) -> String {
+    number_to(x, 6)
+}
+
+/// `x` to at most `digits` significant digits (1 to 17), as [`number`].
+pub fn number_to(x: f64, digits: usize) -> String {
+    if x.is_nan() {
+        return "NaN".into();
+    }
+    if x.is_infinite() {
+        return if x > 0.0 { "inf".into() } else { "-inf".into() };
+    }
+    if x == 0.0 {
+        return "0".into();
+    }
+    let digits = digits.clamp(1, 17);
+    // Round to `digits` significant digits through the exponent form, then
+    // print the shortest text that reads back as the rounded value.
+    let rounded: f64 = format!("{:.*e}", digits - 1, x).parse().unwrap_or(x);
+    let exponent = rounded.abs().log10().floor();
+    if (-4.0..6.0).contains(&exponent) {
+        format!("{rounded}")
+    } else {
+        format!("{rounded:e}")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::number;
+
+    #[test]
+    fn numbers_read_as_written() {
+        for (x, text) in [
+            (4.000000000000003, "4"),
+            (0.30000000000000004, "0.3"),
+            (0.00009999999999999999, "0.0001"),
+            (1e300, "1e300"),
+            (-2.5e-9, "-2.5e-9"),
+            (141149.94011335404, "141150"),
+            (2.1e11, "2.1e11"),
+            (-0.0, "0"),
+            (123456.7, "123457"),
+            (999999.7, "1e6"),
+            (f64::NAN, "NaN"),
+        ] {
+            assert_eq!(number(x), text, "{x:e}");
+        }
+    }
+}
