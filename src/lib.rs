@@ -13,6 +13,7 @@ pub mod app;
 pub mod cli;
 pub mod dynamics;
 pub mod export;
+pub mod files;
 pub mod fem;
 pub mod modal;
 pub mod model;

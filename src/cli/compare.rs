@@ -5,12 +5,13 @@
 use serde_json::json;
 
 use super::output::{json_number, load_summary, trim_number};
+use super::out::{Out, say};
 use super::{CliError, CompareArgs, Format, Method, load_scenario};
 use crate::analysis::{frequencies_hz, load_comparison};
 use crate::dynamics::LoadComparison;
 use crate::model::BeamTheory;
 
-pub fn execute(args: &CompareArgs) -> Result<(), CliError> {
+pub fn execute(args: &CompareArgs, out: &mut Out<'_>) -> Result<(), CliError> {
     let loaded = load_scenario(&args.scenario, |_| {})?;
     let scenario = &loaded.scenario;
     let methods = [
@@ -30,7 +31,7 @@ pub fn execute(args: &CompareArgs) -> Result<(), CliError> {
         |f: f64, reference: f64| (reference != 0.0).then(|| (f / reference - 1.0) * 100.0);
     match args.scenario.format {
         Format::Csv => {
-            println!(
+            say!(out, 
                 "mode,fem_hz,timoshenko_hz,euler_hz,timoshenko_deviation_percent,euler_deviation_percent"
             );
             let rows = frequencies[0]
@@ -39,7 +40,7 @@ pub fn execute(args: &CompareArgs) -> Result<(), CliError> {
                 .zip(&frequencies[2]);
             for (i, ((&fem, &t), &e)) in rows.enumerate() {
                 let show = |d: Option<f64>| d.map_or(String::new(), |d| d.to_string());
-                println!(
+                say!(out, 
                     "{},{fem},{t},{e},{},{}",
                     i + 1,
                     show(deviation(t, fem)),
@@ -49,21 +50,21 @@ pub fn execute(args: &CompareArgs) -> Result<(), CliError> {
         }
         Format::Table => {
             let beam = &scenario.beam;
-            println!(
+            say!(out, 
                 "Model comparison: {} segments, L = {} m, {}–{}",
                 beam.segments.len(),
                 trim_number(beam.length_m()),
                 beam.supports.left,
                 beam.supports.right
             );
-            println!("Scenario: {}", loaded.source);
-            println!(
+            say!(out, "Scenario: {}", loaded.source);
+            say!(out, 
                 "FEM: {} Timoshenko elements per segment (interdependent interpolation)",
                 loaded.elements_per_segment
             );
-            println!();
-            println!("Natural frequencies (Hz); Δ from FEM, as in the paper's Table 4");
-            println!(
+            say!(out);
+            say!(out, "Natural frequencies (Hz); Δ from FEM, as in the paper's Table 4");
+            say!(out, 
                 "{:>5}  {:>12}  {:>12}  {:>12}  {:>13}  {:>10}",
                 "mode", "FEM", "Timoshenko", "Euler", "Timoshenko Δ", "Euler Δ"
             );
@@ -73,20 +74,20 @@ pub fn execute(args: &CompareArgs) -> Result<(), CliError> {
                 .zip(&frequencies[1])
                 .zip(&frequencies[2]);
             for (i, ((&fem, &t), &e)) in rows.enumerate() {
-                println!(
+                say!(out, 
                     "{:>5}  {fem:>12.4}  {t:>12.4}  {e:>12.4}  {:>13}  {:>10}",
                     i + 1,
                     show(deviation(t, fem)),
                     show(deviation(e, fem))
                 );
             }
-            println!();
-            println!(
+            say!(out);
+            say!(out, 
                 "{}, {} modes",
                 load_summary(scenario),
                 scenario.solver.mode_count
             );
-            println!(
+            say!(out, 
                 "{:<36}{:>14}{:>14}{:>14}",
                 "muzzle at exit", "FEM", "Timoshenko", "Euler"
             );
@@ -108,7 +109,7 @@ pub fn execute(args: &CompareArgs) -> Result<(), CliError> {
                     Some(c.inertial.exit().launch_angle_disturbance_rad() * 1e3)
                 }),
             ];
-            println!(
+            say!(out, 
                 "{:<36}{:>14}{:>14}{:>14}",
                 "  (resolution)",
                 format!(
@@ -121,14 +122,14 @@ pub fn execute(args: &CompareArgs) -> Result<(), CliError> {
             for (label, value) in rows {
                 let cell =
                     |c: &LoadComparison| value(c).map_or("—".into(), |v| format!("{v:.4}"));
-                println!(
+                say!(out, 
                     "{label:<36}{:>14}{:>14}{:>14}",
                     cell(&transits[0]),
                     cell(&transits[1]),
                     cell(&transits[2])
                 );
             }
-            println!(
+            say!(out, 
                 "\nThe inertial Timoshenko figures depend on the resolution: under a point mass\n\
                  the centreline has a shear kink, and the centripetal term mṡ²y″ samples it\n\
                  (README, \"Known limits\"). Gravity-only and Euler figures converge."
@@ -171,7 +172,7 @@ pub fn execute(args: &CompareArgs) -> Result<(), CliError> {
                     "euler": transit(&transits[2]),
                 },
             });
-            println!("{v:#}");
+            say!(out, "{v:#}");
         }
     }
     Ok(())

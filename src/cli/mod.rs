@@ -5,6 +5,7 @@
 mod compare;
 mod flags;
 mod modes;
+mod out;
 mod output;
 mod paper;
 mod progress;
@@ -18,6 +19,8 @@ use std::path::PathBuf;
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
 
+use out::{Out, say};
+
 use crate::analysis::AnalysisError;
 use crate::app::window::{Options as WindowOptions, WindowError};
 use crate::dynamics::{Kinematics, LoadModel, TransitError};
@@ -25,7 +28,10 @@ use crate::fem::{DEFAULT_ELEMENTS_PER_SEGMENT, FemError, MAX_ELEMENTS};
 use crate::modal::ModalError;
 use crate::model::{BeamTheory, ShearCoefficient};
 use crate::render::headless::RenderError;
-use crate::scenario::{Draft, PRESETS, Scenario, ScenarioError};
+use crate::scenario::{
+    Draft, KINEMATICS, LOAD_MODELS, NumberField, PRESETS, Scenario, ScenarioError, SolverKey,
+    THEORIES,
+};
 use crate::studies::SweepError;
 use crate::studies::plot::PlotError;
 
@@ -82,8 +88,9 @@ pub struct ScenarioArgs {
     /// Number of modes (overrides [solver] modes).
     #[arg(long, value_name = "N")]
     pub modes: Option<usize>,
-    /// Timoshenko or Euler transfer matrices, or Timoshenko finite elements.
-    #[arg(long, value_enum, value_name = "MODEL")]
+    /// Timoshenko or Euler transfer matrices, or Timoshenko finite elements:
+    /// timoshenko | euler | fem (any case; euler-bernoulli too).
+    #[arg(long, value_name = "MODEL", value_parser = parse_model)]
     pub model: Option<ModelArg>,
     /// Elements per segment of the finite-element model (default 20).
     #[arg(long, value_name = "N")]
@@ -92,7 +99,7 @@ pub struct ScenarioArgs {
     #[arg(long, value_name = "K|cowper", value_parser = parse_shear_coefficient)]
     pub shear_coefficient: Option<ShearCoefficient>,
     /// Output format.
-    #[arg(long, value_enum, default_value_t = Format::Table)]
+    #[arg(long, value_enum, ignore_case = true, default_value_t = Format::Table)]
     pub format: Format,
 }
 
@@ -140,12 +147,14 @@ pub struct RunArgs {
 /// The load and time-integration flags of `run` and `render`.
 #[derive(Debug, Args)]
 pub struct LoadFlags {
-    /// Load model reported as the result (both are computed for λ_I).
-    #[arg(long = "load", value_enum, value_name = "MODEL")]
-    pub load_model: Option<LoadArg>,
-    /// Path slope in the Coriolis and tangential terms.
-    #[arg(long, value_enum)]
-    pub kinematics: Option<KinematicsArg>,
+    /// Load model reported as the result (both are computed for λ_I):
+    /// inertial | gravity, as in the scenario's `[load] model`.
+    #[arg(long = "load", value_name = "MODEL", value_parser = parse_load_model)]
+    pub load_model: Option<LoadModel>,
+    /// Path slope in the Coriolis and tangential terms: paper | centreline,
+    /// as in the scenario's `[load] kinematics`.
+    #[arg(long, value_name = "KINEMATICS", value_parser = parse_kinematics)]
+    pub kinematics: Option<Kinematics>,
     /// Mass of the moving load (kg).
     #[arg(long, value_name = "KG", allow_negative_numbers = true)]
     pub mass: Option<f64>,
@@ -158,9 +167,18 @@ pub struct LoadFlags {
     /// Start position of the load, from the left end (m).
     #[arg(long, value_name = "M", allow_negative_numbers = true)]
     pub start: Option<f64>,
+    /// Gravitational acceleration (m/s²).
+    #[arg(long, value_name = "M_PER_S2", allow_negative_numbers = true)]
+    pub gravity: Option<f64>,
     /// Time step Δt (s).
     #[arg(long, value_name = "S", allow_negative_numbers = true)]
     pub time_step: Option<f64>,
+    /// Newmark β (1/4 with γ = 1/2: the average acceleration rule).
+    #[arg(long, value_name = "BETA", allow_negative_numbers = true)]
+    pub beta: Option<f64>,
+    /// Newmark γ.
+    #[arg(long, value_name = "GAMMA", allow_negative_numbers = true)]
+    pub gamma: Option<f64>,
     /// Modal damping ratio ζ of every mode.
     #[arg(long, value_name = "ZETA", allow_negative_numbers = true)]
     pub damping_ratio: Option<f64>,
@@ -243,7 +261,7 @@ pub struct RenderArgs {
     /// Curves of the muzzle plot, from: inertial, gravity, euler (none where
     /// the right end is held and does not move). The observation points'
     /// curves (`--probe`) follow them.
-    #[arg(long, value_delimiter = ',', value_enum, default_values = ["inertial", "gravity"])]
+    #[arg(long, value_delimiter = ',', value_enum, ignore_case = true, default_values = ["inertial", "gravity"])]
     pub curves: Vec<CurveArg>,
     /// Draw the whole tube instead of the quarter cutaway.
     #[arg(long)]
@@ -301,23 +319,37 @@ pub enum Format {
     Json,
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum ModelArg {
     Timoshenko,
     Euler,
     Fem,
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum LoadArg {
-    Inertial,
-    Gravity,
+/// `--model`: a theory by the scenario's names, or the finite elements.
+fn parse_model(text: &str) -> Result<ModelArg, String> {
+    if ["fem", "finite-elements", "finite_elements"].contains(&text.trim().to_ascii_lowercase().as_str()) {
+        return Ok(ModelArg::Fem);
+    }
+    match THEORIES.parse(text) {
+        Some(BeamTheory::Timoshenko) => Ok(ModelArg::Timoshenko),
+        Some(BeamTheory::Euler) => Ok(ModelArg::Euler),
+        None => Err(format!("expected {} or fem, got {text:?}", THEORIES.listed())),
+    }
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum KinematicsArg {
-    Paper,
-    Centreline,
+/// `--load`: the names of the scenario's `[load] model`.
+fn parse_load_model(text: &str) -> Result<LoadModel, String> {
+    LOAD_MODELS
+        .parse(text)
+        .ok_or_else(|| format!("expected {}, got {text:?}", LOAD_MODELS.listed()))
+}
+
+/// `--kinematics`: the names of the scenario's `[load] kinematics`.
+fn parse_kinematics(text: &str) -> Result<Kinematics, String> {
+    KINEMATICS
+        .parse(text)
+        .ok_or_else(|| format!("expected {}, got {text:?}", KINEMATICS.listed()))
 }
 
 fn parse_shear_coefficient(text: &str) -> Result<ShearCoefficient, String> {
@@ -353,6 +385,8 @@ pub enum CliError {
         value: String,
         reason: String,
     },
+    #[error("cannot write to standard output")]
+    Stdout(#[source] std::io::Error),
     #[error("cannot write {path}")]
     Write {
         path: String,
@@ -362,22 +396,30 @@ pub enum CliError {
 }
 
 impl CliError {
-    /// 2 for bad input (SPEC §7), 1 for anything else.
+    /// The exit status, by one rule: 2 when the request is refused (bad
+    /// input, or an answer the program cannot vouch for), 1 when the
+    /// machine fails it (a file or standard output cannot be written, no
+    /// display, no graphics adapter), 130 when interrupted (as a shell
+    /// reports SIGINT). A closed pipe on standard output is not an error
+    /// (`main` ends quietly with 0).
     pub fn exit_code(&self) -> u8 {
         match self {
-            CliError::Scenario(ScenarioError::Write { .. }) | CliError::Write { .. } => 1,
-            CliError::Analysis(AnalysisError::Fem(FemError::SingularMass)) => 1,
-            CliError::Render(RenderError::NoAdapter(_) | RenderError::BadSize(..)) => 2,
-            CliError::Render(_) | CliError::Window(_) | CliError::Plot(_) => 1,
-            CliError::Sweep(SweepError::Analysis { source, .. }) => match source {
-                AnalysisError::Fem(FemError::SingularMass) => 1,
-                _ => 2,
-            },
-            CliError::Sweep(_) => 2,
-            // As a shell reports a program ended by SIGINT.
             CliError::Interrupted { .. } => 130,
-            CliError::Scenario(_) | CliError::Analysis(_) | CliError::Flag { .. } => 2,
+            CliError::Stdout(_) | CliError::Write { .. } | CliError::Window(_) => 1,
+            CliError::Scenario(ScenarioError::Write { .. }) => 1,
+            CliError::Plot(_) => 1,
+            CliError::Render(RenderError::BadSize(..)) => 2,
+            CliError::Render(_) => 1,
+            CliError::Scenario(_)
+            | CliError::Analysis(_)
+            | CliError::Flag { .. }
+            | CliError::Sweep(_) => 2,
         }
+    }
+
+    /// Whether this is standard output closed by its reader (`| head`).
+    pub fn is_closed_pipe(&self) -> bool {
+        matches!(self, CliError::Stdout(e) if e.kind() == std::io::ErrorKind::BrokenPipe)
     }
 }
 
@@ -400,31 +442,46 @@ impl From<FemError> for CliError {
     }
 }
 
-/// Runs the parsed command line.
+/// Runs the parsed command line, its results to standard output.
 pub fn execute(cli: Cli) -> Result<(), CliError> {
+    let stdout = std::io::stdout();
+    let mut lock = stdout.lock();
+    let mut out = Out::new(&mut lock);
+    let result = execute_to(cli, &mut out);
+    // A failed write to standard output is reported after the command's own
+    // error, if it had one (that one matters more).
+    let written = out.finish();
+    result?;
+    written.map_err(CliError::Stdout)
+}
+
+fn execute_to(cli: Cli, out: &mut Out<'_>) -> Result<(), CliError> {
     match cli.command {
-        None => gui(&GuiArgs {
-            scenario: None,
-            preset: None,
-            exit_after_frames: None,
-        }),
-        Some(Command::Gui(args)) => gui(&args),
+        None => gui(
+            &GuiArgs {
+                scenario: None,
+                preset: None,
+                exit_after_frames: None,
+            },
+            out,
+        ),
+        Some(Command::Gui(args)) => gui(&args, out),
         Some(Command::Presets) => {
             for p in PRESETS {
-                println!("{:<20} {}", p.name, p.description);
+                say!(out, "{:<20} {}", p.name, p.description);
             }
             Ok(())
         }
-        Some(Command::Modes(args)) => modes::execute(&args),
-        Some(Command::Run(args)) => run::execute(&args),
-        Some(Command::Compare(args)) => compare::execute(&args),
-        Some(Command::Render(args)) => render::execute(&args),
-        Some(Command::Sweep(args)) => sweep::execute(&args),
-        Some(Command::Paper(args)) => paper::execute(&args),
+        Some(Command::Modes(args)) => modes::execute(&args, out),
+        Some(Command::Run(args)) => run::execute(&args, out),
+        Some(Command::Compare(args)) => compare::execute(&args, out),
+        Some(Command::Render(args)) => render::execute(&args, out),
+        Some(Command::Sweep(args)) => sweep::execute(&args, out),
+        Some(Command::Paper(args)) => paper::execute(&args, out),
     }
 }
 
-fn gui(args: &GuiArgs) -> Result<(), CliError> {
+fn gui(args: &GuiArgs, out: &mut Out<'_>) -> Result<(), CliError> {
     let draft = match (&args.scenario, &args.preset) {
         (Some(path), _) => Draft::from_file(path)?,
         (None, Some(name)) => Draft::preset(name)?,
@@ -436,7 +493,8 @@ fn gui(args: &GuiArgs) -> Result<(), CliError> {
     };
     let summary = crate::app::window::run(scenario, options)?;
     if args.exit_after_frames.is_some() {
-        println!(
+        say!(
+            out,
             "drew {} frames on {}, {:.2} ms each on average{}",
             summary.frames,
             summary.adapter,
@@ -467,8 +525,7 @@ pub(crate) fn load_scenario(
         ),
     };
     if let Some(n) = args.modes {
-        draft.scenario.solver.mode_count = n;
-        draft.set_origin("solver.modes", "--modes");
+        draft.set_from_flag(NumberField::Solver(SolverKey::Modes), n as f64);
     }
     // The finite elements are Timoshenko's; the transfer matrices either theory.
     match args.model {
@@ -521,20 +578,3 @@ pub(crate) struct Loaded {
     pub elements_per_segment: usize,
 }
 
-impl From<LoadArg> for LoadModel {
-    fn from(a: LoadArg) -> LoadModel {
-        match a {
-            LoadArg::Inertial => LoadModel::Inertial,
-            LoadArg::Gravity => LoadModel::GravityOnly,
-        }
-    }
-}
-
-impl From<KinematicsArg> for Kinematics {
-    fn from(a: KinematicsArg) -> Kinematics {
-        match a {
-            KinematicsArg::Paper => Kinematics::Paper,
-            KinematicsArg::Centreline => Kinematics::Centreline,
-        }
-    }
-}

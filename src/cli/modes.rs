@@ -3,31 +3,32 @@
 use std::f64::consts::TAU;
 
 use super::output::{beam_summary, json_number};
+use super::out::{Out, say};
 use super::{CliError, Format, ModesArgs, load_scenario};
 use crate::analysis::frequencies_hz;
 
-pub fn execute(args: &ModesArgs) -> Result<(), CliError> {
+pub fn execute(args: &ModesArgs, out: &mut Out<'_>) -> Result<(), CliError> {
     let loaded = load_scenario(&args.scenario, |_| {})?;
     let (scenario, method) = (&loaded.scenario, loaded.method);
     let (hz, rigid) = frequencies_hz(scenario, method)?;
     match args.scenario.format {
         Format::Table => {
-            println!("Natural frequencies: {}", beam_summary(scenario, method));
-            println!("Scenario: {}", loaded.source);
-            println!();
-            println!(
+            say!(out, "Natural frequencies: {}", beam_summary(scenario, method));
+            say!(out, "Scenario: {}", loaded.source);
+            say!(out);
+            say!(out, 
                 "{:>5}  {:>16}  {:>16}",
                 "mode", "frequency (Hz)", "ω (rad/s)"
             );
             for (i, f) in hz.iter().enumerate() {
                 let note = if i < rigid { "  rigid-body" } else { "" };
-                println!("{:>5}  {:>16.4}  {:>16.4}{note}", i + 1, f, f * TAU);
+                say!(out, "{:>5}  {:>16.4}  {:>16.4}{note}", i + 1, f, f * TAU);
             }
         }
         Format::Csv => {
-            println!("mode,frequency_hz,angular_frequency_rad_per_s,rigid_body");
+            say!(out, "mode,frequency_hz,angular_frequency_rad_per_s,rigid_body");
             for (i, f) in hz.iter().enumerate() {
-                println!("{},{},{},{}", i + 1, f, f * TAU, i < rigid);
+                say!(out, "{},{},{},{}", i + 1, f, f * TAU, i < rigid);
             }
         }
         Format::Json => {
@@ -42,7 +43,7 @@ pub fn execute(args: &ModesArgs) -> Result<(), CliError> {
                     "right": scenario.beam.supports.right.name(),
                 },
             });
-            println!("{json:#}");
+            say!(out, "{json:#}");
         }
     }
     Ok(())

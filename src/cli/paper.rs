@@ -5,11 +5,12 @@ use std::collections::HashMap;
 use std::time::Instant;
 
 use super::sweep::write_outputs;
+use super::out::{Out, say};
 use super::{CliError, PaperArgs, progress};
 use crate::modal::MAX_MODES;
 use crate::studies::paper::{self, Verdict};
 
-pub fn execute(args: &PaperArgs) -> Result<(), CliError> {
+pub fn execute(args: &PaperArgs, out: &mut Out<'_>) -> Result<(), CliError> {
     if !(1..=MAX_MODES).contains(&args.modes) {
         return Err(CliError::Flag {
             flag: "--modes",
@@ -64,7 +65,7 @@ pub fn execute(args: &PaperArgs) -> Result<(), CliError> {
     let path = dir.join("report.md");
     std::fs::write(&path, report).map_err(write_error(&path))?;
 
-    println!(
+    say!(out, 
         "The paper's studies: {points} points and Table 4 in {:.1} s",
         started.elapsed().as_secs_f64()
     );
@@ -74,9 +75,9 @@ pub fn execute(args: &PaperArgs) -> Result<(), CliError> {
             Verdict::HoldsInTrend => "in trend only",
             Verdict::DoesNotHold => "DOES NOT HOLD",
         };
-        println!("  {mark}  {} ({})", claim.statement, claim.source);
+        say!(out, "  {mark}  {} ({})", claim.statement, claim.source);
     }
-    println!("wrote {} and the studies' folders", path.display());
+    say!(out, "wrote {} and the studies' folders", path.display());
     interrupted.map_or(Ok(()), Err)
 }
 

@@ -2,6 +2,7 @@
 //! would show there as PNG.
 
 use super::flags::apply_load_flags;
+use super::out::{Out, say};
 use super::{CliError, CurveArg, Method, RenderArgs, load_scenario};
 use crate::dynamics::{LoadComparison, LoadModel, ProbeHistory, TransitResult};
 use crate::modal::ModeSet;
@@ -12,7 +13,7 @@ use crate::render::{
     transit_scene,
 };
 
-pub fn execute(args: &RenderArgs) -> Result<(), CliError> {
+pub fn execute(args: &RenderArgs, out: &mut Out<'_>) -> Result<(), CliError> {
     let loaded = load_scenario(&args.scenario, |draft| apply_load_flags(&args.load, draft))?;
     let theory = match loaded.method {
         Method::TransferMatrix(theory) => theory,
@@ -136,7 +137,7 @@ pub fn execute(args: &RenderArgs) -> Result<(), CliError> {
     headless.renderer.mesh_options.cutaway = !args.no_cutaway;
     let (image, _) = headless.render(&scene, args.size)?;
     image.write_png(&args.out)?;
-    println!(
+    say!(out, 
         "wrote {} ({width}×{height}, t = {:.3} ms, deflection ×{}, on {})",
         args.out.display(),
         t_s * 1e3,

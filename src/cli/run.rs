@@ -4,6 +4,7 @@ use serde_json::json;
 
 use super::flags::apply_load_flags;
 use super::output::{deflection_unit, json_number, load_summary, transit_summary, trim_number};
+use super::out::{Out, say};
 use super::{CliError, Format, Method, RunArgs, load_scenario};
 use crate::analysis::TransitAnalysis;
 use crate::dynamics::{
@@ -12,7 +13,7 @@ use crate::dynamics::{
 use crate::export;
 use crate::scenario::Scenario;
 
-pub fn execute(args: &RunArgs) -> Result<(), CliError> {
+pub fn execute(args: &RunArgs, out: &mut Out<'_>) -> Result<(), CliError> {
     let loaded = load_scenario(&args.scenario, |draft| apply_load_flags(&args.load, draft))?;
     let scenario = &loaded.scenario;
     let analysis = TransitAnalysis::run(scenario, loaded.method)?;
@@ -58,9 +59,9 @@ pub fn execute(args: &RunArgs) -> Result<(), CliError> {
         envelope: &envelope,
     };
     match args.scenario.format {
-        Format::Table => report.print_table(&loaded.source),
-        Format::Csv => report.print_csv(),
-        Format::Json => println!("{:#}", report.json()),
+        Format::Table => report.print_table(&loaded.source, out),
+        Format::Csv => report.print_csv(out),
+        Format::Json => say!(out, "{:#}", report.json()),
     }
     Ok(())
 }
@@ -80,24 +81,24 @@ impl Report<'_> {
         self.comparison.of(self.scenario.load.model).exit()
     }
 
-    fn print_table(&self, source: &str) {
+    fn print_table(&self, source: &str, out: &mut Out<'_>) {
         let s = self.scenario;
         let load = &s.load;
         let (inertial, gravity) = (
             self.comparison.inertial.exit(),
             self.comparison.gravity_only.exit(),
         );
-        println!("{}", load_summary(s));
-        println!("{}", transit_summary(s, self.method));
-        println!("Scenario: {source}");
-        println!();
-        println!(
+        say!(out, "{}", load_summary(s));
+        say!(out, "{}", transit_summary(s, self.method));
+        say!(out, "Scenario: {source}");
+        say!(out);
+        say!(out, 
             "Exit at t = {:.4} ms, load speed {:.2} m/s",
             inertial.time_s * 1e3,
             inertial.load_speed_m_per_s
         );
         let mark = |model: LoadModel| if load.model == model { " *" } else { "  " };
-        println!(
+        say!(out, 
             "{:<34}{:>14}{}{:>14}{}",
             if s.beam.supports.right == crate::model::Support::Free {
                 "muzzle (x = L) at exit"
@@ -109,8 +110,8 @@ impl Report<'_> {
             "gravity-only",
             mark(LoadModel::GravityOnly)
         );
-        let row = |label: &str, scale: f64, f: fn(&ExitResponse) -> f64| {
-            println!(
+        let mut row = |label: &str, scale: f64, f: fn(&ExitResponse) -> f64| {
+            say!(out, 
                 "{:<34}{:>14.4}  {:>14.4}",
                 label,
                 f(&inertial) * scale,
@@ -129,24 +130,24 @@ impl Report<'_> {
                 e.launch_angle_disturbance_rad()
             });
         }
-        println!();
+        say!(out);
         match self.comparison.inertia_coefficient_percent() {
-            Some(l) => println!("Inertia coefficient λ_I = |y_I − y_g| / |y_g| = {l:.3} %"),
+            Some(l) => say!(out, "Inertia coefficient λ_I = |y_I − y_g| / |y_g| = {l:.3} %"),
             None if !self.comparison.muzzle_moves => {
-                println!("Inertia coefficient λ_I: undefined (the right end is held: y(L) = 0)")
+                say!(out, "Inertia coefficient λ_I: undefined (the right end is held: y(L) = 0)")
             }
-            None => println!(
+            None => say!(out, 
                 "Inertia coefficient λ_I: undefined (the gravity-only exit deflection is 0)"
             ),
         }
-        println!("(y positive along gravity; * the load model selected with --load)");
-        self.print_probes();
-        self.print_envelope();
+        say!(out, "(y positive along gravity; * the load model selected with --load)");
+        self.print_probes(out);
+        self.print_envelope(out);
     }
 
-    fn print_probes(&self) {
-        println!();
-        println!(
+    fn print_probes(&self, out: &mut Out<'_>) {
+        say!(out);
+        say!(out, 
             "Observation points ({} load):",
             self.scenario.load.model.name()
         );
@@ -156,7 +157,7 @@ impl Report<'_> {
             .map(|p| p.max_abs_deflection_m)
             .fold(0.0, f64::max);
         let (unit, scale) = deflection_unit(largest);
-        println!(
+        say!(out, 
             "{:>10}{:>16}{:>12}{:>16}{:>18}{:>15}{:>10}",
             "x (m)",
             format!("max |y| ({unit})"),
@@ -170,7 +171,7 @@ impl Report<'_> {
             let optional = |v: Option<f64>, scale: f64, digits: usize| {
                 v.map_or("—".into(), |v| format!("{:.digits$}", v * scale))
             };
-            println!(
+            say!(out, 
                 "{:>10}{:>16.4}{:>12.4}{:>16.4}{:>18}{:>15}{:>10}",
                 trim_number(p.x_m),
                 p.max_abs_deflection_m * scale,
@@ -181,20 +182,20 @@ impl Report<'_> {
                 optional(*lambda, 1.0, 3),
             );
         }
-        println!("(λ_I here on max |y|: inertial against gravity-only)");
+        say!(out, "(λ_I here on max |y|: inertial against gravity-only)");
         if self
             .probes
             .iter()
             .any(|p| p.static_max_deflection_m.is_none())
         {
-            println!("(— the supports let the beam move as a rigid body: no static deflection)");
+            say!(out, "(— the supports let the beam move as a rigid body: no static deflection)");
         }
     }
 
-    fn print_envelope(&self) {
+    fn print_envelope(&self, out: &mut Out<'_>) {
         let free = self.scenario.solver.transit.free_vibration_s;
-        println!();
-        println!(
+        say!(out);
+        say!(out, 
             "Envelope over the transit{}:",
             if free > 0.0 {
                 format!(" and {} s of free vibration", trim_number(free))
@@ -204,7 +205,7 @@ impl Report<'_> {
         );
         if let Some(p) = self.envelope.max_deflection() {
             let (unit, scale) = deflection_unit(p.max_abs_deflection_m);
-            println!(
+            say!(out, 
                 "  largest |deflection|      {:>12.4} {unit:<4} at x = {:.4} m, t = {:.4} ms",
                 p.max_abs_deflection_m * scale,
                 p.x_m,
@@ -212,7 +213,7 @@ impl Report<'_> {
             );
         }
         if let Some(p) = self.envelope.max_moment() {
-            println!(
+            say!(out, 
                 "  largest |bending moment|  {:>12.4} kN·m at x = {:.4} m, t = {:.4} ms",
                 p.max_abs_moment_n_m * 1e-3,
                 p.x_m,
@@ -221,7 +222,7 @@ impl Report<'_> {
         }
     }
 
-    fn print_csv(&self) {
+    fn print_csv(&self, out: &mut Out<'_>) {
         let e = self.selected();
         let mut header: Vec<String> = [
             "load_model",
@@ -270,8 +271,8 @@ impl Report<'_> {
                 optional(p.dynamic_amplification),
             ]);
         }
-        println!("{}", header.join(","));
-        println!("{}", row.join(","));
+        say!(out, "{}", header.join(","));
+        say!(out, "{}", row.join(","));
     }
 
     fn json(&self) -> serde_json::Value {

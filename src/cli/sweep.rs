@@ -7,11 +7,12 @@ use serde_json::json;
 
 use super::flags::apply_load_flags;
 use super::output::{json_number, transit_summary};
+use super::out::{Out, say, say_part};
 use super::{CliError, Format, SweepArgs, load_scenario, progress};
 use crate::export;
 use crate::studies::{Axis, Metric, Sweep, SweepResult, default_metrics, write_figures};
 
-pub fn execute(args: &SweepArgs) -> Result<(), CliError> {
+pub fn execute(args: &SweepArgs, out: &mut Out<'_>) -> Result<(), CliError> {
     progress::catch_interrupt();
     let loaded = load_scenario(&args.scenario, |draft| apply_load_flags(&args.load, draft))?;
     let axes = args
@@ -58,10 +59,10 @@ pub fn execute(args: &SweepArgs) -> Result<(), CliError> {
     let written = write_outputs(&result, &metrics, args.no_plots, &args.output)?;
     match args.scenario.format {
         Format::Table => {
-            println!("Sweep: {}", describe_axes(&result));
-            println!("{}", transit_summary(&loaded.scenario, loaded.method));
-            println!("Scenario: {}", loaded.source);
-            println!(
+            say!(out, "Sweep: {}", describe_axes(&result));
+            say!(out, "{}", transit_summary(&loaded.scenario, loaded.method));
+            say!(out, "Scenario: {}", loaded.source);
+            say!(out, 
                 "{} points in {:.2} s ({:.0} points/s on {} threads)",
                 result.points.len(),
                 took.as_secs_f64(),
@@ -69,22 +70,22 @@ pub fn execute(args: &SweepArgs) -> Result<(), CliError> {
                 rayon::current_num_threads()
             );
             if result.axes.len() == 1 && result.points.len() <= 30 {
-                println!();
-                print_table(&result);
+                say!(out);
+                print_table(&result, out);
             }
-            println!();
+            say!(out);
             for path in &written {
-                println!("wrote {}", path.display());
+                say!(out, "wrote {}", path.display());
             }
         }
         Format::Csv => {
-            let mut writer = csv::Writer::from_writer(std::io::stdout());
+            let mut writer = csv::Writer::from_writer(&mut *out);
             export::write_sweep_to(&mut writer, &result).map_err(|source| CliError::Write {
                 path: "standard output".into(),
                 source,
             })?;
         }
-        Format::Json => println!("{:#}", sweep_json(&result)),
+        Format::Json => say!(out, "{:#}", sweep_json(&result)),
     }
     if result.cancelled {
         return Err(CliError::Interrupted {
@@ -148,7 +149,7 @@ fn describe_axes(result: &SweepResult) -> String {
 /// A row per point: the parameter, then the muzzle's exit deflections and
 /// λ_I, or where the right end is held the first observation point's
 /// largest deflection and amplification.
-fn print_table(result: &SweepResult) {
+fn print_table(result: &SweepResult, out: &mut Out<'_>) {
     let columns: Vec<(&str, &str, f64)> = if result.muzzle_moves {
         vec![
             ("inertial_exit_deflection_m", "y_I at exit (µm)", 1e6),
@@ -170,22 +171,22 @@ fn print_table(result: &SweepResult) {
         .iter()
         .filter_map(|&(name, title, scale)| result.column(name).map(|k| (k, title, scale)))
         .collect();
-    print!("{:>22}", result.axes[0].parameter.column());
+    say_part!(out, "{:>22}", result.axes[0].parameter.column());
     for (_, title, _) in &found {
-        print!("{title:>26}");
+        say_part!(out, "{title:>26}");
     }
-    println!();
+    say!(out);
     for p in &result.points {
-        print!("{:>22}", short(p.values[0]));
+        say_part!(out, "{:>22}", short(p.values[0]));
         for &(k, _, scale) in &found {
             let v = p.outputs[k] * scale;
             if v.is_finite() {
-                print!("{v:>26.4}");
+                say_part!(out, "{v:>26.4}");
             } else {
-                print!("{:>26}", "—");
+                say_part!(out, "{:>26}", "—");
             }
         }
-        println!();
+        say!(out);
     }
 }
 

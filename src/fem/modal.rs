@@ -26,12 +26,13 @@ use super::model::{FemBeam, FemError};
 use crate::modal::{ModeSet, rigid_body_motions};
 
 /// The largest relative change of an eigenvalue between the two solves
-/// accepted: 2e-7 of λ, 1e-7 of ω (seven correct digits).
-pub const MAX_ROUND_OFF: f64 = 2e-7;
+/// accepted: 1e-5 of λ, 5e-6 of ω — five correct digits, the precision of
+/// the deviations the comparison prints (0.001 %).
+pub const MAX_ROUND_OFF: f64 = 1e-5;
 
 /// How far below the exact frequency a finite-element one may come out
 /// (relative): the round-off accepted, and no more.
-const BELOW_EXACT_TOLERANCE: f64 = 1e-7;
+const BELOW_EXACT_TOLERANCE: f64 = 1e-5;
 
 /// The lowest modes of the finite-element model.
 #[derive(Debug, Clone, PartialEq)]

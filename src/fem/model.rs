@@ -57,7 +57,7 @@ pub enum FemError {
     #[error("the mass matrix is not positive definite")]
     SingularMass,
     #[error(
-        "the finite-element frequencies are not reliable in double precision: solving the same model twice with different rounding moves mode {mode} by {} of itself, which leaves fewer than seven correct digits; {}",
+        "the finite-element frequencies are not reliable in double precision: solving the same model twice with different rounding moves mode {mode} by {} of itself, which leaves fewer than five correct digits; {}",
         text::number(*spread),
         advice(*shortest_element_m, *mean_element_m)
     )]

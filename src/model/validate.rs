@@ -7,6 +7,7 @@
 use std::fmt;
 
 use super::beam::Beam;
+use crate::text;
 use super::material::{Material, ShearCoefficient};
 
 /// One bad value: which field, what it held, and why it is refused.
@@ -33,13 +34,18 @@ impl FieldError {
 
 impl fmt::Display for FieldError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{} = {}: {}", self.field, self.value, self.reason)
+        if self.value.is_empty() {
+            write!(f, "{}: {}", self.field, self.reason)
+        } else {
+            write!(f, "{} = {}: {}", self.field, self.value, self.reason)
+        }
     }
 }
 
-/// A check on one number; `None` when it passes.
+/// A check on one number; `None` when it passes. The value is shown to six
+/// significant digits.
 pub fn check_number(field: &str, value: f64, rule: NumberRule) -> Option<FieldError> {
-    let bad = |reason: String| Some(FieldError::new(field, value, reason));
+    let bad = |reason: String| Some(FieldError::new(field, text::number(value), reason));
     if !value.is_finite() {
         return bad("must be a finite number".into());
     }
@@ -48,11 +54,16 @@ pub fn check_number(field: &str, value: f64, rule: NumberRule) -> Option<FieldEr
         NumberRule::NonNegative if value < 0.0 => bad("must not be negative".into()),
         NumberRule::Range { min, max, .. } if value < min || value > max => bad(rule.describe()),
         NumberRule::OpenRange { min, max } if value <= min || value >= max => bad(rule.describe()),
+        NumberRule::Whole { min, max }
+            if value.fract() != 0.0 || value < min as f64 || value > max as f64 =>
+        {
+            bad(rule.describe())
+        }
         _ => None,
     }
 }
 
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub enum NumberRule {
     Any,
     Positive,
@@ -67,15 +78,27 @@ pub enum NumberRule {
         min: f64,
         max: f64,
     },
+    /// A whole number, min ≤ value ≤ max.
+    Whole {
+        min: i64,
+        max: i64,
+    },
 }
 
 impl NumberRule {
-    fn describe(self) -> String {
+    pub fn describe(self) -> String {
         match self {
-            NumberRule::Range { min, max } => format!("must be between {min} and {max}"),
-            NumberRule::OpenRange { min, max } => {
-                format!("must be strictly between {min} and {max}")
-            }
+            NumberRule::Range { min, max } => format!(
+                "must be between {} and {}",
+                text::number(min),
+                text::number(max)
+            ),
+            NumberRule::OpenRange { min, max } => format!(
+                "must be strictly between {} and {}",
+                text::number(min),
+                text::number(max)
+            ),
+            NumberRule::Whole { min, max } => format!("must be a whole number from {min} to {max}"),
             NumberRule::Positive => "must be greater than 0".into(),
             NumberRule::NonNegative => "must not be negative".into(),
             NumberRule::Any => "must be a finite number".into(),
@@ -112,7 +135,7 @@ pub fn validate_material(prefix: &str, m: &Material) -> Vec<FieldError> {
         } else if k > 1.0 {
             errors.push(FieldError::new(
                 name,
-                k,
+                text::number(k),
                 "the shear correction factor k must not exceed 1 (a form factor such as 1.2 is 1/k)",
             ));
         }
@@ -169,10 +192,10 @@ impl Beam {
             {
                 errors.push(FieldError::new(
                     field("inner_diameter"),
-                    s.inner_diameter_m,
+                    text::number(s.inner_diameter_m),
                     format!(
                         "must be smaller than the outer diameter ({} m)",
-                        s.outer_diameter_m
+                        text::number(s.outer_diameter_m)
                     ),
                 ));
             }

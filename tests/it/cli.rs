@@ -475,7 +475,7 @@ fn render_refuses_bad_requests_with_status_2() {
 }
 
 /// Without any adapter (here: only a backend this OS lacks) a clear message
-/// and exit status 2.
+/// and exit status 1: the machine failed the request, the input is fine.
 #[test]
 fn render_without_an_adapter_says_so() {
     let out = temp_path("no-adapter.png");
@@ -484,7 +484,7 @@ fn render_without_an_adapter_says_so() {
         .env("WGPU_BACKEND", if cfg!(windows) { "metal" } else { "dx12" })
         .output()
         .expect("runs");
-    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
     assert!(
         stderr(&o).contains("no graphics adapter was found"),
         "{}",

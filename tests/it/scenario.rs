@@ -213,7 +213,7 @@ fn every_kind_of_bad_value_is_refused_with_its_place_field_and_value() {
         (
             "time_step = 2e-4",
             "time_step = 1e-12",
-            "solver.time_step = 0.000000000001: the transit would take",
+            "s.toml:51:13: solver.time_step = 1e-12: the record would take 4e10 time steps of Δt = 1e-12 s, more than the limit of 1000000; the transit lasts 0.04 s: use a time step of at least 4e-8 s",
         ),
         (
             "speed = 100.0",
@@ -274,17 +274,17 @@ fn every_kind_of_bad_value_is_refused_with_its_place_field_and_value() {
         (
             "mass = 10.0",
             "mass = \"ten\"",
-            "s.toml:41:8: load.mass = \"ten\": invalid type: string \"ten\", expected f64",
+            "s.toml:41:8: load.mass = \"ten\": must be a number",
         ),
         (
             "modes = 8",
             "modes = 8.5",
-            "solver.modes = 8.5: invalid type: floating point",
+            "s.toml:50:9: solver.modes = 8.5: must be a whole number from 1 to 100",
         ),
         (
             "length = 1.0 ",
             "lenght = 1.0 ",
-            "s.toml:16:1: segment.1.lenght: unknown field `lenght`",
+            "s.toml:16:1: segment.1.lenght: unknown key; [segment.1] takes length, inner_diameter, outer_diameter",
         ),
     ];
     for (from, to, expected) in cases {
@@ -311,17 +311,35 @@ fn a_scenario_without_segments_is_refused() {
 fn a_missing_required_key_or_broken_syntax_is_refused_with_its_place() {
     assert_refused(
         &PAPER.replace("density = 7800.0", ""),
-        "s.toml:5:1: material: missing field `density`",
+        "s.toml:5:2: material.density: missing: [material] needs youngs_modulus, poisson_ratio, density and shear_coefficient",
     );
     assert_refused("[material\n", "s.toml:1:10:");
 }
 
-/// Several problems are all reported, not just the first.
+/// Several problems are all reported, not just the first: bad values, and
+/// an unknown key, a bad name and a wrong type, which used to hide the rest.
 #[test]
 fn all_problems_are_reported_at_once() {
     let text = with("mass = 10.0", "mass = -1.0").replacen("gamma = 0.5", "gamma = 2.0", 1);
     let found = problems(&text);
     assert_eq!(found.len(), 2, "{found:?}");
+    let text = with("mass = 10.0", "mass = \"heavy\"")
+        .replacen("left = \"clamped\"", "left = \"welded\"", 1)
+        .replacen("beta = 0.25", "betta = 0.25", 1)
+        .replacen("gamma = 0.5", "gamma = 2.0", 1)
+        .replacen("length = 1.0 ", "length = -1.0 ", 1);
+    let found = problems(&text);
+    let expected = [
+        "s.toml:12:8: supports.left = \"welded\": must be one of clamped, pinned, free, sliding",
+        "s.toml:16:10: segment.1.length = -1: must be greater than 0",
+        "s.toml:41:8: load.mass = \"heavy\": must be a number",
+        "s.toml:52:1: solver.betta: unknown key; [solver] takes modes, time_step, beta",
+        "s.toml:53:9: solver.gamma = 2: must be between 0.5 and 1",
+    ];
+    assert_eq!(found.len(), expected.len(), "{found:#?}");
+    for (f, e) in found.iter().zip(expected) {
+        assert!(f.starts_with(e), "{f:?} should start with {e:?}");
+    }
 }
 
 /// A value changed by a command-line flag is reported against the flag.

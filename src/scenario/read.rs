@@ -1,0 +1,496 @@
+//! Reading a scenario file: TOML parsed with every value's place kept, then
+//! walked key by key against the registry of fields, so that every problem
+//! of a file — an unknown key, a bad name, a wrong type, a missing key, a
+//! bad value — is reported at once, each with its line and column.
+
+use std::collections::HashMap;
+use std::io::Read;
+use std::path::Path;
+
+use toml::Spanned;
+use toml::de::{DeTable, DeValue};
+
+use super::fields::{MaterialKey, NameField, NumberField, SegmentKey};
+use super::origin::{LineIndex, Origin, Problem, first_bad_byte};
+use super::{Draft, MAX_PROBES, Scenario, ScenarioError};
+use crate::model::{FieldError, NumberRule, Segment, ShearCoefficient, check_number};
+
+/// The largest scenario file read (a scenario is a few kilobytes; this
+/// leaves room for long lists of observation points).
+pub const MAX_FILE_BYTES: u64 = 8 << 20;
+
+impl Draft {
+    pub fn from_file(path: &Path) -> Result<Draft, ScenarioError> {
+        let shown = path.display().to_string();
+        let read_error = |source| ScenarioError::Read {
+            path: shown.clone(),
+            source,
+        };
+        let file = std::fs::File::open(path).map_err(read_error)?;
+        if file.metadata().is_ok_and(|m| m.is_dir()) {
+            return Err(read_error(std::io::Error::other(
+                "it is a folder, not a scenario file",
+            )));
+        }
+        // Read at most one byte past the limit: /dev/zero is refused, not read.
+        let mut bytes = Vec::new();
+        file.take(MAX_FILE_BYTES + 1)
+            .read_to_end(&mut bytes)
+            .map_err(read_error)?;
+        if bytes.len() as u64 > MAX_FILE_BYTES {
+            return Err(ScenarioError::TooLarge {
+                path: shown,
+                limit_bytes: MAX_FILE_BYTES,
+            });
+        }
+        let text = String::from_utf8(bytes).map_err(|e| ScenarioError::Syntax {
+            origin: first_bad_byte(e.as_bytes(), &shown),
+            message: "the file is not UTF-8 text (a scenario is a TOML text file)".into(),
+        })?;
+        Draft::from_toml(&text, &shown)
+    }
+
+    /// Reads TOML text; `source` names it in messages (a path, usually).
+    pub fn from_toml(text: &str, source: &str) -> Result<Draft, ScenarioError> {
+        let lines = LineIndex::new(text, source);
+        let (document, syntax) = DeTable::parse_recoverable(text);
+        if !syntax.is_empty() {
+            let problems = syntax
+                .iter()
+                .map(|e| {
+                    let origin = e
+                        .span()
+                        .map_or(Origin::Source(source.into()), |s| lines.origin(s.start));
+                    (origin, e.message().trim().to_string())
+                })
+                .collect::<Vec<_>>();
+            return Err(ScenarioError::Syntax {
+                origin: problems[0].0.clone(),
+                message: problems
+                    .iter()
+                    .enumerate()
+                    .map(|(i, (o, m))| if i == 0 { m.clone() } else { format!("{o}: {m}") })
+                    .collect::<Vec<_>>()
+                    .join("\n"),
+            });
+        }
+        let mut reader = Reader {
+            lines,
+            source,
+            scenario: Scenario::default(),
+            origins: HashMap::from([("segment".to_string(), Origin::Source(source.into()))]),
+            overrides: Vec::new(),
+            problems: Vec::new(),
+        };
+        reader.document(document.get_ref(), document.span());
+        if !reader.problems.is_empty() {
+            // The values that could be read are checked too, so that one
+            // pass shows every problem; a field already refused is not
+            // reported again.
+            let mut problems = reader.problems;
+            let draft = Draft {
+                scenario: reader.scenario,
+                origins: reader.origins,
+                overrides: reader.overrides,
+            };
+            for error in draft.scenario.validate_with(&draft.overrides) {
+                if !problems.iter().any(|p| p.error.field == error.field) {
+                    problems.push(Problem {
+                        origin: draft.origin(&error.field),
+                        error,
+                    });
+                }
+            }
+            problems.sort_by_key(|p| p.origin.sort_key());
+            return Err(ScenarioError::Invalid { problems });
+        }
+        Ok(Draft {
+            scenario: reader.scenario,
+            origins: reader.origins,
+            overrides: reader.overrides,
+        })
+    }
+}
+
+type Entry<'d, 'i> = (&'d Spanned<std::borrow::Cow<'i, str>>, &'d Spanned<DeValue<'i>>);
+
+/// Walks a parsed file into a scenario, noting each value's origin and
+/// every problem.
+struct Reader<'a> {
+    lines: LineIndex<'a>,
+    source: &'a str,
+    scenario: Scenario,
+    origins: HashMap<String, Origin>,
+    overrides: Vec<(usize, MaterialKey)>,
+    problems: Vec<Problem>,
+}
+
+const TOP_KEYS: &str = "material, supports, segment, load, solver and probes";
+
+impl Reader<'_> {
+    fn problem(&mut self, origin: Origin, field: &str, value: &str, reason: impl Into<String>) {
+        self.problems.push(Problem {
+            origin,
+            error: FieldError::new(field, value, reason),
+        });
+    }
+
+    fn at(&self, span: std::ops::Range<usize>) -> Origin {
+        self.lines.origin(span.start)
+    }
+
+    fn document(&mut self, root: &DeTable<'_>, span: std::ops::Range<usize>) {
+        let mut material_seen = false;
+        // No [[segment]] at all is a beam without segments, not the default's.
+        if !root.contains_key("segment") {
+            self.scenario.beam.segments.clear();
+        }
+        let mut supports: Option<&DeTable<'_>> = None;
+        let mut entries: Vec<Entry<'_, '_>> = root.iter().collect();
+        // Material first: segments take it as their default.
+        entries.sort_by_key(|(k, _)| k.get_ref().as_ref() != "material");
+        for (key, value) in entries {
+            let origin = self.at(key.span());
+            match key.get_ref().as_ref() {
+                "material" => {
+                    material_seen = true;
+                    if let Some(table) = self.table(value, "material", origin.clone()) {
+                        self.material(table, origin);
+                    }
+                }
+                "supports" => supports = self.table(value, "supports", origin),
+                "segment" => self.segments(value, origin),
+                "load" => {
+                    if let Some(table) = self.table(value, "load", origin) {
+                        self.load(table);
+                    }
+                }
+                "solver" => {
+                    if let Some(table) = self.table(value, "solver", origin) {
+                        self.solver(table);
+                    }
+                }
+                "probes" => self.probes(value, origin),
+                other => self.problem(
+                    origin,
+                    other,
+                    "",
+                    format!("unknown key; the top level takes {TOP_KEYS}"),
+                ),
+            }
+        }
+        if let Some(table) = supports {
+            self.supports(table);
+        }
+        if !material_seen {
+            let origin = self.at(span.start..span.start);
+            self.problem(
+                Origin::Source(self.source.into()),
+                "material",
+                "",
+                format!(
+                    "missing: the file needs a [material] table (youngs_modulus, poisson_ratio, density, shear_coefficient); {origin} is where it would start"
+                ),
+            );
+        }
+    }
+
+    /// The table a key holds, or a problem.
+    fn table<'d, 'i>(
+        &mut self,
+        value: &'d Spanned<DeValue<'i>>,
+        field: &str,
+        origin: Origin,
+    ) -> Option<&'d DeTable<'i>> {
+        match value.get_ref() {
+            DeValue::Table(t) => Some(t),
+            _ => {
+                let text = self.lines.snippet(value.span());
+                self.problem(origin, field, &text, format!("must be a table: [{field}]"));
+                None
+            }
+        }
+    }
+
+    /// A number (a float or an integer), or a problem naming the field.
+    fn number(&mut self, field: &str, value: &Spanned<DeValue<'_>>) -> Option<f64> {
+        let origin = self.at(value.span());
+        self.origins.insert(field.to_string(), origin.clone());
+        let parsed = match value.get_ref() {
+            DeValue::Float(f) => f.as_str().parse::<f64>().ok(),
+            DeValue::Integer(i) => i64::from_str_radix(i.as_str(), i.radix())
+                .ok()
+                .map(|v| v as f64)
+                .or_else(|| i.as_str().parse::<f64>().ok()),
+            _ => None,
+        };
+        if parsed.is_none() {
+            let text = self.lines.snippet(value.span());
+            self.problem(origin, field, &text, "must be a number");
+        }
+        parsed
+    }
+
+    /// Sets a number field from its value, noting its place. A whole
+    /// number is checked here, where the value written is still known.
+    fn number_field(&mut self, field: NumberField, value: &Spanned<DeValue<'_>>) {
+        let path = field.path();
+        let Some(v) = self.number(&path, value) else {
+            return;
+        };
+        if let rule @ NumberRule::Whole { .. } = field.spec().rule
+            && let Some(error) = check_number(&path, v, rule)
+        {
+            let origin = self.at(value.span());
+            self.problems.push(Problem { origin, error });
+            return;
+        }
+        field.set(&mut self.scenario, v);
+    }
+
+    fn unknown_key(&mut self, table: &str, key: &Spanned<std::borrow::Cow<'_, str>>, keys: &str) {
+        let origin = self.at(key.span());
+        let name = key.get_ref().as_ref();
+        let mut reason = format!("unknown key; [{table}] takes {keys}");
+        // TOML puts a key under the last [table] above it: a probes list
+        // written below one lands in that table.
+        if name == "probes" {
+            reason = "`probes = [..]` is a top-level key: write it above the first [table]".into();
+        }
+        let field = format!("{table}.{name}");
+        self.problem(origin, &field, "", reason);
+    }
+
+    fn material(&mut self, table: &DeTable<'_>, origin: Origin) {
+        let mut material = self.scenario.material;
+        for key in MaterialKey::ALL {
+            let path = NumberField::Material(key).path();
+            match table.get(key.spec().key) {
+                Some(value) if key == MaterialKey::ShearCoefficient => {
+                    if let Some(k) = self.shear(&path, value) {
+                        material.shear_coefficient = k;
+                    }
+                }
+                Some(value) => {
+                    if let Some(v) = self.number(&path, value) {
+                        key.set(&mut material, v);
+                    }
+                }
+                None => self.problem(
+                    origin.clone(),
+                    &path,
+                    "",
+                    "missing: [material] needs youngs_modulus, poisson_ratio, density and shear_coefficient",
+                ),
+            }
+        }
+        for (key, _) in table.iter() {
+            if !MaterialKey::ALL
+                .iter()
+                .any(|k| k.spec().key == key.get_ref().as_ref())
+            {
+                self.unknown_key(
+                    "material",
+                    key,
+                    "youngs_modulus, poisson_ratio, density and shear_coefficient",
+                );
+            }
+        }
+        self.scenario.material = material;
+        for s in &mut self.scenario.beam.segments {
+            s.material = material;
+        }
+    }
+
+    /// k: a number or "cowper".
+    fn shear(&mut self, field: &str, value: &Spanned<DeValue<'_>>) -> Option<ShearCoefficient> {
+        if let DeValue::String(name) = value.get_ref() {
+            let origin = self.at(value.span());
+            self.origins.insert(field.to_string(), origin.clone());
+            if name.trim().eq_ignore_ascii_case("cowper") {
+                return Some(ShearCoefficient::Cowper);
+            }
+            self.problem(
+                origin,
+                field,
+                &format!("{name:?}"),
+                "must be a number or \"cowper\"",
+            );
+            return None;
+        }
+        self.number(field, value).map(ShearCoefficient::Value)
+    }
+
+    fn name(&mut self, field: NameField, value: &Spanned<DeValue<'_>>) {
+        let origin = self.at(value.span());
+        self.origins.insert(field.path().to_string(), origin.clone());
+        let listed = field.listed();
+        match value.get_ref() {
+            DeValue::String(name) => {
+                if !field.set(&mut self.scenario, name) {
+                    self.problem(
+                        origin,
+                        field.path(),
+                        &format!("{name:?}"),
+                        format!("must be one of {listed}"),
+                    );
+                }
+            }
+            _ => {
+                let text = self.lines.snippet(value.span());
+                self.problem(
+                    origin,
+                    field.path(),
+                    &text,
+                    format!("must be a name in quotes, one of {listed}"),
+                );
+            }
+        }
+    }
+
+    fn supports(&mut self, table: &DeTable<'_>) {
+        for (key, value) in table.iter() {
+            match key.get_ref().as_ref() {
+                "left" => self.name(NameField::LeftSupport, value),
+                "right" => self.name(NameField::RightSupport, value),
+                _ => self.unknown_key("supports", key, "left and right"),
+            }
+        }
+    }
+
+    fn segments(&mut self, value: &Spanned<DeValue<'_>>, origin: Origin) {
+        let DeValue::Array(list) = value.get_ref() else {
+            let text = self.lines.snippet(value.span());
+            self.problem(
+                origin,
+                "segment",
+                &text,
+                "must be a list of [[segment]] tables",
+            );
+            return;
+        };
+        // [material] is read first (see `document`): segments start from it.
+        let shared = self.scenario.material;
+        self.scenario.beam.segments.clear();
+        for (i, item) in list.iter().enumerate() {
+            let origin = self.at(item.span());
+            let DeValue::Table(table) = item.get_ref() else {
+                let text = self.lines.snippet(item.span());
+                self.problem(
+                    origin,
+                    &format!("segment.{}", i + 1),
+                    &text,
+                    "must be a [[segment]] table",
+                );
+                continue;
+            };
+            self.scenario.beam.segments.push(Segment {
+                length_m: f64::NAN,
+                inner_diameter_m: 0.0,
+                outer_diameter_m: f64::NAN,
+                material: shared,
+            });
+            for (key, value) in table.iter() {
+                match SegmentKey::from_key(key.get_ref().as_ref()) {
+                    Some(SegmentKey::Material(MaterialKey::ShearCoefficient)) => {
+                        let path = NumberField::Segment(
+                            i,
+                            SegmentKey::Material(MaterialKey::ShearCoefficient),
+                        )
+                        .path();
+                        if let Some(k) = self.shear(&path, value) {
+                            self.scenario.beam.segments[i].material.shear_coefficient = k;
+                        }
+                        self.overrides.push((i, MaterialKey::ShearCoefficient));
+                    }
+                    Some(k) => {
+                        self.number_field(NumberField::Segment(i, k), value);
+                        if let SegmentKey::Material(m) = k {
+                            self.overrides.push((i, m));
+                        }
+                    }
+                    None => self.unknown_key(
+                        &format!("segment.{}", i + 1),
+                        key,
+                        "length, inner_diameter, outer_diameter, and youngs_modulus, poisson_ratio, density, shear_coefficient to override [material]",
+                    ),
+                }
+            }
+            for required in [SegmentKey::Length, SegmentKey::OuterDiameter] {
+                if !table.contains_key(required.spec().key) {
+                    let path = NumberField::Segment(i, required).path();
+                    self.problem(
+                        origin.clone(),
+                        &path,
+                        "",
+                        "missing: a [[segment]] needs its length and outer_diameter",
+                    );
+                }
+            }
+        }
+    }
+
+    fn load(&mut self, table: &DeTable<'_>) {
+        use super::fields::LoadKey;
+        for (key, value) in table.iter() {
+            let name = key.get_ref().as_ref();
+            match name {
+                "model" => self.name(NameField::LoadModel, value),
+                "kinematics" => self.name(NameField::Kinematics, value),
+                _ => match LoadKey::ALL.into_iter().find(|k| k.spec().key == name) {
+                    Some(k) => self.number_field(NumberField::Load(k), value),
+                    None => self.unknown_key(
+                        "load",
+                        key,
+                        "mass, speed, acceleration, start, gravity, model and kinematics",
+                    ),
+                },
+            }
+        }
+    }
+
+    fn solver(&mut self, table: &DeTable<'_>) {
+        use super::fields::SolverKey;
+        for (key, value) in table.iter() {
+            let name = key.get_ref().as_ref();
+            match name {
+                "theory" => self.name(NameField::Theory, value),
+                _ => match SolverKey::ALL.into_iter().find(|k| k.spec().key == name) {
+                    Some(k) => self.number_field(NumberField::Solver(k), value),
+                    None => self.unknown_key(
+                        "solver",
+                        key,
+                        "modes, time_step, beta, gamma, damping_ratio, free_vibration and theory",
+                    ),
+                },
+            }
+        }
+    }
+
+    fn probes(&mut self, value: &Spanned<DeValue<'_>>, origin: Origin) {
+        self.origins.insert("probes".into(), origin.clone());
+        let DeValue::Array(list) = value.get_ref() else {
+            let text = self.lines.snippet(value.span());
+            self.problem(
+                origin,
+                "probes",
+                &text,
+                "must be a list of positions in m, such as [2.0, 3.5]",
+            );
+            return;
+        };
+        if list.len() > MAX_PROBES {
+            self.problem(
+                origin,
+                "probes",
+                &format!("{} points", list.len()),
+                format!("at most {MAX_PROBES} observation points"),
+            );
+            return;
+        }
+        self.scenario.probes_m = vec![f64::NAN; list.len()];
+        for (i, item) in list.iter().enumerate() {
+            self.number_field(NumberField::Probe(i), item);
+        }
+    }
+}

@@ -1,0 +1,212 @@
+//! The checks on a scenario before anything is computed from it: each
+//! number against its field's rule, then what needs several values (a bore
+//! below its outer diameter, a load that reaches the end, a transit of a
+//! sensible number of steps). Each problem names its field as the file does.
+
+use super::fields::{LoadKey, MaterialKey, NumberField, SolverKey};
+use super::{MAX_PROBES, Scenario, shown};
+use crate::dynamics::MAX_STEPS;
+use crate::model::{FieldError, NumberRule, check_number, validate_material};
+
+/// The speed of light: the model is Newtonian, and m ṡ² must stay finite.
+const SPEED_OF_LIGHT_M_PER_S: f64 = 299_792_458.0;
+
+impl Scenario {
+    /// Every problem with this scenario, segment materials checked where
+    /// they differ from `[material]`.
+    pub fn validate(&self) -> Vec<FieldError> {
+        let overrides: Vec<(usize, MaterialKey)> = self
+            .beam
+            .segments
+            .iter()
+            .enumerate()
+            .flat_map(|(i, s)| {
+                MaterialKey::ALL
+                    .into_iter()
+                    .filter(move |k| !k.same(&s.material, &self.material))
+                    .map(move |k| (i, k))
+            })
+            .collect();
+        self.validate_with(&overrides)
+    }
+
+    pub(super) fn validate_with(&self, overrides: &[(usize, MaterialKey)]) -> Vec<FieldError> {
+        let mut errors = validate_material("material", &self.material);
+        errors.extend(self.beam.validate_geometry());
+        for (i, s) in self.beam.segments.iter().enumerate() {
+            let prefix = format!("segment.{}", i + 1);
+            errors.extend(
+                validate_material(&prefix, &s.material)
+                    .into_iter()
+                    .filter(|e| {
+                        overrides.iter().any(|&(j, key)| {
+                            j == i && e.field == format!("{prefix}.{}", key.spec().key)
+                        })
+                    }),
+            );
+        }
+        for key in LoadKey::ALL {
+            let field = NumberField::Load(key);
+            errors.extend(check_number(&field.path(), field.get(self), field.spec().rule));
+        }
+        errors.extend(self.validate_solver());
+        errors.extend(self.validate_probes());
+        if errors.is_empty() {
+            errors.extend(self.validate_transit());
+        }
+        errors
+    }
+
+    fn validate_solver(&self) -> Vec<FieldError> {
+        let mut errors = Vec::new();
+        for key in SolverKey::ALL {
+            let field = NumberField::Solver(key);
+            errors.extend(check_number(&field.path(), field.get(self), field.spec().rule));
+        }
+        let beta = self.solver.transit.newmark.beta;
+        if beta == 0.0 {
+            errors.push(FieldError::new(
+                "solver.beta",
+                "0",
+                "must be greater than 0 (the scheme is implicit in the displacement)",
+            ));
+        }
+        errors
+    }
+
+    fn validate_probes(&self) -> Vec<FieldError> {
+        let length_m = self.beam.length_m();
+        if self.probes_m.len() > MAX_PROBES {
+            return vec![FieldError::new(
+                "probes",
+                format!("{} points", self.probes_m.len()),
+                format!("at most {MAX_PROBES} observation points"),
+            )];
+        }
+        self.probes_m
+            .iter()
+            .enumerate()
+            .filter_map(|(i, &x)| {
+                let field = NumberField::Probe(i).path();
+                check_number(&field, x, NumberRule::NonNegative).or_else(|| {
+                    // A beam with bad lengths has no L to hold the point against.
+                    (length_m.is_finite() && x > length_m).then(|| {
+                        FieldError::new(
+                            &field,
+                            shown(x),
+                            format!("must lie on the beam, from 0 to L = {} m", shown(length_m)),
+                        )
+                    })
+                })
+            })
+            .collect()
+    }
+
+    /// The observation points: those asked for, else the free end if there
+    /// is one, else midspan.
+    pub fn probe_positions_m(&self) -> Vec<f64> {
+        if self.probes_m.is_empty() {
+            crate::dynamics::default_probes(self.beam.supports, self.beam.length_m())
+        } else {
+            self.probes_m.clone()
+        }
+    }
+
+    /// Checks that need the other values valid: the load's start, that it
+    /// reaches the exit below the speed of light, and the number of time
+    /// steps — blamed on what makes it large.
+    fn validate_transit(&self) -> Vec<FieldError> {
+        let length_m = self.beam.length_m();
+        let motion = &self.load.motion;
+        if motion.start_m >= length_m {
+            return vec![FieldError::new(
+                "load.start",
+                shown(motion.start_m),
+                format!("must be before the end of the beam (L = {} m)", shown(length_m)),
+            )];
+        }
+        if motion.speed_m_per_s >= SPEED_OF_LIGHT_M_PER_S {
+            return vec![FieldError::new(
+                "load.speed",
+                shown(motion.speed_m_per_s),
+                "must be below the speed of light (299 792 458 m/s): the model is Newtonian",
+            )];
+        }
+        let Some(exit_s) = motion.exit_time_s(length_m) else {
+            let (field, value) = if motion.acceleration_m_per_s2 < 0.0 {
+                ("load.acceleration", motion.acceleration_m_per_s2)
+            } else {
+                ("load.speed", motion.speed_m_per_s)
+            };
+            let stop = if motion.acceleration_m_per_s2 < 0.0 {
+                let distance = motion.speed_m_per_s.powi(2) / (-2.0 * motion.acceleration_m_per_s2);
+                format!("; it stops {distance:.4} m after its start")
+            } else {
+                String::new()
+            };
+            return vec![FieldError::new(
+                field,
+                shown(value),
+                format!(
+                    "the load never reaches the end of the beam (x = {} m){stop}",
+                    shown(length_m)
+                ),
+            )];
+        };
+        let exit_speed = motion.speed_at_m_per_s(exit_s);
+        if exit_speed >= SPEED_OF_LIGHT_M_PER_S {
+            return vec![FieldError::new(
+                "load.acceleration",
+                shown(motion.acceleration_m_per_s2),
+                format!(
+                    "the load would leave at {} m/s, beyond the speed of light: the model is Newtonian",
+                    shown(exit_speed)
+                ),
+            )];
+        }
+        let t = &self.solver.transit;
+        let duration_s = exit_s + t.free_vibration_s;
+        let steps = duration_s / t.time_step_s;
+        if steps > MAX_STEPS as f64 {
+            // Blame what is out of the ordinary: a long free vibration, a
+            // long transit (a long beam or a slow load), or else the step.
+            let what = format!(
+                "the record would take {} time steps of Δt = {} s, more than the limit of {MAX_STEPS}",
+                shown(steps),
+                shown(t.time_step_s)
+            );
+            let error = if t.free_vibration_s > exit_s {
+                FieldError::new(
+                    "solver.free_vibration",
+                    shown(t.free_vibration_s),
+                    format!(
+                        "{what}; the load leaves at {} s: follow the free vibration for less, or use a larger time step",
+                        shown(exit_s)
+                    ),
+                )
+            } else if exit_s / t.time_step_s > 1e5 && t.time_step_s >= 1e-5 {
+                FieldError::new(
+                    "load.speed",
+                    shown(motion.speed_m_per_s),
+                    format!(
+                        "{what}: the load takes {} s to cross the beam (L = {} m); use a larger time step, a faster load or a shorter beam",
+                        shown(exit_s),
+                        shown(length_m)
+                    ),
+                )
+            } else {
+                FieldError::new(
+                    "solver.time_step",
+                    shown(t.time_step_s),
+                    format!(
+                        "{what}; the transit lasts {} s: use a time step of at least {} s",
+                        shown(duration_s),
+                        shown(duration_s / MAX_STEPS as f64)
+                    ),
+                )
+            };
+            return vec![error];
+        }
+        Vec::new()
+    }
+}

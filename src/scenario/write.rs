@@ -1,0 +1,155 @@
+//! Writing a scenario back as TOML, the file's own keys in SI units,
+//! atomically (a temporary file, then a rename).
+
+use std::path::Path;
+
+use serde::Serialize;
+
+use super::{Scenario, ScenarioError};
+use crate::model::ShearCoefficient;
+
+/// A value that is a number or a name: `shear_coefficient = 0.75 | "cowper"`.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(untagged)]
+enum NumberOrName {
+    Number(f64),
+    Name(String),
+}
+
+/// The scenario as it is saved: plain values, the same keys.
+#[derive(Debug, Serialize)]
+struct SavedScenario {
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    probes: Vec<f64>,
+    material: SavedMaterial,
+    supports: SavedSupports,
+    segment: Vec<SavedSegment>,
+    load: SavedLoad,
+    solver: SavedSolver,
+}
+
+#[derive(Debug, Serialize)]
+struct SavedMaterial {
+    youngs_modulus: f64,
+    poisson_ratio: f64,
+    density: f64,
+    shear_coefficient: NumberOrName,
+}
+
+#[derive(Debug, Serialize)]
+struct SavedSupports {
+    left: String,
+    right: String,
+}
+
+#[derive(Debug, Serialize)]
+struct SavedSegment {
+    length: f64,
+    inner_diameter: f64,
+    outer_diameter: f64,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    youngs_modulus: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    poisson_ratio: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    density: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    shear_coefficient: Option<NumberOrName>,
+}
+
+#[derive(Debug, Serialize)]
+struct SavedLoad {
+    mass: f64,
+    speed: f64,
+    acceleration: f64,
+    start: f64,
+    gravity: f64,
+    model: String,
+    kinematics: String,
+}
+
+#[derive(Debug, Serialize)]
+struct SavedSolver {
+    modes: i64,
+    time_step: f64,
+    beta: f64,
+    gamma: f64,
+    damping_ratio: f64,
+    free_vibration: f64,
+    theory: String,
+}
+
+impl Scenario {
+    /// The scenario as TOML, the schema's keys, in SI units.
+    pub fn to_toml(&self) -> Result<String, toml::ser::Error> {
+        let shear = |k: ShearCoefficient| match k {
+            ShearCoefficient::Value(v) => NumberOrName::Number(v),
+            ShearCoefficient::Cowper => NumberOrName::Name("cowper".into()),
+        };
+        let m = &self.material;
+        let saved = SavedScenario {
+            probes: self.probes_m.clone(),
+            material: SavedMaterial {
+                youngs_modulus: m.youngs_modulus_pa,
+                poisson_ratio: m.poisson_ratio,
+                density: m.density_kg_per_m3,
+                shear_coefficient: shear(m.shear_coefficient),
+            },
+            supports: SavedSupports {
+                left: self.beam.supports.left.name().into(),
+                right: self.beam.supports.right.name().into(),
+            },
+            segment: self
+                .beam
+                .segments
+                .iter()
+                .map(|s| {
+                    let sm = &s.material;
+                    let differs = |a: f64, b: f64| (a != b).then_some(a);
+                    SavedSegment {
+                        length: s.length_m,
+                        inner_diameter: s.inner_diameter_m,
+                        outer_diameter: s.outer_diameter_m,
+                        youngs_modulus: differs(sm.youngs_modulus_pa, m.youngs_modulus_pa),
+                        poisson_ratio: differs(sm.poisson_ratio, m.poisson_ratio),
+                        density: differs(sm.density_kg_per_m3, m.density_kg_per_m3),
+                        shear_coefficient: (sm.shear_coefficient != m.shear_coefficient)
+                            .then(|| shear(sm.shear_coefficient)),
+                    }
+                })
+                .collect(),
+            load: SavedLoad {
+                mass: self.load.mass_kg,
+                speed: self.load.motion.speed_m_per_s,
+                acceleration: self.load.motion.acceleration_m_per_s2,
+                start: self.load.motion.start_m,
+                gravity: self.load.gravity_m_per_s2,
+                model: self.load.model.name().into(),
+                kinematics: self.load.kinematics.name().into(),
+            },
+            solver: SavedSolver {
+                modes: self.solver.mode_count as i64,
+                time_step: self.solver.transit.time_step_s,
+                beta: self.solver.transit.newmark.beta,
+                gamma: self.solver.transit.newmark.gamma,
+                damping_ratio: self.solver.transit.damping_ratio,
+                free_vibration: self.solver.transit.free_vibration_s,
+                theory: self.solver.theory.name().into(),
+            },
+        };
+        toml::to_string(&saved)
+    }
+
+    /// Writes the scenario to `path` atomically: a temporary file beside it,
+    /// then a rename, so a failed or interrupted save leaves the old file.
+    pub fn save(&self, path: &Path) -> Result<(), ScenarioError> {
+        let write_error = |source| ScenarioError::Write {
+            path: path.display().to_string(),
+            source,
+        };
+        let text = self
+            .to_toml()
+            .map_err(|e| write_error(std::io::Error::other(e.to_string())))?;
+        crate::files::write_bytes(path, text.as_bytes()).map_err(write_error)
+    }
+}
