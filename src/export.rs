@@ -25,7 +25,17 @@ pub fn write_history(
     result: &TransitResult,
     probes: &[ProbeHistory],
 ) -> std::io::Result<()> {
-    let mut writer = csv::Writer::from_path(path).map_err(std::io::Error::from)?;
+    crate::files::write_atomically(path, |file| {
+        write_history_to(&mut csv::Writer::from_writer(file), result, probes)
+    })
+}
+
+/// The history's rows into any CSV writer.
+fn write_history_to<W: std::io::Write>(
+    writer: &mut csv::Writer<W>,
+    result: &TransitResult,
+    probes: &[ProbeHistory],
+) -> std::io::Result<()> {
     let mut header: Vec<String> = [
         "time_s",
         "load_position_m",
@@ -75,7 +85,20 @@ pub fn write_envelope(
     envelope: &Envelope,
     static_deflection_m: Option<&[f64]>,
 ) -> std::io::Result<()> {
-    let mut writer = csv::Writer::from_path(path).map_err(std::io::Error::from)?;
+    crate::files::write_atomically(path, |file| {
+        write_envelope_to(
+            &mut csv::Writer::from_writer(file),
+            envelope,
+            static_deflection_m,
+        )
+    })
+}
+
+fn write_envelope_to<W: std::io::Write>(
+    writer: &mut csv::Writer<W>,
+    envelope: &Envelope,
+    static_deflection_m: Option<&[f64]>,
+) -> std::io::Result<()> {
     writer
         .write_record([
             "x_m",
@@ -110,11 +133,15 @@ pub fn write_envelope(
 
 /// A sweep as CSV: one row per point, in grid order (the first parameter
 /// outer), a column per parameter and per result, units in the names; an
-/// undefined result (λ_I at a held end) is left empty.
+/// undefined result (λ_I at a held end) is left empty. The last two columns
+/// say whether the point was computed (`status`: ok or failed) and, for a
+/// failed one, why (`reason`).
 pub fn write_sweep(path: &Path, result: &SweepResult) -> std::io::Result<()> {
-    let mut writer = csv::Writer::from_path(path).map_err(std::io::Error::from)?;
-    write_sweep_to(&mut writer, result)?;
-    writer.flush()
+    crate::files::write_atomically(path, |file| {
+        let mut writer = csv::Writer::from_writer(file);
+        write_sweep_to(&mut writer, result)?;
+        writer.flush()
+    })
 }
 
 /// The same rows into any CSV writer (stdout for `--format csv`).
@@ -127,10 +154,11 @@ pub fn write_sweep_to<W: std::io::Write>(
         .iter()
         .map(|a| a.parameter.column())
         .chain(result.columns.iter().map(|c| c.name.clone()))
+        .chain(["status".to_string(), "reason".to_string()])
         .collect();
     writer.write_record(&header).map_err(std::io::Error::from)?;
     for p in &result.points {
-        let row: Vec<String> = p
+        let mut row: Vec<String> = p
             .values
             .iter()
             .chain(&p.outputs)
@@ -142,6 +170,8 @@ pub fn write_sweep_to<W: std::io::Write>(
                 }
             })
             .collect();
+        row.push(if p.failure.is_some() { "failed" } else { "ok" }.into());
+        row.push(p.failure.clone().unwrap_or_default());
         writer.write_record(&row).map_err(std::io::Error::from)?;
     }
     Ok(())

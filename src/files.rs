@@ -20,13 +20,14 @@ pub fn write_atomically(
     if path.is_dir() {
         return Err(io::Error::other("it is a folder, not a file"));
     }
-    let mut temporary = tempfile::Builder::new()
-        .prefix(&format!(
-            ".{}.",
-            path.file_name().map_or("out".into(), |n| n.to_string_lossy())
-        ))
-        .suffix(".tmp")
-        .tempfile_in(&folder)?;
+    let prefix = format!(
+        ".{}.",
+        path.file_name()
+            .map_or("out".into(), |n| n.to_string_lossy())
+    );
+    let mut builder = tempfile::Builder::new();
+    builder.prefix(&prefix).suffix(".tmp");
+    let mut temporary = with_mode(&mut builder, Some(path), 0o644).tempfile_in(&folder)?;
     {
         let mut writer = BufWriter::new(temporary.as_file_mut());
         fill(&mut writer)?;
@@ -36,6 +37,30 @@ pub fn write_atomically(
     // On failure the temporary is dropped, which deletes it.
     temporary.persist(path).map_err(|e| e.error)?;
     Ok(())
+}
+
+/// Gives a temporary the permissions of the file it replaces, else
+/// rw-r--r-- (rwxr-xr-x for a folder): a temporary's own would be private.
+#[cfg(unix)]
+fn with_mode<'a, 'b>(
+    builder: &'b mut tempfile::Builder<'a, 'a>,
+    replaces: Option<&Path>,
+    mode: u32,
+) -> &'b mut tempfile::Builder<'a, 'a> {
+    use std::os::unix::fs::PermissionsExt;
+    let permissions = replaces
+        .and_then(|p| fs::metadata(p).ok())
+        .map_or_else(|| fs::Permissions::from_mode(mode), |m| m.permissions());
+    builder.permissions(permissions)
+}
+
+#[cfg(not(unix))]
+fn with_mode<'a, 'b>(
+    builder: &'b mut tempfile::Builder<'a, 'a>,
+    _replaces: Option<&Path>,
+    _mode: u32,
+) -> &'b mut tempfile::Builder<'a, 'a> {
+    builder
 }
 
 /// Writes bytes to `path` atomically.
@@ -93,4 +118,153 @@ pub fn check_outputs(inputs: &[&Path], outputs: &[(&str, &Path)]) -> Result<(), 
         seen.push((flag, c));
     }
     Ok(())
+}
+
+/// The file in an output folder that lists what stepbeam wrote there, and
+/// whether the run was complete.
+pub const MANIFEST: &str = "stepbeam-run.txt";
+
+/// Why an output folder cannot be used.
+#[derive(Debug, thiserror::Error)]
+pub enum FolderError {
+    #[error("{0}: is a file, not a folder")]
+    IsAFile(String),
+    #[error(
+        "{folder}: the folder holds files stepbeam did not write ({example}); name a new or empty folder, so that nothing of yours is replaced"
+    )]
+    NotOurs { folder: String, example: String },
+    #[error("{folder}: {source}")]
+    Io {
+        folder: String,
+        #[source]
+        source: io::Error,
+    },
+}
+
+/// A folder of outputs written whole: everything goes into a fresh
+/// temporary folder beside the target, and [`StagedFolder::commit`]
+/// replaces the target with it in two renames. An earlier run's files never
+/// mix with a new run's, and a run that fails leaves the old folder as it
+/// was. A target that holds anything stepbeam did not write (by its
+/// manifest) is refused.
+pub struct StagedFolder {
+    target: PathBuf,
+    staging: tempfile::TempDir,
+}
+
+impl StagedFolder {
+    pub fn new(target: &Path) -> Result<StagedFolder, FolderError> {
+        let shown = target.display().to_string();
+        let io_error = |source| FolderError::Io {
+            folder: shown.clone(),
+            source,
+        };
+        if target.exists() && !target.is_dir() {
+            return Err(FolderError::IsAFile(shown));
+        }
+        if target.is_dir()
+            && let Some(example) = foreign_file(target).map_err(io_error)?
+        {
+            return Err(FolderError::NotOurs {
+                folder: shown,
+                example,
+            });
+        }
+        let absolute = comparable(target);
+        let parent = absolute
+            .parent()
+            .map_or(PathBuf::from("."), Path::to_path_buf);
+        fs::create_dir_all(&parent).map_err(io_error)?;
+        let name = absolute
+            .file_name()
+            .map_or("out".into(), |n| n.to_string_lossy().into_owned());
+        let prefix = format!(".{name}.");
+        let mut builder = tempfile::Builder::new();
+        builder.prefix(&prefix).suffix(".partial");
+        let staging = with_mode(&mut builder, None, 0o755)
+            .tempdir_in(&parent)
+            .map_err(io_error)?;
+        Ok(StagedFolder {
+            target: absolute,
+            staging,
+        })
+    }
+
+    /// Where to write the run's files now.
+    pub fn path(&self) -> &Path {
+        self.staging.path()
+    }
+
+    /// Writes the manifest (with `status`, one line: "complete", or what
+    /// was interrupted) and puts the new folder in the target's place.
+    pub fn commit(self, heading: &str, status: &str) -> io::Result<()> {
+        let mut files = Vec::new();
+        list_files(self.staging.path(), Path::new(""), &mut files)?;
+        files.sort();
+        let mut text = format!("# {heading}\n# status: {status}\n");
+        for f in &files {
+            text.push_str(&f.to_string_lossy());
+            text.push('\n');
+        }
+        write_bytes(&self.staging.path().join(MANIFEST), text.as_bytes())?;
+        let staging = self.staging.keep();
+        let old = if self.target.exists() {
+            let parent = self.target.parent().unwrap_or(Path::new("."));
+            let aside = tempfile::Builder::new()
+                .prefix(".replaced.")
+                .tempdir_in(parent)?
+                .keep();
+            // rename onto an empty folder replaces it on Unix; elsewhere move
+            // into it.
+            fs::remove_dir(&aside)?;
+            fs::rename(&self.target, &aside)?;
+            Some(aside)
+        } else {
+            None
+        };
+        if let Err(e) = fs::rename(&staging, &self.target) {
+            // Put the old one back; the new one stays beside it, named.
+            if let Some(aside) = &old {
+                let _ = fs::rename(aside, &self.target);
+            }
+            return Err(e);
+        }
+        if let Some(aside) = old {
+            fs::remove_dir_all(aside)?;
+        }
+        Ok(())
+    }
+}
+
+/// Every file under `folder`, relative to `base`.
+fn list_files(folder: &Path, base: &Path, out: &mut Vec<PathBuf>) -> io::Result<()> {
+    for entry in fs::read_dir(folder)? {
+        let entry = entry?;
+        let relative = base.join(entry.file_name());
+        if entry.file_type()?.is_dir() {
+            list_files(&entry.path(), &relative, out)?;
+        } else {
+            out.push(relative);
+        }
+    }
+    Ok(())
+}
+
+/// A file under `folder` that its manifest does not list (the manifest
+/// itself excepted), if any: then the folder is not stepbeam's alone.
+fn foreign_file(folder: &Path) -> io::Result<Option<String>> {
+    let mut files = Vec::new();
+    list_files(folder, Path::new(""), &mut files)?;
+    let listed: Vec<String> = fs::read_to_string(folder.join(MANIFEST))
+        .map(|t| {
+            t.lines()
+                .filter(|l| !l.starts_with('#'))
+                .map(str::to_string)
+                .collect()
+        })
+        .unwrap_or_default();
+    Ok(files
+        .iter()
+        .map(|f| f.to_string_lossy().into_owned())
+        .find(|f| f != MANIFEST && !listed.contains(f)))
 }

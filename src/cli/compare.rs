@@ -4,8 +4,8 @@
 
 use serde_json::json;
 
-use super::output::{json_number, load_summary, trim_number};
 use super::out::{Out, say};
+use super::output::{json_number, load_summary, trim_number};
 use super::{CliError, CompareArgs, Format, Method, load_scenario};
 use crate::analysis::{frequencies_hz, load_comparison};
 use crate::dynamics::LoadComparison;
@@ -31,7 +31,8 @@ pub fn execute(args: &CompareArgs, out: &mut Out<'_>) -> Result<(), CliError> {
         |f: f64, reference: f64| (reference != 0.0).then(|| (f / reference - 1.0) * 100.0);
     match args.scenario.format {
         Format::Csv => {
-            say!(out, 
+            say!(
+                out,
                 "mode,fem_hz,timoshenko_hz,euler_hz,timoshenko_deviation_percent,euler_deviation_percent"
             );
             let rows = frequencies[0]
@@ -40,7 +41,8 @@ pub fn execute(args: &CompareArgs, out: &mut Out<'_>) -> Result<(), CliError> {
                 .zip(&frequencies[2]);
             for (i, ((&fem, &t), &e)) in rows.enumerate() {
                 let show = |d: Option<f64>| d.map_or(String::new(), |d| d.to_string());
-                say!(out, 
+                say!(
+                    out,
                     "{},{fem},{t},{e},{},{}",
                     i + 1,
                     show(deviation(t, fem)),
@@ -50,7 +52,8 @@ pub fn execute(args: &CompareArgs, out: &mut Out<'_>) -> Result<(), CliError> {
         }
         Format::Table => {
             let beam = &scenario.beam;
-            say!(out, 
+            say!(
+                out,
                 "Model comparison: {} segments, L = {} m, {}–{}",
                 beam.segments.len(),
                 trim_number(beam.length_m()),
@@ -58,15 +61,25 @@ pub fn execute(args: &CompareArgs, out: &mut Out<'_>) -> Result<(), CliError> {
                 beam.supports.right
             );
             say!(out, "Scenario: {}", loaded.source);
-            say!(out, 
+            say!(
+                out,
                 "FEM: {} Timoshenko elements per segment (interdependent interpolation)",
                 loaded.elements_per_segment
             );
             say!(out);
-            say!(out, "Natural frequencies (Hz); Δ from FEM, as in the paper's Table 4");
-            say!(out, 
+            say!(
+                out,
+                "Natural frequencies (Hz); Δ from FEM, as in the paper's Table 4"
+            );
+            say!(
+                out,
                 "{:>5}  {:>12}  {:>12}  {:>12}  {:>13}  {:>10}",
-                "mode", "FEM", "Timoshenko", "Euler", "Timoshenko Δ", "Euler Δ"
+                "mode",
+                "FEM",
+                "Timoshenko",
+                "Euler",
+                "Timoshenko Δ",
+                "Euler Δ"
             );
             let show = |d: Option<f64>| d.map_or("—".to_string(), |d| format!("{d:+.3} %"));
             let rows = frequencies[0]
@@ -74,7 +87,8 @@ pub fn execute(args: &CompareArgs, out: &mut Out<'_>) -> Result<(), CliError> {
                 .zip(&frequencies[1])
                 .zip(&frequencies[2]);
             for (i, ((&fem, &t), &e)) in rows.enumerate() {
-                say!(out, 
+                say!(
+                    out,
                     "{:>5}  {fem:>12.4}  {t:>12.4}  {e:>12.4}  {:>13}  {:>10}",
                     i + 1,
                     show(deviation(t, fem)),
@@ -82,14 +96,19 @@ pub fn execute(args: &CompareArgs, out: &mut Out<'_>) -> Result<(), CliError> {
                 );
             }
             say!(out);
-            say!(out, 
+            say!(
+                out,
                 "{}, {} modes",
                 load_summary(scenario),
                 scenario.solver.mode_count
             );
-            say!(out, 
+            say!(
+                out,
                 "{:<36}{:>14}{:>14}{:>14}",
-                "muzzle at exit", "FEM", "Timoshenko", "Euler"
+                "muzzle at exit",
+                "FEM",
+                "Timoshenko",
+                "Euler"
             );
             type Row = fn(&LoadComparison) -> Option<f64>;
             let rows: [(&str, Row); 5] = [
@@ -109,7 +128,8 @@ pub fn execute(args: &CompareArgs, out: &mut Out<'_>) -> Result<(), CliError> {
                     Some(c.inertial.exit().launch_angle_disturbance_rad() * 1e3)
                 }),
             ];
-            say!(out, 
+            say!(
+                out,
                 "{:<36}{:>14}{:>14}{:>14}",
                 "  (resolution)",
                 format!(
@@ -122,14 +142,16 @@ pub fn execute(args: &CompareArgs, out: &mut Out<'_>) -> Result<(), CliError> {
             for (label, value) in rows {
                 let cell =
                     |c: &LoadComparison| value(c).map_or("—".into(), |v| format!("{v:.4}"));
-                say!(out, 
+                say!(
+                    out,
                     "{label:<36}{:>14}{:>14}{:>14}",
                     cell(&transits[0]),
                     cell(&transits[1]),
                     cell(&transits[2])
                 );
             }
-            say!(out, 
+            say!(
+                out,
                 "\nThe inertial Timoshenko figures depend on the resolution: under a point mass\n\
                  the centreline has a shear kink, and the centripetal term mṡ²y″ samples it\n\
                  (README, \"Known limits\"). Gravity-only and Euler figures converge."

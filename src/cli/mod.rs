@@ -328,13 +328,18 @@ pub enum ModelArg {
 
 /// `--model`: a theory by the scenario's names, or the finite elements.
 fn parse_model(text: &str) -> Result<ModelArg, String> {
-    if ["fem", "finite-elements", "finite_elements"].contains(&text.trim().to_ascii_lowercase().as_str()) {
+    if ["fem", "finite-elements", "finite_elements"]
+        .contains(&text.trim().to_ascii_lowercase().as_str())
+    {
         return Ok(ModelArg::Fem);
     }
     match THEORIES.parse(text) {
         Some(BeamTheory::Timoshenko) => Ok(ModelArg::Timoshenko),
         Some(BeamTheory::Euler) => Ok(ModelArg::Euler),
-        None => Err(format!("expected {} or fem, got {text:?}", THEORIES.listed())),
+        None => Err(format!(
+            "expected {} or fem, got {text:?}",
+            THEORIES.listed()
+        )),
     }
 }
 
@@ -375,6 +380,14 @@ pub enum CliError {
     Sweep(#[from] SweepError),
     #[error(transparent)]
     Plot(#[from] PlotError),
+    #[error(
+        "{failed} of {total} points could not be computed (at {first}); every other point is written, and the failed ones' rows in sweep.csv say why"
+    )]
+    PointsFailed {
+        failed: usize,
+        total: usize,
+        first: String,
+    },
     #[error("interrupted: {done} of {total} points done; their results are written")]
     Interrupted { done: usize, total: usize },
     #[error(transparent)]
@@ -385,6 +398,10 @@ pub enum CliError {
         value: String,
         reason: String,
     },
+    #[error(transparent)]
+    Folder(#[from] crate::files::FolderError),
+    #[error(transparent)]
+    Clash(#[from] crate::files::PathClash),
     #[error("cannot write to standard output")]
     Stdout(#[source] std::io::Error),
     #[error("cannot write {path}")]
@@ -405,6 +422,8 @@ impl CliError {
     pub fn exit_code(&self) -> u8 {
         match self {
             CliError::Interrupted { .. } => 130,
+            CliError::Folder(crate::files::FolderError::Io { .. }) => 1,
+            CliError::Folder(_) | CliError::Clash(_) => 2,
             CliError::Stdout(_) | CliError::Write { .. } | CliError::Window(_) => 1,
             CliError::Scenario(ScenarioError::Write { .. }) => 1,
             CliError::Plot(_) => 1,
@@ -413,6 +432,7 @@ impl CliError {
             CliError::Scenario(_)
             | CliError::Analysis(_)
             | CliError::Flag { .. }
+            | CliError::PointsFailed { .. }
             | CliError::Sweep(_) => 2,
         }
     }
@@ -577,4 +597,3 @@ pub(crate) struct Loaded {
     /// For the finite elements, whether or not they are the method.
     pub elements_per_segment: usize,
 }
-

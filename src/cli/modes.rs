@@ -2,8 +2,8 @@
 
 use std::f64::consts::TAU;
 
-use super::output::{beam_summary, json_number};
 use super::out::{Out, say};
+use super::output::{beam_summary, json_number};
 use super::{CliError, Format, ModesArgs, load_scenario};
 use crate::analysis::frequencies_hz;
 
@@ -13,12 +13,19 @@ pub fn execute(args: &ModesArgs, out: &mut Out<'_>) -> Result<(), CliError> {
     let (hz, rigid) = frequencies_hz(scenario, method)?;
     match args.scenario.format {
         Format::Table => {
-            say!(out, "Natural frequencies: {}", beam_summary(scenario, method));
+            say!(
+                out,
+                "Natural frequencies: {}",
+                beam_summary(scenario, method)
+            );
             say!(out, "Scenario: {}", loaded.source);
             say!(out);
-            say!(out, 
+            say!(
+                out,
                 "{:>5}  {:>16}  {:>16}",
-                "mode", "frequency (Hz)", "ω (rad/s)"
+                "mode",
+                "frequency (Hz)",
+                "ω (rad/s)"
             );
             for (i, f) in hz.iter().enumerate() {
                 let note = if i < rigid { "  rigid-body" } else { "" };
@@ -26,7 +33,10 @@ pub fn execute(args: &ModesArgs, out: &mut Out<'_>) -> Result<(), CliError> {
             }
         }
         Format::Csv => {
-            say!(out, "mode,frequency_hz,angular_frequency_rad_per_s,rigid_body");
+            say!(
+                out,
+                "mode,frequency_hz,angular_frequency_rad_per_s,rigid_body"
+            );
             for (i, f) in hz.iter().enumerate() {
                 say!(out, "{},{},{},{}", i + 1, f, f * TAU, i < rigid);
             }

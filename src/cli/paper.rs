@@ -4,9 +4,10 @@
 use std::collections::HashMap;
 use std::time::Instant;
 
-use super::sweep::write_outputs;
 use super::out::{Out, say};
+use super::sweep::write_outputs;
 use super::{CliError, PaperArgs, progress};
+use crate::files::StagedFolder;
 use crate::modal::MAX_MODES;
 use crate::studies::paper::{self, Verdict};
 
@@ -20,12 +21,15 @@ pub fn execute(args: &PaperArgs, out: &mut Out<'_>) -> Result<(), CliError> {
     }
     progress::catch_interrupt();
     let started = Instant::now();
-    let dir = &args.output;
     let write_error = |path: &std::path::Path| {
         let path = path.display().to_string();
         move |source| CliError::Write { path, source }
     };
-    std::fs::create_dir_all(dir).map_err(write_error(dir))?;
+    // Everything is written into a fresh folder, which replaces the old one
+    // only once it is whole: no mix of two runs.
+    let staged = StagedFolder::new(&args.output)?;
+    let dir = staged.path().to_path_buf();
+    let dir = &dir;
 
     let studies = paper::studies(args.modes)?;
     let mut results = HashMap::new();
@@ -61,11 +65,29 @@ pub fn execute(args: &PaperArgs, out: &mut Out<'_>) -> Result<(), CliError> {
     let path = dir.join("table4.csv");
     write_table4(&path, &table).map_err(write_error(&path))?;
     let models = paper::four_models(args.modes)?;
-    let report = paper::report(args.modes, &studies, &results, &figures, &table, &models);
+    let mut report = paper::report(args.modes, &studies, &results, &figures, &table, &models);
+    let status = match &interrupted {
+        Some(CliError::Interrupted { done, total }) => {
+            let note = format!(
+                "interrupted: {done} of {total} points of one study done; the studies from there on are missing, and the claims that need them are not judged"
+            );
+            report = format!("> **This run was {note}.**\n\n{report}");
+            note
+        }
+        _ => "complete".to_string(),
+    };
     let path = dir.join("report.md");
-    std::fs::write(&path, report).map_err(write_error(&path))?;
+    crate::files::write_bytes(&path, report.as_bytes()).map_err(write_error(&path))?;
+    staged
+        .commit(
+            &format!("stepbeam {} paper", env!("CARGO_PKG_VERSION")),
+            &status,
+        )
+        .map_err(write_error(&args.output))?;
+    let path = args.output.join("report.md");
 
-    say!(out, 
+    say!(
+        out,
         "The paper's studies: {points} points and Table 4 in {:.1} s",
         started.elapsed().as_secs_f64()
     );
@@ -82,7 +104,14 @@ pub fn execute(args: &PaperArgs, out: &mut Out<'_>) -> Result<(), CliError> {
 }
 
 fn write_table4(path: &std::path::Path, table: &[paper::Table4Entry]) -> std::io::Result<()> {
-    let mut w = csv::Writer::from_path(path).map_err(std::io::Error::from)?;
+    crate::files::write_atomically(path, |file| write_table4_to(file, table))
+}
+
+fn write_table4_to(
+    file: &mut dyn std::io::Write,
+    table: &[paper::Table4Entry],
+) -> std::io::Result<()> {
+    let mut w = csv::Writer::from_writer(file);
     w.write_record([
         "beam",
         "mode",

@@ -5,6 +5,7 @@ use super::flags::apply_load_flags;
 use super::out::{Out, say};
 use super::{CliError, CurveArg, Method, RenderArgs, load_scenario};
 use crate::dynamics::{LoadComparison, LoadModel, ProbeHistory, TransitResult};
+use crate::files::check_outputs;
 use crate::modal::ModeSet;
 use crate::model::BeamTheory;
 use crate::render::headless::Headless;
@@ -15,6 +16,26 @@ use crate::render::{
 
 pub fn execute(args: &RenderArgs, out: &mut Out<'_>) -> Result<(), CliError> {
     let loaded = load_scenario(&args.scenario, |draft| apply_load_flags(&args.load, draft))?;
+    if !args
+        .out
+        .extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("png"))
+    {
+        return Err(CliError::Flag {
+            flag: "--out",
+            value: args.out.display().to_string(),
+            reason: "stepbeam writes PNG images: name the file .png".into(),
+        });
+    }
+    check_outputs(
+        &args
+            .scenario
+            .scenario
+            .iter()
+            .map(|p| p.as_path())
+            .collect::<Vec<_>>(),
+        &[("--out", &args.out)],
+    )?;
     let theory = match loaded.method {
         Method::TransferMatrix(theory) => theory,
         Method::FiniteElements { .. } => {
@@ -137,7 +158,8 @@ pub fn execute(args: &RenderArgs, out: &mut Out<'_>) -> Result<(), CliError> {
     headless.renderer.mesh_options.cutaway = !args.no_cutaway;
     let (image, _) = headless.render(&scene, args.size)?;
     image.write_png(&args.out)?;
-    say!(out, 
+    say!(
+        out,
         "wrote {} ({width}×{height}, t = {:.3} ms, deflection ×{}, on {})",
         args.out.display(),
         t_s * 1e3,

@@ -3,18 +3,33 @@
 use serde_json::json;
 
 use super::flags::apply_load_flags;
-use super::output::{deflection_unit, json_number, load_summary, transit_summary, trim_number};
 use super::out::{Out, say};
+use super::output::{deflection_unit, json_number, load_summary, transit_summary, trim_number};
 use super::{CliError, Format, Method, RunArgs, load_scenario};
 use crate::analysis::TransitAnalysis;
 use crate::dynamics::{
     Envelope, ExitResponse, LoadComparison, LoadModel, ProbeSummary, inertia_coefficient_percent,
 };
 use crate::export;
+use crate::files::check_outputs;
 use crate::scenario::Scenario;
 
 pub fn execute(args: &RunArgs, out: &mut Out<'_>) -> Result<(), CliError> {
     let loaded = load_scenario(&args.scenario, |draft| apply_load_flags(&args.load, draft))?;
+    let outputs: Vec<(&str, &std::path::Path)> =
+        [("--history", &args.history), ("--envelope", &args.envelope)]
+            .into_iter()
+            .filter_map(|(flag, p)| p.as_deref().map(|p| (flag, p)))
+            .collect();
+    check_outputs(
+        &args
+            .scenario
+            .scenario
+            .iter()
+            .map(|p| p.as_path())
+            .collect::<Vec<_>>(),
+        &outputs,
+    )?;
     let scenario = &loaded.scenario;
     let analysis = TransitAnalysis::run(scenario, loaded.method)?;
     let selected = analysis.comparison.of(scenario.load.model);
@@ -92,13 +107,15 @@ impl Report<'_> {
         say!(out, "{}", transit_summary(s, self.method));
         say!(out, "Scenario: {source}");
         say!(out);
-        say!(out, 
+        say!(
+            out,
             "Exit at t = {:.4} ms, load speed {:.2} m/s",
             inertial.time_s * 1e3,
             inertial.load_speed_m_per_s
         );
         let mark = |model: LoadModel| if load.model == model { " *" } else { "  " };
-        say!(out, 
+        say!(
+            out,
             "{:<34}{:>14}{}{:>14}{}",
             if s.beam.supports.right == crate::model::Support::Free {
                 "muzzle (x = L) at exit"
@@ -111,7 +128,8 @@ impl Report<'_> {
             mark(LoadModel::GravityOnly)
         );
         let mut row = |label: &str, scale: f64, f: fn(&ExitResponse) -> f64| {
-            say!(out, 
+            say!(
+                out,
                 "{:<34}{:>14.4}  {:>14.4}",
                 label,
                 f(&inertial) * scale,
@@ -132,22 +150,33 @@ impl Report<'_> {
         }
         say!(out);
         match self.comparison.inertia_coefficient_percent() {
-            Some(l) => say!(out, "Inertia coefficient λ_I = |y_I − y_g| / |y_g| = {l:.3} %"),
+            Some(l) => say!(
+                out,
+                "Inertia coefficient λ_I = |y_I − y_g| / |y_g| = {l:.3} %"
+            ),
             None if !self.comparison.muzzle_moves => {
-                say!(out, "Inertia coefficient λ_I: undefined (the right end is held: y(L) = 0)")
+                say!(
+                    out,
+                    "Inertia coefficient λ_I: undefined (the right end is held: y(L) = 0)"
+                )
             }
-            None => say!(out, 
+            None => say!(
+                out,
                 "Inertia coefficient λ_I: undefined (the gravity-only exit deflection is 0)"
             ),
         }
-        say!(out, "(y positive along gravity; * the load model selected with --load)");
+        say!(
+            out,
+            "(y positive along gravity; * the load model selected with --load)"
+        );
         self.print_probes(out);
         self.print_envelope(out);
     }
 
     fn print_probes(&self, out: &mut Out<'_>) {
         say!(out);
-        say!(out, 
+        say!(
+            out,
             "Observation points ({} load):",
             self.scenario.load.model.name()
         );
@@ -157,7 +186,8 @@ impl Report<'_> {
             .map(|p| p.max_abs_deflection_m)
             .fold(0.0, f64::max);
         let (unit, scale) = deflection_unit(largest);
-        say!(out, 
+        say!(
+            out,
             "{:>10}{:>16}{:>12}{:>16}{:>18}{:>15}{:>10}",
             "x (m)",
             format!("max |y| ({unit})"),
@@ -171,7 +201,8 @@ impl Report<'_> {
             let optional = |v: Option<f64>, scale: f64, digits: usize| {
                 v.map_or("—".into(), |v| format!("{:.digits$}", v * scale))
             };
-            say!(out, 
+            say!(
+                out,
                 "{:>10}{:>16.4}{:>12.4}{:>16.4}{:>18}{:>15}{:>10}",
                 trim_number(p.x_m),
                 p.max_abs_deflection_m * scale,
@@ -188,14 +219,18 @@ impl Report<'_> {
             .iter()
             .any(|p| p.static_max_deflection_m.is_none())
         {
-            say!(out, "(— the supports let the beam move as a rigid body: no static deflection)");
+            say!(
+                out,
+                "(— the supports let the beam move as a rigid body: no static deflection)"
+            );
         }
     }
 
     fn print_envelope(&self, out: &mut Out<'_>) {
         let free = self.scenario.solver.transit.free_vibration_s;
         say!(out);
-        say!(out, 
+        say!(
+            out,
             "Envelope over the transit{}:",
             if free > 0.0 {
                 format!(" and {} s of free vibration", trim_number(free))
@@ -205,7 +240,8 @@ impl Report<'_> {
         );
         if let Some(p) = self.envelope.max_deflection() {
             let (unit, scale) = deflection_unit(p.max_abs_deflection_m);
-            say!(out, 
+            say!(
+                out,
                 "  largest |deflection|      {:>12.4} {unit:<4} at x = {:.4} m, t = {:.4} ms",
                 p.max_abs_deflection_m * scale,
                 p.x_m,
@@ -213,7 +249,8 @@ impl Report<'_> {
             );
         }
         if let Some(p) = self.envelope.max_moment() {
-            say!(out, 
+            say!(
+                out,
                 "  largest |bending moment|  {:>12.4} kN·m at x = {:.4} m, t = {:.4} ms",
                 p.max_abs_moment_n_m * 1e-3,
                 p.x_m,

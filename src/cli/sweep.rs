@@ -6,10 +6,11 @@ use std::path::Path;
 use serde_json::json;
 
 use super::flags::apply_load_flags;
-use super::output::{json_number, transit_summary};
 use super::out::{Out, say, say_part};
+use super::output::{json_number, transit_summary};
 use super::{CliError, Format, SweepArgs, load_scenario, progress};
 use crate::export;
+use crate::files::StagedFolder;
 use crate::studies::{Axis, Metric, Sweep, SweepResult, default_metrics, write_figures};
 
 pub fn execute(args: &SweepArgs, out: &mut Out<'_>) -> Result<(), CliError> {
@@ -55,14 +56,37 @@ pub fn execute(args: &SweepArgs, out: &mut Out<'_>) -> Result<(), CliError> {
         })
         .collect::<Result<_, _>>()?;
 
+    // The folder is checked before the work, and replaced only once the new
+    // run is written whole.
+    let staged = StagedFolder::new(&args.output)?;
     let (result, took) = progress::run(&sweep, "sweep")?;
-    let written = write_outputs(&result, &metrics, args.no_plots, &args.output)?;
+    let written = write_outputs(&result, &metrics, args.no_plots, staged.path())?;
+    let written = in_target(&written, staged.path(), &args.output);
+    let status = if result.cancelled {
+        format!(
+            "interrupted: {} of {} points done",
+            result.points.len(),
+            result.total
+        )
+    } else {
+        "complete".to_string()
+    };
+    staged
+        .commit(
+            &format!("stepbeam {} sweep", env!("CARGO_PKG_VERSION")),
+            &status,
+        )
+        .map_err(|source| CliError::Write {
+            path: args.output.display().to_string(),
+            source,
+        })?;
     match args.scenario.format {
         Format::Table => {
             say!(out, "Sweep: {}", describe_axes(&result));
             say!(out, "{}", transit_summary(&loaded.scenario, loaded.method));
             say!(out, "Scenario: {}", loaded.source);
-            say!(out, 
+            say!(
+                out,
                 "{} points in {:.2} s ({:.0} points/s on {} threads)",
                 result.points.len(),
                 took.as_secs_f64(),
@@ -93,7 +117,36 @@ pub fn execute(args: &SweepArgs, out: &mut Out<'_>) -> Result<(), CliError> {
             total: result.total,
         });
     }
-    Ok(())
+    points_failed(&result)
+}
+
+/// Every good point is kept and written; the failed ones make the status 2.
+pub(crate) fn points_failed(result: &SweepResult) -> Result<(), CliError> {
+    let mut failed = result.failed();
+    match failed.next() {
+        None => Ok(()),
+        Some(first) => Err(CliError::PointsFailed {
+            failed: 1 + failed.count(),
+            total: result.points.len(),
+            first: format!(
+                "{}: {}",
+                result.describe(first),
+                first.failure.as_deref().unwrap_or("")
+            ),
+        }),
+    }
+}
+
+/// Paths written under `staging`, as they are once it is `target`.
+pub(crate) fn in_target(
+    written: &[std::path::PathBuf],
+    staging: &Path,
+    target: &Path,
+) -> Vec<std::path::PathBuf> {
+    written
+        .iter()
+        .map(|p| target.join(p.strip_prefix(staging).unwrap_or(p)))
+        .collect()
 }
 
 /// The CSV, then the plots (unless `no_plots`), into `dir`; the files written.
@@ -213,11 +266,18 @@ fn sweep_json(result: &SweepResult) -> serde_json::Value {
         .points
         .iter()
         .map(|p| {
-            let object: serde_json::Map<String, serde_json::Value> = names
+            let mut object: serde_json::Map<String, serde_json::Value> = names
                 .iter()
                 .cloned()
                 .zip(p.values.iter().chain(&p.outputs).map(|&v| json_number(v)))
                 .collect();
+            object.insert(
+                "status".into(),
+                (if p.failure.is_some() { "failed" } else { "ok" }).into(),
+            );
+            if let Some(reason) = &p.failure {
+                object.insert("reason".into(), reason.clone().into());
+            }
             serde_json::Value::Object(object)
         })
         .collect();

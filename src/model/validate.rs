@@ -7,8 +7,8 @@
 use std::fmt;
 
 use super::beam::Beam;
-use crate::text;
 use super::material::{Material, ShearCoefficient};
+use crate::text;
 
 /// One bad value: which field, what it held, and why it is refused.
 #[derive(Debug, Clone, PartialEq)]

@@ -55,17 +55,19 @@ impl Image {
             path: path.display().to_string(),
             source,
         };
-        let file = std::fs::File::create(path).map_err(error)?;
-        let mut encoder = png::Encoder::new(std::io::BufWriter::new(file), self.width, self.height);
-        encoder.set_color(png::ColorType::Rgba);
-        encoder.set_depth(png::BitDepth::Eight);
-        encoder.set_source_srgb(png::SrgbRenderingIntent::Perceptual);
-        let mut writer = encoder
-            .write_header()
-            .map_err(|e| error(std::io::Error::other(e)))?;
-        writer
-            .write_image_data(&self.rgba)
-            .map_err(|e| error(std::io::Error::other(e)))
+        // Written whole or not at all (a temporary file, then a rename).
+        crate::files::write_atomically(path, |file| {
+            let mut encoder = png::Encoder::new(file, self.width, self.height);
+            encoder.set_color(png::ColorType::Rgba);
+            encoder.set_depth(png::BitDepth::Eight);
+            encoder.set_source_srgb(png::SrgbRenderingIntent::Perceptual);
+            let mut writer = encoder.write_header().map_err(std::io::Error::other)?;
+            writer
+                .write_image_data(&self.rgba)
+                .map_err(std::io::Error::other)?;
+            writer.finish().map_err(std::io::Error::other)
+        })
+        .map_err(error)
     }
 
     pub fn read_png(path: &Path) -> std::io::Result<Image> {

@@ -18,8 +18,8 @@ mod write;
 use std::collections::HashMap;
 
 pub use fields::{
-    LoadKey, MaterialKey, NameField, NumberField, SegmentKey, SolverKey, Spec, KINEMATICS,
-    LOAD_MODELS, SUPPORTS, THEORIES,
+    KINEMATICS, LOAD_MODELS, LoadKey, MaterialKey, NameField, NumberField, SUPPORTS, SegmentKey,
+    SolverKey, Spec, THEORIES,
 };
 pub use origin::{Origin, Problem};
 pub use presets::{PRESETS, Preset};
@@ -180,7 +180,11 @@ impl Draft {
         field
             .rsplit_once('.')
             .and_then(|(parent, _)| self.origins.get(parent))
-            .or_else(|| self.origins.get("segment").filter(|_| field.starts_with("segment")))
+            .or_else(|| {
+                self.origins
+                    .get("segment")
+                    .filter(|_| field.starts_with("segment"))
+            })
             .cloned()
             .unwrap_or(Origin::Default)
     }

@@ -69,7 +69,13 @@ impl Draft {
                 message: problems
                     .iter()
                     .enumerate()
-                    .map(|(i, (o, m))| if i == 0 { m.clone() } else { format!("{o}: {m}") })
+                    .map(|(i, (o, m))| {
+                        if i == 0 {
+                            m.clone()
+                        } else {
+                            format!("{o}: {m}")
+                        }
+                    })
                     .collect::<Vec<_>>()
                     .join("\n"),
             });
@@ -112,7 +118,10 @@ impl Draft {
     }
 }
 
-type Entry<'d, 'i> = (&'d Spanned<std::borrow::Cow<'i, str>>, &'d Spanned<DeValue<'i>>);
+type Entry<'d, 'i> = (
+    &'d Spanned<std::borrow::Cow<'i, str>>,
+    &'d Spanned<DeValue<'i>>,
+);
 
 /// Walks a parsed file into a scenario, noting each value's origin and
 /// every problem.
@@ -323,7 +332,8 @@ impl Reader<'_> {
 
     fn name(&mut self, field: NameField, value: &Spanned<DeValue<'_>>) {
         let origin = self.at(value.span());
-        self.origins.insert(field.path().to_string(), origin.clone());
+        self.origins
+            .insert(field.path().to_string(), origin.clone());
         let listed = field.listed();
         match value.get_ref() {
             DeValue::String(name) => {

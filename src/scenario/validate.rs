@@ -47,7 +47,11 @@ impl Scenario {
         }
         for key in LoadKey::ALL {
             let field = NumberField::Load(key);
-            errors.extend(check_number(&field.path(), field.get(self), field.spec().rule));
+            errors.extend(check_number(
+                &field.path(),
+                field.get(self),
+                field.spec().rule,
+            ));
         }
         errors.extend(self.validate_solver());
         errors.extend(self.validate_probes());
@@ -61,7 +65,11 @@ impl Scenario {
         let mut errors = Vec::new();
         for key in SolverKey::ALL {
             let field = NumberField::Solver(key);
-            errors.extend(check_number(&field.path(), field.get(self), field.spec().rule));
+            errors.extend(check_number(
+                &field.path(),
+                field.get(self),
+                field.spec().rule,
+            ));
         }
         let beta = self.solver.transit.newmark.beta;
         if beta == 0.0 {
@@ -122,7 +130,10 @@ impl Scenario {
             return vec![FieldError::new(
                 "load.start",
                 shown(motion.start_m),
-                format!("must be before the end of the beam (L = {} m)", shown(length_m)),
+                format!(
+                    "must be before the end of the beam (L = {} m)",
+                    shown(length_m)
+                ),
             )];
         }
         if motion.speed_m_per_s >= SPEED_OF_LIGHT_M_PER_S {

@@ -3,7 +3,6 @@
 //! series, and heat maps with a colour bar. No GPU and no system fonts, so a
 //! sweep plots on any machine.
 
-use std::io::BufWriter;
 use std::ops::Range;
 use std::path::Path;
 use std::sync::Once;
@@ -99,17 +98,17 @@ fn render(
         path: path.display().to_string(),
         source,
     };
-    let file = std::fs::File::create(path).map_err(write)?;
-    let mut encoder = png::Encoder::new(BufWriter::new(file), w, h);
-    encoder.set_color(png::ColorType::Rgb);
-    encoder.set_depth(png::BitDepth::Eight);
-    let mut writer = encoder
-        .write_header()
-        .map_err(|e| write(std::io::Error::other(e)))?;
-    writer
-        .write_image_data(&pixels)
-        .map_err(|e| write(std::io::Error::other(e)))?;
-    writer.finish().map_err(|e| write(std::io::Error::other(e)))
+    crate::files::write_atomically(path, |file| {
+        let mut encoder = png::Encoder::new(file, w, h);
+        encoder.set_color(png::ColorType::Rgb);
+        encoder.set_depth(png::BitDepth::Eight);
+        let mut writer = encoder.write_header().map_err(std::io::Error::other)?;
+        writer
+            .write_image_data(&pixels)
+            .map_err(std::io::Error::other)?;
+        writer.finish().map_err(std::io::Error::other)
+    })
+    .map_err(write)
 }
 
 /// The finite range of some values, padded by 6 %, never empty.

@@ -32,12 +32,10 @@ pub enum SweepError {
     TooManyPoints { points: usize },
     #[error("at {at}: {problem}")]
     Invalid { at: String, problem: FieldError },
-    #[error("at {at}: {source}")]
-    Analysis {
-        at: String,
-        #[source]
-        source: AnalysisError,
-    },
+    /// Not from a sweep's run (each point's failure is its own row), but
+    /// where a caller analyses one point alone.
+    #[error("at {at}: {error}")]
+    Analysis { at: String, error: AnalysisError },
 }
 
 /// A result column: its CSV name (units in it) and an axis title.
@@ -57,13 +55,17 @@ impl Column {
 }
 
 /// One computed point: the axes' values and one number per result column
-/// (NaN where a result is undefined, such as λ_I at a held end).
+/// (NaN where a result is undefined, such as λ_I at a held end, or where
+/// the point failed).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Point {
     /// Its place in the grid: the first axis outer, the second inner.
     pub index: usize,
     pub values: Vec<f64>,
     pub outputs: Vec<f64>,
+    /// Why the point could not be computed (its outputs are then NaN);
+    /// `None` for a point computed.
+    pub failure: Option<String>,
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -80,6 +82,21 @@ pub struct SweepResult {
 }
 
 impl SweepResult {
+    /// "load.mass = 50, load.speed = 120": the parameters of a point.
+    pub fn describe(&self, point: &Point) -> String {
+        self.axes
+            .iter()
+            .zip(&point.values)
+            .map(|(a, v)| format!("{} = {}", a.parameter, crate::text::number(*v)))
+            .collect::<Vec<_>>()
+            .join(", ")
+    }
+
+    /// The points that could not be computed.
+    pub fn failed(&self) -> impl Iterator<Item = &Point> {
+        self.points.iter().filter(|p| p.failure.is_some())
+    }
+
     /// The index of a result column by name.
     pub fn column(&self, name: &str) -> Option<usize> {
         self.columns.iter().position(|c| c.name == name)
@@ -287,36 +304,32 @@ impl Sweep {
             }
             group_of.push(group);
         }
-        let beams: Vec<Option<Result<Beam, SweepError>>> = representatives
+        // A beam that cannot be analysed fails its points, not the sweep.
+        let ready: Vec<Option<Result<Beam, String>>> = representatives
             .par_iter()
             .map(|&index| (!cancel.load(Ordering::Relaxed)).then(|| self.beam(index)))
             .collect();
-        let mut ready = Vec::with_capacity(beams.len());
-        for b in beams {
-            match b {
-                Some(Ok(beam)) => ready.push(Some(beam)),
-                Some(Err(e)) => return Err(e),
-                None => ready.push(None),
-            }
-        }
-        let outcomes: Vec<Option<Result<Point, SweepError>>> = (0..self.len())
+        let columns = self.columns().len();
+        let points: Vec<Point> = (0..self.len())
             .into_par_iter()
-            .map(|index| {
+            .filter_map(|index| {
                 if cancel.load(Ordering::Relaxed) {
                     return None;
                 }
-                let beam = ready[group_of[index]].as_ref()?;
-                let point = self.point(index, beam);
-                if let Ok(p) = &point {
-                    done(p);
+                let point = match ready[group_of[index]].as_ref()? {
+                    Ok(beam) => self.point(index, beam),
+                    Err(reason) => Err(reason.clone()),
                 }
+                .unwrap_or_else(|reason| Point {
+                    index,
+                    values: self.values(index),
+                    outputs: vec![f64::NAN; columns],
+                    failure: Some(reason),
+                });
+                done(&point);
                 Some(point)
             })
             .collect();
-        let mut points = Vec::with_capacity(outcomes.len());
-        for outcome in outcomes.into_iter().flatten() {
-            points.push(outcome?);
-        }
         Ok(SweepResult {
             axes: self.axes.clone(),
             columns: self.columns(),
@@ -329,13 +342,9 @@ impl Sweep {
 
     /// The model of point `index`'s beam, with each probe's static maximum
     /// for a unit force from the base start.
-    fn beam(&self, index: usize) -> Result<Beam, SweepError> {
+    fn beam(&self, index: usize) -> Result<Beam, String> {
         let scenario = self.scenario(index);
-        let model =
-            BeamModel::build(&scenario, self.method).map_err(|source| SweepError::Analysis {
-                at: self.describe(index),
-                source,
-            })?;
+        let model = BeamModel::build(&scenario, self.method).map_err(|e| e.to_string())?;
         let statics = StaticBeam::new(&scenario.beam, model.theory());
         let unit_static_m = self.unit_static_m(&statics, scenario.load.motion.start_m);
         Ok(Beam {
@@ -359,15 +368,13 @@ impl Sweep {
             .collect()
     }
 
-    fn point(&self, index: usize, beam: &Beam) -> Result<Point, SweepError> {
+    /// The point's results, or why there are none.
+    fn point(&self, index: usize, beam: &Beam) -> Result<Point, String> {
         let s = self.scenario(index);
         let comparison = beam
             .model
             .transits(&s.load, &s.solver.transit)
-            .map_err(|source| SweepError::Analysis {
-                at: self.describe(index),
-                source,
-            })?;
+            .map_err(|e| e.to_string())?;
         let (inertial, gravity) = (comparison.inertial.exit(), comparison.gravity_only.exit());
         let lambda = comparison.inertia_coefficient_percent().unwrap_or(f64::NAN);
         let mut outputs = vec![
@@ -420,6 +427,7 @@ impl Sweep {
             index,
             values: self.values(index),
             outputs,
+            failure: None,
         })
     }
 }
