@@ -2,8 +2,8 @@
 //! whichever method was chosen: transfer-matrix modes or finite elements.
 
 use crate::dynamics::{
-    Envelope, LoadComparison, LoadModel, MovingLoad, PointFields, ProbeHistory, ProbeSummary,
-    TransitError, TransitResult, TransitSettings, summarise,
+    Envelope, LoadComparison, LoadModel, MAX_RECORD_BYTES, MovingLoad, PointFields, ProbeHistory,
+    ProbeSummary, TransitError, TransitResult, TransitSettings, summarise,
 };
 use crate::fem::{FemBeam, FemError, compare_load_models, fem_modes};
 use crate::modal::{ModalError, ModeSet, rigid_body_mode_count};
@@ -20,6 +20,16 @@ pub enum AnalysisError {
     Transit(#[from] TransitError),
     #[error(transparent)]
     Fem(#[from] FemError),
+    #[error(
+        "the observation points' histories would take {} ({points} points × {steps} steps × 2 load models); at most {} is kept: use fewer points or a larger time step",
+        crate::text::bytes(*bytes),
+        crate::text::bytes(MAX_RECORD_BYTES)
+    )]
+    ProbesTooLarge {
+        points: usize,
+        steps: usize,
+        bytes: f64,
+    },
 }
 
 /// How the beam is analysed.
@@ -148,8 +158,20 @@ pub struct TransitAnalysis {
 impl TransitAnalysis {
     pub fn run(scenario: &Scenario, method: Method) -> Result<TransitAnalysis, AnalysisError> {
         let model = BeamModel::build(scenario, method)?;
+        let comparison = model.transits(&scenario.load, &scenario.solver.transit)?;
+        // Five fields per point per step, for each load model.
+        let points = scenario.probe_positions_m().len();
+        let steps = comparison.inertial.times_s.len();
+        let bytes = (points * steps * 5 * 8 * 2) as f64;
+        if bytes > MAX_RECORD_BYTES {
+            return Err(AnalysisError::ProbesTooLarge {
+                points,
+                steps,
+                bytes,
+            });
+        }
         Ok(TransitAnalysis {
-            comparison: model.transits(&scenario.load, &scenario.solver.transit)?,
+            comparison,
             statics: StaticBeam::new(&scenario.beam, model.theory()),
             model,
         })

@@ -6,6 +6,7 @@ use clap::Parser;
 use stepbeam::cli::{Cli, execute};
 
 fn main() -> ExitCode {
+    ignore_file_size_signal();
     let cli = Cli::parse();
     match execute(cli) {
         Ok(()) => ExitCode::SUCCESS,
@@ -15,5 +16,18 @@ fn main() -> ExitCode {
             eprintln!("error: {:#}", anyhow::Error::new(error));
             ExitCode::from(code)
         }
+    }
+}
+
+/// A write beyond the file-size limit (`ulimit -f`) raises SIGXFSZ, whose
+/// default action kills the process mid-write, leaving a temporary file
+/// behind. Ignored, the write fails with EFBIG instead: the temporary is
+/// removed, the target left as it was, and the error reported.
+fn ignore_file_size_signal() {
+    #[cfg(unix)]
+    // SAFETY: setting a signal's disposition to SIG_IGN has no handler to
+    // race with; it is done once, before any other thread starts.
+    unsafe {
+        libc::signal(libc::SIGXFSZ, libc::SIG_IGN);
     }
 }

@@ -33,6 +33,17 @@ pub fn number_to(x: f64, digits: usize) -> String {
     }
 }
 
+/// A size in bytes as people read it: "812 MB", "13 GB".
+pub fn bytes(n: f64) -> String {
+    let units = [("GB", 1e9), ("MB", 1e6), ("kB", 1e3)];
+    for (unit, size) in units {
+        if n >= size {
+            return format!("{} {unit}", number_to(n / size, 3));
+        }
+    }
+    format!("{} bytes", number_to(n, 3))
+}
+
 #[cfg(test)]
 mod tests {
     use super::number;

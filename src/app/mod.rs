@@ -1,4 +1,4 @@
-//! The interactive window (SPEC §6): a simulation thread feeding frames over
+//! The interactive window (docs/theory.md §6): a simulation thread feeding frames over
 //! a channel ([`simulation`]), the panels that change everything live
 //! ([`panels`]), a background parameter study ([`studies`]), and the winit + wgpu + egui shell around them ([`window`]).
 //! The 3D view is the renderer of `render` drawing into a texture the

@@ -223,8 +223,8 @@ pub struct PaperArgs {
     /// The folder for the report, the CSVs and the figures (made if missing).
     #[arg(long, value_name = "DIR", default_value = "paper")]
     pub output: PathBuf,
-    /// Modes of the transfer-matrix transits (the paper does not say; SPEC's
-    /// reference figures use 6).
+    /// Modes of the transfer-matrix transits (the paper does not say; the
+    /// independent reference figures of docs/verification.md use 6).
     #[arg(long, value_name = "N", default_value_t = 8)]
     pub modes: usize,
 }

@@ -1,7 +1,5 @@
 //! Formatting shared by the commands.
 
-use std::fmt::Write as _;
-
 use super::Method;
 use crate::model::Beam;
 use crate::scenario::Scenario;
@@ -51,11 +49,9 @@ pub fn load_summary(scenario: &Scenario) -> String {
     )
 }
 
-/// A number with no needless trailing zeros: 4, 0.5, 2e-4.
+/// A number as people read it: 4, 0.5, 2e-4 (six significant digits at most).
 pub fn trim_number(x: f64) -> String {
-    let mut s = String::new();
-    let _ = write!(s, "{x}");
-    s
+    crate::text::number(x)
 }
 
 /// A JSON number, or null for a value that is not finite (JSON has no NaN).

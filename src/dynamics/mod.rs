@@ -1,4 +1,4 @@
-//! Forced vibration under the moving load (SPEC §3): the load's motion, the
+//! Forced vibration under the moving load (docs/theory.md §3): the load's motion, the
 //! modal equations with its inertia, Newmark-β, and the transit's results.
 
 mod motion;
@@ -15,8 +15,9 @@ pub use probes::{
     summarise,
 };
 pub use transit::{
-    ExitResponse, LoadedModel, MAX_STEPS, MuzzleSample, Transit, TransitError, TransitResult,
-    TransitSettings, inertia_coefficient_percent, run_to_end, simulate,
+    ExitResponse, LoadedModel, MAX_COORDINATE_STEPS, MAX_RECORD_BYTES, MAX_STEPS, MuzzleSample,
+    Transit, TransitError, TransitResult, TransitSettings, inertia_coefficient_percent, run_to_end,
+    simulate,
 };
 
 use crate::modal::ModeSet;

@@ -1,4 +1,4 @@
-//! The load's path along the beam: s(t) = s₀ + v₀t + a t²/2 (SPEC §3).
+//! The load's path along the beam: s(t) = s₀ + v₀t + a t²/2 (docs/theory.md §3).
 
 /// Constant-acceleration motion along the beam axis.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -35,8 +35,17 @@ impl LoadMotion {
         if discriminant.is_nan() || discriminant <= 0.0 {
             return None;
         }
+        // √(v² + 2ad) without overflow where the terms are huge.
+        let root = if discriminant.is_finite() {
+            discriminant.sqrt()
+        } else {
+            let scale = v
+                .max(std::f64::consts::SQRT_2 * a.abs().sqrt() * distance.sqrt())
+                .max(f64::MIN_POSITIVE);
+            scale * ((v / scale).powi(2) + 2.0 * (a / scale) * (distance / scale)).sqrt()
+        };
         // 2d / (v + √(v² + 2ad)): the root of s(t) = L without cancellation.
-        let t = 2.0 * distance / (v + discriminant.sqrt());
+        let t = 2.0 * distance / (v + root);
         (t.is_finite() && t > 0.0).then_some(t)
     }
 }

@@ -1,4 +1,4 @@
-//! The moving mass on the modal model (SPEC §3).
+//! The moving mass on the modal model (docs/theory.md §3).
 //!
 //! P(x,t) = m [g − ÿ − 2ṡ θ̇ − ṡ² y″ − s̈ θ] δ(x − s) with y = Σφᵢqᵢ gives
 //!

@@ -1,5 +1,5 @@
 //! Newmark-β time integration of M(t)q̈ + C(t)q̇ + K(t)q = F(t), with matrices
-//! that change with time (SPEC §3). The system solves its own effective
+//! that change with time (docs/theory.md §3). The system solves its own effective
 //! equations, so the modal model can use its rank-one structure and a finite
 //! element model its sparsity.
 

@@ -11,6 +11,14 @@ use crate::text;
 /// The most time steps one transit may take (with its free vibration).
 pub const MAX_STEPS: usize = 1_000_000;
 
+/// The most memory one transit's record may take: its coordinates and
+/// velocities at every step (1 GiB; a run keeps two, one per load model).
+pub const MAX_RECORD_BYTES: f64 = (1u64 << 30) as f64;
+
+/// The most work one transit may take, in coordinate-steps (steps × the
+/// model's size): about a minute of integration.
+pub const MAX_COORDINATE_STEPS: f64 = 2e9;
+
 /// How the transit is integrated.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct TransitSettings {
@@ -54,6 +62,12 @@ pub enum TransitError {
     )]
     Diverged { time_s: f64, ratio: f64 },
     #[error(
+        "at t = {} s the load's weight ({} N) has driven the response beyond what double precision holds; use a smaller mass or gravity",
+        text::number(*time_s),
+        text::number(*force_n)
+    )]
+    Overflow { force_n: f64, time_s: f64 },
+    #[error(
         "Newmark β = {}, γ = {} is stable for every time step only where 2β ≥ γ ≥ ½; otherwise Δt must keep ω·Δt below {} for the highest mode in use ({} Hz), and Δt = {} s does not: the largest stable time step is {} s. Use a smaller time step, or β = 0.25, γ = 0.5 (the average acceleration rule)",
         text::number(*beta),
         text::number(*gamma),
@@ -70,6 +84,21 @@ pub enum TransitError {
         limit: f64,
         highest_hz: f64,
         largest_stable_time_step_s: f64,
+    },
+    #[error(
+        "the transit would {} ({} steps × {} coordinates), more than the {}; {}",
+        if *bytes > MAX_RECORD_BYTES { format!("store {} of results", text::bytes(*bytes)) } else { "take too long to integrate".to_string() },
+        text::number(*steps),
+        dimension,
+        if *bytes > MAX_RECORD_BYTES { format!("{} a transit may keep", text::bytes(MAX_RECORD_BYTES)) } else { format!("{} coordinate-steps allowed", text::number(MAX_COORDINATE_STEPS)) },
+        if *crossings as f64 > 0.5 * *steps { "every node of the mesh is a crossing the time grid lands on: use fewer elements (--elements-per-segment), or the modes (--model timoshenko)" } else { "use a larger time step, or fewer modes" }
+    )]
+    TooLarge {
+        steps: f64,
+        dimension: usize,
+        bytes: f64,
+        /// Steps forced by crossings of the model's discontinuities.
+        crossings: usize,
     },
     #[error("there are no modes to integrate")]
     NoModes,
@@ -215,6 +244,18 @@ impl<S: LoadedModel> Transit<S> {
         if steps.is_nan() || steps > MAX_STEPS as f64 {
             return Err(TransitError::TooManySteps { steps });
         }
+        // Estimated before anything is allocated: q and q̇ per step, plus
+        // the muzzle, the force and the time.
+        let dimension = system.dimension();
+        let bytes = steps * (2.0 * dimension as f64 + 5.0) * 8.0;
+        if bytes > MAX_RECORD_BYTES || steps * dimension as f64 > MAX_COORDINATE_STEPS {
+            return Err(TransitError::TooLarge {
+                steps,
+                dimension,
+                bytes,
+                crossings: discontinuities.len(),
+            });
+        }
         let mut breaks: Vec<Break> = discontinuities
             .into_iter()
             .enumerate()
@@ -358,6 +399,12 @@ impl<S: LoadedModel> Transit<S> {
         self.load_norm = norm;
         let energy = self.system.energy(&self.state.q, &self.state.v);
         let allowed = (DIVERGENCE_MARGIN * self.energy_bound).powi(2);
+        if !allowed.is_finite() {
+            return Err(TransitError::Overflow {
+                force_n: weight,
+                time_s: t_next,
+            });
+        }
         if !(energy <= allowed) {
             return Err(TransitError::Diverged {
                 time_s: t_next,

@@ -1,8 +1,13 @@
 //! Natural frequencies and modes of the finite-element beam, K φ = ω² M φ:
 //! the rigid-body modes exactly, the flexible ones by shift-invert Lanczos
-//! on the banded matrices ([`eigen`](super::eigen)), then three checks
+//! on the banded matrices ([`eigen`](super::eigen)), then four checks
 //! before any number is given out.
 //!
+//! - **The conditioning.** In double precision rounding can move λ₁ by up
+//!   to about ε·κ of itself, κ = λ_max/λ₁. The assembly's largest
+//!   eigenvalue is at most its elements' largest (Irons' bound:
+//!   xᵀKx = Σ xₑᵀKₑxₑ ≤ maxₑ λₑ · xᵀMx), so κ is bounded from the elements;
+//!   above [`MAX_CONDITION`] the model is refused.
 //! - **The count.** Sylvester's law of inertia on K − μM, μ between the
 //!   last eigenvalue wanted and the next, must find exactly as many below:
 //!   no mode was missed.
@@ -29,6 +34,14 @@ use crate::modal::{ModeSet, rigid_body_motions};
 /// accepted: 1e-5 of λ, 5e-6 of ω — five correct digits, the precision of
 /// the deviations the comparison prints (0.001 %).
 pub const MAX_ROUND_OFF: f64 = 1e-5;
+
+/// The largest κ = λ_max/λ₁ accepted (λ_max by Irons' bound, which
+/// overstates it, most for Euler elements and fine meshes). Typical meshes
+/// are far below (the paper's beam with 20 elements per segment: 7e6, with
+/// 4000: 2.5e11); a micrometre segment among centimetre elements (3e15), or
+/// a near-mechanism (two blocks joined by a hair, 1e17 and more), above.
+/// Between, the measured round-off and the bound below decide.
+pub const MAX_CONDITION: f64 = 1e14;
 
 /// How far below the exact frequency a finite-element one may come out
 /// (relative): the round-off accepted, and no more.
@@ -176,6 +189,14 @@ pub fn fem_modes(model: &FemBeam, count: usize) -> Result<FemModes, FemError> {
     let flexible_wanted = count.saturating_sub(rigid_count);
     let pairs = flexible_pairs(&model.stiffness, &model.mass, &rigid, flexible, lambda_max)?;
     let (shortest_element_m, mean_element_m) = model.element_lengths_m();
+    let condition = lambda_max / pairs.values.first().copied().unwrap_or(lambda_max);
+    if !(condition <= MAX_CONDITION) {
+        return Err(FemError::IllConditioned {
+            condition,
+            shortest_element_m,
+            mean_element_m,
+        });
+    }
 
     // The same model, rounded differently: the spread is the round-off.
     let d = rounding_scale(model.size);

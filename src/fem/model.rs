@@ -57,6 +57,16 @@ pub enum FemError {
     #[error("the mass matrix is not positive definite")]
     SingularMass,
     #[error(
+        "the finite-element model is too ill-conditioned for double precision: its highest eigenvalue is {} times its lowest (κ), which could leave fewer than two correct digits; {}",
+        text::number(*condition),
+        advice(*shortest_element_m, *mean_element_m)
+    )]
+    IllConditioned {
+        condition: f64,
+        shortest_element_m: f64,
+        mean_element_m: f64,
+    },
+    #[error(
         "the finite-element frequencies are not reliable in double precision: solving the same model twice with different rounding moves mode {mode} by {} of itself, which leaves fewer than five correct digits; {}",
         text::number(*spread),
         advice(*shortest_element_m, *mean_element_m)
@@ -107,7 +117,7 @@ pub fn elements_by_length(beam: &Beam, per_mean_segment: usize) -> Vec<usize> {
 
 /// What would make an ill-conditioned mesh work.
 fn advice(shortest_element_m: f64, mean_element_m: f64) -> String {
-    if shortest_element_m < 1e-3 * mean_element_m {
+    if shortest_element_m < 1e-2 * mean_element_m {
         format!(
             "an element of {} m among elements of {} m makes the stiffness span too many orders: merge the short segment into a neighbour, or use the transfer matrices (--model timoshenko), which take any segment length",
             text::number(shortest_element_m),

@@ -1,8 +1,8 @@
 //! The moving mass on the finite-element beam, integrated directly by
-//! Newmark: the independent check of the modal transit (SPEC §5).
+//! Newmark: the independent check of the modal transit (docs/theory.md §5).
 //!
 //! The mass at s acts on the element under it through that element's shape
-//! functions, with the terms of SPEC §3: with N_w, N_ψ (N_θ or N_w′ by
+//! functions, with the terms of docs/theory.md §3: with N_w, N_ψ (N_θ or N_w′ by
 //! kinematics) and N_w″ at s,
 //!
 //! ```text

@@ -1,5 +1,5 @@
 //! The field equations of one uniform segment and their closed-form solution,
-//! the field matrix T(ω, x) (SPEC §2).
+//! the field matrix T(ω, x) (docs/theory.md §2).
 //!
 //! State z = [y, θ, M, Q]. Inside a segment z' = A(ω) z with
 //!

@@ -1,4 +1,4 @@
-//! Free vibration by the transfer matrix method (SPEC §2): the closed-form
+//! Free vibration by the transfer matrix method (docs/theory.md §2): the closed-form
 //! field matrix of each segment, the Wittrick–Williams count that finds every
 //! natural frequency exactly once, and mass-normalised mode shapes evaluated
 //! from the state vector.
@@ -62,4 +62,14 @@ pub enum ModalError {
         text::number(*frequency_hz)
     )]
     NoUpperBound { mode: usize, frequency_hz: f64 },
+    #[error(
+        "{modes} mode shapes on {pieces} pieces would take {} of memory, more than the {} allowed; ask for fewer modes",
+        text::bytes(*bytes),
+        text::bytes(shapes::MAX_MODE_BYTES)
+    )]
+    TooLarge {
+        modes: usize,
+        pieces: usize,
+        bytes: f64,
+    },
 }

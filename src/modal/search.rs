@@ -22,6 +22,10 @@ pub fn natural_frequencies(
 ) -> Result<(Vec<f64>, Discretization), ModalError> {
     let rigid = rigid_body_mode_count(beam.supports);
     let mut omega_hi = initial_upper_bound(beam, count);
+    if count <= rigid {
+        // Only rigid-body modes asked: they are 0, and nothing is counted.
+        return Ok((vec![0.0; count], cut(beam, theory, omega_hi, count)?));
+    }
     // Grow the bracket until it holds `count` frequencies; the pieces are
     // re-cut for each trial so that the count is exact up to it.
     let (disc, top) = loop {
@@ -51,8 +55,14 @@ pub fn natural_frequencies(
         let mid = if lo_w == 0.0 {
             0.5 * hi_w
         } else {
-            (lo_w * hi_w).sqrt()
+            lo_w.sqrt() * hi_w.sqrt()
         };
+        // No progress (the bracket at the resolution of the numbers), or a
+        // frequency so low its square underflows: the bracket is as narrow
+        // as counting makes it.
+        if mid <= lo_w || mid >= hi_w || mid < 1e-100 {
+            break;
+        }
         let evaluated = count_near(&disc, mid, count)?;
         known.insert(known.partition_point(|(w, _)| *w < evaluated.0), evaluated);
         if evaluated.1 >= count {
@@ -62,16 +72,33 @@ pub fn natural_frequencies(
         }
     }
     let disc = cut(beam, theory, hi_w, count)?;
-    known.retain(|&(w, _)| w <= hi_w);
+    // The count at hi_w may have been taken a few parts in 10⁹ above it.
+    known.retain(|&(w, _)| w <= hi_w * (1.0 + 1e-8));
     let mut frequencies = vec![0.0; rigid.min(count)];
     let mut mode = rigid + 1;
+    // Each bisection halves a bracket: 64 per mode reach rounding from any
+    // start; more means counts that do not settle.
+    let mut bisections = 0;
     while mode <= count {
+        bisections += 1;
+        if bisections > 64 * count + 256 {
+            return Err(ModalError::NotResolved {
+                mode,
+                frequency_hz: frequencies.last().copied().unwrap_or(0.0) / std::f64::consts::TAU,
+                reason: "the count of frequencies below a trial one does not settle there".into(),
+            });
+        }
         let (lo, hi) = bracket(&known, mode);
         let (lo_w, lo_count) = known[lo];
         let (hi_w, hi_count) = known[hi];
         if lo_count == mode - 1 && hi_count == mode && lo_w > 0.0 {
             let f = |w: f64| boundary_determinant(&disc, w);
-            if let Some(w) = brent(f, lo_w, hi_w, f(lo_w), f(hi_w), 0.0, 200)
+            // The root is in (lo, hi]: a count is of the frequencies strictly
+            // below. Where hi is itself a root it is the next mode's (this
+            // one is below it), so it is not taken as this one.
+            let (f_lo, f_hi) = (f(lo_w), f(hi_w));
+            if f_hi != 0.0
+                && let Some(w) = brent(f, lo_w, hi_w, f_lo, f_hi, 0.0, 200)
                 && w.is_finite()
             {
                 frequencies.push(w);
@@ -79,22 +106,68 @@ pub fn natural_frequencies(
                 continue;
             }
             // No sign change: a count off by one within rounding of a root.
-            // Bisect on; the bracket shrinks to the root either way.
+            // That happens where the part of the beam clamped at a joint has
+            // a frequency within rounding of this one (a uniform cantilever's
+            // high modes sit within e^{−βL} of the clamped–clamped ones), and
+            // the count is noise in a band around it. Once bisection has
+            // narrowed into such a band, the determinant, which has no such
+            // noise, finds the root just outside it.
+            if hi_w - lo_w <= 1e-9 * hi_w
+                && let Some(w) = root_near(&f, lo_w, hi_w, frequencies.last().copied())
+            {
+                frequencies.push(w);
+                mode += 1;
+                continue;
+            }
+            // Else bisect on; the bracket shrinks to the root either way.
         }
-        if hi_w - lo_w <= 8.0 * f64::EPSILON * hi_w {
+        let mid = 0.5 * (lo_w + hi_w);
+        if hi_w - lo_w <= 8.0 * f64::EPSILON * hi_w || mid <= lo_w || mid >= hi_w {
             // Frequencies closer together than rounding can separate are one
             // multiple frequency.
             let w = 0.5 * (lo_w + hi_w);
+            if hi_count < mode || lo_count >= mode {
+                // No bracket: the counts around here contradict each other.
+                return Err(ModalError::NotResolved {
+                    mode,
+                    frequency_hz: w / std::f64::consts::TAU,
+                    reason:
+                        "the counts of frequencies below nearby trial ones contradict each other"
+                            .into(),
+                });
+            }
             let multiplicity = hi_count.min(count) + 1 - mode;
             frequencies.extend(std::iter::repeat_n(w, multiplicity));
             mode += multiplicity;
             continue;
         }
-        let evaluated = count_near(&disc, 0.5 * (lo_w + hi_w), mode)?;
+        let evaluated = count_near(&disc, mid, mode)?;
         let at = known.partition_point(|(w, _)| *w < evaluated.0);
         known.insert(at, evaluated);
     }
     Ok((frequencies, disc))
+}
+
+/// A sign change of `f` just outside [lo, hi] (a bracket inside a band of
+/// count noise), refined by Brent: the bracket widened by 1e-10 up to 1e-6
+/// of itself on each side, never back to the previous mode.
+fn root_near(f: &impl Fn(f64) -> f64, lo: f64, hi: f64, previous: Option<f64>) -> Option<f64> {
+    let floor = previous.map_or(0.0, |p| p * (1.0 + 1e-12));
+    let mut widening = 1e-10;
+    while widening <= 1e-6 {
+        let a = (lo * (1.0 - widening)).max(floor);
+        let b = hi * (1.0 + widening);
+        let (fa, fb) = (f(a), f(b));
+        if fa.signum() != fb.signum()
+            && let Some(w) = brent(f, a, b, fa, fb, 0.0, 200)
+            && w.is_finite()
+            && w > floor
+        {
+            return Some(w);
+        }
+        widening *= 10.0;
+    }
+    None
 }
 
 /// Indices into `known` of the tightest bracket of mode `mode`:
@@ -162,5 +235,7 @@ fn initial_upper_bound(beam: &Beam, count: usize) -> f64 {
         })
         .fold(0.0_f64, f64::max);
     let k = (count as f64 + 1.0) * std::f64::consts::PI / length;
-    k * k * ratio.sqrt()
+    // A factor that is no ratio of closed-form roots, so that the first
+    // trial frequencies do not land on a uniform beam's natural ones.
+    1.0371 * k * k * ratio.sqrt()
 }

@@ -1,5 +1,5 @@
 //! Mode shapes from the state vector, mass-normalised, and their evaluation
-//! anywhere along the beam (SPEC §2).
+//! anywhere along the beam (docs/theory.md §2).
 //!
 //! At a natural frequency the state at every joint comes from the
 //! orthonormalised transfer sweep ([`transfer_sweep`]), so the growing
@@ -97,6 +97,9 @@ fn evaluation_pieces(disc: &Discretization, omega_max: f64) -> Vec<SegmentPieces
         .collect()
 }
 
+/// The most memory the stored shapes of a mode set may take.
+pub const MAX_MODE_BYTES: f64 = (1u64 << 29) as f64;
+
 /// The first n natural modes of a beam under one theory.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ModeSet {
@@ -118,6 +121,16 @@ impl ModeSet {
     pub fn compute(beam: &Beam, theory: BeamTheory, count: usize) -> Result<ModeSet, ModalError> {
         let (frequencies, disc) = natural_frequencies(beam, theory, count)?;
         let segments = evaluation_pieces(&disc, frequencies.last().copied().unwrap_or(0.0));
+        // Each mode keeps a 4×4 basis per piece: estimated before it is made.
+        let pieces: usize = segments.iter().map(|s| s.piece_count).sum();
+        let bytes = (pieces * frequencies.len() * 16 * 8) as f64;
+        if bytes > MAX_MODE_BYTES {
+            return Err(ModalError::TooLarge {
+                modes: frequencies.len(),
+                pieces,
+                bytes,
+            });
+        }
         let mut first_piece = Vec::with_capacity(segments.len());
         let mut n = 0;
         for s in &segments {

@@ -1,5 +1,5 @@
 //! The stepped beam: segments from the left end (x = 0, breech) to the right end
-//! (x = L, muzzle), and the support at each end (SPEC §1).
+//! (x = L, muzzle), and the support at each end (docs/theory.md §1).
 
 use std::f64::consts::PI;
 use std::fmt;
@@ -16,7 +16,7 @@ pub struct Segment {
     pub material: Material,
 }
 
-/// The constants of one segment that the equations of motion use (SPEC §1).
+/// The constants of one segment that the equations of motion use (docs/theory.md §1).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SectionProperties {
     /// A = π(D² − d²)/4.
@@ -55,7 +55,7 @@ impl Segment {
 }
 
 /// The condition at one end of the beam. Each sets two components of the state
-/// z = [y, θ, M, Q] to zero (SPEC §2).
+/// z = [y, θ, M, Q] to zero (docs/theory.md §2).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Support {
     /// y = 0, θ = 0.
@@ -141,7 +141,7 @@ impl Supports {
     };
 }
 
-/// Which beam theory the field equations use (SPEC §2).
+/// Which beam theory the field equations use (docs/theory.md §2).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum BeamTheory {
     /// Shear deformation and rotary inertia included.

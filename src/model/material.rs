@@ -5,7 +5,7 @@
 pub enum ShearCoefficient {
     /// A fixed value (the paper uses 3/4).
     Value(f64),
-    /// Cowper's value for a hollow circle, computed per segment from d/D and ν (SPEC §1).
+    /// Cowper's value for a hollow circle, computed per segment from d/D and ν (docs/theory.md §1).
     Cowper,
 }
 

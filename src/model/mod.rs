@@ -1,4 +1,4 @@
-//! The beam model: segments, sections, material and supports (SPEC §1).
+//! The beam model: segments, sections, material and supports (docs/theory.md §1).
 
 mod beam;
 mod material;

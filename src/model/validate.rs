@@ -1,4 +1,4 @@
-//! Checks on a beam before anything is computed from it (SPEC §7).
+//! Checks on a beam before anything is computed from it (docs/theory.md §7).
 //!
 //! Each problem names its field the way the scenario file does
 //! (`segment.3.outer_diameter`, segments counted from 1), so the scenario

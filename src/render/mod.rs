@@ -1,4 +1,4 @@
-//! The renderer, with no window in it (SPEC §6): a [`Scene`] of plain data
+//! The renderer, with no window in it (docs/theory.md §6): a [`Scene`] of plain data
 //! drawn into any wgpu texture view — a window's surface, or an offscreen
 //! texture read back to PNG ([`headless`]). The shaded 3D stepped tube
 //! deformed by the snapshot, the projectile in the bore, the supports, and

@@ -749,8 +749,10 @@ mod tests {
     /// Every number reads back what was set, and its path parses back to it.
     #[test]
     fn every_field_round_trips() {
-        let mut s = Scenario::default();
-        s.probes_m = vec![1.0, 2.0];
+        let s = Scenario {
+            probes_m: vec![1.0, 2.0],
+            ..Scenario::default()
+        };
         let mut fields = NumberField::all(&s);
         fields.extend([NumberField::Probe(0), NumberField::Probe(1)]);
         for field in fields {

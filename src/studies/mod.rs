@@ -1,4 +1,4 @@
-//! Parameter studies (SPEC §4): sweeps over one or two parameters of a
+//! Parameter studies (docs/theory.md §4): sweeps over one or two parameters of a
 //! scenario, their plots, and the paper's own studies with a report of its
 //! claims.
 

@@ -1,4 +1,4 @@
-//! The paper's studies (SPEC §3), as sweeps on the Table 1 beam, its
+//! The paper's studies (docs/theory.md §3), as sweeps on the Table 1 beam, its
 //! Table 4 recomputed with our finite elements beside it, and its claims
 //! checked against our numbers: each one holds, holds in its trend but not
 //! at every point, or does not hold. Nothing is forced: the verdicts are
@@ -39,7 +39,7 @@ fn axis(spec: &str) -> Result<Axis, SweepError> {
     Ok(Axis::parse(spec)?)
 }
 
-/// The paper's sweeps (SPEC §3) and the convergence studies, in order.
+/// The paper's sweeps (docs/theory.md §3) and the convergence studies, in order.
 pub fn studies(modes: usize) -> Result<Vec<Study>, SweepError> {
     let base = paper_scenario(modes);
     let method = Method::TransferMatrix(BeamTheory::Timoshenko);
@@ -340,7 +340,7 @@ fn um(m: f64) -> String {
     format!("{:.2} µm", m * 1e6)
 }
 
-/// The claims of SPEC §3, checked on the studies' results (by name) and
+/// The claims of docs/theory.md §3, checked on the studies' results (by name) and
 /// Table 4.
 pub fn claims(results: &HashMap<&str, SweepResult>, table: &[Table4Entry]) -> Vec<Claim> {
     let mut out = Vec::new();
@@ -604,7 +604,7 @@ pub fn claims(results: &HashMap<&str, SweepResult>, table: &[Table4Entry]) -> Ve
         let (z10, z20) = (at_zero(10.0), at_zero(20.0));
         out.push(Claim {
             statement: "For 10 and 20 kg at a constant 100 m/s, λ_I is below 2 %.",
-            source: "§3.2.1, Fig. 9; SPEC §3",
+            source: "§3.2.1, Fig. 9",
             verdict: if z10 < 2.0 && z20 < 2.0 {
                 Verdict::Holds
             } else {

@@ -1,4 +1,4 @@
-//! One- and two-parameter sweeps (SPEC §4): every point of the grid is a
+//! One- and two-parameter sweeps (docs/theory.md §4): every point of the grid is a
 //! scenario, its exit response under both load models, λ_I, the
 //! launch-angle disturbance and the observation points' results. Points run
 //! in parallel (rayon); a beam is analysed once for all the points that

@@ -94,7 +94,7 @@ fn newmark_converges_to_the_continuous_solution_at_second_order() {
 }
 
 /// The effective solve (Sherman–Morrison on diagonal + rank one) and the
-/// initial acceleration against a dense LU of the SPEC §3 matrices built
+/// initial acceleration against a dense LU of the docs/theory.md §3 matrices built
 /// term by term, for both kinematics, with damping, while the load
 /// accelerates: to 1e-11.
 #[test]
@@ -194,7 +194,7 @@ fn paper_statements_on_the_inertia_coefficient_hold() {
     }
 }
 
-/// SPEC §3's independent computation (6 modes, paper kinematics, 10 kg,
+/// An independent computation (6 modes, paper kinematics, 10 kg,
 /// v₀ = 100 m/s): λ_I = 0.70 % at 0 and 1.63 % at 2000 m/s² (to the printed
 /// 0.005 %); the exit response up 0.8 % at 500 m/s² and down 6 % at
 /// 2000 m/s². Those two are the gravity-only response's (+0.79 %, −5.7 %;

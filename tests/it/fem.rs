@@ -21,7 +21,7 @@ fn relative_errors(beam: &Beam, theory: BeamTheory, per_segment: usize, count: u
     fem.iter().zip(&exact).map(|(f, e)| (f - e) / e).collect()
 }
 
-/// SPEC §5: the FEM frequencies converge to the transfer-matrix values as the
+/// docs/theory.md §5: the FEM frequencies converge to the transfer-matrix values as the
 /// mesh is refined, for all six Table 4 beams, first four modes, from above
 /// (a consistent-mass Rayleigh–Ritz method). The rate is the element's: the
 /// Timoshenko element has a shear strain constant in each element, so its
@@ -164,7 +164,7 @@ fn beam_strategy() -> impl Strategy<Value = Beam> {
 proptest! {
     #![proptest_config(ProptestConfig { cases: 48, ..ProptestConfig::default() })]
 
-    /// SPEC §2 and §5: on random stepped beams (1 to 12 segments, 0.2–2 m,
+    /// docs/theory.md §2 and §5: on random stepped beams (1 to 12 segments, 0.2–2 m,
     /// outer diameters 0.05–0.5 m, any bore, any supports) and on dumbbells
     /// with close pairs, the transfer-matrix solver's first ten frequencies
     /// are a fine FE mesh's first ten, one to one: none missed, none extra.
@@ -223,10 +223,11 @@ fn paper_load(mass_kg: f64, speed: f64) -> MovingLoad {
 /// and gravity-only, on the Table 1 beam (Timoshenko).
 ///
 /// The gravity-only response converges in both (modes, mesh): 60 modes
-/// against 20 elements per segment. The inertial one, with SPEC §3's
-/// centripetal term mṡ²y″, does not converge (see the next test), so it is
-/// compared at matched resolution: 48 modes against 10 elements per segment
-/// (50 elements), where both describe the same discretised model.
+/// against 20 elements per segment. The inertial one, whose centripetal
+/// term mṡ²y″ (docs/theory.md §3) does not converge (see the next test), is
+/// compared at matched resolution: 48 modes against 10 elements on a
+/// segment of mean length (51 elements), where both describe nearly the
+/// same discretised model.
 #[test]
 fn fem_transit_agrees_with_the_modal_transit_within_one_percent() {
     let beam = Beam::paper_table1();
@@ -270,7 +271,7 @@ fn fem_and_modal_inertial_transits_agree_on_an_euler_beam() {
     );
 }
 
-/// A property of SPEC §3's model that a user must know: on a Timoshenko beam
+/// A property of the model of docs/theory.md §3 that a user must know: on a Timoshenko beam
 /// the centreline has a kink under a point force (y′ = θ + Q/kGA, and Q jumps
 /// by the load), so y″ at the load — the centripetal term mṡ²y″ — is
 /// singular, and the inertial exit response keeps growing as the resolution

@@ -24,7 +24,7 @@ fn dimensionless(t: &Matrix4<f64>, ell: f64, ei: f64) -> Matrix4<f64> {
     Matrix4::from_fn(|r, c| t[(r, c)] * s[r] / s[c])
 }
 
-/// SPEC §2: the closed form against exp(A(ω)·l) (nalgebra's Padé), below
+/// docs/theory.md §2: the closed form against exp(A(ω)·l) (nalgebra's Padé), below
 /// and above the shear cut-off, right at it, and for Euler. Tolerance 1e-10
 /// of the largest dimensionless entry (the Padé exponential itself carries
 /// ~1e-11 at the lowest frequencies).
@@ -221,7 +221,7 @@ fn uniform_euler_beam_for_all_sixteen_support_combinations() {
     }
 }
 
-/// SPEC §2: ∫(μφᵢφⱼ + ρIψᵢψⱼ)dx = δᵢⱼ (Euler: ∫μφᵢφⱼ dx), on the stepped
+/// docs/theory.md §2: ∫(μφᵢφⱼ + ρIψᵢψⱼ)dx = δᵢⱼ (Euler: ∫μφᵢφⱼ dx), on the stepped
 /// Table 1 beam with every support combination, 12 modes each (rigid-body
 /// modes included). Tolerance 1e-9.
 #[test]
@@ -310,7 +310,7 @@ fn cutting_a_uniform_beam_into_segments_changes_nothing() {
     }
 }
 
-/// SPEC §2: slope and curvature come from the state, not by differencing.
+/// docs/theory.md §2: slope and curvature come from the state, not by differencing.
 /// They must still be the derivatives: a central difference of φ and φ′
 /// agrees to 1e-6 inside each segment (the difference's own error).
 #[test]

@@ -1,5 +1,5 @@
 //! Scenario files: the presets, saving and reading back, and every kind of
-//! bad value (SPEC §7) refused with its field, value, line and column.
+//! bad value (docs/theory.md §7) refused with its field, value, line and column.
 
 use stepbeam::model::{Beam, ShearCoefficient};
 use stepbeam::scenario::{Draft, Origin, PRESETS, Scenario, ScenarioError};
@@ -17,7 +17,7 @@ fn the_paper_preset_is_the_built_in_default() {
     assert_eq!(from_file, Scenario::default());
 }
 
-/// The six Table 4 presets are Table 1 scaled (SPEC §2: thick = diameters
+/// The six Table 4 presets are Table 1 scaled (docs/theory.md §2: thick = diameters
 /// × 2, slender × 0.5, 8 m = lengths × 2), each valid.
 #[test]
 fn table4_presets_are_the_scaled_table1_beam() {
@@ -119,7 +119,7 @@ fn assert_refused(text: &str, expected: &str) {
     );
 }
 
-/// SPEC §7, one kind of bad value at a time; each message names the file,
+/// docs/theory.md §7, one kind of bad value at a time; each message names the file,
 /// line and column, the field and the value.
 #[test]
 fn every_kind_of_bad_value_is_refused_with_its_place_field_and_value() {

@@ -152,7 +152,7 @@ fn a_sweep_is_its_grid_of_single_runs() {
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
-/// The paper's single-parameter claims that hold (SPEC §3), on its own
+/// The paper's single-parameter claims that hold (docs/theory.md §3), on its own
 /// grids: λ_I grows with the mass, the speed and the acceleration; the
 /// inertial response stays below the gravity-only one across the mass
 /// sweep; λ_I is above 5 % at 50 kg and 120 m/s. And the one that does not:
@@ -479,7 +479,7 @@ fn paper_writes_its_figures_and_report() {
 }
 
 /// The claims' verdicts come from the numbers: on the paper's results the
-/// ones SPEC §3 lists as holding hold, and the acceleration one does not.
+/// ones docs/theory.md §3 lists as holding hold, and the acceleration one does not.
 #[test]
 fn the_claims_verdicts_follow_the_numbers() {
     let studies = paper::studies(6).unwrap();

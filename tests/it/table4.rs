@@ -1,5 +1,5 @@
 //! The paper's Table 4: the first four frequencies of six stepped cantilevers,
-//! Timoshenko and Euler columns (SPEC §2, verified there against OpenSees).
+//! Timoshenko and Euler columns (docs/theory.md §2, verified there against OpenSees).
 
 use stepbeam::modal::ModeSet;
 use stepbeam::model::{Beam, BeamTheory};
@@ -69,7 +69,7 @@ fn frequencies_hz(length_factor: f64, diameter_factor: f64, theory: BeamTheory) 
         .frequencies_hz()
 }
 
-/// SPEC §2: "within 0.1 % but for the last digit of rounding". The paper
+/// docs/theory.md §2: "within 0.1 % but for the last digit of rounding". The paper
 /// prints two decimals, so the tolerance is the larger of 0.1 % and 0.01 Hz
 /// (which covers e.g. 3.5959 Hz printed as 3.59).
 #[test]
@@ -151,7 +151,7 @@ fn doubling_every_dimension_halves_every_frequency() {
     }
 }
 
-/// SPEC §2: with Cowper's k the 4 m thick fourth frequency moves from 5.7 %
+/// docs/theory.md §2: with Cowper's k the 4 m thick fourth frequency moves from 5.7 %
 /// above the paper's FEM value (709.51 Hz) to about 1.3 %.
 #[test]
 fn cowper_shear_coefficient_moves_the_thick_beam_towards_the_fem_column() {
