@@ -1,3 +1,4 @@
+#![allow(clippy::unwrap_used)] // a benchmark that cannot run has nothing to measure
 //! The renderer's cost per frame. The CPU part (mesh from a snapshot, plot
 //! shapes, tessellation) must stay well under 4 ms for 20 segments and 200
 //! stations, so that a real GPU holds 60 frames a second; and one whole

@@ -1,3 +1,4 @@
+#![allow(clippy::unwrap_used)] // a benchmark that cannot run has nothing to measure
 //! The solver's hot paths, which the window redoes on every slider move:
 //! the modal analysis of the paper's Table 1 beam and one transit on it.
 //!

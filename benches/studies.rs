@@ -1,3 +1,4 @@
+#![allow(clippy::unwrap_used)] // a benchmark that cannot run has nothing to measure
 //! The paper's studies as sweeps: all of its grids (898 points: the mass,
 //! speed and acceleration sweeps, the two two-parameter grids and the two
 //! convergence studies), and one 100-point mass sweep. Points per second

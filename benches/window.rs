@@ -1,3 +1,4 @@
+#![allow(clippy::unwrap_used)] // a benchmark that cannot run has nothing to measure
 //! The window's responsiveness: from a slider change to the first frame of
 //! the new transit (target: within one 16 ms frame, Table 1 beam, 8 modes),
 //! and the CPU cost of one UI frame with every panel open.

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The test command of the README: whatever the tests need on a fresh
-# machine, then every test, in release mode (the physics tests integrate
+# machine, the format and lint checks, then every test, in release mode (the physics tests integrate
 # tens of thousands of steps; optimised, the whole suite runs in seconds).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -29,4 +29,10 @@ if [ -z "${XDG_RUNTIME_DIR:-}" ]; then
     export XDG_RUNTIME_DIR
 fi
 
-cargo test --release --locked
+# The code as committed: formatted, and clean under clippy (the workspace's
+# lints, warnings as errors), before any test runs.
+cargo fmt --all --check
+cargo clippy --workspace --all-targets --release --locked -- -D warnings
+
+# Every test of both crates: the physics (stepbeam-core) and the program.
+cargo test --workspace --release --locked

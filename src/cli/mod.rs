@@ -27,13 +27,13 @@ use crate::dynamics::{Kinematics, LoadModel, TransitError};
 use crate::fem::{DEFAULT_ELEMENTS_PER_SEGMENT, FemError, MAX_ELEMENTS};
 use crate::modal::ModalError;
 use crate::model::{BeamTheory, ShearCoefficient};
+use crate::plots::PlotError;
 use crate::render::headless::RenderError;
 use crate::scenario::{
     Draft, KINEMATICS, LOAD_MODELS, NumberField, PRESETS, Scenario, ScenarioError, SolverKey,
     THEORIES,
 };
 use crate::studies::SweepError;
-use crate::studies::plot::PlotError;
 
 #[derive(Debug, Parser)]
 #[command(

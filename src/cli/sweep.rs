@@ -11,7 +11,8 @@ use super::output::{json_number, transit_summary};
 use super::{CliError, Format, SweepArgs, load_scenario, progress};
 use crate::export;
 use crate::files::StagedFolder;
-use crate::studies::{Axis, Metric, Sweep, SweepResult, default_metrics, write_figures};
+use crate::plots::{Metric, default_metrics, write_figures};
+use crate::studies::{Axis, Sweep, SweepResult};
 
 pub fn execute(args: &SweepArgs, out: &mut Out<'_>) -> Result<(), CliError> {
     progress::catch_interrupt();

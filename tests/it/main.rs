@@ -1,17 +1,12 @@
-//! The integration tests, one binary so that CI links the crate once.
-//! Each test states its tolerance and where the reference comes from.
+//! The program's tests — the binary run as users run it, the window, the
+//! renderer and the studies' files — one binary so that CI links the crate
+//! once. The physics is tested in `crates/stepbeam-core/tests/`.
+
+#![allow(clippy::unwrap_used)] // a failed unwrap is a failed test
 
 mod app;
 mod cli;
-mod dynamics;
-mod fem;
-mod fuzz;
-mod modal;
-mod probes;
-mod reliability;
 mod render;
-mod scenario;
 mod studies;
 mod support;
-mod table4;
 mod trust;

@@ -3,24 +3,6 @@
 use std::path::PathBuf;
 use std::process::{Command, Output};
 
-use stepbeam::model::{Beam, Material, Segment, Supports};
-
-/// A uniform beam of one or more equal-section segments with the given lengths.
-pub fn uniform_beam(lengths_m: &[f64], inner_m: f64, outer_m: f64, supports: Supports) -> Beam {
-    Beam {
-        segments: lengths_m
-            .iter()
-            .map(|&length_m| Segment {
-                length_m,
-                inner_diameter_m: inner_m,
-                outer_diameter_m: outer_m,
-                material: Material::PAPER_STEEL,
-            })
-            .collect(),
-        supports,
-    }
-}
-
 /// |a − b| ≤ tolerance · |b|, with a message naming what is compared.
 #[track_caller]
 pub fn assert_relative(what: &str, actual: f64, expected: f64, tolerance: f64) {

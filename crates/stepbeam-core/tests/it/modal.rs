@@ -4,8 +4,8 @@
 use std::f64::consts::PI;
 
 use nalgebra::Matrix4;
-use stepbeam::modal::{Discretization, FieldEquations, ModeSet};
-use stepbeam::model::{Beam, BeamTheory, Support, Supports};
+use stepbeam_core::modal::{Discretization, FieldEquations, ModeSet};
+use stepbeam_core::model::{Beam, BeamTheory, Support, Supports};
 
 use crate::support::{assert_relative, uniform_beam};
 
@@ -257,8 +257,9 @@ fn mode_shapes_satisfy_the_boundary_conditions() {
         let length_m = beam.length_m();
         let modes = ModeSet::compute(&beam, BeamTheory::Timoshenko, 8).expect("modes");
         for i in 0..modes.len() {
-            let scale =
-                |v: &stepbeam::modal::ModalValue| [v.deflection, v.rotation, v.moment, v.shear];
+            let scale = |v: &stepbeam_core::modal::ModalValue| {
+                [v.deflection, v.rotation, v.moment, v.shear]
+            };
             let samples: Vec<[f64; 4]> = (0..=40)
                 .map(|k| scale(&modes.value(i, length_m * k as f64 / 40.0)))
                 .collect();

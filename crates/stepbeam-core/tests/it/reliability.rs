@@ -18,9 +18,9 @@
 //! longer run the README mentions).
 
 use proptest::prelude::*;
-use stepbeam::fem::{FemBeam, fem_modes};
-use stepbeam::modal::{FieldEquations, ModeSet};
-use stepbeam::model::{Beam, BeamTheory, Material, Segment, Support, Supports};
+use stepbeam_core::fem::{FemBeam, fem_modes};
+use stepbeam_core::modal::{FieldEquations, ModeSet};
+use stepbeam_core::model::{Beam, BeamTheory, Material, Segment, Support, Supports};
 
 fn cases() -> u32 {
     std::env::var("STEPBEAM_CASES")

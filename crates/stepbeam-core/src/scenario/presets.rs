@@ -13,46 +13,46 @@ pub const PRESETS: &[Preset] = &[
     Preset {
         name: "paper",
         description: "the paper's Table 1 beam, 10 kg at 100 m/s (the default)",
-        toml: include_str!("../../assets/paper-table1.toml"),
+        toml: include_str!("../../../../assets/paper-table1.toml"),
     },
     Preset {
         name: "table4-4m-thick",
         description: "Table 4, 4 m beam, Table 1 diameters × 2",
-        toml: include_str!("../../assets/table4-4m-thick.toml"),
+        toml: include_str!("../../../../assets/table4-4m-thick.toml"),
     },
     Preset {
         name: "table4-4m-middling",
         description: "Table 4, 4 m beam, Table 1 as printed",
-        toml: include_str!("../../assets/table4-4m-middling.toml"),
+        toml: include_str!("../../../../assets/table4-4m-middling.toml"),
     },
     Preset {
         name: "table4-4m-slender",
         description: "Table 4, 4 m beam, Table 1 diameters × 0.5",
-        toml: include_str!("../../assets/table4-4m-slender.toml"),
+        toml: include_str!("../../../../assets/table4-4m-slender.toml"),
     },
     Preset {
         name: "table4-8m-thick",
         description: "Table 4, 8 m beam (lengths × 2), diameters × 2",
-        toml: include_str!("../../assets/table4-8m-thick.toml"),
+        toml: include_str!("../../../../assets/table4-8m-thick.toml"),
     },
     Preset {
         name: "table4-8m-middling",
         description: "Table 4, 8 m beam (lengths × 2), Table 1 diameters",
-        toml: include_str!("../../assets/table4-8m-middling.toml"),
+        toml: include_str!("../../../../assets/table4-8m-middling.toml"),
     },
     Preset {
         name: "table4-8m-slender",
         description: "Table 4, 8 m beam (lengths × 2), diameters × 0.5",
-        toml: include_str!("../../assets/table4-8m-slender.toml"),
+        toml: include_str!("../../../../assets/table4-8m-slender.toml"),
     },
     Preset {
         name: "fryba",
         description: "Frýba's moving force on a simply supported Euler beam, α = 0.5 (DAF 1.705)",
-        toml: include_str!("../../assets/fryba-moving-force.toml"),
+        toml: include_str!("../../../../assets/fryba-moving-force.toml"),
     },
     Preset {
         name: "stepped-girder",
         description: "a 30 m stepped girder on two bearings, 20 t at 40 m/s",
-        toml: include_str!("../../assets/stepped-girder.toml"),
+        toml: include_str!("../../../../assets/stepped-girder.toml"),
     },
 ];

@@ -1,8 +1,8 @@
 //! The paper's Table 4: the first four frequencies of six stepped cantilevers,
 //! Timoshenko and Euler columns (docs/theory.md §2, verified there against OpenSees).
 
-use stepbeam::modal::ModeSet;
-use stepbeam::model::{Beam, BeamTheory};
+use stepbeam_core::modal::ModeSet;
+use stepbeam_core::model::{Beam, BeamTheory};
 
 use crate::support::assert_relative;
 
@@ -155,7 +155,7 @@ fn doubling_every_dimension_halves_every_frequency() {
 /// above the paper's FEM value (709.51 Hz) to about 1.3 %.
 #[test]
 fn cowper_shear_coefficient_moves_the_thick_beam_towards_the_fem_column() {
-    use stepbeam::model::ShearCoefficient;
+    use stepbeam_core::model::ShearCoefficient;
     let fem_hz = 709.51;
     let mut beam = Beam::paper_table1().scaled(1.0, 2.0);
     let paper_k = ModeSet::compute(&beam, BeamTheory::Timoshenko, 4)

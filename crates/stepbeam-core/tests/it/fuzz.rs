@@ -6,9 +6,9 @@
 //! reads is either valid or refused the same way by its checks.
 
 use proptest::prelude::*;
-use stepbeam::scenario::{Draft, Origin, ScenarioError};
+use stepbeam_core::scenario::{Draft, Origin, ScenarioError};
 
-const PAPER: &str = include_str!("../../assets/paper-table1.toml");
+const PAPER: &str = include_str!("../../../../assets/paper-table1.toml");
 
 /// Whether a refusal says where.
 fn located(error: &ScenarioError) -> Result<(), TestCaseError> {

@@ -2,12 +2,12 @@
 //! matrices against a dense solve, convergence, and the paper's statements.
 
 use nalgebra::{DMatrix, DVector};
-use stepbeam::dynamics::{
+use stepbeam_core::dynamics::{
     Kinematics, LoadComparison, LoadModel, ModalLoadSystem, MovingLoad, Newmark, NewmarkParameters,
     NewmarkState, SecondOrderSystem, TransitResult, TransitSettings, simulate,
 };
-use stepbeam::modal::{ModalValue, ModeSet};
-use stepbeam::model::{Beam, BeamTheory, Support, Supports};
+use stepbeam_core::modal::{ModalValue, ModeSet};
+use stepbeam_core::model::{Beam, BeamTheory, Support, Supports};
 
 use crate::support::{assert_relative, uniform_beam};
 

@@ -1,10 +1,10 @@
 //! Scenario files: the presets, saving and reading back, and every kind of
 //! bad value (docs/theory.md §7) refused with its field, value, line and column.
 
-use stepbeam::model::{Beam, ShearCoefficient};
-use stepbeam::scenario::{Draft, Origin, PRESETS, Scenario, ScenarioError};
+use stepbeam_core::model::{Beam, ShearCoefficient};
+use stepbeam_core::scenario::{Draft, Origin, PRESETS, Scenario, ScenarioError};
 
-const PAPER: &str = include_str!("../../assets/paper-table1.toml");
+const PAPER: &str = include_str!("../../../../assets/paper-table1.toml");
 
 /// The built-in default is the paper's Table 1 beam with 10 kg at 100 m/s,
 /// and its file says the same.

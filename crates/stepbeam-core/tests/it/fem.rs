@@ -4,10 +4,10 @@
 //! transits agree where the model is well posed.
 
 use proptest::prelude::*;
-use stepbeam::dynamics::{LoadComparison, MovingLoad, TransitSettings, simulate};
-use stepbeam::fem::{self, FemBeam, fem_modes};
-use stepbeam::modal::{FieldEquations, ModeSet};
-use stepbeam::model::{Beam, BeamTheory, Material, Segment, Support, Supports};
+use stepbeam_core::dynamics::{LoadComparison, MovingLoad, TransitSettings, simulate};
+use stepbeam_core::fem::{self, FemBeam, fem_modes};
+use stepbeam_core::modal::{FieldEquations, ModeSet};
+use stepbeam_core::model::{Beam, BeamTheory, Material, Segment, Support, Supports};
 
 use crate::support::assert_relative;
 

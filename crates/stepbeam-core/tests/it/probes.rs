@@ -4,16 +4,16 @@
 
 use std::f64::consts::PI;
 
-use stepbeam::analysis::{Method, TransitAnalysis};
-use stepbeam::dynamics::{
+use stepbeam_core::analysis::{Method, TransitAnalysis};
+use stepbeam_core::dynamics::{
     Envelope, LoadModel, MovingLoad, PointFields, ProbeHistory, TransitSettings, default_probes,
     simulate, summarise,
 };
-use stepbeam::fem::{BandedCholesky, FemBeam, simulate as fem_simulate};
-use stepbeam::modal::ModeSet;
-use stepbeam::model::{Beam, BeamTheory, Material, Segment, Support, Supports};
-use stepbeam::scenario::{Draft, Scenario};
-use stepbeam::statics::{StaticBeam, StaticError};
+use stepbeam_core::fem::{BandedCholesky, FemBeam, simulate as fem_simulate};
+use stepbeam_core::modal::ModeSet;
+use stepbeam_core::model::{Beam, BeamTheory, Material, Segment, Support, Supports};
+use stepbeam_core::scenario::{Draft, Scenario};
+use stepbeam_core::statics::{StaticBeam, StaticError};
 
 use crate::support::{assert_relative, uniform_beam};
 
@@ -365,7 +365,7 @@ fn a_slow_load_gives_the_static_fields_at_every_probe() {
     let elements = ProbeHistory::of(&fem_result, &fem, x);
     // The step at which the load has reached a (the grids differ: the
     // elements' lands on their nodes).
-    let step_at = |result: &stepbeam::dynamics::TransitResult, a: f64| {
+    let step_at = |result: &stepbeam_core::dynamics::TransitResult, a: f64| {
         result
             .times_s
             .iter()
@@ -376,7 +376,7 @@ fn a_slow_load_gives_the_static_fields_at_every_probe() {
     // of both models.
     for a in [2.5, 8.5] {
         let (k, j) = (step_at(&modal_result, a), step_at(&fem_result, a));
-        let static_at = |result: &stepbeam::dynamics::TransitResult, step: usize| {
+        let static_at = |result: &stepbeam_core::dynamics::TransitResult, step: usize| {
             let s = load.motion.position_m(result.times_s[step]);
             statics.state_at(force, s, x).unwrap()
         };
@@ -501,7 +501,7 @@ fn finite_elements_and_modes_agree_on_the_midspan_amplification() {
 
 #[test]
 fn scenario_probes_are_read_checked_and_saved() {
-    let text = |probes: &str| format!("{probes}\n{}", stepbeam::scenario::PRESETS[0].toml);
+    let text = |probes: &str| format!("{probes}\n{}", stepbeam_core::scenario::PRESETS[0].toml);
     let draft = Draft::from_toml(&text("probes = [1.5, 4]"), "s.toml").unwrap();
     let scenario = draft.validate().unwrap();
     assert_eq!(scenario.probes_m, vec![1.5, 4.0]);
@@ -524,7 +524,10 @@ fn scenario_probes_are_read_checked_and_saved() {
     );
 
     // Below a table the key lands in it: the message says where it goes.
-    let misplaced = format!("{}\nprobes = [1.0]\n", stepbeam::scenario::PRESETS[0].toml);
+    let misplaced = format!(
+        "{}\nprobes = [1.0]\n",
+        stepbeam_core::scenario::PRESETS[0].toml
+    );
     let error = Draft::from_toml(&misplaced, "s.toml")
         .unwrap_err()
         .to_string();

@@ -4,12 +4,12 @@
 
 use std::path::{Path, PathBuf};
 
-use super::parameter::Axis;
-use super::plot::{
+use super::chart::{
     HeatMap, LineChart, PlotError, Series, viridis, write_heat_map, write_line_chart,
 };
-use super::sweep::{Column, SweepResult, log_axis};
 use crate::render::colors;
+use crate::studies::Axis;
+use crate::studies::sweep::{Column, SweepResult, log_axis};
 
 /// What one figure shows: result columns, the first of which is the one a
 /// family or map of a two-parameter sweep draws.

@@ -1,0 +1,15 @@
+//! The physics tests, one binary so that CI links the crate once. Each test
+//! states its tolerance and where the reference comes from
+//! (docs/verification.md lists them).
+
+#![allow(clippy::unwrap_used)] // a failed unwrap is a failed test
+
+mod dynamics;
+mod fem;
+mod fuzz;
+mod modal;
+mod probes;
+mod reliability;
+mod scenario;
+mod support;
+mod table4;
