@@ -606,7 +606,7 @@ impl Worker {
         &self,
         prepared: &Arc<Prepared>,
         modes: &ModeSet,
-        transit: &Transit<crate::dynamics::ModalLoadSystem<'_>>,
+        transit: &Transit<crate::dynamics::ModalBasis<'_>>,
         curve: &[(f64, f64)],
         mode_clock: Instant,
         values: &mut [ModalValue],

@@ -5,7 +5,7 @@ use crate::dynamics::{
     Envelope, LoadComparison, LoadModel, MAX_RECORD_BYTES, MovingLoad, PointFields, ProbeHistory,
     ProbeSummary, TransitError, TransitResult, TransitSettings, summarise,
 };
-use crate::fem::{FemBeam, FemError, compare_load_models, fem_modes};
+use crate::fem::{self, FemBeam, FemError, fem_modes};
 use crate::modal::{ModalError, ModeSet, rigid_body_mode_count};
 use crate::model::BeamTheory;
 use crate::scenario::Scenario;
@@ -127,7 +127,10 @@ impl BeamModel {
     ) -> Result<LoadComparison, AnalysisError> {
         Ok(match self {
             BeamModel::Modes(modes) => LoadComparison::run(modes, load, settings)?,
-            BeamModel::Elements(mesh) => compare_load_models(mesh, load, settings)?,
+            BeamModel::Elements(mesh) => {
+                let moves = !mesh.supports.right.holds_displacements()[0];
+                LoadComparison::with(load, moves, |l| fem::simulate(mesh, l, settings))?
+            }
         })
     }
 

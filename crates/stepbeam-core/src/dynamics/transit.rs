@@ -1,9 +1,11 @@
 //! One transit of the load: Newmark from rest, the last loaded step landing
 //! exactly on the exit time, then free vibration for as long as asked.
-//! Generic over the model that carries the load ([`LoadedModel`]): the modal
-//! model here, the finite elements in `fem`.
+//! Generic over the basis that carries the load ([`LoadBasis`]): the modes
+//! ([`ModalBasis`]), or the finite elements (`fem`).
 
-use super::moving_load::{ModalLoadSystem, MovingLoad};
+use super::load::MovingLoad;
+use super::modal_basis::ModalBasis;
+use super::moving_mass::{LoadBasis, MovingMass, MuzzleSample};
 use super::newmark::{Newmark, NewmarkParameters, NewmarkState, SecondOrderSystem};
 use crate::modal::{ModalValue, ModeSet};
 use crate::text;
@@ -104,16 +106,6 @@ pub enum TransitError {
     NoModes,
 }
 
-/// The muzzle (x = L) at one time.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct MuzzleSample {
-    pub deflection_m: f64,
-    /// ∂y/∂x of the centreline.
-    pub slope_rad: f64,
-    /// ∂y/∂t.
-    pub velocity_m_per_s: f64,
-}
-
 /// The muzzle when the load leaves it.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ExitResponse {
@@ -133,36 +125,6 @@ impl ExitResponse {
     }
 }
 
-/// A model that carries a moving load and that a transit can step: the
-/// modal model or the finite elements.
-pub trait LoadedModel: SecondOrderSystem {
-    fn length_m(&self) -> f64;
-    /// Where the model's fields jump along the beam, increasing: the steps
-    /// of a stepped beam, a mesh's nodes. They split the beam into regions
-    /// 0 ..= len.
-    fn discontinuities_m(&self) -> Vec<f64>;
-    /// From now on the load sees the field of region `region` (a crossing's
-    /// left or right limit), or, with `None`, that of the region holding s(t).
-    fn pin_region(&mut self, region: Option<usize>);
-    /// From now on the load is off the beam (it has left at the exit).
-    fn release_load(&mut self);
-    fn muzzle(&self, q: &[f64], v: &[f64]) -> MuzzleSample;
-    /// The highest natural frequency of the model (rad/s), or a bound on it:
-    /// what the time step must resolve for Newmark to be stable.
-    fn highest_frequency_rad_s(&self) -> f64;
-    /// ½q̇ᵀMq̇ + ½qᵀKq of the beam alone (the load's mass not counted).
-    fn energy(&mut self, q: &[f64], v: &[f64]) -> f64;
-    /// ‖N(s)‖ in the M⁻¹ norm of the load's vector at t (φ(s) for the
-    /// modes, the element's N_w for the mesh), or a bound on it; 0 once the
-    /// load has left. With it, √E(t) ≤ ∫ m g ‖N‖ dt / √2 for a moving weight.
-    fn load_vector_norm(&mut self, t_s: f64) -> f64;
-    /// The force the load presses on the beam with at t, along y, from the
-    /// state and its acceleration: m g, less m times the load's transverse
-    /// acceleration where the load is inertial; 0 once it has left. A
-    /// negative value means the load would lift off the beam.
-    fn load_force_n(&mut self, t_s: f64, q: &[f64], v: &[f64], a: &[f64]) -> f64;
-}
-
 /// A time the grid lands on: where the equations change.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct Break {
@@ -179,8 +141,8 @@ struct Break {
 /// mesh node): a step straddling a jump would lose an order of accuracy. The
 /// step that ends on a crossing sees the region being left; the acceleration
 /// is then recomputed in the region entered.
-pub struct Transit<S: LoadedModel> {
-    system: S,
+pub struct Transit<B: LoadBasis> {
+    system: MovingMass<B>,
     load: MovingLoad,
     settings: TransitSettings,
     newmark: Newmark,
@@ -198,7 +160,7 @@ pub struct Transit<S: LoadedModel> {
     load_norm: f64,
 }
 
-impl<'m> Transit<ModalLoadSystem<'m>> {
+impl<'m> Transit<ModalBasis<'m>> {
     /// A transit on the modal model.
     pub fn modal(
         modes: &'m ModeSet,
@@ -208,18 +170,22 @@ impl<'m> Transit<ModalLoadSystem<'m>> {
         if modes.is_empty() {
             return Err(TransitError::NoModes);
         }
-        let system = ModalLoadSystem::new(modes, *load, settings.damping_ratio);
-        Transit::new(system, load, settings)
+        Transit::new(
+            ModalBasis::new(modes, settings.damping_ratio),
+            load,
+            settings,
+        )
     }
 }
 
-impl<S: LoadedModel> Transit<S> {
+impl<B: LoadBasis> Transit<B> {
+    /// A transit of `load` on the beam `basis` models.
     pub fn new(
-        mut system: S,
+        basis: B,
         load: &MovingLoad,
         settings: &TransitSettings,
-    ) -> Result<Transit<S>, TransitError> {
-        let length_m = system.length_m();
+    ) -> Result<Transit<B>, TransitError> {
+        let length_m = basis.length_m();
         let exit_time_s = load
             .motion
             .exit_time_s(length_m)
@@ -227,7 +193,7 @@ impl<S: LoadedModel> Transit<S> {
         let end_time_s = exit_time_s + settings.free_vibration_s;
         let newmark = settings.newmark;
         let limit = newmark.stability_limit(0.0);
-        let highest = system.highest_frequency_rad_s();
+        let highest = basis.highest_frequency_rad_s();
         if highest * settings.time_step_s > limit {
             return Err(TransitError::Unstable {
                 beta: newmark.beta,
@@ -238,7 +204,7 @@ impl<S: LoadedModel> Transit<S> {
                 largest_stable_time_step_s: limit / highest,
             });
         }
-        let discontinuities = system.discontinuities_m();
+        let discontinuities = basis.discontinuities_m();
         // Every crossing adds at most one step.
         let steps = (end_time_s / settings.time_step_s).ceil() + 1.0 + discontinuities.len() as f64;
         if steps.is_nan() || steps > MAX_STEPS as f64 {
@@ -246,7 +212,7 @@ impl<S: LoadedModel> Transit<S> {
         }
         // Estimated before anything is allocated: q and q̇ per step, plus
         // the muzzle, the force and the time.
-        let dimension = system.dimension();
+        let dimension = basis.dimension();
         let bytes = steps * (2.0 * dimension as f64 + 5.0) * 8.0;
         if bytes > MAX_RECORD_BYTES || steps * dimension as f64 > MAX_COORDINATE_STEPS {
             return Err(TransitError::TooLarge {
@@ -271,6 +237,7 @@ impl<S: LoadedModel> Transit<S> {
             time_s: exit_time_s,
             enters: None,
         });
+        let mut system = MovingMass::new(basis, *load);
         let state = NewmarkState::at_rest(&mut system, 0.0);
         let load_force_n = system.load_force_n(0.0, &state.q, &state.v, &state.a);
         let load_norm = system.load_vector_norm(0.0);
@@ -291,7 +258,7 @@ impl<S: LoadedModel> Transit<S> {
         })
     }
 
-    pub fn system(&self) -> &S {
+    pub fn system(&self) -> &MovingMass<B> {
         &self.system
     }
 
@@ -321,7 +288,7 @@ impl<S: LoadedModel> Transit<S> {
             self.load
                 .motion
                 .position_m(self.state.t_s)
-                .min(self.system.length_m())
+                .min(self.system.basis().length_m())
         })
     }
 
@@ -444,7 +411,7 @@ pub fn simulate(
 }
 
 /// Runs any transit to its end, recording every step.
-pub fn run_to_end<S: LoadedModel>(mut transit: Transit<S>) -> Result<TransitResult, TransitError> {
+pub fn run_to_end<B: LoadBasis>(mut transit: Transit<B>) -> Result<TransitResult, TransitError> {
     let n = transit.system.dimension();
     let capacity = (transit.end_time_s / transit.settings.time_step_s).ceil() as usize + 2;
     let mut result = TransitResult {
@@ -459,7 +426,7 @@ pub fn run_to_end<S: LoadedModel>(mut transit: Transit<S>) -> Result<TransitResu
         exit_index: 0,
         exit_time_s: transit.exit_time_s,
     };
-    let record = |t: &Transit<S>, r: &mut TransitResult| {
+    let record = |t: &Transit<B>, r: &mut TransitResult| {
         r.times_s.push(t.state.t_s);
         r.displacements.extend_from_slice(&t.state.q);
         r.velocities.extend_from_slice(&t.state.v);

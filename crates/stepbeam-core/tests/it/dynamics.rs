@@ -3,8 +3,8 @@
 
 use nalgebra::{DMatrix, DVector};
 use stepbeam_core::dynamics::{
-    Kinematics, LoadComparison, LoadModel, ModalLoadSystem, MovingLoad, Newmark, NewmarkParameters,
-    NewmarkState, SecondOrderSystem, TransitResult, TransitSettings, simulate,
+    Kinematics, LoadComparison, LoadModel, ModalBasis, MovingLoad, MovingMass, Newmark,
+    NewmarkParameters, NewmarkState, SecondOrderSystem, TransitResult, TransitSettings, simulate,
 };
 use stepbeam_core::modal::{ModalValue, ModeSet};
 use stepbeam_core::model::{Beam, BeamTheory, Support, Supports};
@@ -110,7 +110,7 @@ fn moving_load_solve_equals_a_dense_solve_of_the_spec_matrices() {
         load.kinematics = kinematics;
         load.motion.acceleration_m_per_s2 = 1500.0;
         let t = 0.021;
-        let mut system = ModalLoadSystem::new(&modes, load, zeta);
+        let mut system = MovingMass::new(ModalBasis::new(&modes, zeta), load);
 
         let s = load.motion.position_m(t);
         let mut values = vec![ModalValue::default(); n];

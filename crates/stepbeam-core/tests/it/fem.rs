@@ -4,6 +4,7 @@
 //! transits agree where the model is well posed.
 
 use proptest::prelude::*;
+use stepbeam_core::analysis::BeamModel;
 use stepbeam_core::dynamics::{LoadComparison, MovingLoad, TransitSettings, simulate};
 use stepbeam_core::fem::{self, FemBeam, fem_modes};
 use stepbeam_core::modal::{FieldEquations, ModeSet};
@@ -207,7 +208,9 @@ fn transit_pair(
     let model = FemBeam::new(&beam, modal.theory(), per_segment).expect("mesh");
     (
         LoadComparison::run(&modal, load, &settings).expect("modal transit"),
-        fem::compare_load_models(&model, load, &settings).expect("FEM transit"),
+        BeamModel::Elements(model)
+            .transits(load, &settings)
+            .expect("FEM transit"),
     )
 }
 

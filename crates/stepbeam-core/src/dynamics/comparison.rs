@@ -1,0 +1,67 @@
+//! The same transit under the inertial load and under gravity alone, and
+//! the inertia coefficient between them (docs/theory.md §3).
+
+use super::load::{LoadModel, MovingLoad};
+use super::transit::{
+    TransitError, TransitResult, TransitSettings, inertia_coefficient_percent, simulate,
+};
+use crate::modal::ModeSet;
+
+/// The same transit under the inertial load and under gravity alone, and the
+/// inertia coefficient between them.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LoadComparison {
+    pub inertial: TransitResult,
+    pub gravity_only: TransitResult,
+    /// Whether the right end's deflection is free (a muzzle), so that λ_I
+    /// at it means something.
+    pub muzzle_moves: bool,
+}
+
+impl LoadComparison {
+    /// `load` under both load models, each transit by `transit` (on any
+    /// model of the beam); `muzzle_moves` whether the right end is free.
+    pub fn with<E>(
+        load: &MovingLoad,
+        muzzle_moves: bool,
+        mut transit: impl FnMut(&MovingLoad) -> Result<TransitResult, E>,
+    ) -> Result<LoadComparison, E> {
+        let with = |model| MovingLoad { model, ..*load };
+        Ok(LoadComparison {
+            inertial: transit(&with(LoadModel::Inertial))?,
+            gravity_only: transit(&with(LoadModel::GravityOnly))?,
+            muzzle_moves,
+        })
+    }
+
+    /// Both load models on the modes.
+    pub fn run(
+        modes: &ModeSet,
+        load: &MovingLoad,
+        settings: &TransitSettings,
+    ) -> Result<LoadComparison, TransitError> {
+        let moves = !modes.supports().right.holds_displacements()[0];
+        LoadComparison::with(load, moves, |l| simulate(modes, l, settings))
+    }
+
+    /// λ_I at the muzzle at exit, in percent; `None` where the right end is
+    /// held (its deflection is 0 but for rounding) or the gravity-only exit
+    /// deflection is 0.
+    pub fn inertia_coefficient_percent(&self) -> Option<f64> {
+        if !self.muzzle_moves {
+            return None;
+        }
+        inertia_coefficient_percent(
+            self.inertial.exit().deflection_m,
+            self.gravity_only.exit().deflection_m,
+        )
+    }
+
+    /// The result of the given load model.
+    pub fn of(&self, model: LoadModel) -> &TransitResult {
+        match model {
+            LoadModel::Inertial => &self.inertial,
+            LoadModel::GravityOnly => &self.gravity_only,
+        }
+    }
+}

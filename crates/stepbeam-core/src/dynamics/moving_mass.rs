@@ -1,0 +1,285 @@
+//! The moving mass on any model of the beam, written once (docs/theory.md
+//! §3): the modes, or the finite elements.
+//!
+//! P(x,t) = m [g − ÿ − 2ṡ ψ̇ − ṡ² y″ − s̈ ψ] δ(x − s) with y = N_w·q,
+//! ψ = N_ψ·q, y″ = N_w″·q — N the rows of the basis at s: the mode values
+//! φ, ψ, φ″ (modal), or the shape functions of the element under the load
+//! (finite elements) — gives, on the beam's own M, C, K,
+//!
+//! ```text
+//! M(t) = M + m N_wᵀN_w
+//! C(t) = C + 2mṡ N_wᵀN_ψ
+//! K(t) = K + mṡ² N_wᵀN_w″ + m s̈ N_wᵀN_ψ
+//! F(t) = m g N_wᵀ
+//! ```
+//!
+//! Row i is the test function, so every load term is N_wᵀ times a row: the
+//! effective Newmark matrix is the beam's own (diagonal for the modes,
+//! banded for the elements) plus rank one, and Sherman–Morrison solves the
+//! non-symmetric system exactly with two solves of the beam's own.
+
+use super::load::{Kinematics, LoadModel, MovingLoad};
+use super::newmark::SecondOrderSystem;
+
+/// One of the rows a basis gives at the load.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Row {
+    /// N_w: the deflection.
+    Deflection,
+    /// N_ψ: the path's slope (the rotation θ, or the centreline slope y′).
+    PathSlope,
+    /// N_w″: the centreline's curvature.
+    Curvature,
+}
+
+/// The muzzle (x = L) at one time.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MuzzleSample {
+    pub deflection_m: f64,
+    /// ∂y/∂x of the centreline.
+    pub slope_rad: f64,
+    /// ∂y/∂t.
+    pub velocity_m_per_s: f64,
+}
+
+/// What the moving mass needs of a model of the beam: its own equations
+/// M q̈ + C q̇ + K q = 0, and its rows at the load.
+pub trait LoadBasis {
+    /// The number of coordinates.
+    fn dimension(&self) -> usize;
+    fn length_m(&self) -> f64;
+    /// Where the rows jump along the beam, increasing: the steps of a
+    /// stepped beam, a mesh's nodes. They split the beam into regions
+    /// 0 ..= len.
+    fn discontinuities_m(&self) -> Vec<f64>;
+    /// Evaluates the rows at s, in region `region` (a crossing's left or
+    /// right limit), or with `None` in the region holding s.
+    fn locate(&mut self, s_m: f64, region: Option<usize>, kinematics: Kinematics);
+    /// row · x for the rows last located.
+    fn dot(&self, row: Row, x: &[f64]) -> f64;
+    /// x += c · row.
+    fn scatter(&self, row: Row, c: f64, x: &mut [f64]);
+    /// ‖N_w‖ in the M⁻¹ norm, or a bound on it.
+    fn deflection_norm(&self) -> f64;
+    /// out = −(K q + C v).
+    fn internal_forces(&mut self, q: &[f64], v: &[f64], out: &mut [f64]);
+    /// x ← M⁻¹ x.
+    fn solve_mass(&mut self, x: &mut [f64]);
+    /// x = M w_m + C w_c.
+    fn effective_load(&mut self, c_m: f64, c_c: f64, w_m: &[f64], w_c: &[f64], x: &mut [f64]);
+    /// x ← (K + c_m M + c_c C)⁻¹ x.
+    fn solve_effective(&mut self, c_m: f64, c_c: f64, x: &mut [f64]);
+    /// The highest natural frequency (rad/s), or a bound on it.
+    fn highest_frequency_rad_s(&self) -> f64;
+    /// ½q̇ᵀMq̇ + ½qᵀKq.
+    fn energy(&mut self, q: &[f64], v: &[f64]) -> f64;
+    fn muzzle(&self, q: &[f64], v: &[f64]) -> MuzzleSample;
+}
+
+/// The load's kinematic state at one time, with the rows located for it.
+struct AtLoad {
+    speed: f64,
+    acceleration: f64,
+}
+
+/// A beam (its basis) carrying the moving mass: the equations Newmark steps.
+pub struct MovingMass<B: LoadBasis> {
+    basis: B,
+    load: MovingLoad,
+    /// The load acts while t ≤ this (the exit time).
+    on_beam_until_s: f64,
+    /// Where set, the region whose rows the load sees, whatever s says.
+    pinned_region: Option<usize>,
+    /// The (time, region) the rows were last located for.
+    located_for: Option<(f64, Option<usize>)>,
+    /// M⁻¹N_w or K₀⁻¹N_w, made by the solves.
+    scratch: Vec<f64>,
+}
+
+impl<B: LoadBasis> MovingMass<B> {
+    pub fn new(basis: B, load: MovingLoad) -> MovingMass<B> {
+        let n = basis.dimension();
+        let on_beam_until_s = load
+            .motion
+            .exit_time_s(basis.length_m())
+            .unwrap_or(f64::INFINITY);
+        MovingMass {
+            basis,
+            load,
+            on_beam_until_s,
+            pinned_region: None,
+            located_for: None,
+            scratch: vec![0.0; n],
+        }
+    }
+
+    pub fn basis(&self) -> &B {
+        &self.basis
+    }
+
+    pub fn load(&self) -> &MovingLoad {
+        &self.load
+    }
+
+    /// The rows at the load at t, located once per (t, region); `None` once
+    /// the load has left.
+    fn at(&mut self, t_s: f64) -> Option<AtLoad> {
+        if t_s > self.on_beam_until_s * (1.0 + 1e-12) {
+            return None;
+        }
+        let key = (t_s, self.pinned_region);
+        let motion = &self.load.motion;
+        if self.located_for != Some(key) {
+            let s = motion.position_m(t_s);
+            self.basis
+                .locate(s, self.pinned_region, self.load.kinematics);
+            self.located_for = Some(key);
+        }
+        Some(AtLoad {
+            speed: motion.speed_at_m_per_s(t_s),
+            acceleration: motion.acceleration_m_per_s2,
+        })
+    }
+
+    fn inertial(&self) -> bool {
+        self.load.model == LoadModel::Inertial
+    }
+
+    /// From now on the load sees region `region`'s rows, or with `None` the
+    /// region holding s(t).
+    pub fn pin_region(&mut self, region: Option<usize>) {
+        self.pinned_region = region;
+    }
+
+    /// From now on the load is off the beam (it has left at the exit).
+    pub fn release_load(&mut self) {
+        self.on_beam_until_s = f64::NEG_INFINITY;
+    }
+
+    /// The force the load presses on the beam with at t, along y: m g, less
+    /// m times its transverse acceleration where it is inertial,
+    /// ÿ = N_w·q̈ + 2ṡN_ψ·q̇ + ṡ²N_w″·q + s̈N_ψ·q; 0 once it has left.
+    pub fn load_force_n(&mut self, t_s: f64, q: &[f64], v: &[f64], a: &[f64]) -> f64 {
+        let Some(at) = self.at(t_s) else {
+            return 0.0;
+        };
+        let m = self.load.mass_kg;
+        let mut force = m * self.load.gravity_m_per_s2;
+        if self.inertial() {
+            let b = &self.basis;
+            force -= m
+                * (b.dot(Row::Deflection, a)
+                    + 2.0 * at.speed * b.dot(Row::PathSlope, v)
+                    + at.speed * at.speed * b.dot(Row::Curvature, q)
+                    + at.acceleration * b.dot(Row::PathSlope, q));
+        }
+        force
+    }
+
+    /// ‖N_w(s)‖_{M⁻¹} at t; 0 once the load has left.
+    pub fn load_vector_norm(&mut self, t_s: f64) -> f64 {
+        match self.at(t_s) {
+            Some(_) => self.basis.deflection_norm(),
+            None => 0.0,
+        }
+    }
+
+    pub fn energy(&mut self, q: &[f64], v: &[f64]) -> f64 {
+        self.basis.energy(q, v)
+    }
+
+    pub fn muzzle(&self, q: &[f64], v: &[f64]) -> MuzzleSample {
+        self.basis.muzzle(q, v)
+    }
+
+    /// x −= z · (row_u · x)/(1 + row_u · z), row_u = u given by its parts
+    /// (c₀N_w + c₁N_ψ + c₂N_w″): Sherman–Morrison for (A + N_wᵀu).
+    fn rank_one_correction(&self, parts: [f64; 3], z: &[f64], x: &mut [f64]) {
+        let b = &self.basis;
+        let u_dot = |v: &[f64]| {
+            parts[0] * b.dot(Row::Deflection, v)
+                + parts[1] * b.dot(Row::PathSlope, v)
+                + parts[2] * b.dot(Row::Curvature, v)
+        };
+        let factor = u_dot(x) / (1.0 + u_dot(z));
+        for (xi, zi) in x.iter_mut().zip(z) {
+            *xi -= factor * zi;
+        }
+    }
+}
+
+impl<B: LoadBasis> SecondOrderSystem for MovingMass<B> {
+    fn dimension(&self) -> usize {
+        self.basis.dimension()
+    }
+
+    /// a = M(t)⁻¹ (F − C(t)v − K(t)q), M(t) = M + mN_wᵀN_w by Sherman–Morrison.
+    fn acceleration(&mut self, t_s: f64, q: &[f64], v: &[f64], a: &mut [f64]) {
+        self.basis.internal_forces(q, v, a);
+        let Some(at) = self.at(t_s) else {
+            self.basis.solve_mass(a);
+            return;
+        };
+        let m = self.load.mass_kg;
+        let inertial = self.inertial();
+        let mut coefficient = m * self.load.gravity_m_per_s2;
+        if inertial {
+            let b = &self.basis;
+            coefficient -= m
+                * (2.0 * at.speed * b.dot(Row::PathSlope, v)
+                    + at.speed * at.speed * b.dot(Row::Curvature, q)
+                    + at.acceleration * b.dot(Row::PathSlope, q));
+        }
+        self.basis.scatter(Row::Deflection, coefficient, a);
+        self.basis.solve_mass(a);
+        if inertial {
+            let mut z = std::mem::take(&mut self.scratch);
+            z.iter_mut().for_each(|v| *v = 0.0);
+            self.basis.scatter(Row::Deflection, 1.0, &mut z);
+            self.basis.solve_mass(&mut z);
+            self.rank_one_correction([m, 0.0, 0.0], &z, a);
+            self.scratch = z;
+        }
+    }
+
+    /// (K(t) + c_m M(t) + c_c C(t)) x = F + M(t) w_m + C(t) w_c: the beam's
+    /// own solve, then Sherman–Morrison for N_wᵀu with
+    /// u = m(c_m N_w + (s̈ + 2c_c ṡ) N_ψ + ṡ² N_w″).
+    fn solve_effective(
+        &mut self,
+        t_s: f64,
+        c_m: f64,
+        c_c: f64,
+        w_m: &[f64],
+        w_c: &[f64],
+        x: &mut [f64],
+    ) {
+        self.basis.effective_load(c_m, c_c, w_m, w_c, x);
+        let at = self.at(t_s);
+        let m = self.load.mass_kg;
+        let inertial = self.inertial();
+        if let Some(at) = &at {
+            let b = &self.basis;
+            let mut coefficient = m * self.load.gravity_m_per_s2;
+            if inertial {
+                coefficient += m * b.dot(Row::Deflection, w_m)
+                    + 2.0 * m * at.speed * b.dot(Row::PathSlope, w_c);
+            }
+            self.basis.scatter(Row::Deflection, coefficient, x);
+        }
+        self.basis.solve_effective(c_m, c_c, x);
+        if let Some(at) = at.filter(|_| inertial) {
+            let mut z = std::mem::take(&mut self.scratch);
+            z.iter_mut().for_each(|v| *v = 0.0);
+            self.basis.scatter(Row::Deflection, 1.0, &mut z);
+            self.basis.solve_effective(c_m, c_c, &mut z);
+            let parts = [
+                m * c_m,
+                m * (at.acceleration + 2.0 * c_c * at.speed),
+                m * at.speed * at.speed,
+            ];
+            self.rank_one_correction(parts, &z, x);
+            self.scratch = z;
+        }
+    }
+}
