@@ -7,26 +7,36 @@ use serde_json::json;
 use super::out::{Out, say};
 use super::output::{json_number, load_summary, trim_number};
 use super::{CliError, CompareArgs, Format, Method, load_scenario};
-use crate::analysis::{frequencies_hz, load_comparison};
+use crate::analysis::{Analysis, Compared, Comparisons, Request};
 use crate::dynamics::LoadComparison;
 use crate::model::BeamTheory;
 
 pub fn execute(args: &CompareArgs, out: &mut Out<'_>) -> Result<(), CliError> {
     let loaded = load_scenario(&args.scenario, |_| {})?;
     let scenario = &loaded.scenario;
-    let methods = [
+    let analysis = Analysis::run(
+        scenario,
+        &Request {
+            method: Method::TransferMatrix(BeamTheory::Timoshenko),
+            comparisons: Comparisons::default(),
+            envelope: false,
+            probes: false,
+        },
+    )?;
+    // FEM, Timoshenko, Euler: the paper's Table 4 columns.
+    let fem = Compared::run(
+        scenario,
         Method::FiniteElements {
             elements_per_segment: loaded.elements_per_segment,
         },
-        Method::TransferMatrix(BeamTheory::Timoshenko),
-        Method::TransferMatrix(BeamTheory::Euler),
+    )?;
+    let euler = Compared::run(scenario, Method::TransferMatrix(BeamTheory::Euler))?;
+    let frequencies = [
+        fem.frequencies_hz.clone(),
+        analysis.frequencies_hz().to_vec(),
+        euler.frequencies_hz.clone(),
     ];
-    let mut frequencies = Vec::with_capacity(3);
-    let mut transits = Vec::with_capacity(3);
-    for method in methods {
-        frequencies.push(frequencies_hz(scenario, method)?.0);
-        transits.push(load_comparison(scenario, method)?);
-    }
+    let transits = [&fem.transits, &analysis.transits, &euler.transits];
     let deviation =
         |f: f64, reference: f64| (reference != 0.0).then(|| (f / reference - 1.0) * 100.0);
     match args.scenario.format {

@@ -6,10 +6,8 @@ use super::flags::apply_load_flags;
 use super::out::{Out, say};
 use super::output::{deflection_unit, json_number, load_summary, transit_summary, trim_number};
 use super::{CliError, Format, Method, RunArgs, load_scenario};
-use crate::analysis::TransitAnalysis;
-use crate::dynamics::{
-    Envelope, ExitResponse, LoadComparison, LoadModel, ProbeSummary, inertia_coefficient_percent,
-};
+use crate::analysis::{Analysis, Comparisons, Request};
+use crate::dynamics::{Envelope, ExitResponse, LoadComparison, LoadModel, ProbeSummary};
 use crate::export;
 use crate::files::check_outputs;
 use crate::scenario::Scenario;
@@ -31,44 +29,51 @@ pub fn execute(args: &RunArgs, out: &mut Out<'_>) -> Result<(), CliError> {
         &outputs,
     )?;
     let scenario = &loaded.scenario;
-    let analysis = TransitAnalysis::run(scenario, loaded.method)?;
-    let selected = analysis.comparison.of(scenario.load.model);
+    let analysis = Analysis::run(
+        scenario,
+        &Request {
+            method: loaded.method,
+            comparisons: Comparisons::default(),
+            envelope: true,
+            probes: true,
+        },
+    )?;
     let model = scenario.load.model;
-    let histories = analysis.probe_histories(scenario, model);
-    let probes = analysis.probe_summaries(model, &histories);
-    // The other load model at the same points, for the inertia's share there.
-    let other = match model {
-        LoadModel::Inertial => LoadModel::GravityOnly,
-        LoadModel::GravityOnly => LoadModel::Inertial,
-    };
-    let other_probes = analysis.probe_summaries(other, &analysis.probe_histories(scenario, other));
-    let probe_inertia: Vec<Option<f64>> = probes
+    let selected = analysis.shown();
+    let probes: Vec<ProbeSummary> = analysis
+        .probes
         .iter()
-        .zip(&other_probes)
-        .map(|(p, o)| {
-            let (inertial, gravity) = match model {
-                LoadModel::Inertial => (p, o),
-                LoadModel::GravityOnly => (o, p),
-            };
-            inertia_coefficient_percent(inertial.max_abs_deflection_m, gravity.max_abs_deflection_m)
-        })
+        .map(|p| p.summary(model).clone())
         .collect();
-    let envelope = analysis.envelope(selected);
+    let probe_inertia: Vec<Option<f64>> = analysis
+        .probes
+        .iter()
+        .map(|p| p.inertia_coefficient_percent)
+        .collect();
+    let (envelope, static_envelope) = analysis
+        .envelope
+        .clone()
+        .unwrap_or_else(|| (Envelope { points: Vec::new() }, None));
     let write_error = |path: &std::path::Path| {
         let path = path.display().to_string();
         move |source| CliError::Write { path, source }
     };
     if let Some(path) = &args.history {
+        let histories: Vec<_> = analysis
+            .probes
+            .iter()
+            .map(|p| p.history(model).clone())
+            .collect();
         export::write_history(path, selected, &histories).map_err(write_error(path))?;
     }
     if let Some(path) = &args.envelope {
-        let statics = analysis.static_envelope_m(selected, &envelope);
-        export::write_envelope(path, &envelope, statics.as_deref()).map_err(write_error(path))?;
+        export::write_envelope(path, &envelope, static_envelope.as_deref())
+            .map_err(write_error(path))?;
     }
     let report = Report {
         scenario,
         method: loaded.method,
-        comparison: &analysis.comparison,
+        comparison: &analysis.transits,
         probes: &probes,
         probe_inertia: &probe_inertia,
         envelope: &envelope,

@@ -244,6 +244,28 @@ pub struct ProbeSummary {
     pub dynamic_amplification: Option<f64>,
 }
 
+impl ProbeSummary {
+    /// A probe's summary, its static maximum given (`None` where the beam is
+    /// not held statically).
+    pub fn from_history(
+        result: &TransitResult,
+        history: &ProbeHistory,
+        static_max_deflection_m: Option<f64>,
+    ) -> ProbeSummary {
+        let (peak, at) = history.peak();
+        ProbeSummary {
+            x_m: history.x_m,
+            max_abs_deflection_m: peak,
+            time_of_max_s: result.times_s[at],
+            exit_deflection_m: history.deflection_m[result.exit_index],
+            static_max_deflection_m,
+            dynamic_amplification: static_max_deflection_m
+                .filter(|s| *s > 0.0)
+                .map(|s| peak / s),
+        }
+    }
+}
+
 /// The probes' summaries, the static solution by the exact field matrix.
 pub fn summarise(
     result: &TransitResult,
@@ -255,22 +277,13 @@ pub fn summarise(
     histories
         .iter()
         .map(|h| {
-            let (peak, at) = h.peak();
             let statics: Result<(f64, f64), StaticError> = statics.max_deflection_over_path(
                 force,
                 h.x_m,
                 load.motion.start_m,
                 statics.length_m(),
             );
-            let static_max = statics.ok().map(|s| s.0);
-            ProbeSummary {
-                x_m: h.x_m,
-                max_abs_deflection_m: peak,
-                time_of_max_s: result.times_s[at],
-                exit_deflection_m: h.deflection_m[result.exit_index],
-                static_max_deflection_m: static_max,
-                dynamic_amplification: static_max.filter(|s| *s > 0.0).map(|s| peak / s),
-            }
+            ProbeSummary::from_history(result, h, statics.ok().map(|s| s.0))
         })
         .collect()
 }

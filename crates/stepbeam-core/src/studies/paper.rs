@@ -9,7 +9,8 @@ use std::fmt::Write as _;
 
 use super::parameter::Axis;
 use super::sweep::{Sweep, SweepError, SweepResult};
-use crate::analysis::{AnalysisError, BeamModel, Method, frequencies_hz};
+use crate::analysis::{Analysis, AnalysisError, Comparisons, Method, Request, frequencies_hz};
+use crate::dynamics::LoadComparison;
 use crate::fem::DEFAULT_ELEMENTS_PER_SEGMENT;
 use crate::model::{BeamTheory, ShearCoefficient};
 use crate::scenario::{Draft, Scenario};
@@ -225,35 +226,37 @@ pub fn table4() -> Result<Vec<Table4Entry>, AnalysisError> {
 /// The paper's load on its beam by every model: (model, y_I, y_g, λ_I).
 pub fn four_models(modes: usize) -> Result<Vec<(&'static str, f64, f64, f64)>, AnalysisError> {
     let scenario = paper_scenario(modes);
-    let methods = [
-        (
-            "Timoshenko, transfer matrices",
-            Method::TransferMatrix(BeamTheory::Timoshenko),
-        ),
-        (
-            "Euler–Bernoulli, transfer matrices",
-            Method::TransferMatrix(BeamTheory::Euler),
-        ),
-        (
-            "Timoshenko finite elements (20 per segment)",
-            Method::FiniteElements {
-                elements_per_segment: DEFAULT_ELEMENTS_PER_SEGMENT,
+    let analysis = Analysis::run(
+        &scenario,
+        &Request {
+            method: Method::TransferMatrix(BeamTheory::Timoshenko),
+            comparisons: Comparisons {
+                euler: true,
+                fem: Some(DEFAULT_ELEMENTS_PER_SEGMENT),
             },
-        ),
-    ];
-    methods
-        .into_iter()
-        .map(|(name, method)| {
-            let model = BeamModel::build(&scenario, method)?;
-            let c = model.transits(&scenario.load, &scenario.solver.transit)?;
-            Ok((
-                name,
-                c.inertial.exit().deflection_m,
-                c.gravity_only.exit().deflection_m,
-                c.inertia_coefficient_percent().unwrap_or(f64::NAN),
-            ))
-        })
-        .collect()
+            envelope: false,
+            probes: false,
+        },
+    )?;
+    let row = |name: &'static str, c: &LoadComparison| {
+        (
+            name,
+            c.inertial.exit().deflection_m,
+            c.gravity_only.exit().deflection_m,
+            c.inertia_coefficient_percent().unwrap_or(f64::NAN),
+        )
+    };
+    let mut rows = vec![row("Timoshenko, transfer matrices", &analysis.transits)];
+    if let Some(euler) = &analysis.euler {
+        rows.push(row("Euler–Bernoulli, transfer matrices", &euler.transits));
+    }
+    if let Some(fem) = &analysis.fem {
+        rows.push(row(
+            "Timoshenko finite elements (20 per segment)",
+            &fem.transits,
+        ));
+    }
+    Ok(rows)
 }
 
 /// What our numbers say of a claim.

@@ -6,13 +6,16 @@
 //! sweep between points and keeps those done.
 
 use std::collections::HashMap;
+use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 
 use rayon::prelude::*;
 
 use super::parameter::{Axis, Parameter, ParameterError};
-use crate::analysis::{AnalysisError, BeamModel, Method};
-use crate::dynamics::{LoadModel, ProbeHistory, default_probes, inertia_coefficient_percent};
+use crate::analysis::{
+    AnalysedBeam, Analysis, AnalysisError, Comparisons, Method, ProbeStatics, Request,
+};
+use crate::dynamics::{LoadModel, default_probes};
 use crate::model::FieldError;
 use crate::scenario::Scenario;
 use crate::statics::StaticBeam;
@@ -344,12 +347,10 @@ impl Sweep {
     /// for a unit force from the base start.
     fn beam(&self, index: usize) -> Result<Beam, String> {
         let scenario = self.scenario(index);
-        let model = BeamModel::build(&scenario, self.method).map_err(|e| e.to_string())?;
-        let statics = StaticBeam::new(&scenario.beam, model.theory());
-        let unit_static_m = self.unit_static_m(&statics, scenario.load.motion.start_m);
+        let analysed = AnalysedBeam::build(&scenario, self.method).map_err(|e| e.to_string())?;
+        let unit_static_m = self.unit_static_m(&analysed.statics, scenario.load.motion.start_m);
         Ok(Beam {
-            model,
-            statics,
+            analysed: Arc::new(analysed),
             unit_static_m,
         })
     }
@@ -370,13 +371,32 @@ impl Sweep {
 
     /// The point's results, or why there are none.
     fn point(&self, index: usize, beam: &Beam) -> Result<Point, String> {
-        let s = self.scenario(index);
-        let comparison = beam
-            .model
-            .transits(&s.load, &s.solver.transit)
-            .map_err(|e| e.to_string())?;
-        let (inertial, gravity) = (comparison.inertial.exit(), comparison.gravity_only.exit());
-        let lambda = comparison.inertia_coefficient_percent().unwrap_or(f64::NAN);
+        let mut s = self.scenario(index);
+        s.probes_m = self.probes_m.clone();
+        let base_start = self.base.load.motion.start_m;
+        let unit_static = if s.load.motion.start_m == base_start {
+            beam.unit_static_m.clone()
+        } else {
+            self.unit_static_m(&beam.analysed.statics, s.load.motion.start_m)
+        };
+        let request = Request {
+            method: self.method,
+            comparisons: Comparisons::default(),
+            envelope: false,
+            probes: !self.probes_m.is_empty(),
+        };
+        let analysis = Analysis::on_beam(
+            Arc::clone(&beam.analysed),
+            &s,
+            &request,
+            ProbeStatics::Unit(&unit_static),
+        )
+        .map_err(|e| e.to_string())?;
+        let (inertial, gravity) = (
+            analysis.exit(LoadModel::Inertial),
+            analysis.exit(LoadModel::GravityOnly),
+        );
+        let lambda = analysis.inertia_coefficient_percent().unwrap_or(f64::NAN);
         let mut outputs = vec![
             inertial.time_s,
             inertial.deflection_m,
@@ -389,39 +409,17 @@ impl Sweep {
             inertial.launch_angle_disturbance_rad() * 1e3,
             gravity.launch_angle_disturbance_rad() * 1e3,
         ];
-        if !self.probes_m.is_empty() {
-            let base_start = self.base.load.motion.start_m;
-            let unit_static = if s.load.motion.start_m == base_start {
-                beam.unit_static_m.clone()
-            } else {
-                self.unit_static_m(&beam.statics, s.load.motion.start_m)
-            };
-            let force = s.load.mass_kg * s.load.gravity_m_per_s2;
-            let selected = s.load.model;
-            let other = match selected {
-                LoadModel::Inertial => LoadModel::GravityOnly,
-                LoadModel::GravityOnly => LoadModel::Inertial,
-            };
-            for (j, &x) in self.probes_m.iter().enumerate() {
-                let result = comparison.of(selected);
-                let h = ProbeHistory::of(result, beam.model.fields(), x);
-                let (peak, at) = h.peak();
-                let (other_peak, _) =
-                    ProbeHistory::of(comparison.of(other), beam.model.fields(), x).peak();
-                let (with_inertia, gravity_only) = match selected {
-                    LoadModel::Inertial => (peak, other_peak),
-                    LoadModel::GravityOnly => (other_peak, peak),
-                };
-                let statics = unit_static[j].map(|u| u * force);
-                outputs.extend([
-                    peak,
-                    result.times_s[at],
-                    h.deflection_m[result.exit_index],
-                    statics.unwrap_or(f64::NAN),
-                    statics.filter(|v| *v > 0.0).map_or(f64::NAN, |v| peak / v),
-                    inertia_coefficient_percent(with_inertia, gravity_only).unwrap_or(f64::NAN),
-                ]);
-            }
+        let selected = s.load.model;
+        for probe in &analysis.probes {
+            let p = probe.summary(selected);
+            outputs.extend([
+                p.max_abs_deflection_m,
+                p.time_of_max_s,
+                p.exit_deflection_m,
+                p.static_max_deflection_m.unwrap_or(f64::NAN),
+                p.dynamic_amplification.unwrap_or(f64::NAN),
+                probe.inertia_coefficient_percent.unwrap_or(f64::NAN),
+            ]);
         }
         Ok(Point {
             index,
@@ -432,10 +430,10 @@ impl Sweep {
     }
 }
 
-/// A beam's model and statics, shared by the points on it.
+/// A beam analysed once, shared by the points on it, with each probe's
+/// static maximum under a unit force from the base start.
 struct Beam {
-    model: BeamModel,
-    statics: StaticBeam,
+    analysed: Arc<AnalysedBeam>,
     unit_static_m: Vec<Option<f64>>,
 }
 

@@ -4,7 +4,7 @@
 
 use std::f64::consts::PI;
 
-use stepbeam_core::analysis::{Method, TransitAnalysis};
+use stepbeam_core::analysis::{Analysis, Method, Request};
 use stepbeam_core::dynamics::{
     Envelope, LoadModel, MovingLoad, PointFields, ProbeHistory, TransitSettings, default_probes,
     simulate, summarise,
@@ -484,10 +484,15 @@ fn finite_elements_and_modes_agree_on_the_midspan_amplification() {
     scenario.solver.mode_count = 16;
     scenario.solver.transit.time_step_s = 5e-5;
     let amplification = |method| {
-        let analysis = TransitAnalysis::run(&scenario, method).unwrap();
-        let histories = analysis.probe_histories(&scenario, LoadModel::Inertial);
-        assert_eq!(histories[0].x_m, 5.0);
-        analysis.probe_summaries(LoadModel::Inertial, &histories)[0]
+        let request = Request {
+            method,
+            ..Request::of(&scenario)
+        };
+        let analysis = Analysis::run(&scenario, &request).unwrap();
+        let probe = &analysis.probes[0];
+        assert_eq!(probe.x_m, 5.0);
+        probe
+            .summary(LoadModel::Inertial)
             .dynamic_amplification
             .unwrap()
     };

@@ -1,0 +1,68 @@
+//! One analysis behind every view: for a scenario and the comparisons
+//! asked, everything the command line, the studies and the window show —
+//! the natural frequencies, the transit under both load models, the Euler
+//! and finite-element comparisons, the observation points' histories and
+//! summaries, the statics and the envelope — computed in one place
+//! ([`Analysis::run`]), with typed errors.
+
+mod model;
+mod run;
+
+pub use model::{BeamModel, ENVELOPE_STATIONS, frequencies_hz};
+pub use run::{AnalysedBeam, Analysis, Compared, Comparisons, Probe, ProbeStatics, Request};
+
+use crate::dynamics::{MAX_RECORD_BYTES, TransitError};
+use crate::fem::FemError;
+use crate::modal::ModalError;
+use crate::model::BeamTheory;
+
+/// What can stop an analysis.
+#[derive(Debug, thiserror::Error)]
+pub enum AnalysisError {
+    #[error(transparent)]
+    Modal(#[from] ModalError),
+    #[error(transparent)]
+    Transit(#[from] TransitError),
+    #[error(transparent)]
+    Fem(#[from] FemError),
+    #[error(
+        "the observation points' histories would take {} ({points} points × {steps} steps × 2 load models); at most {} is kept: use fewer points or a larger time step",
+        crate::text::bytes(*bytes),
+        crate::text::bytes(MAX_RECORD_BYTES)
+    )]
+    ProbesTooLarge {
+        points: usize,
+        steps: usize,
+        bytes: f64,
+    },
+}
+
+/// How the beam is analysed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Method {
+    /// Modes by transfer matrices, the transit on them.
+    TransferMatrix(BeamTheory),
+    /// Timoshenko finite elements, the transit by direct integration.
+    FiniteElements { elements_per_segment: usize },
+}
+
+impl Method {
+    /// As `--model` spells it.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Method::TransferMatrix(theory) => theory.name(),
+            Method::FiniteElements { .. } => "fem",
+        }
+    }
+
+    /// For headings: "Timoshenko beam" or "Timoshenko finite elements (20 per segment)".
+    pub fn description(&self) -> String {
+        match self {
+            Method::TransferMatrix(BeamTheory::Timoshenko) => "Timoshenko beam".into(),
+            Method::TransferMatrix(BeamTheory::Euler) => "Euler–Bernoulli beam".into(),
+            Method::FiniteElements {
+                elements_per_segment,
+            } => format!("Timoshenko finite elements ({elements_per_segment} per segment)"),
+        }
+    }
+}

@@ -1,0 +1,113 @@
+//! A beam ready for transits: its modes by transfer matrices, or its
+//! finite-element mesh — what a study keeps while only the load changes.
+
+use super::{AnalysisError, Method};
+use crate::dynamics::{
+    LoadComparison, MovingLoad, PointFields, TransitResult, TransitSettings, simulate,
+};
+use crate::fem::{self, FemBeam, fem_modes};
+use crate::modal::{ModeSet, rigid_body_mode_count};
+use crate::model::BeamTheory;
+use crate::scenario::Scenario;
+
+/// The first `scenario.solver.mode_count` natural frequencies (Hz) and how
+/// many of them are rigid-body modes.
+pub fn frequencies_hz(
+    scenario: &Scenario,
+    method: Method,
+) -> Result<(Vec<f64>, usize), AnalysisError> {
+    BeamModel::build(scenario, method)?.frequencies_hz(scenario.solver.mode_count)
+}
+
+/// Points of the envelope along the beam besides the steps.
+pub const ENVELOPE_STATIONS: usize = 200;
+
+/// A beam ready for transits: its modes, or its finite-element mesh. What
+/// a study keeps while only the load changes.
+#[derive(Debug, Clone)]
+pub enum BeamModel {
+    Modes(ModeSet),
+    Elements(FemBeam),
+}
+
+impl BeamModel {
+    /// The model of the scenario's beam (its theory and number of modes, or
+    /// Timoshenko elements).
+    pub fn build(scenario: &Scenario, method: Method) -> Result<BeamModel, AnalysisError> {
+        Ok(match method {
+            Method::TransferMatrix(theory) => BeamModel::Modes(ModeSet::compute(
+                &scenario.beam,
+                theory,
+                scenario.solver.mode_count,
+            )?),
+            Method::FiniteElements {
+                elements_per_segment,
+            } => BeamModel::Elements(FemBeam::new(
+                &scenario.beam,
+                BeamTheory::Timoshenko,
+                elements_per_segment,
+            )?),
+        })
+    }
+
+    /// One transit of `load`, from rest to its end.
+    pub fn transit(
+        &self,
+        load: &MovingLoad,
+        settings: &TransitSettings,
+    ) -> Result<TransitResult, AnalysisError> {
+        Ok(match self {
+            BeamModel::Modes(modes) => simulate(modes, load, settings)?,
+            BeamModel::Elements(mesh) => fem::simulate(mesh, load, settings)?,
+        })
+    }
+
+    /// The transit of `load` under the inertial and the gravity-only model.
+    pub fn transits(
+        &self,
+        load: &MovingLoad,
+        settings: &TransitSettings,
+    ) -> Result<LoadComparison, AnalysisError> {
+        LoadComparison::with(load, self.muzzle_moves(), |l| self.transit(l, settings))
+    }
+
+    /// Whether the right end's deflection is free (a muzzle).
+    pub fn muzzle_moves(&self) -> bool {
+        let supports = match self {
+            BeamModel::Modes(modes) => modes.supports(),
+            BeamModel::Elements(mesh) => mesh.supports,
+        };
+        !supports.right.holds_displacements()[0]
+    }
+
+    /// The first `count` natural frequencies (Hz) and how many of them are
+    /// rigid-body modes.
+    pub fn frequencies_hz(&self, count: usize) -> Result<(Vec<f64>, usize), AnalysisError> {
+        match self {
+            BeamModel::Modes(modes) => {
+                let modes = modes.truncated(count);
+                Ok((modes.frequencies_hz(), modes.rigid_body_mode_count()))
+            }
+            BeamModel::Elements(mesh) => {
+                let modes = fem_modes(mesh, count)?;
+                let rigid = rigid_body_mode_count(mesh.supports).min(count);
+                Ok((modes.frequencies_hz(), rigid))
+            }
+        }
+    }
+
+    /// The fields anywhere along the beam from a transit's coordinates.
+    pub fn fields(&self) -> &dyn PointFields {
+        match self {
+            BeamModel::Modes(modes) => modes,
+            BeamModel::Elements(mesh) => mesh,
+        }
+    }
+
+    pub fn theory(&self) -> BeamTheory {
+        match self {
+            BeamModel::Modes(modes) => modes.theory(),
+            BeamModel::Elements(mesh) => mesh.theory,
+        }
+    }
+}

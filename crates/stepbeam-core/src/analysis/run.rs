@@ -1,0 +1,334 @@
+//! The one entry every front end calls: [`Analysis::run`].
+
+use std::sync::Arc;
+
+use super::model::{BeamModel, ENVELOPE_STATIONS};
+use super::{AnalysisError, Method};
+use crate::dynamics::{
+    Envelope, ExitResponse, LoadComparison, LoadModel, MAX_RECORD_BYTES, ProbeHistory,
+    ProbeSummary, TransitResult, inertia_coefficient_percent,
+};
+use crate::fem::DEFAULT_ELEMENTS_PER_SEGMENT;
+use crate::model::BeamTheory;
+use crate::scenario::Scenario;
+use crate::statics::StaticBeam;
+
+/// The other models to run the same scenario on, beside its own.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Comparisons {
+    /// Euler–Bernoulli transfer matrices (skipped where the scenario's own
+    /// method is that already).
+    pub euler: bool,
+    /// Timoshenko finite elements, this many on a segment of mean length
+    /// (skipped where the method is the elements already).
+    pub fem: Option<usize>,
+}
+
+impl Comparisons {
+    /// The finite elements with the default mesh.
+    pub fn with_fem(mut self) -> Comparisons {
+        self.fem = Some(DEFAULT_ELEMENTS_PER_SEGMENT);
+        self
+    }
+}
+
+/// What an analysis computes.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Request {
+    pub method: Method,
+    pub comparisons: Comparisons,
+    /// The envelope along the beam and its static counterpart (the costliest
+    /// part of a run: every station at every step).
+    pub envelope: bool,
+    /// The observation points' histories and summaries.
+    pub probes: bool,
+}
+
+impl Request {
+    /// The scenario's own theory by transfer matrices, nothing else.
+    pub fn of(scenario: &Scenario) -> Request {
+        Request {
+            method: Method::TransferMatrix(scenario.solver.theory),
+            comparisons: Comparisons::default(),
+            envelope: false,
+            probes: true,
+        }
+    }
+}
+
+/// The same scenario on another model.
+#[derive(Debug, Clone)]
+pub struct Compared {
+    pub method: Method,
+    pub frequencies_hz: Vec<f64>,
+    pub transits: LoadComparison,
+}
+
+/// One observation point: its histories and summaries under both load
+/// models, and the inertia coefficient on its largest deflection.
+#[derive(Debug, Clone)]
+pub struct Probe {
+    pub x_m: f64,
+    /// Inertial, then gravity-only.
+    pub histories: [ProbeHistory; 2],
+    pub summaries: [ProbeSummary; 2],
+    /// λ_I on the largest |deflection| at the point (inertial against
+    /// gravity-only); `None` where the gravity-only peak is 0.
+    pub inertia_coefficient_percent: Option<f64>,
+}
+
+impl Probe {
+    pub fn history(&self, model: LoadModel) -> &ProbeHistory {
+        &self.histories[index(model)]
+    }
+
+    pub fn summary(&self, model: LoadModel) -> &ProbeSummary {
+        &self.summaries[index(model)]
+    }
+}
+
+fn index(model: LoadModel) -> usize {
+    match model {
+        LoadModel::Inertial => 0,
+        LoadModel::GravityOnly => 1,
+    }
+}
+
+/// How a probe's static maximum is found: by the exact statics, or from a
+/// study's cache of each probe's maximum under a unit force.
+#[derive(Debug, Clone, Copy)]
+pub enum ProbeStatics<'a> {
+    Exact,
+    /// Per probe, the largest static deflection under a unit force on the
+    /// load's path (`None` where the beam is not held).
+    Unit(&'a [Option<f64>]),
+}
+
+/// A beam analysed for transits: its model, statics and frequencies,
+/// shared by every analysis of a load on it (a study's points).
+#[derive(Debug, Clone)]
+pub struct AnalysedBeam {
+    pub model: BeamModel,
+    /// The exact static solution of the beam, under the model's theory.
+    pub statics: StaticBeam,
+    /// The first `solver.modes` natural frequencies of the model.
+    pub frequencies_hz: Vec<f64>,
+    pub rigid_body_modes: usize,
+}
+
+impl AnalysedBeam {
+    /// The scenario's beam by `method`.
+    pub fn build(scenario: &Scenario, method: Method) -> Result<AnalysedBeam, AnalysisError> {
+        let model = BeamModel::build(scenario, method)?;
+        let (frequencies_hz, rigid_body_modes) =
+            model.frequencies_hz(scenario.solver.mode_count)?;
+        Ok(AnalysedBeam {
+            statics: StaticBeam::new(&scenario.beam, model.theory()),
+            model,
+            frequencies_hz,
+            rigid_body_modes,
+        })
+    }
+}
+
+/// Everything a view of one scenario needs.
+#[derive(Debug, Clone)]
+pub struct Analysis {
+    pub scenario: Scenario,
+    pub request: Request,
+    pub beam: Arc<AnalysedBeam>,
+    /// The scenario's transit under the inertial and the gravity-only load.
+    pub transits: LoadComparison,
+    pub euler: Option<Compared>,
+    pub fem: Option<Compared>,
+    /// The observation points (the scenario's, or its defaults).
+    pub probes: Vec<Probe>,
+    /// Along the beam, for the load model selected: the envelope, and the
+    /// largest static deflection at each of its points (`None` where the
+    /// beam is not held statically).
+    pub envelope: Option<(Envelope, Option<Vec<f64>>)>,
+}
+
+/// Load positions along the path for the static envelope.
+const STATIC_PATH_SAMPLES: usize = 400;
+
+impl Analysis {
+    /// The analysis of `scenario` (checked) as `request` asks.
+    pub fn run(scenario: &Scenario, request: &Request) -> Result<Analysis, AnalysisError> {
+        let beam = Arc::new(AnalysedBeam::build(scenario, request.method)?);
+        Analysis::on_beam(beam, scenario, request, ProbeStatics::Exact)
+    }
+
+    /// The same, on a beam already analysed for the scenario (a study whose
+    /// points share it).
+    pub fn on_beam(
+        beam: Arc<AnalysedBeam>,
+        scenario: &Scenario,
+        request: &Request,
+        probe_statics: ProbeStatics<'_>,
+    ) -> Result<Analysis, AnalysisError> {
+        let settings = &scenario.solver.transit;
+        let transits = beam.model.transits(&scenario.load, settings)?;
+        let probes = if request.probes {
+            probes(scenario, &beam, &transits, probe_statics)?
+        } else {
+            Vec::new()
+        };
+        let mut analysis = Analysis {
+            scenario: scenario.clone(),
+            request: *request,
+            beam,
+            transits,
+            euler: None,
+            fem: None,
+            probes,
+            envelope: None,
+        };
+        let c = request.comparisons;
+        if c.euler && request.method != Method::TransferMatrix(BeamTheory::Euler) {
+            analysis.euler = Some(Compared::run(
+                scenario,
+                Method::TransferMatrix(BeamTheory::Euler),
+            )?);
+        }
+        if let Some(elements_per_segment) = c.fem
+            && !matches!(request.method, Method::FiniteElements { .. })
+        {
+            analysis.fem = Some(Compared::run(
+                scenario,
+                Method::FiniteElements {
+                    elements_per_segment,
+                },
+            )?);
+        }
+        if request.envelope {
+            let shown = analysis.transits.of(scenario.load.model);
+            let envelope = Envelope::of(shown, analysis.beam.model.fields(), ENVELOPE_STATIONS);
+            let statics = analysis.static_envelope_m(&envelope);
+            analysis.envelope = Some((envelope, statics));
+        }
+        Ok(analysis)
+    }
+
+    /// The natural frequencies of the scenario's model (Hz), rigid-body
+    /// modes first, at 0.
+    pub fn frequencies_hz(&self) -> &[f64] {
+        &self.beam.frequencies_hz
+    }
+
+    pub fn rigid_body_modes(&self) -> usize {
+        self.beam.rigid_body_modes
+    }
+
+    /// The transit of the load model the scenario selects.
+    pub fn shown(&self) -> &TransitResult {
+        self.transits.of(self.scenario.load.model)
+    }
+
+    /// The muzzle at exit under a load model.
+    pub fn exit(&self, model: LoadModel) -> ExitResponse {
+        self.transits.of(model).exit()
+    }
+
+    /// λ_I at the muzzle; `None` where the right end is held.
+    pub fn inertia_coefficient_percent(&self) -> Option<f64> {
+        self.transits.inertia_coefficient_percent()
+    }
+
+    /// Whether the right end's deflection is free (a muzzle).
+    pub fn muzzle_moves(&self) -> bool {
+        self.transits.muzzle_moves
+    }
+
+    /// The largest static deflection at each point of `envelope` with the
+    /// load's weight anywhere on its path; `None` where the supports do not
+    /// hold the beam statically.
+    fn static_envelope_m(&self, envelope: &Envelope) -> Option<Vec<f64>> {
+        let load = &self.scenario.load;
+        let xs: Vec<f64> = envelope.points.iter().map(|p| p.x_m).collect();
+        let statics = &self.beam.statics;
+        statics
+            .deflection_envelope_m(
+                load.mass_kg * load.gravity_m_per_s2,
+                &xs,
+                load.motion.start_m,
+                statics.length_m(),
+                STATIC_PATH_SAMPLES,
+            )
+            .ok()
+    }
+}
+
+impl Compared {
+    /// The scenario's frequencies and transits on the model `method` makes.
+    pub fn run(scenario: &Scenario, method: Method) -> Result<Compared, AnalysisError> {
+        let model = BeamModel::build(scenario, method)?;
+        Ok(Compared {
+            method,
+            frequencies_hz: model.frequencies_hz(scenario.solver.mode_count)?.0,
+            transits: model.transits(&scenario.load, &scenario.solver.transit)?,
+        })
+    }
+}
+
+/// Every observation point's histories and summaries under both load
+/// models, refused where they would not fit in memory.
+fn probes(
+    scenario: &Scenario,
+    beam: &AnalysedBeam,
+    transits: &LoadComparison,
+    probe_statics: ProbeStatics<'_>,
+) -> Result<Vec<Probe>, AnalysisError> {
+    let positions = scenario.probe_positions_m();
+    // Five fields per point per step, for each load model.
+    let steps = transits.inertial.times_s.len();
+    let bytes = (positions.len() * steps * 5 * 8 * 2) as f64;
+    if bytes > MAX_RECORD_BYTES {
+        return Err(AnalysisError::ProbesTooLarge {
+            points: positions.len(),
+            steps,
+            bytes,
+        });
+    }
+    let load = &scenario.load;
+    let weight = load.mass_kg * load.gravity_m_per_s2;
+    Ok(positions
+        .iter()
+        .enumerate()
+        .map(|(j, &x)| {
+            let of = |m: LoadModel| ProbeHistory::of(transits.of(m), beam.model.fields(), x);
+            let histories = [of(LoadModel::Inertial), of(LoadModel::GravityOnly)];
+            // The static maximum is the same for both load models (m g).
+            let static_max = match probe_statics {
+                ProbeStatics::Exact => beam
+                    .statics
+                    .max_deflection_over_path(
+                        weight,
+                        x,
+                        load.motion.start_m,
+                        beam.statics.length_m(),
+                    )
+                    .ok()
+                    .map(|s| s.0),
+                ProbeStatics::Unit(unit) => unit.get(j).copied().flatten().map(|u| u * weight),
+            };
+            let summary = |k: usize, m: LoadModel| {
+                ProbeSummary::from_history(transits.of(m), &histories[k], static_max)
+            };
+            let summaries = [
+                summary(0, LoadModel::Inertial),
+                summary(1, LoadModel::GravityOnly),
+            ];
+            let inertia_coefficient_percent = inertia_coefficient_percent(
+                summaries[0].max_abs_deflection_m,
+                summaries[1].max_abs_deflection_m,
+            );
+            Probe {
+                x_m: x,
+                histories,
+                summaries,
+                inertia_coefficient_percent,
+            }
+        })
+        .collect())
+}
