@@ -155,9 +155,9 @@ pub fn execute(args: &CompareArgs, out: &mut Out<'_>) -> Result<(), CliError> {
                 say!(
                     out,
                     "{label:<36}{:>14}{:>14}{:>14}",
-                    cell(&transits[0]),
-                    cell(&transits[1]),
-                    cell(&transits[2])
+                    cell(transits[0]),
+                    cell(transits[1]),
+                    cell(transits[2])
                 );
             }
             say!(
@@ -199,9 +199,9 @@ pub fn execute(args: &CompareArgs, out: &mut Out<'_>) -> Result<(), CliError> {
                     "euler": deviations(2),
                 },
                 "transit": {
-                    "fem": transit(&transits[0]),
-                    "timoshenko": transit(&transits[1]),
-                    "euler": transit(&transits[2]),
+                    "fem": transit(transits[0]),
+                    "timoshenko": transit(transits[1]),
+                    "euler": transit(transits[2]),
                 },
             });
             say!(out, "{v:#}");
