@@ -11,10 +11,12 @@ use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use stepbeam::model::{Beam, Material, Segment, Supports};
+use stepbeam::palette as colors;
+use stepbeam::present::beam_geometry;
 use stepbeam::render::headless::Headless;
 use stepbeam::render::{
-    BeamGeometry, MeshOptions, OrbitCamera, PlotCurve, ProbeMarker, Scene, Snapshot, ViewShape,
-    build_mesh, colors, prepare_overlay,
+    MeshOptions, OrbitCamera, PlotCurve, ProbeMarker, Scene, Snapshot, ViewShape, build_mesh,
+    prepare_overlay,
 };
 
 /// A 20-segment tapered barrel with a smooth deflection at 200 stations and
@@ -32,7 +34,7 @@ fn scene() -> Scene {
         segments,
         supports: Supports::CANTILEVER,
     };
-    let geometry = BeamGeometry::of(&beam);
+    let geometry = beam_geometry(&beam);
     let snapshot = Snapshot::sample(&geometry, 200, |_, x| {
         (1e-5 * x * x / 16.0, 2e-5 * x / 16.0)
     });

@@ -13,10 +13,10 @@ use stepbeam::app::simulation::{Command, Simulation};
 use stepbeam::scenario::Scenario;
 
 fn slider_to_frame(c: &mut Criterion) {
-    let simulation = Simulation::spawn(Scenario::default(), || {});
+    let simulation = Simulation::spawn(Scenario::default(), || {}).unwrap();
     let mut generation = 1;
     simulation
-        .wait_for_frame(Duration::from_secs(10), |f| f.prepared.generation == 1)
+        .wait_for_frame(Duration::from_secs(10), |f| f.generation == 1)
         .expect("running");
     c.bench_function("slider change to the first frame of the new transit", |b| {
         b.iter_custom(|iterations| {
@@ -28,9 +28,7 @@ fn slider_to_frame(c: &mut Criterion) {
                 let started = Instant::now();
                 simulation.send(Command::SetScenario(Box::new(scenario)));
                 simulation
-                    .wait_for_frame(Duration::from_secs(10), |f| {
-                        f.prepared.generation == generation
-                    })
+                    .wait_for_frame(Duration::from_secs(10), |f| f.generation == generation)
                     .expect("a frame of the new scenario");
                 total += started.elapsed();
             }
@@ -40,7 +38,7 @@ fn slider_to_frame(c: &mut Criterion) {
 }
 
 fn ui_frame(c: &mut Criterion) {
-    let simulation = Simulation::spawn(Scenario::default(), || {});
+    let simulation = Simulation::spawn(Scenario::default(), || {}).unwrap();
     let mut state = AppState::new(Scenario::default());
     state.frame = simulation.wait_for_frame(Duration::from_secs(10), |_| true);
     let context = egui::Context::default();

@@ -13,5 +13,7 @@ pub use stepbeam_core::{
 
 pub mod app;
 pub mod cli;
+pub mod palette;
 pub mod plots;
+pub mod present;
 pub mod render;

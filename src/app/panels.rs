@@ -19,7 +19,8 @@ use super::studies::StudyPanel;
 use super::view::scene_of;
 use crate::dynamics::{Kinematics, LoadModel, MovingLoad};
 use crate::model::{BeamTheory, Material, Segment, ShearCoefficient, Support};
-use crate::render::{FrameLayout, OrbitCamera, beam_x_at, default_exaggeration, probe_label};
+use crate::present::{beam_geometry, transit_exaggeration};
+use crate::render::{FrameLayout, OrbitCamera, beam_x_at, probe_label};
 use crate::scenario::{Draft, PRESETS, Scenario};
 
 const ERROR: Color32 = Color32::from_rgb(200, 30, 30);
@@ -240,7 +241,7 @@ impl AppState {
             self.editor.draft.load = l;
             ui.separator();
             if let Some(frame) = &self.frame {
-                let text = match frame.prepared.inertia_coefficient_percent {
+                let text = match frame.analysis.inertia_coefficient_percent() {
                     Some(lambda) => format!("λ_I = {lambda:.2} %"),
                     None => "λ_I undefined (the right end is held)".into(),
                 };
@@ -480,9 +481,8 @@ impl AppState {
         if self.playback.auto_exaggeration
             && let Some(frame) = &self.frame
         {
-            let p = &frame.prepared;
-            self.playback.exaggeration =
-                default_exaggeration(p.geometry.length_m(), p.max_deflection_m);
+            let curves = super::view::curves(frame.analysis.scenario.load.model, frame.comparisons);
+            self.playback.exaggeration = transit_exaggeration(&frame.analysis, &curves);
         }
         ui.horizontal(|ui| {
             ui.checkbox(&mut self.playback.auto_exaggeration, "auto")
@@ -504,10 +504,12 @@ impl AppState {
             ui.label("computing…");
             return;
         };
-        let p = &frame.prepared;
+        let p = &frame.analysis;
+        let (inertial_exit, gravity_exit) =
+            (p.exit(LoadModel::Inertial), p.exit(LoadModel::GravityOnly));
         // A held right end has no deflection to report, only 0 and rounding.
         let deflection = |y: f64| {
-            if p.muzzle_moves {
+            if p.muzzle_moves() {
                 format!("{:.4} µm", y * 1e6)
             } else {
                 "— (right end held)".into()
@@ -515,18 +517,15 @@ impl AppState {
         };
         egui::Grid::new("results").num_columns(2).striped(true).show(ui, |ui| {
             ui.label("deflection, inertial").on_hover_text("y_I: muzzle deflection at exit under the inertial load (+ along gravity)");
-            ui.label(deflection(p.inertial_exit.deflection_m));
+            ui.label(deflection(inertial_exit.deflection_m));
             ui.end_row();
             ui.label("deflection, gravity only").on_hover_text("y_g: the same under gravity alone (a moving constant force)");
-            ui.label(deflection(p.gravity_exit.deflection_m));
+            ui.label(deflection(gravity_exit.deflection_m));
             ui.end_row();
             ui.label("inertia coefficient λ_I").on_hover_text("λ_I = |y_I − y_g| / |y_g| (paper Eq. 38): how much the load's inertia matters");
-            ui.label(p.inertia_coefficient_percent.map_or("—".into(), |l| format!("{l:.3} %")));
+            ui.label(p.inertia_coefficient_percent().map_or("—".into(), |l| format!("{l:.3} %")));
             ui.end_row();
-            let shown = match p.scenario.load.model {
-                LoadModel::Inertial => &p.inertial_exit,
-                LoadModel::GravityOnly => &p.gravity_exit,
-            };
+            let shown = p.exit(p.scenario.load.model);
             ui.label("muzzle slope").on_hover_text("∂y/∂x at the muzzle as the load leaves");
             ui.label(format!("{:.4} µrad", shown.slope_rad * 1e6));
             ui.end_row();
@@ -534,9 +533,9 @@ impl AppState {
             ui.label(format!("{:.5} mrad", shown.launch_angle_disturbance_rad() * 1e3));
             ui.end_row();
             ui.label("exit time");
-            ui.label(format!("{:.3} ms", p.exit_time_s * 1e3));
+            ui.label(format!("{:.3} ms", p.shown().exit_time_s * 1e3));
             ui.end_row();
-            for s in &p.probe_summaries {
+            for s in p.probes.iter().map(|probe| probe.summary(p.scenario.load.model)) {
                 let (unit, scale) = if s.max_abs_deflection_m >= 1e-3 { ("mm", 1e3) } else { ("µm", 1e6) };
                 ui.label(format!("max |y| at {}", probe_label(s.x_m)))
                     .on_hover_text("The largest deflection at this point over the transit (and the free vibration after it), and when. Fields at a point add the static share of the modes left out (mode-acceleration method), so at the muzzle this can differ slightly from the plain modal sum above");
@@ -554,13 +553,13 @@ impl AppState {
         let Some(frame) = &self.frame else {
             return;
         };
-        let prepared = Arc::clone(&frame.prepared);
-        let theory = match prepared.scenario.solver.theory {
+        let analysis = Arc::clone(&frame.analysis);
+        let theory = match analysis.scenario.solver.theory {
             BeamTheory::Timoshenko => "Timoshenko",
             BeamTheory::Euler => "Euler",
         };
-        let euler = prepared.euler_frequencies_hz.as_deref();
-        let fem = prepared.fem_frequencies_hz.as_deref();
+        let euler = analysis.euler.as_ref().map(|c| c.frequencies_hz.as_slice());
+        let fem = analysis.fem.as_ref().map(|c| c.frequencies_hz.as_slice());
         // With a comparison column, ω moves into the tooltip to keep the
         // table within the panel.
         let compared = euler.is_some() || fem.is_some();
@@ -591,7 +590,7 @@ impl AppState {
                     );
                 }
                 ui.end_row();
-                for (i, &f) in prepared.frequencies_hz.iter().enumerate() {
+                for (i, &f) in analysis.frequencies_hz().iter().enumerate() {
                     ui.radio_value(&mut mode, Some(i), format!("mode {}", i + 1))
                         .on_hover_text("Animate this natural mode (not to time)");
                     let omega = f * std::f64::consts::TAU;
@@ -713,7 +712,7 @@ impl AppState {
         let Some(frame) = &self.frame else {
             return;
         };
-        let geometry = &frame.prepared.geometry;
+        let geometry = beam_geometry(&frame.analysis.scenario.beam);
         let layout = FrameLayout::new(self.view_size_px, ppp);
         let shape = layout.view_shape();
         // Framed only when a drag or a scroll takes the camera over.

@@ -62,7 +62,8 @@ pub fn run(scenario: Scenario, options: Options) -> Result<Summary, WindowError>
     let proxy = event_loop.create_proxy();
     let simulation = Simulation::spawn(scenario.clone(), move || {
         let _ = proxy.send_event(Wake);
-    });
+    })
+    .map_err(|e| WindowError::NoDisplay(format!("cannot start the simulation thread: {e}")))?;
     let mut app = App {
         state: AppState::new(scenario),
         simulation,
@@ -449,7 +450,7 @@ fn handle(
         },
         Action::ExportCsv(path) => {
             state.status = match &state.frame {
-                Some(frame) => match frame.prepared.write_history(&path) {
+                Some(frame) => match frame.write_history(&path) {
                     Ok(()) => format!("wrote {}", path.display()),
                     Err(e) => format!("cannot write {}: {e}", path.display()),
                 },

@@ -3,16 +3,12 @@
 
 use super::flags::apply_load_flags;
 use super::out::{Out, say};
-use super::{CliError, CurveArg, Method, RenderArgs, load_scenario};
-use crate::dynamics::{LoadComparison, LoadModel, ProbeHistory, TransitResult};
+use super::{CliError, CurveArg, RenderArgs, load_scenario};
+use crate::analysis::{Analysis, Comparisons, Request};
 use crate::files::check_outputs;
-use crate::modal::ModeSet;
-use crate::model::BeamTheory;
+use crate::present::{Curve, SceneSettings, View, beam_geometry, transit_scene};
 use crate::render::headless::Headless;
-use crate::render::{
-    BeamGeometry, CurveSource, FrameLayout, OrbitCamera, Renderer, View, colors, probes_to_plot,
-    transit_scene,
-};
+use crate::render::{FrameLayout, OrbitCamera, Renderer};
 
 pub fn execute(args: &RenderArgs, out: &mut Out<'_>) -> Result<(), CliError> {
     let loaded = load_scenario(&args.scenario, |draft| apply_load_flags(&args.load, draft))?;
@@ -36,17 +32,6 @@ pub fn execute(args: &RenderArgs, out: &mut Out<'_>) -> Result<(), CliError> {
             .collect::<Vec<_>>(),
         &[("--out", &args.out)],
     )?;
-    let theory = match loaded.method {
-        Method::TransferMatrix(theory) => theory,
-        Method::FiniteElements { .. } => {
-            return Err(CliError::Flag {
-                flag: "--model",
-                value: "fem".into(),
-                reason: "render draws the modal model; use --model timoshenko or --model euler"
-                    .into(),
-            });
-        }
-    };
     let mut scenario = loaded.scenario;
     let length_m = scenario.beam.length_m();
     // Validated: the load exits.
@@ -76,82 +61,48 @@ pub fn execute(args: &RenderArgs, out: &mut Out<'_>) -> Result<(), CliError> {
     let transit = &mut scenario.solver.transit;
     transit.free_vibration_s = transit.free_vibration_s.max(t_s - exit_s);
 
-    let modes = ModeSet::compute(&scenario.beam, theory, scenario.solver.mode_count)?;
-    let comparison = LoadComparison::run(&modes, &scenario.load, &scenario.solver.transit)?;
-    let selected = scenario.load.model;
-    let shown = comparison.of(selected);
-    let euler: Option<TransitResult> = if args.curves.contains(&CurveArg::Euler) {
-        let euler_modes = ModeSet::compute(
-            &scenario.beam,
-            BeamTheory::Euler,
-            scenario.solver.mode_count,
-        )?;
-        Some(
-            LoadComparison::run(&euler_modes, &scenario.load, &scenario.solver.transit)?
-                .of(selected)
-                .clone(),
-        )
-    } else {
-        None
-    };
-    let mut curves = Vec::new();
-    // A held right end does not move: its curves would be flat lines at 0.
-    let muzzle_curves = if comparison.muzzle_moves {
-        args.curves.as_slice()
-    } else {
-        &[]
-    };
-    for curve in muzzle_curves {
-        let source = match curve {
-            CurveArg::Inertial => CurveSource {
-                label: "inertial",
-                color: colors::INERTIAL,
-                result: &comparison.inertial,
-                ghost: selected != LoadModel::Inertial,
+    let analysis = Analysis::run(
+        &scenario,
+        &Request {
+            method: loaded.method,
+            comparisons: Comparisons {
+                euler: args.curves.contains(&CurveArg::Euler),
+                fem: None,
             },
-            CurveArg::Gravity => CurveSource {
-                label: "gravity only",
-                color: colors::GRAVITY_ONLY,
-                result: &comparison.gravity_only,
-                ghost: selected != LoadModel::GravityOnly,
-            },
-            CurveArg::Euler => CurveSource {
-                label: "Euler–Bernoulli",
-                color: colors::EULER,
-                result: euler.as_ref().unwrap_or(shown),
-                ghost: true,
-            },
-        };
-        if !curves.iter().any(|c: &CurveSource| c.label == source.label) {
-            curves.push(source);
-        }
-    }
-
-    let geometry = BeamGeometry::of(&scenario.beam);
+            envelope: false,
+            probes: true,
+        },
+    )?;
     let [width, height] = args.size;
     let shape = FrameLayout::new(args.size, Renderer::pixels_per_point_for(args.size)).view_shape();
-    let mut camera = OrbitCamera::framing(length_m, geometry.max_outer_diameter_m(), shape);
+    let mut camera = None;
     if let Some([yaw, pitch, distance]) = args.camera {
-        camera.yaw_deg = yaw;
-        camera.pitch_deg = pitch.clamp(-89.0, 89.0);
-        camera.distance_m *= distance;
+        let geometry = beam_geometry(&scenario.beam);
+        let mut c = OrbitCamera::framing(length_m, geometry.max_outer_diameter_m(), shape);
+        c.yaw_deg = yaw;
+        c.pitch_deg = pitch.clamp(-89.0, 89.0);
+        c.distance_m *= distance;
+        camera = Some(c);
     }
-    let probes: Vec<ProbeHistory> =
-        probes_to_plot(&scenario.probe_positions_m(), length_m, !curves.is_empty())
-            .into_iter()
-            .map(|x| ProbeHistory::of(shown, &modes, x))
-            .collect();
+    let curves = args
+        .curves
+        .iter()
+        .map(|c| match c {
+            CurveArg::Inertial => Curve::Inertial,
+            CurveArg::Gravity => Curve::GravityOnly,
+            CurveArg::Euler => Curve::Euler,
+        })
+        .collect();
     let scene = transit_scene(
-        &geometry,
-        &modes,
-        shown,
-        &curves,
-        &probes,
+        &analysis,
         t_s,
-        View {
-            camera: Some(camera),
-            exaggeration: args.exaggeration,
-            shape,
+        &SceneSettings {
+            curves,
+            view: View {
+                camera,
+                exaggeration: args.exaggeration,
+                shape,
+            },
         },
     );
     let mut headless = Headless::new()?;

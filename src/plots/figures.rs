@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 use super::chart::{
     HeatMap, LineChart, PlotError, Series, viridis, write_heat_map, write_line_chart,
 };
-use crate::render::colors;
+use crate::palette as colors;
 use crate::studies::Axis;
 use crate::studies::sweep::{Column, SweepResult, log_axis};
 

@@ -12,8 +12,8 @@ use std::f32::consts::PI;
 use bytemuck::{Pod, Zeroable};
 use glam::Vec3;
 
-use super::scene::{Scene, SegmentGeometry, colors};
-use crate::model::Support;
+use super::scene::{EndSupport, Scene, SegmentGeometry};
+use crate::palette as colors;
 
 #[repr(C)]
 #[derive(Debug, Clone, Copy, Pod, Zeroable, PartialEq)]
@@ -468,18 +468,18 @@ fn supports(
     let color = linear(colors::SUPPORT);
     let d = scene.geometry.max_outer_diameter_m() as f32;
     for (support, frame, segment, outward) in [
-        (scene.geometry.supports.left, left, first, -1.0_f32),
-        (scene.geometry.supports.right, right, last, 1.0),
+        (scene.geometry.supports[0], left, first, -1.0_f32),
+        (scene.geometry.supports[1], right, last, 1.0),
     ] {
         let r = 0.5 * segment.outer_diameter_m as f32;
         let end = frame.centre;
         match support {
-            Support::Free => {}
-            Support::Clamped => {
+            EndSupport::Free => {}
+            EndSupport::Clamped => {
                 let half = clamped_wall_half_size(d, r);
                 mesh.cuboid(Vec3::new(end.x + outward * half.x, 0.0, 0.0), half, color);
             }
-            Support::Pinned => {
+            EndSupport::Pinned => {
                 // A wedge under the end, apex at the bottom of the section.
                 let apex = Vec3::new(end.x, -r, 0.0);
                 let h = 0.9 * r.max(0.25 * d);
@@ -504,7 +504,7 @@ fn supports(
                     color,
                 );
             }
-            Support::Sliding => {
+            EndSupport::Sliding => {
                 // Guides above and below: the end may move along y, not turn.
                 let half = Vec3::new(0.6 * r, 0.12 * r, 1.2 * r);
                 for side in [1.0_f32, -1.0] {

@@ -11,7 +11,8 @@ use wgpu::util::DeviceExt;
 
 use super::mesh::{self, MeshOptions, Vertex, linear};
 use super::overlay::{self, FrameLayout};
-use super::scene::{Scene, colors};
+use super::scene::Scene;
+use crate::palette as colors;
 
 pub const SHADER: &str = include_str!("../../shaders/mesh.wgsl");
 pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;

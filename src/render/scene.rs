@@ -1,12 +1,23 @@
-//! What one frame shows, as plain data (no GPU objects): the beam's
-//! geometry, a deflection snapshot, the load's position, the muzzle curves so
-//! far, the camera and the exaggeration. The window's simulation thread and
-//! `stepbeam render` both build one; the renderer draws it.
+//! What one frame shows, as plain data (no GPU objects, no physics): the
+//! beam's geometry, a deflection snapshot, the load's position, the curves
+//! so far, the camera and the exaggeration. The presentation layer
+//! (`present`) builds one from an analysis, for the window and `stepbeam
+//! render` alike; the renderer draws it.
 
 use super::camera::OrbitCamera;
-use crate::dynamics::{ProbeHistory, TransitResult};
-use crate::modal::{ModalValue, ModeSet};
-use crate::model::{Beam, Supports};
+use crate::palette;
+
+/// What holds an end of the beam, as drawn.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum EndSupport {
+    /// A wall.
+    Clamped,
+    /// A wedge.
+    Pinned,
+    Free,
+    /// A guide.
+    Sliding,
+}
 
 /// One segment as drawn.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -20,32 +31,11 @@ pub struct SegmentGeometry {
 #[derive(Debug, Clone, PartialEq)]
 pub struct BeamGeometry {
     pub segments: Vec<SegmentGeometry>,
-    pub supports: Supports,
+    /// At x = 0 and at x = L.
+    pub supports: [EndSupport; 2],
 }
 
 impl BeamGeometry {
-    pub fn of(beam: &Beam) -> BeamGeometry {
-        let mut x = 0.0;
-        let segments = beam
-            .segments
-            .iter()
-            .map(|s| {
-                let g = SegmentGeometry {
-                    x_start_m: x,
-                    length_m: s.length_m,
-                    inner_diameter_m: s.inner_diameter_m,
-                    outer_diameter_m: s.outer_diameter_m,
-                };
-                x += s.length_m;
-                g
-            })
-            .collect();
-        BeamGeometry {
-            segments,
-            supports: beam.supports,
-        }
-    }
-
     pub fn length_m(&self) -> f64 {
         self.segments
             .last()
@@ -110,23 +100,6 @@ impl Snapshot {
         Snapshot { stations }
     }
 
-    /// The modal sum Σφᵢqᵢ, Σψᵢqᵢ at about `count` stations, each segment's
-    /// field on its own side of a step.
-    pub fn from_modes(
-        geometry: &BeamGeometry,
-        modes: &ModeSet,
-        q: &[f64],
-        count: usize,
-    ) -> Snapshot {
-        let mut values = vec![ModalValue::default(); modes.len()];
-        Snapshot::sample(geometry, count, |segment, x| {
-            modes.values_at_location(modes.locate_in(segment, x), &mut values);
-            values.iter().zip(q).fold((0.0, 0.0), |(y, r), (v, qi)| {
-                (y + v.deflection * qi, r + v.rotation * qi)
-            })
-        })
-    }
-
     pub fn max_abs_deflection_m(&self) -> f64 {
         self.stations
             .iter()
@@ -167,51 +140,6 @@ pub struct PlotCurve {
     pub ghost: bool,
 }
 
-impl PlotCurve {
-    /// The deflection at an observation point up to time `until_s`.
-    pub fn probe_history(
-        color: [u8; 3],
-        result: &TransitResult,
-        history: &ProbeHistory,
-        until_s: f64,
-    ) -> PlotCurve {
-        PlotCurve {
-            label: probe_label(history.x_m),
-            color,
-            points: result
-                .times_s
-                .iter()
-                .zip(&history.deflection_m)
-                .take_while(|(t, _)| **t <= until_s * (1.0 + 1e-12))
-                .map(|(t, y)| (*t, *y))
-                .collect(),
-            ghost: false,
-        }
-    }
-
-    /// The muzzle deflection of a transit up to time `until_s`.
-    pub fn muzzle_history(
-        label: &str,
-        color: [u8; 3],
-        result: &TransitResult,
-        until_s: f64,
-        ghost: bool,
-    ) -> PlotCurve {
-        PlotCurve {
-            label: label.into(),
-            color,
-            points: result
-                .times_s
-                .iter()
-                .zip(&result.muzzle)
-                .take_while(|(t, _)| **t <= until_s * (1.0 + 1e-12))
-                .map(|(t, m)| (*t, m.deflection_m))
-                .collect(),
-            ghost,
-        }
-    }
-}
-
 /// An observation point as drawn: a pin on the beam, in its curve's colour.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ProbeMarker {
@@ -227,7 +155,7 @@ impl ProbeMarker {
             .enumerate()
             .map(|(i, &x_m)| ProbeMarker {
                 x_m,
-                color: colors::probe(i),
+                color: palette::probe(i),
                 label: probe_label(x_m),
             })
             .collect()
@@ -262,53 +190,4 @@ pub struct Scene {
     pub exaggeration: f64,
     /// Drawn at the top left: what is shown.
     pub title: String,
-}
-
-/// The default exaggeration: the largest deflection drawn as 8 % of the
-/// beam's length (1.5e4 for the paper's beam and load), rounded to 1, 2 or 5
-/// times a power of ten so that it reads well on screen.
-pub fn default_exaggeration(beam_length_m: f64, max_deflection_m: f64) -> f64 {
-    if max_deflection_m.is_nan() || max_deflection_m <= 0.0 {
-        return 1.0;
-    }
-    let raw = 0.08 * beam_length_m / max_deflection_m;
-    let power = 10f64.powf(raw.log10().floor());
-    let mantissa = raw / power;
-    let nice = if mantissa >= 5.0 {
-        5.0
-    } else if mantissa >= 2.0 {
-        2.0
-    } else {
-        1.0
-    };
-    (nice * power).max(1.0)
-}
-
-/// Colours of the muzzle plot's curves (sRGB).
-pub mod colors {
-    pub const INERTIAL: [u8; 3] = [0, 114, 189];
-    pub const GRAVITY_ONLY: [u8; 3] = [217, 83, 25];
-    pub const EULER: [u8; 3] = [119, 172, 48];
-    pub const FEM: [u8; 3] = [126, 47, 142];
-    /// The projectile: a saturated red-orange no other part of the picture uses.
-    pub const PROJECTILE: [u8; 3] = [255, 64, 0];
-    pub const BARREL: [u8; 3] = [118, 128, 140];
-    /// The cut faces of the cutaway view.
-    pub const SECTION: [u8; 3] = [196, 180, 150];
-    pub const SUPPORT: [u8; 3] = [70, 70, 78];
-    pub const BACKGROUND_TOP: [u8; 3] = [250, 251, 253];
-    pub const BACKGROUND_BOTTOM: [u8; 3] = [222, 228, 236];
-    /// Observation points, in turn (Okabe–Ito colours the others do not use).
-    pub const PROBES: [[u8; 3]; 5] = [
-        [0, 158, 115],
-        [204, 121, 167],
-        [230, 159, 0],
-        [86, 180, 233],
-        [60, 60, 60],
-    ];
-
-    /// The colour of observation point i.
-    pub fn probe(i: usize) -> [u8; 3] {
-        PROBES[i % PROBES.len()]
-    }
 }

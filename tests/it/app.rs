@@ -12,7 +12,7 @@ use stepbeam::scenario::Scenario;
 const WAIT: Duration = Duration::from_secs(10);
 
 fn simulation() -> Simulation {
-    Simulation::spawn(Scenario::default(), || {})
+    Simulation::spawn(Scenario::default(), || {}).expect("the thread starts")
 }
 
 fn done(sim: &Simulation, kind: &'static str) {
@@ -63,8 +63,8 @@ fn frames_keep_flowing_while_playing() {
     let later = sim
         .wait_for_frame(WAIT, |f| f.time_s > first.time_s + 1e-3)
         .expect("frames keep flowing");
-    assert!(later.curve.len() > first.curve.len(), "the curve grows");
-    assert!(later.load_position_m.expect("on the beam") > 0.0);
+    assert!(later.time_s > first.time_s, "time moves on");
+    assert!(later.load_position_m().expect("on the beam") > 0.0);
 }
 
 /// A new scenario is analysed, its transit restarts at t = 0, and its frames
@@ -81,9 +81,9 @@ fn a_new_scenario_restarts_the_transit() {
     let prepared = sim.wait_for_event(WAIT, |e| matches!(e, Event::Prepared { generation: 2, .. }));
     assert!(prepared.is_some(), "the new scenario is analysed");
     let frame = sim
-        .wait_for_frame(WAIT, |f| f.prepared.generation == 2)
+        .wait_for_frame(WAIT, |f| f.generation == 2)
         .expect("a frame of the new scenario");
-    assert_eq!(frame.prepared.scenario.load.mass_kg, 50.0);
+    assert_eq!(frame.analysis.scenario.load.mass_kg, 50.0);
     assert!(
         frame.time_s < 5e-3,
         "restarted near t = 0: {}",
@@ -104,7 +104,7 @@ fn a_bad_scenario_keeps_the_previous_one_running() {
         matches!(failed, Some(Event::Failed(reason)) if reason.contains("segment.1.outer_diameter"))
     );
     let frame = sim.wait_for_frame(WAIT, |_| true).expect("still running");
-    assert_eq!(frame.prepared.generation, 1);
+    assert_eq!(frame.generation, 1);
 }
 
 /// The window's CSV export is the file `stepbeam run --history` writes for
@@ -115,13 +115,10 @@ fn the_exported_history_is_the_command_lines() {
         probes_m: vec![2.0, 4.0],
         ..Default::default()
     };
-    let sim = Simulation::spawn(scenario, || {});
+    let sim = Simulation::spawn(scenario, || {}).expect("the thread starts");
     let frame = sim.wait_for_frame(WAIT, |_| true).expect("running");
     let exported = crate::support::temp_path("window-history.csv");
-    frame
-        .prepared
-        .write_history(&exported)
-        .expect("writes the CSV");
+    frame.write_history(&exported).expect("writes the CSV");
     let from_cli = crate::support::temp_path("run-history.csv");
     let cli = from_cli.to_str().expect("a UTF-8 temp path");
     let out = crate::support::stepbeam(&["run", "--probe", "2", "--probe", "4", "--history", cli]);
@@ -137,7 +134,7 @@ fn the_exported_history_is_the_command_lines() {
     }
     assert_eq!(
         window_csv.lines().count(),
-        frame.prepared.history.times_s.len() + 1,
+        frame.analysis.shown().times_s.len() + 1,
         "a row per time step"
     );
     assert_eq!(
@@ -183,8 +180,90 @@ fn the_mode_viewer_shows_the_chosen_mode() {
         .wait_for_frame(WAIT, |f| f.mode == Some(2))
         .expect("mode frames");
     assert!(
-        frame.load_position_m.is_none(),
+        frame.load_position_m().is_none(),
         "no load in the mode viewer"
+    );
+}
+
+/// Playback runs at the rate set, whatever the machine: the transit's time
+/// advances by the wall clock, so at 1, 10 and 100 ms of simulation per
+/// second the time shown moves by that much per second, within 5 % (the
+/// frames' own clock readings; over at least 300 ms, the transit not yet
+/// ended).
+#[test]
+fn playback_runs_at_the_rate_set() {
+    for rate_ms_per_s in [1.0, 10.0, 100.0] {
+        let sim = simulation();
+        sim.send(Command::Pause);
+        sim.send(Command::Reset);
+        sim.send(Command::SetSlowMotion(rate_ms_per_s * 1e-3));
+        done(&sim, "set slow motion");
+        sim.send(Command::Play);
+        let first = sim
+            .wait_for_frame(WAIT, |f| f.playing && f.time_s > 0.0)
+            .expect("playing");
+        let last = sim
+            .wait_for_frame(WAIT, |f| {
+                f.at.duration_since(first.at) >= Duration::from_millis(300) && !f.finished
+            })
+            .expect("still playing");
+        let wall_s = last.at.duration_since(first.at).as_secs_f64();
+        let rate = (last.time_s - first.time_s) / wall_s * 1e3;
+        assert!(
+            (rate / rate_ms_per_s - 1.0).abs() < 0.05,
+            "set {rate_ms_per_s} ms/s, played {rate:.3} ms/s"
+        );
+    }
+}
+
+/// What the window shows is what `stepbeam render` draws: the window's scene
+/// of a frame paused at t = 10 ms (50 steps of Δt), drawn offscreen, equals
+/// `stepbeam render --time 0.01` of the same scenario pixel for pixel (both
+/// on the software rasteriser; a channel may differ by 2 on at most 0.1 %
+/// of the pixels, the rasteriser's own jitter).
+#[test]
+fn the_window_shows_what_render_draws() {
+    use stepbeam::app::view::scene_of;
+    use stepbeam::render::headless::{Headless, Image};
+    use stepbeam::render::{FrameLayout, Renderer};
+
+    let sim = simulation();
+    sim.send(Command::Pause);
+    sim.send(Command::Reset);
+    for _ in 0..50 {
+        sim.send(Command::Step);
+    }
+    let frame = sim
+        .wait_for_frame(WAIT, |f| !f.playing && (f.time_s - 0.01).abs() < 1e-9)
+        .expect("paused at 10 ms");
+    let size = [640, 360];
+    let shape = FrameLayout::new(size, Renderer::pixels_per_point_for(size)).view_shape();
+    let scene = scene_of(&frame, None, None, shape);
+    let mut headless = Headless::software().expect("llvmpipe (the test script installs it)");
+    let (window, _) = headless.render(&scene, size).expect("drawn");
+
+    let path = crate::support::temp_path("render-at-10ms.png");
+    let out = crate::support::stepbeam(&[
+        "render",
+        "--time",
+        "0.01",
+        "--size",
+        "640x360",
+        "--out",
+        path.to_str().expect("a UTF-8 temp path"),
+    ]);
+    assert!(out.status.success(), "{}", crate::support::stderr(&out));
+    let cli = Image::read_png(&path).expect("render's PNG");
+    let _ = std::fs::remove_file(&path);
+    let differing = window
+        .rgba
+        .chunks(4)
+        .zip(cli.rgba.chunks(4))
+        .filter(|(a, b)| a.iter().zip(*b).any(|(x, y)| x.abs_diff(*y) > 2))
+        .count();
+    assert!(
+        differing * 1000 <= window.rgba.len() / 4,
+        "{differing} pixels differ"
     );
 }
 
@@ -393,25 +472,30 @@ fn the_comparisons_add_their_columns_to_the_frequency_table() {
         fem: true,
     }));
     let frame = sim
-        .wait_for_frame(WAIT, |f| f.prepared.generation == 2)
+        .wait_for_frame(WAIT, |f| f.generation == 2)
         .expect("the comparisons prepared");
-    let prepared = &frame.prepared;
-    let euler = prepared
-        .euler_frequencies_hz
-        .clone()
-        .expect("Euler's column");
-    let fem = prepared
-        .fem_frequencies_hz
-        .clone()
-        .expect("the FEM's column");
-    assert_eq!(euler.len(), prepared.frequencies_hz.len());
-    assert_eq!(fem.len(), prepared.frequencies_hz.len());
+    let analysis = &frame.analysis;
+    let frequencies_hz = analysis.frequencies_hz().to_vec();
+    let euler = analysis
+        .euler
+        .as_ref()
+        .expect("Euler's column")
+        .frequencies_hz
+        .clone();
+    let fem = analysis
+        .fem
+        .as_ref()
+        .expect("the FEM's column")
+        .frequencies_hz
+        .clone();
+    assert_eq!(euler.len(), frequencies_hz.len());
+    assert_eq!(fem.len(), frequencies_hz.len());
     assert!(
         (euler[0] - 28.78).abs() < 0.005,
         "Euler mode 1: {}",
         euler[0]
     );
-    for (i, (&t, &m)) in prepared.frequencies_hz.iter().zip(&fem).take(4).enumerate() {
+    for (i, (&t, &m)) in frequencies_hz.iter().zip(&fem).take(4).enumerate() {
         assert!(
             ((t - m) / m).abs() < 5e-4,
             "mode {}: transfer matrices {t} Hz, FEM {m} Hz",
@@ -427,7 +511,7 @@ fn the_comparisons_add_their_columns_to_the_frequency_table() {
     // The highest mode, where the three differ in the printed digits.
     let last = fem.len() - 1;
     let shown = |f: f64| format!("{f:.3}");
-    assert_ne!(shown(fem[last]), shown(prepared.frequencies_hz[last]));
+    assert_ne!(shown(fem[last]), shown(frequencies_hz[last]));
     harness.get_by_label(&shown(fem[last]));
     harness.get_by_label(&shown(euler[last]));
 }

@@ -434,6 +434,20 @@ fn render_writes_a_png_of_the_asked_size() {
     assert!(stdout(&o).contains("640×360"), "{}", stdout(&o));
     let image = stepbeam::render::headless::Image::read_png(&path).expect("a PNG");
     assert_eq!((image.width, image.height), (640, 360));
+    // The finite elements draw too: the same scene builder on their fields.
+    let o = stepbeam(&[
+        "render",
+        "--at-exit",
+        "--model",
+        "fem",
+        "--out",
+        path.to_str().expect("utf-8"),
+        "--size",
+        "320x180",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let image = stepbeam::render::headless::Image::read_png(&path).expect("a PNG");
+    assert_eq!((image.width, image.height), (320, 180));
     std::fs::remove_file(&path).expect("cleanup");
 }
 
@@ -441,7 +455,7 @@ fn render_writes_a_png_of_the_asked_size() {
 fn render_refuses_bad_requests_with_status_2() {
     let out = temp_path("never.png");
     let out = out.to_str().expect("utf-8");
-    let cases: [(&[&str], &str); 6] = [
+    let cases: [(&[&str], &str); 5] = [
         (
             &["render", "--out", out],
             "required arguments were not provided",
@@ -461,10 +475,6 @@ fn render_refuses_bad_requests_with_status_2() {
         (
             &["render", "--at-exit", "--out", out, "--exaggeration", "0"],
             "--exaggeration 0: must be greater than 0",
-        ),
-        (
-            &["render", "--at-exit", "--out", out, "--model", "fem"],
-            "render draws the modal model",
         ),
     ];
     for (args, expected) in cases {

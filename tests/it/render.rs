@@ -6,15 +6,15 @@
 use std::path::{Path, PathBuf};
 
 use glam::Vec3;
-use stepbeam::dynamics::{LoadComparison, MovingLoad, ProbeHistory, TransitSettings};
-use stepbeam::modal::ModeSet;
-use stepbeam::model::{Beam, BeamTheory};
+use stepbeam::analysis::{Analysis, Request};
+use stepbeam::dynamics::{LoadModel, ProbeHistory};
+use stepbeam::palette as colors;
+use stepbeam::present::{Curve, SceneSettings, View, transit_scene};
 use stepbeam::render::headless::{Headless, Image};
 use stepbeam::render::{
-    BeamGeometry, CAPTION_HEIGHT_POINTS, CurveSource, FrameLayout, OrbitCamera, Renderer, Scene,
-    View, ViewShape, beam_x_at, colors, transit_scene,
+    CAPTION_HEIGHT_POINTS, FrameLayout, OrbitCamera, Renderer, Scene, ViewShape, beam_x_at,
 };
-use stepbeam::scenario::Draft;
+use stepbeam::scenario::{Draft, Scenario};
 
 /// Every shader in shaders/ parses and validates (naga, all capabilities).
 #[test]
@@ -52,8 +52,7 @@ fn headless() -> Headless {
 
 struct Case {
     scene: Scene,
-    modes: ModeSet,
-    comparison: LoadComparison,
+    analysis: Analysis,
 }
 
 /// The paper's beam with a load, shown at `t_s` (the exit if `None`).
@@ -65,49 +64,25 @@ fn case(
     exaggeration: Option<f64>,
     size: [u32; 2],
 ) -> Case {
-    let beam = Beam::paper_table1();
-    let modes = ModeSet::compute(&beam, BeamTheory::Timoshenko, 8).expect("modes");
-    let mut load = MovingLoad::paper();
-    load.mass_kg = mass_kg;
-    load.motion.speed_m_per_s = speed;
-    let settings = TransitSettings {
-        free_vibration_s,
-        ..TransitSettings::default()
-    };
-    let comparison = LoadComparison::run(&modes, &load, &settings).expect("transit");
-    let t = t_s.unwrap_or(comparison.inertial.exit_time_s);
-    let curves = [
-        CurveSource {
-            label: "inertial",
-            color: colors::INERTIAL,
-            result: &comparison.inertial,
-            ghost: false,
-        },
-        CurveSource {
-            label: "gravity only",
-            color: colors::GRAVITY_ONLY,
-            result: &comparison.gravity_only,
-            ghost: true,
-        },
-    ];
+    let mut scenario = Scenario::default();
+    scenario.load.mass_kg = mass_kg;
+    scenario.load.motion.speed_m_per_s = speed;
+    scenario.solver.transit.free_vibration_s = free_vibration_s;
+    let analysis = Analysis::run(&scenario, &Request::of(&scenario)).expect("analysis");
+    let t = t_s.unwrap_or(analysis.transits.inertial.exit_time_s);
     let scene = transit_scene(
-        &BeamGeometry::of(&beam),
-        &modes,
-        &comparison.inertial,
-        &curves,
-        &[],
+        &analysis,
         t,
-        View {
-            camera: None,
-            exaggeration,
-            shape: image_view_shape(size),
+        &SceneSettings {
+            curves: vec![Curve::Inertial, Curve::GravityOnly],
+            view: View {
+                camera: None,
+                exaggeration,
+                shape: image_view_shape(size),
+            },
         },
     );
-    Case {
-        scene,
-        modes,
-        comparison,
-    }
+    Case { scene, analysis }
 }
 
 /// Pixels (x, y) matching `predicate`, within a rectangle of pixels.
@@ -255,7 +230,7 @@ fn plotted_curve_ends_at_the_exit_response() {
     let size = [1280, 720];
     let c = case(10.0, 100.0, 0.0, None, None, size);
     let (image, layout) = h.render(&c.scene, size).expect("rendered");
-    let exit = c.comparison.inertial.exit();
+    let exit = c.analysis.transits.inertial.exit();
     let [ex, ey] = layout.to_pixels(layout.plot.to_screen(exit.time_s, exit.deflection_m));
     let [x0, y0] = layout.to_pixels(layout.plot.rect.min);
     let [x1, y1] = layout.to_pixels(layout.plot.rect.max);
@@ -276,7 +251,6 @@ fn plotted_curve_ends_at_the_exit_response() {
         (mx - ex as f64).abs() < 3.0 && (my - ey as f64).abs() < 3.0,
         "curve ends at ({mx:.1}, {my:.1}), exit response ({ex:.1}, {ey:.1})"
     );
-    let _ = c.modes;
 }
 
 /// A picture against its golden: at most 0.5 % of pixels may differ by more
@@ -376,35 +350,29 @@ struct GirderCase {
 }
 
 fn girder_case(size: [u32; 2]) -> GirderCase {
-    let scenario = Draft::preset("stepped-girder")
+    let mut scenario = Draft::preset("stepped-girder")
         .and_then(Draft::validate)
         .expect("the preset");
-    let modes = ModeSet::compute(
-        &scenario.beam,
-        scenario.solver.theory,
-        scenario.solver.mode_count,
-    )
-    .expect("modes");
-    let comparison =
-        LoadComparison::run(&modes, &scenario.load, &scenario.solver.transit).expect("transit");
-    assert!(!comparison.muzzle_moves);
-    let shown = comparison.inertial.clone();
-    let histories: Vec<ProbeHistory> = [7.5, 15.0]
+    scenario.probes_m = vec![7.5, 15.0];
+    let analysis = Analysis::run(&scenario, &Request::of(&scenario)).expect("analysis");
+    assert!(!analysis.muzzle_moves());
+    let shown = analysis.transits.inertial.clone();
+    let histories: Vec<ProbeHistory> = analysis
+        .probes
         .iter()
-        .map(|&x| ProbeHistory::of(&shown, &modes, x))
+        .map(|p| p.history(LoadModel::Inertial).clone())
         .collect();
     let time_s = 0.42;
     let scene = transit_scene(
-        &BeamGeometry::of(&scenario.beam),
-        &modes,
-        &shown,
-        &[],
-        &histories,
+        &analysis,
         time_s,
-        View {
-            camera: None,
-            exaggeration: None,
-            shape: image_view_shape(size),
+        &SceneSettings {
+            curves: vec![Curve::Inertial, Curve::GravityOnly],
+            view: View {
+                camera: None,
+                exaggeration: None,
+                shape: image_view_shape(size),
+            },
         },
     );
     GirderCase {

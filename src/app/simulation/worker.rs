@@ -1,0 +1,263 @@
+//! The simulation thread: it analyses each scenario once (the one analysis
+//! every view uses), then plays it back — the transit's time advances by
+//! the wall clock at the slow-motion rate, and a frame is the stored result
+//! at that time. Nothing is integrated again, so the rate is exact at any
+//! setting, on any adapter.
+
+use std::sync::Arc;
+use std::sync::mpsc::{Receiver, RecvTimeoutError, Sender, SyncSender, TrySendError};
+use std::time::{Duration, Instant};
+
+use super::protocol::{Command, Comparisons, DEFAULT_SLOW_MOTION, Event, Frame};
+use crate::analysis::{self, Analysis, Method, Request};
+use crate::fem::DEFAULT_ELEMENTS_PER_SEGMENT;
+use crate::scenario::Scenario;
+
+/// Frames are sent at most this often while something moves.
+const FRAME_INTERVAL: Duration = Duration::from_millis(8);
+/// Pause at the end of a transit before looping.
+const LOOP_PAUSE: Duration = Duration::from_millis(900);
+
+/// Playback settings that survive a new scenario.
+#[derive(Debug, Clone, Copy)]
+struct Settings {
+    playing: bool,
+    slow_motion: f64,
+    looping: bool,
+    mode: Option<usize>,
+    comparisons: Comparisons,
+}
+
+/// The analysis being played and the playback clock.
+struct Playing {
+    analysis: Arc<Analysis>,
+    generation: u64,
+    time_s: f64,
+    /// When the transit reached its end (for the pause before looping).
+    finished_at: Option<Instant>,
+}
+
+pub(super) struct Worker {
+    pub commands: Receiver<(Command, Instant)>,
+    pub frames: SyncSender<Frame>,
+    pub events: Sender<Event>,
+    pub wake: Box<dyn Fn() + Send>,
+    settings: Settings,
+    generation: u64,
+    current: Option<Playing>,
+    /// The last scenario asked for (re-analysed when the comparisons change).
+    scenario: Option<Scenario>,
+    /// When the playback clock last advanced.
+    clock_read: Instant,
+}
+
+/// The request the window's analysis makes: the scenario's own theory, its
+/// observation points, and the comparisons shown.
+fn request(scenario: &Scenario, comparisons: Comparisons) -> Request {
+    Request {
+        method: Method::TransferMatrix(scenario.solver.theory),
+        comparisons: analysis::Comparisons {
+            euler: comparisons.euler,
+            fem: comparisons.fem.then_some(DEFAULT_ELEMENTS_PER_SEGMENT),
+        },
+        envelope: false,
+        probes: true,
+    }
+}
+
+impl Worker {
+    pub fn new(
+        commands: Receiver<(Command, Instant)>,
+        frames: SyncSender<Frame>,
+        events: Sender<Event>,
+        wake: Box<dyn Fn() + Send>,
+    ) -> Worker {
+        Worker {
+            commands,
+            frames,
+            events,
+            wake,
+            settings: Settings {
+                playing: true,
+                slow_motion: DEFAULT_SLOW_MOTION,
+                looping: true,
+                mode: None,
+                comparisons: Comparisons::default(),
+            },
+            generation: 0,
+            current: None,
+            scenario: None,
+            clock_read: Instant::now(),
+        }
+    }
+
+    fn event(&self, event: Event) {
+        let _ = self.events.send(event);
+        (self.wake)();
+    }
+
+    /// Analyses `scenario`; on success it plays from t = 0, on failure the
+    /// previous one keeps playing and the reason is sent.
+    fn prepare(&mut self, scenario: Scenario, asked_at: Instant) {
+        self.scenario = Some(scenario.clone());
+        let checked = match scenario.validate().first() {
+            Some(e) => Err(e.to_string()),
+            None => Analysis::run(&scenario, &request(&scenario, self.settings.comparisons))
+                .map_err(|e| e.to_string()),
+        };
+        match checked {
+            Ok(analysis) => {
+                self.generation += 1;
+                self.current = Some(Playing {
+                    analysis: Arc::new(analysis),
+                    generation: self.generation,
+                    time_s: 0.0,
+                    finished_at: None,
+                });
+                self.event(Event::Prepared {
+                    generation: self.generation,
+                    latency: asked_at.elapsed(),
+                });
+            }
+            Err(reason) => self.event(Event::Failed(reason)),
+        }
+    }
+
+    pub fn run(mut self, first: Scenario) {
+        self.prepare(first, Instant::now());
+        let mut last_tick = Instant::now();
+        let mut last_frame = Instant::now() - FRAME_INTERVAL;
+        let mode_clock = Instant::now();
+        let mut dirty = true;
+        loop {
+            let moving = self.settings.playing || self.settings.mode.is_some();
+            let wait = if moving {
+                FRAME_INTERVAL.saturating_sub(last_frame.elapsed())
+            } else {
+                Duration::from_millis(250)
+            };
+            match self.commands.recv_timeout(wait) {
+                Ok((Command::Quit, _)) | Err(RecvTimeoutError::Disconnected) => return,
+                Ok((command, at)) => {
+                    let kind = command.kind();
+                    self.apply(command, at);
+                    self.event(Event::Done(kind));
+                    dirty = true;
+                }
+                Err(RecvTimeoutError::Timeout) => {}
+            }
+            // The playback clock: simulated time by the wall clock.
+            let now = Instant::now();
+            let wall = now.duration_since(last_tick).as_secs_f64();
+            last_tick = now;
+            self.clock_read = now;
+            if self.advance(wall) {
+                dirty = true;
+            }
+            if self.settings.mode.is_some() {
+                dirty = true;
+            }
+            if dirty && last_frame.elapsed() >= FRAME_INTERVAL {
+                let Some(frame) = self.frame(mode_clock) else {
+                    continue;
+                };
+                match self.frames.try_send(frame) {
+                    Ok(()) | Err(TrySendError::Full(_)) => {}
+                    Err(TrySendError::Disconnected(_)) => return,
+                }
+                (self.wake)();
+                last_frame = Instant::now();
+                dirty = false;
+            }
+        }
+    }
+
+    fn apply(&mut self, command: Command, asked_at: Instant) {
+        let s = &mut self.settings;
+        match command {
+            Command::SetScenario(scenario) => self.prepare(*scenario, asked_at),
+            Command::Play => s.playing = true,
+            Command::Pause => s.playing = false,
+            Command::Step => {
+                s.playing = false;
+                if let Some(p) = &mut self.current {
+                    let times = &p.analysis.shown().times_s;
+                    let end = times.last().copied().unwrap_or(0.0);
+                    if p.time_s >= end {
+                        p.time_s = 0.0;
+                    }
+                    let next = times.partition_point(|&t| t <= p.time_s);
+                    p.time_s = times.get(next).copied().unwrap_or(end);
+                    p.finished_at = None;
+                }
+            }
+            Command::Reset => {
+                if let Some(p) = &mut self.current {
+                    p.time_s = 0.0;
+                    p.finished_at = None;
+                }
+            }
+            Command::SetSlowMotion(rate) if rate.is_finite() && rate > 0.0 => {
+                s.slow_motion = rate;
+            }
+            Command::SetSlowMotion(_) => {}
+            Command::SetLooping(looping) => s.looping = looping,
+            Command::ShowMode(mode) => s.mode = mode,
+            Command::SetComparisons(c) => {
+                if c != s.comparisons {
+                    s.comparisons = c;
+                    // The comparisons are part of the analysis: redo it,
+                    // from the time shown.
+                    let time = self.current.as_ref().map_or(0.0, |p| p.time_s);
+                    if let Some(scenario) = self.scenario.clone() {
+                        self.prepare(scenario, asked_at);
+                        if let Some(p) = &mut self.current {
+                            p.time_s = time;
+                        }
+                    }
+                }
+            }
+            Command::Quit => {}
+        }
+    }
+
+    /// Moves the playback clock by `wall_s` of wall time; whether it moved.
+    fn advance(&mut self, wall_s: f64) -> bool {
+        let s = self.settings;
+        let Some(p) = &mut self.current else {
+            return false;
+        };
+        if !s.playing || s.mode.is_some() {
+            return false;
+        }
+        let end = p.analysis.shown().times_s.last().copied().unwrap_or(0.0);
+        if p.time_s < end {
+            p.time_s = (p.time_s + wall_s * s.slow_motion).min(end);
+            return true;
+        }
+        let since = *p.finished_at.get_or_insert_with(Instant::now);
+        if s.looping && since.elapsed() >= LOOP_PAUSE {
+            p.time_s = 0.0;
+            p.finished_at = None;
+            return true;
+        }
+        false
+    }
+
+    fn frame(&self, mode_clock: Instant) -> Option<Frame> {
+        let p = self.current.as_ref()?;
+        let end = p.analysis.shown().times_s.last().copied().unwrap_or(0.0);
+        Some(Frame {
+            analysis: Arc::clone(&p.analysis),
+            generation: p.generation,
+            comparisons: self.settings.comparisons,
+            time_s: p.time_s,
+            at: self.clock_read,
+            playing: self.settings.playing,
+            finished: p.time_s >= end,
+            mode: self.settings.mode,
+            // Half a cycle a second.
+            mode_phase: (std::f64::consts::PI * mode_clock.elapsed().as_secs_f64()).sin(),
+        })
+    }
+}
