@@ -11,7 +11,7 @@ use egui::Ui;
 use egui_plot::{Line, Plot, PlotPoints, Points};
 
 use crate::analysis::Method;
-use crate::scenario::Scenario;
+use crate::scenario::{LoadKey, MaterialKey, Scenario, SegmentKey, SolverKey};
 use crate::studies::{Axis, Column, Parameter, Point, Sweep};
 
 /// The points of a study so far, shared with its thread.
@@ -56,7 +56,7 @@ pub struct StudyPanel {
 impl Default for StudyPanel {
     fn default() -> Self {
         StudyPanel {
-            parameter: Parameter::Mass,
+            parameter: Parameter::Load(LoadKey::Mass),
             from: 5.0,
             to: 100.0,
             steps: 40,
@@ -69,22 +69,26 @@ impl Default for StudyPanel {
 
 /// The parameters offered, for a beam of `segments` segments.
 fn parameters(segments: usize) -> Vec<Parameter> {
-    let mut p = vec![
-        Parameter::Mass,
-        Parameter::Speed,
-        Parameter::Acceleration,
-        Parameter::Start,
-        Parameter::ShearCoefficient,
-        Parameter::Modes,
-        Parameter::TimeStep,
-        Parameter::DampingRatio,
-    ];
+    let mut p: Vec<Parameter> = [
+        LoadKey::Mass,
+        LoadKey::Speed,
+        LoadKey::Acceleration,
+        LoadKey::Start,
+    ]
+    .map(Parameter::Load)
+    .into_iter()
+    .collect();
+    p.push(Parameter::Material(MaterialKey::ShearCoefficient));
+    p.extend(
+        [
+            SolverKey::Modes,
+            SolverKey::TimeStep,
+            SolverKey::DampingRatio,
+        ]
+        .map(Parameter::Solver),
+    );
     for i in 0..segments {
-        p.extend([
-            Parameter::SegmentLength(i),
-            Parameter::SegmentInnerDiameter(i),
-            Parameter::SegmentOuterDiameter(i),
-        ]);
+        p.extend(SegmentKey::GEOMETRY.map(|k| Parameter::Segment(i, k)));
     }
     p
 }
@@ -184,10 +188,10 @@ impl StudyPanel {
             );
             let before = self.parameter;
             egui::ComboBox::from_id_salt("study parameter")
-                .selected_text(self.parameter.label())
+                .selected_text(self.parameter.axis_label())
                 .show_ui(ui, |ui| {
                     for p in &offered {
-                        ui.selectable_value(&mut self.parameter, *p, p.label());
+                        ui.selectable_value(&mut self.parameter, *p, p.axis_label());
                     }
                 })
                 .response
@@ -196,7 +200,7 @@ impl StudyPanel {
                 // A range around the scenario's value.
                 let v = self.parameter.get(scenario);
                 let v = if v.is_finite() && v != 0.0 { v } else { 1.0 };
-                (self.from, self.to) = if self.parameter == Parameter::Modes {
+                (self.from, self.to) = if self.parameter == Parameter::Solver(SolverKey::Modes) {
                     (1.0, 24.0)
                 } else {
                     (0.5 * v, 2.0 * v)
@@ -304,7 +308,7 @@ impl StudyPanel {
         let label = r.columns[k].label.clone();
         Plot::new("study plot")
             .height(220.0)
-            .x_axis_label(r.parameter.label())
+            .x_axis_label(r.parameter.axis_label())
             .y_axis_label(label.clone())
             .show(ui, |plot| {
                 plot.line(Line::new(label.clone(), PlotPoints::from(xy.clone())));
@@ -316,7 +320,7 @@ impl StudyPanel {
 /// The result columns of a sweep of the scenario (before one has run).
 fn preview_columns(scenario: &Scenario) -> Vec<Column> {
     let axis = Axis {
-        parameter: Parameter::Mass,
+        parameter: Parameter::Load(LoadKey::Mass),
         values: vec![scenario.load.mass_kg],
     };
     Sweep::new(

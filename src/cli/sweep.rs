@@ -283,7 +283,7 @@ fn sweep_json(result: &SweepResult) -> serde_json::Value {
         })
         .collect();
     json!({
-        "parameters": result.axes.iter().map(|a| a.parameter.name()).collect::<Vec<_>>(),
+        "parameters": result.axes.iter().map(|a| a.parameter.path()).collect::<Vec<_>>(),
         "points_total": result.total,
         "cancelled": result.cancelled,
         "points": points,

@@ -170,7 +170,7 @@ fn chosen(axis: &Axis, limit: usize) -> Vec<usize> {
 
 /// The value as a legend shows it: "m = 50 kg".
 fn value_label(axis: &Axis, v: f64) -> String {
-    let label = axis.parameter.label();
+    let label = axis.parameter.axis_label();
     match label.rsplit_once(" (") {
         Some((name, unit)) => format!("{} = {v} {}", name, unit.trim_end_matches(')')),
         None => format!("{label} = {v}"),
@@ -220,7 +220,7 @@ pub fn write_figures(
                     &path,
                     &LineChart {
                         title: metric.title.clone(),
-                        x_label: axis.parameter.label(),
+                        x_label: axis.parameter.axis_label(),
                         y_label: y_label.clone(),
                         series,
                         log_x: log_axis(axis.parameter, &axis.values),
@@ -265,7 +265,7 @@ pub fn write_figures(
                     &path,
                     &LineChart {
                         title: title.clone(),
-                        x_label: a.parameter.label(),
+                        x_label: a.parameter.axis_label(),
                         y_label: y_label.clone(),
                         series,
                         log_x: log_axis(a.parameter, &a.values),
@@ -283,8 +283,8 @@ pub fn write_figures(
                     &path,
                     &HeatMap {
                         title,
-                        x_label: a.parameter.label(),
-                        y_label: b.parameter.label(),
+                        x_label: a.parameter.axis_label(),
+                        y_label: b.parameter.axis_label(),
                         value_label: y_label,
                         xs: a.values.clone(),
                         ys: b.values.clone(),

@@ -9,6 +9,7 @@ use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use stepbeam::analysis::Method;
 use stepbeam::model::BeamTheory;
 use stepbeam::scenario::{Draft, Scenario};
+use stepbeam::scenario::{LoadKey, MaterialKey, SegmentKey, SolverKey};
 use stepbeam::studies::paper::{self, Verdict};
 use stepbeam::studies::{Axis, Parameter, Sweep, SweepResult};
 
@@ -45,21 +46,24 @@ fn read_csv(path: &std::path::Path) -> (Vec<String>, Vec<Vec<String>>) {
 #[test]
 fn axes_parse_ranges_lists_and_names() {
     let a = Axis::parse("mass=5:500:5").unwrap();
-    assert_eq!(a.parameter, Parameter::Mass);
+    assert_eq!(a.parameter, Parameter::Load(LoadKey::Mass));
     assert_eq!(a.values.len(), 100);
     assert_eq!((a.values[0], a.values[99]), (5.0, 500.0));
     // No drift: each value is FROM + k·STEP.
     assert_eq!(a.values[37], 5.0 + 37.0 * 5.0);
     let b = Axis::parse("segment.3.outer_diameter=0.2:0.4:0.01").unwrap();
-    assert_eq!(b.parameter, Parameter::SegmentOuterDiameter(2));
+    assert_eq!(
+        b.parameter,
+        Parameter::Segment(2, SegmentKey::OuterDiameter)
+    );
     assert_eq!(b.values.len(), 21, "TO is included when the steps reach it");
     assert!((b.values[20] - 0.4).abs() < 1e-12);
     let c = Axis::parse("dt=4e-4,2e-4,1e-4").unwrap();
-    assert_eq!(c.parameter, Parameter::TimeStep);
+    assert_eq!(c.parameter, Parameter::Solver(SolverKey::TimeStep));
     assert_eq!(c.values, vec![4e-4, 2e-4, 1e-4]);
     assert_eq!(
         Axis::parse("k=0.5:0.9:0.4").unwrap().parameter,
-        Parameter::ShearCoefficient
+        Parameter::Material(MaterialKey::ShearCoefficient)
     );
     assert_eq!(
         Axis::parse("solver.modes=1:4:1").unwrap().values,

@@ -557,6 +557,11 @@ impl NumberField {
         }
     }
 
+    /// Whether it takes only whole numbers (the number of modes).
+    pub fn is_whole(self) -> bool {
+        matches!(self.spec().rule, NumberRule::Whole { .. })
+    }
+
     /// Whether a change needs the beam's modes (or mesh) again; the others
     /// change only the transit.
     pub fn changes_the_beam(self) -> bool {

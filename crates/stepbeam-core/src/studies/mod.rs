@@ -6,5 +6,5 @@ pub mod paper;
 pub mod parameter;
 pub mod sweep;
 
-pub use parameter::{Axis, Parameter, ParameterError};
+pub use parameter::{Axis, Parameter, ParameterError, parameter_names};
 pub use sweep::{Column, Point, Sweep, SweepError, SweepResult};

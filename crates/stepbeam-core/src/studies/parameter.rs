@@ -1,40 +1,13 @@
-//! What a study can vary: a name as the scenario file spells it (or a short
-//! alias), its unit, how it is set on a scenario, and the values it takes
-//! (`FROM:TO:STEP` or a list).
+//! What a study can vary: any number of the scenario, named as the scenario
+//! file spells it or by a short alias (the registry of fields,
+//! `scenario::fields`), and the values it takes (`FROM:TO:STEP` or a list).
 
-use std::fmt;
-
-use crate::model::ShearCoefficient;
-use crate::scenario::Scenario;
-
-/// A parameter of a scenario that a study varies.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum Parameter {
-    Mass,
-    Speed,
-    Acceleration,
-    Start,
-    Gravity,
-    /// Segment index (from 0).
-    SegmentLength(usize),
-    SegmentInnerDiameter(usize),
-    SegmentOuterDiameter(usize),
-    /// k of every segment.
-    ShearCoefficient,
-    YoungsModulus,
-    Density,
-    Modes,
-    TimeStep,
-    DampingRatio,
-}
+pub use crate::scenario::NumberField as Parameter;
+use crate::scenario::{LoadKey, MaterialKey, NumberField, Scenario, SegmentKey, SolverKey};
 
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum ParameterError {
-    #[error(
-        "unknown parameter {0:?}; the parameters are: mass, speed, acceleration, start, gravity, \
-         segment.N.length, segment.N.inner_diameter, segment.N.outer_diameter, \
-         shear_coefficient (k), youngs_modulus, density, modes, time_step, damping_ratio"
-    )]
+    #[error("unknown parameter {0:?}; the parameters are: {names}", names = parameter_names())]
     Unknown(String),
     #[error("expected NAME=FROM:TO:STEP or NAME=V1,V2,…, got {0:?}")]
     Syntax(String),
@@ -46,207 +19,44 @@ pub enum ParameterError {
     NoSuchSegment { index: usize, count: usize },
 }
 
-impl Parameter {
-    /// From a name: the scenario's field path (`load.mass`,
-    /// `segment.3.outer_diameter`, `solver.modes`) or its short form
-    /// (`mass`, `modes`, `k`, `dt`). Segments count from 1, as in the file.
-    pub fn parse(name: &str) -> Result<Parameter, ParameterError> {
-        let unknown = || ParameterError::Unknown(name.to_string());
-        let lower = name.trim().to_ascii_lowercase();
-        if let Some(rest) = lower.strip_prefix("segment.") {
-            let (index, field) = rest.split_once('.').ok_or_else(unknown)?;
-            let index: usize = index.parse().ok().filter(|&i| i >= 1).ok_or_else(unknown)?;
-            let i = index - 1;
-            return match field {
-                "length" => Ok(Parameter::SegmentLength(i)),
-                "inner_diameter" | "bore" => Ok(Parameter::SegmentInnerDiameter(i)),
-                "outer_diameter" => Ok(Parameter::SegmentOuterDiameter(i)),
-                _ => Err(unknown()),
-            };
+/// The parameters a study may vary, for help texts: every number of a
+/// scenario but its observation points, by the short names.
+pub fn parameter_names() -> String {
+    let short = |f: NumberField| {
+        let spec = f.spec();
+        match spec.aliases.first() {
+            Some(alias) => format!("{} ({alias})", spec.key),
+            None => spec.key.to_string(),
         }
-        let short = lower
-            .strip_prefix("load.")
-            .or_else(|| lower.strip_prefix("solver."))
-            .or_else(|| lower.strip_prefix("material."))
-            .unwrap_or(&lower);
-        Ok(match short {
-            "mass" => Parameter::Mass,
-            "speed" => Parameter::Speed,
-            "acceleration" => Parameter::Acceleration,
-            "start" => Parameter::Start,
-            "gravity" => Parameter::Gravity,
-            "shear_coefficient" | "k" => Parameter::ShearCoefficient,
-            "youngs_modulus" | "e" => Parameter::YoungsModulus,
-            "density" => Parameter::Density,
-            "modes" => Parameter::Modes,
-            "time_step" | "dt" => Parameter::TimeStep,
-            "damping_ratio" | "zeta" => Parameter::DampingRatio,
-            _ => return Err(unknown()),
-        })
-    }
-
-    /// As the scenario file spells it.
-    pub fn name(&self) -> String {
-        match self {
-            Parameter::Mass => "load.mass".into(),
-            Parameter::Speed => "load.speed".into(),
-            Parameter::Acceleration => "load.acceleration".into(),
-            Parameter::Start => "load.start".into(),
-            Parameter::Gravity => "load.gravity".into(),
-            Parameter::SegmentLength(i) => format!("segment.{}.length", i + 1),
-            Parameter::SegmentInnerDiameter(i) => format!("segment.{}.inner_diameter", i + 1),
-            Parameter::SegmentOuterDiameter(i) => format!("segment.{}.outer_diameter", i + 1),
-            Parameter::ShearCoefficient => "material.shear_coefficient".into(),
-            Parameter::YoungsModulus => "material.youngs_modulus".into(),
-            Parameter::Density => "material.density".into(),
-            Parameter::Modes => "solver.modes".into(),
-            Parameter::TimeStep => "solver.time_step".into(),
-            Parameter::DampingRatio => "solver.damping_ratio".into(),
-        }
-    }
-
-    /// The CSV column: the name with its unit (`mass_kg`, `segment3_outer_diameter_m`).
-    pub fn column(&self) -> String {
-        match self {
-            Parameter::Mass => "mass_kg".into(),
-            Parameter::Speed => "speed_m_per_s".into(),
-            Parameter::Acceleration => "acceleration_m_per_s2".into(),
-            Parameter::Start => "start_m".into(),
-            Parameter::Gravity => "gravity_m_per_s2".into(),
-            Parameter::SegmentLength(i) => format!("segment{}_length_m", i + 1),
-            Parameter::SegmentInnerDiameter(i) => format!("segment{}_inner_diameter_m", i + 1),
-            Parameter::SegmentOuterDiameter(i) => format!("segment{}_outer_diameter_m", i + 1),
-            Parameter::ShearCoefficient => "shear_coefficient".into(),
-            Parameter::YoungsModulus => "youngs_modulus_pa".into(),
-            Parameter::Density => "density_kg_per_m3".into(),
-            Parameter::Modes => "modes".into(),
-            Parameter::TimeStep => "time_step_s".into(),
-            Parameter::DampingRatio => "damping_ratio".into(),
-        }
-    }
-
-    /// An axis title: what it is and its unit.
-    pub fn label(&self) -> String {
-        match self {
-            Parameter::Mass => "mass m (kg)".into(),
-            Parameter::Speed => "speed v₀ (m/s)".into(),
-            Parameter::Acceleration => "acceleration a (m/s²)".into(),
-            Parameter::Start => "start s₀ (m)".into(),
-            Parameter::Gravity => "gravity g (m/s²)".into(),
-            Parameter::SegmentLength(i) => format!("segment {} length (m)", i + 1),
-            Parameter::SegmentInnerDiameter(i) => format!("segment {} bore d (m)", i + 1),
-            Parameter::SegmentOuterDiameter(i) => format!("segment {} outer D (m)", i + 1),
-            Parameter::ShearCoefficient => "shear coefficient k".into(),
-            Parameter::YoungsModulus => "Young's modulus E (Pa)".into(),
-            Parameter::Density => "density ρ (kg/m³)".into(),
-            Parameter::Modes => "number of modes".into(),
-            Parameter::TimeStep => "time step Δt (s)".into(),
-            Parameter::DampingRatio => "damping ratio ζ".into(),
-        }
-    }
-
-    /// Whether a change needs the beam's modes (or mesh) again; the others
-    /// change only the transit.
-    pub fn changes_the_beam(&self) -> bool {
-        !matches!(
-            self,
-            Parameter::Mass
-                | Parameter::Speed
-                | Parameter::Acceleration
-                | Parameter::Start
-                | Parameter::Gravity
-                | Parameter::TimeStep
-                | Parameter::DampingRatio
-        )
-    }
-
-    /// Only whole numbers.
-    pub fn is_whole(&self) -> bool {
-        matches!(self, Parameter::Modes)
-    }
-
-    /// The segment it names, if any.
-    pub fn segment(&self) -> Option<usize> {
-        match self {
-            Parameter::SegmentLength(i)
-            | Parameter::SegmentInnerDiameter(i)
-            | Parameter::SegmentOuterDiameter(i) => Some(*i),
-            _ => None,
-        }
-    }
-
-    /// The value in a scenario.
-    pub fn get(&self, s: &Scenario) -> f64 {
-        let segment = |i: usize| &s.beam.segments[i.min(s.beam.segments.len() - 1)];
-        match self {
-            Parameter::Mass => s.load.mass_kg,
-            Parameter::Speed => s.load.motion.speed_m_per_s,
-            Parameter::Acceleration => s.load.motion.acceleration_m_per_s2,
-            Parameter::Start => s.load.motion.start_m,
-            Parameter::Gravity => s.load.gravity_m_per_s2,
-            Parameter::SegmentLength(i) => segment(*i).length_m,
-            Parameter::SegmentInnerDiameter(i) => segment(*i).inner_diameter_m,
-            Parameter::SegmentOuterDiameter(i) => segment(*i).outer_diameter_m,
-            Parameter::ShearCoefficient => match s.material.shear_coefficient {
-                ShearCoefficient::Value(k) => k,
-                ShearCoefficient::Cowper => f64::NAN,
-            },
-            Parameter::YoungsModulus => s.material.youngs_modulus_pa,
-            Parameter::Density => s.material.density_kg_per_m3,
-            Parameter::Modes => s.solver.mode_count as f64,
-            Parameter::TimeStep => s.solver.transit.time_step_s,
-            Parameter::DampingRatio => s.solver.transit.damping_ratio,
-        }
-    }
-
-    /// Sets the value on a scenario (material values on every segment that
-    /// shares the `[material]` value). Checking is the scenario's own.
-    pub fn set(&self, s: &mut Scenario, value: f64) {
-        match self {
-            Parameter::Mass => s.load.mass_kg = value,
-            Parameter::Speed => s.load.motion.speed_m_per_s = value,
-            Parameter::Acceleration => s.load.motion.acceleration_m_per_s2 = value,
-            Parameter::Start => s.load.motion.start_m = value,
-            Parameter::Gravity => s.load.gravity_m_per_s2 = value,
-            Parameter::SegmentLength(i) => s.beam.segments[*i].length_m = value,
-            Parameter::SegmentInnerDiameter(i) => s.beam.segments[*i].inner_diameter_m = value,
-            Parameter::SegmentOuterDiameter(i) => s.beam.segments[*i].outer_diameter_m = value,
-            Parameter::ShearCoefficient => {
-                let k = ShearCoefficient::Value(value);
-                s.material.shear_coefficient = k;
-                for segment in &mut s.beam.segments {
-                    segment.material.shear_coefficient = k;
-                }
-            }
-            Parameter::YoungsModulus => {
-                let shared = s.material.youngs_modulus_pa;
-                s.material.youngs_modulus_pa = value;
-                for segment in &mut s.beam.segments {
-                    if segment.material.youngs_modulus_pa == shared {
-                        segment.material.youngs_modulus_pa = value;
-                    }
-                }
-            }
-            Parameter::Density => {
-                let shared = s.material.density_kg_per_m3;
-                s.material.density_kg_per_m3 = value;
-                for segment in &mut s.beam.segments {
-                    if segment.material.density_kg_per_m3 == shared {
-                        segment.material.density_kg_per_m3 = value;
-                    }
-                }
-            }
-            // Whole and positive by the axis's check; the scenario checks the range.
-            Parameter::Modes => s.solver.mode_count = value.max(0.0) as usize,
-            Parameter::TimeStep => s.solver.transit.time_step_s = value,
-            Parameter::DampingRatio => s.solver.transit.damping_ratio = value,
-        }
-    }
+    };
+    let mut names: Vec<String> = LoadKey::ALL
+        .into_iter()
+        .map(|k| short(NumberField::Load(k)))
+        .collect();
+    names.extend(
+        SegmentKey::GEOMETRY
+            .into_iter()
+            .chain(MaterialKey::ALL.map(SegmentKey::Material))
+            .map(|k| format!("segment.N.{}", k.spec().key)),
+    );
+    names.extend(MaterialKey::ALL.map(|k| short(NumberField::Material(k))));
+    names.extend(SolverKey::ALL.map(|k| short(NumberField::Solver(k))));
+    names.join(", ")
 }
 
-impl fmt::Display for Parameter {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(&self.name())
+/// A parameter by name, for a study: a path or a short name; not an
+/// observation point.
+fn parse_parameter(name: &str) -> Result<Parameter, ParameterError> {
+    NumberField::parse(name)
+        .filter(|f| !matches!(f, NumberField::Probe(_)))
+        .ok_or_else(|| ParameterError::Unknown(name.to_string()))
+}
+
+/// The segment a parameter names, if any.
+fn segment_of(parameter: Parameter) -> Option<usize> {
+    match parameter {
+        NumberField::Segment(i, _) => Some(i),
+        _ => None,
     }
 }
 
@@ -267,8 +77,8 @@ impl Axis {
         let (name, values) = spec
             .split_once('=')
             .ok_or_else(|| ParameterError::Syntax(spec.to_string()))?;
-        let parameter = Parameter::parse(name)?;
-        let pname = parameter.name();
+        let parameter = parse_parameter(name)?;
+        let pname = parameter.path();
         let number = |text: &str| {
             text.trim()
                 .parse::<f64>()
@@ -325,7 +135,7 @@ impl Axis {
 
     /// Checks the axis fits the scenario (its segment exists).
     pub fn check(&self, scenario: &Scenario) -> Result<(), ParameterError> {
-        match self.parameter.segment() {
+        match segment_of(self.parameter) {
             Some(i) if i >= scenario.beam.segments.len() => Err(ParameterError::NoSuchSegment {
                 index: i + 1,
                 count: scenario.beam.segments.len(),

@@ -17,7 +17,7 @@ use crate::analysis::{
 };
 use crate::dynamics::{LoadModel, default_probes};
 use crate::model::FieldError;
-use crate::scenario::Scenario;
+use crate::scenario::{Scenario, SolverKey};
 use crate::statics::StaticBeam;
 
 /// The most points a sweep may have.
@@ -124,7 +124,7 @@ impl Sweep {
             return Err(SweepError::AxisCount(axes.len()));
         }
         if axes.len() == 2 && axes[0].parameter == axes[1].parameter {
-            return Err(SweepError::Repeated(axes[0].parameter.name()));
+            return Err(SweepError::Repeated(axes[0].parameter.path()));
         }
         for axis in &axes {
             axis.check(&base)?;
@@ -437,13 +437,6 @@ struct Beam {
     unit_static_m: Vec<Option<f64>>,
 }
 
-/// The parameters a sweep may vary, for help texts.
-pub fn parameter_names() -> &'static str {
-    "mass, speed, acceleration, start, gravity, segment.N.length, segment.N.inner_diameter, \
-     segment.N.outer_diameter, shear_coefficient (k), youngs_modulus, density, modes, \
-     time_step (dt), damping_ratio"
-}
-
 /// Whether a parameter is worth a log axis when plotted (Δt spans decades).
 pub fn log_axis(parameter: Parameter, values: &[f64]) -> bool {
     let (lo, hi) = values
@@ -451,5 +444,5 @@ pub fn log_axis(parameter: Parameter, values: &[f64]) -> bool {
         .fold((f64::INFINITY, 0.0_f64), |(lo, hi), &v| {
             (lo.min(v), hi.max(v))
         });
-    parameter == Parameter::TimeStep && lo > 0.0 && hi / lo >= 20.0
+    parameter == Parameter::Solver(SolverKey::TimeStep) && lo > 0.0 && hi / lo >= 20.0
 }

@@ -1,0 +1,172 @@
+//! The segments table (edit, add, remove, reorder) and a side-view sketch.
+
+use egui::{Color32, RichText, Sense, Stroke, Ui, vec2};
+
+use super::widgets::ERROR;
+use crate::app::editor::ScenarioEditor;
+use crate::model::Segment;
+use crate::scenario::{NumberField, Scenario, SegmentKey};
+
+pub(super) fn segments_table(ui: &mut Ui, editor: &mut ScenarioEditor) -> bool {
+    let mut changed = false;
+    let mut remove = None;
+    let mut swap = None;
+    let count = editor.draft.beam.segments.len();
+    egui::Grid::new("segments")
+        .num_columns(5)
+        .striped(true)
+        .show(ui, |ui| {
+            ui.label("#");
+            for key in SegmentKey::GEOMETRY {
+                let spec = key.spec();
+                ui.label(spec.label)
+                    .on_hover_text(format!("{} ({})", spec.help, spec.unit));
+            }
+            ui.label("");
+            ui.end_row();
+            for i in 0..count {
+                let n = i + 1;
+                ui.label(format!("{n}"));
+                let mut any = false;
+                for key in SegmentKey::GEOMETRY {
+                    let spec = key.spec();
+                    let help = format!("{} ({})", spec.help, spec.unit);
+                    let path = NumberField::Segment(i, key).path();
+                    let s = &mut editor.draft.beam.segments[i];
+                    let value = match key {
+                        SegmentKey::Length => &mut s.length_m,
+                        SegmentKey::InnerDiameter => &mut s.inner_diameter_m,
+                        _ => &mut s.outer_diameter_m,
+                    };
+                    let response = ui
+                        .add(
+                            egui::DragValue::new(value)
+                                .speed(0.002)
+                                .suffix(" m")
+                                .max_decimals(4),
+                        )
+                        .on_hover_text(help);
+                    // The accessible name of the cell: "segment 2 length".
+                    let name = format!("segment {n} {}", spec.key.replace('_', " "));
+                    response.widget_info(|| {
+                        egui::WidgetInfo::labeled(egui::Role::SpinButton, true, &name)
+                    });
+                    any |= response.changed();
+                    if editor.error(&path).is_some() {
+                        ui.painter().rect_stroke(
+                            response.rect.expand(2.0),
+                            2.0,
+                            Stroke::new(1.5, ERROR),
+                            egui::StrokeKind::Outside,
+                        );
+                    }
+                }
+                ui.horizontal(|ui| {
+                    if ui
+                        .small_button("up")
+                        .on_hover_text("Move towards the breech")
+                        .clicked()
+                        && i > 0
+                    {
+                        swap = Some((i - 1, i));
+                    }
+                    if ui
+                        .small_button("down")
+                        .on_hover_text("Move towards the muzzle")
+                        .clicked()
+                        && i + 1 < count
+                    {
+                        swap = Some((i, i + 1));
+                    }
+                    if ui
+                        .small_button("×")
+                        .on_hover_text("Remove this segment")
+                        .clicked()
+                    {
+                        remove = Some(i);
+                    }
+                });
+                ui.end_row();
+                for key in SegmentKey::GEOMETRY {
+                    if let Some(e) = editor.error(&NumberField::Segment(i, key).path()) {
+                        let key = key.spec().label;
+                        ui.label("");
+                        ui.label(
+                            RichText::new(format!("{key}: {}", e.reason))
+                                .color(ERROR)
+                                .small(),
+                        );
+                        ui.end_row();
+                    }
+                }
+                changed |= any;
+            }
+        });
+    let segments = &mut editor.draft.beam.segments;
+    if let Some((a, b)) = swap {
+        segments.swap(a, b);
+        changed = true;
+    }
+    if let Some(i) = remove {
+        segments.remove(i);
+        changed = true;
+    }
+    if ui
+        .button("+ Add a segment")
+        .on_hover_text("A copy of the last segment at the muzzle end")
+        .clicked()
+    {
+        let next = segments.last().copied().unwrap_or(Segment {
+            length_m: 0.5,
+            inner_diameter_m: 0.1,
+            outer_diameter_m: 0.2,
+            material: editor.draft.material,
+        });
+        segments.push(next);
+        changed = true;
+    }
+    changed
+}
+
+/// A side view of the draft: each segment's outer and bore outline, to scale
+/// in diameter (lengths scaled to the width).
+pub(super) fn sketch(ui: &mut Ui, scenario: &Scenario) {
+    let width = ui.available_width().min(300.0);
+    let (rect, _) = ui.allocate_exact_size(vec2(width, 60.0), Sense::hover());
+    let segments = &scenario.beam.segments;
+    let length: f64 = segments.iter().map(|s| s.length_m).sum();
+    let diameter = segments
+        .iter()
+        .map(|s| s.outer_diameter_m)
+        .fold(0.0, f64::max);
+    if !(length > 0.0 && diameter > 0.0) {
+        return;
+    }
+    let painter = ui.painter_at(rect);
+    let sx = rect.width() as f64 / length;
+    let sy = (rect.height() as f64 - 6.0) / diameter;
+    let mid = rect.center().y;
+    let mut x = 0.0;
+    for s in segments {
+        if !(s.length_m > 0.0 && s.outer_diameter_m > 0.0) {
+            continue;
+        }
+        let x0 = rect.left() + (x * sx) as f32;
+        let x1 = rect.left() + ((x + s.length_m) * sx) as f32;
+        let ro = (0.5 * s.outer_diameter_m * sy) as f32;
+        let ri = (0.5 * s.inner_diameter_m.max(0.0) * sy) as f32;
+        painter.rect_filled(
+            egui::Rect::from_min_max(egui::pos2(x0, mid - ro), egui::pos2(x1, mid + ro)),
+            0.0,
+            Color32::from_rgb(150, 158, 170),
+        );
+        if ri > 0.0 {
+            painter.rect_filled(
+                egui::Rect::from_min_max(egui::pos2(x0, mid - ri), egui::pos2(x1, mid + ri)),
+                0.0,
+                Color32::from_rgb(235, 238, 242),
+            );
+        }
+        x += s.length_m;
+    }
+}
