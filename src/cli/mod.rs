@@ -191,6 +191,15 @@ pub struct LoadFlags {
     pub probes: Vec<f64>,
 }
 
+/// The `--vary` help: the form, and every name a study can vary.
+fn vary_help() -> String {
+    format!(
+        "A parameter and its values: NAME=FROM:TO:STEP (TO included) or NAME=V1,V2,…; \
+         once or twice (a grid). NAME is one of: {}",
+        crate::studies::parameter_names()
+    )
+}
+
 /// `stepbeam sweep`: a one- or two-parameter study.
 #[derive(Debug, Args)]
 pub struct SweepArgs {
@@ -198,12 +207,14 @@ pub struct SweepArgs {
     pub scenario: ScenarioArgs,
     #[command(flatten)]
     pub load: LoadFlags,
-    /// A parameter and its values: NAME=FROM:TO:STEP (TO included) or
-    /// NAME=V1,V2,…; once or twice (a grid). NAME is mass, speed,
-    /// acceleration, start, gravity, segment.N.length,
-    /// segment.N.inner_diameter, segment.N.outer_diameter, shear_coefficient
-    /// (k), youngs_modulus, density, modes, time_step (dt) or damping_ratio.
-    #[arg(long = "vary", value_name = "NAME=FROM:TO:STEP", required = true)]
+    /// A parameter and its values (the help lists the names from the
+    /// scenario's own fields, so it cannot drift from them).
+    #[arg(
+        long = "vary",
+        value_name = "NAME=FROM:TO:STEP",
+        required = true,
+        help = vary_help()
+    )]
     pub vary: Vec<String>,
     /// The folder for sweep.csv and the plots (made if missing).
     #[arg(long, value_name = "DIR", default_value = "sweep")]

@@ -5,7 +5,11 @@
 use glam::{Mat4, Vec3};
 
 use super::mesh::clamped_wall_half_size;
-use super::overlay::CAPTION_HEIGHT_POINTS;
+
+/// How far the two caption lines over the 3D view reach down from its top,
+/// with a margin (points): the camera frames the beam below them, and the
+/// overlay draws them there.
+pub const CAPTION_HEIGHT_POINTS: f32 = 58.0;
 
 /// The 3D view a camera is framed for, in points (egui's logical pixels):
 /// its aspect, and how much of its top the captions take.

@@ -12,9 +12,9 @@ mod overlay;
 mod renderer;
 mod scene;
 
-pub use camera::{OrbitCamera, ViewShape};
+pub use camera::{CAPTION_HEIGHT_POINTS, OrbitCamera, ViewShape};
 pub use mesh::{Mesh, MeshOptions, Vertex, build as build_mesh, linear};
-pub use overlay::{CAPTION_HEIGHT_POINTS, FrameLayout, PlotLayout, beam_x_at, nice_ticks};
+pub use overlay::{FrameLayout, PlotLayout, beam_x_at, nice_ticks};
 pub use renderer::{DEPTH_FORMAT, Renderer, SHADER, prepare_overlay};
 pub use scene::{
     BeamGeometry, EndSupport, PlotCurve, ProbeMarker, Scene, SegmentGeometry, Snapshot, Station,

@@ -21,10 +21,6 @@ pub struct FrameLayout {
     pub plot: PlotLayout,
 }
 
-/// How far the two caption lines over the 3D view reach down from its top,
-/// with a margin (points).
-pub const CAPTION_HEIGHT_POINTS: f32 = 58.0;
-
 impl FrameLayout {
     /// The 3D view on top, the plot below, sized for a frame of `size_px`.
     pub fn new(size_px: [u32; 2], pixels_per_point: f32) -> FrameLayout {

@@ -3,7 +3,8 @@
 //! moving load that carries inertia.
 //!
 //! The data flow is the module order: a [`scenario`] becomes a beam
-//! [`model`]; [`modal`] analysis gives its natural modes; [`dynamics`]
+//! [`model`]; [`field`] solves one uniform segment in closed form; [`modal`]
+//! analysis gives the beam's natural modes; [`dynamics`]
 //! steps the moving-load transit on them and reads results anywhere along
 //! the beam, with [`statics`] for the exact static solution; [`fem`] is
 //! the independent finite-element reference; [`analysis`] runs one
@@ -15,6 +16,7 @@ pub mod analysis;
 pub mod dynamics;
 pub mod export;
 pub mod fem;
+pub mod field;
 pub mod files;
 pub mod modal;
 pub mod model;

@@ -5,7 +5,7 @@
 
 use nalgebra::{Matrix2, Vector2, Vector4};
 
-use crate::modal::FieldEquations;
+use crate::field::FieldEquations;
 use crate::model::{Beam, BeamTheory, Supports};
 
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]

@@ -44,8 +44,52 @@ impl LoadMotion {
                 .max(f64::MIN_POSITIVE);
             scale * ((v / scale).powi(2) + 2.0 * (a / scale) * (distance / scale)).sqrt()
         };
-        // 2d / (v + √(v² + 2ad)): the root of s(t) = L without cancellation.
-        let t = 2.0 * distance / (v + root);
+        // 2d / (v + √(v² + 2ad)): the root of s(t) = L without cancellation,
+        // halved below so that neither 2d nor the sum overflows.
+        let t = distance / (0.5 * v + 0.5 * root);
         (t.is_finite() && t > 0.0).then_some(t)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::LoadMotion;
+
+    /// The arrival time is the root of s(t) = x, with no overflow on huge
+    /// distances or speeds: checked against the closed forms d/v (no
+    /// acceleration) and √(2d/a) (from rest).
+    #[test]
+    fn arrival_times_of_huge_and_ordinary_transits() {
+        let steady = LoadMotion {
+            start_m: 0.0,
+            speed_m_per_s: 100.0,
+            acceleration_m_per_s2: 0.0,
+        };
+        let t = steady.arrival_time_s(1e308).expect("finite");
+        assert!((t / 1e306 - 1.0).abs() < 1e-15, "{t}");
+        let t = steady.arrival_time_s(4.0).expect("finite");
+        assert!((t - 0.04).abs() < 1e-16, "{t}");
+        let from_rest = LoadMotion {
+            start_m: 0.0,
+            speed_m_per_s: 0.0,
+            acceleration_m_per_s2: 2.0,
+        };
+        let t = from_rest.arrival_time_s(1e300).expect("finite");
+        assert!((t / 1e150 - 1.0).abs() < 1e-15, "{t}");
+        let fast = LoadMotion {
+            start_m: 0.0,
+            speed_m_per_s: 1e308,
+            acceleration_m_per_s2: 1e308,
+        };
+        assert!(
+            fast.arrival_time_s(1.0)
+                .is_some_and(|t| t > 0.0 && t < 1e-307)
+        );
+        let stopping = LoadMotion {
+            start_m: 0.0,
+            speed_m_per_s: 1.0,
+            acceleration_m_per_s2: -1.0,
+        };
+        assert_eq!(stopping.arrival_time_s(1.0), None, "stops at 0.5 m");
     }
 }

@@ -22,7 +22,7 @@
 
 use nalgebra::{Matrix4, RowVector4};
 
-use crate::modal::FieldEquations;
+use crate::field::FieldEquations;
 use crate::numerics::GaussLegendre;
 
 /// One element: its shape functions and matrices, in [w₁, θ₁, w₂, θ₂].

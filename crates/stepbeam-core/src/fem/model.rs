@@ -10,7 +10,7 @@
 
 use super::banded::SymmetricBanded;
 use super::element::Element;
-use crate::modal::FieldEquations;
+use crate::field::FieldEquations;
 use crate::model::{Beam, BeamTheory, Supports};
 use crate::text;
 

@@ -3,7 +3,6 @@
 //! natural frequency exactly once, and mass-normalised mode shapes evaluated
 //! from the state vector.
 
-mod field;
 mod pieces;
 mod rigid;
 mod search;
@@ -14,7 +13,6 @@ mod wittrick_williams;
 
 use crate::text;
 
-pub use field::{FieldEquations, Propagation, TabulatedWaves, Waves};
 pub use pieces::{Discretization, MAX_PIECES, SegmentPieces, TooManyPieces};
 pub use rigid::{rigid_body_mode_count, rigid_body_motions};
 pub use search::natural_frequencies;

@@ -4,8 +4,8 @@
 //! The transfer sweep, the count and the stored mode shapes all walk these
 //! pieces.
 
-use super::field::FieldEquations;
 use super::stiffness::longest_piece_without_clamped_modes_m;
+use crate::field::FieldEquations;
 use crate::model::{Beam, BeamTheory, Supports};
 
 /// The most pieces a beam may be cut into; more means a request beyond what

@@ -11,11 +11,11 @@
 use nalgebra::{Matrix4, Vector2, Vector4};
 
 use super::ModalError;
-use super::field::{FieldEquations, TabulatedWaves};
 use super::pieces::{Discretization, SegmentPieces};
 use super::rigid::rigid_body_motions;
 use super::search::natural_frequencies;
 use super::transfer_sweep::{self, boundary_block};
+use crate::field::{FieldEquations, TabulatedWaves};
 use crate::model::{Beam, BeamTheory, Supports};
 use crate::numerics::GaussLegendre;
 use crate::statics::StaticBeam;

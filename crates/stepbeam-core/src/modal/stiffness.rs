@@ -5,7 +5,7 @@ use std::f64::consts::PI;
 
 use nalgebra::{Matrix2, Matrix4};
 
-use super::field::FieldEquations;
+use crate::field::FieldEquations;
 
 /// End forces from end displacements of one piece: [F_a, C_a, F_b, C_b] =
 /// [[aa, ab], [abᵀ, bb]] · [y_a, θ_a, y_b, θ_b] (transverse force and couple

@@ -177,6 +177,15 @@ impl Beam {
         self.segments.iter().map(|s| s.length_m).sum()
     }
 
+    /// The longest segment: its index and length (m).
+    pub fn longest_segment(&self) -> Option<(usize, f64)> {
+        self.segments
+            .iter()
+            .map(|s| s.length_m)
+            .enumerate()
+            .max_by(|a, b| a.1.total_cmp(&b.1))
+    }
+
     /// x of each segment's left end, plus L at the end (`segments.len() + 1` values).
     pub fn segment_boundaries_m(&self) -> Vec<f64> {
         let mut x = 0.0;

@@ -3,13 +3,18 @@
 //! below its outer diameter, a load that reaches the end, a transit of a
 //! sensible number of steps). Each problem names its field as the file does.
 
-use super::fields::{LoadKey, MaterialKey, NumberField, SolverKey};
+use super::fields::{LoadKey, MaterialKey, NumberField, SegmentKey, SolverKey};
 use super::{MAX_PROBES, Scenario, shown};
 use crate::dynamics::MAX_STEPS;
 use crate::model::{FieldError, NumberRule, check_number, validate_material};
 
 /// The speed of light: the model is Newtonian, and m ṡ² must stay finite.
 const SPEED_OF_LIGHT_M_PER_S: f64 = 299_792_458.0;
+
+/// Longer than any beam this program is meant for (a long bridge span is a
+/// few hundred metres): a transit too long to step is blamed on such a
+/// segment rather than on the load's speed.
+const LONGEST_ORDINARY_SEGMENT_M: f64 = 1e4;
 
 impl Scenario {
     /// Every problem with this scenario, segment materials checked where
@@ -181,9 +186,13 @@ impl Scenario {
         if steps > MAX_STEPS as f64 {
             // Blame what is out of the ordinary: a long free vibration, a
             // long transit (a long beam or a slow load), or else the step.
+            let count = if steps.is_finite() {
+                shown(steps)
+            } else {
+                "over 1e308".to_string()
+            };
             let what = format!(
-                "the record would take {} time steps of Δt = {} s, more than the limit of {MAX_STEPS}",
-                shown(steps),
+                "the record would take {count} time steps of Δt = {} s, more than the limit of {MAX_STEPS}",
                 shown(t.time_step_s)
             );
             let error = if t.free_vibration_s > exit_s {
@@ -193,6 +202,19 @@ impl Scenario {
                     format!(
                         "{what}; the load leaves at {} s: follow the free vibration for less, or use a larger time step",
                         shown(exit_s)
+                    ),
+                )
+            } else if let Some((segment, segment_m)) = self.beam.longest_segment()
+                && exit_s / t.time_step_s > 1e5
+                && segment_m > LONGEST_ORDINARY_SEGMENT_M
+            {
+                FieldError::new(
+                    NumberField::Segment(segment, SegmentKey::Length).path(),
+                    shown(segment_m),
+                    format!(
+                        "{what}: the load takes {} s to cross the beam (L = {} m); use a shorter beam, a faster load or a larger time step",
+                        shown(exit_s),
+                        shown(length_m)
                     ),
                 )
             } else if exit_s / t.time_step_s > 1e5 && t.time_step_s >= 1e-5 {

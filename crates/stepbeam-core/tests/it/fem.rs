@@ -7,7 +7,8 @@ use proptest::prelude::*;
 use stepbeam_core::analysis::BeamModel;
 use stepbeam_core::dynamics::{LoadComparison, MovingLoad, TransitSettings, simulate};
 use stepbeam_core::fem::{self, FemBeam, fem_modes};
-use stepbeam_core::modal::{FieldEquations, ModeSet};
+use stepbeam_core::field::FieldEquations;
+use stepbeam_core::modal::ModeSet;
 use stepbeam_core::model::{Beam, BeamTheory, Material, Segment, Support, Supports};
 
 use crate::support::assert_relative;

@@ -4,7 +4,8 @@
 use std::f64::consts::PI;
 
 use nalgebra::Matrix4;
-use stepbeam_core::modal::{Discretization, FieldEquations, ModeSet};
+use stepbeam_core::field::FieldEquations;
+use stepbeam_core::modal::{Discretization, ModeSet};
 use stepbeam_core::model::{Beam, BeamTheory, Support, Supports};
 
 use crate::support::{assert_relative, uniform_beam};

@@ -19,7 +19,8 @@
 
 use proptest::prelude::*;
 use stepbeam_core::fem::{FemBeam, fem_modes};
-use stepbeam_core::modal::{FieldEquations, ModeSet};
+use stepbeam_core::field::FieldEquations;
+use stepbeam_core::modal::ModeSet;
 use stepbeam_core::model::{Beam, BeamTheory, Material, Segment, Support, Supports};
 
 fn cases() -> u32 {
