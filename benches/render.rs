@@ -15,8 +15,8 @@ use stepbeam::palette as colors;
 use stepbeam::present::beam_geometry;
 use stepbeam::render::headless::Headless;
 use stepbeam::render::{
-    MeshOptions, OrbitCamera, PlotCurve, ProbeMarker, Scene, Snapshot, ViewShape, build_mesh,
-    prepare_overlay,
+    CurveStyle, MeshOptions, OrbitCamera, Plot, PlotCurve, ProbeMarker, Quantity, Scene, Snapshot,
+    ViewShape, build_mesh, prepare_overlay,
 };
 
 /// A 20-segment tapered barrel with a smooth deflection at 200 stations and
@@ -44,7 +44,11 @@ fn scene() -> Scene {
         points: (0..200)
             .map(|i| (2e-4 * i as f64, scale * 1e-5 * (i as f64 / 200.0).powi(2)))
             .collect(),
-        ghost: scale < 1.0,
+        style: if scale < 1.0 {
+            CurveStyle::Dashed
+        } else {
+            CurveStyle::Solid
+        },
     };
     Scene {
         camera: OrbitCamera::framing(
@@ -56,19 +60,32 @@ fn scene() -> Scene {
             },
         ),
         geometry,
+        // The shape before the last change, drawn faintly.
+        ghost: Some(snapshot.clone()),
         snapshot,
         load_position_m: Some(2.5),
-        curves: vec![
-            curve("inertial", colors::INERTIAL, 1.0),
-            curve("gravity only", colors::GRAVITY_ONLY, 0.99),
-        ],
         // Two observation points, pinned and labelled, as a user adds them.
         probes: ProbeMarker::at(&[1.5, 3.0]),
-        time_s: 0.04,
-        plot_end_s: 0.04,
-        plot_range_m: (0.0, 1e-5),
         exaggeration: 2e4,
         title: "benchmark".into(),
+        subtitle: "deflection drawn ×20 000".into(),
+        plot: Plot {
+            x_title: "time t".into(),
+            x_unit: "ms",
+            x_per_unit: 1e3,
+            x_range: (0.0, 0.04),
+            y_title: "muzzle deflection".into(),
+            y_quantity: Quantity::Length,
+            y_range: (0.0, 1e-5),
+            y_down: true,
+            curves: vec![
+                curve("inertial", colors::INERTIAL, 1.0),
+                curve("gravity only", colors::GRAVITY_ONLY, 0.99),
+            ],
+            legend_values: true,
+            cursor_x: Some(0.04),
+            marks_x: Vec::new(),
+        },
     }
 }
 

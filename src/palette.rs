@@ -27,3 +27,29 @@ pub const PROBES: [[u8; 3]; 5] = [
 pub fn probe(i: usize) -> [u8; 3] {
     PROBES[i % PROBES.len()]
 }
+
+/// Viridis at t ∈ [0, 1], by linear interpolation of nine of its samples:
+/// the heat maps' colour scale, readable in grey and by the colour-blind.
+pub fn viridis(t: f64) -> [u8; 3] {
+    const STOPS: [[u8; 3]; 9] = [
+        [68, 1, 84],
+        [71, 44, 122],
+        [59, 81, 139],
+        [44, 113, 142],
+        [33, 144, 141],
+        [39, 173, 129],
+        [92, 200, 99],
+        [170, 220, 50],
+        [253, 231, 37],
+    ];
+    let t = if t.is_finite() {
+        t.clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    let f = t * (STOPS.len() - 1) as f64;
+    let k = (f.floor() as usize).min(STOPS.len() - 2);
+    let u = f - k as f64;
+    let (a, b) = (STOPS[k], STOPS[k + 1]);
+    [0, 1, 2].map(|c| (a[c] as f64 + u * (b[c] as f64 - a[c] as f64)).round() as u8)
+}

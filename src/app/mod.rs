@@ -5,6 +5,7 @@
 //! central panel shows, so the window and `stepbeam render` draw alike.
 
 pub mod editor;
+pub mod messages;
 pub mod panels;
 pub mod simulation;
 pub mod studies;

@@ -1,16 +1,20 @@
-//! The window's study panel: one parameter of the running scenario swept
-//! in the background (a thread of its own, the points in parallel), drawn
-//! with egui_plot as the points come in. The same [`Sweep`] as
-//! `stepbeam sweep`.
+//! The window's study panel: one or two parameters of the running scenario
+//! swept in the background (a thread of its own, the points in parallel),
+//! drawn with egui_plot as the points come in — a curve over one parameter,
+//! a heat map over two. The same [`Sweep`] as `stepbeam sweep`. The plot
+//! takes no scroll (the panel does); it zooms with Ctrl and the wheel or a
+//! drag, and double-click or "Reset view" frames it again.
 
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex};
 use std::thread::JoinHandle;
 
-use egui::Ui;
-use egui_plot::{Line, Plot, PlotPoints, Points};
+use egui::{Color32, Ui};
+use egui_plot::{Line, Plot, PlotPoints, Points, Polygon};
 
 use crate::analysis::Method;
+use crate::palette;
+use crate::plots::chart::edges;
 use crate::scenario::{LoadKey, MaterialKey, Scenario, SegmentKey, SolverKey};
 use crate::studies::{Axis, Column, Parameter, Point, Sweep};
 
@@ -27,7 +31,9 @@ struct Shared {
 struct Running {
     shared: Arc<Shared>,
     columns: Vec<Column>,
-    parameter: Parameter,
+    parameters: Vec<Parameter>,
+    /// Each axis's values, in order.
+    values: Vec<Vec<f64>>,
     total: usize,
     thread: Option<JoinHandle<()>>,
 }
@@ -41,28 +47,70 @@ impl Drop for Running {
     }
 }
 
-/// What the panel asks for and shows.
-pub struct StudyPanel {
+/// One axis of the study: a parameter from one value to another.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Range {
     parameter: Parameter,
     from: f64,
     to: f64,
     steps: usize,
+}
+
+impl Range {
+    fn values(&self) -> Vec<f64> {
+        let mut values: Vec<f64> = (0..=self.steps)
+            .map(|k| self.from + (self.to - self.from) * k as f64 / self.steps.max(1) as f64)
+            .map(|v| {
+                if self.parameter.is_whole() {
+                    v.round()
+                } else {
+                    v
+                }
+            })
+            .collect();
+        values.dedup();
+        values
+    }
+
+    /// A range around the scenario's value, for a newly chosen parameter.
+    fn around(&mut self, scenario: &Scenario) {
+        let v = self.parameter.get(scenario);
+        let v = if v.is_finite() && v != 0.0 { v } else { 1.0 };
+        (self.from, self.to) = if self.parameter == Parameter::Solver(SolverKey::Modes) {
+            (1.0, 24.0)
+        } else {
+            (0.5 * v, 2.0 * v)
+        };
+    }
+}
+
+/// What the panel asks for and shows.
+pub struct StudyPanel {
+    first: Range,
+    /// A second parameter: a grid, drawn as a heat map.
+    second: Option<Range>,
     /// The result column plotted.
     output: String,
     running: Option<Running>,
     message: String,
+    /// Frame the plot again on the next draw.
+    reset_view: bool,
 }
 
 impl Default for StudyPanel {
     fn default() -> Self {
         StudyPanel {
-            parameter: Parameter::Load(LoadKey::Mass),
-            from: 5.0,
-            to: 100.0,
-            steps: 40,
+            first: Range {
+                parameter: Parameter::Load(LoadKey::Mass),
+                from: 5.0,
+                to: 100.0,
+                steps: 40,
+            },
+            second: None,
             output: "inertia_coefficient_percent".into(),
             running: None,
             message: String::new(),
+            reset_view: false,
         }
     }
 }
@@ -111,24 +159,18 @@ impl StudyPanel {
     /// Starts the study on `scenario`; `wake` asks for a repaint.
     pub fn start(&mut self, scenario: &Scenario, wake: impl Fn() + Send + Sync + 'static) {
         self.running = None;
-        let values: Vec<f64> = (0..=self.steps)
-            .map(|k| self.from + (self.to - self.from) * k as f64 / self.steps.max(1) as f64)
-            .map(|v| {
-                if self.parameter.is_whole() {
-                    v.round()
-                } else {
-                    v
-                }
+        self.reset_view = true;
+        let ranges: Vec<Range> = std::iter::once(self.first).chain(self.second).collect();
+        let axes: Vec<Axis> = ranges
+            .iter()
+            .map(|r| Axis {
+                parameter: r.parameter,
+                values: r.values(),
             })
             .collect();
-        let mut values = values;
-        values.dedup();
-        let axis = Axis {
-            parameter: self.parameter,
-            values,
-        };
+        let values: Vec<Vec<f64>> = axes.iter().map(|a| a.values.clone()).collect();
         let method = Method::TransferMatrix(scenario.solver.theory);
-        let sweep = match Sweep::new(scenario.clone(), method, vec![axis]) {
+        let sweep = match Sweep::new(scenario.clone(), method, axes) {
             Ok(s) => s,
             Err(e) => {
                 self.message = e.to_string();
@@ -163,10 +205,18 @@ impl StudyPanel {
         self.running = Some(Running {
             shared,
             columns,
-            parameter: self.parameter,
+            parameters: ranges.iter().map(|r| r.parameter).collect(),
+            values,
             total,
             thread,
         });
+    }
+
+    /// Drops the study and its plot (a new scenario came in: its points
+    /// were of the old one).
+    pub fn forget(&mut self) {
+        self.running = None;
+        self.message.clear();
     }
 
     pub fn stop(&mut self) {
@@ -182,55 +232,31 @@ impl StudyPanel {
         let mut start = false;
         let offered = parameters(scenario.beam.segments.len());
         egui::Grid::new("study").num_columns(2).show(ui, |ui| {
-            let label = ui.label("vary").on_hover_text(
-                "The parameter the study changes, from the running scenario; the CLI's \
-                 `stepbeam sweep` varies up to two",
-            );
-            let before = self.parameter;
-            egui::ComboBox::from_id_salt("study parameter")
-                .selected_text(self.parameter.axis_label())
-                .show_ui(ui, |ui| {
-                    for p in &offered {
-                        ui.selectable_value(&mut self.parameter, *p, p.axis_label());
-                    }
-                })
-                .response
-                .labelled_by(label.id);
-            if self.parameter != before {
-                // A range around the scenario's value.
-                let v = self.parameter.get(scenario);
-                let v = if v.is_finite() && v != 0.0 { v } else { 1.0 };
-                (self.from, self.to) = if self.parameter == Parameter::Solver(SolverKey::Modes) {
-                    (1.0, 24.0)
-                } else {
-                    (0.5 * v, 2.0 * v)
+            range_rows(ui, "vary", &mut self.first, &offered, scenario);
+            let mut two = self.second.is_some();
+            let label = ui.label("and");
+            ui.checkbox(&mut two, "a second parameter (a heat map)")
+                .labelled_by(label.id)
+                .on_hover_text("A grid over two parameters, as `stepbeam sweep --vary A --vary B`");
+            ui.end_row();
+            if two && self.second.is_none() {
+                let mut r = Range {
+                    parameter: Parameter::Load(LoadKey::Speed),
+                    from: 0.0,
+                    to: 0.0,
+                    steps: 4,
                 };
+                r.around(scenario);
+                self.second = Some(r);
+            } else if !two {
+                self.second = None;
             }
-            ui.end_row();
-            let speed = 0.01 * self.from.abs().max(self.to.abs()).max(1e-6);
-            let label = ui.label("from").on_hover_text("The first value");
-            ui.add(
-                egui::DragValue::new(&mut self.from)
-                    .speed(speed)
-                    .max_decimals(6),
-            )
-            .labelled_by(label.id);
-            ui.end_row();
-            let label = ui.label("to").on_hover_text("The last value");
-            ui.add(
-                egui::DragValue::new(&mut self.to)
-                    .speed(speed)
-                    .max_decimals(6),
-            )
-            .labelled_by(label.id);
-            ui.end_row();
-            let label = ui.label("steps").on_hover_text("Points − 1, evenly spaced");
-            ui.add(egui::DragValue::new(&mut self.steps).range(1..=2000))
-                .labelled_by(label.id);
-            ui.end_row();
+            if let Some(second) = &mut self.second {
+                range_rows(ui, "by", second, &offered, scenario);
+            }
             let label = ui
                 .label("plot")
-                .on_hover_text("The result drawn against the parameter");
+                .on_hover_text("The result drawn against the parameter (the colour of a heat map)");
             let columns = self
                 .running
                 .as_ref()
@@ -242,7 +268,7 @@ impl StudyPanel {
                 .map_or(self.output.clone(), |c| c.label.clone());
             egui::ComboBox::from_id_salt("study output")
                 .selected_text(selected)
-                .width(220.0)
+                .width(200.0)
                 .show_ui(ui, |ui| {
                     for c in &columns {
                         ui.selectable_value(&mut self.output, c.name.clone(), &c.label);
@@ -252,7 +278,7 @@ impl StudyPanel {
                 .labelled_by(label.id);
             ui.end_row();
         });
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             if self.is_running() {
                 if ui
                     .button("Stop")
@@ -263,58 +289,191 @@ impl StudyPanel {
                 }
             } else if ui
                 .button("Run study")
-                .on_hover_text("Sweep the parameter in the background; the plot fills in")
+                .on_hover_text("Sweep in the background; the plot fills in")
                 .clicked()
             {
                 start = true;
             }
             if let Some(r) = &self.running {
                 ui.label(format!("{} of {} points", self.points_done(), r.total));
+                if ui
+                    .small_button("Reset view")
+                    .on_hover_text("Frame the plot on its points again (or double-click it)")
+                    .clicked()
+                {
+                    self.reset_view = true;
+                }
             }
         });
+        let red = Color32::from_rgb(230, 60, 60);
         if !self.message.is_empty() {
-            ui.colored_label(egui::Color32::from_rgb(200, 30, 30), &self.message);
+            ui.add(egui::Label::new(egui::RichText::new(&self.message).color(red)).wrap());
         }
         if let Some(r) = &self.running
             && let Ok(error) = r.shared.error.lock()
             && let Some(e) = error.as_ref()
         {
-            ui.colored_label(egui::Color32::from_rgb(200, 30, 30), e);
+            ui.add(egui::Label::new(egui::RichText::new(e).color(red)).wrap());
         }
         self.plot(ui);
         start
     }
 
-    fn plot(&self, ui: &mut Ui) {
+    fn plot(&mut self, ui: &mut Ui) {
         let Some(r) = &self.running else {
             return;
         };
         let Some(k) = r.columns.iter().position(|c| c.name == self.output) else {
             return;
         };
-        let mut xy: Vec<[f64; 2]> = r
+        let points: Vec<(Vec<f64>, f64)> = r
             .shared
             .points
             .lock()
             .map(|points| {
                 points
                     .iter()
-                    .map(|p| [p.values[0], p.outputs[k]])
-                    .filter(|v| v[1].is_finite())
+                    .map(|p| (p.values.clone(), p.outputs[k]))
+                    .filter(|v| v.1.is_finite())
                     .collect()
             })
             .unwrap_or_default();
-        xy.sort_by(|a, b| a[0].total_cmp(&b[0]));
         let label = r.columns[k].label.clone();
-        Plot::new("study plot")
+        let axis_name = |p: Parameter| p.axis_label();
+        let mut plot = Plot::new("study plot")
             .height(220.0)
-            .x_axis_label(r.parameter.axis_label())
-            .y_axis_label(label.clone())
-            .show(ui, |plot| {
-                plot.line(Line::new(label.clone(), PlotPoints::from(xy.clone())));
-                plot.points(Points::new("points", PlotPoints::from(xy)).radius(2.5));
-            });
+            .x_axis_label(axis_name(r.parameters[0]))
+            .y_axis_label(match r.parameters.get(1) {
+                Some(&p) => axis_name(p),
+                None => label.clone(),
+            })
+            // The wheel scrolls the panel; Ctrl and the wheel, or a drag,
+            // zoom and pan; double-click frames.
+            .allow_scroll(false)
+            .x_axis_formatter(|mark, _| crate::text::number_to(mark.value, 4))
+            .y_axis_formatter(|mark, _| crate::text::number_to(mark.value, 4));
+        if std::mem::take(&mut self.reset_view) {
+            plot = plot.reset();
+        }
+        match r.parameters.len() {
+            1 => {
+                let mut xy: Vec<[f64; 2]> = points.iter().map(|(v, y)| [v[0], *y]).collect();
+                xy.sort_by(|a, b| a[0].total_cmp(&b[0]));
+                plot.show(ui, |plot| {
+                    plot.line(Line::new(label.clone(), PlotPoints::from(xy.clone())));
+                    plot.points(Points::new("points", PlotPoints::from(xy)).radius(2.5));
+                });
+            }
+            _ => {
+                let (lo, hi) = points
+                    .iter()
+                    .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| {
+                        (lo.min(p.1), hi.max(p.1))
+                    });
+                let (ex, ey) = (edges(&r.values[0]), edges(&r.values[1]));
+                let cell = |values: &[f64], edges: &[f64], v: f64| {
+                    values
+                        .iter()
+                        .position(|&c| c == v)
+                        .map(|i| (edges[i], edges[i + 1]))
+                };
+                plot.show(ui, |plot| {
+                    for (v, value) in &points {
+                        let (Some((x0, x1)), Some((y0, y1))) =
+                            (cell(&r.values[0], &ex, v[0]), cell(&r.values[1], &ey, v[1]))
+                        else {
+                            continue;
+                        };
+                        let t = if hi > lo {
+                            (value - lo) / (hi - lo)
+                        } else {
+                            0.5
+                        };
+                        let [cr, cg, cb] = palette::viridis(t);
+                        let fill = Color32::from_rgb(cr, cg, cb);
+                        plot.polygon(
+                            Polygon::new(
+                                "",
+                                PlotPoints::from(vec![[x0, y0], [x1, y0], [x1, y1], [x0, y1]]),
+                            )
+                            .fill_color(fill)
+                            .stroke(egui::Stroke::new(0.5, fill)),
+                        );
+                    }
+                });
+                if lo.is_finite() {
+                    colour_scale(ui, &label, lo, hi);
+                }
+            }
+        }
     }
+}
+
+/// The heat map's colour scale: its result's name, the lowest value, a
+/// bar of the colours, the highest.
+fn colour_scale(ui: &mut Ui, label: &str, lo: f64, hi: f64) {
+    ui.label(label);
+    ui.horizontal(|ui| {
+        ui.label(crate::text::number_to(lo, 4));
+        let (rect, _) = ui.allocate_exact_size(egui::vec2(120.0, 12.0), egui::Sense::hover());
+        let steps = 24;
+        for k in 0..steps {
+            let [r, g, b] = palette::viridis(k as f64 / (steps - 1) as f64);
+            let x0 = rect.left() + rect.width() * k as f32 / steps as f32;
+            let x1 = rect.left() + rect.width() * (k + 1) as f32 / steps as f32;
+            ui.painter().rect_filled(
+                egui::Rect::from_min_max(egui::pos2(x0, rect.top()), egui::pos2(x1, rect.bottom())),
+                0.0,
+                Color32::from_rgb(r, g, b),
+            );
+        }
+        ui.label(crate::text::number_to(hi, 4));
+    });
+}
+
+/// The rows of one axis: the parameter, from, to, steps.
+fn range_rows(
+    ui: &mut Ui,
+    name: &str,
+    range: &mut Range,
+    offered: &[Parameter],
+    scenario: &Scenario,
+) {
+    let label = ui
+        .label(name)
+        .on_hover_text("The parameter the study changes, from the running scenario");
+    let before = range.parameter;
+    egui::ComboBox::from_id_salt(("study parameter", name))
+        .selected_text(range.parameter.axis_label())
+        .show_ui(ui, |ui| {
+            for p in offered {
+                ui.selectable_value(&mut range.parameter, *p, p.axis_label());
+            }
+        })
+        .response
+        .labelled_by(label.id);
+    if range.parameter != before {
+        range.around(scenario);
+    }
+    ui.end_row();
+    let speed = 0.01 * range.from.abs().max(range.to.abs()).max(1e-6);
+    for (text, help, value) in [
+        ("from", "The first value", &mut range.from),
+        ("to", "The last value", &mut range.to),
+    ] {
+        let label = ui.label(text).on_hover_text(help);
+        ui.add(
+            egui::DragValue::new(value)
+                .speed(speed)
+                .custom_formatter(|v, _| crate::text::number(v)),
+        )
+        .labelled_by(label.id);
+        ui.end_row();
+    }
+    let label = ui.label("steps").on_hover_text("Points − 1, evenly spaced");
+    ui.add(egui::DragValue::new(&mut range.steps).range(1..=2000))
+        .labelled_by(label.id);
+    ui.end_row();
 }
 
 /// The result columns of a sweep of the scenario (before one has run).

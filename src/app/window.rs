@@ -12,20 +12,38 @@ use winit::event::WindowEvent;
 use winit::event_loop::{ActiveEventLoop, ControlFlow, EventLoop};
 use winit::window::{Fullscreen, Window, WindowId};
 
-use super::panels::{Action, AppState};
-use super::simulation::{Event, Simulation};
-use super::view::scene_of;
+use super::messages::error_chain;
+use super::panels::{Action, AppState, Source};
+use super::simulation::Simulation;
 use crate::render::headless::{self, RenderError};
-use crate::render::{FrameLayout, Renderer};
-use crate::scenario::{Draft, Scenario};
+use crate::render::{Renderer, Scene};
+use crate::scenario::Scenario;
 
 /// The 3D view's texture format: sRGB, as the renderer wants.
 const VIEW_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
 
-#[derive(Debug, Clone, Copy, Default)]
+#[derive(Debug, Clone)]
 pub struct Options {
+    /// Where the scenario came from (the title bar names it).
+    pub source: Source,
+    /// Milliseconds of the transit per second of wall time.
+    pub slow_motion_ms_per_s: f64,
     /// Close after this many frames (the smoke test of CI).
     pub exit_after_frames: Option<u64>,
+    /// Keep each drawn frame's caption and wall time (for a test that
+    /// checks the playback rate from outside).
+    pub log_frames: bool,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Options {
+            source: Source::Preset("paper".into()),
+            slow_motion_ms_per_s: super::simulation::DEFAULT_SLOW_MOTION * 1e3,
+            exit_after_frames: None,
+            log_frames: false,
+        }
+    }
 }
 
 /// What a session did, for the smoke test and the README's figures.
@@ -37,6 +55,9 @@ pub struct Summary {
     pub mean_frame: Duration,
     /// From a scenario change to its first frame (the last one seen).
     pub last_scenario_latency: Option<Duration>,
+    /// With `log_frames`: each frame's wall time from the first (s) and
+    /// the caption it drew.
+    pub frame_log: Vec<(f64, String)>,
 }
 
 #[derive(Debug, thiserror::Error)]
@@ -64,8 +85,10 @@ pub fn run(scenario: Scenario, options: Options) -> Result<Summary, WindowError>
         let _ = proxy.send_event(Wake);
     })
     .map_err(|e| WindowError::NoDisplay(format!("cannot start the simulation thread: {e}")))?;
+    let mut state = AppState::from_source(scenario, options.source.clone());
+    state.set_slow_motion(options.slow_motion_ms_per_s);
     let mut app = App {
-        state: AppState::new(scenario),
+        state,
         simulation,
         options,
         context: egui::Context::default(),
@@ -76,6 +99,7 @@ pub fn run(scenario: Scenario, options: Options) -> Result<Summary, WindowError>
         summary: Summary::default(),
         frame_time_total: Duration::ZERO,
         next_repaint: None,
+        started: Instant::now(),
     };
     event_loop
         .run_app(&mut app)
@@ -116,16 +140,24 @@ struct App {
     summary: Summary,
     frame_time_total: Duration,
     next_repaint: Option<Instant>,
+    started: Instant,
 }
 
 impl App {
     fn open(&mut self, event_loop: &ActiveEventLoop) -> Result<(), WindowError> {
+        // Logical sizes, so that a HiDPI screen gets the same layout: 1440 ×
+        // 900, or the screen where it is smaller. Below the minimum the side
+        // panels would squeeze the view (they fold from the top bar, and F11
+        // folds them away for a small projector).
+        let (mut width, mut height) = (1440.0_f64, 900.0_f64);
+        if let Some(monitor) = event_loop.primary_monitor() {
+            let screen: LogicalSize<f64> = monitor.size().to_logical(monitor.scale_factor());
+            width = width.min(screen.width);
+            height = height.min(screen.height);
+        }
         let attributes = Window::default_attributes()
-            .with_title("stepbeam — stepped beam under a moving load")
-            // Logical sizes, so that a HiDPI screen gets the same layout. Below
-            // the minimum the two side panels would cover the view (F11 folds
-            // them away for a small projector).
-            .with_inner_size(LogicalSize::new(1440.0, 900.0))
+            .with_title(self.state.window_title())
+            .with_inner_size(LogicalSize::new(width.max(1000.0), height.max(620.0)))
             .with_min_inner_size(LogicalSize::new(1000.0, 620.0));
         let window = Arc::new(
             event_loop
@@ -232,18 +264,16 @@ impl App {
         else {
             return;
         };
-        if let Some(frame) = self.simulation.latest_frame() {
-            self.state.frame = Some(frame);
-        }
         for event in self.simulation.events() {
-            match event {
-                Event::Prepared { latency, .. } => {
-                    self.summary.last_scenario_latency = Some(latency);
-                }
-                Event::Failed(reason) => self.state.status = format!("not run: {reason}"),
-                Event::Done(_) => {}
+            if let super::simulation::Event::Prepared { latency, .. } = event {
+                self.summary.last_scenario_latency = Some(latency);
             }
+            self.state.event(&event);
         }
+        if let Some(frame) = self.simulation.latest_frame() {
+            self.state.receive(frame);
+        }
+        let frame_wall_s = self.started.elapsed().as_secs_f64();
         let size = window.inner_size();
         if size.width == 0 || size.height == 0 {
             return;
@@ -254,21 +284,24 @@ impl App {
         let view_id = gpu.view.as_ref().map(|v| v.id);
         let output = self.context.run_ui(input, |ui| self.state.ui(ui, view_id));
         egui_winit.handle_platform_output(window, output.platform_output);
+        let ppp = output.pixels_per_point;
         for action in self.state.take_actions() {
             handle(action, &mut self.state, &self.simulation, window, gpu);
         }
 
         // The 3D view, into its texture.
-        let ppp = output.pixels_per_point;
         let view_size = self.state.view_size_px;
         ensure_view(gpu, view_size);
-        if let (Some(frame), Some(view)) = (&self.state.frame, &gpu.view) {
-            let shape = FrameLayout::new(view.size, ppp).view_shape();
-            let exaggeration = (!self.state.playback.auto_exaggeration)
-                .then_some(self.state.playback.exaggeration);
-            let scene = scene_of(frame, self.state.camera, exaggeration, shape);
+        if let Some(view) = &gpu.view
+            && let Some(scene) = self.state.scene(view.size, ppp)
+        {
             gpu.scene
                 .render(&gpu.device, &gpu.queue, &view.view, view.size, ppp, &scene);
+            if self.options.log_frames {
+                self.summary
+                    .frame_log
+                    .push((frame_wall_s, scene.title.clone()));
+            }
         }
 
         // The window.
@@ -338,7 +371,7 @@ impl App {
         self.summary.frames += 1;
         self.frame_time_total += started.elapsed();
         self.summary.mean_frame = self.frame_time_total / self.summary.frames as u32;
-        self.state.status = format!(
+        self.state.adapter_line = format!(
             "{} · frame {:.1} ms{}",
             self.summary.adapter,
             self.summary.mean_frame.as_secs_f64() * 1e3,
@@ -432,50 +465,63 @@ fn handle(
 ) {
     match action {
         Action::Simulate(command) => simulation.send(command),
-        Action::SaveScenario(path) => {
-            state.status = match state.editor.running.save(&path) {
-                Ok(()) => format!("saved {}", path.display()),
-                Err(e) => format!(
-                    "{e}: {}",
-                    std::error::Error::source(&e).map_or(String::new(), |s| s.to_string())
-                ),
-            };
-        }
-        Action::LoadScenario(path) => match Draft::from_file(&path).and_then(Draft::validate) {
-            Ok(scenario) => {
-                state.status = format!("loaded {}", path.display());
-                state.set_scenario(scenario);
-            }
-            Err(e) => state.status = e.to_string(),
+        Action::SaveScenario(path) => state.save_to(&path),
+        Action::LoadScenario(path) => state.load_from(&path),
+        Action::ExportCsv(path) => state.export_to(&path),
+        Action::Screenshot { path, size_px } => match screenshot(&path, size_px, state, gpu) {
+            Ok(text) => state.messages.note(text),
+            Err(e) => state
+                .messages
+                .error(format!("No screenshot: {}", error_chain(&e))),
         },
-        Action::ExportCsv(path) => {
-            state.status = match &state.frame {
-                Some(frame) => match frame.write_history(&path) {
-                    Ok(()) => format!("wrote {}", path.display()),
-                    Err(e) => format!("cannot write {}: {e}", path.display()),
-                },
-                None => "nothing to export yet".into(),
-            };
-        }
-        Action::Screenshot(path) => {
-            state.status = screenshot(&path, gpu).unwrap_or_else(|e| e.to_string())
-        }
         Action::Fullscreen(on) => window.set_fullscreen(on.then_some(Fullscreen::Borderless(None))),
+        Action::Title(title) => window.set_title(&title),
     }
 }
 
-/// The 3D view as last drawn (the same drawing as `stepbeam render`), to PNG.
-fn screenshot(path: &Path, gpu: &Gpu) -> Result<String, RenderError> {
+/// The frame shown as PNG: the view as last drawn, or the same scene drawn
+/// offscreen at `size_px` (as `stepbeam render --size` does).
+fn screenshot(
+    path: &Path,
+    size_px: Option<[u32; 2]>,
+    state: &AppState,
+    gpu: &mut Gpu,
+) -> Result<String, RenderError> {
     let Some(view) = &gpu.view else {
-        return Ok("nothing drawn yet".into());
+        return Err(RenderError::NotDrawn);
     };
-    let image = headless::read_back(&gpu.device, &gpu.queue, &view.texture, view.size)?;
+    let image = match size_px {
+        None => headless::read_back(&gpu.device, &gpu.queue, &view.texture, view.size)?,
+        Some(size) => {
+            // As `stepbeam render --size` draws it.
+            let ppp = Renderer::pixels_per_point_for(size);
+            let scene: Scene = state.scene(size, ppp).ok_or(RenderError::NotDrawn)?;
+            let texture = gpu.device.create_texture(&wgpu::TextureDescriptor {
+                label: Some("screenshot"),
+                size: wgpu::Extent3d {
+                    width: size[0],
+                    height: size[1],
+                    depth_or_array_layers: 1,
+                },
+                mip_level_count: 1,
+                sample_count: 1,
+                dimension: wgpu::TextureDimension::D2,
+                format: VIEW_FORMAT,
+                usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+                view_formats: &[],
+            });
+            let target = texture.create_view(&Default::default());
+            gpu.scene
+                .render(&gpu.device, &gpu.queue, &target, size, ppp, &scene);
+            headless::read_back(&gpu.device, &gpu.queue, &texture, size)?
+        }
+    };
     image.write_png(path)?;
     Ok(format!(
-        "wrote {} ({}×{})",
+        "Wrote {} ({}×{})",
         path.display(),
-        view.size[0],
-        view.size[1]
+        image.width,
+        image.height
     ))
 }
 

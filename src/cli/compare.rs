@@ -29,8 +29,9 @@ pub fn execute(args: &CompareArgs, out: &mut Out<'_>) -> Result<(), CliError> {
         Method::FiniteElements {
             elements_per_segment: loaded.elements_per_segment,
         },
+        false,
     )?;
-    let euler = Compared::run(scenario, Method::TransferMatrix(BeamTheory::Euler))?;
+    let euler = Compared::run(scenario, Method::TransferMatrix(BeamTheory::Euler), false)?;
     let frequencies = [
         fem.frequencies_hz.clone(),
         analysis.frequencies_hz().to_vec(),

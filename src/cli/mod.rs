@@ -22,6 +22,7 @@ use clap::{Args, Parser, Subcommand, ValueEnum};
 use out::{Out, say};
 
 use crate::analysis::AnalysisError;
+use crate::app::panels::{SLOW_MOTION_RANGE_MS_PER_S, Source};
 use crate::app::window::{Options as WindowOptions, WindowError};
 use crate::dynamics::{Kinematics, LoadModel, TransitError};
 use crate::fem::{DEFAULT_ELEMENTS_PER_SEGMENT, FemError, MAX_ELEMENTS};
@@ -110,9 +111,17 @@ pub struct GuiArgs {
     /// A built-in scenario instead of a file (see `stepbeam presets`).
     #[arg(long, conflicts_with = "scenario")]
     pub preset: Option<String>,
+    /// Playback rate to start at: milliseconds of the transit per second
+    /// of wall time, from 0.1 to 1000 (real time). Default 10: the paper's
+    /// 40 ms transit plays in 4 s.
+    #[arg(long, value_name = "MS_PER_S")]
+    pub slow_motion: Option<f64>,
     /// Close after this many frames and print what was drawn (for tests).
     #[arg(long, hide = true, value_name = "N")]
     pub exit_after_frames: Option<u64>,
+    /// With --exit-after-frames: print each frame's wall time and caption.
+    #[arg(long, hide = true)]
+    pub log_frames: bool,
 }
 
 #[derive(Debug, Args)]
@@ -269,14 +278,29 @@ pub struct RenderArgs {
     /// (1 = the default framing).
     #[arg(long, value_name = "YAW,PITCH[,DISTANCE]", allow_negative_numbers = true, value_parser = parse_camera)]
     pub camera: Option<[f32; 3]>,
-    /// Curves of the muzzle plot, from: inertial, gravity, euler (none where
-    /// the right end is held and does not move). The observation points'
-    /// curves (`--probe`) follow them.
+    /// Curves of the plot, from: inertial, gravity, euler, fem — at the
+    /// muzzle, or where the right end is held at each observation point
+    /// (`--probe`).
     #[arg(long, value_delimiter = ',', value_enum, ignore_case = true, default_values = ["inertial", "gravity"])]
     pub curves: Vec<CurveArg>,
     /// Draw the whole tube instead of the quarter cutaway.
     #[arg(long)]
     pub no_cutaway: bool,
+    /// The view: 3d (perspective, from in front of the muzzle and above)
+    /// or side (the side elevation, in parallel projection).
+    #[arg(long, value_enum, ignore_case = true, default_value_t = ViewArg::ThreeD)]
+    pub view: ViewArg,
+    /// Draw natural mode N (from 1) instead of the transit: its shape on the
+    /// beam, and φ(x) and ψ(x) along it in the plot with its nodes.
+    #[arg(long, value_name = "N")]
+    pub mode: Option<usize>,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum ViewArg {
+    #[value(name = "3d")]
+    ThreeD,
+    Side,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -284,6 +308,8 @@ pub enum CurveArg {
     Inertial,
     Gravity,
     Euler,
+    /// The finite-element reference (20 elements per segment).
+    Fem,
 }
 
 fn parse_size(text: &str) -> Result<[u32; 2], String> {
@@ -492,7 +518,9 @@ fn execute_to(cli: Cli, out: &mut Out<'_>) -> Result<(), CliError> {
             &GuiArgs {
                 scenario: None,
                 preset: None,
+                slow_motion: None,
                 exit_after_frames: None,
+                log_frames: false,
             },
             out,
         ),
@@ -513,14 +541,31 @@ fn execute_to(cli: Cli, out: &mut Out<'_>) -> Result<(), CliError> {
 }
 
 fn gui(args: &GuiArgs, out: &mut Out<'_>) -> Result<(), CliError> {
-    let draft = match (&args.scenario, &args.preset) {
-        (Some(path), _) => Draft::from_file(path)?,
-        (None, Some(name)) => Draft::preset(name)?,
-        (None, None) => Draft::preset("paper")?,
+    let (draft, source) = match (&args.scenario, &args.preset) {
+        (Some(path), _) => (Draft::from_file(path)?, Source::File(path.clone())),
+        (None, Some(name)) => (Draft::preset(name)?, Source::Preset(name.clone())),
+        (None, None) => (Draft::preset("paper")?, Source::Preset("paper".into())),
     };
     let scenario = draft.validate()?;
+    let (slowest, fastest) = SLOW_MOTION_RANGE_MS_PER_S;
+    let slow_motion_ms_per_s = match args.slow_motion {
+        None => WindowOptions::default().slow_motion_ms_per_s,
+        Some(rate) if (slowest..=fastest).contains(&rate) => rate,
+        Some(rate) => {
+            return Err(CliError::Flag {
+                flag: "--slow-motion",
+                value: crate::text::number(rate),
+                reason: format!(
+                    "must be from {slowest} to {fastest} ms of the transit per second (1000 is real time)"
+                ),
+            });
+        }
+    };
     let options = WindowOptions {
+        source,
+        slow_motion_ms_per_s,
         exit_after_frames: args.exit_after_frames,
+        log_frames: args.log_frames,
     };
     let summary = crate::app::window::run(scenario, options)?;
     if args.exit_after_frames.is_some() {
@@ -537,6 +582,9 @@ fn gui(args: &GuiArgs, out: &mut Out<'_>) -> Result<(), CliError> {
                     l.as_secs_f64() * 1e3
                 ))
         );
+        for (wall_s, caption) in &summary.frame_log {
+            say!(out, "frame at {wall_s:.4} s: {caption}");
+        }
     }
     Ok(())
 }

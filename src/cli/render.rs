@@ -3,10 +3,13 @@
 
 use super::flags::apply_load_flags;
 use super::out::{Out, say};
-use super::{CliError, CurveArg, RenderArgs, load_scenario};
+use super::{CliError, CurveArg, RenderArgs, ViewArg, load_scenario};
 use crate::analysis::{Analysis, Comparisons, Request};
+use crate::fem::DEFAULT_ELEMENTS_PER_SEGMENT;
 use crate::files::check_outputs;
-use crate::present::{Curve, SceneSettings, View, beam_geometry, transit_scene};
+use crate::present::{
+    Curve, SceneSettings, View, ViewKind, beam_geometry, mode_scene, transit_scene,
+};
 use crate::render::headless::Headless;
 use crate::render::{FrameLayout, OrbitCamera, Renderer};
 
@@ -67,7 +70,10 @@ pub fn execute(args: &RenderArgs, out: &mut Out<'_>) -> Result<(), CliError> {
             method: loaded.method,
             comparisons: Comparisons {
                 euler: args.curves.contains(&CurveArg::Euler),
-                fem: None,
+                fem: args
+                    .curves
+                    .contains(&CurveArg::Fem)
+                    .then_some(DEFAULT_ELEMENTS_PER_SEGMENT),
             },
             envelope: false,
             probes: true,
@@ -91,20 +97,35 @@ pub fn execute(args: &RenderArgs, out: &mut Out<'_>) -> Result<(), CliError> {
             CurveArg::Inertial => Curve::Inertial,
             CurveArg::Gravity => Curve::GravityOnly,
             CurveArg::Euler => Curve::Euler,
+            CurveArg::Fem => Curve::Fem,
         })
         .collect();
-    let scene = transit_scene(
-        &analysis,
-        t_s,
-        &SceneSettings {
-            curves,
-            view: View {
-                camera,
-                exaggeration: args.exaggeration,
-                shape,
-            },
-        },
-    );
+    let mut view = View::of(shape);
+    view.camera = camera;
+    view.exaggeration = args.exaggeration;
+    view.kind = match args.view {
+        ViewArg::ThreeD => ViewKind::ThreeD,
+        ViewArg::Side => ViewKind::Side,
+    };
+    let settings = SceneSettings::new(curves, view);
+    let scene = match args.mode {
+        None => transit_scene(&analysis, t_s, &settings),
+        Some(n) => {
+            let modes = analysis.frequencies_hz().len();
+            if !(1..=modes).contains(&n) || analysis.beam.model.modes().is_none() {
+                return Err(CliError::Flag {
+                    flag: "--mode",
+                    value: n.to_string(),
+                    reason: if analysis.beam.model.modes().is_none() {
+                        "the finite-element model draws no mode shapes: use --model timoshenko or euler".into()
+                    } else {
+                        format!("must be a mode from 1 to {modes} (--modes sets how many)")
+                    },
+                });
+            }
+            mode_scene(&analysis, n - 1, 1.0, t_s, &settings)
+        }
+    };
     let mut headless = Headless::new()?;
     headless.renderer.mesh_options.cutaway = !args.no_cutaway;
     let (image, _) = headless.render(&scene, args.size)?;

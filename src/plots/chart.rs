@@ -283,33 +283,10 @@ fn legend_corner(chart: &LineChart, entries: usize) -> SeriesLabelPosition {
     best.1
 }
 
-/// Viridis at t ∈ [0, 1], by linear interpolation of nine of its samples.
-pub fn viridis(t: f64) -> [u8; 3] {
-    const STOPS: [[u8; 3]; 9] = [
-        [68, 1, 84],
-        [71, 44, 122],
-        [59, 81, 139],
-        [44, 113, 142],
-        [33, 144, 141],
-        [39, 173, 129],
-        [92, 200, 99],
-        [170, 220, 50],
-        [253, 231, 37],
-    ];
-    let t = if t.is_finite() {
-        t.clamp(0.0, 1.0)
-    } else {
-        0.0
-    };
-    let f = t * (STOPS.len() - 1) as f64;
-    let k = (f.floor() as usize).min(STOPS.len() - 2);
-    let u = f - k as f64;
-    let (a, b) = (STOPS[k], STOPS[k + 1]);
-    [0, 1, 2].map(|c| (a[c] as f64 + u * (b[c] as f64 - a[c] as f64)).round() as u8)
-}
-
-/// The cell edges around sorted centres: midway between neighbours.
-fn edges(centres: &[f64]) -> Vec<f64> {
+/// The cell edges around sorted centres: midway between neighbours, and
+/// the first and last centres themselves, so that the axis runs over the
+/// values computed and no further (10 to 100 kg, not to 125).
+pub fn edges(centres: &[f64]) -> Vec<f64> {
     match centres.len() {
         0 => vec![0.0, 1.0],
         1 => {
@@ -319,11 +296,11 @@ fn edges(centres: &[f64]) -> Vec<f64> {
         }
         n => {
             let mut e = Vec::with_capacity(n + 1);
-            e.push(centres[0] - 0.5 * (centres[1] - centres[0]));
+            e.push(centres[0]);
             for w in centres.windows(2) {
                 e.push(0.5 * (w[0] + w[1]));
             }
-            e.push(centres[n - 1] + 0.5 * (centres[n - 1] - centres[n - 2]));
+            e.push(centres[n - 1]);
             e
         }
     }
@@ -368,7 +345,7 @@ pub fn write_heat_map(path: &Path, map: &HeatMap) -> Result<(), PlotError> {
         c.draw_series(map.values.iter().enumerate().map(|(k, &v)| {
             let (row, col) = (k / nx, k % nx);
             let color = if v.is_finite() {
-                let [r, g, b] = viridis((v - lo) / (hi - lo));
+                let [r, g, b] = crate::palette::viridis((v - lo) / (hi - lo));
                 RGBColor(r, g, b)
             } else {
                 RGBColor(200, 200, 200)
@@ -399,7 +376,7 @@ pub fn write_heat_map(path: &Path, map: &HeatMap) -> Result<(), PlotError> {
         let steps = 120;
         b.draw_series((0..steps).map(|k| {
             let (a, z) = (k as f64 / steps as f64, (k + 1) as f64 / steps as f64);
-            let [r, g, bl] = viridis(a);
+            let [r, g, bl] = crate::palette::viridis(a);
             Rectangle::new(
                 [(0.0, lo + a * (hi - lo)), (1.0, lo + z * (hi - lo))],
                 RGBColor(r, g, bl).filled(),

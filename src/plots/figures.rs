@@ -4,9 +4,7 @@
 
 use std::path::{Path, PathBuf};
 
-use super::chart::{
-    HeatMap, LineChart, PlotError, Series, viridis, write_heat_map, write_line_chart,
-};
+use super::chart::{HeatMap, LineChart, PlotError, Series, write_heat_map, write_line_chart};
 use crate::palette as colors;
 use crate::studies::Axis;
 use crate::studies::sweep::{Column, SweepResult, log_axis};
@@ -236,7 +234,7 @@ pub fn write_figures(
                     .enumerate()
                     .map(|(i, &j)| Series {
                         label: value_label(b, b.values[j]),
-                        color: viridis(if picks.len() > 1 {
+                        color: crate::palette::viridis(if picks.len() > 1 {
                             0.9 * i as f64 / (picks.len() - 1) as f64
                         } else {
                             0.0

@@ -11,8 +11,8 @@ mod transit;
 pub use geometry::{beam_geometry, snapshot};
 pub use mode::mode_scene;
 pub use transit::{
-    Curve, SceneSettings, View, default_exaggeration, probes_to_plot, transit_exaggeration,
-    transit_scene,
+    Curve, SceneSettings, View, ViewKind, default_camera, default_exaggeration, probes_to_plot,
+    transit_exaggeration, transit_plot_range_m, transit_scene,
 };
 
 /// Stations along the beam in a snapshot: enough for a smooth curve.

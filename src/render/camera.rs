@@ -40,6 +40,9 @@ pub struct OrbitCamera {
     pub pitch_deg: f32,
     pub distance_m: f32,
     pub fov_y_deg: f32,
+    /// A parallel projection (the side elevation): the view is as high as a
+    /// perspective one's at the target, `distance · tan(fov/2)` each way.
+    pub orthographic: bool,
 }
 
 impl OrbitCamera {
@@ -47,6 +50,18 @@ impl OrbitCamera {
     /// diameter `diameter_m`, framed to fill `view` below its captions, from
     /// slightly in front of the muzzle and above.
     pub fn framing(length_m: f64, diameter_m: f64, view: ViewShape) -> OrbitCamera {
+        OrbitCamera::framing_drawn(length_m, diameter_m, (0.0, 0.0), view)
+    }
+
+    /// The same, keeping in view the deflection drawn too (`drawn_y_m`: the
+    /// lowest and highest centreline heights drawn, world metres) and the
+    /// length scale drawn under the beam.
+    pub fn framing_drawn(
+        length_m: f64,
+        diameter_m: f64,
+        drawn_y_m: (f64, f64),
+        view: ViewShape,
+    ) -> OrbitCamera {
         let aspect = view.aspect();
         let fov_y_deg: f32 = 30.0;
         let half_width = 0.56 * length_m as f32 + diameter_m as f32;
@@ -57,13 +72,24 @@ impl OrbitCamera {
             pitch_deg: 24.0,
             distance_m: half_width / half_fov_x.tan(),
             fov_y_deg,
+            orthographic: false,
         };
         // Seen from in front of the muzzle, its end looms larger: a slender
         // beam (a girder) can run off the side, and the breech, high on the
         // left, can run under the captions. Keep the framed points inside
         // 92 % of the view and below the captions: slide the view down where
         // the beam fits in height, else back off.
-        let corners = Self::framed_points(length_m, diameter_m);
+        let mut corners = Self::framed_points(length_m, diameter_m).to_vec();
+        let (low, high) = (drawn_y_m.0.min(0.0) as f32, drawn_y_m.1.max(0.0) as f32);
+        let (length, d) = (length_m as f32, diameter_m as f32);
+        if low < 0.0 || high > 0.0 {
+            corners.extend([
+                Vec3::new(length, low - 0.5 * d, 0.0),
+                Vec3::new(length, high + 0.5 * d, 0.0),
+                // The length scale under the lowest point.
+                Vec3::new(0.3 * length, low - 1.6 * d, 0.0),
+            ]);
+        }
         let (bottom, top) = (-0.92, 0.92 - 2.0 * view.caption_share());
         for _ in 0..80 {
             let clip_from_world = camera.clip_from_world(aspect);
@@ -99,6 +125,48 @@ impl OrbitCamera {
             }
         }
         camera
+    }
+
+    /// The side elevation: the beam along the screen, seen square from the
+    /// side in parallel projection, deflection up and down as drawn. Frames
+    /// the beam, its supports and the drawn deflection (`drawn_y_m`: the
+    /// lowest and highest centreline heights drawn, in world metres) below
+    /// the captions, with room under it for the segment numbers and the
+    /// length scale.
+    pub fn side(
+        length_m: f64,
+        diameter_m: f64,
+        drawn_y_m: (f64, f64),
+        view: ViewShape,
+    ) -> OrbitCamera {
+        let (length, d) = (length_m as f32, diameter_m as f32);
+        let radius = 0.5 * d;
+        let wall = clamped_wall_half_size(d, radius);
+        let (x0, x1) = (-2.0 * wall.x - 0.03 * length, length * 1.03 + d);
+        let lowest = (drawn_y_m.0 as f32).min(0.0) - radius;
+        let highest = (drawn_y_m.1 as f32).max(0.0) + radius;
+        let (y0, y1) = (lowest.min(-wall.y), highest.max(wall.y));
+        // NDC bands: captions at the top, labels and the scale at the bottom.
+        let top = 0.92 - 2.0 * view.caption_share();
+        let bottom = -0.62;
+        let half_height = (0.5 * (x1 - x0) / 0.94 / view.aspect())
+            .max((y1 - y0) / (top - bottom))
+            .max(1e-6);
+        let centre_ndc = 0.5 * (top + bottom);
+        let fov_y_deg: f32 = 30.0;
+        let target = Vec3::new(
+            0.5 * (x0 + x1),
+            0.5 * (y0 + y1) - centre_ndc * half_height,
+            0.0,
+        );
+        OrbitCamera {
+            target,
+            yaw_deg: 0.0,
+            pitch_deg: 0.0,
+            distance_m: half_height / (fov_y_deg.to_radians() / 2.0).tan(),
+            fov_y_deg,
+            orthographic: true,
+        }
     }
 
     /// What the default framing keeps in view: both ends of the beam, their
@@ -140,13 +208,40 @@ impl OrbitCamera {
         let near = (0.01 * self.distance_m).max(1e-3);
         let far = 100.0 * self.distance_m;
         // wgpu: depth in [0, 1], NDC y up (glam's "directx" convention).
-        let projection = glam::camera::rh::proj::directx::perspective(
-            self.fov_y_deg.to_radians(),
-            aspect,
-            near,
-            far,
-        );
+        let projection = if self.orthographic {
+            let half_height = self.half_height_m();
+            let half_width = half_height * aspect;
+            glam::camera::rh::proj::directx::orthographic(
+                -half_width,
+                half_width,
+                -half_height,
+                half_height,
+                near,
+                far,
+            )
+        } else {
+            glam::camera::rh::proj::directx::perspective(
+                self.fov_y_deg.to_radians(),
+                aspect,
+                near,
+                far,
+            )
+        };
         projection * view
+    }
+
+    /// Half the height the view shows at the target's depth (m).
+    pub fn half_height_m(&self) -> f32 {
+        self.distance_m * (self.fov_y_deg.to_radians() / 2.0).tan()
+    }
+
+    /// Moves the target across the view by a drag of (dx, dy) points in a
+    /// view `height_points` high: the side elevation's drag.
+    pub fn pan(&mut self, dx_points: f32, dy_points: f32, height_points: f32) {
+        let metres_per_point = 2.0 * self.half_height_m() / height_points.max(1.0);
+        let forward = (self.target - self.eye()).normalize();
+        let right = forward.cross(Vec3::Y).normalize();
+        self.target += metres_per_point * (-dx_points * right + dy_points * self.up());
     }
 
     /// Turns the camera by a drag of (dx, dy) pixels.

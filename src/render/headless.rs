@@ -21,6 +21,8 @@ pub enum RenderError {
     NoDevice(String),
     #[error("the frame could not be read back: {0}")]
     Readback(String),
+    #[error("nothing is drawn yet")]
+    NotDrawn,
     #[error("the image size {0}×{1} is outside 16×16 to {2}×{2}")]
     BadSize(u32, u32, u32),
     #[error("cannot write {path}")]

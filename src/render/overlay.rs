@@ -1,5 +1,7 @@
-//! The 2D layer over the 3D view: the muzzle plot (axes, ticks, labels with
-//! units, a legend, the curves) and the captions, as epaint shapes that
+//! The 2D layer over the 3D view: the captions, the marks over the beam
+//! (undeformed axis, the previous shape, segment numbers, a length scale,
+//! observation points), and the plot (axes, ticks, labels with units, a
+//! legend above it, the curves), as epaint shapes that
 //! egui-wgpu draws with wgpu. egui does the text layout; nothing here
 //! depends on a window.
 
@@ -9,7 +11,7 @@ use egui::{Align2, Color32, FontId, Pos2, Rect, Shape, Stroke, Vec2, pos2, vec2}
 use glam::Vec3;
 
 use super::camera::{OrbitCamera, ViewShape};
-use super::scene::{PlotCurve, Scene};
+use super::scene::{CurveStyle, Plot, PlotCurve, Quantity, Scene};
 
 /// Where the parts of a frame are, in points (pixels / pixels_per_point).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -28,8 +30,9 @@ impl FrameLayout {
         let split = 0.60 * size.y;
         let viewport = Rect::from_min_size(Pos2::ZERO, vec2(size.x, split));
         let margin_left = 78.0;
+        // The legend's rows go between the panel's top and this.
         let plot = Rect::from_min_max(
-            pos2(margin_left, split + 18.0),
+            pos2(margin_left, split + 14.0),
             pos2(size.x - 24.0, size.y - 46.0),
         );
         FrameLayout {
@@ -38,10 +41,12 @@ impl FrameLayout {
             viewport,
             plot: PlotLayout {
                 rect: plot,
-                time_ms: (0.0, 1.0),
-                deflection: (-1.0, 1.0),
+                x_range: (0.0, 1.0),
+                x_per_unit: 1.0,
+                y_range: (-1.0, 1.0),
                 unit: "µm",
                 unit_per_m: 1e6,
+                y_down: false,
             },
         }
     }
@@ -51,7 +56,6 @@ impl FrameLayout {
         [p.x * self.pixels_per_point, p.y * self.pixels_per_point]
     }
 
-    /// Where a world point lands in the 3D view (points), if in front of the camera.
     /// The 3D view's shape, for framing a camera.
     pub fn view_shape(&self) -> ViewShape {
         ViewShape {
@@ -60,6 +64,7 @@ impl FrameLayout {
         }
     }
 
+    /// Where a world point lands in the 3D view (points), if in front of the camera.
     pub fn project(&self, camera: &OrbitCamera, world: Vec3) -> Option<Pos2> {
         let vp = self.viewport;
         let clip = camera.clip_from_world(vp.width() / vp.height()) * world.extend(1.0);
@@ -109,66 +114,86 @@ pub fn beam_x_at(
     best.map(|(_, x)| x)
 }
 
-/// The plot's frame and ranges.
+/// The plot's frame and ranges, in display units.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PlotLayout {
     pub rect: Rect,
-    pub time_ms: (f64, f64),
-    /// The deflection axis, in `unit`.
-    pub deflection: (f64, f64),
-    /// µm for a barrel's deflections, mm from 1 mm up (a bridge's).
+    /// The horizontal axis, in display units (ms, m).
+    pub x_range: (f64, f64),
+    pub x_per_unit: f64,
+    /// The vertical axis, in `unit`.
+    pub y_range: (f64, f64),
+    /// µm for a barrel's deflections, mm from 1 mm up (a bridge's), m from
+    /// 1 m; empty for a ratio.
     pub unit: &'static str,
     pub unit_per_m: f64,
+    /// Positive values downwards.
+    pub y_down: bool,
 }
 
 impl PlotLayout {
     /// Ranges that hold every curve (and 0), padded, on nice ticks.
-    pub fn fit(rect: Rect, scene: &Scene) -> PlotLayout {
-        let end_ms = (scene.plot_end_s * 1e3).max(1e-6);
-        let (mut lo, mut hi) = scene.plot_range_m;
-        for c in &scene.curves {
+    pub fn fit(rect: Rect, plot: &Plot) -> PlotLayout {
+        let (x0, x1) = plot.x_range;
+        let (x0, x1) = (x0 * plot.x_per_unit, x1 * plot.x_per_unit);
+        let x_range = if x1 > x0 { (x0, x1) } else { (x0, x0 + 1e-6) };
+        let (mut lo, mut hi) = plot.y_range;
+        for c in &plot.curves {
             for &(_, y) in &c.points {
-                lo = lo.min(y);
-                hi = hi.max(y);
+                if y.is_finite() {
+                    lo = lo.min(y);
+                    hi = hi.max(y);
+                }
             }
         }
-        let (unit, unit_per_m) = if lo.abs().max(hi.abs()) >= 1e-3 {
-            ("mm", 1e3)
-        } else {
-            ("µm", 1e6)
+        let (unit, unit_per_m) = match plot.y_quantity {
+            Quantity::Ratio => ("", 1.0),
+            Quantity::Length => length_unit(lo.abs().max(hi.abs())),
         };
         let (mut lo, mut hi) = (lo * unit_per_m, hi * unit_per_m);
-        if hi - lo <= 0.0 {
+        if !(hi - lo > 0.0) {
             (lo, hi) = (-1.0, 1.0);
         }
         let pad = 0.08 * (hi - lo);
         let ticks = nice_ticks(lo - pad, hi + pad, 5);
-        let step = if ticks.len() > 1 {
-            ticks[1] - ticks[0]
-        } else {
-            1.0
-        };
+        let step = step_of(&ticks);
         let lo = (lo / step).floor() * step;
         let hi = (hi / step).ceil() * step;
         PlotLayout {
             rect,
-            time_ms: (0.0, end_ms),
-            deflection: (lo.min(hi - step), hi.max(lo + step)),
+            x_range,
+            x_per_unit: plot.x_per_unit,
+            y_range: (lo.min(hi - step), hi.max(lo + step)),
             unit,
             unit_per_m,
+            y_down: plot.y_down,
         }
     }
 
-    /// The point of (t, y) in the frame, in points.
-    pub fn to_screen(&self, t_s: f64, deflection_m: f64) -> Pos2 {
-        let (t0, t1) = self.time_ms;
-        let (y0, y1) = self.deflection;
-        let u = ((t_s * 1e3 - t0) / (t1 - t0)) as f32;
-        let v = ((deflection_m * self.unit_per_m - y0) / (y1 - y0)) as f32;
+    /// The point of (x, y) in data units in the frame, in points.
+    pub fn to_screen(&self, x: f64, y: f64) -> Pos2 {
+        let (x0, x1) = self.x_range;
+        let (y0, y1) = self.y_range;
+        let u = ((x * self.x_per_unit - x0) / (x1 - x0)) as f32;
+        let mut v = ((y * self.unit_per_m - y0) / (y1 - y0)) as f32;
+        if self.y_down {
+            v = 1.0 - v;
+        }
         pos2(
             self.rect.left() + u * self.rect.width(),
             self.rect.bottom() - v * self.rect.height(),
         )
+    }
+}
+
+/// The unit a length of size `m` reads best in.
+fn length_unit(m: f64) -> (&'static str, f64) {
+    if m >= 1.0 {
+        ("m", 1.0)
+    } else if m >= 1e-3 {
+        ("mm", 1e3)
+    } else {
+        ("µm", 1e6)
     }
 }
 
@@ -189,9 +214,21 @@ pub fn nice_ticks(lo: f64, hi: f64, count: usize) -> Vec<f64> {
     (first..=last).map(|k| k as f64 * step).collect()
 }
 
-/// A tick's label: as many decimals as its step needs.
-fn tick_label(value: f64, step: f64) -> String {
-    let decimals = (-step.log10().floor()).max(0.0) as usize;
+/// The largest 1, 2 or 5 × 10ᵏ at most `v` (> 0): a scale bar's length.
+fn nice_below(v: f64) -> f64 {
+    if !(v > 0.0 && v.is_finite()) {
+        return 1.0;
+    }
+    let power = 10f64.powf(v.log10().floor());
+    [5.0, 2.0, 1.0]
+        .iter()
+        .map(|m| m * power)
+        .find(|&b| b <= v * (1.0 + 1e-12))
+        .unwrap_or(power)
+}
+
+/// A value with `decimals` decimals, and never "-0.00".
+fn fixed(value: f64, decimals: usize) -> String {
     let text = format!("{value:.decimals$}");
     if text.starts_with('-') && text.trim_start_matches(['-', '0', '.']).is_empty() {
         text[1..].to_string()
@@ -200,12 +237,56 @@ fn tick_label(value: f64, step: f64) -> String {
     }
 }
 
+/// A tick's label: as many decimals as its step needs.
+fn tick_label(value: f64, step: f64) -> String {
+    fixed(value, decimals_of(step))
+}
+
+fn decimals_of(step: f64) -> usize {
+    if step > 0.0 && step.is_finite() {
+        (-step.log10().floor()).clamp(0.0, 12.0) as usize
+    } else {
+        0
+    }
+}
+
 fn color(c: [u8; 3]) -> Color32 {
     Color32::from_rgb(c[0], c[1], c[2])
 }
 
 const INK: Color32 = Color32::from_rgb(40, 44, 52);
+const MUTED: Color32 = Color32::from_rgb(90, 96, 108);
 const GRID: Color32 = Color32::from_rgb(226, 230, 236);
+/// The run before the last change.
+const FAINT: Color32 = Color32::from_rgba_premultiplied(96, 104, 120, 170);
+const AXIS_BLUE: Color32 = Color32::from_rgb(60, 90, 150);
+
+/// Text laid out with egui's fonts.
+struct Writer<'a> {
+    fonts: &'a egui::Context,
+}
+
+impl Writer<'_> {
+    fn galley(&self, text: &str, size: f32, color: Color32) -> std::sync::Arc<egui::Galley> {
+        self.fonts
+            .fonts_mut(|f| f.layout_no_wrap(text.to_owned(), FontId::proportional(size), color))
+    }
+
+    fn text(
+        &self,
+        out: &mut Vec<Shape>,
+        pos: Pos2,
+        anchor: Align2,
+        text: &str,
+        size: f32,
+        color: Color32,
+    ) -> Rect {
+        let galley = self.galley(text, size, color);
+        let rect = anchor.anchor_size(pos, galley.size());
+        out.push(Shape::galley(rect.min, galley, color));
+        rect
+    }
+}
 
 /// The shapes of the 2D layer, and the layout they were drawn to.
 pub fn shapes(
@@ -215,98 +296,28 @@ pub fn shapes(
     fonts: &egui::Context,
 ) -> (Vec<Shape>, FrameLayout) {
     let mut layout = FrameLayout::new(size_px, pixels_per_point);
-    layout.plot = PlotLayout::fit(layout.plot.rect, scene);
+    let writer = Writer { fonts };
     let mut out = Vec::new();
-    let painter_text =
-        |out: &mut Vec<Shape>, pos: Pos2, anchor: Align2, text: &str, size: f32, color: Color32| {
-            let galley = fonts.fonts_mut(|f| {
-                f.layout_no_wrap(text.to_owned(), FontId::proportional(size), color)
-            });
-            let rect = anchor.anchor_size(pos, galley.size());
-            out.push(Shape::galley(rect.min, galley, color));
+
+    // Captions over the 3D view, in smaller type where the view is narrow,
+    // never cut.
+    let room = (layout.viewport.width() - 32.0).max(40.0);
+    for (text, size, color, y) in [
+        (&scene.title, 17.0, INK, 12.0),
+        (&scene.subtitle, 13.0, MUTED, 36.0),
+    ] {
+        let width = writer.galley(text, size, color).size().x;
+        let size = if width > room {
+            (size * room / width).max(8.0)
+        } else {
+            size
         };
-
-    // Captions over the 3D view.
-    painter_text(
-        &mut out,
-        pos2(16.0, 12.0),
-        Align2::LEFT_TOP,
-        &scene.title,
-        17.0,
-        INK,
-    );
-    painter_text(
-        &mut out,
-        pos2(16.0, 36.0),
-        Align2::LEFT_TOP,
-        &format!(
-            "deflection drawn ×{} (exaggerated); y positive along gravity",
-            group_thousands(scene.exaggeration)
-        ),
-        13.0,
-        Color32::from_rgb(90, 96, 108),
-    );
-
-    // The undeformed axis, dashed over the 3D view: the deflection reads against it.
-    let length = scene.geometry.length_m() as f32;
-    if let (Some(a), Some(b)) = (
-        layout.project(&scene.camera, Vec3::ZERO),
-        layout.project(&scene.camera, Vec3::new(length, 0.0, 0.0)),
-    ) {
-        let blue = Color32::from_rgb(60, 90, 150);
-        out.extend(Shape::dashed_line(
-            &[a, b],
-            Stroke::new(1.2, blue),
-            8.0,
-            5.0,
-        ));
-        // The label above the line, near its muzzle end, turned with it.
-        let galley = fonts.fonts_mut(|f| {
-            f.layout_no_wrap("undeformed axis".into(), FontId::proportional(12.0), blue)
-        });
-        let along = (b - a).normalized();
-        let angle = along.y.atan2(along.x);
-        // Near the breech end: the projectile is at the muzzle end at exit.
-        let anchor = a + (b - a) * 0.16 + along.rot90() * -24.0;
-        out.push(Shape::Text(
-            egui::epaint::TextShape::new(anchor, galley, blue).with_angle(angle),
-        ));
+        writer.text(&mut out, pos2(16.0, y), Align2::LEFT_TOP, text, size, color);
     }
+    view_marks(&mut out, scene, &layout, &writer);
 
-    // The observation points: a pin on top of the deflected tube, its head
-    // in the colour of the point's curve, and its x.
-    let head_height = 1.2 * scene.geometry.max_outer_diameter_m();
-    for probe in &scene.probes {
-        let (y, _) = scene.snapshot.at(probe.x_m);
-        let radius = 0.5 * scene.geometry.segment_at(probe.x_m).outer_diameter_m;
-        let x = probe.x_m as f32;
-        let top = (-scene.exaggeration * y + radius) as f32;
-        let ends = (
-            layout.project(&scene.camera, Vec3::new(x, top, 0.0)),
-            layout.project(&scene.camera, Vec3::new(x, top + head_height as f32, 0.0)),
-        );
-        if let (Some(base), Some(head)) = ends {
-            let c = color(probe.color);
-            out.push(Shape::line_segment([base, head], Stroke::new(2.0, c)));
-            out.push(Shape::Circle(CircleShape::filled(head, 5.0, c)));
-            out.push(Shape::Circle(CircleShape::stroke(
-                head,
-                5.0,
-                Stroke::new(1.0, INK),
-            )));
-            painter_text(
-                &mut out,
-                head + vec2(0.0, -8.0),
-                Align2::CENTER_BOTTOM,
-                &probe.label,
-                12.0,
-                INK,
-            );
-        }
-    }
-
-    // The plot panel.
-    let p = layout.plot;
+    // The plot panel: the legend on top, where it covers no curve, then the
+    // axes and the curves.
     let panel = Rect::from_min_max(
         pos2(0.0, layout.viewport.bottom()),
         pos2(layout.size_points.x, layout.size_points.y),
@@ -316,12 +327,175 @@ pub fn shapes(
         [panel.left_top(), panel.right_top()],
         Stroke::new(1.0, Color32::from_rgb(200, 205, 214)),
     ));
-    let x_ticks = nice_ticks(p.time_ms.0, p.time_ms.1, 8);
-    let y_ticks = nice_ticks(p.deflection.0, p.deflection.1, 5);
-    let x_step = step_of(&x_ticks);
-    let y_step = step_of(&y_ticks);
+    let legend = legend_entries(&scene.plot, &writer);
+    let rows = legend_rows(&legend, layout.plot.rect.width());
+    let legend_height = 17.0 * rows.len() as f32;
+    layout.plot.rect.min.y =
+        (layout.plot.rect.min.y + legend_height).min(layout.plot.rect.max.y - 20.0);
+    layout.plot = PlotLayout::fit(layout.plot.rect, &scene.plot);
+    plot_axes(&mut out, &scene.plot, &layout.plot, &writer);
+    plot_curves(&mut out, &scene.plot, &layout.plot);
+    draw_legend(
+        &mut out,
+        &scene.plot,
+        &layout.plot,
+        &legend,
+        &rows,
+        panel.top() + 10.0,
+        &writer,
+    );
+    (out, layout)
+}
+
+/// Over the 3D view: the undeformed axis, the shape before the last change,
+/// the segment numbers, a length scale and the observation points' pins.
+fn view_marks(out: &mut Vec<Shape>, scene: &Scene, layout: &FrameLayout, writer: &Writer) {
+    let camera = &scene.camera;
+    let project = |p: Vec3| layout.project(camera, p);
+    let geometry = &scene.geometry;
+    let length = geometry.length_m();
+    let e = scene.exaggeration;
+
+    // The undeformed axis, dashed: the deflection reads against it.
+    if let (Some(a), Some(b)) = (
+        project(Vec3::ZERO),
+        project(Vec3::new(length as f32, 0.0, 0.0)),
+    ) {
+        out.extend(Shape::dashed_line(
+            &[a, b],
+            Stroke::new(1.2, AXIS_BLUE),
+            8.0,
+            5.0,
+        ));
+    }
+
+    // The shape before the last change: its outline, faint and dashed.
+    if let Some(ghost) = &scene.ghost {
+        for side in [1.0_f64, -1.0] {
+            let points: Vec<Pos2> = ghost
+                .stations
+                .iter()
+                .filter_map(|st| {
+                    let r = 0.5 * geometry.segments[st.segment].outer_diameter_m;
+                    let turn = (e * st.rotation_rad).atan();
+                    let centre = (st.x_m, -e * st.deflection_m);
+                    let edge = (
+                        centre.0 + side * r * turn.sin(),
+                        centre.1 + side * r * turn.cos(),
+                    );
+                    project(Vec3::new(edge.0 as f32, edge.1 as f32, 0.0))
+                })
+                .collect();
+            out.extend(Shape::dashed_line(
+                &points,
+                Stroke::new(1.4, FAINT),
+                6.0,
+                4.0,
+            ));
+        }
+    }
+
+    // Below the beam as drawn: segment numbers, then a length scale.
+    let lowest = scene
+        .snapshot
+        .stations
+        .iter()
+        .map(|st| -e * st.deflection_m - 0.5 * geometry.segments[st.segment].outer_diameter_m)
+        .fold(0.0_f64, f64::min);
+    let d = geometry.max_outer_diameter_m();
+    if geometry.segments.len() > 1 {
+        for (k, s) in geometry.segments.iter().enumerate() {
+            let x = s.x_start_m + 0.5 * s.length_m;
+            let (y, _) = scene.snapshot.at(x);
+            let below = -e * y - 0.5 * s.outer_diameter_m - 0.45 * d;
+            if let Some(p) = project(Vec3::new(x as f32, below as f32, 0.0)) {
+                writer.text(
+                    out,
+                    p,
+                    Align2::CENTER_CENTER,
+                    &(k + 1).to_string(),
+                    12.0,
+                    MUTED,
+                );
+            }
+        }
+    }
+    let bar_m = nice_below(0.3 * length);
+    let y_bar = (lowest - 1.1 * d) as f32;
+    if let (Some(a), Some(b)) = (
+        project(Vec3::new(0.0, y_bar, 0.0)),
+        project(Vec3::new(bar_m as f32, y_bar, 0.0)),
+    ) && (b - a).length() > 12.0
+    {
+        let stroke = Stroke::new(1.5, INK);
+        out.push(Shape::line_segment([a, b], stroke));
+        for end in [a, b] {
+            out.push(Shape::line_segment(
+                [end + vec2(0.0, -4.0), end + vec2(0.0, 4.0)],
+                stroke,
+            ));
+        }
+        writer.text(
+            out,
+            pos2(0.5 * (a.x + b.x), a.y.max(b.y) + 5.0),
+            Align2::CENTER_TOP,
+            &format!("{} m", fixed(bar_m, decimals_of(bar_m))),
+            12.0,
+            INK,
+        );
+    }
+
+    // The observation points: a pin on top of the deflected tube, its head
+    // in the colour of the point's curve, and its x. The pin has the same
+    // length on screen wherever the point is, near the camera or far.
+    const PIN_POINTS: f32 = 34.0;
+    for probe in &scene.probes {
+        let (y, _) = scene.snapshot.at(probe.x_m);
+        let radius = 0.5 * geometry.segment_at(probe.x_m).outer_diameter_m;
+        let x = probe.x_m as f32;
+        let top = (-e * y + radius) as f32;
+        let ends = (
+            project(Vec3::new(x, top, 0.0)),
+            project(Vec3::new(x, top + 0.1 * d as f32, 0.0)),
+        );
+        if let (Some(base), Some(above)) = ends {
+            let up = (above - base).normalized();
+            let up = if up.y < 0.0 { up } else { vec2(0.0, -1.0) };
+            let head = base + PIN_POINTS * up;
+            let c = color(probe.color);
+            out.push(Shape::line_segment([base, head], Stroke::new(2.0, c)));
+            out.push(Shape::Circle(CircleShape::filled(head, 5.0, c)));
+            out.push(Shape::Circle(CircleShape::stroke(
+                head,
+                5.0,
+                Stroke::new(1.0, INK),
+            )));
+            // The label over the head, kept inside the view.
+            let galley = writer.galley(&probe.label, 12.0, INK);
+            let half = 0.5 * galley.size().x;
+            let vp = layout.viewport;
+            let cx = head
+                .x
+                .clamp(vp.left() + half + 4.0, vp.right() - half - 4.0);
+            writer.text(
+                out,
+                pos2(cx, head.y - 8.0),
+                Align2::CENTER_BOTTOM,
+                &probe.label,
+                12.0,
+                INK,
+            );
+        }
+    }
+}
+
+/// The axes: grid, ticks, their labels and the titles with units.
+fn plot_axes(out: &mut Vec<Shape>, plot: &Plot, p: &PlotLayout, writer: &Writer) {
+    let x_ticks = nice_ticks(p.x_range.0, p.x_range.1, 8);
+    let y_ticks = nice_ticks(p.y_range.0, p.y_range.1, 5);
+    let (x_step, y_step) = (step_of(&x_ticks), step_of(&y_ticks));
     for &t in &x_ticks {
-        let x = p.to_screen(t * 1e-3, 0.0).x;
+        let x = p.to_screen(t / p.x_per_unit, 0.0).x;
         out.push(Shape::line_segment(
             [pos2(x, p.rect.top()), pos2(x, p.rect.bottom())],
             Stroke::new(1.0, GRID),
@@ -330,8 +504,8 @@ pub fn shapes(
             [pos2(x, p.rect.bottom()), pos2(x, p.rect.bottom() + 5.0)],
             Stroke::new(1.0, INK),
         ));
-        painter_text(
-            &mut out,
+        writer.text(
+            out,
             pos2(x, p.rect.bottom() + 7.0),
             Align2::CENTER_TOP,
             &tick_label(t, x_step),
@@ -349,8 +523,8 @@ pub fn shapes(
             [pos2(p.rect.left() - 5.0, py), pos2(p.rect.left(), py)],
             Stroke::new(1.0, INK),
         ));
-        painter_text(
-            &mut out,
+        writer.text(
+            out,
             pos2(p.rect.left() - 8.0, py),
             Align2::RIGHT_CENTER,
             &tick_label(y, y_step),
@@ -359,7 +533,7 @@ pub fn shapes(
         );
     }
     // Zero line, frame.
-    if p.deflection.0 < 0.0 && p.deflection.1 > 0.0 {
+    if p.y_range.0 < 0.0 && p.y_range.1 > 0.0 {
         let py = p.to_screen(0.0, 0.0).y;
         out.push(Shape::line_segment(
             [pos2(p.rect.left(), py), pos2(p.rect.right(), py)],
@@ -372,111 +546,191 @@ pub fn shapes(
         Stroke::new(1.0, INK),
         egui::StrokeKind::Middle,
     ));
-    painter_text(
-        &mut out,
+    writer.text(
+        out,
         pos2(p.rect.center().x, p.rect.bottom() + 24.0),
         Align2::CENTER_TOP,
-        "time t (ms)",
+        &with_unit(&plot.x_title, plot.x_unit),
         13.0,
         INK,
     );
-    // The muzzle's alone, or with (or without) the observation points'.
-    let only_muzzle = scene.probes.is_empty()
-        || !scene
-            .curves
-            .iter()
-            .any(|c| scene.probes.iter().any(|p| p.label == c.label));
-    let y_title = fonts.fonts_mut(|f| {
-        f.layout_no_wrap(
-            format!(
-                "{} ({})",
-                if only_muzzle {
-                    "muzzle deflection"
-                } else {
-                    "deflection"
-                },
-                p.unit
-            ),
-            FontId::proportional(13.0),
-            INK,
-        )
-    });
-    let title_pos = pos2(14.0, p.rect.center().y + 0.5 * y_title.size().x);
+    let direction = if p.y_down { ", + down" } else { "" };
+    let y_title = match p.unit {
+        "" => format!("{}{direction}", plot.y_title),
+        unit => format!("{} ({unit}{direction})", plot.y_title),
+    };
+    // Turned along the axis, in smaller type where the plot is short.
+    let mut galley = writer.galley(&y_title, 13.0, INK);
+    let room = (p.rect.height() + 40.0).max(30.0);
+    if galley.size().x > room {
+        let size = (13.0 * room / galley.size().x).max(8.0);
+        galley = writer.galley(&y_title, size, INK);
+    }
+    let title_pos = pos2(14.0, p.rect.center().y + 0.5 * galley.size().x);
     out.push(Shape::Text(
-        egui::epaint::TextShape::new(title_pos, y_title, INK)
+        egui::epaint::TextShape::new(title_pos, galley, INK)
             .with_angle(-std::f32::consts::FRAC_PI_2),
     ));
+}
 
-    // Curves: ghosts first, the main one on top; a dot at each curve's end.
-    let mut order: Vec<&PlotCurve> = scene.curves.iter().collect();
-    order.sort_by_key(|c| !c.ghost);
+fn with_unit(title: &str, unit: &str) -> String {
+    if unit.is_empty() {
+        title.to_string()
+    } else {
+        format!("{title} ({unit})")
+    }
+}
+
+fn stroke_of(style: CurveStyle, c: [u8; 3]) -> Stroke {
+    match style {
+        CurveStyle::Solid => Stroke::new(2.4, color(c)),
+        CurveStyle::Dashed => Stroke::new(1.6, color(c)),
+        CurveStyle::Faint => Stroke::new(1.6, FAINT),
+    }
+}
+
+/// The curves (the previous run under the comparisons, the result shown on
+/// top), a dot at each one's end, the cursor and the marks.
+fn plot_curves(out: &mut Vec<Shape>, plot: &Plot, p: &PlotLayout) {
+    let mut order: Vec<&PlotCurve> = plot.curves.iter().collect();
+    order.sort_by_key(|c| match c.style {
+        CurveStyle::Faint => 0,
+        CurveStyle::Dashed => 1,
+        CurveStyle::Solid => 2,
+    });
     for c in &order {
-        let points: Vec<Pos2> = c.points.iter().map(|&(t, y)| p.to_screen(t, y)).collect();
+        let points: Vec<Pos2> = c
+            .points
+            .iter()
+            .filter(|(_, y)| y.is_finite())
+            .map(|&(x, y)| p.to_screen(x, y))
+            .collect();
         if points.len() < 2 {
             continue;
         }
-        let stroke = Stroke::new(if c.ghost { 1.6 } else { 2.4 }, color(c.color));
-        if c.ghost {
-            out.extend(Shape::dashed_line(&points, stroke, 7.0, 4.0));
-        } else {
-            out.push(Shape::line(points.clone(), PathStroke::from(stroke)));
+        let stroke = stroke_of(c.style, c.color);
+        match c.style {
+            CurveStyle::Solid => out.push(Shape::line(points.clone(), PathStroke::from(stroke))),
+            CurveStyle::Dashed => out.extend(Shape::dashed_line(&points, stroke, 7.0, 4.0)),
+            CurveStyle::Faint => out.extend(Shape::dashed_line(&points, stroke, 4.0, 4.0)),
         }
         if let Some(&last) = points.last() {
+            let radius = if c.style == CurveStyle::Solid {
+                3.5
+            } else {
+                2.5
+            };
             out.push(Shape::Circle(CircleShape::filled(
                 last,
-                if c.ghost { 2.5 } else { 3.5 },
-                color(c.color),
+                radius,
+                stroke.color,
             )));
         }
     }
-    // The current time.
-    let x_now = p.to_screen(scene.time_s, 0.0).x;
-    if x_now.is_finite() && x_now >= p.rect.left() && x_now <= p.rect.right() {
-        out.extend(Shape::dashed_line(
-            &[pos2(x_now, p.rect.top()), pos2(x_now, p.rect.bottom())],
-            Stroke::new(1.0, Color32::from_rgb(120, 126, 138)),
-            4.0,
-            4.0,
-        ));
+    if let Some(x) = plot.cursor_x {
+        let x_now = p.to_screen(x, 0.0).x;
+        if x_now.is_finite() && x_now >= p.rect.left() && x_now <= p.rect.right() {
+            out.extend(Shape::dashed_line(
+                &[pos2(x_now, p.rect.top()), pos2(x_now, p.rect.bottom())],
+                Stroke::new(1.0, Color32::from_rgb(120, 126, 138)),
+                4.0,
+                4.0,
+            ));
+        }
     }
-    // Legend, top left inside the plot, when there is more than one curve.
-    if scene.curves.len() > 1 {
-        let mut y = p.rect.top() + 12.0;
-        for c in &scene.curves {
-            let x = p.rect.left() + 12.0;
-            let stroke = Stroke::new(if c.ghost { 1.6 } else { 2.4 }, color(c.color));
-            if c.ghost {
-                out.extend(Shape::dashed_line(
-                    &[pos2(x, y), pos2(x + 26.0, y)],
-                    stroke,
-                    5.0,
-                    3.0,
-                ));
-            } else {
-                out.push(Shape::line_segment([pos2(x, y), pos2(x + 26.0, y)], stroke));
+    for &x in &plot.marks_x {
+        let at = p.to_screen(x, 0.0);
+        out.push(Shape::Circle(CircleShape::filled(at, 4.0, Color32::WHITE)));
+        out.push(Shape::Circle(CircleShape::stroke(
+            at,
+            4.0,
+            Stroke::new(1.5, INK),
+        )));
+    }
+}
+
+/// A legend entry: its curve and its text, measured.
+struct LegendEntry {
+    curve: usize,
+    width: f32,
+}
+
+fn legend_entries(plot: &Plot, writer: &Writer) -> Vec<LegendEntry> {
+    plot.curves
+        .iter()
+        .enumerate()
+        .map(|(i, c)| LegendEntry {
+            curve: i,
+            // The swatch, the label and room for its value.
+            width: 32.0 + writer.galley(&c.label, 12.0, INK).size().x + 86.0,
+        })
+        .collect()
+}
+
+/// The entries of each legend row, filling rows of `width` points.
+fn legend_rows(entries: &[LegendEntry], width: f32) -> Vec<Vec<usize>> {
+    let mut rows: Vec<Vec<usize>> = Vec::new();
+    let mut used = f32::INFINITY;
+    for (i, e) in entries.iter().enumerate() {
+        if used + e.width > width {
+            rows.push(Vec::new());
+            used = 0.0;
+        }
+        if let Some(row) = rows.last_mut() {
+            row.push(i);
+        }
+        used += e.width;
+    }
+    rows
+}
+
+/// The legend above the plot: each curve's swatch, label and value at its
+/// last point, to the axis's precision.
+fn draw_legend(
+    out: &mut Vec<Shape>,
+    plot: &Plot,
+    p: &PlotLayout,
+    entries: &[LegendEntry],
+    rows: &[Vec<usize>],
+    top: f32,
+    writer: &Writer,
+) {
+    let decimals = decimals_of(step_of(&nice_ticks(p.y_range.0, p.y_range.1, 5))) + 2;
+    for (r, row) in rows.iter().enumerate() {
+        let y = top + 17.0 * r as f32 + 4.0;
+        let mut x = p.rect.left();
+        for &i in row {
+            let entry = &entries[i];
+            let c = &plot.curves[entry.curve];
+            let stroke = stroke_of(c.style, c.color);
+            let swatch = [pos2(x, y), pos2(x + 26.0, y)];
+            match c.style {
+                CurveStyle::Solid => out.push(Shape::line_segment(swatch, stroke)),
+                _ => out.extend(Shape::dashed_line(&swatch, stroke, 5.0, 3.0)),
             }
-            let value = c.points.last().map_or(String::new(), |&(_, d)| {
-                format!("  {:.3} {}", d * p.unit_per_m, p.unit)
-            });
-            // Beside the points' curves, say which are the muzzle's.
-            let is_probe = scene.probes.iter().any(|p| p.label == c.label);
-            let prefix = if only_muzzle || is_probe {
-                ""
-            } else {
-                "muzzle, "
-            };
-            painter_text(
-                &mut out,
+            let value = c
+                .points
+                .last()
+                .filter(|(_, v)| plot.legend_values && v.is_finite())
+                .map_or(String::new(), |&(_, v)| {
+                    let unit = if p.unit.is_empty() {
+                        String::new()
+                    } else {
+                        format!(" {}", p.unit)
+                    };
+                    format!("  {}{unit}", fixed(v * p.unit_per_m, decimals))
+                });
+            writer.text(
+                out,
                 pos2(x + 32.0, y),
                 Align2::LEFT_CENTER,
-                &format!("{prefix}{}{value}", c.label),
+                &format!("{}{value}", c.label),
                 12.0,
                 INK,
             );
-            y += 17.0;
+            x += entry.width;
         }
     }
-    (out, layout)
 }
 
 fn step_of(ticks: &[f64]) -> f64 {
@@ -485,19 +739,6 @@ fn step_of(ticks: &[f64]) -> f64 {
     } else {
         1.0
     }
-}
-
-/// 15000 → "15 000".
-fn group_thousands(x: f64) -> String {
-    let digits = format!("{:.0}", x.round());
-    let mut out = String::new();
-    for (i, ch) in digits.chars().enumerate() {
-        if i > 0 && (digits.len() - i) % 3 == 0 {
-            out.push('\u{2009}');
-        }
-        out.push(ch);
-    }
-    out
 }
 
 #[cfg(test)]
@@ -515,8 +756,13 @@ mod tests {
             nice_ticks(-3.0, 14.0, 9),
             vec![-2.0, 0.0, 2.0, 4.0, 6.0, 8.0, 10.0, 12.0, 14.0]
         );
-        assert_eq!(group_thousands(15000.0), "15\u{2009}000");
         assert_eq!(tick_label(-0.0, 2.0), "0");
         assert_eq!(tick_label(2.5, 0.5), "2.5");
+        assert_eq!(fixed(-0.0004, 3), "0.000");
+        assert_eq!(nice_below(9.0), 5.0);
+        assert_eq!(nice_below(1.2), 1.0);
+        assert_eq!(nice_below(0.3), 0.2);
+        assert_eq!(nice_below(2.0), 2.0);
+        assert_eq!(fixed(-0.04, 3), "-0.040");
     }
 }

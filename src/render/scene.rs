@@ -1,6 +1,6 @@
 //! What one frame shows, as plain data (no GPU objects, no physics): the
-//! beam's geometry, a deflection snapshot, the load's position, the curves
-//! so far, the camera and the exaggeration. The presentation layer
+//! beam's geometry, a deflection snapshot, the load's position, the plot,
+//! the camera, the exaggeration and the words of the captions. The presentation layer
 //! (`present`) builds one from an analysis, for the window and `stepbeam
 //! render` alike; the renderer draws it.
 
@@ -128,16 +128,65 @@ impl Snapshot {
     }
 }
 
-/// A curve of the muzzle plot.
+/// How a curve is drawn.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum CurveStyle {
+    /// The result shown: a full line.
+    Solid,
+    /// A comparison (the other load model, another theory): dashed.
+    Dashed,
+    /// The run before the last change: thin, pale and dashed.
+    Faint,
+}
+
+/// A curve of the plot.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PlotCurve {
+    /// As the legend gives it.
     pub label: String,
     /// sRGB.
     pub color: [u8; 3],
-    /// (t in s, deflection in m).
+    /// (x, y) in the plot's data units (s or m; m or a ratio).
     pub points: Vec<(f64, f64)>,
-    /// Drawn as a ghost (thinner, dashed): a comparison curve.
-    pub ghost: bool,
+    pub style: CurveStyle,
+}
+
+/// What the plot's vertical axis measures.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Quantity {
+    /// A length in m, shown in µm, mm or m as its size needs.
+    Length,
+    /// A plain number (a normalised shape).
+    Ratio,
+}
+
+/// The plot below the 3D view: what its axes mean and the curves on them.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Plot {
+    /// The horizontal axis's name, without its unit ("time t").
+    pub x_title: String,
+    pub x_unit: &'static str,
+    /// Display units per data unit (1000 for seconds shown in ms).
+    pub x_per_unit: f64,
+    /// The horizontal axis, in data units.
+    pub x_range: (f64, f64),
+    /// The vertical axis's name, without its unit ("muzzle deflection").
+    pub y_title: String,
+    pub y_quantity: Quantity,
+    /// The vertical axis holds this range (data units) whatever the curves
+    /// hold so far, so that it does not rescale as a transit plays.
+    pub y_range: (f64, f64),
+    /// Positive values downwards, as the deflection (along gravity) is
+    /// drawn in the 3D view: the plot then droops as the beam does.
+    pub y_down: bool,
+    pub curves: Vec<PlotCurve>,
+    /// Give each curve's last value in the legend (a history's value now;
+    /// not a shape's).
+    pub legend_values: bool,
+    /// A vertical marker (the time shown).
+    pub cursor_x: Option<f64>,
+    /// Points marked on the zero line (a mode's nodes).
+    pub marks_x: Vec<f64>,
 }
 
 /// An observation point as drawn: a pin on the beam, in its curve's colour.
@@ -174,20 +223,18 @@ pub fn probe_label(x_m: f64) -> String {
 pub struct Scene {
     pub geometry: BeamGeometry,
     pub snapshot: Snapshot,
+    /// The shape before the last change, drawn as a faint outline.
+    pub ghost: Option<Snapshot>,
     /// Where the load is, or `None` once it has left.
     pub load_position_m: Option<f64>,
-    pub curves: Vec<PlotCurve>,
     /// The observation points, marked on the beam.
     pub probes: Vec<ProbeMarker>,
-    pub time_s: f64,
-    /// The plot's time axis: 0 to this.
-    pub plot_end_s: f64,
-    /// The plot's deflection axis holds this range (m) whatever the curves
-    /// hold so far, so that it does not rescale as a transit plays.
-    pub plot_range_m: (f64, f64),
     pub camera: OrbitCamera,
     /// Deflections and rotations are drawn this many times their size.
     pub exaggeration: f64,
     /// Drawn at the top left: what is shown.
     pub title: String,
+    /// The line under it: how it is drawn.
+    pub subtitle: String,
+    pub plot: Plot,
 }

@@ -223,7 +223,7 @@ fn playback_runs_at_the_rate_set() {
 /// of the pixels, the rasteriser's own jitter).
 #[test]
 fn the_window_shows_what_render_draws() {
-    use stepbeam::app::view::scene_of;
+    use stepbeam::app::view::{ViewState, scene_of};
     use stepbeam::render::headless::{Headless, Image};
     use stepbeam::render::{FrameLayout, Renderer};
 
@@ -238,7 +238,7 @@ fn the_window_shows_what_render_draws() {
         .expect("paused at 10 ms");
     let size = [640, 360];
     let shape = FrameLayout::new(size, Renderer::pixels_per_point_for(size)).view_shape();
-    let scene = scene_of(&frame, None, None, shape);
+    let scene = scene_of(&frame, &ViewState::default(), shape);
     let mut headless = Headless::software().expect("llvmpipe (the test script installs it)");
     let (window, _) = headless.render(&scene, size).expect("drawn");
 
@@ -586,4 +586,107 @@ fn the_window_opens_draws_and_closes_under_xvfb() {
     );
     assert!(stdout.contains("drew 20 frames"), "{stdout}\n{stderr}");
     assert!(!stderr.contains("panicked"), "{stderr}");
+}
+
+/// The scale held for a lesson: a heavier load is drawn at the same
+/// exaggeration (so the barrel bends more on screen), the run before the
+/// change is kept as the previous one; a result that would be drawn past a
+/// fifth of the beam makes the scale give way, and says so.
+#[test]
+fn a_held_scale_keeps_the_factor_when_the_mass_changes() {
+    use stepbeam::app::view::{Exaggeration, ViewState};
+    let sim = simulation();
+    let light = sim
+        .wait_for_frame(WAIT, |f| f.generation == 1)
+        .expect("the first frame");
+    let mut view = ViewState::default();
+    view.set_hold(true, Some(&light));
+    let Exaggeration::Fixed(held) = view.exaggeration else {
+        panic!("held: {:?}", view.exaggeration)
+    };
+    assert_eq!(held, 2e4);
+    let frame_of = |mass_kg: f64, generation: u64| {
+        let mut s = Scenario::default();
+        s.load.mass_kg = mass_kg;
+        sim.send(Command::SetScenario(Box::new(s)));
+        sim.wait_for_frame(WAIT, |f| f.generation == generation)
+            .expect("the new frame")
+    };
+    let heavier = frame_of(20.0, 2);
+    assert_eq!(view.new_analysis(Some(&light), &heavier), None);
+    assert_eq!(view.exaggeration, Exaggeration::Fixed(held));
+    assert_eq!(
+        view.previous.as_ref().map(|a| a.scenario.load.mass_kg),
+        Some(10.0)
+    );
+    let heaviest = frame_of(100.0, 3);
+    let note = view
+        .new_analysis(Some(&heavier), &heaviest)
+        .expect("the scale gives way");
+    assert!(note.contains("Scale changed from ×20"), "{note}");
+    let Exaggeration::Fixed(now) = view.exaggeration else {
+        panic!("still held")
+    };
+    assert!(now < held / 5.0, "×{now}");
+}
+
+/// The window plays at the rate asked on its command line, read from
+/// outside: under Xvfb, `--slow-motion 5` draws captions whose time moves
+/// 5 ms per second of the frames' wall time, within 5 % (from the fifth
+/// frame on, past the start-up; the 40 ms transit lasts 8 s at that rate,
+/// longer than the frames drawn).
+#[test]
+fn the_window_plays_at_the_rate_on_its_command_line() {
+    let output = std::process::Command::new("xvfb-run")
+        .args([
+            "-a",
+            "-s",
+            "-screen 0 1280x800x24",
+            env!("CARGO_BIN_EXE_stepbeam"),
+            "gui",
+            "--slow-motion",
+            "5",
+            "--exit-after-frames",
+            "30",
+            "--log-frames",
+        ])
+        .output()
+        .expect("xvfb-run (Debian: xvfb and xauth, which the test script installs)");
+    let stdout = String::from_utf8_lossy(&output.stdout);
+    assert!(
+        output.status.success(),
+        "{stdout}\n{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    // "frame at 1.2345 s: t = 6.17 ms — 10 kg at 100 m/s, …"
+    let frames: Vec<(f64, f64)> = stdout
+        .lines()
+        .filter_map(|line| {
+            let rest = line.strip_prefix("frame at ")?;
+            let (wall, caption) = rest.split_once(" s: t = ")?;
+            let (t_ms, _) = caption.split_once(" ms")?;
+            Some((wall.parse().ok()?, t_ms.parse().ok()?))
+        })
+        .collect();
+    assert!(frames.len() >= 20, "{stdout}");
+    let playing: Vec<_> = frames.iter().skip(4).filter(|f| f.1 > 0.0).collect();
+    let (first, last) = (playing[0], playing[playing.len() - 1]);
+    let rate = (last.1 - first.1) / (last.0 - first.0);
+    assert!(
+        (rate / 5.0 - 1.0).abs() < 0.05 && last.0 - first.0 > 1.0,
+        "{rate:.3} ms/s over {:.2} s",
+        last.0 - first.0
+    );
+}
+
+/// A rate outside 0.1 to 1000 ms/s is refused before any window opens.
+#[test]
+fn the_window_refuses_a_rate_it_cannot_play() {
+    let out = crate::support::stepbeam(&["gui", "--slow-motion", "5000"]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = crate::support::stderr(&out);
+    assert!(
+        err.contains("--slow-motion") && err.contains("real time"),
+        "{err}"
+    );
 }

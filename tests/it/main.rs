@@ -6,6 +6,8 @@
 
 mod app;
 mod cli;
+mod panels;
+mod present;
 mod render;
 mod studies;
 mod support;

@@ -73,14 +73,11 @@ fn case(
     let scene = transit_scene(
         &analysis,
         t,
-        &SceneSettings {
-            curves: vec![Curve::Inertial, Curve::GravityOnly],
-            view: View {
-                camera: None,
-                exaggeration,
-                shape: image_view_shape(size),
-            },
-        },
+        &SceneSettings::new(vec![Curve::Inertial, Curve::GravityOnly], {
+            let mut view = View::of(image_view_shape(size));
+            view.exaggeration = exaggeration;
+            view
+        }),
     );
     Case { scene, analysis }
 }
@@ -349,7 +346,7 @@ struct GirderCase {
     shown: stepbeam::dynamics::TransitResult,
 }
 
-fn girder_case(size: [u32; 2]) -> GirderCase {
+fn girder_case(size: [u32; 2], curves: Vec<Curve>) -> GirderCase {
     let mut scenario = Draft::preset("stepped-girder")
         .and_then(Draft::validate)
         .expect("the preset");
@@ -366,14 +363,7 @@ fn girder_case(size: [u32; 2]) -> GirderCase {
     let scene = transit_scene(
         &analysis,
         time_s,
-        &SceneSettings {
-            curves: vec![Curve::Inertial, Curve::GravityOnly],
-            view: View {
-                camera: None,
-                exaggeration: None,
-                shape: image_view_shape(size),
-            },
-        },
+        &SceneSettings::new(curves, View::of(image_view_shape(size))),
     );
     GirderCase {
         scene,
@@ -390,7 +380,7 @@ fn girder_case(size: [u32; 2]) -> GirderCase {
 fn probes_are_pinned_on_the_beam_and_plotted() {
     let mut h = headless();
     let size = [1280, 720];
-    let c = girder_case(size);
+    let c = girder_case(size, vec![Curve::Inertial]);
     let (image, layout) = h.render(&c.scene, size).expect("rendered");
     assert_eq!(layout.plot.unit, "mm");
     let k = c.shown.times_s.partition_point(|&t| t <= c.time_s) - 1;
@@ -453,7 +443,7 @@ fn probes_are_pinned_on_the_beam_and_plotted() {
 #[test]
 fn a_point_on_the_drawn_beam_picks_its_x() {
     let size = [1280, 720];
-    let c = girder_case(size);
+    let c = girder_case(size, vec![Curve::Inertial]);
     let layout = FrameLayout::new(size, 1.0);
     for x in [2.0, 9.3, 21.7] {
         let [px, py] = axis_pixel(&layout, &c.scene, x);

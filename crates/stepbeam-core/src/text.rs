@@ -33,6 +33,24 @@ pub fn number_to(x: f64, digits: usize) -> String {
     }
 }
 
+/// A whole number with its thousands set apart by thin spaces: 15000 →
+/// "15 000" (how a factor such as an exaggeration reads on screen).
+pub fn grouped(x: f64) -> String {
+    let digits = format!("{:.0}", x.round());
+    let (sign, digits) = match digits.strip_prefix('-') {
+        Some(rest) => ("-", rest.to_string()),
+        None => ("", digits),
+    };
+    let mut out = sign.to_string();
+    for (i, ch) in digits.chars().enumerate() {
+        if i > 0 && (digits.len() - i) % 3 == 0 {
+            out.push('\u{2009}');
+        }
+        out.push(ch);
+    }
+    out
+}
+
 /// A size in bytes as people read it: "812 MB", "13 GB".
 pub fn bytes(n: f64) -> String {
     let units = [("GB", 1e9), ("MB", 1e6), ("kB", 1e3)];
@@ -46,7 +64,15 @@ pub fn bytes(n: f64) -> String {
 
 #[cfg(test)]
 mod tests {
-    use super::number;
+    use super::{grouped, number};
+
+    #[test]
+    fn thousands_are_set_apart() {
+        assert_eq!(grouped(15000.0), "15\u{2009}000");
+        assert_eq!(grouped(500.0), "500");
+        assert_eq!(grouped(1234567.4), "1\u{2009}234\u{2009}567");
+        assert_eq!(grouped(-20000.0), "-20\u{2009}000");
+    }
 
     #[test]
     fn numbers_read_as_written() {

@@ -1,36 +1,41 @@
-//! Files: load and save scenarios, export the history, screenshots.
-
-use std::path::PathBuf;
+//! Files: load and save scenarios, export the history, screenshots — each
+//! through a file dialog; nothing is replaced without asking.
 
 use egui::Ui;
 
-use super::{Action, AppState};
+use super::{AppState, FileTask, ScreenshotSize, Source};
 
 impl AppState {
     pub(super) fn files(&mut self, ui: &mut Ui) {
-        let field = |ui: &mut Ui, text: &mut String, help: &str| {
-            ui.add(egui::TextEdit::singleline(text).desired_width(160.0))
-                .on_hover_text(help);
-        };
-        ui.horizontal(|ui| {
-            field(ui, &mut self.files.scenario, "Scenario file (TOML)");
-            if ui.button("Load").clicked() {
-                self.actions
-                    .push(Action::LoadScenario(PathBuf::from(&self.files.scenario)));
-            }
+        ui.horizontal_wrapped(|ui| {
             if ui
-                .button("Save")
-                .on_hover_text("Written atomically: a crash never leaves half a file")
+                .button("Load…")
+                .on_hover_text("Open a scenario file (TOML)")
                 .clicked()
             {
-                self.actions
-                    .push(Action::SaveScenario(PathBuf::from(&self.files.scenario)));
+                self.open_dialog(FileTask::Load);
+            }
+            let save_help = match &self.source {
+                Source::File(path) => format!(
+                    "Write the scenario to {} (written whole or not at all)",
+                    path.display()
+                ),
+                Source::Preset(_) => "Choose a file for the scenario".to_string(),
+            };
+            if ui.button("Save").on_hover_text(save_help).clicked() {
+                self.save();
+            }
+            if ui
+                .button("Save as…")
+                .on_hover_text("Write the scenario to another file")
+                .clicked()
+            {
+                self.open_dialog(FileTask::Save);
             }
         });
-        ui.horizontal(|ui| {
-            field(ui, &mut self.files.csv, "History (CSV)");
+        ui.horizontal_wrapped(|ui| {
             if ui
-                .button("Export CSV")
+                .button("Export CSV…")
                 .on_hover_text(
                     "The shown transit, one row per time step: the muzzle's deflection, \
                      slope and velocity, then each observation point's deflection, rotation, \
@@ -38,20 +43,31 @@ impl AppState {
                 )
                 .clicked()
             {
-                self.actions
-                    .push(Action::ExportCsv(PathBuf::from(&self.files.csv)));
+                self.open_dialog(FileTask::ExportCsv);
+            }
+            if ui
+                .button("Screenshot…")
+                .on_hover_text("The view and plot as PNG, the same drawing as `stepbeam render`; F12 writes the next numbered file at once")
+                .clicked()
+            {
+                self.open_dialog(FileTask::Screenshot);
             }
         });
         ui.horizontal(|ui| {
-            field(
-                ui,
-                &mut self.files.screenshot,
-                "Screenshot (PNG), the same drawing as `stepbeam render`",
-            );
-            if ui.button("Screenshot").on_hover_text("F12").clicked() {
-                self.actions
-                    .push(Action::Screenshot(PathBuf::from(&self.files.screenshot)));
-            }
+            let label = ui.label("screenshot size");
+            egui::ComboBox::from_id_salt("screenshot size")
+                .selected_text(self.files.screenshot_size.name())
+                .show_ui(ui, |ui| {
+                    for size in ScreenshotSize::ALL {
+                        ui.selectable_value(&mut self.files.screenshot_size, size, size.name());
+                    }
+                })
+                .response
+                .labelled_by(label.id)
+                .on_hover_text(
+                    "Standard sizes are drawn offscreen, as `stepbeam render --size` does",
+                );
         });
+        ui.weak(format!("folder: {}", self.files.folder.display()));
     }
 }

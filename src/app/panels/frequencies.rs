@@ -8,6 +8,7 @@ use egui::Ui;
 use super::AppState;
 use crate::app::simulation::Command;
 use crate::model::BeamTheory;
+use crate::present::ViewKind;
 
 impl AppState {
     pub(super) fn frequencies(&mut self, ui: &mut Ui) {
@@ -79,9 +80,42 @@ impl AppState {
                 }
             });
         if mode != self.playback.mode {
-            self.playback.mode = mode;
-            self.send(Command::ShowMode(mode));
+            self.show_mode(mode);
         }
+    }
+}
+
+impl AppState {
+    /// Animates mode `mode` (from 0) in the side view, or returns to the
+    /// transit in the view it had.
+    pub fn show_mode(&mut self, mode: Option<usize>) {
+        match (self.playback.mode, mode) {
+            (None, Some(_)) => {
+                self.kind_before_mode = Some(self.view.kind);
+                self.view.kind = ViewKind::Side;
+                self.view.camera = None;
+            }
+            (Some(_), None) => {
+                if let Some(kind) = self.kind_before_mode.take() {
+                    self.view.kind = kind;
+                    self.view.camera = None;
+                }
+            }
+            _ => {}
+        }
+        self.playback.mode = mode;
+        self.send(Command::ShowMode(mode));
+        let hz = self
+            .frame
+            .as_ref()
+            .and_then(|f| mode.and_then(|i| f.analysis.frequencies_hz().get(i).copied()));
+        self.messages.note(match (mode, hz) {
+            (Some(i), Some(hz)) => format!(
+                "Mode {}: {hz:.2} Hz; its shape φ(x) and rotation ψ(x) along the beam in the plot",
+                i + 1
+            ),
+            _ => "The transit".to_string(),
+        });
     }
 }
 

@@ -7,15 +7,18 @@ use egui::Ui;
 
 use super::widgets::{drag, field_row, slider};
 use crate::app::editor::ScenarioEditor;
-use crate::dynamics::{Kinematics, LoadModel, MovingLoad};
+use crate::dynamics::{Kinematics, LoadModel};
 use crate::scenario::{LoadKey, NumberField};
 
-/// A slider of the load, the same in the Load panel and the presentation bar.
+/// A slider of the load: logarithmic over a wide range in the Load panel,
+/// linear over the range a lesson uses in the presentation bar.
 pub(super) struct LoadSlider {
     pub field: NumberField,
     range: RangeInclusive<f64>,
     logarithmic: bool,
     suffix: &'static str,
+    /// The presentation bar's range.
+    pub classroom: RangeInclusive<f64>,
 }
 
 impl LoadSlider {
@@ -27,40 +30,41 @@ impl LoadSlider {
     }
 }
 
-const MASS: LoadSlider = LoadSlider {
-    field: NumberField::Load(LoadKey::Mass),
-    range: 0.1..=1000.0,
-    logarithmic: true,
-    suffix: " kg",
-};
-const SPEED: LoadSlider = LoadSlider {
-    field: NumberField::Load(LoadKey::Speed),
-    range: 1.0..=2000.0,
-    logarithmic: true,
-    suffix: " m/s",
-};
-const ACCELERATION: LoadSlider = LoadSlider {
-    field: NumberField::Load(LoadKey::Acceleration),
-    range: -2000.0..=20000.0,
-    logarithmic: false,
-    suffix: " m/s²",
-};
-
-/// The load's sliders, each with the value it moves.
-pub(super) fn load_sliders(load: &mut MovingLoad) -> [(&'static LoadSlider, &mut f64); 3] {
-    [
-        (&MASS, &mut load.mass_kg),
-        (&SPEED, &mut load.motion.speed_m_per_s),
-        (&ACCELERATION, &mut load.motion.acceleration_m_per_s2),
-    ]
-}
+/// Mass, speed and acceleration, in that order.
+pub(super) const LOAD_SLIDERS: [LoadSlider; 3] = [
+    LoadSlider {
+        field: NumberField::Load(LoadKey::Mass),
+        range: 0.1..=1000.0,
+        logarithmic: true,
+        suffix: " kg",
+        classroom: 1.0..=500.0,
+    },
+    LoadSlider {
+        field: NumberField::Load(LoadKey::Speed),
+        range: 1.0..=2000.0,
+        logarithmic: true,
+        suffix: " m/s",
+        classroom: 10.0..=1000.0,
+    },
+    LoadSlider {
+        field: NumberField::Load(LoadKey::Acceleration),
+        range: -2000.0..=20000.0,
+        logarithmic: false,
+        suffix: " m/s²",
+        classroom: 0.0..=2000.0,
+    },
+];
 
 pub(super) fn load(ui: &mut Ui, editor: &mut ScenarioEditor) -> bool {
     let mut changed = false;
     let length = editor.draft.beam.length_m().max(1e-3);
     let mut l = editor.draft.load;
     egui::Grid::new("load").num_columns(2).show(ui, |ui| {
-        for (spec, value) in load_sliders(&mut l) {
+        for (spec, value) in LOAD_SLIDERS.iter().zip([
+            &mut l.mass_kg,
+            &mut l.motion.speed_m_per_s,
+            &mut l.motion.acceleration_m_per_s2,
+        ]) {
             changed |= field_row(ui, editor, spec.field, spec.slider(value));
         }
         changed |= field_row(ui, editor, NumberField::Load(LoadKey::Start), slider(&mut l.motion.start_m, 0.0..=length, false, " m"));

@@ -1,8 +1,8 @@
 //! The material: E, ν, ρ and k (or Cowper's).
 
-use egui::{RichText, Ui};
+use egui::Ui;
 
-use super::widgets::{ERROR, drag, field_row};
+use super::widgets::{drag, field_row, problem};
 use crate::app::editor::ScenarioEditor;
 use crate::model::{Material, ShearCoefficient};
 use crate::scenario::{MaterialKey, NumberField};
@@ -37,7 +37,7 @@ pub(super) fn material(ui: &mut Ui, editor: &mut ScenarioEditor) -> bool {
         ui.end_row();
         if let Some(e) = editor.error(&NumberField::Material(MaterialKey::ShearCoefficient).path()) {
             ui.label("");
-            ui.label(RichText::new(&e.reason).color(ERROR).small());
+            problem(ui, &e.reason);
             ui.end_row();
         }
     });

@@ -1,11 +1,40 @@
-//! Playback: play, step, reset, slow motion, loop, exaggeration, and the
-//! comparison curves.
+//! Playback: play, step, reset, slow motion (in ms of the transit per
+//! second), loop, the view (3D or side), the exaggeration and whether the
+//! scale is held, and the run before the last change.
 
 use egui::Ui;
 
-use super::AppState;
+use super::{AppState, SLOW_MOTION_RANGE_MS_PER_S};
 use crate::app::simulation::Command;
-use crate::present::transit_exaggeration;
+use crate::app::view::Exaggeration;
+use crate::present::ViewKind;
+
+/// A typed rate: "2", "2 ms/s", "2 ms per s", "real time" (1000 ms/s).
+pub fn parse_rate_ms_per_s(text: &str) -> Option<f64> {
+    let t = text.trim().to_lowercase();
+    if t.starts_with("real") {
+        return Some(1000.0);
+    }
+    let number = t
+        .trim_end_matches("per second")
+        .trim_end_matches("per s")
+        .trim_end_matches("/s")
+        .trim()
+        .trim_end_matches("ms")
+        .trim();
+    let value: f64 = number.parse().ok()?;
+    let (lo, hi) = SLOW_MOTION_RANGE_MS_PER_S;
+    (value.is_finite() && value > 0.0).then(|| value.clamp(lo, hi))
+}
+
+/// A rate as the slider shows it: "10 ms/s", "real time".
+pub fn rate_text(ms_per_s: f64) -> String {
+    if (ms_per_s - 1000.0).abs() < 1e-9 {
+        "real time".into()
+    } else {
+        format!("{} ms/s", crate::text::number_to(ms_per_s, 3))
+    }
+}
 
 impl AppState {
     /// Play or pause, as Space does.
@@ -31,8 +60,7 @@ impl AppState {
             .on_hover_text("→: one time step")
             .clicked()
         {
-            self.playback.playing = false;
-            self.send(Command::Step);
+            self.step();
         }
     }
 
@@ -43,31 +71,77 @@ impl AppState {
             .on_hover_text("R: back to t = 0")
             .clicked()
         {
-            self.send(Command::Reset);
+            self.reset();
         }
     }
 
+    /// 3D or side view, as V does.
+    pub(super) fn view_kind_button(&mut self, ui: &mut Ui) {
+        let label = match self.view.kind {
+            ViewKind::ThreeD => "Side view",
+            ViewKind::Side => "3D view",
+        };
+        if ui
+            .button(label)
+            .on_hover_text("V: the side elevation (the beam along the screen, deflection up and down) or the 3D view")
+            .clicked()
+        {
+            self.toggle_view_kind();
+        }
+    }
+
+    pub(super) fn toggle_view_kind(&mut self) {
+        self.view.kind = match self.view.kind {
+            ViewKind::ThreeD => ViewKind::Side,
+            ViewKind::Side => ViewKind::ThreeD,
+        };
+        self.view.camera = None;
+        self.messages.note(match self.view.kind {
+            ViewKind::ThreeD => "3D view: drag to orbit, scroll to zoom, double-click to frame",
+            ViewKind::Side => "Side view: drag to pan, scroll to zoom, double-click to frame",
+        });
+    }
+
+    /// Sets the playback rate (clamped to the slider's range).
+    pub fn set_slow_motion(&mut self, ms_per_s: f64) {
+        let (lo, hi) = SLOW_MOTION_RANGE_MS_PER_S;
+        let rate = ms_per_s.clamp(lo, hi);
+        self.playback.slow_motion_ms_per_s = rate;
+        self.send(Command::SetSlowMotion(rate * 1e-3));
+    }
+
     pub(super) fn playback_controls(&mut self, ui: &mut Ui) {
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             self.play_button(ui);
             self.step_button(ui);
             self.reset_button(ui);
+            self.view_kind_button(ui);
         });
-        let mut slow = self.playback.slow_motion;
-        let response = ui
-            .add(
-                egui::Slider::new(&mut slow, 1e-4..=1.0)
-                    .logarithmic(true)
-                    .text("slow motion")
-                    .custom_formatter(|v, _| format!("{:.3} ms per s", v * 1e3)),
-            )
-            .on_hover_text(
-                "Simulated time per second of wall time: at 0.01 a 40 ms transit takes 4 s",
-            );
-        if response.changed() {
-            self.playback.slow_motion = slow;
-            self.send(Command::SetSlowMotion(slow));
-        }
+        let mut rate = self.playback.slow_motion_ms_per_s;
+        let (lo, hi) = SLOW_MOTION_RANGE_MS_PER_S;
+        let help = "Milliseconds of the transit per second of wall time: at 10 ms/s a 40 ms transit plays in 4 s; 1000 ms/s is real time. Type a number (\"2\", \"2 ms/s\") or \"real time\".";
+        ui.horizontal_wrapped(|ui| {
+            let label = ui.label("slow motion").on_hover_text(help);
+            let response = ui
+                .add(
+                    egui::Slider::new(&mut rate, lo..=hi)
+                        .logarithmic(true)
+                        .custom_formatter(|v, _| rate_text(v))
+                        .custom_parser(parse_rate_ms_per_s),
+                )
+                .labelled_by(label.id)
+                .on_hover_text(help);
+            if response.changed() {
+                self.set_slow_motion(rate);
+            }
+            if ui
+                .button("real time")
+                .on_hover_text("1000 ms per second: the transit as fast as it happens")
+                .clicked()
+            {
+                self.set_slow_motion(1000.0);
+            }
+        });
         if ui
             .checkbox(&mut self.playback.looping, "loop")
             .on_hover_text("Start the transit again when it ends")
@@ -75,27 +149,57 @@ impl AppState {
         {
             self.send(Command::SetLooping(self.playback.looping));
         }
-        // While automatic, the slider shows (and a switch to manual starts
-        // from) the value in use.
-        if self.playback.auto_exaggeration
-            && let Some(frame) = &self.frame
-        {
-            let curves =
-                crate::app::view::curves(frame.analysis.scenario.load.model, frame.comparisons);
-            self.playback.exaggeration = transit_exaggeration(&frame.analysis, &curves);
-        }
+        self.scale_controls(ui);
+    }
+
+    /// The exaggeration (automatic or fixed), the hold, the previous run.
+    fn scale_controls(&mut self, ui: &mut Ui) {
+        let current = self
+            .frame
+            .as_ref()
+            .map_or(2e4, |f| self.view.exaggeration_of(f));
         ui.horizontal(|ui| {
-            ui.checkbox(&mut self.playback.auto_exaggeration, "auto")
-                .on_hover_text(
-                    "Exaggeration chosen so the largest deflection is 8 % of the length",
-                );
-            ui.add_enabled(
-                !self.playback.auto_exaggeration,
-                egui::Slider::new(&mut self.playback.exaggeration, 1.0..=1e6)
-                    .logarithmic(true)
-                    .text("exaggeration ×"),
-            )
-            .on_hover_text("Deflections are drawn this many times their size");
+            let mut auto = self.view.exaggeration == Exaggeration::Auto;
+            if ui
+                .checkbox(&mut auto, "auto")
+                .on_hover_text("Exaggeration chosen for each result: its largest deflection drawn as 8 % of the length")
+                .changed()
+            {
+                self.view.exaggeration = if auto {
+                    Exaggeration::Auto
+                } else {
+                    Exaggeration::Fixed(current)
+                };
+            }
+            let mut factor = current;
+            let response = ui
+                .add_enabled(
+                    !auto,
+                    egui::Slider::new(&mut factor, 1.0..=1e7)
+                        .logarithmic(true)
+                        .custom_formatter(|v, _| format!("×{}", crate::text::grouped(v)))
+                        .custom_parser(|s| {
+                            s.trim()
+                                .trim_start_matches(['×', 'x'])
+                                .replace([' ', '\u{2009}'], "")
+                                .parse()
+                                .ok()
+                        }),
+                )
+                .on_hover_text("Deflections are drawn this many times their size");
+            if response.changed() {
+                self.view.exaggeration = Exaggeration::Fixed(factor);
+            }
         });
+        let mut hold = self.view.hold_scale;
+        if ui
+            .checkbox(&mut hold, "hold the scale")
+            .on_hover_text("H: keep the exaggeration and the plot's axes when the scenario changes, so a heavier load bends the beam more on screen (on in presentation mode)")
+            .changed()
+        {
+            self.hold_scale(hold);
+        }
+        ui.checkbox(&mut self.view.show_previous, "show the run before")
+            .on_hover_text("Its shape as a faint outline, its curve faint and dashed: drag a slider and compare");
     }
 }

@@ -1,53 +1,91 @@
-//! Presentation mode's bar, for a classroom: play, reset, the load's
-//! sliders and λ_I below the view.
+//! Presentation mode's bar, for a classroom: play, reset, the view, the
+//! load's mass, speed and acceleration on long linear sliders with large
+//! labels, and λ_I.
 
-use egui::Ui;
+use egui::{Color32, RichText, SliderClamping, Ui};
 
 use super::AppState;
-use super::load::load_sliders;
+use super::load::LOAD_SLIDERS;
 use super::widgets::ERROR;
-use crate::app::simulation::Command;
+use crate::text;
+
+/// Large, light-on-dark text a projector shows from the back of a room.
+const TEXT: Color32 = Color32::from_rgb(240, 242, 246);
 
 impl AppState {
-    /// Play, reset, the load's mass, speed and acceleration, and λ_I.
+    /// Play, reset, the view, the load's sliders and λ_I.
     pub(super) fn presentation_bar(&mut self, ui: &mut Ui) {
         let mut changed = false;
         let mut problem = None;
-        ui.horizontal_wrapped(|ui| {
-            // Short sliders: the whole bar fits one line of a 1280 px projector.
-            ui.spacing_mut().slider_width = 50.0;
+        ui.add_space(4.0);
+        ui.horizontal(|ui| {
             self.play_button(ui);
             self.reset_button(ui);
-            ui.separator();
-            let mut l = self.editor.draft.load;
-            for (spec, value) in load_sliders(&mut l) {
-                let (label, help) = (spec.field.spec().label, spec.field.spec().help);
-                let label = ui.label(label).on_hover_text(help);
-                let response = spec.slider(value)(ui)
-                    .labelled_by(label.id)
-                    .on_hover_text(help);
-                changed |= response.changed();
-                if let Some(e) = self.editor.error(&spec.field.path()) {
-                    problem = Some(format!("{}: {}", spec.field.spec().label, e.reason));
-                }
-            }
-            self.editor.draft.load = l;
+            self.view_kind_button(ui);
             ui.separator();
             if let Some(frame) = &self.frame {
                 let text = match frame.analysis.inertia_coefficient_percent() {
                     Some(lambda) => format!("λ_I = {lambda:.2} %"),
                     None => "λ_I undefined (the right end is held)".into(),
                 };
-                ui.strong(text).on_hover_text(
-                    "The inertia coefficient at exit: how far the inertial response is from the gravity-only one",
-                );
+                ui.label(RichText::new(text).size(20.0).strong().color(TEXT))
+                    .on_hover_text(
+                        "The inertia coefficient at exit: how far the inertial response is from the gravity-only one",
+                    );
+            }
+            // What the last action did, where the class does not read it.
+            ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
+                if let Some(error) = self.messages.latest_error() {
+                    ui.add(egui::Label::new(RichText::new(error).color(ERROR)).truncate());
+                } else if let Some(note) = self.messages.latest_note() {
+                    ui.add(egui::Label::new(RichText::new(note).weak()).truncate());
+                }
+            });
+        });
+        // Each slider a third of the width: long enough that a drag moves
+        // the value smoothly, on linear ranges a lesson uses.
+        let width = ui.available_width();
+        let mut load = self.editor.draft.load;
+        ui.horizontal(|ui| {
+            for (slider, value) in LOAD_SLIDERS.iter().zip([
+                &mut load.mass_kg,
+                &mut load.motion.speed_m_per_s,
+                &mut load.motion.acceleration_m_per_s2,
+            ]) {
+                let spec = slider.field.spec();
+                ui.vertical(|ui| {
+                    let shown = format!("{} {}", text::number_to(*value, 4), spec.unit);
+                    let label = ui
+                        .horizontal(|ui| {
+                            let label =
+                                ui.label(RichText::new(spec.label).size(18.0).strong().color(TEXT));
+                            ui.label(RichText::new(shown).size(18.0).color(TEXT));
+                            label
+                        })
+                        .inner;
+                    ui.spacing_mut().slider_width = (width / 3.0 - 40.0).max(120.0);
+                    let response = ui
+                        .add(
+                            egui::Slider::new(value, slider.classroom.clone())
+                                .clamping(SliderClamping::Never)
+                                .show_value(false),
+                        )
+                        // No tooltip: it would cover the bar while dragging.
+                        .labelled_by(label.id);
+                    changed |= response.changed();
+                });
+                if let Some(e) = self.editor.error(&slider.field.path()) {
+                    problem = Some(format!("{}: {}", spec.label, e.reason));
+                }
             }
         });
+        self.editor.draft.load = load;
         if let Some(problem) = problem {
-            ui.colored_label(ERROR, problem);
+            ui.colored_label(ERROR, RichText::new(problem).size(16.0));
         }
-        if changed && let Some(scenario) = self.editor.commit() {
-            self.send(Command::SetScenario(Box::new(scenario)));
+        ui.add_space(4.0);
+        if changed {
+            self.commit();
         }
     }
 }

@@ -2,7 +2,7 @@
 
 use egui::{Stroke, Ui};
 
-use super::widgets::ERROR;
+use super::widgets::{self, ERROR};
 use crate::app::editor::ScenarioEditor;
 use crate::render::probe_label;
 use crate::scenario::NumberField;
@@ -34,7 +34,8 @@ pub(super) fn probes(ui: &mut Ui, editor: &mut ScenarioEditor) -> bool {
                     egui::DragValue::new(&mut editor.draft.probes_m[i])
                         .speed(length / 500.0)
                         .suffix(" m")
-                        .max_decimals(4),
+                        .custom_formatter(|v, _| crate::text::number_to(v, 5))
+                        .custom_parser(widgets::parse_number),
                 )
                 .on_hover_text("x — metres from the left end; the history, envelope and amplification are read here");
             if problem.is_some() {
@@ -51,7 +52,7 @@ pub(super) fn probes(ui: &mut Ui, editor: &mut ScenarioEditor) -> bool {
             }
         });
         if let Some(reason) = problem {
-            ui.colored_label(ERROR, reason);
+            widgets::problem(ui, &reason);
         }
     }
     if let Some(i) = remove {

@@ -4,20 +4,28 @@
 use egui::Ui;
 
 use super::AppState;
+use super::Source;
 use super::load::load;
 use super::material::material;
 use super::probes::probes;
 use super::segments::{segments_table, sketch};
 use super::solver::solver;
 use super::supports::supports;
-use super::widgets::ERROR;
-use crate::app::simulation::Command;
+use super::widgets::problem;
 use crate::scenario::{Draft, PRESETS};
 
 impl AppState {
     pub(super) fn scenario_panel(&mut self, ui: &mut Ui) {
         let mut changed = false;
         ui.heading("Scenario");
+        ui.horizontal_wrapped(|ui| {
+            ui.strong(self.source.name());
+            if self.edited() {
+                ui.weak("• edited, not saved").on_hover_text(
+                    "Save writes it to the scenario's file (Files, below the results)",
+                );
+            }
+        });
         self.presets(ui);
         egui::CollapsingHeader::new("Segments")
             .default_open(true)
@@ -50,28 +58,36 @@ impl AppState {
             .show(ui, |ui| {
                 changed |= solver(ui, &mut self.editor);
             });
-        if changed && let Some(scenario) = self.editor.commit() {
-            self.send(Command::SetScenario(Box::new(scenario)));
+        if changed {
+            self.commit();
         }
-        for e in self.editor.errors() {
-            if e.field == "segment" {
-                ui.colored_label(ERROR, format!("{e}"));
-            }
+        let whole_beam: Vec<String> = self
+            .editor
+            .errors()
+            .filter(|e| e.field == "segment")
+            .map(|e| e.to_string())
+            .collect();
+        for e in whole_beam {
+            problem(ui, &e);
         }
     }
 
     pub(super) fn presets(&mut self, ui: &mut Ui) {
         let mut chosen = None;
+        let current = match &self.source {
+            Source::Preset(name) => name.clone(),
+            Source::File(_) => "choose one…".to_string(),
+        };
         ui.horizontal(|ui| {
-            let label = ui
-                .label("Preset")
-                .on_hover_text("The paper's beams, built in");
+            let label = ui.label("Preset").on_hover_text(
+                "The built-in scenarios: the paper's beams, Frýba's problem, a stepped girder",
+            );
             egui::ComboBox::from_id_salt("preset")
-                .selected_text("load one…")
+                .selected_text(current.as_str())
                 .show_ui(ui, |ui| {
                     for p in PRESETS {
                         if ui
-                            .selectable_label(false, p.name)
+                            .selectable_label(p.name == current, p.name)
                             .on_hover_text(p.description)
                             .clicked()
                         {
@@ -85,10 +101,12 @@ impl AppState {
         if let Some(name) = chosen {
             match Draft::preset(name).and_then(Draft::validate) {
                 Ok(s) => {
-                    self.status = format!("preset {name}");
-                    self.set_scenario(s);
+                    self.messages.note(format!("Preset {name} loaded"));
+                    self.set_scenario(s, Source::Preset(name.to_string()));
                 }
-                Err(e) => self.status = e.to_string(),
+                Err(e) => self
+                    .messages
+                    .error(format!("Preset {name} not loaded: {e}")),
             }
         }
     }

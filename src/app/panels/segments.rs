@@ -1,8 +1,8 @@
 //! The segments table (edit, add, remove, reorder) and a side-view sketch.
 
-use egui::{Color32, RichText, Sense, Stroke, Ui, vec2};
+use egui::{Color32, Sense, Stroke, Ui, vec2};
 
-use super::widgets::ERROR;
+use super::widgets::{ERROR, parse_number, problem};
 use crate::app::editor::ScenarioEditor;
 use crate::model::Segment;
 use crate::scenario::{NumberField, Scenario, SegmentKey};
@@ -43,7 +43,8 @@ pub(super) fn segments_table(ui: &mut Ui, editor: &mut ScenarioEditor) -> bool {
                             egui::DragValue::new(value)
                                 .speed(0.002)
                                 .suffix(" m")
-                                .max_decimals(4),
+                                .custom_formatter(|v, _| crate::text::number_to(v, 4))
+                                .custom_parser(parse_number),
                         )
                         .on_hover_text(help);
                     // The accessible name of the cell: "segment 2 length".
@@ -62,22 +63,25 @@ pub(super) fn segments_table(ui: &mut Ui, editor: &mut ScenarioEditor) -> bool {
                     }
                 }
                 ui.horizontal(|ui| {
-                    if ui
-                        .small_button("up")
-                        .on_hover_text("Move towards the breech")
-                        .clicked()
-                        && i > 0
-                    {
-                        swap = Some((i - 1, i));
-                    }
-                    if ui
-                        .small_button("down")
-                        .on_hover_text("Move towards the muzzle")
-                        .clicked()
-                        && i + 1 < count
-                    {
-                        swap = Some((i, i + 1));
-                    }
+                    // Moving is rarer than removing: behind a small menu.
+                    ui.menu_button("…", |ui| {
+                        if ui
+                            .add_enabled(i > 0, egui::Button::new("Move towards x = 0"))
+                            .clicked()
+                        {
+                            swap = Some((i - 1, i));
+                            ui.close();
+                        }
+                        if ui
+                            .add_enabled(i + 1 < count, egui::Button::new("Move towards x = L"))
+                            .clicked()
+                        {
+                            swap = Some((i, i + 1));
+                            ui.close();
+                        }
+                    })
+                    .response
+                    .on_hover_text("Move this segment");
                     if ui
                         .small_button("×")
                         .on_hover_text("Remove this segment")
@@ -91,11 +95,7 @@ pub(super) fn segments_table(ui: &mut Ui, editor: &mut ScenarioEditor) -> bool {
                     if let Some(e) = editor.error(&NumberField::Segment(i, key).path()) {
                         let key = key.spec().label;
                         ui.label("");
-                        ui.label(
-                            RichText::new(format!("{key}: {}", e.reason))
-                                .color(ERROR)
-                                .small(),
-                        );
+                        problem(ui, &format!("{key}: {}", e.reason));
                         ui.end_row();
                     }
                 }
@@ -113,7 +113,7 @@ pub(super) fn segments_table(ui: &mut Ui, editor: &mut ScenarioEditor) -> bool {
     }
     if ui
         .button("+ Add a segment")
-        .on_hover_text("A copy of the last segment at the muzzle end")
+        .on_hover_text("A copy of the last segment, at x = L")
         .clicked()
     {
         let next = segments.last().copied().unwrap_or(Segment {

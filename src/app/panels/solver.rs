@@ -2,7 +2,7 @@
 
 use egui::Ui;
 
-use super::widgets::{drag, field_row};
+use super::widgets::{drag, field_row, whole};
 use crate::app::editor::ScenarioEditor;
 use crate::model::BeamTheory;
 use crate::scenario::{NumberField, SolverKey};
@@ -32,7 +32,7 @@ pub(super) fn solver(ui: &mut Ui, editor: &mut ScenarioEditor) -> bool {
             ui,
             editor,
             NumberField::Solver(SolverKey::Modes),
-            drag(&mut modes, 0.1, ""),
+            whole(&mut modes),
         );
         changed |= field_row(
             ui,

@@ -1,12 +1,13 @@
-//! The 3D view and plot in the middle: drag to orbit, scroll to zoom,
-//! double-click for the default camera, click on the beam to add a point.
+//! The view and plot in the middle: drag to orbit (3D) or pan (side view),
+//! scroll to zoom, double-click for the default camera, click on the beam
+//! to add a point.
 
 use egui::{Sense, Ui, vec2};
 
 use super::AppState;
 use crate::app::view::scene_of;
-use crate::present::beam_geometry;
-use crate::render::{FrameLayout, OrbitCamera, beam_x_at};
+use crate::present::ViewKind;
+use crate::render::{FrameLayout, beam_x_at};
 
 impl AppState {
     /// The 3D view and plot, as drawn by the renderer into `view`; drag to
@@ -50,36 +51,45 @@ impl AppState {
         let Some(frame) = &self.frame else {
             return;
         };
-        let geometry = beam_geometry(&frame.analysis.scenario.beam);
+        let scroll = if response.hovered() {
+            ui.input(|i| i.smooth_scroll_delta.y)
+        } else {
+            0.0
+        };
+        let acting =
+            response.clicked() || response.dragged() || response.double_clicked() || scroll != 0.0;
+        if !acting {
+            return;
+        }
         let layout = FrameLayout::new(self.view_size_px, ppp);
         let shape = layout.view_shape();
-        // Framed only when a drag or a scroll takes the camera over.
-        let (length_m, diameter_m) = (geometry.length_m(), geometry.max_outer_diameter_m());
-        let default = move || OrbitCamera::framing(length_m, diameter_m, shape);
+        // The camera is taken over from the scene as drawn.
+        let scene = scene_of(frame, &self.view, shape);
+        let framed = scene.camera;
+        let in_mode = frame.mode.is_some();
         if response.double_clicked() {
-            self.camera = None;
+            self.view.camera = None;
         } else if response.clicked()
             && let Some(pointer) = response.interact_pointer_pos()
         {
             // A click on the beam adds an observation point there.
-            let exaggeration =
-                (!self.playback.auto_exaggeration).then_some(self.playback.exaggeration);
-            let scene = scene_of(frame, self.camera, exaggeration, shape);
             let local = (pointer - response.rect.min).to_pos2();
-            if let Some(x) = beam_x_at(&scene, &layout, local, 6.0) {
+            if !in_mode && let Some(x) = beam_x_at(&scene, &layout, local, 6.0) {
                 self.add_probe(x);
             }
         } else if response.dragged() {
             let d = response.drag_delta();
-            self.camera.get_or_insert_with(default).orbit(d.x, d.y);
-        }
-        if response.hovered() {
-            let scroll = ui.input(|i| i.smooth_scroll_delta.y);
-            if scroll != 0.0 {
-                self.camera
-                    .get_or_insert_with(default)
-                    .zoom((-scroll * 0.002).exp());
+            let camera = self.view.camera.get_or_insert(framed);
+            match self.view.kind {
+                ViewKind::ThreeD => camera.orbit(d.x, d.y),
+                ViewKind::Side => camera.pan(d.x, d.y, shape.height_points),
             }
+        }
+        if scroll != 0.0 {
+            self.view
+                .camera
+                .get_or_insert(framed)
+                .zoom((-scroll * 0.002).exp());
         }
     }
 }

@@ -1,5 +1,8 @@
 //! The widgets every panel shares: a labelled row that turns red with its
-//! field's problem, drag values and sliders.
+//! field's problem (the reason wrapped under it, so a long one never widens
+//! the panel), and drag values and sliders that show numbers to six
+//! significant digits (1e300, not three hundred of them) and read what is
+//! typed with or without its unit.
 
 use std::ops::RangeInclusive;
 
@@ -7,9 +10,13 @@ use egui::{Color32, RichText, SliderClamping, Stroke, Ui};
 
 use crate::app::editor::ScenarioEditor;
 use crate::scenario::NumberField;
+use crate::text;
 
 /// The colour of a problem.
-pub const ERROR: Color32 = Color32::from_rgb(200, 30, 30);
+pub const ERROR: Color32 = Color32::from_rgb(230, 60, 60);
+
+/// The widest a problem's text runs before it wraps (points).
+const PROBLEM_WIDTH: f32 = 210.0;
 
 /// Label (with its tooltip) and widget in a grid row, a red frame and the
 /// reason under it when the field has a problem. Returns whether it changed.
@@ -33,10 +40,19 @@ pub(super) fn row(
             egui::StrokeKind::Outside,
         );
         ui.label("");
-        ui.label(RichText::new(&e.reason).color(ERROR).small());
+        problem(ui, &e.reason);
         ui.end_row();
     }
     changed
+}
+
+/// A problem's reason, small, red and wrapped.
+pub(super) fn problem(ui: &mut Ui, reason: &str) {
+    let width = ui.available_width().clamp(120.0, PROBLEM_WIDTH);
+    ui.scope(|ui| {
+        ui.set_max_width(width);
+        ui.add(egui::Label::new(RichText::new(reason).color(ERROR).small()).wrap());
+    });
 }
 
 /// A number of the scenario in a grid row: its label, help and unit from
@@ -56,6 +72,20 @@ pub fn field_row(
     row(ui, editor, &field.path(), spec.label, &help, add)
 }
 
+/// What is typed into a number field: a number, with or without the unit
+/// after it ("210e9", "0.2 m", "7800 kg/m³").
+pub fn parse_number(text: &str) -> Option<f64> {
+    let t = text.trim().replace(['\u{2009}', ' '], " ");
+    let number = t.split(' ').next().unwrap_or("");
+    let end = number
+        .char_indices()
+        .take_while(|(_, c)| c.is_ascii_digit() || matches!(c, '.' | '-' | '+' | 'e' | 'E'))
+        .map(|(i, c)| i + c.len_utf8())
+        .last()
+        .unwrap_or(0);
+    number[..end].parse().ok()
+}
+
 pub(super) fn drag(
     value: &mut f64,
     speed: f64,
@@ -67,7 +97,20 @@ pub(super) fn drag(
             egui::DragValue::new(value)
                 .speed(speed)
                 .suffix(suffix)
-                .max_decimals(6),
+                .custom_formatter(|v, _| text::number(v))
+                .custom_parser(parse_number),
+        )
+    }
+}
+
+/// A whole number (the number of modes).
+pub(super) fn whole(value: &mut f64) -> impl FnOnce(&mut Ui) -> egui::Response {
+    move |ui| {
+        ui.add(
+            egui::DragValue::new(value)
+                .speed(0.1)
+                .fixed_decimals(0)
+                .custom_parser(|s| parse_number(s).map(f64::round)),
         )
     }
 }
@@ -84,7 +127,9 @@ pub(super) fn slider(
             egui::Slider::new(value, range)
                 .logarithmic(log)
                 .clamping(SliderClamping::Never)
-                .suffix(suffix),
+                .suffix(suffix)
+                .custom_formatter(|v, _| text::number_to(v, 4))
+                .custom_parser(parse_number),
         )
     }
 }

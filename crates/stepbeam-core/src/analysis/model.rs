@@ -31,6 +31,14 @@ pub enum BeamModel {
 }
 
 impl BeamModel {
+    /// The mode shapes, where the model is modal.
+    pub fn modes(&self) -> Option<&ModeSet> {
+        match self {
+            BeamModel::Modes(modes) => Some(modes),
+            BeamModel::Elements(_) => None,
+        }
+    }
+
     /// The model of the scenario's beam (its theory and number of modes, or
     /// Timoshenko elements).
     pub fn build(scenario: &Scenario, method: Method) -> Result<BeamModel, AnalysisError> {

@@ -62,6 +62,9 @@ pub struct Compared {
     pub method: Method,
     pub frequencies_hz: Vec<f64>,
     pub transits: LoadComparison,
+    /// The observation points on this model, where the request asks for
+    /// them (a beam held at its right end is compared there).
+    pub probes: Vec<Probe>,
 }
 
 /// One observation point: its histories and summaries under both load
@@ -189,6 +192,7 @@ impl Analysis {
             analysis.euler = Some(Compared::run(
                 scenario,
                 Method::TransferMatrix(BeamTheory::Euler),
+                request.probes,
             )?);
         }
         if let Some(elements_per_segment) = c.fem
@@ -199,6 +203,7 @@ impl Analysis {
                 Method::FiniteElements {
                     elements_per_segment,
                 },
+                request.probes,
             )?);
         }
         if request.envelope {
@@ -260,13 +265,27 @@ impl Analysis {
 }
 
 impl Compared {
-    /// The scenario's frequencies and transits on the model `method` makes.
-    pub fn run(scenario: &Scenario, method: Method) -> Result<Compared, AnalysisError> {
-        let model = BeamModel::build(scenario, method)?;
+    /// The scenario's frequencies and transits on the model `method` makes,
+    /// and its observation points if `with_probes`.
+    pub fn run(
+        scenario: &Scenario,
+        method: Method,
+        with_probes: bool,
+    ) -> Result<Compared, AnalysisError> {
+        let beam = AnalysedBeam::build(scenario, method)?;
+        let transits = beam
+            .model
+            .transits(&scenario.load, &scenario.solver.transit)?;
+        let probes = if with_probes {
+            probes(scenario, &beam, &transits, ProbeStatics::Exact)?
+        } else {
+            Vec::new()
+        };
         Ok(Compared {
             method,
-            frequencies_hz: model.frequencies_hz(scenario.solver.mode_count)?.0,
-            transits: model.transits(&scenario.load, &scenario.solver.transit)?,
+            frequencies_hz: beam.frequencies_hz,
+            transits,
+            probes,
         })
     }
 }

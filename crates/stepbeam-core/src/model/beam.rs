@@ -139,6 +139,42 @@ impl Supports {
         left: Support::Clamped,
         right: Support::Free,
     };
+
+    /// What the ends are called: a barrel's breech and muzzle for a
+    /// cantilever (clamped at x = 0, free at x = L), else left and right end.
+    pub fn end_names(self) -> EndNames {
+        if self == Supports::CANTILEVER {
+            EndNames {
+                left: "breech",
+                right: "muzzle",
+                barrel: true,
+            }
+        } else {
+            EndNames {
+                left: "left end",
+                right: "right end",
+                barrel: false,
+            }
+        }
+    }
+
+    /// Whether the right end's deflection is held (pinned or clamped there):
+    /// it has no deflection, slope-and-velocity launch angle or λ_I of its own.
+    pub fn right_end_held(self) -> bool {
+        matches!(self.right, Support::Clamped | Support::Pinned)
+    }
+}
+
+/// The words for a beam's ends, as the window and the command line use them.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct EndNames {
+    /// x = 0.
+    pub left: &'static str,
+    /// x = L.
+    pub right: &'static str,
+    /// A gun barrel (a cantilever): its load leaves at a muzzle, with a
+    /// launch angle.
+    pub barrel: bool,
 }
 
 /// Which beam theory the field equations use (docs/theory.md §2).

@@ -4,6 +4,6 @@ mod beam;
 mod material;
 mod validate;
 
-pub use beam::{Beam, BeamTheory, SectionProperties, Segment, Support, Supports};
+pub use beam::{Beam, BeamTheory, EndNames, SectionProperties, Segment, Support, Supports};
 pub use material::{Material, ShearCoefficient, cowper_hollow_circle};
 pub use validate::{FieldError, NumberRule, check_number, validate_material};

@@ -1,0 +1,245 @@
+//! The window as a lesson uses it, driven through egui_kittest without a
+//! window: every action says what it did, an error stays until dismissed,
+//! the title names the scenario and marks an edit, the words follow the
+//! beam, the mode viewer shows the shape in the side view, slow motion reads
+//! what is typed, and files are never replaced unasked.
+
+use std::time::Duration;
+
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable;
+use stepbeam::app::panels::{Action, AppState, Source, next_free, parse_rate_ms_per_s, rate_text};
+use stepbeam::app::simulation::{Command, Event, Frame, Simulation};
+use stepbeam::present::ViewKind;
+use stepbeam::scenario::{Draft, Scenario};
+
+use crate::support::temp_path;
+
+const WAIT: Duration = Duration::from_secs(10);
+
+fn harness(state: AppState) -> Harness<'static, AppState> {
+    Harness::builder()
+        .with_size(egui::vec2(1400.0, 1000.0))
+        .build_ui_state(|ui, state: &mut AppState| state.ui(ui, None), state)
+}
+
+/// The first frame of `scenario`'s analysis, from the simulation thread.
+fn first_frame(scenario: Scenario) -> Frame {
+    let sim = Simulation::spawn(scenario, || {}).expect("the thread starts");
+    sim.wait_for_frame(WAIT, |f| f.generation == 1)
+        .expect("the first frame")
+}
+
+fn girder() -> Scenario {
+    Draft::preset("stepped-girder")
+        .and_then(Draft::validate)
+        .expect("the preset")
+}
+
+/// Save says where it wrote, and the title loses its "edited" mark; a
+/// malformed file is not loaded, says why in red, and keeps the scenario on
+/// screen; the error stays over later notes until dismissed.
+#[test]
+fn save_and_a_failed_load_say_what_they_did() {
+    let path = temp_path("lesson.toml");
+    let _ = std::fs::remove_file(&path);
+    let mut h = harness(AppState::from_source(
+        Scenario::default(),
+        Source::File(path.clone()),
+    ));
+    h.run();
+    h.get_by_role_and_label(egui::accesskit::Role::Slider, "mass m")
+        .set_value_accesskit(42.0);
+    h.run();
+    assert!(h.state().window_title().ends_with("• edited"));
+    h.get_by_label("Save").click();
+    h.run();
+    h.get_by_label_contains("Saved");
+    let saved = Draft::from_file(&path)
+        .and_then(Draft::validate)
+        .expect("readable");
+    assert_eq!(saved.load.mass_kg, 42.0);
+    assert!(!h.state().window_title().contains("edited"));
+    let titles: Vec<_> = h
+        .state_mut()
+        .take_actions()
+        .into_iter()
+        .filter_map(|a| match a {
+            Action::Title(t) => Some(t),
+            _ => None,
+        })
+        .collect();
+    assert_eq!(
+        titles.last().map(String::as_str),
+        Some(
+            "stepbeam — stepbeam-cli-{pid}-lesson.toml"
+                .replace("{pid}", &std::process::id().to_string())
+                .as_str()
+        ),
+    );
+
+    let bad = temp_path("malformed.toml");
+    std::fs::write(&bad, "[load]\nmass = \"heavy\"\n").expect("written");
+    h.state_mut().load_from(&bad);
+    h.run();
+    h.get_by_label_contains("Not loaded");
+    assert_eq!(h.state().editor.running.load.mass_kg, 42.0, "unchanged");
+    h.state_mut().messages.note("something else");
+    h.run();
+    h.get_by_label_contains("Not loaded");
+    h.state_mut().messages.dismiss_error();
+    h.run();
+    assert!(h.query_by_label_contains("Not loaded").is_none());
+    h.get_by_label_contains("something else");
+    let _ = std::fs::remove_file(&path);
+    let _ = std::fs::remove_file(&bad);
+}
+
+/// A preset is named over the scenario panel and in the title.
+#[test]
+fn a_preset_names_itself() {
+    let mut h = harness(AppState::new(Scenario::default()));
+    h.run();
+    h.get_by_label("paper (preset)");
+    h.state_mut()
+        .set_scenario(girder(), Source::Preset("stepped-girder".into()));
+    h.run();
+    h.get_by_label("stepped-girder (preset)");
+    assert_eq!(
+        h.state().window_title(),
+        "stepbeam — stepped-girder (preset)"
+    );
+}
+
+/// An analysis that fails says what failed, in the status bar and over the
+/// results, and the results shown are the last ones that ran, said so.
+#[test]
+fn a_failed_analysis_says_what_failed() {
+    let mut state = AppState::new(Scenario::default());
+    state.receive(first_frame(Scenario::default()));
+    let mut h = harness(state);
+    h.run();
+    let mut next = Scenario::default();
+    next.load.mass_kg = 11.0;
+    h.state_mut().editor.draft = next;
+    // As the panels do after an edit: the draft becomes the running scenario.
+    assert!(h.state_mut().editor.commit().is_some());
+    h.state_mut()
+        .event(&Event::Failed("the modes did not converge".into()));
+    h.run();
+    assert!(
+        h.get_all_by_label_contains("Not computed: the modes did not converge")
+            .count()
+            >= 2,
+        "in the status bar and over the results"
+    );
+    h.get_by_label_contains("the results of the last scenario that ran");
+}
+
+/// A girder on two bearings: its ends are the left and right end, and it
+/// has no muzzle and no launch angle anywhere in the panels.
+#[test]
+fn the_words_follow_the_supports() {
+    let scenario = girder();
+    let mut state =
+        AppState::from_source(scenario.clone(), Source::Preset("stepped-girder".into()));
+    state.receive(first_frame(scenario));
+    let mut h = harness(state);
+    h.run();
+    h.get_by_label("left end (x = 0)");
+    h.get_by_label("right end (x = L)");
+    for word in ["breech", "muzzle", "launch-angle"] {
+        assert!(
+            h.query_by_label_contains(word).is_none(),
+            "{word} on a girder"
+        );
+    }
+    // The paper's barrel keeps its words.
+    let mut h = harness({
+        let mut s = AppState::new(Scenario::default());
+        s.receive(first_frame(Scenario::default()));
+        s
+    });
+    h.run();
+    h.get_by_label("breech (x = 0)");
+    h.get_by_label("launch-angle disturbance");
+}
+
+/// The mode viewer: choosing mode 3 animates it in the side view, and says
+/// its frequency; back to the transit, the view it had.
+#[test]
+fn the_mode_viewer_takes_the_side_view() {
+    let mut state = AppState::new(Scenario::default());
+    state.receive(first_frame(Scenario::default()));
+    let mut h = harness(state);
+    h.run();
+    h.state_mut().take_actions();
+    h.get_by_label("mode 3").click();
+    h.run();
+    let actions = h.state_mut().take_actions();
+    assert!(actions.contains(&Action::Simulate(Command::ShowMode(Some(2)))));
+    assert_eq!(h.state().view.kind, ViewKind::Side);
+    h.get_by_label_contains("Mode 3: 276.74 Hz");
+    h.get_by_label("the transit").click();
+    h.run();
+    assert_eq!(h.state().view.kind, ViewKind::ThreeD);
+}
+
+/// Slow motion in one unit, ms of the transit per second: what is typed is
+/// read in it, with or without the unit, and "real time" is 1000.
+#[test]
+fn slow_motion_reads_what_is_typed() {
+    for (typed, read) in [
+        ("2", Some(2.0)),
+        ("2 ms/s", Some(2.0)),
+        ("2 ms per s", Some(2.0)),
+        ("0.5ms/s", Some(0.5)),
+        ("real time", Some(1000.0)),
+        ("5000", Some(1000.0)),
+        ("0.01", Some(0.1)),
+        ("fast", None),
+        ("-3", None),
+    ] {
+        assert_eq!(parse_rate_ms_per_s(typed), read, "{typed:?}");
+    }
+    assert_eq!(rate_text(10.0), "10 ms/s");
+    assert_eq!(rate_text(1000.0), "real time");
+    let mut h = harness(AppState::new(Scenario::default()));
+    h.run();
+    h.state_mut().take_actions();
+    h.get_by_label("real time").click();
+    h.run();
+    assert!(
+        h.state_mut()
+            .take_actions()
+            .contains(&Action::Simulate(Command::SetSlowMotion(1.0)))
+    );
+}
+
+/// F12 never overwrites: it takes the next free number.
+#[test]
+fn screenshots_are_numbered_not_overwritten() {
+    let folder = temp_path("shots");
+    let _ = std::fs::remove_dir_all(&folder);
+    std::fs::create_dir_all(&folder).expect("folder");
+    let first = next_free(&folder, "stepbeam", "png");
+    assert_eq!(first, folder.join("stepbeam-0001.png"));
+    std::fs::write(&first, b"taken").expect("written");
+    assert_eq!(
+        next_free(&folder, "stepbeam", "png"),
+        folder.join("stepbeam-0002.png")
+    );
+    let mut state = AppState::new(Scenario::default());
+    state.files.folder = folder.clone();
+    let mut h = harness(state);
+    h.run();
+    h.state_mut().take_actions();
+    h.key_press(egui::Key::F12);
+    h.run();
+    let actions = h.state_mut().take_actions();
+    assert!(
+        actions.iter().any(|a| matches!(a, Action::Screenshot { path, .. } if *path == folder.join("stepbeam-0002.png"))),
+        "{actions:?}"
+    );
+    let _ = std::fs::remove_dir_all(&folder);
+}
