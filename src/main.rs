@@ -7,6 +7,7 @@ use stepbeam::cli::{Cli, execute};
 
 fn main() -> ExitCode {
     ignore_file_size_signal();
+    give_mesa_a_runtime_dir();
     let cli = Cli::parse();
     match execute(cli) {
         Ok(()) => ExitCode::SUCCESS,
@@ -29,5 +30,31 @@ fn ignore_file_size_signal() {
     // race with; it is done once, before any other thread starts.
     unsafe {
         libc::signal(libc::SIGXFSZ, libc::SIG_IGN);
+    }
+}
+
+/// Mesa's Vulkan device-select layer looks for a Wayland display under
+/// `XDG_RUNTIME_DIR` and prints "error: XDG_RUNTIME_DIR is invalid" twice
+/// where there is none (a server, a container, CI), though nothing failed.
+/// A run that succeeds must not print "error", so where the variable is
+/// missing or not a folder it is pointed at a private one of our own.
+fn give_mesa_a_runtime_dir() {
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::DirBuilderExt;
+        let usable =
+            std::env::var_os("XDG_RUNTIME_DIR").is_some_and(|d| std::path::Path::new(&d).is_dir());
+        if usable {
+            return;
+        }
+        // SAFETY: getuid cannot fail and touches no memory of ours.
+        let uid = unsafe { libc::getuid() };
+        let dir = std::env::temp_dir().join(format!("stepbeam-runtime-{uid}"));
+        let made = std::fs::DirBuilder::new().mode(0o700).create(&dir);
+        if made.is_ok() || dir.is_dir() {
+            // SAFETY: no other thread has started yet: nothing reads the
+            // environment concurrently.
+            unsafe { std::env::set_var("XDG_RUNTIME_DIR", &dir) };
+        }
     }
 }

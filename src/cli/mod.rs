@@ -128,6 +128,18 @@ pub struct GuiArgs {
 pub struct ModesArgs {
     #[command(flatten)]
     pub scenario: ScenarioArgs,
+    /// Write the mass-normalised mode shapes as CSV: x, then φ, ψ, M and Q
+    /// of each mode (transfer matrices only).
+    #[arg(long, value_name = "FILE.csv")]
+    pub shapes: Option<PathBuf>,
+    /// Where along the beam (m from the left end) the shapes are written;
+    /// by default 201 evenly spaced points and every step of section.
+    #[arg(long, value_name = "X,…", value_delimiter = ',', requires = "shapes")]
+    pub stations: Vec<f64>,
+    /// Write a PNG per mode into this folder: φ and ψ along the beam,
+    /// normalised, with the nodes marked (transfer matrices only).
+    #[arg(long, value_name = "DIR")]
+    pub plot: Option<PathBuf>,
 }
 
 #[derive(Debug, Args)]

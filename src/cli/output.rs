@@ -2,6 +2,7 @@
 
 use super::Method;
 use crate::model::Beam;
+use crate::provenance::Provenance;
 use crate::scenario::Scenario;
 
 /// One line describing the analysis: method, segments, length, supports.
@@ -67,4 +68,27 @@ pub fn deflection_unit(largest_m: f64) -> (&'static str, f64) {
     } else {
         ("µm", 1e6)
     }
+}
+
+/// What made this output: the command line as typed.
+pub fn provenance(scenario: &Scenario) -> Provenance {
+    let mut words = vec!["stepbeam".to_string()];
+    words.extend(std::env::args_os().skip(1).map(|a| {
+        let a = a.to_string_lossy().into_owned();
+        if a.is_empty() || a.contains(char::is_whitespace) {
+            format!("'{a}'")
+        } else {
+            a
+        }
+    }));
+    Provenance::new(scenario, &words.join(" "))
+}
+
+/// What made a JSON result, as its `provenance` object.
+pub fn provenance_json(p: &Provenance) -> serde_json::Value {
+    serde_json::json!({
+        "program": p.program,
+        "scenario_sha256": p.scenario_sha256,
+        "command": p.command,
+    })
 }

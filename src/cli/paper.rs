@@ -5,6 +5,7 @@ use std::collections::HashMap;
 use std::time::Instant;
 
 use super::out::{Out, say};
+use super::output::provenance;
 use super::sweep::write_outputs;
 use super::{CliError, PaperArgs, progress};
 use crate::files::StagedFolder;
@@ -39,7 +40,13 @@ pub fn execute(args: &PaperArgs, out: &mut Out<'_>) -> Result<(), CliError> {
     for study in &studies {
         let (result, _) = progress::run(&study.sweep, study.name)?;
         let folder = dir.join(study.name);
-        let written = write_outputs(&result, &[], false, &folder)?;
+        let written = write_outputs(
+            &result,
+            &[],
+            false,
+            &folder,
+            &provenance(study.sweep.base()),
+        )?;
         figures.insert(
             study.name,
             written
@@ -76,6 +83,13 @@ pub fn execute(args: &PaperArgs, out: &mut Out<'_>) -> Result<(), CliError> {
         }
         _ => "complete".to_string(),
     };
+    if let Some(study) = studies.first() {
+        let made = provenance(study.sweep.base());
+        report.push_str(&format!(
+            "\n---\nMade by {}, `{}`; the Table 1 scenario's SHA-256 is `{}`.\n",
+            made.program, made.command, made.scenario_sha256
+        ));
+    }
     let path = dir.join("report.md");
     crate::files::write_bytes(&path, report.as_bytes()).map_err(write_error(&path))?;
     staged
@@ -104,7 +118,16 @@ pub fn execute(args: &PaperArgs, out: &mut Out<'_>) -> Result<(), CliError> {
 }
 
 fn write_table4(path: &std::path::Path, table: &[paper::Table4Entry]) -> std::io::Result<()> {
-    crate::files::write_atomically(path, |file| write_table4_to(file, table))
+    crate::files::write_atomically(path, |file| {
+        crate::export::write_comment(
+            file,
+            &format!(
+                "stepbeam {} · Table 4's six beams, the presets table4-* · stepbeam paper",
+                env!("CARGO_PKG_VERSION")
+            ),
+        )?;
+        write_table4_to(file, table)
+    })
 }
 
 fn write_table4_to(
@@ -126,8 +149,13 @@ fn write_table4_to(
     .map_err(std::io::Error::from)?;
     for e in table {
         let mut row = vec![e.beam.to_string(), e.mode.to_string()];
-        row.extend(e.paper.iter().chain(&e.ours).map(|v| v.to_string()));
-        row.push(e.cowper_hz.to_string());
+        row.extend(
+            e.paper
+                .iter()
+                .chain(&e.ours)
+                .map(|v| crate::text::exact(*v)),
+        );
+        row.push(crate::text::exact(e.cowper_hz));
         w.write_record(&row).map_err(std::io::Error::from)?;
     }
     w.flush()

@@ -4,13 +4,18 @@ use serde_json::json;
 
 use super::flags::apply_load_flags;
 use super::out::{Out, say};
-use super::output::{deflection_unit, json_number, load_summary, transit_summary, trim_number};
+use super::output::{
+    deflection_unit, json_number, load_summary, provenance, provenance_json, transit_summary,
+    trim_number,
+};
 use super::{CliError, Format, Method, RunArgs, load_scenario};
 use crate::analysis::{Analysis, Comparisons, Request};
-use crate::dynamics::{Envelope, ExitResponse, LoadComparison, LoadModel, ProbeSummary};
+use crate::dynamics::{Envelope, ExitResponse, Field, LoadComparison, LoadModel, ProbeSummary};
 use crate::export;
 use crate::files::check_outputs;
+use crate::provenance::Provenance;
 use crate::scenario::Scenario;
+use crate::text::exact;
 
 pub fn execute(args: &RunArgs, out: &mut Out<'_>) -> Result<(), CliError> {
     let loaded = load_scenario(&args.scenario, |draft| apply_load_flags(&args.load, draft))?;
@@ -54,6 +59,7 @@ pub fn execute(args: &RunArgs, out: &mut Out<'_>) -> Result<(), CliError> {
         .envelope
         .clone()
         .unwrap_or_else(|| (Envelope { points: Vec::new() }, None));
+    let provenance = provenance(scenario);
     let write_error = |path: &std::path::Path| {
         let path = path.display().to_string();
         move |source| CliError::Write { path, source }
@@ -64,11 +70,23 @@ pub fn execute(args: &RunArgs, out: &mut Out<'_>) -> Result<(), CliError> {
             .iter()
             .map(|p| p.history(model).clone())
             .collect();
-        export::write_history(path, selected, &histories).map_err(write_error(path))?;
+        export::write_history(
+            path,
+            &provenance.line(),
+            scenario.beam.supports,
+            selected,
+            &histories,
+        )
+        .map_err(write_error(path))?;
     }
     if let Some(path) = &args.envelope {
-        export::write_envelope(path, &envelope, static_envelope.as_deref())
-            .map_err(write_error(path))?;
+        export::write_envelope(
+            path,
+            &provenance.line(),
+            &envelope,
+            static_envelope.as_deref(),
+        )
+        .map_err(write_error(path))?;
     }
     let report = Report {
         scenario,
@@ -77,6 +95,7 @@ pub fn execute(args: &RunArgs, out: &mut Out<'_>) -> Result<(), CliError> {
         probes: &probes,
         probe_inertia: &probe_inertia,
         envelope: &envelope,
+        provenance: &provenance,
     };
     match args.scenario.format {
         Format::Table => report.print_table(&loaded.source, out),
@@ -94,6 +113,7 @@ struct Report<'a> {
     /// λ_I at each probe, on the largest |deflection|.
     probe_inertia: &'a [Option<f64>],
     envelope: &'a Envelope,
+    provenance: &'a Provenance,
 }
 
 impl Report<'_> {
@@ -119,19 +139,15 @@ impl Report<'_> {
             inertial.load_speed_m_per_s
         );
         let mark = |model: LoadModel| if load.model == model { " *" } else { "  " };
-        say!(
-            out,
+        let heading = format!(
             "{:<34}{:>14}{}{:>14}{}",
-            if s.beam.supports.right == crate::model::Support::Free {
-                "muzzle (x = L) at exit"
-            } else {
-                "right end (x = L) at exit"
-            },
+            format!("{} (x = L) at exit", s.beam.supports.end_names().right),
             "inertial",
             mark(LoadModel::Inertial),
             "gravity-only",
             mark(LoadModel::GravityOnly)
         );
+        say!(out, "{}", heading.trim_end());
         let mut row = |label: &str, scale: f64, f: fn(&ExitResponse) -> f64| {
             say!(
                 out,
@@ -210,9 +226,9 @@ impl Report<'_> {
                 out,
                 "{:>10}{:>16.4}{:>12.4}{:>16.4}{:>18}{:>15}{:>10}",
                 trim_number(p.x_m),
-                p.max_abs_deflection_m * scale,
+                tidy(p.max_abs_deflection_m * scale),
                 p.time_of_max_s * 1e3,
-                p.exit_deflection_m * scale,
+                tidy(p.exit_deflection_m * scale),
                 optional(p.static_max_deflection_m, scale, 4),
                 optional(p.dynamic_amplification, 1.0, 4),
                 optional(*lambda, 1.0, 3),
@@ -243,55 +259,85 @@ impl Report<'_> {
                 String::new()
             }
         );
-        if let Some(p) = self.envelope.max_deflection() {
-            let (unit, scale) = deflection_unit(p.max_abs_deflection_m);
+        let deflection = self
+            .envelope
+            .largest(Field::Deflection)
+            .map_or(0.0, |p| p.deflection_m.largest_abs());
+        let (unit, scale) = deflection_unit(deflection);
+        let rows = [
+            (Field::Deflection, "deflection", unit, scale),
+            (Field::Moment, "bending moment", "kN·m", 1e-3),
+            (Field::Shear, "shear force", "kN", 1e-3),
+        ];
+        say!(
+            out,
+            "  {:<22}{:>14}{:>11}{:>11}{:>14}{:>11}{:>11}",
+            "",
+            "max",
+            "at x (m)",
+            "t (ms)",
+            "min",
+            "at x (m)",
+            "t (ms)"
+        );
+        for (field, name, unit, scale) in rows {
+            let (Some(high), Some(low)) =
+                (self.envelope.highest(field), self.envelope.lowest(field))
+            else {
+                continue;
+            };
             say!(
                 out,
-                "  largest |deflection|      {:>12.4} {unit:<4} at x = {:.4} m, t = {:.4} ms",
-                p.max_abs_deflection_m * scale,
-                p.x_m,
-                p.deflection_time_s * 1e3
+                "  {:<22}{:>14.4}{:>11.4}{:>11.4}{:>14.4}{:>11.4}{:>11.4}",
+                format!("{name} ({unit})"),
+                tidy(high.0 * scale),
+                high.1,
+                high.2 * 1e3,
+                tidy(low.0 * scale),
+                low.1,
+                low.2 * 1e3
             );
         }
-        if let Some(p) = self.envelope.max_moment() {
-            say!(
-                out,
-                "  largest |bending moment|  {:>12.4} kN·m at x = {:.4} m, t = {:.4} ms",
-                p.max_abs_moment_n_m * 1e-3,
-                p.x_m,
-                p.moment_time_s * 1e3
-            );
-        }
+        say!(
+            out,
+            "(signed: y positive along gravity, M = EI θ′ positive where the beam hogs, Q = −M′)"
+        );
     }
 
+    /// The table's results as one CSV row: the exit under both load
+    /// models (a held right end: its slope only), λ_I, each observation
+    /// point's results and the envelope's extremes.
     fn print_csv(&self, out: &mut Out<'_>) {
-        let e = self.selected();
-        let mut header: Vec<String> = [
-            "load_model",
-            "exit_time_s",
-            "exit_deflection_m",
-            "exit_slope_rad",
-            "exit_velocity_m_per_s",
-            "gravity_only_exit_deflection_m",
-            "inertial_exit_deflection_m",
-            "inertia_coefficient_percent",
-            "launch_angle_disturbance_mrad",
-        ]
-        .map(String::from)
-        .to_vec();
-        let optional = |v: Option<f64>| v.map_or(String::new(), |v| v.to_string());
+        let moves = self.comparison.muzzle_moves;
+        let optional = |v: Option<f64>| v.map_or(String::new(), exact);
+        let mut header: Vec<String> = vec!["load_model".into(), "exit_time_s".into()];
         let mut row = vec![
             self.scenario.load.model.name().to_string(),
-            e.time_s.to_string(),
-            e.deflection_m.to_string(),
-            e.slope_rad.to_string(),
-            e.velocity_m_per_s.to_string(),
-            self.comparison.gravity_only.exit().deflection_m.to_string(),
-            self.comparison.inertial.exit().deflection_m.to_string(),
-            optional(self.comparison.inertia_coefficient_percent()),
-            (e.launch_angle_disturbance_rad() * 1e3).to_string(),
+            exact(self.selected().time_s),
         ];
-        for (i, p) in self.probes.iter().enumerate() {
+        for (model, e) in [
+            ("inertial", self.comparison.inertial.exit()),
+            ("gravity_only", self.comparison.gravity_only.exit()),
+        ] {
+            let mut fields = vec![("exit_slope_rad", e.slope_rad)];
+            if moves {
+                fields.extend([
+                    ("exit_deflection_m", e.deflection_m),
+                    ("exit_velocity_m_per_s", e.velocity_m_per_s),
+                    (
+                        "launch_angle_disturbance_mrad",
+                        e.launch_angle_disturbance_rad() * 1e3,
+                    ),
+                ]);
+            }
+            for (name, value) in fields {
+                header.push(format!("{model}_{name}"));
+                row.push(exact(value));
+            }
+        }
+        header.push("inertia_coefficient_percent".into());
+        row.push(optional(self.comparison.inertia_coefficient_percent()));
+        for (i, (p, lambda)) in self.probes.iter().zip(self.probe_inertia).enumerate() {
             let n = i + 1;
             header.extend(
                 [
@@ -301,17 +347,36 @@ impl Report<'_> {
                     "exit_deflection_m",
                     "static_max_deflection_m",
                     "dynamic_amplification",
+                    "inertia_coefficient_percent",
                 ]
                 .map(|k| format!("probe{n}_{k}")),
             );
             row.extend([
-                p.x_m.to_string(),
-                p.max_abs_deflection_m.to_string(),
-                p.time_of_max_s.to_string(),
-                p.exit_deflection_m.to_string(),
+                exact(p.x_m),
+                exact(p.max_abs_deflection_m),
+                exact(p.time_of_max_s),
+                exact(p.exit_deflection_m),
                 optional(p.static_max_deflection_m),
                 optional(p.dynamic_amplification),
+                optional(*lambda),
             ]);
+        }
+        for field in Field::ALL {
+            let (c, n) = (field.column(), field.name());
+            for (side, extreme) in [
+                ("max", self.envelope.highest(field)),
+                ("min", self.envelope.lowest(field)),
+            ] {
+                header.extend([
+                    format!("envelope_{side}_{c}"),
+                    format!("envelope_{side}_{n}_x_m"),
+                    format!("envelope_{side}_{n}_time_s"),
+                ]);
+                row.extend(match extreme {
+                    Some((v, x, t)) => [exact(v), exact(x), exact(t)],
+                    None => [String::new(), String::new(), String::new()],
+                });
+            }
         }
         say!(out, "{}", header.join(","));
         say!(out, "{}", row.join(","));
@@ -352,6 +417,7 @@ impl Report<'_> {
                 .map(|(p, lambda)| probe_json(p, *lambda))
                 .collect::<Vec<_>>(),
             "envelope": envelope_json(self.envelope),
+            "provenance": provenance_json(self.provenance),
         })
     }
 }
@@ -372,15 +438,30 @@ fn probe_json(p: &ProbeSummary, inertia_percent: Option<f64>) -> serde_json::Val
     })
 }
 
+/// Per field, the largest and smallest values along the beam, where and when.
 fn envelope_json(envelope: &Envelope) -> serde_json::Value {
-    let deflection = envelope.max_deflection();
-    let moment = envelope.max_moment();
-    json!({
-        "max_abs_deflection_m": optional_number(deflection.map(|p| p.max_abs_deflection_m)),
-        "max_deflection_x_m": optional_number(deflection.map(|p| p.x_m)),
-        "max_deflection_time_s": optional_number(deflection.map(|p| p.deflection_time_s)),
-        "max_abs_moment_n_m": optional_number(moment.map(|p| p.max_abs_moment_n_m)),
-        "max_moment_x_m": optional_number(moment.map(|p| p.x_m)),
-        "max_moment_time_s": optional_number(moment.map(|p| p.moment_time_s)),
-    })
+    let mut out = serde_json::Map::new();
+    for field in Field::ALL {
+        let extreme = |e: Option<(f64, f64, f64)>| match e {
+            Some((value, x_m, time_s)) => json!({
+                "value": json_number(value),
+                "x_m": json_number(x_m),
+                "time_s": json_number(time_s),
+            }),
+            None => serde_json::Value::Null,
+        };
+        out.insert(
+            field.column().to_string(),
+            json!({
+                "max": extreme(envelope.highest(field)),
+                "min": extreme(envelope.lowest(field)),
+            }),
+        );
+    }
+    serde_json::Value::Object(out)
+}
+
+/// A value that prints as 0.0000 prints without a sign (not -0.0000).
+fn tidy(x: f64) -> f64 {
+    if x.abs() < 5e-5 { 0.0 } else { x }
 }

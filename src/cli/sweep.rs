@@ -7,11 +7,12 @@ use serde_json::json;
 
 use super::flags::apply_load_flags;
 use super::out::{Out, say, say_part};
-use super::output::{json_number, transit_summary};
+use super::output::{json_number, provenance, transit_summary};
 use super::{CliError, Format, SweepArgs, load_scenario, progress};
 use crate::export;
 use crate::files::StagedFolder;
 use crate::plots::{Metric, default_metrics, write_figures};
+use crate::provenance::Provenance;
 use crate::studies::{Axis, Sweep, SweepResult};
 
 pub fn execute(args: &SweepArgs, out: &mut Out<'_>) -> Result<(), CliError> {
@@ -61,7 +62,13 @@ pub fn execute(args: &SweepArgs, out: &mut Out<'_>) -> Result<(), CliError> {
     // run is written whole.
     let staged = StagedFolder::new(&args.output)?;
     let (result, took) = progress::run(&sweep, "sweep")?;
-    let written = write_outputs(&result, &metrics, args.no_plots, staged.path())?;
+    let written = write_outputs(
+        &result,
+        &metrics,
+        args.no_plots,
+        staged.path(),
+        &provenance(&loaded.scenario),
+    )?;
     let written = in_target(&written, staged.path(), &args.output);
     let status = if result.cancelled {
         format!(
@@ -156,6 +163,7 @@ pub(crate) fn write_outputs(
     metrics: &[Metric],
     no_plots: bool,
     dir: &Path,
+    provenance: &Provenance,
 ) -> Result<Vec<std::path::PathBuf>, CliError> {
     let write_error = |source| CliError::Write {
         path: dir.display().to_string(),
@@ -163,7 +171,7 @@ pub(crate) fn write_outputs(
     };
     std::fs::create_dir_all(dir).map_err(write_error)?;
     let csv = dir.join("sweep.csv");
-    export::write_sweep(&csv, result).map_err(|source| CliError::Write {
+    export::write_sweep(&csv, &provenance.line(), result).map_err(|source| CliError::Write {
         path: csv.display().to_string(),
         source,
     })?;
@@ -174,7 +182,7 @@ pub(crate) fn write_outputs(
         } else {
             metrics.to_vec()
         };
-        written.extend(write_figures(result, &metrics, dir)?);
+        written.extend(write_figures(result, &metrics, dir, &provenance.line())?);
     }
     Ok(written)
 }

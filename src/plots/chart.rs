@@ -44,6 +44,9 @@ pub struct LineChart {
     pub series: Vec<Series>,
     /// A logarithmic x axis (a time step over decades).
     pub log_x: bool,
+    /// A small line along the foot: what made the plot (the beam, the
+    /// program, the scenario's digest, the command).
+    pub footer: String,
 }
 
 /// Values on a grid: `values[row * xs.len() + column]`, row along `ys`.
@@ -56,6 +59,8 @@ pub struct HeatMap {
     pub xs: Vec<f64>,
     pub ys: Vec<f64>,
     pub values: Vec<f64>,
+    /// As [`LineChart::footer`].
+    pub footer: String,
 }
 
 const FONT: &str = "sans-serif";
@@ -82,9 +87,13 @@ fn draw_error(path: &Path, e: impl std::fmt::Display) -> PlotError {
     }
 }
 
-/// Draws into an RGB buffer and writes it as PNG.
+/// Pixels along the foot for the footer line.
+const FOOTER_HEIGHT: u32 = 26;
+
+/// Draws into an RGB buffer, the footer along its foot, and writes it as PNG.
 fn render(
     path: &Path,
+    footer: &str,
     draw: impl FnOnce(DrawingArea<BitMapBackend<'_>, plotters::coord::Shift>) -> Result<(), String>,
 ) -> Result<(), PlotError> {
     fonts();
@@ -92,7 +101,15 @@ fn render(
     let mut pixels = vec![255u8; (w * h * 3) as usize];
     {
         let root = BitMapBackend::with_buffer(&mut pixels, (w, h)).into_drawing_area();
-        draw(root).map_err(|e| draw_error(path, e))?;
+        let (main, foot) = root.split_vertically(h - FOOTER_HEIGHT);
+        draw(main).map_err(|e| draw_error(path, e))?;
+        foot.draw_text(
+            footer,
+            &(FONT, 14).into_font().color(&RGBColor(120, 126, 136)),
+            (12, 4),
+        )
+        .map_err(|e| draw_error(path, e))?;
+        root.present().map_err(|e| draw_error(path, e))?;
     }
     let write = |source| PlotError::Write {
         path: path.display().to_string(),
@@ -132,7 +149,8 @@ fn padded_range(values: impl Iterator<Item = f64>) -> Range<f64> {
 
 /// A tick label with up to 4 significant digits, exponent form when small or large.
 fn tick(v: f64) -> String {
-    if v == 0.0 {
+    // A tick at zero computed as 1e-17 is zero.
+    if v.abs() < 1e-12 {
         "0".into()
     } else if v.abs() >= 1e5 || v.abs() < 1e-2 {
         format!("{v:.2e}")
@@ -155,7 +173,7 @@ pub fn write_line_chart(path: &Path, chart: &LineChart) -> Result<(), PlotError>
             .iter()
             .flat_map(|s| s.points.iter().map(|p| p.1)),
     );
-    render(path, |root| {
+    render(path, &chart.footer, |root| {
         if chart.log_x {
             let lo = xs
                 .clone()
@@ -320,7 +338,7 @@ pub fn write_heat_map(path: &Path, map: &HeatMap) -> Result<(), PlotError> {
         (0.0, 1.0)
     };
     let (xe, ye) = (edges(&map.xs), edges(&map.ys));
-    render(path, |root| {
+    render(path, &map.footer, |root| {
         root.fill(&WHITE).map_err(|e| e.to_string())?;
         let (main, bar) = root.split_horizontally(SIZE.0 - 180);
         let mut c = ChartBuilder::on(&main)

@@ -176,10 +176,12 @@ fn value_label(axis: &Axis, v: f64) -> String {
 }
 
 /// Writes every figure of `metrics` into `dir`; returns the files written.
+/// `footer` is the line along each plot's foot (what made it).
 pub fn write_figures(
     result: &SweepResult,
     metrics: &[Metric],
     dir: &Path,
+    footer: &str,
 ) -> Result<Vec<PathBuf>, PlotError> {
     let mut written = Vec::new();
     for metric in metrics {
@@ -222,6 +224,7 @@ pub fn write_figures(
                         y_label: y_label.clone(),
                         series,
                         log_x: log_axis(axis.parameter, &axis.values),
+                        footer: footer.to_string(),
                     },
                 )?;
                 written.push(path);
@@ -267,6 +270,7 @@ pub fn write_figures(
                         y_label: y_label.clone(),
                         series,
                         log_x: log_axis(a.parameter, &a.values),
+                        footer: footer.to_string(),
                     },
                 )?;
                 written.push(path);
@@ -287,6 +291,7 @@ pub fn write_figures(
                         xs: a.values.clone(),
                         ys: b.values.clone(),
                         values,
+                        footer: footer.to_string(),
                     },
                 )?;
                 written.push(path);

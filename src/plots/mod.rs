@@ -1,8 +1,10 @@
-//! The studies' plots: PNG line plots, curve families and heat maps of a
-//! sweep's results (plotters, software-drawn, written whole).
+//! The PNG plots (plotters, software-drawn, written whole): a sweep's line
+//! plots, curve families and heat maps; the mode shapes; a transit's
+//! histories and envelope.
 
 pub mod chart;
 pub mod figures;
+pub mod shapes;
 
 pub use chart::PlotError;
 pub use figures::{Metric, default_metrics, write_figures};

@@ -26,27 +26,6 @@ fn shape(modes: &ModeSet, index: usize, length_m: f64) -> Vec<(f64, f64, f64)> {
         .collect()
 }
 
-/// The nodes: where φ changes sign between two points of the shape (linear
-/// between them) inside the beam; a held end is a support, not a node.
-fn nodes(shape: &[(f64, f64, f64)], peak: f64) -> Vec<f64> {
-    // φ at a held end is zero to rounding; only a clear sign change counts.
-    let small = 1e-6 * peak;
-    let mut out = Vec::new();
-    let mut last: Option<(f64, f64)> = None;
-    for &(x, y, _) in shape {
-        if y.abs() <= small {
-            continue;
-        }
-        if let Some((x0, y0)) = last
-            && y0.signum() != y.signum()
-        {
-            out.push(x0 + (x - x0) * y0 / (y0 - y));
-        }
-        last = Some((x, y));
-    }
-    out
-}
-
 /// Mode `index` (from 0) at phase `phase` (−1 to 1) of its cycle: the
 /// shape on the beam with its largest deflection drawn at 8 % of the
 /// length, and the normalised φ(x) and ψ(x) in the plot with the nodes
@@ -101,7 +80,7 @@ pub fn mode_scene(
         },
     ];
     let marks_x = if peak > 0.0 {
-        nodes(&points, peak)
+        modes.nodes_m(index)
     } else {
         Vec::new()
     };

@@ -124,7 +124,7 @@ fn the_exported_history_is_the_command_lines() {
     let out = crate::support::stepbeam(&["run", "--probe", "2", "--probe", "4", "--history", cli]);
     assert!(out.status.success(), "{}", crate::support::stderr(&out));
 
-    let window_csv = std::fs::read_to_string(&exported).expect("the export");
+    let window_csv = crate::support::csv_file(&exported);
     let header = window_csv.lines().next().expect("a header");
     for column in ["muzzle_deflection_m", "deflection_at_2m_m", "shear_at_4m_n"] {
         assert!(
@@ -139,7 +139,8 @@ fn the_exported_history_is_the_command_lines() {
     );
     assert_eq!(
         window_csv,
-        std::fs::read_to_string(&from_cli).expect("run's file")
+        crate::support::csv_file(&from_cli),
+        "the same rows, below the line that says what made each"
     );
     let _ = std::fs::remove_file(exported);
     let _ = std::fs::remove_file(from_cli);

@@ -69,7 +69,8 @@ fn modes_csv_has_a_header_and_one_row_per_mode() {
     let lines: Vec<&str> = text.lines().collect();
     assert_eq!(
         lines[0],
-        "mode,frequency_hz,angular_frequency_rad_per_s,rigid_body"
+        "mode,frequency_hz,angular_frequency_rad_per_s,rigid_body,participation_factor_sqrt_kg,\
+         effective_mass_kg,cumulative_effective_mass_percent"
     );
     assert_eq!(lines.len(), 4, "{text}");
 }
@@ -111,7 +112,7 @@ fn run_history_writes_the_muzzle_time_history() {
     let path = temp_path("history.csv");
     let o = stepbeam(&["run", "--history", path.to_str().expect("utf-8")]);
     assert!(o.status.success(), "{}", stderr(&o));
-    let text = std::fs::read_to_string(&path).expect("written");
+    let text = crate::support::csv_file(&path);
     let lines: Vec<&str> = text.lines().collect();
     // The muzzle's columns, then those of the default probe, the free end.
     assert_eq!(
@@ -120,6 +121,13 @@ fn run_history_writes_the_muzzle_time_history() {
          deflection_at_4m_m,rotation_at_4m_rad,velocity_at_4m_m_per_s,moment_at_4m_n_m,shear_at_4m_n"
     );
     assert_eq!(lines.len(), 1 + 201, "t = 0 and 200 steps of 0.2 ms");
+    // Times from the step's index, written as they read: 0.0002 k, not the
+    // 0.799299999999956 of a running sum.
+    for (k, line) in lines[1..].iter().enumerate() {
+        let time = line.split(',').next().unwrap();
+        assert_eq!(time, stepbeam::text::exact(k as f64 / 5000.0), "row {k}");
+        assert!(time.len() <= 7, "row {k}: {time}");
+    }
     let last: Vec<f64> = lines[201]
         .split(',')
         .map(|v| v.parse().expect("a number"))
@@ -185,15 +193,17 @@ fn run_on_a_stepped_girder_writes_its_envelope_and_probe_history() {
         "{table}"
     );
 
-    let text = std::fs::read_to_string(&envelope).expect("written");
+    let text = crate::support::csv_file(&envelope);
     let rows: Vec<Vec<String>> = text
         .lines()
         .map(|l| l.split(',').map(String::from).collect())
         .collect();
     assert_eq!(
         rows[0].join(","),
-        "x_m,max_abs_deflection_m,time_of_max_deflection_s,max_abs_moment_n_m,\
-         time_of_max_moment_s,static_max_deflection_m,dynamic_amplification"
+        "x_m,max_deflection_m,time_of_max_deflection_s,min_deflection_m,time_of_min_deflection_s,\
+         max_moment_n_m,time_of_max_moment_s,min_moment_n_m,time_of_min_moment_s,\
+         max_shear_n,time_of_max_shear_s,min_shear_n,time_of_min_shear_s,\
+         static_max_deflection_m,dynamic_amplification"
     );
     // 201 stations and the two steps (at 8 m and 22 m), from 0 to L.
     assert_eq!(rows.len(), 1 + 203);
@@ -206,17 +216,25 @@ fn run_on_a_stepped_girder_writes_its_envelope_and_probe_history() {
         .find(|r| r[0] == "15")
         .expect("a station at midspan");
     let largest = rows[1..].iter().map(|r| number(r, 1)).fold(0.0, f64::max);
+    // The girder sags: its largest deflection is positive (along gravity),
+    // and its moment negative (sagging) at midspan.
+    assert!(largest > 0.0 && number(midspan, 7) < 0.0);
     assert!(
         number(midspan, 1) > 0.99 * largest,
         "midspan deflects (nearly) most"
     );
     assert!(
-        number(midspan, 6) > 1.0,
+        number(midspan, 14) > 1.0,
         "the crossing amplifies the static deflection"
     );
 
-    let text = std::fs::read_to_string(&history).expect("written");
+    let text = crate::support::csv_file(&history);
     let header = text.lines().next().expect("a header");
+    // A girder has no muzzle: its held right end has only a slope.
+    assert!(
+        header.starts_with("time_s,load_position_m,right_end_slope_rad,deflection_at_15m_m"),
+        "{header}"
+    );
     assert!(header.ends_with(
         "deflection_at_15m_m,rotation_at_15m_rad,velocity_at_15m_m_per_s,moment_at_15m_n_m,shear_at_15m_n,\
          deflection_at_7.5m_m,rotation_at_7.5m_rad,velocity_at_7.5m_m_per_s,moment_at_7.5m_n_m,shear_at_7.5m_n"
@@ -227,7 +245,7 @@ fn run_on_a_stepped_girder_writes_its_envelope_and_probe_history() {
         .skip(1)
         .map(|l| {
             l.split(',')
-                .nth(5)
+                .nth(3)
                 .expect("column")
                 .parse()
                 .expect("a number")
@@ -448,6 +466,16 @@ fn render_writes_a_png_of_the_asked_size() {
     assert!(o.status.success(), "{}", stderr(&o));
     let image = stepbeam::render::headless::Image::read_png(&path).expect("a PNG");
     assert_eq!((image.width, image.height), (320, 180));
+    // A render that succeeds says nothing of errors, even where there is
+    // no runtime folder for Mesa's Wayland probe (a server, CI).
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_stepbeam"))
+        .args(["render", "--at-exit", "--size", "160x90", "--out"])
+        .arg(&path)
+        .env_remove("XDG_RUNTIME_DIR")
+        .output()
+        .expect("runs");
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(!stderr(&o).contains("error"), "{}", stderr(&o));
     std::fs::remove_file(&path).expect("cleanup");
 }
 
@@ -501,4 +529,80 @@ fn render_without_an_adapter_says_so() {
         stderr(&o)
     );
     assert!(stderr(&o).contains("mesa-vulkan-drivers"), "{}", stderr(&o));
+}
+
+/// `modes --shapes` writes the mass-normalised shapes at stations holding
+/// every step, `--plot` a PNG per mode; the table gives each mode's
+/// effective mass. Checked from the file alone: φ = ψ = 0 at the clamp, and
+/// ∫(μφ² + ρIψ²)dx = 1 by the trapezoidal rule over the stations (to its
+/// own error, 1 %).
+#[test]
+fn modes_writes_the_shapes_and_their_plots() {
+    let shapes = temp_path("shapes.csv");
+    let plots = temp_path("mode-plots");
+    let _ = std::fs::remove_dir_all(&plots);
+    let o = stepbeam(&[
+        "modes",
+        "--modes",
+        "3",
+        "--shapes",
+        shapes.to_str().unwrap(),
+        "--plot",
+        plots.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stdout(&o).contains("effective mass (kg)"), "{}", stdout(&o));
+    let text = crate::support::csv_file(&shapes);
+    let rows: Vec<Vec<f64>> = text
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
+        .collect();
+    assert_eq!(text.lines().next().unwrap().split(',').count(), 1 + 4 * 3);
+    assert_eq!(
+        rows.len(),
+        201,
+        "every step (1, 2, 3, 3.5 m) is a station of the grid"
+    );
+    assert_eq!((rows[0][1], rows[0][2]), (0.0, 0.0), "the clamp holds");
+    let beam = stepbeam::scenario::Scenario::default().beam;
+    // μ and ρI of the segment holding x.
+    let section = |x: f64| {
+        let mut end = 0.0;
+        for segment in &beam.segments {
+            end += segment.length_m;
+            if x < end {
+                let s = segment.section();
+                return (s.mass_per_length_kg_per_m, s.rotary_inertia_kg_m);
+            }
+        }
+        unreachable!("{x} is on the beam")
+    };
+    for mode in 0..3 {
+        let mut norm = 0.0;
+        for w in rows.windows(2) {
+            // Each interval by the section at its middle: the steps are stations.
+            let (mu, rho_i) = section(0.5 * (w[0][0] + w[1][0]));
+            let g = |r: &[f64]| mu * r[1 + 4 * mode].powi(2) + rho_i * r[2 + 4 * mode].powi(2);
+            norm += 0.5 * (g(&w[0]) + g(&w[1])) * (w[1][0] - w[0][0]);
+        }
+        assert!((norm - 1.0).abs() < 1e-2, "mode {}: ∫ = {norm}", mode + 1);
+    }
+    for n in 1..=3 {
+        let png = plots.join(format!("mode-0{n}.png"));
+        let image = stepbeam::render::headless::Image::read_png(&png).expect("a PNG");
+        assert!(image.width > 0);
+    }
+    // The finite elements have no shapes here: refused, nothing written.
+    let o = stepbeam(&[
+        "modes",
+        "--model",
+        "fem",
+        "--shapes",
+        shapes.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("transfer matrices"), "{}", stderr(&o));
+    let _ = std::fs::remove_file(&shapes);
+    let _ = std::fs::remove_dir_all(&plots);
 }

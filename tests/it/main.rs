@@ -8,6 +8,7 @@ mod app;
 mod cli;
 mod panels;
 mod present;
+mod readme;
 mod render;
 mod studies;
 mod support;

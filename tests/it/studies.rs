@@ -29,7 +29,7 @@ fn column(result: &SweepResult, name: &str) -> Vec<f64> {
 }
 
 fn read_csv(path: &std::path::Path) -> (Vec<String>, Vec<Vec<String>>) {
-    let text = std::fs::read_to_string(path).expect("written");
+    let text = crate::support::csv_file(path);
     let mut lines = text.lines();
     let header = lines
         .next()
@@ -58,6 +58,9 @@ fn axes_parse_ranges_lists_and_names() {
     );
     assert_eq!(b.values.len(), 21, "TO is included when the steps reach it");
     assert!((b.values[20] - 0.4).abs() < 1e-12);
+    // Each value the decimal it stands for: 0.3, not 0.1 + 2 × 0.1.
+    let d = Axis::parse("k=0.1:0.5:0.1").unwrap();
+    assert_eq!(d.values, vec![0.1, 0.2, 0.3, 0.4, 0.5]);
     let c = Axis::parse("dt=4e-4,2e-4,1e-4").unwrap();
     assert_eq!(c.parameter, Parameter::Solver(SolverKey::TimeStep));
     assert_eq!(c.values, vec![4e-4, 2e-4, 1e-4]);

@@ -38,3 +38,26 @@ pub fn json(o: &Output) -> serde_json::Value {
 pub fn temp_path(name: &str) -> PathBuf {
     std::env::temp_dir().join(format!("stepbeam-cli-{}-{name}", std::process::id()))
 }
+
+/// A CSV file the program wrote, without its first line, which must say
+/// what made it (`# stepbeam <version> · scenario sha256 <64 hex> · <command>`;
+/// a file of several scenarios, such as Table 4, names them instead).
+#[track_caller]
+pub fn csv_file(path: &std::path::Path) -> String {
+    let text = std::fs::read_to_string(path).expect("written");
+    let (first, rest) = text.split_once('\n').expect("more than one line");
+    let digest = first
+        .split(" · ")
+        .nth(1)
+        .and_then(|d| d.strip_prefix("scenario sha256 "))
+        .unwrap_or("");
+    let one_scenario = first.contains("scenario sha256");
+    assert!(
+        first.starts_with(&format!("# stepbeam {} · ", env!("CARGO_PKG_VERSION")))
+            && (!one_scenario
+                || (digest.len() == 64 && digest.chars().all(|c| c.is_ascii_hexdigit()))),
+        "{} does not say what made it: {first}",
+        path.display()
+    );
+    rest.to_string()
+}

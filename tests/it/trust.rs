@@ -256,7 +256,7 @@ fn a_study_folder_is_replaced_whole_or_not_at_all() {
     assert_eq!(names, ["stepbeam-run.txt", "sweep.csv"], "no stale plots");
     let manifest = std::fs::read_to_string(out.join("stepbeam-run.txt")).expect("manifest");
     assert!(manifest.contains("# status: complete"), "{manifest}");
-    let csv = std::fs::read_to_string(out.join("sweep.csv")).expect("csv");
+    let csv = crate::support::csv_file(&out.join("sweep.csv"));
     assert!(csv.starts_with("speed_m_per_s,"), "the new run's: {csv}");
     let theirs = dir.join("theirs");
     std::fs::create_dir_all(&theirs).expect("dir");
@@ -390,7 +390,7 @@ fn a_failing_sweep_point_keeps_the_others() {
         "{}",
         stderr(&o)
     );
-    let csv = std::fs::read_to_string(out.join("sweep.csv")).expect("written");
+    let csv = crate::support::csv_file(&out.join("sweep.csv"));
     let rows: Vec<&str> = csv.lines().collect();
     assert!(rows[0].ends_with(",status,reason"), "{}", rows[0]);
     assert!(

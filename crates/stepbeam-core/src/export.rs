@@ -2,63 +2,95 @@
 
 use std::path::Path;
 
-use crate::dynamics::{Envelope, ProbeHistory, TransitResult};
+use crate::dynamics::{Envelope, Field, ProbeHistory, TransitResult};
+use crate::modal::{ModalValue, ModeSet};
+use crate::model::Supports;
 use crate::studies::SweepResult;
+use crate::text::exact;
 
 /// The header of the columns of one observation point at x.
 pub fn probe_columns(x_m: f64) -> [String; 5] {
     [
-        format!("deflection_at_{x_m}m_m"),
-        format!("rotation_at_{x_m}m_rad"),
-        format!("velocity_at_{x_m}m_m_per_s"),
-        format!("moment_at_{x_m}m_n_m"),
-        format!("shear_at_{x_m}m_n"),
+        format!("deflection_at_{}m_m", exact(x_m)),
+        format!("rotation_at_{}m_rad", exact(x_m)),
+        format!("velocity_at_{}m_m_per_s", exact(x_m)),
+        format!("moment_at_{}m_n_m", exact(x_m)),
+        format!("shear_at_{}m_n", exact(x_m)),
     ]
 }
 
-/// The muzzle history and the histories at the observation points, one row
-/// per time step: the muzzle's columns, then five per point, named by its x
+/// The first line of every CSV file written: `# ` and what made the file
+/// (the program, the scenario's digest, the command), so that a file found
+/// later can be traced; readers skip it as a comment (pandas
+/// `comment="#"`, numpy's default, MATLAB `"CommentStyle", "#"`). Nothing
+/// where `comment` is empty.
+pub fn write_comment(file: &mut dyn std::io::Write, comment: &str) -> std::io::Result<()> {
+    if comment.is_empty() {
+        return Ok(());
+    }
+    writeln!(file, "# {}", comment.replace(['\n', '\r'], " "))
+}
+
+/// The right end's history columns, named by what the end is
+/// (`muzzle_…` on a barrel, `right_end_…` otherwise); a held right end has
+/// only its slope (its deflection and velocity are 0).
+fn right_end_columns(supports: Supports) -> Vec<String> {
+    let prefix = supports.end_names().right.replace(' ', "_");
+    let mut names = vec!["deflection_m", "slope_rad", "velocity_m_per_s"];
+    if supports.right_end_held() {
+        names = vec!["slope_rad"];
+    }
+    names.iter().map(|n| format!("{prefix}_{n}")).collect()
+}
+
+/// The right end's history and the histories at the observation points,
+/// one row per time step: the right end's columns (see
+/// [`right_end_columns`]), then five per point, named by its x
 /// (`deflection_at_2m_m`, `rotation_at_2m_rad`, `velocity_at_2m_m_per_s`,
-/// `moment_at_2m_n_m`, `shear_at_2m_n`).
+/// `moment_at_2m_n_m`, `shear_at_2m_n`). Numbers as [`text::exact`] writes
+/// them; the load's position is empty once it has left.
 pub fn write_history(
     path: &Path,
+    comment: &str,
+    supports: Supports,
     result: &TransitResult,
     probes: &[ProbeHistory],
 ) -> std::io::Result<()> {
     crate::files::write_atomically(path, |file| {
-        write_history_to(&mut csv::Writer::from_writer(file), result, probes)
+        write_comment(file, comment)?;
+        write_history_to(
+            &mut csv::Writer::from_writer(file),
+            supports,
+            result,
+            probes,
+        )
     })
 }
 
 /// The history's rows into any CSV writer.
 fn write_history_to<W: std::io::Write>(
     writer: &mut csv::Writer<W>,
+    supports: Supports,
     result: &TransitResult,
     probes: &[ProbeHistory],
 ) -> std::io::Result<()> {
-    let mut header: Vec<String> = [
-        "time_s",
-        "load_position_m",
-        "muzzle_deflection_m",
-        "muzzle_slope_rad",
-        "muzzle_velocity_m_per_s",
-    ]
-    .map(String::from)
-    .to_vec();
+    let mut header: Vec<String> = vec!["time_s".into(), "load_position_m".into()];
+    header.extend(right_end_columns(supports));
     for p in probes {
         header.extend(probe_columns(p.x_m));
     }
     writer.write_record(&header).map_err(std::io::Error::from)?;
+    let held = supports.right_end_held();
     let mut row = Vec::with_capacity(header.len());
     for (i, (t, m)) in result.times_s.iter().zip(&result.muzzle).enumerate() {
         row.clear();
-        row.push(t.to_string());
-        row.push(
-            result
-                .load_position_m(i)
-                .map_or(String::new(), |s| s.to_string()),
-        );
-        row.extend([m.deflection_m, m.slope_rad, m.velocity_m_per_s].map(|v| v.to_string()));
+        row.push(exact(*t));
+        row.push(result.load_position_m(i).map_or(String::new(), exact));
+        if held {
+            row.push(exact(m.slope_rad));
+        } else {
+            row.extend([m.deflection_m, m.slope_rad, m.velocity_m_per_s].map(exact));
+        }
         for p in probes {
             row.extend(
                 [
@@ -68,7 +100,7 @@ fn write_history_to<W: std::io::Write>(
                     p.moment_n_m[i],
                     p.shear_n[i],
                 ]
-                .map(|v| v.to_string()),
+                .map(exact),
             );
         }
         writer.write_record(&row).map_err(std::io::Error::from)?;
@@ -76,16 +108,20 @@ fn write_history_to<W: std::io::Write>(
     writer.flush()
 }
 
-/// The envelope as CSV, one row per point along the beam: the largest
-/// |deflection| and |bending moment| and when they occur, the largest static
-/// deflection with the load anywhere on its path (empty where the beam is
-/// not held statically) and the dynamic amplification, their ratio.
+/// The envelope as CSV, one row per point along the beam: for deflection,
+/// bending moment and shear force, the largest and the smallest (most
+/// negative) value over the record and when each occurs; then the largest
+/// static deflection with the load anywhere on its path (empty where the
+/// beam is not held statically) and the dynamic amplification, the largest
+/// |deflection| over it.
 pub fn write_envelope(
     path: &Path,
+    comment: &str,
     envelope: &Envelope,
     static_deflection_m: Option<&[f64]>,
 ) -> std::io::Result<()> {
     crate::files::write_atomically(path, |file| {
+        write_comment(file, comment)?;
         write_envelope_to(
             &mut csv::Writer::from_writer(file),
             envelope,
@@ -94,41 +130,81 @@ pub fn write_envelope(
     })
 }
 
+/// The envelope file's columns.
+pub fn envelope_columns() -> Vec<String> {
+    let mut header = vec!["x_m".to_string()];
+    for field in Field::ALL {
+        let (c, n) = (field.column(), field.name());
+        header.extend([
+            format!("max_{c}"),
+            format!("time_of_max_{n}_s"),
+            format!("min_{c}"),
+            format!("time_of_min_{n}_s"),
+        ]);
+    }
+    header.extend([
+        "static_max_deflection_m".into(),
+        "dynamic_amplification".into(),
+    ]);
+    header
+}
+
 fn write_envelope_to<W: std::io::Write>(
     writer: &mut csv::Writer<W>,
     envelope: &Envelope,
     static_deflection_m: Option<&[f64]>,
 ) -> std::io::Result<()> {
     writer
-        .write_record([
-            "x_m",
-            "max_abs_deflection_m",
-            "time_of_max_deflection_s",
-            "max_abs_moment_n_m",
-            "time_of_max_moment_s",
-            "static_max_deflection_m",
-            "dynamic_amplification",
-        ])
+        .write_record(envelope_columns())
         .map_err(std::io::Error::from)?;
     for (i, p) in envelope.points.iter().enumerate() {
         let statics = static_deflection_m.map(|s| s[i]);
         let ratio = statics
             .filter(|s| *s > 0.0)
-            .map(|s| p.max_abs_deflection_m / s);
-        let text = |v: Option<f64>| v.map_or(String::new(), |v| v.to_string());
-        writer
-            .write_record([
-                p.x_m.to_string(),
-                p.max_abs_deflection_m.to_string(),
-                p.deflection_time_s.to_string(),
-                p.max_abs_moment_n_m.to_string(),
-                p.moment_time_s.to_string(),
-                text(statics),
-                text(ratio),
-            ])
-            .map_err(std::io::Error::from)?;
+            .map(|s| p.deflection_m.largest_abs() / s);
+        let mut row = vec![exact(p.x_m)];
+        for field in Field::ALL {
+            let e = p.of(field);
+            row.extend([e.max, e.max_time_s, e.min, e.min_time_s].map(exact));
+        }
+        row.push(statics.map_or(String::new(), exact));
+        row.push(ratio.map_or(String::new(), exact));
+        writer.write_record(&row).map_err(std::io::Error::from)?;
     }
     writer.flush()
+}
+
+/// The mode shapes as CSV, one row per station: `x_m`, then four columns
+/// per mode n of the mass-normalised shape (∫(μφ² + ρIψ²)dx = 1):
+/// `mode{n}_phi` (deflection), `mode{n}_psi` (section rotation),
+/// `mode{n}_moment` (M) and `mode{n}_shear` (Q), each per unit modal
+/// coordinate, as the state vector of the transfer matrices gives them (φ
+/// in m per m·kg^½, so kg^-½; the others follow from it).
+pub fn write_mode_shapes(
+    path: &Path,
+    comment: &str,
+    modes: &ModeSet,
+    stations_m: &[f64],
+) -> std::io::Result<()> {
+    crate::files::write_atomically(path, |file| {
+        write_comment(file, comment)?;
+        let mut writer = csv::Writer::from_writer(file);
+        let mut header = vec!["x_m".to_string()];
+        for n in 1..=modes.len() {
+            header.extend(["phi", "psi", "moment", "shear"].map(|c| format!("mode{n}_{c}")));
+        }
+        writer.write_record(&header).map_err(std::io::Error::from)?;
+        let mut values = vec![ModalValue::default(); modes.len()];
+        for &x in stations_m {
+            modes.values_at(x, &mut values);
+            let mut row = vec![exact(x)];
+            for v in &values {
+                row.extend([v.deflection, v.rotation, v.moment, v.shear].map(exact));
+            }
+            writer.write_record(&row).map_err(std::io::Error::from)?;
+        }
+        writer.flush()
+    })
 }
 
 /// A sweep as CSV: one row per point, in grid order (the first parameter
@@ -136,8 +212,9 @@ fn write_envelope_to<W: std::io::Write>(
 /// undefined result (λ_I at a held end) is left empty. The last two columns
 /// say whether the point was computed (`status`: ok or failed) and, for a
 /// failed one, why (`reason`).
-pub fn write_sweep(path: &Path, result: &SweepResult) -> std::io::Result<()> {
+pub fn write_sweep(path: &Path, comment: &str, result: &SweepResult) -> std::io::Result<()> {
     crate::files::write_atomically(path, |file| {
+        write_comment(file, comment)?;
         let mut writer = csv::Writer::from_writer(file);
         write_sweep_to(&mut writer, result)?;
         writer.flush()
@@ -162,13 +239,7 @@ pub fn write_sweep_to<W: std::io::Write>(
             .values
             .iter()
             .chain(&p.outputs)
-            .map(|v| {
-                if v.is_finite() {
-                    v.to_string()
-                } else {
-                    String::new()
-                }
-            })
+            .map(|v| exact(*v))
             .collect();
         row.push(if p.failure.is_some() { "failed" } else { "ok" }.into());
         row.push(p.failure.clone().unwrap_or_default());

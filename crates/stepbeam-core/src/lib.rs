@@ -21,6 +21,7 @@ pub mod files;
 pub mod modal;
 pub mod model;
 pub mod numerics;
+pub mod provenance;
 pub mod scenario;
 pub mod statics;
 pub mod studies;

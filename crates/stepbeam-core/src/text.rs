@@ -33,6 +33,24 @@ pub fn number_to(x: f64, digits: usize) -> String {
     }
 }
 
+/// `x` for a file: the shortest text that reads back as exactly `x`, plain
+/// between 1e-4 and 1e6 and with an exponent outside (`5.62225337335275e-23`,
+/// not 23 zeros); an exact zero (either sign) as `0`; empty where there is
+/// no number (NaN, the infinities): an undefined cell of a CSV file.
+pub fn exact(x: f64) -> String {
+    if !x.is_finite() {
+        return String::new();
+    }
+    if x == 0.0 {
+        return "0".into();
+    }
+    if (1e-4..1e6).contains(&x.abs()) {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
+    }
+}
+
 /// A whole number with its thousands set apart by thin spaces: 15000 →
 /// "15 000" (how a factor such as an exaggeration reads on screen).
 pub fn grouped(x: f64) -> String {
@@ -64,7 +82,31 @@ pub fn bytes(n: f64) -> String {
 
 #[cfg(test)]
 mod tests {
-    use super::{grouped, number};
+    use super::{exact, grouped, number};
+
+    #[test]
+    fn file_numbers_read_back_exactly() {
+        for (x, text) in [
+            (5.62225337335275e-23, "5.62225337335275e-23"),
+            (0.0, "0"),
+            (-0.0, "0"),
+            (0.8, "0.8"),
+            (0.03333333333333333, "0.03333333333333333"),
+            (2.1e11, "2.1e11"),
+            (-1.5e-7, "-1.5e-7"),
+            (f64::NAN, ""),
+            (f64::INFINITY, ""),
+        ] {
+            assert_eq!(exact(x), text, "{x:e}");
+        }
+        // Whatever the value, the text reads back as it, bit for bit.
+        let mut x = 1.234567890123e-300_f64;
+        while x < 1e300 {
+            assert_eq!(exact(x).parse::<f64>().unwrap().to_bits(), x.to_bits());
+            assert_eq!(exact(-x).parse::<f64>().unwrap().to_bits(), (-x).to_bits());
+            x *= 7.77;
+        }
+    }
 
     #[test]
     fn thousands_are_set_apart() {

@@ -126,6 +126,14 @@ impl Frame {
             .iter()
             .map(|p| p.history(model).clone())
             .collect();
-        crate::export::write_history(path, self.analysis.shown(), &histories)
+        let scenario = &self.analysis.scenario;
+        let provenance = crate::provenance::Provenance::new(scenario, "the window's Export");
+        crate::export::write_history(
+            path,
+            &provenance.line(),
+            scenario.beam.supports,
+            self.analysis.shown(),
+            &histories,
+        )
     }
 }

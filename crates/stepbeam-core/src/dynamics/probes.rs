@@ -288,14 +288,98 @@ pub fn summarise(
         .collect()
 }
 
-/// The largest deflection and moment at one point over the history.
+/// The largest and the smallest (most negative) value of one field at one
+/// point over the history, and when each occurs.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Extremes {
+    pub max: f64,
+    pub max_time_s: f64,
+    pub min: f64,
+    pub min_time_s: f64,
+}
+
+impl Extremes {
+    fn starting(value: f64, time_s: f64) -> Self {
+        Extremes {
+            max: value,
+            max_time_s: time_s,
+            min: value,
+            min_time_s: time_s,
+        }
+    }
+
+    fn record(&mut self, value: f64, time_s: f64) {
+        if value > self.max {
+            (self.max, self.max_time_s) = (value, time_s);
+        }
+        if value < self.min {
+            (self.min, self.min_time_s) = (value, time_s);
+        }
+    }
+
+    /// The larger magnitude of the two.
+    pub fn largest_abs(&self) -> f64 {
+        self.max.abs().max(self.min.abs())
+    }
+
+    /// The value of the larger magnitude (signed) and when.
+    pub fn peak(&self) -> (f64, f64) {
+        if self.max.abs() >= self.min.abs() {
+            (self.max, self.max_time_s)
+        } else {
+            (self.min, self.min_time_s)
+        }
+    }
+}
+
+/// One field of the envelope.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Field {
+    Deflection,
+    Moment,
+    Shear,
+}
+
+impl Field {
+    pub const ALL: [Field; 3] = [Field::Deflection, Field::Moment, Field::Shear];
+
+    /// `deflection`, `moment`, `shear`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Field::Deflection => "deflection",
+            Field::Moment => "moment",
+            Field::Shear => "shear",
+        }
+    }
+
+    /// The column stem, with its unit: `deflection_m`, `moment_n_m`, `shear_n`.
+    pub fn column(self) -> &'static str {
+        match self {
+            Field::Deflection => "deflection_m",
+            Field::Moment => "moment_n_m",
+            Field::Shear => "shear_n",
+        }
+    }
+}
+
+/// The signed extremes of deflection, bending moment and shear force at
+/// one point over the history.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct EnvelopePoint {
     pub x_m: f64,
-    pub max_abs_deflection_m: f64,
-    pub deflection_time_s: f64,
-    pub max_abs_moment_n_m: f64,
-    pub moment_time_s: f64,
+    pub deflection_m: Extremes,
+    pub moment_n_m: Extremes,
+    pub shear_n: Extremes,
+}
+
+impl EnvelopePoint {
+    pub fn of(&self, field: Field) -> &Extremes {
+        match field {
+            Field::Deflection => &self.deflection_m,
+            Field::Moment => &self.moment_n_m,
+            Field::Shear => &self.shear_n,
+        }
+    }
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -316,43 +400,53 @@ impl Envelope {
         xs.extend(fields.steps_m());
         xs.sort_by(f64::total_cmp);
         xs.dedup();
+        let mut recovery = Recovery::new(result, fields, xs.clone());
+        let mut samples = vec![Sample::default(); xs.len()];
+        let t0 = result.times_s[0];
+        recovery.at_step(0, &mut samples);
         let mut points: Vec<EnvelopePoint> = xs
             .iter()
-            .map(|&x_m| EnvelopePoint {
+            .zip(&samples)
+            .map(|(&x_m, s)| EnvelopePoint {
                 x_m,
-                max_abs_deflection_m: 0.0,
-                deflection_time_s: result.times_s[0],
-                max_abs_moment_n_m: 0.0,
-                moment_time_s: result.times_s[0],
+                deflection_m: Extremes::starting(s.deflection, t0),
+                moment_n_m: Extremes::starting(s.moment, t0),
+                shear_n: Extremes::starting(s.shear, t0),
             })
             .collect();
-        let mut recovery = Recovery::new(result, fields, xs);
-        let mut samples = vec![Sample::default(); points.len()];
-        for (k, &t) in result.times_s.iter().enumerate() {
+        for (k, &t) in result.times_s.iter().enumerate().skip(1) {
             recovery.at_step(k, &mut samples);
             for (p, s) in points.iter_mut().zip(&samples) {
-                if s.deflection.abs() > p.max_abs_deflection_m {
-                    (p.max_abs_deflection_m, p.deflection_time_s) = (s.deflection.abs(), t);
-                }
-                if s.moment.abs() > p.max_abs_moment_n_m {
-                    (p.max_abs_moment_n_m, p.moment_time_s) = (s.moment.abs(), t);
-                }
+                p.deflection_m.record(s.deflection, t);
+                p.moment_n_m.record(s.moment, t);
+                p.shear_n.record(s.shear, t);
             }
         }
         Envelope { points }
     }
 
-    /// The point of the largest deflection.
-    pub fn max_deflection(&self) -> Option<&EnvelopePoint> {
-        self.points
-            .iter()
-            .max_by(|a, b| a.max_abs_deflection_m.total_cmp(&b.max_abs_deflection_m))
+    /// The point where `field` reaches its largest magnitude.
+    pub fn largest(&self, field: Field) -> Option<&EnvelopePoint> {
+        self.points.iter().max_by(|a, b| {
+            a.of(field)
+                .largest_abs()
+                .total_cmp(&b.of(field).largest_abs())
+        })
     }
 
-    /// The point of the largest bending moment.
-    pub fn max_moment(&self) -> Option<&EnvelopePoint> {
+    /// The point and time of `field`'s largest value along the beam.
+    pub fn highest(&self, field: Field) -> Option<(f64, f64, f64)> {
         self.points
             .iter()
-            .max_by(|a, b| a.max_abs_moment_n_m.total_cmp(&b.max_abs_moment_n_m))
+            .map(|p| (p.of(field).max, p.x_m, p.of(field).max_time_s))
+            .max_by(|a, b| a.0.total_cmp(&b.0))
+    }
+
+    /// The point and time of `field`'s smallest (most negative) value.
+    pub fn lowest(&self, field: Field) -> Option<(f64, f64, f64)> {
+        self.points
+            .iter()
+            .map(|p| (p.of(field).min, p.x_m, p.of(field).min_time_s))
+            .min_by(|a, b| a.0.total_cmp(&b.0))
     }
 }

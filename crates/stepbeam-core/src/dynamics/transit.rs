@@ -151,6 +151,11 @@ pub struct Transit<B: LoadBasis> {
     end_time_s: f64,
     breaks: Vec<Break>,
     next_break: usize,
+    /// The index k of the last point of the grid kΔt reached: times come
+    /// from the count, not a running sum, so that they print as 0.8 and not
+    /// 0.799299999999956. A crossing between two grid points is a point of
+    /// its own, and the step after it returns to the grid.
+    grid_index: u64,
     /// The load's force on the beam at the current time (0 once it has left).
     load_force_n: f64,
     /// ∫ m g ‖N(s)‖ dt / √2 so far: the most √energy a moving weight can
@@ -158,6 +163,19 @@ pub struct Transit<B: LoadBasis> {
     energy_bound: f64,
     /// ‖N(s)‖ at the current time.
     load_norm: f64,
+}
+
+/// The k-th point of the grid kΔt. Where Δt divides a second (1/Δt a whole
+/// number n, as for 0.2 ms) it is k/n, the double nearest the decimal time,
+/// which prints as written (0.0006, where 3 × 0.0002 gives
+/// 0.0006000000000000001); else kΔt.
+pub fn grid_time_s(k: u64, time_step_s: f64) -> f64 {
+    let per_second = (1.0 / time_step_s).round();
+    if per_second >= 1.0 && (per_second * time_step_s - 1.0).abs() <= 1e-12 {
+        k as f64 / per_second
+    } else {
+        k as f64 * time_step_s
+    }
 }
 
 impl<'m> Transit<ModalBasis<'m>> {
@@ -252,6 +270,7 @@ impl<B: LoadBasis> Transit<B> {
             end_time_s,
             breaks,
             next_break: 0,
+            grid_index: 0,
             load_force_n,
             energy_bound: 0.0,
             load_norm,
@@ -301,21 +320,25 @@ impl<B: LoadBasis> Transit<B> {
         self.load_force_n
     }
 
-    /// The next time on the grid: Δt steps, with the step that would pass the
-    /// next crossing, the exit or the end shortened to land on it. A
-    /// remainder under 10⁻⁹ Δt is merged into the step before it.
+    /// The next time: the next point of the grid kΔt, or the next crossing,
+    /// the exit or the end where that comes first. A gap under 10⁻⁹ Δt
+    /// between the two is merged: the step lands on the crossing.
     fn next_time_s(&self) -> f64 {
-        let t = self.state.t_s;
         let dt = self.settings.time_step_s;
+        let next = self.next_grid_time_s();
         let target = self
             .breaks
             .get(self.next_break)
             .map_or(self.end_time_s, |b| b.time_s);
-        if target - (t + dt) <= 1e-9 * dt {
+        if target - next <= 1e-9 * dt {
             target
         } else {
-            t + dt
+            next
         }
+    }
+
+    fn next_grid_time_s(&self) -> f64 {
+        grid_time_s(self.grid_index + 1, self.settings.time_step_s)
     }
 
     /// One step; `false` (and nothing done) once the transit is finished.
@@ -337,6 +360,9 @@ impl<B: LoadBasis> Transit<B> {
         }) = landing
         {
             self.system.pin_region(Some(region - 1));
+        }
+        if t_next >= self.next_grid_time_s() - 1e-9 * self.settings.time_step_s {
+            self.grid_index += 1;
         }
         self.newmark.step(&mut self.system, &mut self.state, t_next);
         // Before the load is released at the exit: the force it left with.

@@ -283,6 +283,91 @@ impl ModeSet {
         ModalValue::from_state(eq, mode.omega_rad_s, &(mode.pieces[loc.piece] * p))
     }
 
+    /// The participation factor of mode `index` in transverse translation,
+    /// Γ = ∫ μ φ dx (kg^½, for the mass-normalised φ): how strongly a
+    /// uniform transverse acceleration of the supports (or gravity) drives
+    /// the mode. Its square is the mode's effective mass, and the effective
+    /// masses of all modes sum to the beam's mass where the supports hold it.
+    pub fn translation_participation(&self, index: usize) -> f64 {
+        let a = &self.modes[index];
+        let mut total = 0.0;
+        for (si, s) in self.segments.iter().enumerate() {
+            let w = &a.waves[si];
+            let points =
+                (((-w.waves.p2).sqrt() * s.piece_length_m).ceil() as usize + 8).clamp(8, 64);
+            let rule = GaussLegendre::get(points);
+            let samples: Vec<(Vector4<f64>, f64)> = rule
+                .on_interval(s.piece_length_m)
+                .map(|(xi, weight)| (w.propagation(xi).as_vector(), weight))
+                .collect();
+            let first = self.first_piece[si];
+            for p in first..first + s.piece_count {
+                let row = a.pieces[p].fixed_view::<1, 4>(0, 0);
+                for (pa, weight) in &samples {
+                    total += weight * s.equations.mass_per_length * (row * pa)[0];
+                }
+            }
+        }
+        total
+    }
+
+    /// `intervals` + 1 evenly spaced points from 0 to L, with every step of
+    /// section among them: the stations of a shape table or plot.
+    pub fn stations_m(&self, intervals: usize) -> Vec<f64> {
+        let intervals = intervals.max(1);
+        let mut xs: Vec<f64> = (0..=intervals)
+            .map(|k| self.length_m * k as f64 / intervals as f64)
+            .chain(self.steps_m())
+            .collect();
+        xs.sort_by(f64::total_cmp);
+        xs.dedup_by(|a, b| (*a - *b).abs() <= 1e-12 * self.length_m);
+        xs
+    }
+
+    /// The nodes of mode `index`: where φ changes sign inside the beam,
+    /// found between 400 points and refined by bisection to rounding. A held
+    /// end is a support, not a node; a rigid-body or a sliding mode that
+    /// only touches zero has none there.
+    pub fn nodes_m(&self, index: usize) -> Vec<f64> {
+        let xs = self.stations_m(400);
+        let phi = |x: f64| self.value(index, x).deflection;
+        let samples: Vec<(f64, f64)> = xs.iter().map(|&x| (x, phi(x))).collect();
+        let peak = samples.iter().fold(0.0_f64, |m, s| m.max(s.1.abs()));
+        // φ at a held end is zero to rounding; only a clear sign change counts.
+        let small = 1e-6 * peak;
+        let mut nodes = Vec::new();
+        let mut last: Option<(f64, f64)> = None;
+        for &(x, y) in &samples {
+            if y.abs() <= small {
+                continue;
+            }
+            if let Some((x0, y0)) = last
+                && y0.signum() != y.signum()
+            {
+                let (mut a, mut b) = (x0, x);
+                for _ in 0..60 {
+                    let m = 0.5 * (a + b);
+                    if phi(m).signum() == y0.signum() {
+                        a = m;
+                    } else {
+                        b = m;
+                    }
+                }
+                nodes.push(0.5 * (a + b));
+            }
+            last = Some((x, y));
+        }
+        nodes
+    }
+
+    /// The beam's mass, ∫ μ dx (kg).
+    pub fn mass_kg(&self) -> f64 {
+        self.segments
+            .iter()
+            .map(|s| s.equations.mass_per_length * s.piece_length_m * s.piece_count as f64)
+            .sum()
+    }
+
     /// ∫(μφ_iφ_j + ρIψ_iψ_j)dx, by Gauss–Legendre on every piece.
     pub fn mass_product(&self, i: usize, j: usize) -> f64 {
         self.inner_product(&self.modes[i], &self.modes[j])

@@ -153,3 +153,21 @@ impl Scenario {
         crate::files::write_bytes(path, text.as_bytes()).map_err(write_error)
     }
 }
+
+impl Scenario {
+    /// The SHA-256 of the scenario's canonical form (the TOML that
+    /// [`Scenario::to_toml`] writes), in hex: one digest for one scenario,
+    /// however its file was laid out or commented and whether a value came
+    /// from the file or a flag; so that an output found later can be traced
+    /// to the scenario that made it.
+    pub fn digest_sha256(&self) -> String {
+        use sha2::{Digest, Sha256};
+        // The TOML writer fails only on values TOML cannot hold, which a
+        // checked scenario has none of; the debug form stands in regardless.
+        let canonical = self.to_toml().unwrap_or_else(|_| format!("{self:?}"));
+        Sha256::digest(canonical.as_bytes())
+            .iter()
+            .map(|b| format!("{b:02x}"))
+            .collect()
+    }
+}

@@ -112,9 +112,14 @@ impl Axis {
                     steps + 1.0
                 )));
             }
-            // from + k·step, not repeated sums: no drift over long axes.
+            // from + k·step, not repeated sums: no drift over long axes;
+            // rounded to 12 significant digits, so that 0.1:0.5:0.1 gives
+            // 0.3 and not the 0.30000000000000004 of binary arithmetic.
             (0..=steps as usize)
-                .map(|k| from + k as f64 * step)
+                .map(|k| {
+                    let v = from + k as f64 * step;
+                    crate::text::number_to(v, 12).parse().unwrap_or(v)
+                })
                 .collect()
         } else {
             values.split(',').map(number).collect::<Result<_, _>>()?

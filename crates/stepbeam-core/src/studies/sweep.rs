@@ -187,6 +187,11 @@ impl Sweep {
     }
 
     /// The scenario of point `index`.
+    /// The scenario the axes vary.
+    pub fn base(&self) -> &Scenario {
+        &self.base
+    }
+
     pub fn scenario(&self, index: usize) -> Scenario {
         let mut s = self.base.clone();
         for (axis, value) in self.axes.iter().zip(self.values(index)) {

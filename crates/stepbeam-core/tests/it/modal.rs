@@ -115,6 +115,47 @@ fn euler_cantilever_matches_cos_cosh_equal_minus_one() {
     }
 }
 
+/// The effective mass of a uniform Euler cantilever's modes in transverse
+/// translation, closed form: Γₙ²/(μL) = 4σₙ²/(βₙL)² with
+/// σₙ = (sinh βₙL − sin βₙL)/(cosh βₙL + cos βₙL) (0.6131, 0.1883, 0.0647,
+/// 0.0331 of the mass, as handbooks print); and the effective masses of
+/// many modes sum to the whole mass. Tolerance 1e-9 on the first four.
+#[test]
+fn effective_masses_of_a_uniform_cantilever_match_the_closed_form() {
+    let roots: [f64; 4] = [
+        1.875_104_068_711_961,
+        4.694_091_132_974_175,
+        7.854_757_438_237_613,
+        10.995_540_734_875_47,
+    ];
+    let beam = uniform_beam(&[3.0], 0.1, 0.3, Supports::CANTILEVER);
+    let modes = ModeSet::compute(&beam, BeamTheory::Euler, 60).expect("modes");
+    let mass = modes.mass_kg();
+    let p = beam.segments[0].section();
+    assert_relative("beam mass", mass, p.mass_per_length_kg_per_m * 3.0, 1e-12);
+    for (i, b) in roots.iter().enumerate() {
+        let sigma = (b.sinh() - b.sin()) / (b.cosh() + b.cos());
+        let expected = 4.0 * sigma * sigma / (b * b);
+        let gamma = modes.translation_participation(i);
+        assert_relative(
+            &format!("effective mass share of mode {}", i + 1),
+            gamma * gamma / mass,
+            expected,
+            1e-9,
+        );
+    }
+    let total: f64 = (0..modes.len())
+        .map(|i| modes.translation_participation(i).powi(2))
+        .sum();
+    // The remainder of n modes falls as 1/n for a cantilever (the shear at
+    // the clamp): 60 modes hold all but a fraction of a percent.
+    assert!(
+        total / mass > 0.99 && total / mass <= 1.0 + 1e-9,
+        "{}",
+        total / mass
+    );
+}
+
 /// The simply supported uniform Timoshenko beam has modes y = sin(nπx/L),
 /// θ = cos(nπx/L) exactly; each n gives a quadratic in ω² whose two roots
 /// are a bending and a shear ("second spectrum") frequency, and n = 0 gives

@@ -6,8 +6,8 @@ use std::f64::consts::PI;
 
 use stepbeam_core::analysis::{Analysis, Method, Request};
 use stepbeam_core::dynamics::{
-    Envelope, LoadModel, MovingLoad, PointFields, ProbeHistory, TransitSettings, default_probes,
-    simulate, summarise,
+    Envelope, Field, LoadModel, MovingLoad, PointFields, ProbeHistory, TransitSettings,
+    default_probes, simulate, summarise,
 };
 use stepbeam_core::fem::{BandedCholesky, FemBeam, simulate as fem_simulate};
 use stepbeam_core::modal::ModeSet;
@@ -431,37 +431,80 @@ fn the_envelope_is_the_largest_of_the_histories() {
     assert_eq!(envelope.points.len(), 41);
     for p in envelope.points.iter().step_by(7) {
         let h = ProbeHistory::of(&result, &modes, p.x_m);
-        let peak = h.deflection_m.iter().fold(0.0_f64, |m, y| m.max(y.abs()));
-        let moment = h.moment_n_m.iter().fold(0.0_f64, |m, y| m.max(y.abs()));
-        // The same recovery, for one point or many: equal to rounding.
-        let what = |field| format!("{field} envelope at {}", p.x_m);
-        if peak > 0.0 {
-            assert_relative(&what("deflection"), p.max_abs_deflection_m, peak, 1e-12);
-            assert_relative(&what("moment"), p.max_abs_moment_n_m, moment, 1e-12);
+        let highest = |v: &[f64]| v.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        let lowest = |v: &[f64]| v.iter().copied().fold(f64::INFINITY, f64::min);
+        // The same recovery, for one point or many, and the signed extremes
+        // of each field its history has: equal to rounding.
+        for (field, history, extremes) in [
+            ("deflection", &h.deflection_m, p.deflection_m),
+            ("moment", &h.moment_n_m, p.moment_n_m),
+            ("shear", &h.shear_n, p.shear_n),
+        ] {
+            let scale = history.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+            if scale == 0.0 {
+                continue;
+            }
+            let what = format!("{field} envelope at {}", p.x_m);
+            assert!(
+                (extremes.max - highest(history)).abs() <= 1e-12 * scale,
+                "{what}: max {} against {}",
+                extremes.max,
+                highest(history)
+            );
+            assert!(
+                (extremes.min - lowest(history)).abs() <= 1e-12 * scale,
+                "{what}: min {} against {}",
+                extremes.min,
+                lowest(history)
+            );
+            // And when: the history has that value at that time.
+            let at = result
+                .times_s
+                .iter()
+                .position(|t| *t == extremes.max_time_s)
+                .unwrap();
+            assert!(
+                (history[at] - extremes.max).abs() <= 1e-12 * scale,
+                "{what}: when"
+            );
         }
     }
-    let top = envelope.max_deflection().unwrap();
+    let top = envelope.largest(Field::Deflection).unwrap();
     for x in [2.0, 5.0, 7.3] {
         let (peak, _) = ProbeHistory::of(&result, &modes, x).peak();
         assert!(
-            peak <= top.max_abs_deflection_m,
+            peak <= top.deflection_m.largest_abs(),
             "probe {x}: {peak} above the envelope"
         );
     }
+    // Under a load crossing the span the shear changes sign at a point as
+    // the load passes it: the envelope has both signs, and the largest
+    // positive and negative shear come near the two supports.
+    let mid = envelope
+        .points
+        .iter()
+        .find(|p| (p.x_m - 5.0).abs() < 1e-9)
+        .unwrap();
+    assert!(
+        mid.shear_n.max > 0.0 && mid.shear_n.min < 0.0,
+        "{:?}",
+        mid.shear_n
+    );
     // A symmetric girder deflects most near midspan, and is held at the ends.
     assert!(
         (top.x_m - 5.0).abs() < 1.5,
         "largest deflection at {}",
         top.x_m
     );
-    assert_eq!(envelope.points[0].max_abs_deflection_m, 0.0);
+    assert_eq!(envelope.points[0].deflection_m.largest_abs(), 0.0);
     let longer = TransitSettings {
         free_vibration_s: 0.2,
         ..transit
     };
     let with_free = Envelope::of(&simulate(&modes, &load, &longer).unwrap(), &modes, 40);
     for (a, b) in envelope.points.iter().zip(&with_free.points) {
-        assert!(b.max_abs_deflection_m >= a.max_abs_deflection_m);
+        assert!(b.deflection_m.largest_abs() >= a.deflection_m.largest_abs());
+        assert!(b.shear_n.max >= a.shear_n.max && b.shear_n.min <= a.shear_n.min);
     }
 }
 

@@ -94,6 +94,32 @@ fn a_failed_save_does_not_touch_the_target() {
 }
 
 /// The problems a scenario text gives: "origin: field = value: reason" lines.
+/// The digest is of the scenario, not of its file: comments and layout do
+/// not change it, a value does; it is SHA-256 (64 hex digits).
+#[test]
+fn the_digest_follows_the_scenario_not_its_file() {
+    let read = |text: &str| {
+        Draft::from_toml(text, "s.toml")
+            .and_then(Draft::validate)
+            .expect("valid")
+    };
+    let paper = read(PAPER).digest_sha256();
+    assert_eq!(paper.len(), 64);
+    assert!(paper.chars().all(|c| c.is_ascii_hexdigit()));
+    let without_comments: String = PAPER
+        .lines()
+        .map(|l| l.split('#').next().unwrap_or("").trim_end())
+        .filter(|l| !l.is_empty())
+        .collect::<Vec<_>>()
+        .join("\n");
+    assert_eq!(read(&without_comments).digest_sha256(), paper);
+    assert_eq!(Scenario::default().digest_sha256(), paper);
+    assert_ne!(
+        read(&with("mass = 10.0", "mass = 10.5")).digest_sha256(),
+        paper
+    );
+}
+
 fn problems(text: &str) -> Vec<String> {
     match Draft::from_toml(text, "s.toml").and_then(Draft::validate) {
         Ok(_) => Vec::new(),
