@@ -11,6 +11,7 @@ mod paper;
 mod progress;
 mod render;
 mod run;
+mod shape;
 mod sweep;
 
 pub use crate::analysis::Method;
@@ -63,6 +64,9 @@ pub enum Command {
     /// Every model side by side: frequencies by Timoshenko and Euler transfer
     /// matrices and by finite elements (the paper's Table 4), and their transits.
     Compare(CompareArgs),
+    /// The beam at one instant: deflection, rotation, bending moment and
+    /// shear force along it, as a table, CSV or JSON, and as a plot.
+    Shape(ShapeArgs),
     /// One frame of the transit drawn to PNG, as the window shows it; any
     /// adapter, Mesa's software rasteriser included.
     Render(RenderArgs),
@@ -146,6 +150,8 @@ pub struct ModesArgs {
 pub struct CompareArgs {
     #[command(flatten)]
     pub scenario: ScenarioArgs,
+    #[command(flatten)]
+    pub load: LoadFlags,
 }
 
 #[derive(Debug, Args)]
@@ -163,9 +169,15 @@ pub struct RunArgs {
     /// at points along the beam, with the static deflection and their ratio.
     #[arg(long, value_name = "FILE.csv")]
     pub envelope: Option<PathBuf>,
+    /// Write the plots into this folder: the right end's (the muzzle's)
+    /// and each observation point's deflection history under both load
+    /// models, and the envelope along the beam.
+    #[arg(long, value_name = "DIR")]
+    pub plot: Option<PathBuf>,
 }
 
-/// The load and time-integration flags of `run` and `render`.
+/// The load and time-integration flags of `run`, `compare`, `shape` and
+/// `render`.
 #[derive(Debug, Args)]
 pub struct LoadFlags {
     /// Load model reported as the result (both are computed for λ_I):
@@ -306,6 +318,33 @@ pub struct RenderArgs {
     /// beam, and φ(x) and ψ(x) along it in the plot with its nodes.
     #[arg(long, value_name = "N")]
     pub mode: Option<usize>,
+}
+
+#[derive(Debug, Args)]
+pub struct ShapeArgs {
+    #[command(flatten)]
+    pub scenario: ScenarioArgs,
+    #[command(flatten)]
+    pub load: LoadFlags,
+    /// The time (s from the load's start); after the exit the beam
+    /// vibrates freely. The recorded step nearest it is shown.
+    #[arg(long, value_name = "T_S", allow_negative_numbers = true)]
+    pub time: Option<f64>,
+    /// The moment the load leaves the beam (the default).
+    #[arg(long, conflicts_with = "time")]
+    pub at_exit: bool,
+    /// Where along the beam (m from the left end); by default every L/40
+    /// and every step of section.
+    #[arg(
+        long,
+        value_name = "X,…",
+        value_delimiter = ',',
+        allow_negative_numbers = true
+    )]
+    pub stations: Vec<f64>,
+    /// Also draw the four fields along the beam to this PNG.
+    #[arg(long, value_name = "FILE.png")]
+    pub plot: Option<PathBuf>,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -544,6 +583,7 @@ fn execute_to(cli: Cli, out: &mut Out<'_>) -> Result<(), CliError> {
             Ok(())
         }
         Some(Command::Modes(args)) => modes::execute(&args, out),
+        Some(Command::Shape(args)) => shape::execute(&args, out),
         Some(Command::Run(args)) => run::execute(&args, out),
         Some(Command::Compare(args)) => compare::execute(&args, out),
         Some(Command::Render(args)) => render::execute(&args, out),

@@ -3,7 +3,7 @@
 
 use super::flags::apply_load_flags;
 use super::out::{Out, say};
-use super::{CliError, CurveArg, RenderArgs, ViewArg, load_scenario};
+use super::{CliError, CurveArg, Format, RenderArgs, ViewArg, load_scenario};
 use crate::analysis::{Analysis, Comparisons, Request};
 use crate::fem::DEFAULT_ELEMENTS_PER_SEGMENT;
 use crate::files::check_outputs;
@@ -14,6 +14,13 @@ use crate::render::headless::Headless;
 use crate::render::{FrameLayout, OrbitCamera, Renderer};
 
 pub fn execute(args: &RenderArgs, out: &mut Out<'_>) -> Result<(), CliError> {
+    if args.scenario.format != Format::Table {
+        return Err(CliError::Flag {
+            flag: "--format",
+            value: format!("{:?}", args.scenario.format).to_lowercase(),
+            reason: "render writes a PNG and prints one line; --format chooses how modes, run, compare, shape and sweep print their results".into(),
+        });
+    }
     let loaded = load_scenario(&args.scenario, |draft| apply_load_flags(&args.load, draft))?;
     if !args
         .out

@@ -12,18 +12,22 @@ use super::{CliError, Format, Method, RunArgs, load_scenario};
 use crate::analysis::{Analysis, Comparisons, Request};
 use crate::dynamics::{Envelope, ExitResponse, Field, LoadComparison, LoadModel, ProbeSummary};
 use crate::export;
-use crate::files::check_outputs;
+use crate::files::{StagedFolder, check_outputs};
+use crate::plots::shapes::write_transit_plots;
 use crate::provenance::Provenance;
 use crate::scenario::Scenario;
 use crate::text::exact;
 
 pub fn execute(args: &RunArgs, out: &mut Out<'_>) -> Result<(), CliError> {
     let loaded = load_scenario(&args.scenario, |draft| apply_load_flags(&args.load, draft))?;
-    let outputs: Vec<(&str, &std::path::Path)> =
-        [("--history", &args.history), ("--envelope", &args.envelope)]
-            .into_iter()
-            .filter_map(|(flag, p)| p.as_deref().map(|p| (flag, p)))
-            .collect();
+    let outputs: Vec<(&str, &std::path::Path)> = [
+        ("--history", &args.history),
+        ("--envelope", &args.envelope),
+        ("--plot", &args.plot),
+    ]
+    .into_iter()
+    .filter_map(|(flag, p)| p.as_deref().map(|p| (flag, p)))
+    .collect();
     check_outputs(
         &args
             .scenario
@@ -87,6 +91,18 @@ pub fn execute(args: &RunArgs, out: &mut Out<'_>) -> Result<(), CliError> {
             static_envelope.as_deref(),
         )
         .map_err(write_error(path))?;
+    }
+    if let Some(dir) = &args.plot {
+        let staged = StagedFolder::new(dir)?;
+        write_transit_plots(
+            staged.path(),
+            &analysis,
+            &transit_summary(scenario, loaded.method),
+            &provenance.line(),
+        )?;
+        staged
+            .commit(&provenance.line(), "complete")
+            .map_err(write_error(dir))?;
     }
     let report = Report {
         scenario,

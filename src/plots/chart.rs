@@ -87,28 +87,46 @@ fn draw_error(path: &Path, e: impl std::fmt::Display) -> PlotError {
     }
 }
 
-/// Pixels along the foot for the footer line.
-const FOOTER_HEIGHT: u32 = 26;
+/// Pixels along the foot for each line of the footer.
+const FOOTER_HEIGHT: u32 = 22;
+
+/// The footer in lines that fit `width` pixels (about 7 per character of
+/// the 14 px font), broken at its " · " separators.
+fn footer_lines(footer: &str, width: u32) -> Vec<String> {
+    let fits = (width.saturating_sub(24) / 7) as usize;
+    let mut lines: Vec<String> = Vec::new();
+    for part in footer.split(" · ") {
+        match lines.last_mut() {
+            Some(line) if line.chars().count() + 3 + part.chars().count() <= fits => {
+                line.push_str(" · ");
+                line.push_str(part);
+            }
+            _ => lines.push(part.to_string()),
+        }
+    }
+    lines.retain(|l| !l.is_empty());
+    lines
+}
 
 /// Draws into an RGB buffer, the footer along its foot, and writes it as PNG.
 fn render(
     path: &Path,
+    (w, h): (u32, u32),
     footer: &str,
     draw: impl FnOnce(DrawingArea<BitMapBackend<'_>, plotters::coord::Shift>) -> Result<(), String>,
 ) -> Result<(), PlotError> {
     fonts();
-    let (w, h) = SIZE;
     let mut pixels = vec![255u8; (w * h * 3) as usize];
     {
         let root = BitMapBackend::with_buffer(&mut pixels, (w, h)).into_drawing_area();
-        let (main, foot) = root.split_vertically(h - FOOTER_HEIGHT);
+        let lines = footer_lines(footer, w);
+        let (main, foot) = root.split_vertically(h - FOOTER_HEIGHT * lines.len().max(1) as u32);
         draw(main).map_err(|e| draw_error(path, e))?;
-        foot.draw_text(
-            footer,
-            &(FONT, 14).into_font().color(&RGBColor(120, 126, 136)),
-            (12, 4),
-        )
-        .map_err(|e| draw_error(path, e))?;
+        let style = (FONT, 14).into_font().color(&RGBColor(120, 126, 136));
+        for (i, line) in lines.iter().enumerate() {
+            foot.draw_text(line, &style, (12, 4 + 20 * i as i32))
+                .map_err(|e| draw_error(path, e))?;
+        }
         root.present().map_err(|e| draw_error(path, e))?;
     }
     let write = |source| PlotError::Write {
@@ -173,7 +191,7 @@ pub fn write_line_chart(path: &Path, chart: &LineChart) -> Result<(), PlotError>
             .iter()
             .flat_map(|s| s.points.iter().map(|p| p.1)),
     );
-    render(path, &chart.footer, |root| {
+    render(path, SIZE, &chart.footer, |root| {
         if chart.log_x {
             let lo = xs
                 .clone()
@@ -185,6 +203,36 @@ pub fn write_line_chart(path: &Path, chart: &LineChart) -> Result<(), PlotError>
         } else {
             line_chart_on(root, chart, x, y)
         }
+    })
+}
+
+/// Several line charts stacked one above the other in one PNG (linear x
+/// axes), each with its own y axis: fields along the beam, say.
+pub fn write_stacked_charts(
+    path: &Path,
+    charts: &[LineChart],
+    footer: &str,
+) -> Result<(), PlotError> {
+    let size = (SIZE.0, 340 * charts.len().max(1) as u32 + 30);
+    render(path, size, footer, |root| {
+        root.fill(&WHITE).map_err(|e| e.to_string())?;
+        let areas = root.split_evenly((charts.len().max(1), 1));
+        for (chart, area) in charts.iter().zip(areas) {
+            let x = padded_range(
+                chart
+                    .series
+                    .iter()
+                    .flat_map(|s| s.points.iter().map(|p| p.0)),
+            );
+            let y = padded_range(
+                chart
+                    .series
+                    .iter()
+                    .flat_map(|s| s.points.iter().map(|p| p.1)),
+            );
+            line_chart_on(area, chart, x, y)?;
+        }
+        Ok(())
     })
 }
 
@@ -338,7 +386,7 @@ pub fn write_heat_map(path: &Path, map: &HeatMap) -> Result<(), PlotError> {
         (0.0, 1.0)
     };
     let (xe, ye) = (edges(&map.xs), edges(&map.ys));
-    render(path, &map.footer, |root| {
+    render(path, SIZE, &map.footer, |root| {
         root.fill(&WHITE).map_err(|e| e.to_string())?;
         let (main, bar) = root.split_horizontally(SIZE.0 - 180);
         let mut c = ChartBuilder::on(&main)

@@ -93,3 +93,152 @@ pub fn write_mode_plots(
     }
     Ok(written)
 }
+
+/// The series of one quantity under both load models over time.
+fn both_models(label: &str, times_s: [&[f64]; 2], values: [&[f64]; 2], scale: f64) -> Vec<Series> {
+    [
+        ("inertial", palette::INERTIAL, false),
+        ("gravity only", palette::GRAVITY_ONLY, true),
+    ]
+    .iter()
+    .enumerate()
+    .map(|(i, &(model, color, dashed))| Series {
+        label: format!("{label}, {model}"),
+        color,
+        points: times_s[i]
+            .iter()
+            .zip(values[i])
+            .map(|(t, v)| (t * 1e3, v * scale))
+            .collect(),
+        dashed,
+    })
+    .collect()
+}
+
+/// A unit for deflections of this size (µm below 1 mm) and its scale.
+fn deflection_unit(largest_m: f64) -> (&'static str, f64) {
+    if largest_m >= 1e-3 {
+        ("mm", 1e3)
+    } else {
+        ("µm", 1e6)
+    }
+}
+
+/// A transit's plots into `dir`: the right end's deflection history (where
+/// it moves) and each observation point's, under both load models, and the
+/// envelope along the beam. `beam` names the beam, `footer` what made the
+/// plots. The files written.
+pub fn write_transit_plots(
+    dir: &Path,
+    analysis: &crate::analysis::Analysis,
+    beam: &str,
+    footer: &str,
+) -> Result<Vec<PathBuf>, PlotError> {
+    let footer = format!("{beam} · {footer}");
+    let names = analysis.scenario.beam.supports.end_names();
+    let (inertial, gravity) = (&analysis.transits.inertial, &analysis.transits.gravity_only);
+    let times = [inertial.times_s.as_slice(), gravity.times_s.as_slice()];
+    let mut written = Vec::new();
+    let load = &analysis.scenario.load;
+    let what = format!(
+        "{} kg at {} m/s",
+        crate::text::number(load.mass_kg),
+        crate::text::number(load.motion.speed_m_per_s)
+    );
+    if analysis.muzzle_moves() {
+        let values: [Vec<f64>; 2] =
+            [inertial, gravity].map(|r| r.muzzle.iter().map(|m| m.deflection_m).collect());
+        let largest = values.iter().flatten().fold(0.0_f64, |m, v| m.max(v.abs()));
+        let (unit, scale) = deflection_unit(largest);
+        let path = dir.join(format!("{}-deflection.png", names.right.replace(' ', "-")));
+        write_line_chart(
+            &path,
+            &LineChart {
+                title: format!("The {}'s deflection, {what}", names.right),
+                x_label: "time t (ms)".into(),
+                y_label: format!("deflection ({unit}, + along gravity)"),
+                series: both_models(names.right, times, [&values[0], &values[1]], scale),
+                log_x: false,
+                footer: footer.clone(),
+            },
+        )?;
+        written.push(path);
+    }
+    for (j, probe) in analysis.probes.iter().enumerate() {
+        let values = [
+            probe.histories[0].deflection_m.as_slice(),
+            probe.histories[1].deflection_m.as_slice(),
+        ];
+        let largest = values
+            .iter()
+            .copied()
+            .flatten()
+            .fold(0.0_f64, |m, v| m.max(v.abs()));
+        let (unit, scale) = deflection_unit(largest);
+        let x = crate::text::number(probe.x_m);
+        let path = dir.join(format!("point-{}-deflection.png", j + 1));
+        write_line_chart(
+            &path,
+            &LineChart {
+                title: format!("Deflection at x = {x} m, {what}"),
+                x_label: "time t (ms)".into(),
+                y_label: format!("deflection ({unit}, + along gravity)"),
+                series: both_models(&format!("x = {x} m"), times, values, scale),
+                log_x: false,
+                footer: footer.clone(),
+            },
+        )?;
+        written.push(path);
+    }
+    if let Some((envelope, _)) = &analysis.envelope {
+        use crate::dynamics::Field;
+        let largest = envelope
+            .largest(Field::Deflection)
+            .map_or(0.0, |p| p.deflection_m.largest_abs());
+        let (unit, scale) = deflection_unit(largest);
+        let panel = |field: Field, title: &str, y_label: String, scale: f64| LineChart {
+            title: title.to_string(),
+            x_label: "x along the beam (m)".into(),
+            y_label,
+            series: vec![
+                Series {
+                    label: "largest".into(),
+                    color: palette::INERTIAL,
+                    points: envelope
+                        .points
+                        .iter()
+                        .map(|p| (p.x_m, p.of(field).max * scale))
+                        .collect(),
+                    dashed: false,
+                },
+                Series {
+                    label: "smallest".into(),
+                    color: palette::GRAVITY_ONLY,
+                    points: envelope
+                        .points
+                        .iter()
+                        .map(|p| (p.x_m, p.of(field).min * scale))
+                        .collect(),
+                    dashed: true,
+                },
+            ],
+            log_x: false,
+            footer: String::new(),
+        };
+        let model = analysis.scenario.load.model.name();
+        let charts = [
+            panel(
+                Field::Deflection,
+                &format!("Envelope, {model} load, {what}: deflection"),
+                format!("y ({unit}, + along gravity)"),
+                scale,
+            ),
+            panel(Field::Moment, "bending moment", "M (kN·m)".into(), 1e-3),
+            panel(Field::Shear, "shear force", "Q (kN)".into(), 1e-3),
+        ];
+        let path = dir.join("envelope.png");
+        super::chart::write_stacked_charts(&path, &charts, &footer)?;
+        written.push(path);
+    }
+    Ok(written)
+}

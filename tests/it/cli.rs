@@ -606,3 +606,147 @@ fn modes_writes_the_shapes_and_their_plots() {
     let _ = std::fs::remove_file(&shapes);
     let _ = std::fs::remove_dir_all(&plots);
 }
+
+/// `shape`: a force crossing a simply supported beam slowly (0.5 m/s,
+/// α = v/v_cr ≈ 0.004) bends it as the force at rest would. With the force
+/// at midspan, closed form (P = mg, EI of the solid 0.3 m section):
+/// y(L/4) = P x (3L² − 4x²)/48EI, y(L/2) = PL³/48EI, M = −Px/2 (sagging),
+/// Q = ±P/2 either side. Tolerance 1 % (the dynamic part, of order α).
+#[test]
+fn shape_of_a_slow_crossing_is_the_static_deflection() {
+    let o = stepbeam(&[
+        "shape",
+        "--preset",
+        "fryba",
+        "--speed",
+        "0.5",
+        "--time",
+        "10",
+        "--stations",
+        "2.5,5,7.5",
+        "--format",
+        "csv",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let rows: Vec<Vec<f64>> = stdout(&o)
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
+        .collect();
+    let (p, l) = (1000.0 * 9.81, 10.0);
+    let ei = 2.1e11 * std::f64::consts::PI * 0.3_f64.powi(4) / 64.0;
+    let y = |x: f64| p * x * (3.0 * l * l - 4.0 * x * x) / (48.0 * ei);
+    crate::support::assert_relative("y(L/4)", rows[0][2], y(2.5), 1e-2);
+    crate::support::assert_relative("y(L/2)", rows[1][2], p * l.powi(3) / (48.0 * ei), 1e-2);
+    crate::support::assert_relative("y(3L/4)", rows[2][2], y(2.5), 1e-2);
+    crate::support::assert_relative("M(L/4)", rows[0][5], -p * 2.5 / 2.0, 1e-2);
+    crate::support::assert_relative("Q left of the force", rows[0][6], p / 2.0, 1e-2);
+    crate::support::assert_relative("Q right of the force", rows[2][6], -p / 2.0, 1e-2);
+    assert_eq!(rows[0][0], 10.0, "the time asked, a recorded step");
+    // The table, and a plot; a time before the start is refused.
+    let plot = temp_path("beam.png");
+    let o = stepbeam(&["shape", "--at-exit", "--plot", plot.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        stdout(&o).contains("The beam at t = 40.0000 ms"),
+        "{}",
+        stdout(&o)
+    );
+    assert!(stepbeam::render::headless::Image::read_png(&plot).is_ok());
+    let _ = std::fs::remove_file(&plot);
+    let o = stepbeam(&["shape", "--time", "-1"]);
+    assert_eq!(o.status.code(), Some(2));
+}
+
+/// `run --plot DIR` writes the histories under both load models and the
+/// envelope as PNGs: the muzzle's for a barrel; the points' where the right
+/// end is held.
+#[test]
+fn run_plots_its_histories_and_envelope() {
+    for (args, files) in [
+        (
+            vec!["run"],
+            vec![
+                "muzzle-deflection.png",
+                "point-1-deflection.png",
+                "envelope.png",
+            ],
+        ),
+        (
+            vec!["run", "--preset", "stepped-girder"],
+            vec!["point-1-deflection.png", "envelope.png"],
+        ),
+    ] {
+        let dir = temp_path(&format!("run-plots-{}", args.len()));
+        let _ = std::fs::remove_dir_all(&dir);
+        let mut all = args.clone();
+        all.extend(["--plot", dir.to_str().unwrap()]);
+        let o = stepbeam(&all);
+        assert!(o.status.success(), "{}", stderr(&o));
+        for f in &files {
+            let image = stepbeam::render::headless::Image::read_png(&dir.join(f));
+            assert!(image.is_ok(), "{args:?}: {f}");
+        }
+        assert!(!dir.join("muzzle-deflection.png").exists() || args.len() == 1);
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+}
+
+/// `compare` takes run's load flags; where the right end is held it
+/// compares the observation points, not rows of zeros at a "muzzle"; its
+/// CSV carries the transit as well as the frequencies; a flag it would
+/// ignore is refused.
+#[test]
+fn compare_takes_the_load_flags_and_names_the_held_end() {
+    let light = stepbeam(&["compare", "--modes", "4", "--mass", "5", "--format", "json"]);
+    let heavy = stepbeam(&[
+        "compare", "--modes", "4", "--mass", "50", "--format", "json",
+    ]);
+    let (light, heavy) = (crate::support::json(&light), crate::support::json(&heavy));
+    let deflection = |v: &serde_json::Value| {
+        v["transit"]["timoshenko"]["muzzle_gravity_only_exit_deflection_m"]
+            .as_f64()
+            .unwrap()
+    };
+    // The gravity-only load is linear in the mass.
+    crate::support::assert_relative(
+        "10 × the mass",
+        deflection(&heavy),
+        10.0 * deflection(&light),
+        1e-9,
+    );
+
+    let o = stepbeam(&["compare", "--preset", "stepped-girder", "--modes", "4"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let table = stdout(&o);
+    assert!(table.contains("right end at exit"), "{table}");
+    assert!(
+        !table.contains("muzzle") && !table.contains("launch-angle"),
+        "{table}"
+    );
+    assert!(
+        table.contains("x = 15 m: max |y|, inertial (mm)"),
+        "{table}"
+    );
+
+    let o = stepbeam(&["compare", "--modes", "2", "--format", "csv"]);
+    let csv = stdout(&o);
+    assert!(
+        csv.starts_with("quantity,mode,fem,timoshenko,euler\n"),
+        "{csv}"
+    );
+    for row in [
+        "frequency_hz,2,",
+        "muzzle_inertial_exit_deflection_m,,",
+        "inertia_coefficient_percent,,",
+    ] {
+        assert!(csv.contains(row), "{row} in {csv}");
+    }
+    for refused in [
+        vec!["compare", "--model", "euler"],
+        vec!["render", "--at-exit", "--format", "json", "--out", "x.png"],
+    ] {
+        let o = stepbeam(&refused);
+        assert_eq!(o.status.code(), Some(2), "{refused:?}: {}", stderr(&o));
+    }
+}

@@ -20,8 +20,8 @@ pub use motion::LoadMotion;
 pub use moving_mass::{LoadBasis, MovingMass, MuzzleSample, Row};
 pub use newmark::{Newmark, NewmarkParameters, NewmarkState, SecondOrderSystem};
 pub use probes::{
-    Envelope, EnvelopePoint, Extremes, Field, FieldWeight, PointFields, ProbeHistory, ProbeSummary,
-    default_probes, summarise,
+    Envelope, EnvelopePoint, Extremes, Field, FieldWeight, PointFields, PointState, ProbeHistory,
+    ProbeSummary, beam_at_step, default_probes, summarise,
 };
 pub use transit::{
     ExitResponse, MAX_COORDINATE_STEPS, MAX_RECORD_BYTES, MAX_STEPS, Transit, TransitError,

@@ -216,6 +216,44 @@ impl ProbeHistory {
     }
 }
 
+/// The fields at one point at one time.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PointState {
+    pub x_m: f64,
+    pub deflection_m: f64,
+    pub rotation_rad: f64,
+    pub velocity_m_per_s: f64,
+    pub moment_n_m: f64,
+    pub shear_n: f64,
+}
+
+/// The beam at step k of a transit: the fields at each of `xs_m`
+/// (increasing, on the beam), recovered as the probes' are (the
+/// mode-acceleration method where the beam is held).
+pub fn beam_at_step(
+    result: &TransitResult,
+    fields: &dyn PointFields,
+    xs_m: &[f64],
+    k: usize,
+) -> Vec<PointState> {
+    let length = fields.length_m();
+    let xs: Vec<f64> = xs_m.iter().map(|x| x.clamp(0.0, length)).collect();
+    let mut recovery = Recovery::new(result, fields, xs.clone());
+    let mut samples = vec![Sample::default(); xs.len()];
+    recovery.at_step(k.min(result.times_s.len().saturating_sub(1)), &mut samples);
+    xs.iter()
+        .zip(&samples)
+        .map(|(&x_m, s)| PointState {
+            x_m,
+            deflection_m: s.deflection,
+            rotation_rad: s.rotation,
+            velocity_m_per_s: s.velocity,
+            moment_n_m: s.moment,
+            shear_n: s.shear,
+        })
+        .collect()
+}
+
 /// The largest |value| and its index (the first, on a tie).
 fn peak_of(values: &[f64]) -> (f64, usize) {
     values

@@ -234,6 +234,21 @@ impl Beam {
         out
     }
 
+    /// `intervals` + 1 evenly spaced points from 0 to L with every step of
+    /// section among them, increasing: where results along the beam are
+    /// given by default.
+    pub fn stations_m(&self, intervals: usize) -> Vec<f64> {
+        let length = self.length_m();
+        let intervals = intervals.max(1);
+        let mut xs: Vec<f64> = (0..=intervals)
+            .map(|k| length * k as f64 / intervals as f64)
+            .chain(self.segment_boundaries_m())
+            .collect();
+        xs.sort_by(f64::total_cmp);
+        xs.dedup_by(|a, b| (*a - *b).abs() <= 1e-12 * length);
+        xs
+    }
+
     /// The paper's Table 1 beam (the "4 m middling" row of Table 4): five steel
     /// segments, clamped at the breech, free at the muzzle.
     pub fn paper_table1() -> Beam {
