@@ -78,8 +78,24 @@ pub enum Command {
     /// speed and acceleration sweeps, the two grids, convergence), with a
     /// report that checks each of its claims against our numbers.
     Paper(PaperArgs),
-    /// The built-in scenarios (the paper's beams, and others).
-    Presets,
+    /// The built-in scenarios (the paper's beams, and others); with
+    /// --write, one of them as a scenario file to start from.
+    Presets(PresetsArgs),
+    /// Shell completions for bash, zsh, fish, elvish or powershell, to
+    /// standard output.
+    Completions {
+        #[arg(value_enum)]
+        shell: clap_complete::Shell,
+    },
+    /// The manual page (roff), to standard output: `stepbeam man > stepbeam.1`.
+    Man,
+}
+
+#[derive(Debug, Args)]
+pub struct PresetsArgs {
+    /// Write preset NAME as a scenario file (TOML, commented) to FILE.
+    #[arg(long, num_args = 2, value_names = ["NAME", "FILE"])]
+    pub write: Vec<String>,
 }
 
 /// Where the scenario comes from, and the flags every command shares.
@@ -550,6 +566,45 @@ impl From<FemError> for CliError {
     }
 }
 
+/// `stepbeam presets`: the list, or one written out to start from.
+fn presets(args: &PresetsArgs, out: &mut Out<'_>) -> Result<(), CliError> {
+    let [name, file] = args.write.as_slice() else {
+        for p in PRESETS {
+            say!(out, "{:<20} {}", p.name, p.description);
+        }
+        return Ok(());
+    };
+    let Some(preset) = PRESETS.iter().find(|p| p.name == name) else {
+        return Err(CliError::Flag {
+            flag: "--write",
+            value: name.clone(),
+            reason: format!(
+                "no such preset; the presets are {}",
+                PRESETS
+                    .iter()
+                    .map(|p| p.name)
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ),
+        });
+    };
+    let path = std::path::Path::new(file);
+    if path.exists() {
+        return Err(CliError::Flag {
+            flag: "--write",
+            value: file.clone(),
+            reason: "the file exists; stepbeam does not overwrite a scenario: name a new file"
+                .into(),
+        });
+    }
+    crate::files::write_bytes(path, preset.toml.as_bytes()).map_err(|source| CliError::Write {
+        path: file.clone(),
+        source,
+    })?;
+    say!(out, "wrote {file} (preset {name}: {})", preset.description);
+    Ok(())
+}
+
 /// Runs the parsed command line, its results to standard output.
 pub fn execute(cli: Cli) -> Result<(), CliError> {
     let stdout = std::io::stdout();
@@ -576,11 +631,17 @@ fn execute_to(cli: Cli, out: &mut Out<'_>) -> Result<(), CliError> {
             out,
         ),
         Some(Command::Gui(args)) => gui(&args, out),
-        Some(Command::Presets) => {
-            for p in PRESETS {
-                say!(out, "{:<20} {}", p.name, p.description);
-            }
+        Some(Command::Presets(args)) => presets(&args, out),
+        Some(Command::Completions { shell }) => {
+            let mut command = <Cli as clap::CommandFactory>::command();
+            clap_complete::generate(shell, &mut command, "stepbeam", out);
             Ok(())
+        }
+        Some(Command::Man) => {
+            let command = <Cli as clap::CommandFactory>::command();
+            clap_mangen::Man::new(command)
+                .render(out)
+                .map_err(CliError::Stdout)
         }
         Some(Command::Modes(args)) => modes::execute(&args, out),
         Some(Command::Shape(args)) => shape::execute(&args, out),

@@ -56,16 +56,25 @@ pub fn default_metrics(result: &SweepResult) -> Vec<Metric> {
         .iter()
         .filter(|c| c.name.ends_with("_dynamic_amplification"))
         .count();
+    // Titled by the point's x and the load model, as its columns are.
+    let titled = |name: &str, column: &str| {
+        result
+            .columns
+            .iter()
+            .find(|c| c.name == column)
+            .map(|c| Metric {
+                name: name.to_string(),
+                ..Metric::column(c)
+            })
+    };
     for j in 1..=probes {
-        m.push(Metric::new(
+        m.extend(titled(
             &format!("probe{j}-amplification"),
-            &format!("Dynamic amplification at observation point {j}"),
-            &[&format!("probe{j}_dynamic_amplification")],
+            &format!("probe{j}_dynamic_amplification"),
         ));
-        m.push(Metric::new(
+        m.extend(titled(
             &format!("probe{j}-max-deflection"),
-            &format!("Largest deflection at observation point {j}"),
-            &[&format!("probe{j}_max_abs_deflection_m")],
+            &format!("probe{j}_max_abs_deflection_m"),
         ));
     }
     m.retain(|metric| {
@@ -123,6 +132,9 @@ fn display(label: &str, name: &str, values: impl Iterator<Item = f64>) -> (f64, 
         (1e6, "µrad")
     } else if name.ends_with("_velocity_m_per_s") {
         (1e3, "mm/s")
+    } else if name.ends_with("_mrad") && largest < 1.0 {
+        // 12.6 µrad reads better than 0.0126 mrad.
+        (1e3, "µrad")
     } else {
         return (1.0, label.to_string());
     };
@@ -148,7 +160,11 @@ fn series_label(label: &str) -> String {
 /// The y-axis title of a metric: its first column's label without the
 /// load model.
 fn axis_title(label: &str) -> String {
+    // The probes' columns name the model as "…, inertial load": the title
+    // says which, so the axis drops the whole phrase, not half of it.
     label
+        .replace(", inertial load", "")
+        .replace(", gravity-only load", "")
         .replace(", inertial", "")
         .replace(", gravity only", "")
 }

@@ -750,3 +750,40 @@ fn compare_takes_the_load_flags_and_names_the_held_end() {
         assert_eq!(o.status.code(), Some(2), "{refused:?}: {}", stderr(&o));
     }
 }
+
+/// `presets --write` saves a preset as a file that reads back as the
+/// preset, and never over an existing file; completions and the manual
+/// page come from the command definitions.
+#[test]
+fn presets_write_a_starting_file_and_the_shell_gets_completions() {
+    let file = temp_path("girder.toml");
+    let _ = std::fs::remove_file(&file);
+    let f = file.to_str().unwrap();
+    let o = stepbeam(&["presets", "--write", "stepped-girder", f]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let from_file = crate::support::json(&stepbeam(&["modes", f, "--format", "json"]));
+    let preset = crate::support::json(&stepbeam(&[
+        "modes",
+        "--preset",
+        "stepped-girder",
+        "--format",
+        "json",
+    ]));
+    assert_eq!(from_file["frequencies_hz"], preset["frequencies_hz"]);
+    assert_eq!(
+        from_file["provenance"]["scenario_sha256"], preset["provenance"]["scenario_sha256"],
+        "one scenario, one digest, wherever it came from"
+    );
+    let again = stepbeam(&["presets", "--write", "paper", f]);
+    assert_eq!(again.status.code(), Some(2), "{}", stderr(&again));
+    let _ = std::fs::remove_file(&file);
+
+    let bash = stepbeam(&["completions", "bash"]);
+    assert!(
+        bash.status.success() && stdout(&bash).contains("shape"),
+        "{}",
+        stdout(&bash)
+    );
+    let man = stepbeam(&["man"]);
+    assert!(stdout(&man).starts_with(".ie") && stdout(&man).contains(".TH stepbeam 1"));
+}
