@@ -11,6 +11,7 @@ pub fn apply_load_flags(args: &LoadFlags, draft: &mut Draft) {
         (LoadKey::Acceleration, args.acceleration),
         (LoadKey::Start, args.start),
         (LoadKey::Gravity, args.gravity),
+        (LoadKey::ContactLength, args.contact_length),
     ]
     .map(|(k, v)| (NumberField::Load(k), v))
     .into_iter()

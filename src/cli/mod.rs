@@ -219,6 +219,10 @@ pub struct LoadFlags {
     /// Gravitational acceleration (m/s²).
     #[arg(long, value_name = "M_PER_S2", allow_negative_numbers = true)]
     pub gravity: Option<f64>,
+    /// The length the mass bears on, centred on its position (m; 0 = a
+    /// point, as in the paper).
+    #[arg(long, value_name = "M", allow_negative_numbers = true)]
+    pub contact_length: Option<f64>,
     /// Time step Δt (s).
     #[arg(long, value_name = "S", allow_negative_numbers = true)]
     pub time_step: Option<f64>,

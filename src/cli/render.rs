@@ -45,7 +45,7 @@ pub fn execute(args: &RenderArgs, out: &mut Out<'_>) -> Result<(), CliError> {
     let mut scenario = loaded.scenario;
     let length_m = scenario.beam.length_m();
     // Validated: the load exits.
-    let exit_s = scenario.load.motion.exit_time_s(length_m).unwrap_or(0.0);
+    let exit_s = scenario.load.exit_time_s(length_m).unwrap_or(0.0);
     let t_s = match args.time {
         _ if args.at_exit => exit_s,
         Some(t) if t.is_finite() && t >= 0.0 => t,

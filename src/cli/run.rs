@@ -9,7 +9,7 @@ use super::output::{
     trim_number,
 };
 use super::{CliError, Format, Method, RunArgs, load_scenario};
-use crate::analysis::{Analysis, Comparisons, Request};
+use crate::analysis::{Analysis, Comparisons, KinematicsSpread, Request};
 use crate::dynamics::{Envelope, ExitResponse, Field, LoadComparison, LoadModel, ProbeSummary};
 use crate::export;
 use crate::files::{StagedFolder, check_outputs};
@@ -104,7 +104,9 @@ pub fn execute(args: &RunArgs, out: &mut Out<'_>) -> Result<(), CliError> {
             .commit(&provenance.line(), "complete")
             .map_err(write_error(dir))?;
     }
+    let spread = analysis.kinematics_spread();
     let report = Report {
+        spread,
         scenario,
         method: loaded.method,
         comparison: &analysis.transits,
@@ -122,6 +124,8 @@ pub fn execute(args: &RunArgs, out: &mut Out<'_>) -> Result<(), CliError> {
 }
 
 struct Report<'a> {
+    /// Where the paper's kinematics has not converged in the modes.
+    spread: Option<KinematicsSpread>,
     scenario: &'a Scenario,
     method: Method,
     comparison: &'a LoadComparison,
@@ -208,6 +212,20 @@ impl Report<'_> {
         );
         self.print_probes(out);
         self.print_envelope(out);
+        if let Some(k) = self.spread {
+            let (unit, scale) = deflection_unit(k.centreline_m);
+            say!(out);
+            say!(
+                out,
+                "Note: with a point mass and the paper's kinematics the inertial Timoshenko\n\
+                 result is {:+.2} % from the centreline kinematics' ({:.4} {unit}) on the same\n\
+                 modes, and it grows with the number of modes: the centripetal term samples\n\
+                 the kink a point puts in the centreline. --kinematics centreline converges;\n\
+                 so does a contact length of a few calibres (--contact-length).",
+                k.spread * 100.0,
+                k.centreline_m * scale
+            );
+        }
     }
 
     fn print_probes(&self, out: &mut Out<'_>) {
@@ -434,6 +452,11 @@ impl Report<'_> {
                 .collect::<Vec<_>>(),
             "envelope": envelope_json(self.envelope),
             "provenance": provenance_json(self.provenance),
+            "kinematics_spread": self.spread.map_or(serde_json::Value::Null, |k| json!({
+                "paper_m": json_number(k.paper_m),
+                "centreline_m": json_number(k.centreline_m),
+                "relative": json_number(k.spread),
+            })),
         })
     }
 }

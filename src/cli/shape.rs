@@ -52,7 +52,7 @@ pub fn execute(args: &ShapeArgs, out: &mut Out<'_>) -> Result<(), CliError> {
             ),
         });
     }
-    let exit_s = scenario.load.motion.exit_time_s(length).unwrap_or(0.0);
+    let exit_s = scenario.load.exit_time_s(length).unwrap_or(0.0);
     let t_s = match args.time {
         _ if args.at_exit => exit_s,
         Some(t) if t.is_finite() && t >= 0.0 => t,

@@ -787,3 +787,48 @@ fn presets_write_a_starting_file_and_the_shell_gets_completions() {
     let man = stepbeam(&["man"]);
     assert!(stdout(&man).starts_with(".ie") && stdout(&man).contains(".TH stepbeam 1"));
 }
+
+/// A 2 m contact patch crossing a simply supported beam slowly, damped so
+/// that the ringing of its start has died away by the time it is at
+/// midspan, bends the beam as a uniform load of that length at rest,
+/// closed form: y(L/2) = P(8L³ − 4Lc² + c³)/384EI, M(L/2) = −(PL/4 − Pc/8),
+/// Q = P/2 outside the patch and 0 at its centre. Tolerance 0.5 %.
+#[test]
+fn shape_under_a_slow_contact_patch_is_the_distributed_static_load() {
+    let o = stepbeam(&[
+        "shape",
+        "--preset",
+        "fryba",
+        "--speed",
+        "1",
+        "--time",
+        "5",
+        "--damping-ratio",
+        "0.05",
+        "--time-step",
+        "4e-4",
+        "--contact-length",
+        "2",
+        "--stations",
+        "2.5,5",
+        "--format",
+        "csv",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let rows: Vec<Vec<f64>> = stdout(&o)
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
+        .collect();
+    let (p, l, c) = (1000.0 * 9.81, 10.0, 2.0);
+    let ei = 2.1e11 * std::f64::consts::PI * 0.3_f64.powi(4) / 64.0;
+    let y_mid = p * (8.0 * l * l * l - 4.0 * l * c * c + c * c * c) / (384.0 * ei);
+    crate::support::assert_relative("y(L/2)", rows[1][2], y_mid, 5e-3);
+    crate::support::assert_relative("M(L/2)", rows[1][5], -(p * l / 4.0 - p * c / 8.0), 5e-3);
+    crate::support::assert_relative("Q(L/4)", rows[0][6], p / 2.0, 5e-3);
+    assert!(
+        rows[1][6].abs() < 5e-3 * p,
+        "Q at the patch's centre: {}",
+        rows[1][6]
+    );
+}

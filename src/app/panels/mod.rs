@@ -246,9 +246,12 @@ impl AppState {
     /// An event from the simulation.
     pub fn event(&mut self, event: &Event) {
         match event {
-            Event::Prepared { .. } => {
+            Event::Prepared { note, .. } => {
                 self.computing = false;
                 self.failure = None;
+                if let Some(note) = note {
+                    self.messages.note(note.clone());
+                }
             }
             Event::Failed(reason) => {
                 self.computing = false;

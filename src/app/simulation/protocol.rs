@@ -75,8 +75,14 @@ pub enum Event {
     Done(&'static str),
     /// A scenario could not be analysed; the previous one keeps running.
     Failed(String),
-    /// A new scenario is analysed; `latency` is from its command to here.
-    Prepared { generation: u64, latency: Duration },
+    /// A new scenario is analysed; `latency` is from its command to here;
+    /// `note` what its user should know of the result (a transit that has
+    /// not converged in the modes).
+    Prepared {
+        generation: u64,
+        latency: Duration,
+        note: Option<String>,
+    },
 }
 
 /// One frame: the analysis being played and where in it. No result is

@@ -108,6 +108,12 @@ impl Worker {
         match checked {
             Ok(analysis) => {
                 self.generation += 1;
+                let note = analysis.kinematics_spread().map(|k| {
+                    format!(
+                        "The inertial result is {:+.2} % from the centreline kinematics' and grows with the number of modes: a point mass under the paper's kinematics does not converge. Choose the centreline kinematics, or give the load a contact length of a few calibres.",
+                        k.spread * 100.0
+                    )
+                });
                 self.current = Some(Playing {
                     analysis: Arc::new(analysis),
                     generation: self.generation,
@@ -117,6 +123,7 @@ impl Worker {
                 self.event(Event::Prepared {
                     generation: self.generation,
                     latency: asked_at.elapsed(),
+                    note,
                 });
             }
             Err(reason) => self.event(Event::Failed(reason)),

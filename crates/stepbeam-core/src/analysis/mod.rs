@@ -9,7 +9,10 @@ mod model;
 mod run;
 
 pub use model::{BeamModel, ENVELOPE_STATIONS, frequencies_hz};
-pub use run::{AnalysedBeam, Analysis, Compared, Comparisons, Probe, ProbeStatics, Request};
+pub use run::{
+    AnalysedBeam, Analysis, Compared, Comparisons, KINEMATICS_SPREAD, KinematicsSpread, Probe,
+    ProbeStatics, Request,
+};
 
 use crate::dynamics::{MAX_RECORD_BYTES, TransitError};
 use crate::fem::FemError;

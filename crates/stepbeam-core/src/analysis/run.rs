@@ -5,8 +5,8 @@ use std::sync::Arc;
 use super::model::{BeamModel, ENVELOPE_STATIONS};
 use super::{AnalysisError, Method};
 use crate::dynamics::{
-    Envelope, ExitResponse, LoadComparison, LoadModel, MAX_RECORD_BYTES, ProbeHistory,
-    ProbeSummary, TransitResult, inertia_coefficient_percent,
+    Envelope, ExitResponse, Kinematics, LoadComparison, LoadModel, MAX_RECORD_BYTES, MovingLoad,
+    ProbeHistory, ProbeSummary, TransitResult, inertia_coefficient_percent, simulate,
 };
 use crate::fem::DEFAULT_ELEMENTS_PER_SEGMENT;
 use crate::model::BeamTheory;
@@ -350,4 +350,70 @@ fn probes(
             }
         })
         .collect())
+}
+
+/// A sign that the inertial Timoshenko transit has not converged in the
+/// number of modes: with a point mass and the paper's kinematics the
+/// centripetal term m ṡ² y″ samples the kink the point puts in the
+/// centreline, and the result drifts as modes are added (about +2 % from
+/// 32 to 96 modes for 100 kg at 150 m/s on the paper's beam). The
+/// centreline kinematics, on the same modes, converges; where the two
+/// differ by more than [`KINEMATICS_SPREAD`], the paper's result is not to
+/// be trusted to that precision.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct KinematicsSpread {
+    /// The result compared: the right end's exit deflection, or where the
+    /// right end is held the first observation point's largest deflection.
+    pub paper_m: f64,
+    pub centreline_m: f64,
+    /// (paper − centreline)/|centreline|.
+    pub spread: f64,
+}
+
+/// The spread beyond which [`Analysis::kinematics_spread`] warns: 0.1 %.
+pub const KINEMATICS_SPREAD: f64 = 1e-3;
+
+impl Analysis {
+    /// Where the scenario is an inertial Timoshenko transit on the modes
+    /// with a point mass and the paper's kinematics, and the centreline
+    /// kinematics on the same modes gives a result more than
+    /// [`KINEMATICS_SPREAD`] away: the two. One more transit.
+    pub fn kinematics_spread(&self) -> Option<KinematicsSpread> {
+        let s = &self.scenario;
+        let length = s.beam.length_m();
+        let modes = self.beam.model.modes()?;
+        if modes.theory() != BeamTheory::Timoshenko
+            || s.load.kinematics != Kinematics::Paper
+            || s.load.patch_length_m(length).is_some()
+        {
+            return None;
+        }
+        let inertial = MovingLoad {
+            model: LoadModel::Inertial,
+            ..s.load
+        };
+        let centreline = simulate(
+            modes,
+            &MovingLoad {
+                kinematics: Kinematics::Centreline,
+                ..inertial
+            },
+            &s.solver.transit,
+        )
+        .ok()?;
+        let paper = &self.transits.inertial;
+        let (paper_m, centreline_m) = if self.muzzle_moves() {
+            (paper.exit().deflection_m, centreline.exit().deflection_m)
+        } else {
+            let x = self.probes.first()?.x_m;
+            let peak = |r: &TransitResult| ProbeHistory::of(r, modes, x).peak().0;
+            (peak(paper), peak(&centreline))
+        };
+        let spread = (paper_m - centreline_m) / centreline_m.abs();
+        (spread.abs() > KINEMATICS_SPREAD).then_some(KinematicsSpread {
+            paper_m,
+            centreline_m,
+            spread,
+        })
+    }
 }

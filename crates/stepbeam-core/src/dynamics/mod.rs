@@ -5,6 +5,7 @@
 //! the beam.
 
 mod comparison;
+mod contact;
 mod load;
 mod modal_basis;
 mod motion;

@@ -18,6 +18,7 @@
 //! banded for the elements) plus rank one, and Sherman–Morrison solves the
 //! non-symmetric system exactly with two solves of the beam's own.
 
+use super::contact::{PatchPoint, locate_patch, woodbury};
 use super::load::{Kinematics, LoadModel, MovingLoad};
 use super::newmark::SecondOrderSystem;
 
@@ -94,15 +95,15 @@ pub struct MovingMass<B: LoadBasis> {
     located_for: Option<(f64, Option<usize>)>,
     /// M⁻¹N_w or K₀⁻¹N_w, made by the solves.
     scratch: Vec<f64>,
+    /// Where the load bears over a length: its Gauss points, located with
+    /// the rows (see [`super::contact`]); empty for a point mass.
+    patch: Vec<PatchPoint>,
 }
 
 impl<B: LoadBasis> MovingMass<B> {
     pub fn new(basis: B, load: MovingLoad) -> MovingMass<B> {
         let n = basis.dimension();
-        let on_beam_until_s = load
-            .motion
-            .exit_time_s(basis.length_m())
-            .unwrap_or(f64::INFINITY);
+        let on_beam_until_s = load.exit_time_s(basis.length_m()).unwrap_or(f64::INFINITY);
         MovingMass {
             basis,
             load,
@@ -110,6 +111,7 @@ impl<B: LoadBasis> MovingMass<B> {
             pinned_region: None,
             located_for: None,
             scratch: vec![0.0; n],
+            patch: Vec::new(),
         }
     }
 
@@ -131,8 +133,18 @@ impl<B: LoadBasis> MovingMass<B> {
         let motion = &self.load.motion;
         if self.located_for != Some(key) {
             let s = motion.position_m(t_s);
-            self.basis
-                .locate(s, self.pinned_region, self.load.kinematics);
+            if self.has_patch() {
+                self.patch = locate_patch(
+                    &mut self.basis,
+                    s,
+                    self.load.contact_length_m,
+                    self.load.mass_kg,
+                    self.load.kinematics,
+                );
+            } else {
+                self.basis
+                    .locate(s, self.pinned_region, self.load.kinematics);
+            }
             self.located_for = Some(key);
         }
         Some(AtLoad {
@@ -143,6 +155,19 @@ impl<B: LoadBasis> MovingMass<B> {
 
     fn inertial(&self) -> bool {
         self.load.model == LoadModel::Inertial
+    }
+
+    /// Whether the load bears over a length (else it is the paper's point).
+    fn has_patch(&self) -> bool {
+        self.load.patch_length_m(self.basis.length_m()).is_some()
+    }
+
+    /// The mass's kinematic terms at one point, 2ṡN_ψ·v + ṡ²N_w″·q + s̈N_ψ·q:
+    /// its transverse acceleration less N_w·a.
+    fn convective(at: &AtLoad, dot: impl Fn(Row, &[f64]) -> f64, q: &[f64], v: &[f64]) -> f64 {
+        2.0 * at.speed * dot(Row::PathSlope, v)
+            + at.speed * at.speed * dot(Row::Curvature, q)
+            + at.acceleration * dot(Row::PathSlope, q)
     }
 
     /// From now on the load sees region `region`'s rows, or with `None` the
@@ -163,15 +188,29 @@ impl<B: LoadBasis> MovingMass<B> {
         let Some(at) = self.at(t_s) else {
             return 0.0;
         };
+        let g = self.load.gravity_m_per_s2;
+        let inertial = self.inertial();
+        if self.has_patch() {
+            return self
+                .patch
+                .iter()
+                .map(|p| {
+                    let mut f = p.mass_kg * g;
+                    if inertial {
+                        let dot = |r, x: &[f64]| p.dot(r, x);
+                        f -= p.mass_kg
+                            * (p.dot(Row::Deflection, a) + Self::convective(&at, dot, q, v));
+                    }
+                    f
+                })
+                .sum();
+        }
         let m = self.load.mass_kg;
-        let mut force = m * self.load.gravity_m_per_s2;
-        if self.inertial() {
+        let mut force = m * g;
+        if inertial {
             let b = &self.basis;
-            force -= m
-                * (b.dot(Row::Deflection, a)
-                    + 2.0 * at.speed * b.dot(Row::PathSlope, v)
-                    + at.speed * at.speed * b.dot(Row::Curvature, q)
-                    + at.acceleration * b.dot(Row::PathSlope, q));
+            let dot = |r, x: &[f64]| b.dot(r, x);
+            force -= m * (b.dot(Row::Deflection, a) + Self::convective(&at, dot, q, v));
         }
         force
     }
@@ -179,6 +218,14 @@ impl<B: LoadBasis> MovingMass<B> {
     /// ‖N_w(s)‖_{M⁻¹} at t; 0 once the load has left.
     pub fn load_vector_norm(&mut self, t_s: f64) -> f64 {
         match self.at(t_s) {
+            // ‖Σ m_g N_g‖ ≤ m Σ (m_g/m)‖N_g‖.
+            Some(_) if self.has_patch() => {
+                let m = self.load.mass_kg;
+                self.patch
+                    .iter()
+                    .map(|p| p.mass_kg / m * p.deflection_norm)
+                    .sum()
+            }
             Some(_) => self.basis.deflection_norm(),
             None => 0.0,
         }
@@ -208,6 +255,95 @@ impl<B: LoadBasis> MovingMass<B> {
     }
 }
 
+/// The patch's versions of the two solves: a sum over its Gauss points
+/// where the point mass has one term, Woodbury where it has
+/// Sherman–Morrison.
+impl<B: LoadBasis> MovingMass<B> {
+    /// a = M(t)⁻¹(F − C(t)v − K(t)q), M(t) = M + Σ m_g N_gᵀN_g; `a` holds
+    /// −(Kq + Cv) on entry.
+    fn patch_acceleration(&mut self, at: &AtLoad, q: &[f64], v: &[f64], a: &mut [f64]) {
+        let g = self.load.gravity_m_per_s2;
+        let inertial = self.inertial();
+        for p in &self.patch {
+            let mut coefficient = p.mass_kg * g;
+            if inertial {
+                let dot = |r, x: &[f64]| p.dot(r, x);
+                coefficient -= p.mass_kg * Self::convective(at, dot, q, v);
+            }
+            p.scatter(Row::Deflection, coefficient, a);
+        }
+        self.basis.solve_mass(a);
+        if inertial {
+            let z: Vec<Vec<f64>> = self
+                .patch
+                .iter()
+                .map(|p| {
+                    let mut z = p.deflection.clone();
+                    self.basis.solve_mass(&mut z);
+                    z
+                })
+                .collect();
+            let u: Vec<Vec<f64>> = self
+                .patch
+                .iter()
+                .map(|p| p.combination([1.0, 0.0, 0.0]))
+                .collect();
+            woodbury(&u, &z, a);
+        }
+    }
+
+    /// (K(t) + c_m M(t) + c_c C(t)) x = F + M(t) w_m + C(t) w_c, with `x`
+    /// holding M w_m + C w_c on entry.
+    fn patch_solve_effective(
+        &mut self,
+        at: Option<&AtLoad>,
+        c_m: f64,
+        c_c: f64,
+        w_m: &[f64],
+        w_c: &[f64],
+        x: &mut [f64],
+    ) {
+        let g = self.load.gravity_m_per_s2;
+        let inertial = self.inertial();
+        if let Some(at) = at {
+            for p in &self.patch {
+                let mut coefficient = p.mass_kg * g;
+                if inertial {
+                    coefficient += p.mass_kg
+                        * (p.dot(Row::Deflection, w_m)
+                            + 2.0 * at.speed * p.dot(Row::PathSlope, w_c));
+                }
+                p.scatter(Row::Deflection, coefficient, x);
+            }
+        }
+        self.basis.solve_effective(c_m, c_c, x);
+        let Some(at) = at.filter(|_| inertial) else {
+            return;
+        };
+        let z: Vec<Vec<f64>> = self
+            .patch
+            .iter()
+            .map(|p| {
+                let mut z = p.deflection.clone();
+                self.basis.solve_effective(c_m, c_c, &mut z);
+                z
+            })
+            .collect();
+        let u: Vec<Vec<f64>> = self
+            .patch
+            .iter()
+            .map(|p| {
+                p.combination([
+                    c_m,
+                    at.acceleration + 2.0 * c_c * at.speed,
+                    at.speed * at.speed,
+                ])
+            })
+            .collect();
+        woodbury(&u, &z, x);
+    }
+}
+
 impl<B: LoadBasis> SecondOrderSystem for MovingMass<B> {
     fn dimension(&self) -> usize {
         self.basis.dimension()
@@ -220,6 +356,10 @@ impl<B: LoadBasis> SecondOrderSystem for MovingMass<B> {
             self.basis.solve_mass(a);
             return;
         };
+        if self.has_patch() {
+            self.patch_acceleration(&at, q, v, a);
+            return;
+        }
         let m = self.load.mass_kg;
         let inertial = self.inertial();
         let mut coefficient = m * self.load.gravity_m_per_s2;
@@ -256,6 +396,10 @@ impl<B: LoadBasis> SecondOrderSystem for MovingMass<B> {
     ) {
         self.basis.effective_load(c_m, c_c, w_m, w_c, x);
         let at = self.at(t_s);
+        if self.has_patch() {
+            self.patch_solve_effective(at.as_ref(), c_m, c_c, w_m, w_c, x);
+            return;
+        }
         let m = self.load.mass_kg;
         let inertial = self.inertial();
         if let Some(at) = &at {

@@ -137,17 +137,39 @@ impl<'a> Recovery<'a> {
         let r = self.result;
         let (mut q, v) = (r.coordinates(k), r.coordinate_velocities(k));
         let force = r.load_force_n.get(k).copied().unwrap_or(0.0);
-        let mut statics = None;
+        let mut statics: Option<Vec<[f64; 4]>> = None;
         if let (Some(beam), Some(s)) = (self.fields.static_completion(), r.load_position_m(k))
             && force != 0.0
-            && let Ok(line) = beam.states_along(force, s, &self.xs_m)
         {
-            self.fields.unit_static_coordinates(s, &mut self.unit);
-            for ((o, qi), ui) in self.shifted.iter_mut().zip(q).zip(&self.unit) {
-                *o = qi - force * ui;
+            // The force where it bears: at s, or spread evenly over the
+            // part of the contact patch on the beam (Gauss points), as the
+            // transit spreads it.
+            let length = self.fields.length_m();
+            let points = bearing_points(s, r.load.patch_length_m(length), length);
+            let total: f64 = points.iter().map(|p| p.1).sum();
+            self.shifted.copy_from_slice(q);
+            let mut line = vec![[0.0; 4]; self.xs_m.len()];
+            let mut complete = total > 0.0;
+            for &(x, share) in &points {
+                let f = force * share / total;
+                let Ok(part) = beam.states_along(f, x, &self.xs_m) else {
+                    complete = false;
+                    break;
+                };
+                for (l, p) in line.iter_mut().zip(part) {
+                    for c in 0..4 {
+                        l[c] += p[c];
+                    }
+                }
+                self.fields.unit_static_coordinates(x, &mut self.unit);
+                for (o, ui) in self.shifted.iter_mut().zip(&self.unit) {
+                    *o -= f * ui;
+                }
             }
-            q = &self.shifted;
-            statics = Some(line);
+            if complete {
+                q = &self.shifted;
+                statics = Some(line);
+            }
         }
         for (j, (weights, o)) in self.weights.iter().zip(out.iter_mut()).enumerate() {
             let mut sample = Sample::default();
@@ -168,6 +190,24 @@ impl<'a> Recovery<'a> {
             *o = sample;
         }
     }
+}
+
+/// Where a load at s bears and what share of it: s itself for a point;
+/// for a contact length, 8 Gauss points over the part of the patch on the
+/// beam with their weights (the static completion spreads the force so).
+fn bearing_points(s_m: f64, patch_m: Option<f64>, length_m: f64) -> Vec<(f64, f64)> {
+    let Some(contact_length_m) = patch_m else {
+        return vec![(s_m, 1.0)];
+    };
+    let lo = (s_m - 0.5 * contact_length_m).max(0.0);
+    let hi = (s_m + 0.5 * contact_length_m).min(length_m);
+    if !(hi - lo > 1e-12 * length_m) {
+        return Vec::new();
+    }
+    crate::numerics::GaussLegendre::get(8)
+        .on_interval(hi - lo)
+        .map(|(xi, w)| (lo + xi, w))
+        .collect()
 }
 
 /// The history at one point, one value per recorded time.

@@ -165,6 +165,11 @@ pub struct Transit<B: LoadBasis> {
     load_norm: f64,
 }
 
+/// A step shorter than this share of Δt is merged into the one before:
+/// a step of 10⁻⁸ Δt gains nothing and costs Newmark's acceleration its
+/// digits (it divides a difference of displacements by Δt²).
+const MERGED_GAP: f64 = 1e-6;
+
 /// The k-th point of the grid kΔt. Where Δt divides a second (1/Δt a whole
 /// number n, as for 0.2 ms) it is k/n, the double nearest the decimal time,
 /// which prints as written (0.0006, where 3 × 0.0002 gives
@@ -205,7 +210,6 @@ impl<B: LoadBasis> Transit<B> {
     ) -> Result<Transit<B>, TransitError> {
         let length_m = basis.length_m();
         let exit_time_s = load
-            .motion
             .exit_time_s(length_m)
             .ok_or(TransitError::NeverExits { length_m })?;
         let end_time_s = exit_time_s + settings.free_vibration_s;
@@ -321,7 +325,7 @@ impl<B: LoadBasis> Transit<B> {
     }
 
     /// The next time: the next point of the grid kΔt, or the next crossing,
-    /// the exit or the end where that comes first. A gap under 10⁻⁹ Δt
+    /// the exit or the end where that comes first. A gap under 10⁻⁶ Δt
     /// between the two is merged: the step lands on the crossing.
     fn next_time_s(&self) -> f64 {
         let dt = self.settings.time_step_s;
@@ -330,7 +334,7 @@ impl<B: LoadBasis> Transit<B> {
             .breaks
             .get(self.next_break)
             .map_or(self.end_time_s, |b| b.time_s);
-        if target - next <= 1e-9 * dt {
+        if target - next <= MERGED_GAP * dt {
             target
         } else {
             next
@@ -361,7 +365,7 @@ impl<B: LoadBasis> Transit<B> {
         {
             self.system.pin_region(Some(region - 1));
         }
-        if t_next >= self.next_grid_time_s() - 1e-9 * self.settings.time_step_s {
+        if t_next >= self.next_grid_time_s() - MERGED_GAP * self.settings.time_step_s {
             self.grid_index += 1;
         }
         self.newmark.step(&mut self.system, &mut self.state, t_next);

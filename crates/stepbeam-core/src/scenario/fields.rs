@@ -41,6 +41,7 @@ pub enum LoadKey {
     Acceleration,
     Start,
     Gravity,
+    ContactLength,
 }
 
 /// A key of `[solver]` that holds a number.
@@ -241,12 +242,13 @@ impl SegmentKey {
 }
 
 impl LoadKey {
-    pub const ALL: [LoadKey; 5] = [
+    pub const ALL: [LoadKey; 6] = [
         LoadKey::Mass,
         LoadKey::Speed,
         LoadKey::Acceleration,
         LoadKey::Start,
         LoadKey::Gravity,
+        LoadKey::ContactLength,
     ];
 
     pub fn spec(self) -> &'static Spec {
@@ -300,6 +302,16 @@ impl LoadKey {
                 rule: NumberRule::Positive,
                 flag: Some("--gravity"),
                 aliases: &["g"],
+            },
+            LoadKey::ContactLength => &Spec {
+                key: "contact_length",
+                label: "contact length ℓ",
+                symbol: "ℓ",
+                unit: "m",
+                help: "ℓ — the length the mass bears on, centred on its position (0: a point, as in the paper); a few calibres makes the inertial Timoshenko transit converge in the number of modes",
+                rule: NumberRule::NonNegative,
+                flag: Some("--contact-length"),
+                aliases: &[],
             },
         }
     }
@@ -486,6 +498,7 @@ impl NumberField {
                 LoadKey::Acceleration => s.load.motion.acceleration_m_per_s2,
                 LoadKey::Start => s.load.motion.start_m,
                 LoadKey::Gravity => s.load.gravity_m_per_s2,
+                LoadKey::ContactLength => s.load.contact_length_m,
             },
             NumberField::Solver(k) => {
                 let t = &s.solver.transit;
@@ -529,6 +542,7 @@ impl NumberField {
                     LoadKey::Acceleration => l.motion.acceleration_m_per_s2 = value,
                     LoadKey::Start => l.motion.start_m = value,
                     LoadKey::Gravity => l.gravity_m_per_s2 = value,
+                    LoadKey::ContactLength => l.contact_length_m = value,
                 }
             }
             NumberField::Solver(k) => {

@@ -452,7 +452,7 @@ impl Reader<'_> {
                     None => self.unknown_key(
                         "load",
                         key,
-                        "mass, speed, acceleration, start, gravity, model and kinematics",
+                        "mass, speed, acceleration, start, gravity, contact_length, model and kinematics",
                     ),
                 },
             }

@@ -64,8 +64,16 @@ struct SavedLoad {
     acceleration: f64,
     start: f64,
     gravity: f64,
+    /// Written only where the load bears over a length, so that a point
+    /// load's file (and digest) is as before the key existed.
+    #[serde(skip_serializing_if = "is_zero")]
+    contact_length: f64,
     model: String,
     kinematics: String,
+}
+
+fn is_zero(x: &f64) -> bool {
+    *x == 0.0
 }
 
 #[derive(Debug, Serialize)]
@@ -124,6 +132,7 @@ impl Scenario {
                 acceleration: self.load.motion.acceleration_m_per_s2,
                 start: self.load.motion.start_m,
                 gravity: self.load.gravity_m_per_s2,
+                contact_length: self.load.contact_length_m,
                 model: self.load.model.name().into(),
                 kinematics: self.load.kinematics.name().into(),
             },

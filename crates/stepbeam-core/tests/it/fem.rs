@@ -318,3 +318,87 @@ fn timoshenko_inertial_response_does_not_converge_with_resolution() {
         "FEM: {fem:?}"
     );
 }
+
+/// A load bearing over a contact length: a vanishing one is the point mass
+/// (a contact under 10⁻⁹ L is taken as the point, to the bit; 1 µm differs
+/// by its own size, 10⁻⁶); a 0.3 m patch makes the inertial Timoshenko
+/// transit converge in the modes under the paper's kinematics (32 to 96
+/// modes: under 0.3 %), where a 0.1 m patch converges more slowly and a
+/// point drifts (shown, not hidden); and the modes and the finite elements
+/// agree on the patch's transit (1 %).
+#[test]
+fn a_contact_length_makes_the_inertial_transit_converge() {
+    let beam = Beam::paper_table1();
+    let all = ModeSet::compute(&beam, BeamTheory::Timoshenko, 96).expect("modes");
+    let settings = TransitSettings::default();
+    let with = |contact_length_m: f64| MovingLoad {
+        contact_length_m,
+        ..paper_load(100.0, 150.0)
+    };
+    let exit = |load: &MovingLoad, modes: usize| {
+        simulate(&all.truncated(modes), load, &settings)
+            .expect("transit")
+            .exit()
+            .deflection_m
+    };
+    let point = exit(&with(0.0), 8);
+    assert_eq!(
+        exit(&with(1e-12), 8),
+        point,
+        "a contact of 10⁻¹² m is the point"
+    );
+    // A patch shorter than a step's travel comes off the beam within one
+    // step: it approaches the point as Δt does (first order).
+    let gap = |dt: f64| {
+        let fine = TransitSettings {
+            time_step_s: dt,
+            ..settings
+        };
+        let run = |l: f64| {
+            simulate(&all.truncated(8), &with(l), &fine)
+                .expect("transit")
+                .exit()
+                .deflection_m
+        };
+        (run(1e-6) / run(0.0) - 1.0).abs()
+    };
+    let (coarse, fine) = (gap(2e-4), gap(2e-5));
+    assert!(
+        fine < 1e-4 && fine < coarse / 5.0,
+        "1 µm patch: {coarse:.1e} at 0.2 ms, {fine:.1e} at 0.02 ms"
+    );
+
+    let change = |l: f64| exit(&with(l), 96) / exit(&with(l), 32) - 1.0;
+    let (patch, narrow, point) = (change(0.3), change(0.1), change(0.0));
+    assert!(
+        patch.abs() < 3e-3,
+        "0.3 m patch: {patch:+.2e} from 32 to 96 modes"
+    );
+    assert!(
+        narrow.abs() > patch.abs() && narrow.abs() < 1.5e-2,
+        "0.1 m patch: {narrow:+.2e}"
+    );
+    assert!(point > 1.5e-2, "a point drifts: {point:+.2e}");
+
+    let load = with(0.3);
+    let (modal, fem) = transit_pair(&load, all.truncated(48), 10);
+    for (what, m, f) in [
+        (
+            "inertial",
+            modal.inertial.exit().deflection_m,
+            fem.inertial.exit().deflection_m,
+        ),
+        (
+            "gravity-only",
+            modal.gravity_only.exit().deflection_m,
+            fem.gravity_only.exit().deflection_m,
+        ),
+    ] {
+        assert_relative(
+            &format!("0.3 m patch, {what}: modes against elements"),
+            m,
+            f,
+            1e-2,
+        );
+    }
+}

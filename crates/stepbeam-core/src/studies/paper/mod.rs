@@ -15,6 +15,7 @@ pub use table4::{PRINTED_TABLE4, PrintedRow, Table4Entry, four_models, table4};
 use super::parameter::Axis;
 use super::sweep::{Sweep, SweepError};
 use crate::analysis::Method;
+use crate::dynamics::Kinematics;
 use crate::model::BeamTheory;
 use crate::scenario::{Draft, Scenario};
 
@@ -37,6 +38,32 @@ pub fn paper_scenario(modes: usize) -> Scenario {
         .unwrap_or_default();
     s.solver.mode_count = modes;
     s
+}
+
+/// The modes (8 to 96) × contact lengths (0, 0.1, 0.3 m) of the heavy
+/// case, where a point mass under the paper's kinematics drifts.
+pub const CONVERGENCE_MODES: &str = "modes=8,16,32,64,96";
+pub const CONVERGENCE_CONTACT: &str = "contact_length=0,0.1,0.3";
+
+fn heavy_study(
+    name: &'static str,
+    title: &'static str,
+    kinematics: Kinematics,
+) -> Result<Study, SweepError> {
+    let mut base = paper_scenario(8);
+    base.load.mass_kg = 100.0;
+    base.load.motion.speed_m_per_s = 150.0;
+    base.load.kinematics = kinematics;
+    Ok(Study {
+        name,
+        title,
+        figures: "beyond the paper",
+        sweep: Sweep::new(
+            base,
+            Method::TransferMatrix(BeamTheory::Timoshenko),
+            vec![axis(CONVERGENCE_MODES)?, axis(CONVERGENCE_CONTACT)?],
+        )?,
+    })
 }
 
 fn axis(spec: &str) -> Result<Axis, SweepError> {
@@ -91,6 +118,16 @@ pub fn studies(modes: usize) -> Result<Vec<Study>, SweepError> {
             "Convergence in the number of modes (10 kg at 100 m/s)",
             "beyond the paper",
             vec![axis("modes=1:40:1")?],
+        )?,
+        heavy_study(
+            "convergence-paper-kinematics",
+            "Convergence in the modes of the heavy case (100 kg at 150 m/s), paper kinematics, for contact lengths 0, 0.1 and 0.3 m",
+            Kinematics::Paper,
+        )?,
+        heavy_study(
+            "convergence-centreline-kinematics",
+            "Convergence in the modes of the heavy case (100 kg at 150 m/s), centreline kinematics, for contact lengths 0, 0.1 and 0.3 m",
+            Kinematics::Centreline,
         )?,
         study(
             "convergence-time-step",

@@ -92,6 +92,8 @@ pub fn report(
         let _ = writeln!(r, "| {name} | {:.4} | {:.4} | {l:.3} |", a * 1e6, b * 1e6);
     }
 
+    convergence_table(&mut r, results);
+
     let _ = writeln!(r, "\n## Figures\n");
     for s in studies {
         let Some(result) = results.get(s.name) else {
@@ -117,4 +119,73 @@ pub fn report(
          parameter can be varied, on any scenario."
     );
     r
+}
+
+/// The heavy case's exit deflection by modes, kinematics and contact
+/// length: which formulation converges.
+fn convergence_table(r: &mut String, results: &HashMap<&str, SweepResult>) {
+    let studies = [
+        ("paper", "convergence-paper-kinematics"),
+        ("centreline", "convergence-centreline-kinematics"),
+    ];
+    let found: Vec<_> = studies
+        .iter()
+        .filter_map(|(k, name)| results.get(name).map(|res| (*k, res)))
+        .collect();
+    let Some((_, first)) = found.first() else {
+        return;
+    };
+    let [modes, contact] = [&first.axes[0].values, &first.axes[1].values];
+    let _ = writeln!(
+        r,
+        "\n## Which inertial model converges\n\n100 kg at 150 m/s on the Table 1 beam, \
+         the inertial muzzle deflection at exit (µm) by the number of modes. A point mass \
+         under the paper's kinematics (θ in the Coriolis and tangential terms, y″ in the \
+         centripetal one) drifts as modes are added, because the centripetal term samples \
+         the kink a point puts in the Timoshenko centreline; the centreline kinematics \
+         converges, and a contact length ℓ makes both converge once the modes resolve it. \
+         (A patch leaves when its trailing edge has, ℓ/2 after its centre, so its exit \
+         comes later than a point's.)\n"
+    );
+    let mut header = "| kinematics | ℓ (m) |".to_string();
+    let mut rule = "|---|---|".to_string();
+    for m in modes.iter() {
+        header.push_str(&format!(" {m} modes |"));
+        rule.push_str("---|");
+    }
+    // From 32 modes (the third column) to the most.
+    let from = 2.min(modes.len().saturating_sub(1));
+    header.push_str(&format!(
+        " change, {} to {} modes |",
+        modes[from],
+        modes[modes.len() - 1]
+    ));
+    rule.push_str("---|");
+    let _ = writeln!(r, "{header}\n{rule}");
+    for (kinematics, result) in &found {
+        let Some(k) = result.column("inertial_exit_deflection_m") else {
+            continue;
+        };
+        for (j, l) in contact.iter().enumerate() {
+            let values: Vec<f64> = (0..modes.len())
+                .map(|i| {
+                    result
+                        .points
+                        .iter()
+                        .find(|p| p.index == i * contact.len() + j)
+                        .map_or(f64::NAN, |p| p.outputs[k])
+                })
+                .collect();
+            let mut row = format!("| {kinematics} | {l} |");
+            for v in &values {
+                row.push_str(&format!(" {:.2} |", v * 1e6));
+            }
+            let change = match (values.get(from), values.last()) {
+                (Some(a), Some(b)) => format!(" {:+.2} % |", (b / a - 1.0) * 100.0),
+                _ => " — |".into(),
+            };
+            row.push_str(&change);
+            let _ = writeln!(r, "{row}");
+        }
+    }
 }
