@@ -5,7 +5,7 @@ use std::collections::HashMap;
 use std::time::Instant;
 
 use super::out::{Out, say};
-use super::output::provenance;
+use super::output::{provenance, transit_summary};
 use super::sweep::write_outputs;
 use super::{CliError, PaperArgs, progress};
 use crate::files::StagedFolder;
@@ -46,6 +46,10 @@ pub fn execute(args: &PaperArgs, out: &mut Out<'_>) -> Result<(), CliError> {
             false,
             &folder,
             &provenance(study.sweep.base()),
+            &transit_summary(
+                study.sweep.base(),
+                crate::analysis::Method::TransferMatrix(crate::model::BeamTheory::Timoshenko),
+            ),
         )?;
         figures.insert(
             study.name,

@@ -68,6 +68,7 @@ pub fn execute(args: &SweepArgs, out: &mut Out<'_>) -> Result<(), CliError> {
         args.no_plots,
         staged.path(),
         &provenance(&loaded.scenario),
+        &transit_summary(&loaded.scenario, loaded.method),
     )?;
     let written = in_target(&written, staged.path(), &args.output);
     let status = if result.cancelled {
@@ -164,6 +165,7 @@ pub(crate) fn write_outputs(
     no_plots: bool,
     dir: &Path,
     provenance: &Provenance,
+    beam: &str,
 ) -> Result<Vec<std::path::PathBuf>, CliError> {
     let write_error = |source| CliError::Write {
         path: dir.display().to_string(),
@@ -182,7 +184,8 @@ pub(crate) fn write_outputs(
         } else {
             metrics.to_vec()
         };
-        written.extend(write_figures(result, &metrics, dir, &provenance.line())?);
+        let footer = format!("{beam} · {}", provenance.line());
+        written.extend(write_figures(result, &metrics, dir, &footer)?);
     }
     Ok(written)
 }

@@ -179,6 +179,28 @@ fn tick(v: f64) -> String {
     }
 }
 
+/// Tick labels for an axis over `range`: one number of decimals for all of
+/// them (13.70 beside 13.72, not 13.7), from the axis's span (about ten
+/// ticks); an exponent where the values are very small or very large.
+fn ticks_over(range: &Range<f64>) -> impl Fn(&f64) -> String + use<> {
+    let span = (range.end - range.start).abs();
+    let largest = range.start.abs().max(range.end.abs());
+    let decimals = if span > 0.0 {
+        (-(span / 10.0).log10()).ceil().clamp(0.0, 6.0) as usize
+    } else {
+        2
+    };
+    move |v: &f64| {
+        if v.abs() < 1e-12 * largest.max(1e-300) {
+            "0".into()
+        } else if !(1e-2..1e5).contains(&largest) {
+            format!("{v:.2e}")
+        } else {
+            format!("{v:.decimals$}")
+        }
+    }
+}
+
 pub fn write_line_chart(path: &Path, chart: &LineChart) -> Result<(), PlotError> {
     let xs = chart
         .series
@@ -198,7 +220,17 @@ pub fn write_line_chart(path: &Path, chart: &LineChart) -> Result<(), PlotError>
                 .filter(|v| *v > 0.0)
                 .fold(f64::INFINITY, f64::min);
             let hi = xs.fold(0.0_f64, f64::max);
-            let x = (lo / 1.2..hi * 1.2).log_scale();
+            // A tick at every value computed: a decade or two has too few
+            // round numbers for the default ticks.
+            let mut keys: Vec<f64> = chart
+                .series
+                .iter()
+                .flat_map(|s| s.points.iter().map(|p| p.0))
+                .filter(|v| *v > 0.0)
+                .collect();
+            keys.sort_by(f64::total_cmp);
+            keys.dedup();
+            let x = (lo / 1.2..hi * 1.2).log_scale().with_key_points(keys);
             line_chart_on(root, chart, x, y)
         } else {
             line_chart_on(root, chart, x, y)
@@ -247,6 +279,13 @@ where
     X::CoordDescType: ValueFormatter<f64>,
 {
     root.fill(&WHITE).map_err(|e| e.to_string())?;
+    let x_ticks = ticks_over(&padded_range(
+        chart
+            .series
+            .iter()
+            .flat_map(|s| s.points.iter().map(|p| p.0)),
+    ));
+    let y_ticks = ticks_over(&y);
     let mut c = ChartBuilder::on(&root)
         .caption(&chart.title, (FONT, 30).into_font().color(&INK))
         .margin(24)
@@ -262,8 +301,10 @@ where
         .y_desc(&chart.y_label)
         .label_style((FONT, 18).into_font().color(&INK))
         .axis_desc_style((FONT, 21).into_font().color(&INK))
-        .x_label_formatter(&|v| tick(*v))
-        .y_label_formatter(&|v| tick(*v))
+        .x_label_formatter(&|v| {
+            if chart.log_x { tick(*v) } else { x_ticks(v) }
+        })
+        .y_label_formatter(&y_ticks)
         .draw()
         .map_err(|e| e.to_string())?;
     for s in &chart.series {
@@ -280,6 +321,11 @@ where
             if run.len() == 1 {
                 // A lone point (its neighbours undefined): a dot.
                 c.draw_series(std::iter::once(Circle::new(run[0], 4, style.filled())))
+                    .map_err(|e| e.to_string())?;
+            }
+            // Few points (a convergence study, a short sweep): each marked.
+            if s.points.len() <= 40 {
+                c.draw_series(run.iter().map(|&p| Circle::new(p, 4, style.filled())))
                     .map_err(|e| e.to_string())?;
             }
             let drawn = if s.dashed {
