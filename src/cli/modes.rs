@@ -4,7 +4,7 @@
 use std::f64::consts::TAU;
 
 use super::out::{Out, say};
-use super::output::{beam_summary, json_number, provenance, provenance_json};
+use super::output::{beam_summary, check_stations, json_number, provenance, provenance_json};
 use super::{CliError, Format, ModesArgs, load_scenario};
 use crate::analysis::BeamModel;
 use crate::export;
@@ -70,21 +70,7 @@ pub fn execute(args: &ModesArgs, out: &mut Out<'_>) -> Result<(), CliError> {
             .filter_map(|(flag, p)| p.as_deref().map(|p| (flag, p)))
             .collect();
     check_outputs(&inputs, &outputs)?;
-    let length = scenario.beam.length_m();
-    if let Some(x) = args
-        .stations
-        .iter()
-        .find(|x| !(**x >= 0.0 && **x <= length))
-    {
-        return Err(CliError::Flag {
-            flag: "--stations",
-            value: crate::text::number(*x),
-            reason: format!(
-                "not on the beam (0 to {} m from the left end)",
-                crate::text::number(length)
-            ),
-        });
-    }
+    check_stations(&args.stations, scenario.beam.length_m())?;
     let model = BeamModel::build(scenario, method)?;
     let count = scenario.solver.mode_count;
     let rows = rows(&model, count)?;

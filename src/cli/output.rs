@@ -92,3 +92,46 @@ pub fn provenance_json(p: &Provenance) -> serde_json::Value {
         "command": p.command,
     })
 }
+
+/// Stations along the beam a user gave (`--stations`), each on it (0 to L).
+pub fn check_stations(stations_m: &[f64], length_m: f64) -> Result<(), super::CliError> {
+    match stations_m.iter().find(|x| !(**x >= 0.0 && **x <= length_m)) {
+        Some(x) => Err(super::CliError::Flag {
+            flag: "--stations",
+            value: crate::text::number(*x),
+            reason: format!(
+                "not on the beam (0 to {} m from the left end)",
+                crate::text::number(length_m)
+            ),
+        }),
+        None => Ok(()),
+    }
+}
+
+/// The instant `--time` or `--at-exit` asks for (the exit by default), with
+/// the scenario's free vibration stretched to reach it where it is after
+/// the exit.
+pub fn instant_asked(
+    scenario: &mut Scenario,
+    time_s: Option<f64>,
+    at_exit: bool,
+) -> Result<f64, super::CliError> {
+    let length = scenario.beam.length_m();
+    // Validated: the load exits.
+    let exit_s = scenario.load.exit_time_s(length).unwrap_or(0.0);
+    let t_s = match time_s {
+        _ if at_exit => exit_s,
+        Some(t) if t.is_finite() && t >= 0.0 => t,
+        Some(t) => {
+            return Err(super::CliError::Flag {
+                flag: "--time",
+                value: crate::text::number(t),
+                reason: "must be a time of 0 s or later (from the load's start)".into(),
+            });
+        }
+        None => exit_s,
+    };
+    let transit = &mut scenario.solver.transit;
+    transit.free_vibration_s = transit.free_vibration_s.max(t_s - exit_s);
+    Ok(t_s)
+}

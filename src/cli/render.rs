@@ -3,6 +3,7 @@
 
 use super::flags::apply_load_flags;
 use super::out::{Out, say};
+use super::output::instant_asked;
 use super::{CliError, CurveArg, Format, RenderArgs, ViewArg, load_scenario};
 use crate::analysis::{Analysis, Comparisons, Request};
 use crate::fem::DEFAULT_ELEMENTS_PER_SEGMENT;
@@ -44,20 +45,7 @@ pub fn execute(args: &RenderArgs, out: &mut Out<'_>) -> Result<(), CliError> {
     )?;
     let mut scenario = loaded.scenario;
     let length_m = scenario.beam.length_m();
-    // Validated: the load exits.
-    let exit_s = scenario.load.exit_time_s(length_m).unwrap_or(0.0);
-    let t_s = match args.time {
-        _ if args.at_exit => exit_s,
-        Some(t) if t.is_finite() && t >= 0.0 => t,
-        Some(t) => {
-            return Err(CliError::Flag {
-                flag: "--time",
-                value: t.to_string(),
-                reason: "must be a time of 0 s or later".into(),
-            });
-        }
-        None => exit_s,
-    };
+    let t_s = instant_asked(&mut scenario, args.time, args.at_exit)?;
     if let Some(x) = args.exaggeration
         && !(x.is_finite() && x > 0.0)
     {
@@ -67,10 +55,6 @@ pub fn execute(args: &RenderArgs, out: &mut Out<'_>) -> Result<(), CliError> {
             reason: "must be greater than 0".into(),
         });
     }
-    // Showing a time after the exit needs the free vibration up to it.
-    let transit = &mut scenario.solver.transit;
-    transit.free_vibration_s = transit.free_vibration_s.max(t_s - exit_s);
-
     let analysis = Analysis::run(
         &scenario,
         &Request {

@@ -7,7 +7,8 @@ use std::path::Path;
 use super::flags::apply_load_flags;
 use super::out::{Out, say};
 use super::output::{
-    deflection_unit, json_number, load_summary, provenance, provenance_json, transit_summary,
+    check_stations, deflection_unit, instant_asked, json_number, load_summary, provenance,
+    provenance_json, transit_summary,
 };
 use super::{CliError, Format, ShapeArgs, load_scenario};
 use crate::analysis::{Analysis, Comparisons, Request};
@@ -37,37 +38,8 @@ pub fn execute(args: &ShapeArgs, out: &mut Out<'_>) -> Result<(), CliError> {
         check_outputs(&inputs, &[("--plot", plot)])?;
     }
     let mut scenario = loaded.scenario;
-    let length = scenario.beam.length_m();
-    if let Some(x) = args
-        .stations
-        .iter()
-        .find(|x| !(**x >= 0.0 && **x <= length))
-    {
-        return Err(CliError::Flag {
-            flag: "--stations",
-            value: number(*x),
-            reason: format!(
-                "not on the beam (0 to {} m from the left end)",
-                number(length)
-            ),
-        });
-    }
-    let exit_s = scenario.load.exit_time_s(length).unwrap_or(0.0);
-    let t_s = match args.time {
-        _ if args.at_exit => exit_s,
-        Some(t) if t.is_finite() && t >= 0.0 => t,
-        Some(t) => {
-            return Err(CliError::Flag {
-                flag: "--time",
-                value: number(t),
-                reason: "must be a time of 0 s or later (from the load's start)".into(),
-            });
-        }
-        None => exit_s,
-    };
-    // A time after the exit needs the free vibration up to it.
-    let transit = &mut scenario.solver.transit;
-    transit.free_vibration_s = transit.free_vibration_s.max(t_s - exit_s);
+    check_stations(&args.stations, scenario.beam.length_m())?;
+    let t_s = instant_asked(&mut scenario, args.time, args.at_exit)?;
     let analysis = Analysis::run(
         &scenario,
         &Request {

@@ -628,11 +628,7 @@ fn shape_of_a_slow_crossing_is_the_static_deflection() {
         "csv",
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
-    let rows: Vec<Vec<f64>> = stdout(&o)
-        .lines()
-        .skip(1)
-        .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
-        .collect();
+    let rows = numeric_rows(&stdout(&o));
     let (p, l) = (1000.0 * 9.81, 10.0);
     let ei = 2.1e11 * std::f64::consts::PI * 0.3_f64.powi(4) / 64.0;
     let y = |x: f64| p * x * (3.0 * l * l - 4.0 * x * x) / (48.0 * ei);
@@ -815,11 +811,7 @@ fn shape_under_a_slow_contact_patch_is_the_distributed_static_load() {
         "csv",
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
-    let rows: Vec<Vec<f64>> = stdout(&o)
-        .lines()
-        .skip(1)
-        .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
-        .collect();
+    let rows = numeric_rows(&stdout(&o));
     let (p, l, c) = (1000.0 * 9.81, 10.0, 2.0);
     let ei = 2.1e11 * std::f64::consts::PI * 0.3_f64.powi(4) / 64.0;
     let y_mid = p * (8.0 * l * l * l - 4.0 * l * c * c + c * c * c) / (384.0 * ei);
@@ -831,4 +823,12 @@ fn shape_under_a_slow_contact_patch_is_the_distributed_static_load() {
         "Q at the patch's centre: {}",
         rows[1][6]
     );
+}
+
+/// The rows of a CSV of numbers, below its header.
+fn numeric_rows(csv: &str) -> Vec<Vec<f64>> {
+    csv.lines()
+        .skip(1)
+        .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
+        .collect()
 }
