@@ -27,6 +27,7 @@ fn scene() -> Scene {
             length_m: 0.2,
             inner_diameter_m: 0.2 - 0.004 * k as f64,
             outer_diameter_m: 0.4 - 0.01 * k as f64,
+            section: stepbeam::model::Section::Tube,
             material: Material::PAPER_STEEL,
         })
         .collect();

@@ -670,7 +670,16 @@ fn the_window_plays_at_the_rate_on_its_command_line() {
         })
         .collect();
     assert!(frames.len() >= 20, "{stdout}");
-    let playing: Vec<_> = frames.iter().skip(4).filter(|f| f.1 > 0.0).collect();
+    // The frames while it plays: after the first few (the window settling),
+    // up to where playback loops back to the start (a slow machine draws
+    // few frames a second, and 30 of them may span the whole transit).
+    let mut playing: Vec<&(f64, f64)> = Vec::new();
+    for f in frames.iter().skip(4).filter(|f| f.1 > 0.0) {
+        if playing.last().is_some_and(|p| f.1 < p.1) {
+            break;
+        }
+        playing.push(f);
+    }
     let (first, last) = (playing[0], playing[playing.len() - 1]);
     let rate = (last.1 - first.1) / (last.0 - first.0);
     assert!(

@@ -220,6 +220,7 @@ fn the_mode_viewer_plots_the_shape_along_the_beam() {
         length_m: 4.0,
         inner_diameter_m: 0.0,
         outer_diameter_m: 0.1,
+        section: stepbeam::model::Section::Tube,
         material,
     }];
     scenario.solver.theory = BeamTheory::Euler;

@@ -356,7 +356,9 @@ fn ctrl_c_writes_the_points_done() {
         .stderr(std::process::Stdio::piped())
         .spawn()
         .expect("the binary starts");
-    std::thread::sleep(std::time::Duration::from_millis(1500));
+    // Long enough for some points on a loaded machine (the whole grid
+    // takes over 10 s at the README's rate), short of all of them.
+    std::thread::sleep(std::time::Duration::from_millis(3000));
     // The shell's own kill: no procps needed on a bare machine.
     let status = std::process::Command::new("sh")
         .args(["-c", &format!("kill -INT {}", child.id())])

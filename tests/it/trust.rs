@@ -91,6 +91,7 @@ fn a_stiffness_step_of_a_million_is_counted_in_the_euler_limit() {
         length_m: 2.0,
         inner_diameter_m: 0.0,
         outer_diameter_m: d,
+        section: stepbeam::model::Section::Tube,
         material: Material::PAPER_STEEL,
     };
     let beam = Beam {

@@ -4,7 +4,7 @@ use egui::{Color32, Sense, Stroke, Ui, vec2};
 
 use super::widgets::{ERROR, parse_number, problem};
 use crate::app::editor::ScenarioEditor;
-use crate::model::Segment;
+use crate::model::{Section, Segment};
 use crate::scenario::{NumberField, Scenario, SegmentKey};
 
 pub(super) fn segments_table(ui: &mut Ui, editor: &mut ScenarioEditor) -> bool {
@@ -33,6 +33,18 @@ pub(super) fn segments_table(ui: &mut Ui, editor: &mut ScenarioEditor) -> bool {
                     let help = format!("{} ({})", spec.help, spec.unit);
                     let path = NumberField::Segment(i, key).path();
                     let s = &mut editor.draft.beam.segments[i];
+                    // Another section than a tube is shown, not edited
+                    // here (its file, or a study, sets its numbers).
+                    if key != SegmentKey::Length && s.section != Section::Tube {
+                        if key == SegmentKey::InnerDiameter {
+                            ui.label(section_words(s.section)).on_hover_text(
+                                "Set in the scenario file (section, and its numbers); drawn as the tube of the same area and second moment",
+                            );
+                        } else {
+                            ui.label("");
+                        }
+                        continue;
+                    }
                     let value = match key {
                         SegmentKey::Length => &mut s.length_m,
                         SegmentKey::InnerDiameter => &mut s.inner_diameter_m,
@@ -120,6 +132,7 @@ pub(super) fn segments_table(ui: &mut Ui, editor: &mut ScenarioEditor) -> bool {
             length_m: 0.5,
             inner_diameter_m: 0.1,
             outer_diameter_m: 0.2,
+            section: crate::model::Section::Tube,
             material: editor.draft.material,
         });
         segments.push(next);
@@ -168,5 +181,25 @@ pub(super) fn sketch(ui: &mut Ui, scenario: &Scenario) {
             );
         }
         x += s.length_m;
+    }
+}
+
+/// "rectangle 0.2 × 0.4 m", "box 0.2 × 0.4 m, wall 0.02", "A 0.01 m², I 1e-05 m⁴".
+fn section_words(section: Section) -> String {
+    let n = |x: f64| crate::text::number_to(x, 4);
+    match section {
+        Section::Tube => "tube".into(),
+        Section::Rectangle {
+            width_m,
+            height_m,
+            wall_m,
+        } if wall_m > 0.0 => format!("box {} × {} m, wall {}", n(width_m), n(height_m), n(wall_m)),
+        Section::Rectangle {
+            width_m, height_m, ..
+        } => format!("rectangle {} × {} m", n(width_m), n(height_m)),
+        Section::Properties {
+            area_m2,
+            second_moment_m4,
+        } => format!("A {} m², I {} m⁴", n(area_m2), n(second_moment_m4)),
     }
 }

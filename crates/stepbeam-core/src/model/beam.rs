@@ -4,16 +4,116 @@
 use std::f64::consts::PI;
 use std::fmt;
 
-use super::material::Material;
+use super::material::{Material, ShearCoefficient, cowper_rectangle};
 
-/// One uniform piece of the beam with a hollow circular section.
+/// One uniform piece of the beam.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Segment {
     pub length_m: f64,
-    /// 0 for a solid section.
+    /// The tube's bore (0 for a solid section); for another section, the
+    /// bore of the tube with its area and second moment, as it is drawn.
     pub inner_diameter_m: f64,
+    /// The tube's outer diameter; for another section, that of the tube
+    /// with its area and second moment, as it is drawn.
     pub outer_diameter_m: f64,
+    pub section: Section,
     pub material: Material,
+}
+
+/// The shape of a segment's cross-section.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Section {
+    /// A hollow circle of the segment's diameters (the paper's).
+    Tube,
+    /// A rectangle `width_m` across and `height_m` deep (in the plane of
+    /// bending), solid where `wall_m` is 0, else a box of that wall.
+    Rectangle {
+        width_m: f64,
+        height_m: f64,
+        wall_m: f64,
+    },
+    /// Any section, by its area and second moment of area (a handbook's).
+    Properties { area_m2: f64, second_moment_m4: f64 },
+}
+
+impl Section {
+    pub fn name(self) -> &'static str {
+        match self {
+            Section::Tube => "tube",
+            Section::Rectangle { .. } => "rectangle",
+            Section::Properties { .. } => "properties",
+        }
+    }
+}
+
+impl Segment {
+    /// A tube segment: the paper's hollow circle.
+    pub fn tube(
+        length_m: f64,
+        inner_diameter_m: f64,
+        outer_diameter_m: f64,
+        material: Material,
+    ) -> Segment {
+        Segment {
+            length_m,
+            inner_diameter_m,
+            outer_diameter_m,
+            section: Section::Tube,
+            material,
+        }
+    }
+
+    /// A and I of the section.
+    pub fn area_and_second_moment(&self) -> (f64, f64) {
+        match self.section {
+            Section::Tube => {
+                let (d, outer) = (self.inner_diameter_m, self.outer_diameter_m);
+                (
+                    PI * (outer * outer - d * d) / 4.0,
+                    PI * (outer.powi(4) - d.powi(4)) / 64.0,
+                )
+            }
+            Section::Rectangle {
+                width_m: b,
+                height_m: h,
+                wall_m: t,
+            } => {
+                let (bi, hi) = if t > 0.0 {
+                    ((b - 2.0 * t).max(0.0), (h - 2.0 * t).max(0.0))
+                } else {
+                    (0.0, 0.0)
+                };
+                (b * h - bi * hi, (b * h.powi(3) - bi * hi.powi(3)) / 12.0)
+            }
+            Section::Properties {
+                area_m2,
+                second_moment_m4,
+            } => (area_m2, second_moment_m4),
+        }
+    }
+
+    /// For a section other than a tube, sets the diameters to those of the
+    /// tube with the same area and second moment (D² + d² = 16I/A,
+    /// D² − d² = 4A/π), as the renderer draws it; a section too compact
+    /// for any tube is drawn solid, with the diameter of its area.
+    pub fn with_drawn_diameters(mut self) -> Segment {
+        if self.section == Section::Tube {
+            return self;
+        }
+        let (a, i) = self.area_and_second_moment();
+        if !(a > 0.0 && i > 0.0) {
+            return self;
+        }
+        let (sum, difference) = (16.0 * i / a, 4.0 * a / PI);
+        let outer2 = 0.5 * (sum + difference);
+        let inner2 = 0.5 * (sum - difference);
+        if inner2 > 0.0 {
+            (self.outer_diameter_m, self.inner_diameter_m) = (outer2.sqrt(), inner2.sqrt());
+        } else {
+            (self.outer_diameter_m, self.inner_diameter_m) = (difference.sqrt(), 0.0);
+        }
+        self
+    }
 }
 
 /// The constants of one segment that the equations of motion use (docs/theory.md §1).
@@ -37,11 +137,20 @@ pub struct SectionProperties {
 
 impl Segment {
     pub fn section(&self) -> SectionProperties {
-        let (d, outer) = (self.inner_diameter_m, self.outer_diameter_m);
-        let area_m2 = PI * (outer * outer - d * d) / 4.0;
-        let second_moment_m4 = PI * (outer.powi(4) - d.powi(4)) / 64.0;
+        let (area_m2, second_moment_m4) = self.area_and_second_moment();
         let m = &self.material;
-        let shear_coefficient = m.shear_coefficient.resolve(m.poisson_ratio, d / outer);
+        let shear_coefficient = match (self.section, m.shear_coefficient) {
+            (_, ShearCoefficient::Value(k)) => k,
+            (Section::Tube, cowper) => cowper.resolve(
+                m.poisson_ratio,
+                self.inner_diameter_m / self.outer_diameter_m,
+            ),
+            (Section::Rectangle { wall_m: 0.0, .. }, ShearCoefficient::Cowper) => {
+                cowper_rectangle(m.poisson_ratio)
+            }
+            // Refused by validation: Cowper gives no k for it.
+            _ => f64::NAN,
+        };
         SectionProperties {
             area_m2,
             second_moment_m4,
@@ -266,6 +375,7 @@ impl Beam {
                     length_m,
                     inner_diameter_m: inner,
                     outer_diameter_m: outer,
+                    section: crate::model::Section::Tube,
                     material: Material::PAPER_STEEL,
                 })
                 .collect(),

@@ -28,6 +28,11 @@ pub fn cowper_hollow_circle(poisson_ratio: f64, diameter_ratio: f64) -> f64 {
     6.0 * (1.0 + nu) * s / ((7.0 + 6.0 * nu) * s + (20.0 + 12.0 * nu) * m2)
 }
 
+/// Cowper (1966) for a solid rectangle: k = 10(1+ν)/(12+11ν).
+pub fn cowper_rectangle(poisson_ratio: f64) -> f64 {
+    10.0 * (1.0 + poisson_ratio) / (12.0 + 11.0 * poisson_ratio)
+}
+
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Material {
     pub youngs_modulus_pa: f64,

@@ -4,6 +4,8 @@ mod beam;
 mod material;
 mod validate;
 
-pub use beam::{Beam, BeamTheory, EndNames, SectionProperties, Segment, Support, Supports};
-pub use material::{Material, ShearCoefficient, cowper_hollow_circle};
+pub use beam::{
+    Beam, BeamTheory, EndNames, Section, SectionProperties, Segment, Support, Supports,
+};
+pub use material::{Material, ShearCoefficient, cowper_hollow_circle, cowper_rectangle};
 pub use validate::{FieldError, NumberRule, check_number, validate_material};

@@ -6,7 +6,7 @@
 
 use std::fmt;
 
-use super::beam::Beam;
+use super::beam::{Beam, Section};
 use super::material::{Material, ShearCoefficient};
 use crate::text;
 
@@ -174,6 +174,64 @@ impl Beam {
                 s.length_m,
                 NumberRule::Positive,
             ));
+            match s.section {
+                Section::Tube => {}
+                Section::Rectangle {
+                    width_m,
+                    height_m,
+                    wall_m,
+                } => {
+                    errors.extend(check_number(&field("width"), width_m, NumberRule::Positive));
+                    errors.extend(check_number(
+                        &field("height"),
+                        height_m,
+                        NumberRule::Positive,
+                    ));
+                    errors.extend(check_number(
+                        &field("wall"),
+                        wall_m,
+                        NumberRule::NonNegative,
+                    ));
+                    let thinnest = width_m.min(height_m);
+                    if wall_m > 0.0 && thinnest.is_finite() && !(2.0 * wall_m < thinnest) {
+                        errors.push(FieldError::new(
+                            field("wall"),
+                            text::number(wall_m),
+                            format!(
+                                "must be less than half the smaller side ({} m): a wall that meets itself is a solid rectangle, wall = 0",
+                                text::number(0.5 * thinnest)
+                            ),
+                        ));
+                    }
+                    if wall_m != 0.0 && s.material.shear_coefficient == ShearCoefficient::Cowper {
+                        errors.push(FieldError::new(
+                            field("shear_coefficient"),
+                            "\"cowper\"",
+                            "Cowper's k is defined here for tubes and solid rectangles, not for a box: give k as a number (about 0.44 for a square box of thin walls)",
+                        ));
+                    }
+                    continue;
+                }
+                Section::Properties {
+                    area_m2,
+                    second_moment_m4,
+                } => {
+                    errors.extend(check_number(&field("area"), area_m2, NumberRule::Positive));
+                    errors.extend(check_number(
+                        &field("second_moment_of_area"),
+                        second_moment_m4,
+                        NumberRule::Positive,
+                    ));
+                    if s.material.shear_coefficient == ShearCoefficient::Cowper {
+                        errors.push(FieldError::new(
+                            field("shear_coefficient"),
+                            "\"cowper\"",
+                            "Cowper's k needs the section's shape, which section = \"properties\" does not give: give k as a number",
+                        ));
+                    }
+                    continue;
+                }
+            }
             errors.extend(check_number(
                 &field("inner_diameter"),
                 s.inner_diameter_m,

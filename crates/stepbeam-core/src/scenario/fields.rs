@@ -12,7 +12,7 @@ use std::fmt;
 
 use super::Scenario;
 use crate::dynamics::{Kinematics, LoadModel};
-use crate::model::{BeamTheory, Material, NumberRule, Segment, ShearCoefficient, Support};
+use crate::model::{BeamTheory, Material, NumberRule, Section, Segment, ShearCoefficient, Support};
 
 /// A key of `[material]`, which a `[[segment]]` may also override.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -29,6 +29,13 @@ pub enum SegmentKey {
     Length,
     InnerDiameter,
     OuterDiameter,
+    /// A rectangle's width, height and wall (`section = "rectangle"`).
+    Width,
+    Height,
+    Wall,
+    /// Any section's area and second moment (`section = "properties"`).
+    Area,
+    SecondMoment,
     /// The segment's own value of a `[material]` key.
     Material(MaterialKey),
 }
@@ -178,8 +185,86 @@ impl SegmentKey {
         SegmentKey::OuterDiameter,
     ];
 
+    /// The keys of the other sections than the tube.
+    pub const SHAPE: [SegmentKey; 5] = [
+        SegmentKey::Width,
+        SegmentKey::Height,
+        SegmentKey::Wall,
+        SegmentKey::Area,
+        SegmentKey::SecondMoment,
+    ];
+
+    /// Every number key of a `[[segment]]` table.
+    pub fn all() -> impl Iterator<Item = SegmentKey> {
+        SegmentKey::GEOMETRY
+            .into_iter()
+            .chain(SegmentKey::SHAPE)
+            .chain(MaterialKey::ALL.map(SegmentKey::Material))
+    }
+
+    /// The section whose key this is; `None` for the length and the
+    /// material's keys, which every section has.
+    pub fn section(self) -> Option<&'static str> {
+        match self {
+            SegmentKey::InnerDiameter | SegmentKey::OuterDiameter => Some("tube"),
+            SegmentKey::Width | SegmentKey::Height | SegmentKey::Wall => Some("rectangle"),
+            SegmentKey::Area | SegmentKey::SecondMoment => Some("properties"),
+            SegmentKey::Length | SegmentKey::Material(_) => None,
+        }
+    }
+
     pub fn spec(self) -> &'static Spec {
         match self {
+            SegmentKey::Width => &Spec {
+                key: "width",
+                label: "width b",
+                symbol: "b",
+                unit: "m",
+                help: "b — the rectangle's width, across the plane of bending",
+                rule: NumberRule::Positive,
+                flag: None,
+                aliases: &[],
+            },
+            SegmentKey::Height => &Spec {
+                key: "height",
+                label: "height h",
+                symbol: "h",
+                unit: "m",
+                help: "h — the rectangle's depth, in the plane of bending",
+                rule: NumberRule::Positive,
+                flag: None,
+                aliases: &[],
+            },
+            SegmentKey::Wall => &Spec {
+                key: "wall",
+                label: "wall t",
+                symbol: "t",
+                unit: "m",
+                help: "t — a box section's wall thickness; 0 for a solid rectangle",
+                rule: NumberRule::NonNegative,
+                flag: None,
+                aliases: &[],
+            },
+            SegmentKey::Area => &Spec {
+                key: "area",
+                label: "area A",
+                symbol: "A",
+                unit: "m²",
+                help: "A — the section's area",
+                rule: NumberRule::Positive,
+                flag: None,
+                aliases: &[],
+            },
+            SegmentKey::SecondMoment => &Spec {
+                key: "second_moment_of_area",
+                label: "second moment I",
+                symbol: "I",
+                unit: "m⁴",
+                help: "I — the section's second moment of area about the bending axis",
+                rule: NumberRule::Positive,
+                flag: None,
+                aliases: &["i"],
+            },
             SegmentKey::Length => &Spec {
                 key: "length",
                 label: "length",
@@ -219,6 +304,31 @@ impl SegmentKey {
             SegmentKey::Length => s.length_m,
             SegmentKey::InnerDiameter => s.inner_diameter_m,
             SegmentKey::OuterDiameter => s.outer_diameter_m,
+            SegmentKey::Width | SegmentKey::Height | SegmentKey::Wall => match s.section {
+                Section::Rectangle {
+                    width_m,
+                    height_m,
+                    wall_m,
+                } => match self {
+                    SegmentKey::Width => width_m,
+                    SegmentKey::Height => height_m,
+                    _ => wall_m,
+                },
+                _ => f64::NAN,
+            },
+            SegmentKey::Area | SegmentKey::SecondMoment => match s.section {
+                Section::Properties {
+                    area_m2,
+                    second_moment_m4,
+                } => {
+                    if self == SegmentKey::Area {
+                        area_m2
+                    } else {
+                        second_moment_m4
+                    }
+                }
+                _ => f64::NAN,
+            },
             SegmentKey::Material(key) => key.get(&s.material),
         }
     }
@@ -228,16 +338,53 @@ impl SegmentKey {
             SegmentKey::Length => s.length_m = value,
             SegmentKey::InnerDiameter => s.inner_diameter_m = value,
             SegmentKey::OuterDiameter => s.outer_diameter_m = value,
+            // A rectangle's or a handbook section's number makes the
+            // segment that section (its other numbers unknown until set).
+            SegmentKey::Width | SegmentKey::Height | SegmentKey::Wall => {
+                let (mut b, mut h, mut t) = match s.section {
+                    Section::Rectangle {
+                        width_m,
+                        height_m,
+                        wall_m,
+                    } => (width_m, height_m, wall_m),
+                    _ => (f64::NAN, f64::NAN, 0.0),
+                };
+                match self {
+                    SegmentKey::Width => b = value,
+                    SegmentKey::Height => h = value,
+                    _ => t = value,
+                }
+                s.section = Section::Rectangle {
+                    width_m: b,
+                    height_m: h,
+                    wall_m: t,
+                };
+            }
+            SegmentKey::Area | SegmentKey::SecondMoment => {
+                let (mut a, mut i) = match s.section {
+                    Section::Properties {
+                        area_m2,
+                        second_moment_m4,
+                    } => (area_m2, second_moment_m4),
+                    _ => (f64::NAN, f64::NAN),
+                };
+                if self == SegmentKey::Area {
+                    a = value;
+                } else {
+                    i = value;
+                }
+                s.section = Section::Properties {
+                    area_m2: a,
+                    second_moment_m4: i,
+                };
+            }
             SegmentKey::Material(key) => key.set(&mut s.material, value),
         }
     }
 
     /// From the key as written in a `[[segment]]` table.
     pub fn from_key(key: &str) -> Option<SegmentKey> {
-        SegmentKey::GEOMETRY
-            .into_iter()
-            .chain(MaterialKey::ALL.map(SegmentKey::Material))
-            .find(|k| k.spec().key == key)
+        SegmentKey::all().find(|k| k.spec().key == key)
     }
 }
 
@@ -457,9 +604,7 @@ impl NumberField {
         if let Some(rest) = lower.strip_prefix("segment.") {
             let (index, key) = rest.split_once('.')?;
             let index: usize = index.parse().ok().filter(|&i| i >= 1)?;
-            let key = SegmentKey::GEOMETRY
-                .into_iter()
-                .chain(MaterialKey::ALL.map(SegmentKey::Material))
+            let key = SegmentKey::all()
                 .find(|k| k.spec().key == key || k.spec().aliases.contains(&key))?;
             return Some(NumberField::Segment(index - 1, key));
         }

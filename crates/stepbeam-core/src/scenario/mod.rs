@@ -193,7 +193,11 @@ impl Draft {
     pub fn validate(self) -> Result<Scenario, ScenarioError> {
         let errors = self.scenario.validate_with(&self.overrides);
         if errors.is_empty() {
-            Ok(self.scenario)
+            let mut scenario = self.scenario;
+            for segment in &mut scenario.beam.segments {
+                *segment = segment.with_drawn_diameters();
+            }
+            Ok(scenario)
         } else {
             let mut problems: Vec<Problem> = errors
                 .into_iter()

@@ -398,10 +398,50 @@ impl Reader<'_> {
                 length_m: f64::NAN,
                 inner_diameter_m: 0.0,
                 outer_diameter_m: f64::NAN,
+                section: crate::model::Section::Tube,
                 material: shared,
             });
+            // The section it declares ("tube" unless it says otherwise).
+            let section = match table.get("section") {
+                None => "tube".to_string(),
+                Some(value) => match value.get_ref() {
+                    DeValue::String(name)
+                        if ["tube", "rectangle", "properties"]
+                            .contains(&name.to_ascii_lowercase().as_str()) =>
+                    {
+                        name.to_ascii_lowercase()
+                    }
+                    _ => {
+                        let text = self.lines.snippet(value.span());
+                        self.problem(
+                            self.at(value.span()),
+                            &format!("segment.{}.section", i + 1),
+                            &text,
+                            "must be \"tube\", \"rectangle\" or \"properties\"",
+                        );
+                        "tube".to_string()
+                    }
+                },
+            };
             for (key, value) in table.iter() {
-                match SegmentKey::from_key(key.get_ref().as_ref()) {
+                let name = key.get_ref().as_ref();
+                if name == "section" {
+                    continue;
+                }
+                match SegmentKey::from_key(name) {
+                    Some(k) if k.section().is_some_and(|owner| owner != section) => {
+                        let path = NumberField::Segment(i, k).path();
+                        let text = self.lines.snippet(value.span());
+                        self.problem(
+                            self.at(key.span()),
+                            &path,
+                            &text,
+                            format!(
+                                "belongs to section = \"{}\", and this segment's section is \"{section}\"",
+                                k.section().unwrap_or("tube")
+                            ),
+                        );
+                    }
                     Some(SegmentKey::Material(MaterialKey::ShearCoefficient)) => {
                         let path = NumberField::Segment(
                             i,
@@ -422,20 +462,42 @@ impl Reader<'_> {
                     None => self.unknown_key(
                         &format!("segment.{}", i + 1),
                         key,
-                        "length, inner_diameter, outer_diameter, and youngs_modulus, poisson_ratio, density, shear_coefficient to override [material]",
+                        "length, section, inner_diameter and outer_diameter (a tube), width, height and wall (a rectangle), area and second_moment_of_area (properties), and youngs_modulus, poisson_ratio, density, shear_coefficient to override [material]",
                     ),
                 }
             }
-            for required in [SegmentKey::Length, SegmentKey::OuterDiameter] {
+            let (required, needs): (&[SegmentKey], &str) = match section.as_str() {
+                "rectangle" => (
+                    &[SegmentKey::Length, SegmentKey::Width, SegmentKey::Height],
+                    "its length, width and height",
+                ),
+                "properties" => (
+                    &[
+                        SegmentKey::Length,
+                        SegmentKey::Area,
+                        SegmentKey::SecondMoment,
+                    ],
+                    "its length, area and second_moment_of_area",
+                ),
+                _ => (
+                    &[SegmentKey::Length, SegmentKey::OuterDiameter],
+                    "its length and outer_diameter",
+                ),
+            };
+            for &required in required {
                 if !table.contains_key(required.spec().key) {
                     let path = NumberField::Segment(i, required).path();
                     self.problem(
                         origin.clone(),
                         &path,
                         "",
-                        "missing: a [[segment]] needs its length and outer_diameter",
+                        format!("missing: a [[segment]] of section \"{section}\" needs {needs}"),
                     );
                 }
+            }
+            // A rectangle without a wall is solid.
+            if section == "rectangle" && !table.contains_key("wall") {
+                SegmentKey::Wall.set(&mut self.scenario.beam.segments[i], 0.0);
             }
         }
     }

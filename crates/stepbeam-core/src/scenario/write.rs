@@ -6,7 +6,7 @@ use std::path::Path;
 use serde::Serialize;
 
 use super::{Scenario, ScenarioError};
-use crate::model::ShearCoefficient;
+use crate::model::{Section, ShearCoefficient};
 
 /// A value that is a number or a name: `shear_coefficient = 0.75 | "cowper"`.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -45,8 +45,24 @@ struct SavedSupports {
 #[derive(Debug, Serialize)]
 struct SavedSegment {
     length: f64,
-    inner_diameter: f64,
-    outer_diameter: f64,
+    /// Written for the sections other than the tube (the default), so
+    /// that a tube's file (and digest) is as before sections existed.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    section: Option<String>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    inner_diameter: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    outer_diameter: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    width: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    height: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    wall: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    area: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    second_moment_of_area: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
     youngs_modulus: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -114,10 +130,35 @@ impl Scenario {
                 .map(|s| {
                     let sm = &s.material;
                     let differs = |a: f64, b: f64| (a != b).then_some(a);
+                    let (mut b, mut h, mut t, mut a, mut i) = (None, None, None, None, None);
+                    let tube = match s.section {
+                        Section::Tube => true,
+                        Section::Rectangle {
+                            width_m,
+                            height_m,
+                            wall_m,
+                        } => {
+                            (b, h, t) = (Some(width_m), Some(height_m), Some(wall_m));
+                            false
+                        }
+                        Section::Properties {
+                            area_m2,
+                            second_moment_m4,
+                        } => {
+                            (a, i) = (Some(area_m2), Some(second_moment_m4));
+                            false
+                        }
+                    };
                     SavedSegment {
                         length: s.length_m,
-                        inner_diameter: s.inner_diameter_m,
-                        outer_diameter: s.outer_diameter_m,
+                        section: (!tube).then(|| s.section.name().to_string()),
+                        inner_diameter: tube.then_some(s.inner_diameter_m),
+                        outer_diameter: tube.then_some(s.outer_diameter_m),
+                        width: b,
+                        height: h,
+                        wall: t,
+                        area: a,
+                        second_moment_of_area: i,
                         youngs_modulus: differs(sm.youngs_modulus_pa, m.youngs_modulus_pa),
                         poisson_ratio: differs(sm.poisson_ratio, m.poisson_ratio),
                         density: differs(sm.density_kg_per_m3, m.density_kg_per_m3),

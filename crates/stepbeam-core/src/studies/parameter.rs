@@ -33,12 +33,7 @@ pub fn parameter_names() -> String {
         .into_iter()
         .map(|k| short(NumberField::Load(k)))
         .collect();
-    names.extend(
-        SegmentKey::GEOMETRY
-            .into_iter()
-            .chain(MaterialKey::ALL.map(SegmentKey::Material))
-            .map(|k| format!("segment.N.{}", k.spec().key)),
-    );
+    names.extend(SegmentKey::all().map(|k| format!("segment.N.{}", k.spec().key)));
     names.extend(MaterialKey::ALL.map(|k| short(NumberField::Material(k))));
     names.extend(SolverKey::ALL.map(|k| short(NumberField::Solver(k))));
     names.join(", ")

@@ -117,6 +117,7 @@ fn segment_strategy() -> impl Strategy<Value = Segment> {
             length_m,
             inner_diameter_m: outer * inner_fraction,
             outer_diameter_m: outer,
+            section: stepbeam_core::model::Section::Tube,
             material: Material::PAPER_STEEL,
         }
     })
@@ -149,6 +150,7 @@ fn beam_strategy() -> impl Strategy<Value = Beam> {
                 length_m: 0.5,
                 inner_diameter_m: 0.0,
                 outer_diameter_m: a.outer_diameter_m * link_fraction,
+                section: stepbeam_core::model::Section::Tube,
                 material: a.material,
             };
             let b = Segment {

@@ -28,6 +28,7 @@ fn stepped_girder(supports: Supports) -> Beam {
         length_m,
         inner_diameter_m: 0.1,
         outer_diameter_m,
+        section: stepbeam_core::model::Section::Tube,
         material: Material::PAPER_STEEL,
     };
     Beam {

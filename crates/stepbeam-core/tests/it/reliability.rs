@@ -42,6 +42,7 @@ fn segment() -> impl Strategy<Value = Segment> {
         length_m,
         inner_diameter_m: outer * bore,
         outer_diameter_m: outer,
+        section: stepbeam_core::model::Section::Tube,
         material: Material::PAPER_STEEL,
     })
 }
@@ -71,6 +72,7 @@ fn beam() -> impl Strategy<Value = Beam> {
                     length_m: 0.5,
                     inner_diameter_m: 0.0,
                     outer_diameter_m: a.outer_diameter_m * link,
+                    section: stepbeam_core::model::Section::Tube,
                     material: a.material,
                 },
                 Segment {

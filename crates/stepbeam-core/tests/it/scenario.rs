@@ -310,7 +310,7 @@ fn every_kind_of_bad_value_is_refused_with_its_place_field_and_value() {
         (
             "length = 1.0 ",
             "lenght = 1.0 ",
-            "s.toml:16:1: segment.1.lenght: unknown key; [segment.1] takes length, inner_diameter, outer_diameter",
+            "s.toml:16:1: segment.1.lenght: unknown key; [segment.1] takes length, section, inner_diameter and outer_diameter (a tube)",
         ),
     ];
     for (from, to, expected) in cases {
@@ -395,4 +395,184 @@ fn a_bad_segment_material_is_reported_under_the_segment() {
         "outer_diameter = 0.3\ndensity = -1.0 ",
     );
     assert_refused(&text, "segment.3.density = -1: must be greater than 0");
+}
+
+/// A simply supported beam of one segment with the given section keys.
+fn beam_with(section: &str, theory: &str, k: &str) -> String {
+    format!(
+        "[material]\nyoungs_modulus = 2.1e11\npoisson_ratio = 0.3\ndensity = 7800.0\nshear_coefficient = {k}\n\
+         [supports]\nleft = \"pinned\"\nright = \"pinned\"\n\
+         [[segment]]\nlength = 10.0\n{section}\n[solver]\ntheory = \"{theory}\"\n"
+    )
+}
+
+/// Sections beyond the tube: a solid rectangle's Euler frequencies are the
+/// closed form (nπ/L)²√(EI/ρA) with I = bh³/12 (1e-10), its first mode
+/// holds 8/π² of the mass (the simply supported beam's share, 1e-9), and
+/// Cowper's k for it is 10(1+ν)/(12+11ν); a handbook section of the
+/// tube's A and I gives the tube's Timoshenko frequencies (1e-12); a box's
+/// A and I are those of the outer rectangle less the inner; the drawn tube
+/// of any section has its A and I.
+#[test]
+fn rectangles_and_handbook_sections_are_beams_like_the_tube() {
+    use stepbeam_core::modal::ModeSet;
+    use stepbeam_core::model::{BeamTheory, Section, cowper_rectangle};
+    let read = |text: &str| {
+        Draft::from_toml(text, "s.toml")
+            .and_then(Draft::validate)
+            .expect("valid")
+    };
+    let rectangle = read(&beam_with(
+        "section = \"rectangle\"\nwidth = 0.2\nheight = 0.4",
+        "euler",
+        "0.8",
+    ));
+    let modes = ModeSet::compute(&rectangle.beam, BeamTheory::Euler, 3).expect("modes");
+    let (e, rho, b, h, l): (f64, f64, f64, f64, f64) = (2.1e11, 7800.0, 0.2, 0.4, 10.0);
+    let (i, a) = (b * h * h * h / 12.0, b * h);
+    for (n, omega) in modes.omegas_rad_s().iter().enumerate() {
+        let exact =
+            ((n + 1) as f64 * std::f64::consts::PI / l).powi(2) * (e * i / (rho * a)).sqrt();
+        crate::support::assert_relative(&format!("rectangle mode {}", n + 1), *omega, exact, 1e-10);
+    }
+    let gamma = modes.translation_participation(0);
+    crate::support::assert_relative(
+        "effective mass of mode 1",
+        gamma * gamma / modes.mass_kg(),
+        8.0 / std::f64::consts::PI.powi(2),
+        1e-9,
+    );
+    let cowper = read(&beam_with(
+        "section = \"rectangle\"\nwidth = 0.2\nheight = 0.4",
+        "timoshenko",
+        "\"cowper\"",
+    ));
+    assert_eq!(
+        cowper.beam.segments[0].section().shear_coefficient,
+        cowper_rectangle(0.3)
+    );
+    assert!((cowper_rectangle(0.3) - 0.8497).abs() < 1e-4);
+
+    let tube = read(&beam_with(
+        "inner_diameter = 0.1\nouter_diameter = 0.3",
+        "timoshenko",
+        "0.75",
+    ));
+    let p = tube.beam.segments[0].section();
+    let handbook = read(&beam_with(
+        &format!(
+            "section = \"properties\"\narea = {:e}\nsecond_moment_of_area = {:e}",
+            p.area_m2, p.second_moment_m4
+        ),
+        "timoshenko",
+        "0.75",
+    ));
+    let f = |s: &Scenario| {
+        ModeSet::compute(&s.beam, BeamTheory::Timoshenko, 6)
+            .expect("modes")
+            .frequencies_hz()
+    };
+    for (a, b) in f(&tube).iter().zip(f(&handbook)) {
+        crate::support::assert_relative("handbook section against the tube", b, *a, 1e-12);
+    }
+
+    let mut boxed = rectangle.beam.segments[0];
+    boxed.section = Section::Rectangle {
+        width_m: 0.2,
+        height_m: 0.4,
+        wall_m: 0.02,
+    };
+    let (area, second) = boxed.area_and_second_moment();
+    crate::support::assert_relative("box area", area, 0.2 * 0.4 - 0.16 * 0.36, 1e-12);
+    crate::support::assert_relative(
+        "box I",
+        second,
+        (0.2 * 0.4_f64.powi(3) - 0.16 * 0.36_f64.powi(3)) / 12.0,
+        1e-12,
+    );
+    for s in [boxed, rectangle.beam.segments[0], handbook.beam.segments[0]] {
+        let drawn = s.with_drawn_diameters();
+        let tube = stepbeam_core::model::Segment {
+            section: Section::Tube,
+            ..drawn
+        };
+        let ((a0, i0), (a1, i1)) = (s.area_and_second_moment(), tube.area_and_second_moment());
+        crate::support::assert_relative("drawn tube's area", a1, a0, 1e-9);
+        if drawn.inner_diameter_m > 0.0 {
+            crate::support::assert_relative("drawn tube's I", i1, i0, 1e-9);
+        }
+    }
+}
+
+/// What a section cannot have is refused with its place: another
+/// section's key, a missing key, a wall that meets itself, Cowper's k where
+/// it is not defined, an unknown section.
+#[test]
+fn a_section_refuses_what_it_cannot_have() {
+    for (section, k, expected) in [
+        (
+            "section = \"rectangle\"\nwidth = 0.2\nheight = 0.4\nouter_diameter = 0.3",
+            "0.8",
+            "segment.1.outer_diameter = 0.3: belongs to section = \"tube\"",
+        ),
+        (
+            "section = \"rectangle\"\nwidth = 0.2",
+            "0.8",
+            "segment.1.height: missing: a [[segment]] of section \"rectangle\" needs its length, width and height",
+        ),
+        (
+            "section = \"rectangle\"\nwidth = 0.2\nheight = 0.4\nwall = 0.1",
+            "0.8",
+            "segment.1.wall = 0.1: must be less than half the smaller side",
+        ),
+        (
+            "section = \"properties\"\narea = 0.01\nsecond_moment_of_area = 1e-5",
+            "\"cowper\"",
+            "Cowper's k needs the section's shape",
+        ),
+        (
+            "section = \"oval\"\nouter_diameter = 0.3",
+            "0.8",
+            "must be \"tube\", \"rectangle\" or \"properties\"",
+        ),
+        (
+            "section = \"properties\"\narea = -0.01\nsecond_moment_of_area = 1e-5",
+            "0.8",
+            "segment.1.area = -0.01: must be greater than 0",
+        ),
+    ] {
+        let text = beam_with(section, "timoshenko", k);
+        let found = problems(&text);
+        assert!(
+            found.iter().any(|p| p.contains(expected)),
+            "{section}: expected {expected:?} among {found:?}"
+        );
+    }
+}
+
+/// A rectangle and a handbook section are saved with their keys and read
+/// back equal; a tube's file is as before sections existed.
+#[test]
+fn sections_are_saved_and_read_back() {
+    for section in [
+        "section = \"rectangle\"\nwidth = 0.2\nheight = 0.4\nwall = 0.02",
+        "section = \"properties\"\narea = 0.01\nsecond_moment_of_area = 1e-5",
+    ] {
+        let scenario = Draft::from_toml(&beam_with(section, "timoshenko", "0.8"), "s.toml")
+            .and_then(Draft::validate)
+            .expect("valid");
+        let text = scenario.to_toml().expect("writes");
+        assert!(text.contains("section = "), "{text}");
+        assert!(!text.contains("outer_diameter"), "{text}");
+        let back = Draft::from_toml(&text, "saved.toml")
+            .and_then(Draft::validate)
+            .expect("reads back");
+        assert_eq!(back, scenario);
+    }
+    assert!(
+        !Scenario::default()
+            .to_toml()
+            .expect("writes")
+            .contains("section")
+    );
 }

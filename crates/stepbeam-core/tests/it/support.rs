@@ -11,6 +11,7 @@ pub fn uniform_beam(lengths_m: &[f64], inner_m: f64, outer_m: f64, supports: Sup
                 length_m,
                 inner_diameter_m: inner_m,
                 outer_diameter_m: outer_m,
+                section: stepbeam_core::model::Section::Tube,
                 material: Material::PAPER_STEEL,
             })
             .collect(),
