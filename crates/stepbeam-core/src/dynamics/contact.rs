@@ -21,8 +21,8 @@
 
 use nalgebra::{DMatrix, DVector};
 
+use super::basis::{LoadBasis, Row};
 use super::load::Kinematics;
-use super::moving_mass::{LoadBasis, Row};
 use crate::numerics::GaussLegendre;
 
 /// Gauss points per piece of the patch.

@@ -4,6 +4,7 @@
 //! transit, both load models side by side, and the results anywhere along
 //! the beam.
 
+mod basis;
 mod comparison;
 mod contact;
 mod load;
@@ -14,11 +15,12 @@ mod newmark;
 mod probes;
 mod transit;
 
+pub use basis::{LoadBasis, MuzzleSample, Row};
 pub use comparison::LoadComparison;
 pub use load::{Kinematics, LoadModel, MovingLoad};
 pub use modal_basis::ModalBasis;
 pub use motion::LoadMotion;
-pub use moving_mass::{LoadBasis, MovingMass, MuzzleSample, Row};
+pub use moving_mass::MovingMass;
 pub use newmark::{Newmark, NewmarkParameters, NewmarkState, SecondOrderSystem};
 pub use probes::{
     Envelope, EnvelopePoint, Extremes, Field, FieldWeight, PointFields, PointState, ProbeHistory,

@@ -4,8 +4,8 @@
 //! kinematics) and φᵢ″(s). Every solve of the beam's own is diagonal, so a
 //! step costs O(n).
 
+use super::basis::{LoadBasis, MuzzleSample, Row};
 use super::load::Kinematics;
-use super::moving_mass::{LoadBasis, MuzzleSample, Row};
 use crate::modal::{ModalValue, ModeSet};
 
 /// A mode set with modal damping ζ, as a basis.

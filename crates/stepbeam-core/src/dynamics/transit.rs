@@ -3,9 +3,10 @@
 //! Generic over the basis that carries the load ([`LoadBasis`]): the modes
 //! ([`ModalBasis`]), or the finite elements (`fem`).
 
+use super::basis::{LoadBasis, MuzzleSample};
 use super::load::MovingLoad;
 use super::modal_basis::ModalBasis;
-use super::moving_mass::{LoadBasis, MovingMass, MuzzleSample};
+use super::moving_mass::MovingMass;
 use super::newmark::{Newmark, NewmarkParameters, NewmarkState, SecondOrderSystem};
 use crate::modal::{ModalValue, ModeSet};
 use crate::text;
