@@ -179,6 +179,66 @@ fn tick(v: f64) -> String {
     }
 }
 
+type Area<'a> = DrawingArea<BitMapBackend<'a>, plotters::coord::Shift>;
+
+/// Pixels above a chart for its title.
+const TITLE_HEIGHT: u32 = 52;
+
+/// Draws `title` centred along the top of `area`, with `_X` set as a
+/// subscript X (λ_I, y_g: the font has no subscript letters), and returns
+/// the area below it.
+fn titled<'a>(area: Area<'a>, title: &str) -> Result<Area<'a>, String> {
+    let (top, rest) = area.split_vertically(TITLE_HEIGHT);
+    let normal = (FONT, 30).into_font().color(&INK);
+    let small = (FONT, 20).into_font().color(&INK);
+    // Runs of (text, subscript?): "_" and the letters or digits after it.
+    let mut runs: Vec<(String, bool)> = Vec::new();
+    let mut chars = title.chars().peekable();
+    let mut current = String::new();
+    while let Some(c) = chars.next() {
+        if c == '_' && chars.peek().is_some_and(|n| n.is_alphanumeric()) {
+            runs.push((std::mem::take(&mut current), false));
+            let mut sub = String::new();
+            while let Some(&n) = chars.peek() {
+                if !n.is_alphanumeric() {
+                    break;
+                }
+                sub.push(n);
+                chars.next();
+            }
+            runs.push((sub, true));
+        } else {
+            current.push(c);
+        }
+    }
+    runs.push((current, false));
+    let width = |text: &str, sub: bool| {
+        top.estimate_text_size(text, if sub { &small } else { &normal })
+            .map_or(0, |(w, _)| w as i32)
+    };
+    let total: i32 = runs.iter().map(|(t, sub)| width(t, *sub)).sum();
+    let mut x = (top.dim_in_pixel().0 as i32 - total).max(0) / 2;
+    for (text, sub) in &runs {
+        if text.is_empty() {
+            continue;
+        }
+        let (style, y) = if *sub { (&small, 26) } else { (&normal, 12) };
+        top.draw_text(text, style, (x, y))
+            .map_err(|e| e.to_string())?;
+        x += width(text, *sub);
+    }
+    Ok(rest)
+}
+
+/// An axis label without the subscript notation it cannot set sideways:
+/// "λ_I (%)" reads "λ (%)" there, the title giving the symbol in full.
+fn plain(label: &str) -> String {
+    label
+        .replace(" λ_I", "")
+        .replace("λ_I ", "")
+        .replace("λ_I", "λ")
+}
+
 /// Tick labels for an axis over `range`: one number of decimals for all of
 /// them (13.70 beside 13.72, not 13.7), from the axis's span (about ten
 /// ticks); an exponent where the values are very small or very large.
@@ -286,8 +346,8 @@ where
             .flat_map(|s| s.points.iter().map(|p| p.0)),
     ));
     let y_ticks = ticks_over(&y);
+    let root = titled(root, &chart.title)?;
     let mut c = ChartBuilder::on(&root)
-        .caption(&chart.title, (FONT, 30).into_font().color(&INK))
         .margin(24)
         .x_label_area_size(64)
         .y_label_area_size(110)
@@ -297,8 +357,8 @@ where
         .light_line_style(TRANSPARENT)
         .bold_line_style(GRID)
         .axis_style(INK)
-        .x_desc(&chart.x_label)
-        .y_desc(&chart.y_label)
+        .x_desc(plain(&chart.x_label))
+        .y_desc(plain(&chart.y_label))
         .label_style((FONT, 18).into_font().color(&INK))
         .axis_desc_style((FONT, 21).into_font().color(&INK))
         .x_label_formatter(&|v| {
@@ -435,8 +495,8 @@ pub fn write_heat_map(path: &Path, map: &HeatMap) -> Result<(), PlotError> {
     render(path, SIZE, &map.footer, |root| {
         root.fill(&WHITE).map_err(|e| e.to_string())?;
         let (main, bar) = root.split_horizontally(SIZE.0 - 180);
+        let main = titled(main, &map.title)?;
         let mut c = ChartBuilder::on(&main)
-            .caption(&map.title, (FONT, 30).into_font().color(&INK))
             .margin(24)
             .x_label_area_size(64)
             .y_label_area_size(110)
@@ -445,8 +505,8 @@ pub fn write_heat_map(path: &Path, map: &HeatMap) -> Result<(), PlotError> {
         c.configure_mesh()
             .disable_mesh()
             .axis_style(INK)
-            .x_desc(&map.x_label)
-            .y_desc(&map.y_label)
+            .x_desc(plain(&map.x_label))
+            .y_desc(plain(&map.y_label))
             .label_style((FONT, 18).into_font().color(&INK))
             .axis_desc_style((FONT, 21).into_font().color(&INK))
             .x_label_formatter(&|v| tick(*v))
@@ -500,8 +560,12 @@ pub fn write_heat_map(path: &Path, map: &HeatMap) -> Result<(), PlotError> {
             .into_font()
             .transform(FontTransform::Rotate270)
             .color(&INK);
-        bar.draw_text(&map.value_label, &style, (150, (SIZE.1 / 2 + 160) as i32))
-            .map_err(|e| e.to_string())?;
+        bar.draw_text(
+            &plain(&map.value_label),
+            &style,
+            (150, (SIZE.1 / 2 + 160) as i32),
+        )
+        .map_err(|e| e.to_string())?;
         root.present().map_err(|e| e.to_string())
     })
 }

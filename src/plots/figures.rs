@@ -72,9 +72,15 @@ pub fn default_metrics(result: &SweepResult) -> Vec<Metric> {
             &format!("probe{j}-amplification"),
             &format!("probe{j}_dynamic_amplification"),
         ));
-        m.extend(titled(
+        // The point's largest deflection under both load models.
+        m.push(Metric::new(
             &format!("probe{j}-max-deflection"),
-            &format!("probe{j}_max_abs_deflection_m"),
+            &titled("", &format!("probe{j}_inertial_max_abs_deflection_m"))
+                .map_or(String::new(), |t| t.title.replace(", inertial", "")),
+            &[
+                &format!("probe{j}_inertial_max_abs_deflection_m"),
+                &format!("probe{j}_gravity_only_max_abs_deflection_m"),
+            ],
         ));
     }
     m.retain(|metric| {
@@ -228,7 +234,7 @@ pub fn write_figures(
                             .iter()
                             .map(|p| (p.values[0], p.outputs[k] * factor))
                             .collect(),
-                        dashed: result.columns[k].name.starts_with("gravity_only"),
+                        dashed: result.columns[k].name.contains("gravity_only"),
                     })
                     .collect();
                 let path = dir.join(format!("{}.png", metric.name));
@@ -320,9 +326,9 @@ pub fn write_figures(
 
 /// The inertial and gravity-only curves in the window's colours.
 fn line_color(name: &str, i: usize) -> [u8; 3] {
-    if name.starts_with("inertial") {
+    if name.starts_with("inertial") || name.contains("_inertial_") {
         colors::INERTIAL
-    } else if name.starts_with("gravity_only") {
+    } else if name.contains("gravity_only") {
         colors::GRAVITY_ONLY
     } else {
         colors::probe(i)

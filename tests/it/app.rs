@@ -680,12 +680,24 @@ fn the_window_plays_at_the_rate_on_its_command_line() {
         }
         playing.push(f);
     }
-    let (first, last) = (playing[0], playing[playing.len() - 1]);
-    let rate = (last.1 - first.1) / (last.0 - first.0);
+    // The rate as the least-squares slope of caption time over wall time:
+    // one late frame on a loaded machine moves an end point, not the fit.
+    let n = playing.len() as f64;
+    let (mean_w, mean_t) = (
+        playing.iter().map(|f| f.0).sum::<f64>() / n,
+        playing.iter().map(|f| f.1).sum::<f64>() / n,
+    );
+    let covariance: f64 = playing
+        .iter()
+        .map(|f| (f.0 - mean_w) * (f.1 - mean_t))
+        .sum();
+    let variance: f64 = playing.iter().map(|f| (f.0 - mean_w).powi(2)).sum();
+    let rate = covariance / variance;
+    let span = playing[playing.len() - 1].0 - playing[0].0;
     assert!(
-        (rate / 5.0 - 1.0).abs() < 0.05 && last.0 - first.0 > 1.0,
-        "{rate:.3} ms/s over {:.2} s",
-        last.0 - first.0
+        (rate / 5.0 - 1.0).abs() < 0.05 && span > 1.0,
+        "{rate:.3} ms/s over {span:.2} s from {} frames: {playing:?}",
+        playing.len()
     );
 }
 

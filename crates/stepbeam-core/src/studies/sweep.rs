@@ -280,6 +280,14 @@ impl Sweep {
                     format!("{p}_inertia_coefficient_percent"),
                     format!("λ_I on the largest |deflection| {at} (%)"),
                 ),
+                Column::new(
+                    format!("{p}_inertial_max_abs_deflection_m"),
+                    format!("largest |deflection| {at}, inertial (m)"),
+                ),
+                Column::new(
+                    format!("{p}_gravity_only_max_abs_deflection_m"),
+                    format!("largest |deflection| {at}, gravity only (m)"),
+                ),
             ]);
         }
         c
@@ -424,6 +432,8 @@ impl Sweep {
                 p.static_max_deflection_m.unwrap_or(f64::NAN),
                 p.dynamic_amplification.unwrap_or(f64::NAN),
                 probe.inertia_coefficient_percent.unwrap_or(f64::NAN),
+                probe.summary(LoadModel::Inertial).max_abs_deflection_m,
+                probe.summary(LoadModel::GravityOnly).max_abs_deflection_m,
             ]);
         }
         Ok(Point {
