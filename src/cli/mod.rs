@@ -279,6 +279,11 @@ pub struct SweepArgs {
     /// Write the CSV only.
     #[arg(long)]
     pub no_plots: bool,
+    /// Draw a speed axis as the speed parameter α = v/v_cr of Frýba, with
+    /// v_cr = ω₁L/π (the speed whose load crosses in half a period of the
+    /// first mode); the first --vary must be the speed.
+    #[arg(long)]
+    pub speed_parameter: bool,
 }
 
 /// `stepbeam paper`: the paper's studies and a report of its claims.

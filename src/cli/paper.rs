@@ -50,6 +50,7 @@ pub fn execute(args: &PaperArgs, out: &mut Out<'_>) -> Result<(), CliError> {
                 study.sweep.base(),
                 crate::analysis::Method::TransferMatrix(crate::model::BeamTheory::Timoshenko),
             ),
+            None,
         )?;
         figures.insert(
             study.name,

@@ -11,7 +11,7 @@ use super::output::{json_number, provenance, transit_summary};
 use super::{CliError, Format, SweepArgs, load_scenario, progress};
 use crate::export;
 use crate::files::StagedFolder;
-use crate::plots::{Metric, default_metrics, write_figures};
+use crate::plots::{Metric, XAxis, default_metrics, write_figures};
 use crate::provenance::Provenance;
 use crate::studies::{Axis, Sweep, SweepResult};
 
@@ -33,6 +33,15 @@ pub fn execute(args: &SweepArgs, out: &mut Out<'_>) -> Result<(), CliError> {
                 })
         })
         .collect::<Result<Vec<_>, _>>()?;
+    let x_axis = if args.speed_parameter {
+        Some(speed_parameter_axis(
+            &loaded.scenario,
+            loaded.method,
+            &axes,
+        )?)
+    } else {
+        None
+    };
     let sweep = Sweep::new(loaded.scenario.clone(), loaded.method, axes)?;
     let columns = sweep.columns();
     let metrics: Vec<Metric> = args
@@ -69,6 +78,7 @@ pub fn execute(args: &SweepArgs, out: &mut Out<'_>) -> Result<(), CliError> {
         staged.path(),
         &provenance(&loaded.scenario),
         &transit_summary(&loaded.scenario, loaded.method),
+        x_axis.as_ref(),
     )?;
     let written = in_target(&written, staged.path(), &args.output);
     let status = if result.cancelled {
@@ -166,6 +176,7 @@ pub(crate) fn write_outputs(
     dir: &Path,
     provenance: &Provenance,
     beam: &str,
+    x_axis: Option<&XAxis>,
 ) -> Result<Vec<std::path::PathBuf>, CliError> {
     let write_error = |source| CliError::Write {
         path: dir.display().to_string(),
@@ -185,7 +196,7 @@ pub(crate) fn write_outputs(
             metrics.to_vec()
         };
         let footer = format!("{beam} · {}", provenance.line());
-        written.extend(write_figures(result, &metrics, dir, &footer)?);
+        written.extend(write_figures(result, &metrics, dir, &footer, x_axis)?);
     }
     Ok(written)
 }
@@ -298,5 +309,42 @@ fn sweep_json(result: &SweepResult) -> serde_json::Value {
         "points_total": result.total,
         "cancelled": result.cancelled,
         "points": points,
+    })
+}
+
+/// The speed as Frýba's speed parameter α = v/v_cr, v_cr = ω₁L/π with ω₁
+/// the scenario's first natural frequency that is not a rigid-body mode.
+fn speed_parameter_axis(
+    scenario: &crate::scenario::Scenario,
+    method: crate::analysis::Method,
+    axes: &[Axis],
+) -> Result<XAxis, CliError> {
+    use crate::scenario::{LoadKey, NumberField};
+    let first = axes
+        .first()
+        .map_or(String::new(), |a| a.parameter.to_string());
+    let refuse = |reason: String| CliError::Flag {
+        flag: "--speed-parameter",
+        value: format!("(the first --vary: {first})"),
+        reason,
+    };
+    if axes.first().map(|a| a.parameter) != Some(NumberField::Load(LoadKey::Speed)) {
+        return Err(refuse(
+            "the first --vary must be the speed (speed=…)".into(),
+        ));
+    }
+    let (hz, rigid) = crate::analysis::frequencies_hz(scenario, method)?;
+    let Some(&f1) = hz.get(rigid) else {
+        return Err(refuse(
+            "the beam has no elastic mode to measure the speed by".into(),
+        ));
+    };
+    let critical = 2.0 * f1 * scenario.beam.length_m();
+    Ok(XAxis {
+        scale: 1.0 / critical,
+        label: format!(
+            "speed parameter α = v/v_cr (v_cr = ω₁L/π = {} m/s)",
+            crate::text::number_to(critical, 5)
+        ),
     })
 }

@@ -198,13 +198,25 @@ fn value_label(axis: &Axis, v: f64) -> String {
 }
 
 /// Writes every figure of `metrics` into `dir`; returns the files written.
-/// `footer` is the line along each plot's foot (what made it).
+/// The first axis drawn in other units: each value times `scale`, under
+/// `label` (the speed as Frýba's speed parameter α, say).
+#[derive(Debug, Clone, PartialEq)]
+pub struct XAxis {
+    pub scale: f64,
+    pub label: String,
+}
+
+/// `footer` is the line along each plot's foot (what made it); `x_axis`
+/// redraws the first axis in other units.
 pub fn write_figures(
     result: &SweepResult,
     metrics: &[Metric],
     dir: &Path,
     footer: &str,
+    x_axis: Option<&XAxis>,
 ) -> Result<Vec<PathBuf>, PlotError> {
+    let x_scale = x_axis.map_or(1.0, |x| x.scale);
+    let x_label = |a: &Axis| x_axis.map_or_else(|| a.parameter.axis_label(), |x| x.label.clone());
     let mut written = Vec::new();
     for metric in metrics {
         let columns: Vec<usize> = metric
@@ -232,7 +244,7 @@ pub fn write_figures(
                         points: result
                             .points
                             .iter()
-                            .map(|p| (p.values[0], p.outputs[k] * factor))
+                            .map(|p| (p.values[0] * x_scale, p.outputs[k] * factor))
                             .collect(),
                         dashed: result.columns[k].name.contains("gravity_only"),
                     })
@@ -242,7 +254,7 @@ pub fn write_figures(
                     &path,
                     &LineChart {
                         title: metric.title.clone(),
-                        x_label: axis.parameter.axis_label(),
+                        x_label: x_label(axis),
                         y_label: y_label.clone(),
                         series,
                         log_x: log_axis(axis.parameter, &axis.values),
@@ -268,7 +280,7 @@ pub fn write_figures(
                             .points
                             .iter()
                             .filter(|p| p.values[1] == b.values[j])
-                            .map(|p| (p.values[0], p.outputs[first] * factor))
+                            .map(|p| (p.values[0] * x_scale, p.outputs[first] * factor))
                             .collect(),
                         dashed: false,
                     })
@@ -288,7 +300,7 @@ pub fn write_figures(
                     &path,
                     &LineChart {
                         title: title.clone(),
-                        x_label: a.parameter.axis_label(),
+                        x_label: x_label(a),
                         y_label: y_label.clone(),
                         series,
                         log_x: log_axis(a.parameter, &a.values),
@@ -307,10 +319,10 @@ pub fn write_figures(
                     &path,
                     &HeatMap {
                         title,
-                        x_label: a.parameter.axis_label(),
+                        x_label: x_label(a),
                         y_label: b.parameter.axis_label(),
                         value_label: y_label,
-                        xs: a.values.clone(),
+                        xs: a.values.iter().map(|v| v * x_scale).collect(),
                         ys: b.values.clone(),
                         values,
                         footer: footer.to_string(),

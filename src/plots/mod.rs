@@ -7,4 +7,4 @@ pub mod figures;
 pub mod shapes;
 
 pub use chart::PlotError;
-pub use figures::{Metric, default_metrics, write_figures};
+pub use figures::{Metric, XAxis, default_metrics, write_figures};

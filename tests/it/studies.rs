@@ -537,3 +537,39 @@ fn the_claims_verdicts_follow_the_numbers() {
         .unwrap();
     assert_eq!(turned.verdict, Verdict::Holds);
 }
+
+/// `--speed-parameter` draws Frýba's curve against α = v/v_cr; it needs
+/// the speed as the first parameter, and says so otherwise.
+#[test]
+fn the_speed_parameter_axis_needs_a_speed_sweep() {
+    let dir = temp_path("alpha-axis");
+    let _ = std::fs::remove_dir_all(&dir);
+    let o = stepbeam(&[
+        "sweep",
+        "--preset",
+        "fryba",
+        "--vary",
+        "speed=30:90:30",
+        "--plot",
+        "probe1_dynamic_amplification",
+        "--speed-parameter",
+        "--output",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(dir.join("probe1-dynamic-amplification.png").exists());
+    let _ = std::fs::remove_dir_all(&dir);
+    let o = stepbeam(&[
+        "sweep",
+        "--vary",
+        "mass=1,2",
+        "--speed-parameter",
+        "--no-plots",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("the first --vary must be the speed"),
+        "{}",
+        stderr(&o)
+    );
+}
