@@ -70,6 +70,19 @@ pub enum WindowError {
     Surface(String),
 }
 
+/// winit's error as a user should read it: its "os error at
+/// <source file>:<line>: " prefix (a path inside the cargo registry) left
+/// out.
+fn platform_message(error: impl std::fmt::Display) -> String {
+    let text = error.to_string();
+    match text.strip_prefix("os error at ") {
+        Some(rest) => rest.split_once(": ").map_or(text.clone(), |(_, message)| {
+            message.trim_end_matches('.').to_string()
+        }),
+        None => text,
+    }
+}
+
 /// Asks the event loop to redraw: sent by the simulation thread.
 #[derive(Debug, Clone, Copy)]
 struct Wake;
@@ -78,7 +91,7 @@ struct Wake;
 pub fn run(scenario: Scenario, options: Options) -> Result<Summary, WindowError> {
     let event_loop = EventLoop::<Wake>::with_user_event()
         .build()
-        .map_err(|e| WindowError::NoDisplay(e.to_string()))?;
+        .map_err(|e| WindowError::NoDisplay(platform_message(e)))?;
     event_loop.set_control_flow(ControlFlow::Wait);
     let proxy = event_loop.create_proxy();
     let simulation = Simulation::spawn(scenario.clone(), move || {
@@ -103,7 +116,7 @@ pub fn run(scenario: Scenario, options: Options) -> Result<Summary, WindowError>
     };
     event_loop
         .run_app(&mut app)
-        .map_err(|e| WindowError::NoDisplay(e.to_string()))?;
+        .map_err(|e| WindowError::NoDisplay(platform_message(e)))?;
     match app.error.take() {
         Some(e) => Err(e),
         None => Ok(app.summary),
@@ -162,7 +175,7 @@ impl App {
         let window = Arc::new(
             event_loop
                 .create_window(attributes)
-                .map_err(|e| WindowError::NoDisplay(e.to_string()))?,
+                .map_err(|e| WindowError::NoDisplay(platform_message(e)))?,
         );
         let instance =
             wgpu::Instance::new(wgpu::InstanceDescriptor::new_without_display_handle_from_env());

@@ -832,3 +832,23 @@ fn numeric_rows(csv: &str) -> Vec<Vec<f64>> {
         .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
         .collect()
 }
+
+/// Without a display the window says so in the user's words, exit 1, with
+/// no source path of a library in the message.
+#[test]
+fn no_display_is_said_plainly() {
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_stepbeam"))
+        .arg("gui")
+        .env_remove("DISPLAY")
+        .env_remove("WAYLAND_DISPLAY")
+        .env_remove("WAYLAND_SOCKET")
+        .output()
+        .expect("runs");
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    let err = stderr(&o);
+    assert!(
+        err.contains("cannot open a window") && err.contains("stepbeam --help"),
+        "{err}"
+    );
+    assert!(!err.contains(".rs:") && !err.contains("registry"), "{err}");
+}
