@@ -3,7 +3,7 @@
 use crate::analysis::BeamModel;
 use crate::dynamics::PointFields;
 use crate::modal::{ModalValue, ModeSet};
-use crate::model::{Beam, Support};
+use crate::model::{Beam, Section, Support};
 use crate::render::{BeamGeometry, EndSupport, SegmentGeometry, Snapshot};
 
 /// The beam's segments and supports, as the renderer draws them.
@@ -18,6 +18,20 @@ pub fn beam_geometry(beam: &Beam) -> BeamGeometry {
                 length_m: s.length_m,
                 inner_diameter_m: s.inner_diameter_m,
                 outer_diameter_m: s.outer_diameter_m,
+                rectangle: match s.section {
+                    Section::Rectangle {
+                        width_m,
+                        height_m,
+                        wall_m,
+                    } => Some([
+                        [width_m, height_m],
+                        [
+                            (width_m - 2.0 * wall_m).max(0.0) * f64::from(wall_m > 0.0),
+                            (height_m - 2.0 * wall_m).max(0.0) * f64::from(wall_m > 0.0),
+                        ],
+                    ]),
+                    _ => None,
+                },
             };
             x += s.length_m;
             g

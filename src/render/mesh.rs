@@ -190,6 +190,108 @@ fn ring_angles(options: &MeshOptions) -> Vec<f32> {
     }
 }
 
+/// A section's outline in its plane: a circle of radius r, or a rectangle
+/// (half its width along z, half its height along the section's up).
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Profile {
+    Circle(f32),
+    Rectangle { half_width: f32, half_height: f32 },
+}
+
+impl Profile {
+    /// The outer and the inner (bore, box) outline of a segment; no inner
+    /// one for a solid section.
+    fn of(segment: &SegmentGeometry) -> (Profile, Option<Profile>) {
+        match segment.rectangle {
+            Some([[w, h], [wi, hi]]) => (
+                Profile::Rectangle {
+                    half_width: 0.5 * w as f32,
+                    half_height: 0.5 * h as f32,
+                },
+                (wi > 0.0 && hi > 0.0).then_some(Profile::Rectangle {
+                    half_width: 0.5 * wi as f32,
+                    half_height: 0.5 * hi as f32,
+                }),
+            ),
+            None => (
+                Profile::Circle(0.5 * segment.outer_diameter_m as f32),
+                (segment.inner_diameter_m > 0.0)
+                    .then_some(Profile::Circle(0.5 * segment.inner_diameter_m as f32)),
+            ),
+        }
+    }
+
+    /// The distance from the centre to the outline at angle φ.
+    fn radius(self, phi: f32) -> f32 {
+        match self {
+            Profile::Circle(r) => r,
+            Profile::Rectangle {
+                half_width,
+                half_height,
+            } => {
+                let (c, s) = (phi.cos().abs(), phi.sin().abs());
+                let to_top = if c > 1e-6 {
+                    half_height / c
+                } else {
+                    f32::INFINITY
+                };
+                let to_side = if s > 1e-6 {
+                    half_width / s
+                } else {
+                    f32::INFINITY
+                };
+                to_top.min(to_side)
+            }
+        }
+    }
+
+    /// The outward normal of the outline at angle φ.
+    fn normal(self, frame: &Frame, phi: f32) -> Vec3 {
+        match self {
+            Profile::Circle(_) => frame.radial(phi),
+            Profile::Rectangle {
+                half_width,
+                half_height,
+            } => {
+                let (c, s) = (phi.cos(), phi.sin());
+                let on_top = half_height * s.abs() <= half_width * c.abs();
+                if on_top {
+                    c.signum() * frame.up
+                } else {
+                    s.signum() * Vec3::Z
+                }
+            }
+        }
+    }
+
+    /// The angles of its corners (none for a circle), so that a ring
+    /// passes through them.
+    fn corners(self) -> Vec<f32> {
+        match self {
+            Profile::Circle(_) => Vec::new(),
+            Profile::Rectangle {
+                half_width,
+                half_height,
+            } => {
+                let c = half_width.atan2(half_height);
+                vec![c, PI - c, PI + c, 2.0 * PI - c]
+            }
+        }
+    }
+}
+
+/// The ring's angles with every corner of `profiles` inside its range.
+fn with_corners(angles: &[f32], profiles: &[Profile]) -> Vec<f32> {
+    let (lo, hi) = (angles[0], angles[angles.len() - 1]);
+    let mut all: Vec<f32> = angles.to_vec();
+    for p in profiles {
+        all.extend(p.corners().into_iter().filter(|&c| c > lo && c < hi));
+    }
+    all.sort_by(f32::total_cmp);
+    all.dedup_by(|a, b| (*a - *b).abs() < 1e-5);
+    all
+}
+
 pub fn build(scene: &Scene, options: &MeshOptions) -> Mesh {
     let mut mesh = Mesh::default();
     let e = scene.exaggeration;
@@ -208,16 +310,17 @@ pub fn build(scene: &Scene, options: &MeshOptions) -> Mesh {
             .filter(|s| s.segment == k)
             .map(|s| Frame::at(s.x_m, s.deflection_m, s.rotation_rad, e))
             .collect();
-        let (r_out, r_in) = (
-            0.5 * segment.outer_diameter_m as f32,
-            0.5 * segment.inner_diameter_m as f32,
+        let (outer, inner) = Profile::of(segment);
+        let ring = with_corners(
+            &angles,
+            &[outer].into_iter().chain(inner).collect::<Vec<_>>(),
         );
-        tube_surface(&mut mesh, &frames, &angles, r_out, barrel, false);
-        if r_in > 0.0 {
-            tube_surface(&mut mesh, &frames, &angles, r_in, bore, true);
+        surface(&mut mesh, &frames, &ring, outer, barrel, false);
+        if let Some(inner) = inner {
+            surface(&mut mesh, &frames, &ring, inner, bore, true);
         }
         if options.cutaway {
-            cut_faces(&mut mesh, &frames, r_in, r_out, section);
+            cut_faces(&mut mesh, &frames, inner, outer, section);
         }
     }
     // Steps, and the two ends.
@@ -226,33 +329,27 @@ pub fn build(scene: &Scene, options: &MeshOptions) -> Mesh {
         let x = pair[1].x_start_m;
         let (y, theta) = scene.snapshot.at(x);
         let frame = Frame::at(x, y, theta, e);
-        let (a, b) = (&pair[0], &pair[1]);
-        let facing = if b.outer_diameter_m < a.outer_diameter_m {
-            1.0
-        } else {
-            -1.0
-        };
-        annulus(
+        let ((a_out, a_in), (b_out, b_in)) = (Profile::of(&pair[0]), Profile::of(&pair[1]));
+        let ring = with_corners(
+            &angles,
+            &[a_out, b_out]
+                .into_iter()
+                .chain(a_in)
+                .chain(b_in)
+                .collect::<Vec<_>>(),
+        );
+        // Where the outline shrinks the face looks to the muzzle, where it
+        // grows to the breech; per angle, as a box meets a tube.
+        face_between(
             &mut mesh,
             &frame,
-            &angles,
-            radius_pair(a.outer_diameter_m, b.outer_diameter_m),
-            facing,
+            &ring,
+            [Some(a_out), Some(b_out)],
+            1.0,
             barrel,
         );
-        let bore_facing = if b.inner_diameter_m > a.inner_diameter_m {
-            1.0
-        } else {
-            -1.0
-        };
-        annulus(
-            &mut mesh,
-            &frame,
-            &angles,
-            radius_pair(a.inner_diameter_m, b.inner_diameter_m),
-            bore_facing,
-            section,
-        );
+        // A bore's face is the other way round: the wall ends where it grows.
+        face_between(&mut mesh, &frame, &ring, [a_in, b_in], -1.0, section);
     }
     if let (Some(first), Some(last)) = (stations.first(), stations.last()) {
         let (s0, s1) = (
@@ -260,23 +357,15 @@ pub fn build(scene: &Scene, options: &MeshOptions) -> Mesh {
             &geometry.segments[geometry.segments.len() - 1],
         );
         let f0 = Frame::at(first.x_m, first.deflection_m, first.rotation_rad, e);
-        annulus(
-            &mut mesh,
-            &f0,
-            &angles,
-            radius_pair(s0.inner_diameter_m, s0.outer_diameter_m),
-            -1.0,
-            section,
-        );
         let f1 = Frame::at(last.x_m, last.deflection_m, last.rotation_rad, e);
-        annulus(
-            &mut mesh,
-            &f1,
-            &angles,
-            radius_pair(s1.inner_diameter_m, s1.outer_diameter_m),
-            1.0,
-            section,
-        );
+        for (segment, frame, facing) in [(s0, &f0, -1.0), (s1, &f1, 1.0)] {
+            let (outer, inner) = Profile::of(segment);
+            let ring = with_corners(
+                &angles,
+                &[outer].into_iter().chain(inner).collect::<Vec<_>>(),
+            );
+            annulus(&mut mesh, frame, &ring, inner, outer, facing, section);
+        }
         supports(&mut mesh, scene, &f0, s0, &f1, s1);
     }
     if let Some(s) = scene.load_position_m {
@@ -285,18 +374,13 @@ pub fn build(scene: &Scene, options: &MeshOptions) -> Mesh {
     mesh
 }
 
-fn radius_pair(d1: f64, d2: f64) -> (f32, f32) {
-    let (a, b) = (0.5 * d1 as f32, 0.5 * d2 as f32);
-    (a.min(b), a.max(b))
-}
-
-/// A surface of revolution at radius r through the frames (outward normals,
-/// or inward for the bore).
-fn tube_surface(
+/// The surface of an outline swept through the frames (outward normals, or
+/// inward for a bore).
+fn surface(
     mesh: &mut Mesh,
     frames: &[Frame],
     angles: &[f32],
-    r: f32,
+    profile: Profile,
     color: [f32; 4],
     inward: bool,
 ) {
@@ -304,8 +388,12 @@ fn tube_surface(
     let ring = angles.len() as u32;
     for f in frames {
         for &phi in angles {
-            let n = f.radial(phi);
-            mesh.vertex(f.point(r, phi), if inward { -n } else { n }, color);
+            let n = profile.normal(f, phi);
+            mesh.vertex(
+                f.point(profile.radius(phi), phi),
+                if inward { -n } else { n },
+                color,
+            );
         }
     }
     for i in 0..frames.len().saturating_sub(1) as u32 {
@@ -321,18 +409,27 @@ fn tube_surface(
     }
 }
 
-/// The two faces of the quarter cut: the wall from r_in to r_out towards +z
-/// (facing up) and towards the top (facing +z).
-fn cut_faces(mesh: &mut Mesh, frames: &[Frame], r_in: f32, r_out: f32, color: [f32; 4]) {
+/// The two faces of the quarter cut: the wall from the inner outline to the
+/// outer towards +z (facing up) and towards the top (facing +z).
+fn cut_faces(
+    mesh: &mut Mesh,
+    frames: &[Frame],
+    inner: Option<Profile>,
+    outer: Profile,
+    color: [f32; 4],
+) {
+    let at = |p: Option<Profile>, phi: f32| p.map_or(0.0, |p| p.radius(phi));
+    let (z_in, z_out) = (at(inner, 0.5 * PI), outer.radius(0.5 * PI));
+    let (up_in, up_out) = (at(inner, 0.0), outer.radius(0.0));
     for w in frames.windows(2) {
         let (a, b) = (&w[0], &w[1]);
         let towards_z = |f: &Frame, r: f32| f.centre + r * Vec3::Z;
         mesh.quad(
             [
-                towards_z(a, r_in),
-                towards_z(a, r_out),
-                towards_z(b, r_out),
-                towards_z(b, r_in),
+                towards_z(a, z_in),
+                towards_z(a, z_out),
+                towards_z(b, z_out),
+                towards_z(b, z_in),
             ],
             a.up,
             color,
@@ -340,10 +437,10 @@ fn cut_faces(mesh: &mut Mesh, frames: &[Frame], r_in: f32, r_out: f32, color: [f
         let towards_top = |f: &Frame, r: f32| f.centre + r * f.up;
         mesh.quad(
             [
-                towards_top(a, r_in),
-                towards_top(b, r_in),
-                towards_top(b, r_out),
-                towards_top(a, r_out),
+                towards_top(a, up_in),
+                towards_top(b, up_in),
+                towards_top(b, up_out),
+                towards_top(a, up_out),
             ],
             Vec3::Z,
             color,
@@ -351,33 +448,74 @@ fn cut_faces(mesh: &mut Mesh, frames: &[Frame], r_in: f32, r_out: f32, color: [f
     }
 }
 
-/// A ring (or the cutaway's part of one) between radii in the section plane of `frame`, facing
-/// along ±axis.
+/// The face at a step between two outlines (either may be none: a solid
+/// section): a ring from the smaller to the larger at each angle, looking
+/// to the muzzle where the outline shrinks and to the breech where it grows
+/// (`sense` −1 for a bore, whose wall faces the other way).
+fn face_between(
+    mesh: &mut Mesh,
+    frame: &Frame,
+    angles: &[f32],
+    [before, after]: [Option<Profile>; 2],
+    sense: f32,
+    color: [f32; 4],
+) {
+    let r = |p: Option<Profile>, phi: f32| p.map_or(0.0, |p| p.radius(phi));
+    for w in angles.windows(2) {
+        let mid = 0.5 * (w[0] + w[1]);
+        let (rb, ra) = (r(before, mid), r(after, mid));
+        if (rb - ra).abs() <= 0.0 {
+            continue;
+        }
+        let facing = sense * if ra < rb { 1.0 } else { -1.0 };
+        let (small, large) = if ra < rb {
+            (after, before)
+        } else {
+            (before, after)
+        };
+        ring_piece(mesh, frame, w, small, large, facing, color);
+    }
+}
+
+/// A ring (or the cutaway's part of one) between two outlines in the
+/// section plane of `frame`, facing along ±axis.
 fn annulus(
     mesh: &mut Mesh,
     frame: &Frame,
     angles: &[f32],
-    (r1, r2): (f32, f32),
+    inner: Option<Profile>,
+    outer: Profile,
     facing: f32,
     color: [f32; 4],
 ) {
-    if r2 - r1 <= 0.0 {
-        return;
-    }
-    let normal = facing * frame.axis;
     for w in angles.windows(2) {
-        let corners = [
-            frame.point(r1, w[0]),
-            frame.point(r2, w[0]),
-            frame.point(r2, w[1]),
-            frame.point(r1, w[1]),
-        ];
-        if facing > 0.0 {
-            mesh.quad(corners, normal, color);
-        } else {
-            let [a, b, c, d] = corners;
-            mesh.quad([a, d, c, b], normal, color);
-        }
+        ring_piece(mesh, frame, w, inner, Some(outer), facing, color);
+    }
+}
+
+/// One quad of a ring between angles w[0] and w[1].
+fn ring_piece(
+    mesh: &mut Mesh,
+    frame: &Frame,
+    w: &[f32],
+    inner: Option<Profile>,
+    outer: Option<Profile>,
+    facing: f32,
+    color: [f32; 4],
+) {
+    let r = |p: Option<Profile>, phi: f32| p.map_or(0.0, |p| p.radius(phi));
+    let normal = facing * frame.axis;
+    let corners = [
+        frame.point(r(inner, w[0]), w[0]),
+        frame.point(r(outer, w[0]), w[0]),
+        frame.point(r(outer, w[1]), w[1]),
+        frame.point(r(inner, w[1]), w[1]),
+    ];
+    if facing > 0.0 {
+        mesh.quad(corners, normal, color);
+    } else {
+        let [a, b, c, d] = corners;
+        mesh.quad([a, d, c, b], normal, color);
     }
 }
 

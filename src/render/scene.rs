@@ -24,8 +24,13 @@ pub enum EndSupport {
 pub struct SegmentGeometry {
     pub x_start_m: f64,
     pub length_m: f64,
+    /// A tube's diameters; for a rectangle, those of the tube of its area
+    /// and second moment (what the camera and the load's marker size by).
     pub inner_diameter_m: f64,
     pub outer_diameter_m: f64,
+    /// A rectangular section, drawn as such: [width, height] outside and,
+    /// for a box, inside (m); `None` for a tube.
+    pub rectangle: Option<[[f64; 2]; 2]>,
 }
 
 #[derive(Debug, Clone, PartialEq)]

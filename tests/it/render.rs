@@ -508,3 +508,50 @@ fn the_default_framing_keeps_the_beam_below_the_captions() {
 fn image_view_shape(size: [u32; 2]) -> ViewShape {
     FrameLayout::new(size, Renderer::pixels_per_point_for(size)).view_shape()
 }
+
+/// A box girder is drawn as a box: the outer surface of a rectangular
+/// segment lies on its rectangle (|z| = b/2 or |up| = h/2 at every vertex
+/// of the undeformed beam, normals along z or up), where a tube's lies on
+/// its circle.
+#[test]
+fn a_rectangular_section_is_drawn_as_a_rectangle() {
+    let text = "[material]\nyoungs_modulus = 2.1e11\npoisson_ratio = 0.3\ndensity = 7800.0\n\
+        shear_coefficient = 0.44\n[supports]\nleft = \"pinned\"\nright = \"pinned\"\n\
+        [[segment]]\nlength = 10.0\nsection = \"rectangle\"\nwidth = 0.6\nheight = 1.0\nwall = 0.03\n";
+    let scenario = Draft::from_toml(text, "box.toml")
+        .and_then(Draft::validate)
+        .unwrap();
+    let analysis = Analysis::run(&scenario, &Request::of(&scenario)).unwrap();
+    let mut scene = transit_scene(
+        &analysis,
+        0.0,
+        &SceneSettings::new(vec![], View::of(image_view_shape([640, 360]))),
+    );
+    scene.load_position_m = None;
+    let mesh = stepbeam::render::build_mesh(
+        &scene,
+        &stepbeam::render::MeshOptions {
+            ring_segments: 48,
+            cutaway: false,
+        },
+    );
+    let barrel = stepbeam::render::linear(colors::BARREL);
+    let outer: Vec<_> = mesh.vertices.iter().filter(|v| v.color == barrel).collect();
+    assert!(!outer.is_empty());
+    for v in outer {
+        let [_, y, z] = v.position;
+        let on_side = (z.abs() - 0.3).abs() < 1e-4 && y.abs() <= 0.5 + 1e-4;
+        let on_top = (y.abs() - 0.5).abs() < 1e-4 && z.abs() <= 0.3 + 1e-4;
+        assert!(
+            on_side || on_top,
+            "a vertex off the rectangle: {:?}",
+            v.position
+        );
+        let [_, ny, nz] = v.normal;
+        assert!(
+            (ny.abs() - 1.0).abs() < 1e-5 || (nz.abs() - 1.0).abs() < 1e-5,
+            "a face not flat: {:?}",
+            v.normal
+        );
+    }
+}
