@@ -65,6 +65,7 @@ fn scene() -> Scene {
         ghost: Some(snapshot.clone()),
         snapshot,
         load_position_m: Some(2.5),
+        contact_length_m: 0.0,
         // Two observation points, pinned and labelled, as a user adds them.
         probes: ProbeMarker::at(&[1.5, 3.0]),
         exaggeration: 2e4,

@@ -95,6 +95,7 @@ pub fn mode_scene(
         snapshot: snapshot(&analysis.beam.model, &geometry, &q, SNAPSHOT_STATIONS),
         ghost: None,
         load_position_m: None,
+        contact_length_m: 0.0,
         probes: Vec::new(),
         camera: view
             .camera

@@ -466,6 +466,11 @@ pub fn transit_scene(analysis: &Analysis, t_s: f64, settings: &SceneSettings) ->
         snapshot: shape_at(analysis, &geometry, t_s),
         ghost,
         load_position_m,
+        contact_length_m: analysis
+            .scenario
+            .load
+            .patch_length_m(analysis.scenario.beam.length_m())
+            .unwrap_or(0.0),
         probes,
         camera: view
             .camera

@@ -264,6 +264,20 @@ impl Profile {
         }
     }
 
+    /// The same outline `k` times its size.
+    fn scaled(self, k: f32) -> Profile {
+        match self {
+            Profile::Circle(r) => Profile::Circle(k * r),
+            Profile::Rectangle {
+                half_width,
+                half_height,
+            } => Profile::Rectangle {
+                half_width: k * half_width,
+                half_height: k * half_height,
+            },
+        }
+    }
+
     /// The angles of its corners (none for a circle), so that a ring
     /// passes through them.
     fn corners(self) -> Vec<f32> {
@@ -369,9 +383,56 @@ pub fn build(scene: &Scene, options: &MeshOptions) -> Mesh {
         supports(&mut mesh, scene, &f0, s0, &f1, s1);
     }
     if let Some(s) = scene.load_position_m {
+        if scene.contact_length_m > 0.0 {
+            contact_band(&mut mesh, scene, s, &angles);
+        }
         projectile(&mut mesh, scene, s);
     }
     mesh
+}
+
+/// Where a load bears over a length: a sleeve just inside the bore (or
+/// just outside a solid beam) over the part of the patch on the beam, in
+/// a lighter shade of the load's colour.
+fn contact_band(mesh: &mut Mesh, scene: &Scene, s_m: f64, angles: &[f32]) {
+    // A lighter shade of the load's colour, so that the shell stands out.
+    let [r, g, b] = colors::PROJECTILE;
+    let color = linear([r, g.saturating_add(90), b.saturating_add(90)]);
+    let length = scene.geometry.length_m();
+    let half = 0.5 * scene.contact_length_m;
+    let (lo, hi) = ((s_m - half).max(0.0), (s_m + half).min(length));
+    if !(hi > lo) {
+        return;
+    }
+    // Piece by piece, each within one segment (its own outline).
+    let mut cuts: Vec<f64> = vec![lo, hi];
+    cuts.extend(
+        scene
+            .geometry
+            .segments
+            .iter()
+            .map(|g| g.x_start_m)
+            .filter(|&x| x > lo && x < hi),
+    );
+    cuts.sort_by(f64::total_cmp);
+    for w in cuts.windows(2) {
+        let segment = scene.geometry.segment_at(0.5 * (w[0] + w[1]));
+        let (outer, inner) = Profile::of(segment);
+        let (sleeve, inward) = match inner {
+            Some(bore) => (bore.scaled(0.97), true),
+            None => (outer.scaled(1.02), false),
+        };
+        let steps = 12;
+        let frames: Vec<Frame> = (0..=steps)
+            .map(|k| {
+                let x = w[0] + (w[1] - w[0]) * k as f64 / steps as f64;
+                let (y, theta) = scene.snapshot.at(x);
+                Frame::at(x, y, theta, scene.exaggeration)
+            })
+            .collect();
+        let ring = with_corners(angles, &[sleeve]);
+        surface(mesh, &frames, &ring, sleeve, color, inward);
+    }
 }
 
 /// The surface of an outline swept through the frames (outward normals, or

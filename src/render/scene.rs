@@ -232,6 +232,8 @@ pub struct Scene {
     pub ghost: Option<Snapshot>,
     /// Where the load is, or `None` once it has left.
     pub load_position_m: Option<f64>,
+    /// The length it bears on, drawn as a band along the beam (0: a point).
+    pub contact_length_m: f64,
     /// The observation points, marked on the beam.
     pub probes: Vec<ProbeMarker>,
     pub camera: OrbitCamera,

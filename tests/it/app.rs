@@ -326,6 +326,40 @@ fn editing_a_segment_changes_the_scenario_the_simulation_receives() {
     assert_eq!(harness.state().editor.running.beam.length_m(), 4.5);
 }
 
+/// A rectangular segment's numbers are edited in the segments table like
+/// a tube's diameters, and reach the simulation.
+#[test]
+fn a_rectangles_height_is_edited_in_the_segments_table() {
+    let mut scenario = Scenario::default();
+    scenario.beam.segments[0].section = stepbeam::model::Section::Rectangle {
+        width_m: 0.4,
+        height_m: 0.4,
+        wall_m: 0.0,
+    };
+    let mut harness = Harness::builder()
+        .with_size(egui::vec2(1400.0, 1000.0))
+        .build_ui_state(
+            |ui, state: &mut AppState| state.ui(ui, None),
+            AppState::new(scenario),
+        );
+    harness.run();
+    harness.state_mut().take_actions();
+    harness
+        .get_by_label("segment 1 height")
+        .set_value_accesskit(0.5);
+    harness.run();
+    let sent = sent_scenarios(&harness.state_mut().take_actions());
+    assert_eq!(sent.len(), 1, "one new scenario");
+    assert_eq!(
+        sent[0].beam.segments[0].section,
+        stepbeam::model::Section::Rectangle {
+            width_m: 0.4,
+            height_m: 0.5,
+            wall_m: 0.0
+        }
+    );
+}
+
 /// An invalid value shows its reason and keeps the last valid scenario.
 #[test]
 fn an_invalid_value_shows_its_error_and_keeps_the_old_scenario() {

@@ -555,3 +555,34 @@ fn a_rectangular_section_is_drawn_as_a_rectangle() {
         );
     }
 }
+
+/// A load that bears over a length is drawn along it: a sleeve in the
+/// bore over the patch's length, beside the shell.
+#[test]
+fn a_contact_patch_is_drawn_along_its_length() {
+    let mut scenario = Scenario::default();
+    scenario.load.contact_length_m = 0.6;
+    let analysis = Analysis::run(&scenario, &Request::of(&scenario)).unwrap();
+    let scene = transit_scene(
+        &analysis,
+        0.025,
+        &SceneSettings::new(vec![], View::of(image_view_shape([640, 360]))),
+    );
+    assert_eq!(scene.contact_length_m, 0.6);
+    let mesh = stepbeam::render::build_mesh(&scene, &stepbeam::render::MeshOptions::default());
+    let [r, g, b] = colors::PROJECTILE;
+    let sleeve = stepbeam::render::linear([r, g.saturating_add(90), b.saturating_add(90)]);
+    let xs: Vec<f32> = mesh
+        .vertices
+        .iter()
+        .filter(|v| v.color == sleeve)
+        .map(|v| v.position[0])
+        .collect();
+    let (lo, hi) = xs
+        .iter()
+        .fold((f32::MAX, f32::MIN), |(l, h), &x| (l.min(x), h.max(x)));
+    assert!(
+        (lo - 2.2).abs() < 0.01 && (hi - 2.8).abs() < 0.01,
+        "drawn from {lo} to {hi}"
+    );
+}

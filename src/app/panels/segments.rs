@@ -38,7 +38,7 @@ pub(super) fn segments_table(ui: &mut Ui, editor: &mut ScenarioEditor) -> bool {
                     if key != SegmentKey::Length && s.section != Section::Tube {
                         if key == SegmentKey::InnerDiameter {
                             ui.label(section_words(s.section)).on_hover_text(
-                                "Set in the scenario file (section, and its numbers); drawn as the tube of the same area and second moment",
+                                "Its numbers are on the row below; the … menu changes the section",
                             );
                         } else {
                             ui.label("");
@@ -91,9 +91,24 @@ pub(super) fn segments_table(ui: &mut Ui, editor: &mut ScenarioEditor) -> bool {
                             swap = Some((i, i + 1));
                             ui.close();
                         }
+                        ui.separator();
+                        let segment = &mut editor.draft.beam.segments[i];
+                        for (name, shape) in section_choices(segment) {
+                            if ui
+                                .add_enabled(
+                                    segment.section.name() != name,
+                                    egui::Button::new(format!("Section: {name}")),
+                                )
+                                .clicked()
+                            {
+                                segment.section = shape;
+                                any = true;
+                                ui.close();
+                            }
+                        }
                     })
                     .response
-                    .on_hover_text("Move this segment");
+                    .on_hover_text("Move this segment, or change its section");
                     if ui
                         .small_button("×")
                         .on_hover_text("Remove this segment")
@@ -103,7 +118,44 @@ pub(super) fn segments_table(ui: &mut Ui, editor: &mut ScenarioEditor) -> bool {
                     }
                 });
                 ui.end_row();
-                for key in SegmentKey::GEOMETRY {
+                // A rectangle's or a handbook section's numbers, on a row
+                // of their own.
+                let shape_keys: &[SegmentKey] = match editor.draft.beam.segments[i].section {
+                    Section::Tube => &[],
+                    Section::Rectangle { .. } => {
+                        &[SegmentKey::Width, SegmentKey::Height, SegmentKey::Wall]
+                    }
+                    Section::Properties { .. } => &[SegmentKey::Area, SegmentKey::SecondMoment],
+                };
+                if !shape_keys.is_empty() {
+                    ui.label("");
+                    for &key in shape_keys {
+                        let spec = key.spec();
+                        let segment = &mut editor.draft.beam.segments[i];
+                        let mut value = key.get(segment);
+                        let speed = 1e-3 * value.abs().max(1e-6);
+                        let response = ui
+                            .add(
+                                egui::DragValue::new(&mut value)
+                                    .speed(speed)
+                                    .prefix(format!("{} ", spec.symbol))
+                                    .suffix(format!(" {}", spec.unit))
+                                    .custom_formatter(|v, _| crate::text::number_to(v, 4))
+                                    .custom_parser(parse_number),
+                            )
+                            .on_hover_text(format!("{} ({})", spec.help, spec.unit));
+                        let name = format!("segment {n} {}", spec.key.replace('_', " "));
+                        response.widget_info(|| {
+                            egui::WidgetInfo::labeled(egui::Role::SpinButton, true, &name)
+                        });
+                        if response.changed() {
+                            key.set(segment, value);
+                            any = true;
+                        }
+                    }
+                    ui.end_row();
+                }
+                for key in SegmentKey::GEOMETRY.into_iter().chain(SegmentKey::SHAPE) {
                     if let Some(e) = editor.error(&NumberField::Segment(i, key).path()) {
                         let key = key.spec().label;
                         ui.label("");
@@ -182,6 +234,32 @@ pub(super) fn sketch(ui: &mut Ui, scenario: &Scenario) {
         }
         x += s.length_m;
     }
+}
+
+/// The sections a segment can be changed to, each started from the
+/// segment as it is: a rectangle as wide and deep as the drawn tube, a
+/// handbook section of its A and I, a tube of its drawn diameters.
+fn section_choices(segment: &Segment) -> [(&'static str, Section); 3] {
+    let (area_m2, second_moment_m4) = segment.area_and_second_moment();
+    let d = segment.outer_diameter_m;
+    [
+        ("tube", Section::Tube),
+        (
+            "rectangle",
+            Section::Rectangle {
+                width_m: d,
+                height_m: d,
+                wall_m: 0.0,
+            },
+        ),
+        (
+            "properties",
+            Section::Properties {
+                area_m2,
+                second_moment_m4,
+            },
+        ),
+    ]
 }
 
 /// "rectangle 0.2 × 0.4 m", "box 0.2 × 0.4 m, wall 0.02", "A 0.01 m², I 1e-05 m⁴".
