@@ -339,6 +339,8 @@ where
     X::CoordDescType: ValueFormatter<f64>,
 {
     root.fill(&WHITE).map_err(|e| e.to_string())?;
+    let y = with_room_for_legend(chart, y);
+    let y_range = y.clone();
     let x_ticks = ticks_over(&padded_range(
         chart
             .series
@@ -406,7 +408,7 @@ where
             .background_style(WHITE.mix(0.9))
             .border_style(GRID)
             .label_font((FONT, 18).into_font().color(&INK))
-            .position(legend_corner(chart, chart.series.len()))
+            .position(legend_corner(chart, chart.series.len(), &y_range).0)
             .draw()
             .map_err(|e| e.to_string())?;
     }
@@ -415,7 +417,11 @@ where
 
 /// The corner of the plot the curves leave emptiest, for the legend (about
 /// 30 % of the width, and 6 % of the height per entry).
-fn legend_corner(chart: &LineChart, entries: usize) -> SeriesLabelPosition {
+fn legend_corner(
+    chart: &LineChart,
+    entries: usize,
+    y: &Range<f64>,
+) -> (SeriesLabelPosition, usize) {
     let points: Vec<(f64, f64)> = chart
         .series
         .iter()
@@ -423,8 +429,7 @@ fn legend_corner(chart: &LineChart, entries: usize) -> SeriesLabelPosition {
         .filter(|p| p.0.is_finite() && p.1.is_finite())
         .collect();
     let x = padded_range(points.iter().map(|p| p.0));
-    let y = padded_range(points.iter().map(|p| p.1));
-    let (w, h) = (0.3, (0.06 * entries as f64).min(0.9));
+    let (w, h) = (0.3, legend_share(entries));
     let share = |p: &(f64, f64)| {
         (
             (p.0 - x.start) / (x.end - x.start),
@@ -441,18 +446,35 @@ fn legend_corner(chart: &LineChart, entries: usize) -> SeriesLabelPosition {
         (SeriesLabelPosition::LowerRight, (1.0 - w, 1.0), (0.0, h)),
         (SeriesLabelPosition::LowerLeft, (0.0, w), (0.0, h)),
     ];
-    let mut best = (usize::MAX, SeriesLabelPosition::UpperRight);
+    let mut best = (SeriesLabelPosition::UpperRight, usize::MAX);
     for (corner, (x0, x1), (y0, y1)) in corners {
         let inside = points
             .iter()
             .map(share)
             .filter(|&(u, v)| u >= x0 && u <= x1 && v >= y0 && v <= y1)
             .count();
-        if inside < best.0 {
-            best = (inside, corner);
+        if inside < best.1 {
+            best = (corner, inside);
         }
     }
-    best.1
+    best
+}
+
+/// The share of the plot's height a legend of `entries` rows takes.
+fn legend_share(entries: usize) -> f64 {
+    (0.06 * entries as f64).min(0.9)
+}
+
+/// The y range with room at the top for the legend where every corner of
+/// `y` has data in it: the legend then covers no curve.
+fn with_room_for_legend(chart: &LineChart, y: Range<f64>) -> Range<f64> {
+    let entries = chart.series.len();
+    if entries < 2 || legend_corner(chart, entries, &y).1 == 0 {
+        return y;
+    }
+    let h = legend_share(entries);
+    let span = y.end - y.start;
+    y.start..y.end + span * h / (1.0 - h)
 }
 
 /// The cell edges around sorted centres: midway between neighbours, and
