@@ -487,37 +487,45 @@ impl AppState {
     }
 
     fn status_bar(&mut self, ui: &mut Ui) {
-        ui.horizontal(|ui| {
-            if let Some(error) = self.messages.latest_error().map(str::to_string) {
-                if ui
-                    .small_button("×")
-                    .on_hover_text("Dismiss this error")
-                    .clicked()
-                {
-                    self.messages.dismiss_error();
-                }
-                ui.add(egui::Label::new(egui::RichText::new(error).color(ERROR)).truncate());
-            } else if self.editor.has_errors() {
-                ui.colored_label(
-                    ERROR,
-                    "The scenario has errors (in red); the last valid one keeps running.",
-                );
-            } else if let Some(note) = self.messages.latest_note() {
-                let history: Vec<String> = self
-                    .messages
-                    .history()
-                    .iter()
-                    .rev()
-                    .take(12)
-                    .map(|(_, t)| t.clone())
-                    .collect();
-                ui.add(egui::Label::new(note).truncate())
-                    .on_hover_text(history.join("\n"));
-            }
-            ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
-                ui.weak(&self.adapter_line);
+        // The adapter line at the right first, so that a long message is
+        // cut short in the space left (its whole text on hover), not drawn
+        // over it.
+        ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
+            ui.weak(&self.adapter_line);
+            ui.with_layout(egui::Layout::left_to_right(egui::Align::Center), |ui| {
+                self.status_message(ui);
             });
         });
+    }
+
+    fn status_message(&mut self, ui: &mut Ui) {
+        if let Some(error) = self.messages.latest_error().map(str::to_string) {
+            if ui
+                .small_button("×")
+                .on_hover_text("Dismiss this error")
+                .clicked()
+            {
+                self.messages.dismiss_error();
+            }
+            ui.add(egui::Label::new(egui::RichText::new(&error).color(ERROR)).truncate())
+                .on_hover_text(error);
+        } else if self.editor.has_errors() {
+            ui.colored_label(
+                ERROR,
+                "The scenario has errors (in red); the last valid one keeps running.",
+            );
+        } else if let Some(note) = self.messages.latest_note() {
+            let history: Vec<String> = self
+                .messages
+                .history()
+                .iter()
+                .rev()
+                .take(12)
+                .map(|(_, t)| t.clone())
+                .collect();
+            ui.add(egui::Label::new(note).truncate())
+                .on_hover_text(history.join("\n"));
+        }
     }
 
     fn control_panel(&mut self, ui: &mut Ui) {

@@ -202,7 +202,10 @@ pub(super) fn sketch(ui: &mut Ui, scenario: &Scenario) {
     let length: f64 = segments.iter().map(|s| s.length_m).sum();
     let diameter = segments
         .iter()
-        .map(|s| s.outer_diameter_m)
+        .map(|s| match s.section {
+            Section::Rectangle { height_m, .. } => height_m,
+            _ => s.outer_diameter_m,
+        })
         .fold(0.0, f64::max);
     if !(length > 0.0 && diameter > 0.0) {
         return;
@@ -218,8 +221,19 @@ pub(super) fn sketch(ui: &mut Ui, scenario: &Scenario) {
         }
         let x0 = rect.left() + (x * sx) as f32;
         let x1 = rect.left() + ((x + s.length_m) * sx) as f32;
-        let ro = (0.5 * s.outer_diameter_m * sy) as f32;
-        let ri = (0.5 * s.inner_diameter_m.max(0.0) * sy) as f32;
+        // A rectangle by its height and its box's inner height; a tube
+        // (or a handbook section's drawn tube) by its diameters.
+        let (outer, inner) = match s.section {
+            Section::Rectangle {
+                height_m, wall_m, ..
+            } => (
+                height_m,
+                (height_m - 2.0 * wall_m).max(0.0) * f64::from(wall_m > 0.0),
+            ),
+            _ => (s.outer_diameter_m, s.inner_diameter_m.max(0.0)),
+        };
+        let ro = (0.5 * outer * sy) as f32;
+        let ri = (0.5 * inner * sy) as f32;
         painter.rect_filled(
             egui::Rect::from_min_max(egui::pos2(x0, mid - ro), egui::pos2(x1, mid + ro)),
             0.0,

@@ -110,7 +110,7 @@ impl Worker {
                 self.generation += 1;
                 let note = analysis.kinematics_spread().map(|k| {
                     format!(
-                        "The inertial result is {:+.2} % from the centreline kinematics' and grows with the number of modes: a point mass under the paper's kinematics does not converge. Choose the centreline kinematics, or give the load a contact length of a few calibres.",
+                        "Not converged in the modes: a point mass under the paper's kinematics is {:+.2} % from the centreline kinematics. Choose centreline, or a contact length of a few calibres.",
                         k.spread * 100.0
                     )
                 });
