@@ -7,7 +7,7 @@ use serde_json::json;
 
 use super::flags::apply_load_flags;
 use super::out::{Out, say};
-use super::output::{json_number, load_summary, provenance, provenance_json, trim_number};
+use super::output::{json_number, load_summary, provenance, provenance_json, tidy, trim_number};
 use super::{CliError, CompareArgs, Format, Method, load_scenario};
 use crate::analysis::{Analysis, Compared, Comparisons, Probe, Request};
 use crate::dynamics::LoadComparison;
@@ -250,7 +250,7 @@ pub fn execute(args: &CompareArgs, out: &mut Out<'_>) -> Result<(), CliError> {
                 let cell = |v: Option<f64>| {
                     v.map_or("—".into(), |v| {
                         let v = v * q.table_scale;
-                        format!("{:.4}", if v.abs() < 5e-5 { 0.0 } else { v })
+                        format!("{:.4}", tidy(v))
                     })
                 };
                 say!(

@@ -60,14 +60,12 @@ pub fn json_number(x: f64) -> serde_json::Value {
     serde_json::Number::from_f64(x).map_or(serde_json::Value::Null, serde_json::Value::Number)
 }
 
-/// A unit for deflections of this size: µm for a barrel's, mm for a
-/// bridge's (from 1 mm up), and its scale from metres.
-pub fn deflection_unit(largest_m: f64) -> (&'static str, f64) {
-    if largest_m.abs() >= 1e-3 {
-        ("mm", 1e3)
-    } else {
-        ("µm", 1e6)
-    }
+pub use crate::text::deflection_unit;
+
+/// A value printed to four decimals without a sign where it prints as
+/// zero (0.0000, not -0.0000).
+pub fn tidy(x: f64) -> f64 {
+    if x.abs() < 5e-5 { 0.0 } else { x }
 }
 
 /// What made this output: the command line as typed.

@@ -5,7 +5,7 @@ use serde_json::json;
 use super::flags::apply_load_flags;
 use super::out::{Out, say};
 use super::output::{
-    deflection_unit, json_number, load_summary, provenance, provenance_json, transit_summary,
+    deflection_unit, json_number, load_summary, provenance, provenance_json, tidy, transit_summary,
     trim_number,
 };
 use super::{CliError, Format, Method, RunArgs, load_scenario};
@@ -498,9 +498,4 @@ fn envelope_json(envelope: &Envelope) -> serde_json::Value {
         );
     }
     serde_json::Value::Object(out)
-}
-
-/// A value that prints as 0.0000 prints without a sign (not -0.0000).
-fn tidy(x: f64) -> f64 {
-    if x.abs() < 5e-5 { 0.0 } else { x }
 }

@@ -8,7 +8,7 @@ use super::flags::apply_load_flags;
 use super::out::{Out, say};
 use super::output::{
     check_stations, deflection_unit, instant_asked, json_number, load_summary, provenance,
-    provenance_json, transit_summary,
+    provenance_json, tidy, transit_summary,
 };
 use super::{CliError, Format, ShapeArgs, load_scenario};
 use crate::analysis::{Analysis, Comparisons, Request};
@@ -117,7 +117,6 @@ pub fn execute(args: &ShapeArgs, out: &mut Out<'_>) -> Result<(), CliError> {
                 "M (kN·m)",
                 "Q (kN)"
             );
-            let tidy = |v: f64| if v.abs() < 5e-5 { 0.0 } else { v };
             for p in &states {
                 say!(
                     out,

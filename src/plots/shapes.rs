@@ -6,6 +6,7 @@ use std::path::{Path, PathBuf};
 use super::chart::{LineChart, PlotError, Series, write_line_chart};
 use crate::modal::ModeSet;
 use crate::palette;
+use crate::text::deflection_unit;
 
 /// Points along the beam of a plotted shape.
 const SHAPE_INTERVALS: usize = 400;
@@ -113,15 +114,6 @@ fn both_models(label: &str, times_s: [&[f64]; 2], values: [&[f64]; 2], scale: f6
         dashed,
     })
     .collect()
-}
-
-/// A unit for deflections of this size (µm below 1 mm) and its scale.
-fn deflection_unit(largest_m: f64) -> (&'static str, f64) {
-    if largest_m >= 1e-3 {
-        ("mm", 1e3)
-    } else {
-        ("µm", 1e6)
-    }
 }
 
 /// A transit's plots into `dir`: the right end's deflection history (where

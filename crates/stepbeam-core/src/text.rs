@@ -51,6 +51,16 @@ pub fn exact(x: f64) -> String {
     }
 }
 
+/// A unit for deflections of this size: µm for a barrel's, mm for a
+/// bridge's (from 1 mm up), and its scale from metres.
+pub fn deflection_unit(largest_m: f64) -> (&'static str, f64) {
+    if largest_m.abs() >= 1e-3 {
+        ("mm", 1e3)
+    } else {
+        ("µm", 1e6)
+    }
+}
+
 /// A whole number with its thousands set apart by thin spaces: 15000 →
 /// "15 000" (how a factor such as an exaggeration reads on screen).
 pub fn grouped(x: f64) -> String {
