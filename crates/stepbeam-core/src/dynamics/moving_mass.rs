@@ -311,10 +311,8 @@ impl<B: LoadBasis> SecondOrderSystem for MovingMass<B> {
         let mut coefficient = m * self.load.gravity_m_per_s2;
         if inertial {
             let b = &self.basis;
-            coefficient -= m
-                * (2.0 * at.speed * b.dot(Row::PathSlope, v)
-                    + at.speed * at.speed * b.dot(Row::Curvature, q)
-                    + at.acceleration * b.dot(Row::PathSlope, q));
+            let dot = |r, x: &[f64]| b.dot(r, x);
+            coefficient -= m * Self::convective(&at, dot, q, v);
         }
         self.basis.scatter(Row::Deflection, coefficient, a);
         self.basis.solve_mass(a);

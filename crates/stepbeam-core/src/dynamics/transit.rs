@@ -175,7 +175,7 @@ const MERGED_GAP: f64 = 1e-6;
 /// number n, as for 0.2 ms) it is k/n, the double nearest the decimal time,
 /// which prints as written (0.0006, where 3 × 0.0002 gives
 /// 0.0006000000000000001); else kΔt.
-pub fn grid_time_s(k: u64, time_step_s: f64) -> f64 {
+fn grid_time_s(k: u64, time_step_s: f64) -> f64 {
     let per_second = (1.0 / time_step_s).round();
     if per_second >= 1.0 && (per_second * time_step_s - 1.0).abs() <= 1e-12 {
         k as f64 / per_second

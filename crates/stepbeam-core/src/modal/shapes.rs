@@ -16,7 +16,7 @@ use super::rigid::rigid_body_motions;
 use super::search::natural_frequencies;
 use super::transfer_sweep::{self, boundary_block};
 use crate::field::{FieldEquations, TabulatedWaves};
-use crate::model::{Beam, BeamTheory, Supports};
+use crate::model::{Beam, BeamTheory, Supports, stations_m};
 use crate::numerics::GaussLegendre;
 use crate::statics::StaticBeam;
 
@@ -290,38 +290,13 @@ impl ModeSet {
     /// masses of all modes sum to the beam's mass where the supports hold it.
     pub fn translation_participation(&self, index: usize) -> f64 {
         let a = &self.modes[index];
-        let mut total = 0.0;
-        for (si, s) in self.segments.iter().enumerate() {
-            let w = &a.waves[si];
-            let points =
-                (((-w.waves.p2).sqrt() * s.piece_length_m).ceil() as usize + 8).clamp(8, 64);
-            let rule = GaussLegendre::get(points);
-            let samples: Vec<(Vector4<f64>, f64)> = rule
-                .on_interval(s.piece_length_m)
-                .map(|(xi, weight)| (w.propagation(xi).as_vector(), weight))
-                .collect();
-            let first = self.first_piece[si];
-            for p in first..first + s.piece_count {
-                let row = a.pieces[p].fixed_view::<1, 4>(0, 0);
-                for (pa, weight) in &samples {
-                    total += weight * s.equations.mass_per_length * (row * pa)[0];
-                }
-            }
-        }
-        total
+        self.integrate(a, a, |eq, za, _| eq.mass_per_length * za[0])
     }
 
     /// `intervals` + 1 evenly spaced points from 0 to L, with every step of
     /// section among them: the stations of a shape table or plot.
     pub fn stations_m(&self, intervals: usize) -> Vec<f64> {
-        let intervals = intervals.max(1);
-        let mut xs: Vec<f64> = (0..=intervals)
-            .map(|k| self.length_m * k as f64 / intervals as f64)
-            .chain(self.steps_m())
-            .collect();
-        xs.sort_by(f64::total_cmp);
-        xs.dedup_by(|a, b| (*a - *b).abs() <= 1e-12 * self.length_m);
-        xs
+        stations_m(self.length_m, self.steps_m(), intervals)
     }
 
     /// The nodes of mode `index`: where φ changes sign inside the beam,
@@ -377,6 +352,19 @@ impl ModeSet {
     /// because each piece is shorter than a wavelength and the rule has
     /// points to spare.
     fn inner_product(&self, a: &Mode, b: &Mode) -> f64 {
+        self.integrate(a, b, |eq, za, zb| {
+            eq.mass_per_length * za[0] * zb[0] + eq.rotary_inertia * za[1] * zb[1]
+        })
+    }
+
+    /// ∫ f(eq, [y, θ] of a, [y, θ] of b) dx over the beam, by Gauss–Legendre
+    /// on every piece with points to spare for both modes' wavelengths.
+    fn integrate(
+        &self,
+        a: &Mode,
+        b: &Mode,
+        f: impl Fn(&FieldEquations, &Vector2<f64>, &Vector2<f64>) -> f64,
+    ) -> f64 {
         let mut total = 0.0;
         for (si, s) in self.segments.iter().enumerate() {
             let (wa, wb) = (&a.waves[si], &b.waves[si]);
@@ -400,8 +388,7 @@ impl ModeSet {
                 for (pa, pb, w) in &samples {
                     let za = ma.fixed_view::<2, 4>(0, 0) * pa;
                     let zb = mb.fixed_view::<2, 4>(0, 0) * pb;
-                    total += w
-                        * (eq.mass_per_length * za[0] * zb[0] + eq.rotary_inertia * za[1] * zb[1]);
+                    total += w * f(eq, &za, &zb);
                 }
             }
         }

@@ -47,22 +47,6 @@ impl Section {
 }
 
 impl Segment {
-    /// A tube segment: the paper's hollow circle.
-    pub fn tube(
-        length_m: f64,
-        inner_diameter_m: f64,
-        outer_diameter_m: f64,
-        material: Material,
-    ) -> Segment {
-        Segment {
-            length_m,
-            inner_diameter_m,
-            outer_diameter_m,
-            section: Section::Tube,
-            material,
-        }
-    }
-
     /// A and I of the section.
     pub fn area_and_second_moment(&self) -> (f64, f64) {
         match self.section {
@@ -114,6 +98,23 @@ impl Segment {
         }
         self
     }
+}
+
+/// `intervals` + 1 evenly spaced points from 0 to `length_m` and every one
+/// of `steps_m`, increasing, points closer than 10⁻¹² L taken as one.
+pub fn stations_m(
+    length_m: f64,
+    steps_m: impl IntoIterator<Item = f64>,
+    intervals: usize,
+) -> Vec<f64> {
+    let intervals = intervals.max(1);
+    let mut xs: Vec<f64> = (0..=intervals)
+        .map(|k| length_m * k as f64 / intervals as f64)
+        .chain(steps_m)
+        .collect();
+    xs.sort_by(f64::total_cmp);
+    xs.dedup_by(|a, b| (*a - *b).abs() <= 1e-12 * length_m);
+    xs
 }
 
 /// The constants of one segment that the equations of motion use (docs/theory.md §1).
@@ -347,15 +348,7 @@ impl Beam {
     /// section among them, increasing: where results along the beam are
     /// given by default.
     pub fn stations_m(&self, intervals: usize) -> Vec<f64> {
-        let length = self.length_m();
-        let intervals = intervals.max(1);
-        let mut xs: Vec<f64> = (0..=intervals)
-            .map(|k| length * k as f64 / intervals as f64)
-            .chain(self.segment_boundaries_m())
-            .collect();
-        xs.sort_by(f64::total_cmp);
-        xs.dedup_by(|a, b| (*a - *b).abs() <= 1e-12 * length);
-        xs
+        stations_m(self.length_m(), self.segment_boundaries_m(), intervals)
     }
 
     /// The paper's Table 1 beam (the "4 m middling" row of Table 4): five steel

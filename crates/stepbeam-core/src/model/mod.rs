@@ -5,7 +5,7 @@ mod material;
 mod validate;
 
 pub use beam::{
-    Beam, BeamTheory, EndNames, Section, SectionProperties, Segment, Support, Supports,
+    Beam, BeamTheory, EndNames, Section, SectionProperties, Segment, Support, Supports, stations_m,
 };
 pub use material::{Material, ShearCoefficient, cowper_hollow_circle, cowper_rectangle};
 pub use validate::{FieldError, NumberRule, check_number, validate_material};
