@@ -14,8 +14,7 @@ use super::{CliError, Format, ShapeArgs, load_scenario};
 use crate::analysis::{Analysis, Comparisons, Request};
 use crate::dynamics::{PointState, beam_at_step};
 use crate::files::check_outputs;
-use crate::palette;
-use crate::plots::chart::{LineChart, Series, write_stacked_charts};
+use crate::plots::shapes::write_beam_at;
 use crate::text::{exact, number};
 
 /// Default stations: every L/40 and every step of section.
@@ -70,7 +69,7 @@ pub fn execute(args: &ShapeArgs, out: &mut Out<'_>) -> Result<(), CliError> {
     let made = provenance(&scenario);
     let model = scenario.load.model.name();
     if let Some(plot) = &args.plot {
-        write_plot(
+        write_beam_at(
             plot,
             &states,
             &format!(
@@ -171,59 +170,5 @@ pub fn execute(args: &ShapeArgs, out: &mut Out<'_>) -> Result<(), CliError> {
             say!(out, "{json:#}");
         }
     }
-    Ok(())
-}
-
-/// Deflection, rotation, moment and shear along the beam, stacked.
-fn write_plot(
-    path: &Path,
-    states: &[PointState],
-    when: &str,
-    footer: &str,
-) -> Result<(), CliError> {
-    let largest = states
-        .iter()
-        .fold(0.0_f64, |m, p| m.max(p.deflection_m.abs()));
-    let (unit, scale) = deflection_unit(largest);
-    let panel = |title: &str, y_label: String, f: &dyn Fn(&PointState) -> f64, color| LineChart {
-        title: title.to_string(),
-        x_label: "x along the beam (m)".into(),
-        y_label,
-        series: vec![Series {
-            label: title.to_string(),
-            color,
-            points: states.iter().map(|p| (p.x_m, f(p))).collect(),
-            dashed: false,
-        }],
-        log_x: false,
-        footer: String::new(),
-    };
-    let charts = [
-        panel(
-            &format!("The beam at {when}: deflection"),
-            format!("y ({unit}, + along gravity)"),
-            &|p| p.deflection_m * scale,
-            palette::INERTIAL,
-        ),
-        panel(
-            "section rotation",
-            "θ (µrad)".into(),
-            &|p| p.rotation_rad * 1e6,
-            palette::GRAVITY_ONLY,
-        ),
-        panel(
-            "bending moment",
-            "M (kN·m)".into(),
-            &|p| p.moment_n_m * 1e-3,
-            palette::EULER,
-        ),
-        panel(
-            "shear force",
-            "Q (kN)".into(),
-            &|p| p.shear_n * 1e-3,
-            palette::FEM,
-        ),
-    ];
-    write_stacked_charts(path, &charts, footer)?;
     Ok(())
 }

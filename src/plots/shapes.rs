@@ -4,6 +4,7 @@
 use std::path::{Path, PathBuf};
 
 use super::chart::{LineChart, PlotError, Series, write_line_chart};
+use crate::dynamics::PointState;
 use crate::modal::ModeSet;
 use crate::palette;
 use crate::text::deflection_unit;
@@ -188,34 +189,33 @@ pub fn write_transit_plots(
             .largest(Field::Deflection)
             .map_or(0.0, |p| p.deflection_m.largest_abs());
         let (unit, scale) = deflection_unit(largest);
-        let panel = |field: Field, title: &str, y_label: String, scale: f64| LineChart {
-            title: title.to_string(),
-            x_label: "x along the beam (m)".into(),
-            y_label,
-            series: vec![
-                Series {
-                    label: "largest".into(),
-                    color: palette::INERTIAL,
-                    points: envelope
-                        .points
-                        .iter()
-                        .map(|p| (p.x_m, p.of(field).max * scale))
-                        .collect(),
-                    dashed: false,
-                },
-                Series {
-                    label: "smallest".into(),
-                    color: palette::GRAVITY_ONLY,
-                    points: envelope
-                        .points
-                        .iter()
-                        .map(|p| (p.x_m, p.of(field).min * scale))
-                        .collect(),
-                    dashed: true,
-                },
-            ],
-            log_x: false,
-            footer: String::new(),
+        let panel = |field: Field, title: &str, y_label: String, scale: f64| {
+            along_beam(
+                title,
+                y_label,
+                vec![
+                    Series {
+                        label: "largest".into(),
+                        color: palette::INERTIAL,
+                        points: envelope
+                            .points
+                            .iter()
+                            .map(|p| (p.x_m, p.of(field).max * scale))
+                            .collect(),
+                        dashed: false,
+                    },
+                    Series {
+                        label: "smallest".into(),
+                        color: palette::GRAVITY_ONLY,
+                        points: envelope
+                            .points
+                            .iter()
+                            .map(|p| (p.x_m, p.of(field).min * scale))
+                            .collect(),
+                        dashed: true,
+                    },
+                ],
+            )
         };
         let model = analysis.scenario.load.model.name();
         let charts = [
@@ -233,4 +233,70 @@ pub fn write_transit_plots(
         written.push(path);
     }
     Ok(written)
+}
+
+/// A chart of `series` along the beam (x in m), for a stack whose footer
+/// is drawn once below it.
+fn along_beam(title: &str, y_label: String, series: Vec<Series>) -> LineChart {
+    LineChart {
+        title: title.to_string(),
+        x_label: "x along the beam (m)".into(),
+        y_label,
+        series,
+        log_x: false,
+        footer: String::new(),
+    }
+}
+
+/// The beam at one instant, `when` (its time and where the load is):
+/// deflection, rotation, moment and shear along it, stacked.
+pub fn write_beam_at(
+    path: &Path,
+    states: &[PointState],
+    when: &str,
+    footer: &str,
+) -> Result<(), PlotError> {
+    let largest = states
+        .iter()
+        .fold(0.0_f64, |m, p| m.max(p.deflection_m.abs()));
+    let (unit, scale) = deflection_unit(largest);
+    let panel = |title: &str, y_label: String, f: &dyn Fn(&PointState) -> f64, color| {
+        along_beam(
+            title,
+            y_label,
+            vec![Series {
+                label: title.to_string(),
+                color,
+                points: states.iter().map(|p| (p.x_m, f(p))).collect(),
+                dashed: false,
+            }],
+        )
+    };
+    let charts = [
+        panel(
+            &format!("The beam at {when}: deflection"),
+            format!("y ({unit}, + along gravity)"),
+            &|p| p.deflection_m * scale,
+            palette::INERTIAL,
+        ),
+        panel(
+            "section rotation",
+            "θ (µrad)".into(),
+            &|p| p.rotation_rad * 1e6,
+            palette::GRAVITY_ONLY,
+        ),
+        panel(
+            "bending moment",
+            "M (kN·m)".into(),
+            &|p| p.moment_n_m * 1e-3,
+            palette::EULER,
+        ),
+        panel(
+            "shear force",
+            "Q (kN)".into(),
+            &|p| p.shear_n * 1e-3,
+            palette::FEM,
+        ),
+    ];
+    super::chart::write_stacked_charts(path, &charts, footer)
 }

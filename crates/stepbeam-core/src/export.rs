@@ -36,10 +36,11 @@ pub fn write_comment(file: &mut dyn std::io::Write, comment: &str) -> std::io::R
 /// only its slope (its deflection and velocity are 0).
 fn right_end_columns(supports: Supports) -> Vec<String> {
     let prefix = supports.end_names().right.replace(' ', "_");
-    let mut names = vec!["deflection_m", "slope_rad", "velocity_m_per_s"];
-    if supports.right_end_held() {
-        names = vec!["slope_rad"];
-    }
+    let names: &[&str] = if supports.right_end_held() {
+        &["slope_rad"]
+    } else {
+        &["deflection_m", "slope_rad", "velocity_m_per_s"]
+    };
     names.iter().map(|n| format!("{prefix}_{n}")).collect()
 }
 
