@@ -339,7 +339,13 @@ where
     X::CoordDescType: ValueFormatter<f64>,
 {
     root.fill(&WHITE).map_err(|e| e.to_string())?;
-    let y = with_room_for_legend(chart, y);
+    // The plotting area's height (less the title, margins and x labels),
+    // by which a legend's rows take their share.
+    let plot_height_px = root
+        .dim_in_pixel()
+        .1
+        .saturating_sub(TITLE_HEIGHT + 2 * 24 + 64);
+    let y = with_room_for_legend(chart, y, plot_height_px);
     let y_range = y.clone();
     let x_ticks = ticks_over(&padded_range(
         chart
@@ -408,7 +414,7 @@ where
             .background_style(WHITE.mix(0.9))
             .border_style(GRID)
             .label_font((FONT, 18).into_font().color(&INK))
-            .position(legend_corner(chart, chart.series.len(), &y_range).0)
+            .position(legend_corner(chart, chart.series.len(), &y_range, plot_height_px).0)
             .draw()
             .map_err(|e| e.to_string())?;
     }
@@ -416,11 +422,13 @@ where
 }
 
 /// The corner of the plot the curves leave emptiest, for the legend (about
-/// 30 % of the width, and 6 % of the height per entry).
+/// 30 % of the width, and its rows' share of the height), and how many
+/// points lie under it there.
 fn legend_corner(
     chart: &LineChart,
     entries: usize,
     y: &Range<f64>,
+    plot_height_px: u32,
 ) -> (SeriesLabelPosition, usize) {
     let points: Vec<(f64, f64)> = chart
         .series
@@ -429,7 +437,7 @@ fn legend_corner(
         .filter(|p| p.0.is_finite() && p.1.is_finite())
         .collect();
     let x = padded_range(points.iter().map(|p| p.0));
-    let (w, h) = (0.3, legend_share(entries));
+    let (w, h) = (0.3, legend_share(entries, plot_height_px));
     let share = |p: &(f64, f64)| {
         (
             (p.0 - x.start) / (x.end - x.start),
@@ -461,18 +469,19 @@ fn legend_corner(
 }
 
 /// The share of the plot's height a legend of `entries` rows takes.
-fn legend_share(entries: usize) -> f64 {
-    (0.06 * entries as f64).min(0.9)
+fn legend_share(entries: usize, plot_height_px: u32) -> f64 {
+    // A row of the 18 px legend font is about 26 px, with 12 px of frame.
+    ((26.0 * entries as f64 + 12.0) / f64::from(plot_height_px.max(1))).min(0.9)
 }
 
 /// The y range with room at the top for the legend where every corner of
 /// `y` has data in it: the legend then covers no curve.
-fn with_room_for_legend(chart: &LineChart, y: Range<f64>) -> Range<f64> {
+fn with_room_for_legend(chart: &LineChart, y: Range<f64>, plot_height_px: u32) -> Range<f64> {
     let entries = chart.series.len();
-    if entries < 2 || legend_corner(chart, entries, &y).1 == 0 {
+    if entries < 2 || legend_corner(chart, entries, &y, plot_height_px).1 == 0 {
         return y;
     }
-    let h = legend_share(entries);
+    let h = legend_share(entries, plot_height_px);
     let span = y.end - y.start;
     y.start..y.end + span * h / (1.0 - h)
 }
