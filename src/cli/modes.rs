@@ -22,10 +22,11 @@ struct Row {
     participation: Option<(f64, f64, f64)>,
 }
 
+/// The model holds the scenario's number of modes (`count`), so its mode
+/// set is used as it is.
 fn rows(model: &BeamModel, count: usize) -> Result<Vec<Row>, CliError> {
     let (hz, rigid) = model.frequencies_hz(count)?;
     let participation: Option<Vec<(f64, f64, f64)>> = model.modes().map(|modes| {
-        let modes = modes.truncated(count);
         let mass = modes.mass_kg();
         let mut sum = 0.0;
         (0..modes.len())
@@ -76,13 +77,13 @@ pub fn execute(args: &ModesArgs, out: &mut Out<'_>) -> Result<(), CliError> {
     let rows = rows(&model, count)?;
     let made = provenance(scenario);
     if let Some(path) = &args.shapes {
-        let modes = shapes_of(&model, "--shapes", path)?.truncated(count);
+        let modes = shapes_of(&model, "--shapes", path)?;
         let stations = if args.stations.is_empty() {
             modes.stations_m(200)
         } else {
             args.stations.clone()
         };
-        export::write_mode_shapes(path, &made.line(), &modes, &stations).map_err(|source| {
+        export::write_mode_shapes(path, &made.line(), modes, &stations).map_err(|source| {
             CliError::Write {
                 path: path.display().to_string(),
                 source,
@@ -90,11 +91,11 @@ pub fn execute(args: &ModesArgs, out: &mut Out<'_>) -> Result<(), CliError> {
         })?;
     }
     if let Some(dir) = &args.plot {
-        let modes = shapes_of(&model, "--plot", dir)?.truncated(count);
+        let modes = shapes_of(&model, "--plot", dir)?;
         let staged = StagedFolder::new(dir)?;
         write_mode_plots(
             staged.path(),
-            &modes,
+            modes,
             &beam_summary(scenario, method),
             &made.line(),
         )?;

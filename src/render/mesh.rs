@@ -295,7 +295,7 @@ impl Profile {
 }
 
 /// The ring's angles with every corner of `profiles` inside its range.
-fn with_corners(angles: &[f32], profiles: &[Profile]) -> Vec<f32> {
+fn with_corners(angles: &[f32], profiles: impl IntoIterator<Item = Profile>) -> Vec<f32> {
     let (lo, hi) = (angles[0], angles[angles.len() - 1]);
     let mut all: Vec<f32> = angles.to_vec();
     for p in profiles {
@@ -325,10 +325,7 @@ pub fn build(scene: &Scene, options: &MeshOptions) -> Mesh {
             .map(|s| Frame::at(s.x_m, s.deflection_m, s.rotation_rad, e))
             .collect();
         let (outer, inner) = Profile::of(segment);
-        let ring = with_corners(
-            &angles,
-            &[outer].into_iter().chain(inner).collect::<Vec<_>>(),
-        );
+        let ring = with_corners(&angles, [outer].into_iter().chain(inner));
         surface(&mut mesh, &frames, &ring, outer, barrel, false);
         if let Some(inner) = inner {
             surface(&mut mesh, &frames, &ring, inner, bore, true);
@@ -344,14 +341,7 @@ pub fn build(scene: &Scene, options: &MeshOptions) -> Mesh {
         let (y, theta) = scene.snapshot.at(x);
         let frame = Frame::at(x, y, theta, e);
         let ((a_out, a_in), (b_out, b_in)) = (Profile::of(&pair[0]), Profile::of(&pair[1]));
-        let ring = with_corners(
-            &angles,
-            &[a_out, b_out]
-                .into_iter()
-                .chain(a_in)
-                .chain(b_in)
-                .collect::<Vec<_>>(),
-        );
+        let ring = with_corners(&angles, [a_out, b_out].into_iter().chain(a_in).chain(b_in));
         // Where the outline shrinks the face looks to the muzzle, where it
         // grows to the breech; per angle, as a box meets a tube.
         face_between(
@@ -374,10 +364,7 @@ pub fn build(scene: &Scene, options: &MeshOptions) -> Mesh {
         let f1 = Frame::at(last.x_m, last.deflection_m, last.rotation_rad, e);
         for (segment, frame, facing) in [(s0, &f0, -1.0), (s1, &f1, 1.0)] {
             let (outer, inner) = Profile::of(segment);
-            let ring = with_corners(
-                &angles,
-                &[outer].into_iter().chain(inner).collect::<Vec<_>>(),
-            );
+            let ring = with_corners(&angles, [outer].into_iter().chain(inner));
             annulus(&mut mesh, frame, &ring, inner, outer, facing, section);
         }
         supports(&mut mesh, scene, &f0, s0, &f1, s1);
@@ -430,7 +417,7 @@ fn contact_band(mesh: &mut Mesh, scene: &Scene, s_m: f64, angles: &[f32]) {
                 Frame::at(x, y, theta, scene.exaggeration)
             })
             .collect();
-        let ring = with_corners(angles, &[sleeve]);
+        let ring = with_corners(angles, [sleeve]);
         surface(mesh, &frames, &ring, sleeve, color, inward);
     }
 }
