@@ -66,6 +66,8 @@ fn scene() -> Scene {
         snapshot,
         load_position_m: Some(2.5),
         contact_length_m: 0.0,
+        followers_m: Vec::new(),
+        sprung_m: None,
         // Two observation points, pinned and labelled, as a user adds them.
         probes: ProbeMarker::at(&[1.5, 3.0]),
         exaggeration: 2e4,

@@ -12,6 +12,9 @@ pub fn apply_load_flags(args: &LoadFlags, draft: &mut Draft) {
         (LoadKey::Start, args.start),
         (LoadKey::Gravity, args.gravity),
         (LoadKey::ContactLength, args.contact_length),
+        (LoadKey::SprungMass, args.sprung_mass),
+        (LoadKey::SuspensionStiffness, args.suspension_stiffness),
+        (LoadKey::SuspensionDamping, args.suspension_damping),
     ]
     .map(|(k, v)| (NumberField::Load(k), v))
     .into_iter()
@@ -29,6 +32,12 @@ pub fn apply_load_flags(args: &LoadFlags, draft: &mut Draft) {
         if let Some(v) = value {
             draft.set_from_flag(field, v);
         }
+    }
+    if !args.followers.is_empty() {
+        draft.set_followers_from_flag(&args.followers, "--follower");
+    }
+    if let Some(path) = &args.travel {
+        draft.set_travel_from_flag(path, "--travel");
     }
     if !args.probes.is_empty() {
         draft.set_probes_from_flag(&args.probes, "--probe");

@@ -223,6 +223,24 @@ pub struct LoadFlags {
     /// point, as in the paper).
     #[arg(long, value_name = "M", allow_negative_numbers = true)]
     pub contact_length: Option<f64>,
+    /// The load's travel from a table, CSV with the columns
+    /// time_s,position_m (interior ballistics gives one); it sets the
+    /// speed and acceleration, so neither may be given with it.
+    #[arg(long, value_name = "FILE.csv")]
+    pub travel: Option<PathBuf>,
+    /// A follower of the load: OFFSET,MASS (m behind it along the path,
+    /// kg), repeatable for a train; replaces the scenario's followers.
+    #[arg(long = "follower", value_name = "OFFSET_M,MASS_KG", value_parser = parse_follower)]
+    pub followers: Vec<crate::dynamics::Follower>,
+    /// A sprung mass on a spring and damper above the load (kg; 0 = none).
+    #[arg(long, value_name = "KG", allow_negative_numbers = true)]
+    pub sprung_mass: Option<f64>,
+    /// The suspension's spring under the sprung mass (N/m).
+    #[arg(long, value_name = "N_PER_M", allow_negative_numbers = true)]
+    pub suspension_stiffness: Option<f64>,
+    /// The suspension's damper (N·s/m).
+    #[arg(long, value_name = "N_S_PER_M", allow_negative_numbers = true)]
+    pub suspension_damping: Option<f64>,
     /// Time step Δt (s).
     #[arg(long, value_name = "S", allow_negative_numbers = true)]
     pub time_step: Option<f64>,
@@ -242,6 +260,22 @@ pub struct LoadFlags {
     /// scenario's `probes`). Default: the free end, else midspan.
     #[arg(long = "probe", value_name = "X_M", allow_negative_numbers = true)]
     pub probes: Vec<f64>,
+}
+
+/// `--follower 2.5,10`: the offset (m) and the mass (kg).
+fn parse_follower(text: &str) -> Result<crate::dynamics::Follower, String> {
+    let (offset, mass) = text
+        .split_once(',')
+        .ok_or_else(|| format!("expected OFFSET_M,MASS_KG such as 2.5,10, got {text:?}"))?;
+    let number = |t: &str, what: &str| {
+        t.trim()
+            .parse::<f64>()
+            .map_err(|_| format!("the {what} {t:?} is not a number"))
+    };
+    Ok(crate::dynamics::Follower {
+        offset_m: number(offset, "offset")?,
+        mass_kg: number(mass, "mass")?,
+    })
 }
 
 /// The `--vary` help: the form, and every name a study can vary.

@@ -37,17 +37,60 @@ pub fn transit_summary(scenario: &Scenario, method: Method) -> String {
     )
 }
 
-/// The load: mass, start, speed, acceleration and kinematics.
+/// The load: mass, start, speed, acceleration (or its travel table),
+/// kinematics, and its suspension and followers where it has them.
 pub fn load_summary(scenario: &Scenario) -> String {
     let load = &scenario.load;
-    format!(
-        "Transit: {} kg from x = {} m at {} m/s, a = {} m/s², {} kinematics",
+    let motion = match &load.motion.travel {
+        Some(curve) => format!(
+            "on the travel curve {} ({} rows, x = {} → {} m in {} ms, leaving the table at {} m/s)",
+            curve
+                .source
+                .as_ref()
+                .and_then(|p| p.file_name())
+                .map_or_else(|| "given".into(), |n| n.to_string_lossy().into_owned()),
+            curve.len(),
+            trim_number(curve.start_m()),
+            trim_number(curve.end_m()),
+            trim_number(curve.end_time_s() * 1e3),
+            trim_number(curve.end_speed_m_per_s()),
+        ),
+        None => format!(
+            "from x = {} m at {} m/s, a = {} m/s²",
+            trim_number(load.motion.start_m),
+            trim_number(load.motion.speed_m_per_s),
+            trim_number(load.motion.acceleration_m_per_s2),
+        ),
+    };
+    let mut text = format!(
+        "Transit: {} kg {motion}, {} kinematics",
         trim_number(load.mass_kg),
-        trim_number(load.motion.start_m),
-        trim_number(load.motion.speed_m_per_s),
-        trim_number(load.motion.acceleration_m_per_s2),
         load.kinematics.name(),
-    )
+    );
+    if let Some(s) = load.sprung() {
+        text += &format!(
+            "\nSprung mass {} kg on k = {} N/m, c = {} N·s/m (its own frequency {} Hz)",
+            trim_number(s.sprung_mass_kg),
+            trim_number(s.stiffness_n_per_m),
+            trim_number(s.damping_n_s_per_m),
+            trim_number(s.frequency_rad_s() / std::f64::consts::TAU),
+        );
+    }
+    if !load.followers.is_empty() {
+        let list: Vec<String> = load
+            .followers
+            .iter()
+            .map(|f| {
+                format!(
+                    "{} kg at {} m",
+                    trim_number(f.mass_kg),
+                    trim_number(f.offset_m)
+                )
+            })
+            .collect();
+        text += &format!("\nFollowers behind the lead: {}", list.join(", "));
+    }
+    text
 }
 
 /// A number as people read it: 4, 0.5, 2e-4 (six significant digits at most).

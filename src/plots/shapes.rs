@@ -133,11 +133,7 @@ pub fn write_transit_plots(
     let times = [inertial.times_s.as_slice(), gravity.times_s.as_slice()];
     let mut written = Vec::new();
     let load = &analysis.scenario.load;
-    let what = format!(
-        "{} kg at {} m/s",
-        crate::text::number(load.mass_kg),
-        crate::text::number(load.motion.speed_m_per_s)
-    );
+    let what = load.caption();
     if analysis.muzzle_moves() {
         let values: [Vec<f64>; 2] =
             [inertial, gravity].map(|r| r.muzzle.iter().map(|m| m.deflection_m).collect());

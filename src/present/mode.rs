@@ -96,6 +96,8 @@ pub fn mode_scene(
         ghost: None,
         load_position_m: None,
         contact_length_m: 0.0,
+        followers_m: Vec::new(),
+        sprung_m: None,
         probes: Vec::new(),
         camera: view
             .camera

@@ -319,20 +319,21 @@ pub fn transit_plot_range_m(analysis: &Analysis, curves: &[Curve]) -> (f64, f64)
     range_of(&sources(analysis, curves).0)
 }
 
+/// Where the followers on the beam are at `t_s`.
+fn followers_at(shown: &TransitResult, t_s: f64, length_m: f64) -> Vec<f64> {
+    let s = shown.load.motion.position_m(t_s);
+    shown
+        .load
+        .followers
+        .iter()
+        .map(|f| s - f.offset_m)
+        .filter(|x| (0.0..=length_m).contains(x))
+        .collect()
+}
+
 /// "10 kg at 100 m/s", "10 kg from 100 m/s at 500 m/s²".
 fn load_words(analysis: &Analysis) -> String {
-    let load = &analysis.scenario.load;
-    let motion = &load.motion;
-    let mass = text::number_to(load.mass_kg, 4);
-    let speed = text::number_to(motion.speed_m_per_s, 4);
-    if motion.acceleration_m_per_s2 == 0.0 {
-        format!("{mass} kg at {speed} m/s")
-    } else {
-        format!(
-            "{mass} kg from {speed} m/s at {} m/s²",
-            text::number_to(motion.acceleration_m_per_s2, 4)
-        )
-    }
+    analysis.scenario.load.caption()
 }
 
 /// The shape of a transit at `t_s` (clamped to its record).
@@ -396,7 +397,13 @@ pub fn transit_scene(analysis: &Analysis, t_s: f64, settings: &SceneSettings) ->
         .unwrap_or_else(|| default_exaggeration(length, largest));
     let load_position_m = (t_s <= shown.exit_time_s * (1.0 + 1e-12))
         .then(|| shown.load.motion.position_m(t_s).min(length));
+    let followers_on = followers_at(shown, t_s, length).len();
     let title = match load_position_m {
+        None if followers_on > 0 => format!(
+            "t = {:.2} ms — {}: the lead has left, {followers_on} still on the beam",
+            t_s * 1e3,
+            load_words(analysis),
+        ),
         Some(s) => format!(
             "t = {:.2} ms — {}, at x = {:.2} m of {} m",
             t_s * 1e3,
@@ -471,6 +478,8 @@ pub fn transit_scene(analysis: &Analysis, t_s: f64, settings: &SceneSettings) ->
             .load
             .patch_length_m(analysis.scenario.beam.length_m())
             .unwrap_or(0.0),
+        followers_m: followers_at(shown, t_s, length),
+        sprung_m: load_position_m.and_then(|_| shown.sprung_displacement_at(t_s)),
         probes,
         camera: view
             .camera

@@ -374,8 +374,46 @@ pub fn build(scene: &Scene, options: &MeshOptions) -> Mesh {
             contact_band(&mut mesh, scene, s, &angles);
         }
         projectile(&mut mesh, scene, s);
+        if let Some(z) = scene.sprung_m {
+            sprung_body(&mut mesh, scene, s, z);
+        }
+    }
+    for &x in &scene.followers_m {
+        if scene.contact_length_m > 0.0 {
+            contact_band(&mut mesh, scene, x, &angles);
+        }
+        projectile(&mut mesh, scene, x);
     }
     mesh
+}
+
+/// A sprung mass over the load at s: a block on a spring (a stack of
+/// coils, wide and narrow in turn) standing on the beam's top, the block
+/// raised or lowered by its own displacement z (exaggerated as the beam's
+/// deflection is), so that the spring stretches and squeezes as it works.
+fn sprung_body(mesh: &mut Mesh, scene: &Scene, s_m: f64, z_m: f64) {
+    let color = linear(colors::PROJECTILE);
+    let coil = linear(colors::SUPPORT);
+    let segment = scene.geometry.segment_at(s_m);
+    let (bore, r) = riding(segment);
+    let (y, _) = scene.snapshot.at(s_m);
+    let base = Frame::at(s_m, y, 0.0, scene.exaggeration);
+    let lifted = Frame::at(s_m, z_m, 0.0, scene.exaggeration);
+    // The top of the beam (or of the load's box on a solid beam), and the
+    // block's underside 2.5 r above where it started.
+    let rest = if bore.is_some() { r } else { 2.2 * r };
+    let floor = base.centre + base.up * rest;
+    let ceiling = lifted.centre + lifted.up * (rest + 2.5 * r);
+    let height = (ceiling - floor).dot(base.up).max(0.3 * r);
+    let coils = 7;
+    for i in 0..coils {
+        let wide = if i % 2 == 0 { 0.7 } else { 0.45 };
+        let centre = floor + base.up * (height * (i as f32 + 0.5) / coils as f32);
+        let half = Vec3::new(wide * r, 0.35 * height / coils as f32, wide * r);
+        mesh.cuboid(centre, half, coil);
+    }
+    let half = Vec3::new(1.6 * r, 0.8 * r, 1.1 * r);
+    mesh.cuboid(floor + base.up * (height + half.y), half, color);
 }
 
 /// Where a load bears over a length: a sleeve just inside the bore (or
@@ -569,13 +607,32 @@ fn ring_piece(
 
 /// The load: a shell in the bore (nose to the muzzle), or, on a solid beam, a
 /// block riding on top.
+/// Where a load rides on a segment: the radius of the bore it runs in (a
+/// tube's, or the largest circle in a box's hollow), or `None` on a solid
+/// section; and the height of the section's top above its axis.
+fn riding(segment: &SegmentGeometry) -> (Option<f32>, f32) {
+    match Profile::of(segment) {
+        (Profile::Circle(r), inner) => (inner.map(|p| p.radius(0.0)), r),
+        (Profile::Rectangle { half_height, .. }, inner) => (
+            inner.map(|p| match p {
+                Profile::Rectangle {
+                    half_width,
+                    half_height,
+                } => half_width.min(half_height),
+                Profile::Circle(r) => r,
+            }),
+            half_height,
+        ),
+    }
+}
+
 fn projectile(mesh: &mut Mesh, scene: &Scene, s_m: f64) {
     let color = linear(colors::PROJECTILE);
     let segment = scene.geometry.segment_at(s_m);
     let (y, theta) = scene.snapshot.at(s_m);
     let frame = Frame::at(s_m, y, theta, scene.exaggeration);
-    let bore = 0.5 * segment.inner_diameter_m as f32;
-    if bore > 0.0 {
+    let (bore, top) = riding(segment);
+    if let Some(bore) = bore {
         let r = 0.9 * bore;
         let (body, nose) = (2.2 * r, 1.6 * r);
         // (x along the axis from the load point, radius): a cylinder and an
@@ -627,9 +684,8 @@ fn projectile(mesh: &mut Mesh, scene: &Scene, s_m: f64) {
                 .extend_from_slice(&[centre, rim + i + 1, rim + i]);
         }
     } else {
-        let r_out = 0.5 * segment.outer_diameter_m as f32;
-        let half = Vec3::new(1.2 * r_out, 0.6 * r_out, 0.9 * r_out);
-        mesh.cuboid(frame.centre + frame.up * (r_out + half.y), half, color);
+        let half = Vec3::new(1.2 * top, 0.6 * top, 0.9 * top);
+        mesh.cuboid(frame.centre + frame.up * (top + half.y), half, color);
     }
 }
 

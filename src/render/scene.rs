@@ -234,6 +234,12 @@ pub struct Scene {
     pub load_position_m: Option<f64>,
     /// The length it bears on, drawn as a band along the beam (0: a point).
     pub contact_length_m: f64,
+    /// Where the followers of a train are, those on the beam.
+    pub followers_m: Vec<f64>,
+    /// A sprung mass riding on the load, where there is one and the load is
+    /// on the beam: its displacement from where it started on its spring
+    /// (m, along y).
+    pub sprung_m: Option<f64>,
     /// The observation points, marked on the beam.
     pub probes: Vec<ProbeMarker>,
     pub camera: OrbitCamera,

@@ -267,7 +267,7 @@ fn bad_input_exits_with_status_2_and_a_message() {
     let cases: [(&[&str], &str); 9] = [
         (
             &["run", "--mass", "-5"],
-            "--mass: load.mass = -5: must be greater than 0",
+            "--mass: load.mass = -5: must not be negative",
         ),
         (
             &["run", "--speed", "NaN"],

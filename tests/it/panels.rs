@@ -243,3 +243,43 @@ fn screenshots_are_numbered_not_overwritten() {
     );
     let _ = std::fs::remove_dir_all(&folder);
 }
+
+/// The Load panel edits what the load carries and what follows it: a
+/// follower added runs (it reaches the scenario sent to the simulation), a
+/// travel table loaded replaces the speed and acceleration (their rows say
+/// so, and the presentation bar drops their sliders), a bad table is
+/// refused in red, and clearing it brings the sliders back.
+#[test]
+fn followers_and_a_travel_curve_are_edited_in_the_load_panel() {
+    let mut h = harness(AppState::new(Scenario::default()));
+    h.run();
+    h.get_by_label("Followers (a train)").click();
+    h.run();
+    h.get_by_label("+ follower").click();
+    h.run();
+    assert_eq!(h.state().editor.running.load.followers.len(), 1);
+    assert_eq!(h.state().editor.running.load.followers[0].offset_m, 1.0);
+
+    let table = temp_path("travel.csv");
+    std::fs::write(&table, "time_s,position_m\n0,0\n0.01,1\n0.02,3\n0.03,6\n").unwrap();
+    h.state_mut().load_travel(&table);
+    h.run();
+    h.get_by_label_contains("4 rows, to x = 6 m");
+    assert!(h.state().editor.running.load.motion.travel.is_some());
+    assert!(h.query_all_by_label("set by the travel curve").count() >= 3);
+
+    let bad = temp_path("back.csv");
+    std::fs::write(&bad, "time_s,position_m\n0,0\n0.01,1\n0.02,0.5\n").unwrap();
+    h.state_mut().load_travel(&bad);
+    h.run();
+    h.get_by_label_contains("line 4");
+    h.get_by_label("Travel curve").click();
+    h.run();
+    h.get_by_label_contains("4 rows, x = 0 to 6 m");
+    h.get_by_label("Clear").click();
+    h.run();
+    assert!(h.state().editor.running.load.motion.travel.is_none());
+    assert_eq!(h.query_all_by_label("set by the travel curve").count(), 0);
+    let _ = std::fs::remove_file(table);
+    let _ = std::fs::remove_file(bad);
+}

@@ -410,7 +410,7 @@ fn bad_sweeps_are_refused_with_status_2() {
         ),
         (
             &["--vary", "mass=-5:5:5"],
-            "at load.mass = -5: load.mass = -5: must be greater than 0",
+            "at load.mass = -5: load.mass = -5: must not be negative",
         ),
         (
             &["--vary", "mass=1:2:1", "--vary", "mass=3,4"],

@@ -177,21 +177,44 @@ impl StaticBeam {
         Ok(self.state_at(force_n, a_m, x_m)?[0])
     }
 
-    /// The largest |deflection| at `x_m` as the force stands anywhere in
-    /// [from, to], and the force's position then: the influence line sampled
-    /// (steps and x itself included, where it has kinks) and refined by a
-    /// golden-section search around the best sample.
+    /// The largest |deflection| at `x_m` as a train of forces (offset
+    /// behind the lead, N) stands anywhere with its lead in [from, to], and
+    /// the lead's position then: the forces on the beam superposed, the
+    /// influence line sampled (each force's steps, x and the ends included,
+    /// where it has kinks) and refined by a golden-section search around
+    /// the best sample.
     pub fn max_deflection_over_path(
         &self,
-        force_n: f64,
+        forces: &[(f64, f64)],
         x_m: f64,
         from_m: f64,
         to_m: f64,
     ) -> Result<(f64, f64), StaticError> {
-        let positions = self.load_positions(from_m, to_m, 256, Some(x_m));
-        let from = positions[0];
-        let value = |a: f64| self.deflection_m(force_n, a, x_m).map(f64::abs);
-        let mut best = (0.0, from);
+        let length = self.length_m;
+        let (from, to) = (
+            from_m.max(0.0),
+            to_m.min(length + self.train_offset(forces)),
+        );
+        let samples = 256 * forces.len().max(1);
+        let mut positions: Vec<f64> = (0..=samples)
+            .map(|k| from + (to - from) * k as f64 / samples as f64)
+            .collect();
+        for &(d, _) in forces {
+            let kinks = self.segments.iter().map(|s| s.1).chain([0.0, x_m, length]);
+            positions.extend(kinks.map(|k| k + d).filter(|&a| a > from && a < to));
+        }
+        positions.sort_by(f64::total_cmp);
+        let value = |a: f64| -> Result<f64, StaticError> {
+            let mut y = 0.0;
+            for &(d, f) in forces {
+                let at = a - d;
+                if (0.0..=length).contains(&at) {
+                    y += self.deflection_m(f, at, x_m)?;
+                }
+            }
+            Ok(y.abs())
+        };
+        let mut best = (0.0, positions[0]);
         for &a in &positions {
             let v = value(a)?;
             if v > best.0 {
@@ -216,6 +239,10 @@ impl StaticBeam {
         let mid = 0.5 * (lo + hi);
         let v = value(mid)?;
         Ok(if v > best.0 { (v, mid) } else { best })
+    }
+
+    fn train_offset(&self, forces: &[(f64, f64)]) -> f64 {
+        forces.iter().map(|f| f.0).fold(0.0, f64::max)
     }
 }
 

@@ -17,19 +17,21 @@ pub enum FileTask {
     Save,
     ExportCsv,
     Screenshot,
+    /// A travel table for the load (CSV).
+    Travel,
 }
 
 impl FileTask {
     fn extension(self) -> &'static str {
         match self {
             FileTask::Load | FileTask::Save => "toml",
-            FileTask::ExportCsv => "csv",
+            FileTask::ExportCsv | FileTask::Travel => "csv",
             FileTask::Screenshot => "png",
         }
     }
 
     fn writes(self) -> bool {
-        self != FileTask::Load
+        !matches!(self, FileTask::Load | FileTask::Travel)
     }
 }
 
@@ -112,7 +114,7 @@ impl AppState {
     /// Opens the file dialog for `task`.
     pub fn open_dialog(&mut self, task: FileTask) {
         let (mut dialog, name) = match task {
-            FileTask::Load => (FileDialog::open_file(), None),
+            FileTask::Load | FileTask::Travel => (FileDialog::open_file(), None),
             FileTask::Save => (
                 FileDialog::save_file(),
                 Some(match &self.source {
@@ -131,7 +133,7 @@ impl AppState {
             ),
         };
         let folder = match (&self.source, task) {
-            (Source::File(path), FileTask::Load | FileTask::Save) => path
+            (Source::File(path), FileTask::Load | FileTask::Save | FileTask::Travel) => path
                 .parent()
                 .filter(|p| !p.as_os_str().is_empty())
                 .map_or_else(|| self.files.folder.clone(), Path::to_path_buf),
@@ -142,11 +144,13 @@ impl AppState {
             FileTask::Save => "Save the scenario (TOML)",
             FileTask::ExportCsv => "Export the transit's history (CSV)",
             FileTask::Screenshot => "Save a screenshot (PNG)",
+            FileTask::Travel => "Load the load's travel curve (CSV: time_s,position_m)",
         });
-        if task == FileTask::Load {
-            dialog = dialog.show_files_filter(Box::new(|p: &Path| {
+        if matches!(task, FileTask::Load | FileTask::Travel) {
+            let extension = task.extension();
+            dialog = dialog.show_files_filter(Box::new(move |p: &Path| {
                 p.extension()
-                    .is_some_and(|e| e.eq_ignore_ascii_case("toml"))
+                    .is_some_and(|e| e.eq_ignore_ascii_case(extension))
             }));
         }
         if let Some(name) = name {
@@ -217,6 +221,7 @@ impl AppState {
             FileTask::Load => self.load_from(path),
             FileTask::Save => self.save_to(path),
             FileTask::ExportCsv => self.export_to(path),
+            FileTask::Travel => self.load_travel(path),
             FileTask::Screenshot => self.actions.push(Action::Screenshot {
                 path: path.to_path_buf(),
                 size_px: self.files.screenshot_size.pixels(),

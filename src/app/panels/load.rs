@@ -58,16 +58,25 @@ pub(super) const LOAD_SLIDERS: [LoadSlider; 3] = [
 pub(super) fn load(ui: &mut Ui, editor: &mut ScenarioEditor) -> bool {
     let mut changed = false;
     let length = editor.draft.beam.length_m().max(1e-3);
-    let mut l = editor.draft.load;
+    let mut l = editor.draft.load.clone();
+    let on_table = l.motion.travel.is_some();
     egui::Grid::new("load").num_columns(2).show(ui, |ui| {
         for (spec, value) in LOAD_SLIDERS.iter().zip([
             &mut l.mass_kg,
             &mut l.motion.speed_m_per_s,
             &mut l.motion.acceleration_m_per_s2,
         ]) {
+            if on_table && spec.field != NumberField::Load(LoadKey::Mass) {
+                by_travel_curve(ui, spec.field);
+                continue;
+            }
             changed |= field_row(ui, editor, spec.field, spec.slider(value));
         }
-        changed |= field_row(ui, editor, NumberField::Load(LoadKey::Start), slider(&mut l.motion.start_m, 0.0..=length, false, " m"));
+        if on_table {
+            by_travel_curve(ui, NumberField::Load(LoadKey::Start));
+        } else {
+            changed |= field_row(ui, editor, NumberField::Load(LoadKey::Start), slider(&mut l.motion.start_m, 0.0..=length, false, " m"));
+        }
         changed |= field_row(ui, editor, NumberField::Load(LoadKey::Gravity), drag(&mut l.gravity_m_per_s2, 0.01, " m/s²"));
         changed |= field_row(ui, editor, NumberField::Load(LoadKey::ContactLength), slider(&mut l.contact_length_m, 0.0..=(0.25 * length), false, " m"));
         let label = ui.label("model").on_hover_text("Inertial: gravity plus the transverse, Coriolis, centripetal and tangential inertia of the mass. Gravity only: a moving constant force.");
@@ -96,4 +105,12 @@ pub(super) fn load(ui: &mut Ui, editor: &mut ScenarioEditor) -> bool {
     });
     editor.draft.load = l;
     changed
+}
+
+/// A row whose value the travel curve sets.
+fn by_travel_curve(ui: &mut Ui, field: NumberField) {
+    ui.label(field.spec().label);
+    ui.weak("set by the travel curve")
+        .on_hover_text("The travel curve (below) gives the load's position, speed and acceleration; clear it to set them here");
+    ui.end_row();
 }

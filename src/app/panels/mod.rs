@@ -22,6 +22,8 @@ mod scenario;
 mod segments;
 mod solver;
 mod supports;
+mod train;
+mod travel;
 mod view;
 mod widgets;
 

@@ -57,7 +57,7 @@ impl AppState {
     pub(super) fn step_button(&mut self, ui: &mut Ui) {
         if ui
             .button("Step")
-            .on_hover_text("→: one time step")
+            .on_hover_text("Right arrow key: one time step")
             .clicked()
         {
             self.step();

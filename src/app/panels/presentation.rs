@@ -7,6 +7,7 @@ use egui::{Color32, RichText, SliderClamping, Ui};
 use super::AppState;
 use super::load::LOAD_SLIDERS;
 use super::widgets::ERROR;
+use crate::scenario::{LoadKey, NumberField};
 use crate::text;
 
 /// Large, light-on-dark text a projector shows from the back of a room.
@@ -45,7 +46,8 @@ impl AppState {
         // Each slider a third of the width: long enough that a drag moves
         // the value smoothly, on linear ranges a lesson uses.
         let width = ui.available_width();
-        let mut load = self.editor.draft.load;
+        let mut load = self.editor.draft.load.clone();
+        let on_table = load.motion.travel.is_some();
         ui.horizontal(|ui| {
             for (slider, value) in LOAD_SLIDERS.iter().zip([
                 &mut load.mass_kg,
@@ -53,6 +55,10 @@ impl AppState {
                 &mut load.motion.acceleration_m_per_s2,
             ]) {
                 let spec = slider.field.spec();
+                // A travel curve sets the speed and acceleration: no slider.
+                if on_table && slider.field != NumberField::Load(LoadKey::Mass) {
+                    continue;
+                }
                 ui.vertical(|ui| {
                     let shown = format!("{} {}", text::number_to(*value, 4), spec.unit);
                     let label = ui

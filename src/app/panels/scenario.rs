@@ -11,6 +11,7 @@ use super::probes::probes;
 use super::segments::{segments_table, sketch};
 use super::solver::solver;
 use super::supports::supports;
+use super::train::{followers, suspension};
 use super::widgets::problem;
 use crate::scenario::{Draft, PRESETS};
 
@@ -47,6 +48,21 @@ impl AppState {
             .default_open(true)
             .show(ui, |ui| {
                 changed |= load(ui, &mut self.editor);
+                egui::CollapsingHeader::new("Travel curve")
+                    .default_open(self.editor.draft.load.motion.travel.is_some())
+                    .show(ui, |ui| {
+                        changed |= self.travel(ui);
+                    });
+                egui::CollapsingHeader::new("Followers (a train)")
+                    .default_open(!self.editor.draft.load.followers.is_empty())
+                    .show(ui, |ui| {
+                        changed |= followers(ui, &mut self.editor);
+                    });
+                egui::CollapsingHeader::new("Sprung mass")
+                    .default_open(self.editor.draft.load.sprung().is_some())
+                    .show(ui, |ui| {
+                        changed |= suspension(ui, &mut self.editor);
+                    });
             });
         egui::CollapsingHeader::new("Observation points")
             .default_open(true)

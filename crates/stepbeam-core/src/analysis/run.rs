@@ -310,7 +310,13 @@ fn probes(
         });
     }
     let load = &scenario.load;
-    let weight = load.mass_kg * load.gravity_m_per_s2;
+    let forces = load.static_forces_n();
+    // A unit influence scales to one load only; a train's is its own.
+    let probe_statics = match probe_statics {
+        ProbeStatics::Unit(_) if forces.len() > 1 => ProbeStatics::Exact,
+        other => other,
+    };
+    let weight = forces[0].1;
     Ok(positions
         .iter()
         .enumerate()
@@ -322,10 +328,10 @@ fn probes(
                 ProbeStatics::Exact => beam
                     .statics
                     .max_deflection_over_path(
-                        weight,
+                        &forces,
                         x,
-                        load.motion.start_m,
-                        beam.statics.length_m(),
+                        load.motion.start_position_m(),
+                        beam.statics.length_m() + load.train_length_m(),
                     )
                     .ok()
                     .map(|s| s.0),
@@ -388,15 +394,12 @@ impl Analysis {
         {
             return None;
         }
-        let inertial = MovingLoad {
-            model: LoadModel::Inertial,
-            ..s.load
-        };
+        let inertial = s.load.with_model(LoadModel::Inertial);
         let centreline = simulate(
             modes,
             &MovingLoad {
                 kinematics: Kinematics::Centreline,
-                ..inertial
+                ..inertial.clone()
             },
             &s.solver.transit,
         )

@@ -26,7 +26,7 @@ impl LoadComparison {
         muzzle_moves: bool,
         mut transit: impl FnMut(&MovingLoad) -> Result<TransitResult, E>,
     ) -> Result<LoadComparison, E> {
-        let with = |model| MovingLoad { model, ..*load };
+        let with = |model| load.with_model(model);
         Ok(LoadComparison {
             inertial: transit(&with(LoadModel::Inertial))?,
             gravity_only: transit(&with(LoadModel::GravityOnly))?,

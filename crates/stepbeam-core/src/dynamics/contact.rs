@@ -119,7 +119,7 @@ pub fn locate_patch<B: LoadBasis>(
 }
 
 /// One point carrying `mass_kg` at x, with the basis's rows there.
-fn patch_point<B: LoadBasis>(
+pub fn patch_point<B: LoadBasis>(
     basis: &mut B,
     x_m: f64,
     region: usize,

@@ -1,6 +1,7 @@
 //! The moving load as a user describes it (docs/theory.md §3): a point mass,
 //! its motion along the beam, what it puts on the beam (the load model) and
-//! which slope its path follows (the kinematics).
+//! which slope its path follows (the kinematics); the masses that follow it
+//! (a train of axles) and a sprung mass on top of it (a moving oscillator).
 
 use super::motion::LoadMotion;
 
@@ -41,10 +42,41 @@ impl Kinematics {
     }
 }
 
-/// A mass running along the beam: a point (the paper's), or bearing
-/// uniformly over a contact length centred on its position.
+/// A mass that moves with the lead load, `offset_m` behind it along the
+/// path (an axle of a train). It bears as the lead does (a point, or over
+/// the same contact length) and carries the same inertia terms.
 #[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Follower {
+    pub offset_m: f64,
+    pub mass_kg: f64,
+}
+
+/// A sprung mass on a spring and a damper above the lead load: the
+/// standard vehicle–bridge model. `sprung_mass_kg` = 0 is none.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Suspension {
+    pub sprung_mass_kg: f64,
+    pub stiffness_n_per_m: f64,
+    pub damping_n_s_per_m: f64,
+}
+
+impl Suspension {
+    /// √(k/m_s), the sprung mass's own frequency on a rigid ground (rad/s).
+    pub fn frequency_rad_s(&self) -> f64 {
+        (self.stiffness_n_per_m / self.sprung_mass_kg).sqrt()
+    }
+}
+
+/// The most followers a load may have.
+pub const MAX_FOLLOWERS: usize = 32;
+
+/// A mass running along the beam: a point (the paper's), or bearing
+/// uniformly over a contact length centred on its position; followed by
+/// any number of masses at fixed distances, and carrying a sprung mass
+/// where one is given.
+#[derive(Debug, Clone, PartialEq)]
 pub struct MovingLoad {
+    /// The lead's mass (its unsprung mass where a suspension is given).
     pub mass_kg: f64,
     /// The length it bears on, centred on s(t); 0 for a point.
     pub contact_length_m: f64,
@@ -52,9 +84,105 @@ pub struct MovingLoad {
     pub motion: LoadMotion,
     pub model: LoadModel,
     pub kinematics: Kinematics,
+    pub followers: Vec<Follower>,
+    pub suspension: Suspension,
 }
 
 impl MovingLoad {
+    /// The same load under another load model.
+    pub fn with_model(&self, model: LoadModel) -> MovingLoad {
+        MovingLoad {
+            model,
+            ..self.clone()
+        }
+    }
+
+    /// The load in a few words for a caption: "10 kg at 100 m/s", "10 kg
+    /// from 0 m/s at 500 m/s²", "10 kg on its travel curve (to 400 m/s)",
+    /// with its sprung mass and followers where it has them.
+    pub fn caption(&self) -> String {
+        use crate::text::number_to;
+        let motion = &self.motion;
+        let mass = number_to(self.mass_kg, 4);
+        let mut words = match &motion.travel {
+            Some(curve) => format!(
+                "{mass} kg on its travel curve (to {} m/s)",
+                number_to(curve.end_speed_m_per_s(), 4)
+            ),
+            None if motion.acceleration_m_per_s2 == 0.0 => {
+                format!("{mass} kg at {} m/s", number_to(motion.speed_m_per_s, 4))
+            }
+            None => format!(
+                "{mass} kg from {} m/s at {} m/s²",
+                number_to(motion.speed_m_per_s, 4),
+                number_to(motion.acceleration_m_per_s2, 4)
+            ),
+        };
+        if let Some(s) = self.sprung() {
+            words += &format!(" carrying {} kg sprung", number_to(s.sprung_mass_kg, 4));
+        }
+        match self.followers.len() {
+            0 => {}
+            1 => words += ", 1 follower",
+            n => words += &format!(", {n} followers"),
+        }
+        words
+    }
+
+    /// The suspension, where there is a sprung mass.
+    pub fn sprung(&self) -> Option<&Suspension> {
+        (self.suspension.sprung_mass_kg > 0.0).then_some(&self.suspension)
+    }
+
+    /// Every load that bears on the beam, the lead first: (offset behind
+    /// the lead, mass). The lead's mass here is its own (unsprung) one.
+    pub fn bearing_masses(&self) -> impl Iterator<Item = (f64, f64)> + '_ {
+        std::iter::once((0.0, self.mass_kg))
+            .chain(self.followers.iter().map(|f| (f.offset_m, f.mass_kg)))
+    }
+
+    /// The weights the loads press with standing still, lead first (the
+    /// lead's includes its sprung mass): (offset, N).
+    pub fn static_forces_n(&self) -> Vec<(f64, f64)> {
+        let g = self.gravity_m_per_s2;
+        let sprung = self.suspension.sprung_mass_kg.max(0.0);
+        self.bearing_masses()
+            .enumerate()
+            .map(|(j, (d, m))| (d, g * if j == 0 { m + sprung } else { m }))
+            .collect()
+    }
+
+    /// The largest offset behind the lead (0 with no followers).
+    pub fn train_length_m(&self) -> f64 {
+        self.followers
+            .iter()
+            .map(|f| f.offset_m)
+            .fold(0.0, f64::max)
+    }
+
+    /// Everything that moves: the lead, its sprung mass and the followers.
+    pub fn total_mass_kg(&self) -> f64 {
+        self.static_forces_n().iter().map(|f| f.1).sum::<f64>() / self.gravity_m_per_s2
+    }
+
+    /// When the last load has left a beam of `length_m` (the lead's exit
+    /// where it has no followers).
+    pub fn release_time_s(&self, length_m: f64) -> Option<f64> {
+        let patch = self.patch_length_m(length_m).unwrap_or(0.0);
+        self.motion
+            .exit_time_s(length_m + 0.5 * patch + self.train_length_m())
+    }
+
+    /// A lone mass with the paper's motion model: no followers, no suspension.
+    pub fn point(mass_kg: f64, gravity_m_per_s2: f64, motion: LoadMotion) -> MovingLoad {
+        MovingLoad {
+            mass_kg,
+            gravity_m_per_s2,
+            motion,
+            ..MovingLoad::paper()
+        }
+    }
+
     /// The length the load bears over on a beam of `length_m`, or `None`
     /// for a point. A contact length under 10⁻⁹ L is a point: at a step of
     /// section the point takes each side's rows in turn and a patch
@@ -78,13 +206,11 @@ impl MovingLoad {
             mass_kg: 10.0,
             contact_length_m: 0.0,
             gravity_m_per_s2: 9.81,
-            motion: LoadMotion {
-                start_m: 0.0,
-                speed_m_per_s: 100.0,
-                acceleration_m_per_s2: 0.0,
-            },
+            motion: LoadMotion::uniform(0.0, 100.0, 0.0),
             model: LoadModel::Inertial,
             kinematics: Kinematics::Paper,
+            followers: Vec::new(),
+            suspension: Suspension::default(),
         }
     }
 }

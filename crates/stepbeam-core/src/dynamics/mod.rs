@@ -14,10 +14,11 @@ mod moving_mass;
 mod newmark;
 mod probes;
 mod transit;
+mod travel;
 
 pub use basis::{LoadBasis, MuzzleSample, Row};
 pub use comparison::LoadComparison;
-pub use load::{Kinematics, LoadModel, MovingLoad};
+pub use load::{Follower, Kinematics, LoadModel, MAX_FOLLOWERS, MovingLoad, Suspension};
 pub use modal_basis::ModalBasis;
 pub use motion::LoadMotion;
 pub use moving_mass::MovingMass;
@@ -30,3 +31,4 @@ pub use transit::{
     ExitResponse, MAX_COORDINATE_STEPS, MAX_RECORD_BYTES, MAX_STEPS, Transit, TransitError,
     TransitResult, TransitSettings, inertia_coefficient_percent, run_to_end, simulate,
 };
+pub use travel::{TravelCurve, TravelError};

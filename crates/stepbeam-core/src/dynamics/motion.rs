@@ -1,21 +1,60 @@
-//! The load's path along the beam: s(t) = s₀ + v₀t + a t²/2 (docs/theory.md §3).
+//! The load's path along the beam: s(t) = s₀ + v₀t + a t²/2, or a travel
+//! curve from a table (docs/theory.md §3).
 
-/// Constant-acceleration motion along the beam axis.
-#[derive(Debug, Clone, Copy, PartialEq)]
+use std::sync::Arc;
+
+use super::travel::TravelCurve;
+
+/// Motion along the beam axis: constant acceleration, unless a travel
+/// curve is given, which then sets s(t) alone.
+#[derive(Debug, Clone, PartialEq)]
 pub struct LoadMotion {
     pub start_m: f64,
     pub speed_m_per_s: f64,
     pub acceleration_m_per_s2: f64,
+    /// A table of the travel (shared: a study's points copy the load).
+    pub travel: Option<Arc<TravelCurve>>,
 }
 
 impl LoadMotion {
+    /// Constant acceleration from `start_m` at `speed_m_per_s`.
+    pub fn uniform(start_m: f64, speed_m_per_s: f64, acceleration_m_per_s2: f64) -> LoadMotion {
+        LoadMotion {
+            start_m,
+            speed_m_per_s,
+            acceleration_m_per_s2,
+            travel: None,
+        }
+    }
+
     pub fn position_m(&self, t_s: f64) -> f64 {
-        self.start_m + t_s * (self.speed_m_per_s + 0.5 * self.acceleration_m_per_s2 * t_s)
+        match &self.travel {
+            Some(curve) => curve.state_at(t_s).0,
+            None => {
+                self.start_m + t_s * (self.speed_m_per_s + 0.5 * self.acceleration_m_per_s2 * t_s)
+            }
+        }
     }
 
     /// ṡ(t).
     pub fn speed_at_m_per_s(&self, t_s: f64) -> f64 {
-        self.speed_m_per_s + self.acceleration_m_per_s2 * t_s
+        match &self.travel {
+            Some(curve) => curve.state_at(t_s).1,
+            None => self.speed_m_per_s + self.acceleration_m_per_s2 * t_s,
+        }
+    }
+
+    /// s̈(t).
+    pub fn acceleration_at_m_per_s2(&self, t_s: f64) -> f64 {
+        match &self.travel {
+            Some(curve) => curve.state_at(t_s).2,
+            None => self.acceleration_m_per_s2,
+        }
+    }
+
+    /// Where the load starts: the travel curve's first row, or `start_m`.
+    pub fn start_position_m(&self) -> f64 {
+        self.travel.as_ref().map_or(self.start_m, |c| c.start_m())
     }
 
     /// The time at which the load reaches x = `length_m`, or `None` if it
@@ -26,6 +65,9 @@ impl LoadMotion {
 
     /// The time at which the load reaches x = `x_m` (> start), if it does.
     pub fn arrival_time_s(&self, x_m: f64) -> Option<f64> {
+        if let Some(curve) = &self.travel {
+            return curve.arrival_time_s(x_m);
+        }
         let distance = x_m - self.start_m;
         let (v, a) = (self.speed_m_per_s, self.acceleration_m_per_s2);
         if distance.is_nan() || distance <= 0.0 || v < 0.0 {
@@ -60,36 +102,20 @@ mod tests {
     /// acceleration) and √(2d/a) (from rest).
     #[test]
     fn arrival_times_of_huge_and_ordinary_transits() {
-        let steady = LoadMotion {
-            start_m: 0.0,
-            speed_m_per_s: 100.0,
-            acceleration_m_per_s2: 0.0,
-        };
+        let steady = LoadMotion::uniform(0.0, 100.0, 0.0);
         let t = steady.arrival_time_s(1e308).expect("finite");
         assert!((t / 1e306 - 1.0).abs() < 1e-15, "{t}");
         let t = steady.arrival_time_s(4.0).expect("finite");
         assert!((t - 0.04).abs() < 1e-16, "{t}");
-        let from_rest = LoadMotion {
-            start_m: 0.0,
-            speed_m_per_s: 0.0,
-            acceleration_m_per_s2: 2.0,
-        };
+        let from_rest = LoadMotion::uniform(0.0, 0.0, 2.0);
         let t = from_rest.arrival_time_s(1e300).expect("finite");
         assert!((t / 1e150 - 1.0).abs() < 1e-15, "{t}");
-        let fast = LoadMotion {
-            start_m: 0.0,
-            speed_m_per_s: 1e308,
-            acceleration_m_per_s2: 1e308,
-        };
+        let fast = LoadMotion::uniform(0.0, 1e308, 1e308);
         assert!(
             fast.arrival_time_s(1.0)
                 .is_some_and(|t| t > 0.0 && t < 1e-307)
         );
-        let stopping = LoadMotion {
-            start_m: 0.0,
-            speed_m_per_s: 1.0,
-            acceleration_m_per_s2: -1.0,
-        };
+        let stopping = LoadMotion::uniform(0.0, 1.0, -1.0);
         assert_eq!(stopping.arrival_time_s(1.0), None, "stops at 0.5 m");
     }
 }

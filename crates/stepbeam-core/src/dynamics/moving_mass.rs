@@ -17,11 +17,51 @@
 //! effective Newmark matrix is the beam's own (diagonal for the modes,
 //! banded for the elements) plus rank one, and Sherman–Morrison solves the
 //! non-symmetric system exactly with two solves of the beam's own.
+//!
+//! More than one bearing point — a contact patch's Gauss points, the
+//! followers of a train — makes the update rank k (Woodbury). A sprung
+//! mass m_s on a spring k and a damper c above the lead adds one
+//! coordinate z (along y, from the unstretched spring) and the force
+//! f_s = k(z − ȳ) + c(ż − dȳ/dt) between them, ȳ = N̄_w·q the lead's
+//! deflection along its path (averaged over its patch), dȳ/dt =
+//! N̄_w·q̇ + ṡN̄_ψ·q: m_s z̈ = m_s g − f_s, and f_s N̄_wᵀ on the beam. The z
+//! equation is eliminated from each solve (it is one scalar), which leaves
+//! the beam's own plus one more rank-one term.
 
 use super::basis::{LoadBasis, MuzzleSample, Row};
-use super::contact::{PatchPoint, locate_patch, woodbury};
+use super::contact::{PatchPoint, locate_patch, patch_point, woodbury};
 use super::load::{LoadModel, MovingLoad};
 use super::newmark::SecondOrderSystem;
+
+/// Which side of a landing of the time grid the rows are taken from: a load
+/// on a discontinuity then sees the region it leaves during the step that
+/// ends there, and the region it enters after it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Side {
+    Before,
+    After,
+}
+
+/// Where one load is in the transit.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Phase {
+    /// Not yet on the beam (a follower behind the left end).
+    Waiting,
+    On,
+    /// It has left at the right end.
+    Gone,
+}
+
+/// What happens at a landing of the time grid.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Event {
+    /// Load j (0 the lead, then the followers) comes onto the beam.
+    Enters(usize),
+    /// Load j leaves it.
+    Leaves(usize),
+    /// A load crosses a discontinuity of the rows.
+    Crosses,
+}
 
 /// The load's kinematic state at one time, with the rows located for it.
 struct AtLoad {
@@ -29,35 +69,74 @@ struct AtLoad {
     acceleration: f64,
 }
 
+/// The lead's rows averaged over the part of it on the beam: where the
+/// sprung mass's spring and damper act.
+#[derive(Debug, Clone)]
+struct SpringRows {
+    deflection: Vec<f64>,
+    path_slope: Vec<f64>,
+    /// ‖N̄_w‖ bounded as the points' mean.
+    norm: f64,
+}
+
 /// A beam (its basis) carrying the moving mass: the equations Newmark steps.
 pub struct MovingMass<B: LoadBasis> {
     basis: B,
     load: MovingLoad,
-    /// The load acts while t ≤ this (the exit time).
-    on_beam_until_s: f64,
-    /// Where set, the region whose rows the load sees, whatever s says.
-    pinned_region: Option<usize>,
-    /// The (time, region) the rows were last located for.
-    located_for: Option<(f64, Option<usize>)>,
+    /// Each bearing load's (offset behind the lead, mass), the lead first.
+    bearing: Vec<(f64, f64)>,
+    phases: Vec<Phase>,
+    side: Option<Side>,
+    /// The discontinuities of the basis's rows.
+    cuts: Vec<f64>,
+    /// The (time, side, phase generation) the rows were last located for.
+    located_for: Option<(f64, Option<Side>, u64)>,
+    /// Counts the changes of phase.
+    generation: u64,
     /// M⁻¹N_w or K₀⁻¹N_w, made by the solves.
     scratch: Vec<f64>,
-    /// Where the load bears over a length: its Gauss points, located with
-    /// the rows (see [`super::contact`]); empty for a point mass.
-    patch: Vec<PatchPoint>,
+    /// Whether the bearing is written as a list of points (a patch,
+    /// followers or a sprung mass); else the lead is the paper's single
+    /// point, on the basis's own rows.
+    general: bool,
+    /// Every bearing point of every load on the beam, with its load's index.
+    contacts: Vec<(usize, PatchPoint)>,
+    /// Where the sprung mass acts, while the lead is on the beam.
+    spring_rows: Option<SpringRows>,
 }
 
 impl<B: LoadBasis> MovingMass<B> {
     pub fn new(basis: B, load: MovingLoad) -> MovingMass<B> {
         let n = basis.dimension();
-        let on_beam_until_s = load.exit_time_s(basis.length_m()).unwrap_or(f64::INFINITY);
+        let length = basis.length_m();
+        let half_patch = 0.5 * load.patch_length_m(length).unwrap_or(0.0);
+        let bearing: Vec<(f64, f64)> = load.bearing_masses().collect();
+        let start = load.motion.start_position_m();
+        let phases = bearing
+            .iter()
+            .enumerate()
+            .map(|(j, &(d, _))| {
+                if j == 0 || start >= d - half_patch {
+                    Phase::On
+                } else {
+                    Phase::Waiting
+                }
+            })
+            .collect();
+        let general = bearing.len() > 1 || half_patch > 0.0 || load.sprung().is_some();
         MovingMass {
+            cuts: basis.discontinuities_m(),
             basis,
-            load,
-            on_beam_until_s,
-            pinned_region: None,
+            bearing,
+            phases,
+            side: None,
             located_for: None,
+            generation: 0,
             scratch: vec![0.0; n],
-            patch: Vec::new(),
+            general,
+            contacts: Vec::new(),
+            spring_rows: None,
+            load,
         }
     }
 
@@ -69,43 +148,134 @@ impl<B: LoadBasis> MovingMass<B> {
         &self.load
     }
 
-    /// The rows at the load at t, located once per (t, region); `None` once
-    /// the load has left.
+    /// The number of loads that bear (the lead and its followers).
+    pub fn load_count(&self) -> usize {
+        self.bearing.len()
+    }
+
+    /// The lead positions at which something happens, with what: each
+    /// load's entry (a follower behind the left end), its exit, and its
+    /// crossings of the discontinuities. The transit lands its time grid on
+    /// them.
+    pub fn landings(&self) -> Vec<(f64, Event)> {
+        let length = self.basis.length_m();
+        let half_patch = 0.5 * self.load.patch_length_m(length).unwrap_or(0.0);
+        let mut out = Vec::new();
+        for (j, &(d, _)) in self.bearing.iter().enumerate() {
+            if self.phases[j] == Phase::Waiting {
+                out.push((d - half_patch, Event::Enters(j)));
+            }
+            out.extend(self.cuts.iter().map(|&c| (c + d, Event::Crosses)));
+            out.push((length + half_patch + d, Event::Leaves(j)));
+        }
+        out
+    }
+
+    /// Takes the rows from one side of a landing, or (`None`) from where
+    /// each load is.
+    pub fn set_side(&mut self, side: Option<Side>) {
+        self.side = side;
+    }
+
+    /// A load enters or leaves.
+    pub fn apply(&mut self, event: Event) {
+        let (j, phase) = match event {
+            Event::Enters(j) => (j, Phase::On),
+            Event::Leaves(j) => (j, Phase::Gone),
+            Event::Crosses => return,
+        };
+        if let Some(p) = self.phases.get_mut(j) {
+            *p = phase;
+            self.generation += 1;
+        }
+    }
+
+    /// Each load's position while it is on the beam, the lead first.
+    pub fn positions_m(&self, t_s: f64) -> Vec<Option<f64>> {
+        let s = self.load.motion.position_m(t_s);
+        let length = self.basis.length_m();
+        self.bearing
+            .iter()
+            .zip(&self.phases)
+            .map(|(&(d, _), p)| (*p == Phase::On).then(|| (s - d).clamp(0.0, length)))
+            .collect()
+    }
+
+    /// The region of x on this side of a landing; `None` (the basis's own
+    /// choice) away from one. A load on a discontinuity at a landing is
+    /// there only to rounding: within 10⁻⁶ L it is taken as on it.
+    fn region(&self, x_m: f64) -> Option<usize> {
+        let tolerance = 1e-6 * self.basis.length_m();
+        let side = self.side?;
+        let edge = match side {
+            Side::Before => x_m - tolerance,
+            Side::After => x_m + tolerance,
+        };
+        Some(self.cuts.iter().filter(|&&c| c < edge).count())
+    }
+
+    /// The rows at the loads at t, located once per (t, side, phases);
+    /// `None` while no load is on the beam.
     fn at(&mut self, t_s: f64) -> Option<AtLoad> {
-        if t_s > self.on_beam_until_s * (1.0 + 1e-12) {
+        if !self.phases.contains(&Phase::On) {
             return None;
         }
-        let key = (t_s, self.pinned_region);
-        let motion = &self.load.motion;
+        let key = (t_s, self.side, self.generation);
         if self.located_for != Some(key) {
-            let s = motion.position_m(t_s);
-            if self.has_patch() {
-                self.patch = locate_patch(
-                    &mut self.basis,
-                    s,
-                    self.load.contact_length_m,
-                    self.load.mass_kg,
-                    self.load.kinematics,
-                );
+            let s = self.load.motion.position_m(t_s);
+            if self.general {
+                self.locate_contacts(s);
             } else {
-                self.basis
-                    .locate(s, self.pinned_region, self.load.kinematics);
+                let region = self.region(s);
+                self.basis.locate(s, region, self.load.kinematics);
             }
             self.located_for = Some(key);
         }
+        let motion = &self.load.motion;
         Some(AtLoad {
             speed: motion.speed_at_m_per_s(t_s),
-            acceleration: motion.acceleration_m_per_s2,
+            acceleration: motion.acceleration_at_m_per_s2(t_s),
         })
+    }
+
+    /// Every bearing point of the loads on the beam with the lead at s, and
+    /// the sprung mass's rows.
+    fn locate_contacts(&mut self, s_m: f64) {
+        self.contacts.clear();
+        self.spring_rows = None;
+        let length = self.basis.length_m();
+        let patch = self.load.patch_length_m(length);
+        let kinematics = self.load.kinematics;
+        let sprung = self.load.sprung().is_some();
+        for j in 0..self.bearing.len() {
+            if self.phases[j] != Phase::On {
+                continue;
+            }
+            let (d, mass) = self.bearing[j];
+            let x = s_m - d;
+            // Unit mass first: the points' shares of the load.
+            let mut points = match patch {
+                Some(l) => locate_patch(&mut self.basis, x, l, 1.0, kinematics),
+                None => {
+                    let x = x.clamp(0.0, length);
+                    let region = self
+                        .region(x)
+                        .unwrap_or_else(|| self.cuts.iter().filter(|&&c| c <= x).count());
+                    vec![patch_point(&mut self.basis, x, region, 1.0, kinematics)]
+                }
+            };
+            if j == 0 && sprung {
+                self.spring_rows = mean_rows(&points);
+            }
+            for p in &mut points {
+                p.mass_kg *= mass;
+            }
+            self.contacts.extend(points.into_iter().map(|p| (j, p)));
+        }
     }
 
     fn inertial(&self) -> bool {
         self.load.model == LoadModel::Inertial
-    }
-
-    /// Whether the load bears over a length (else it is the paper's point).
-    fn has_patch(&self) -> bool {
-        self.load.patch_length_m(self.basis.length_m()).is_some()
     }
 
     /// The mass's kinematic terms at one point, 2ṡN_ψ·v + ṡ²N_w″·q + s̈N_ψ·q:
@@ -116,73 +286,100 @@ impl<B: LoadBasis> MovingMass<B> {
             + at.acceleration * dot(Row::PathSlope, q)
     }
 
-    /// From now on the load sees region `region`'s rows, or with `None` the
-    /// region holding s(t).
-    pub fn pin_region(&mut self, region: Option<usize>) {
-        self.pinned_region = region;
+    /// The force between the sprung mass and the lead, pressing on the
+    /// beam: k(z − ȳ) + c(ż − dȳ/dt) when inertial, the sprung weight m_s g
+    /// when gravity-only; `None` with no sprung mass or the lead off.
+    fn spring_force_n(&self, at: &AtLoad, q: &[f64], v: &[f64]) -> Option<f64> {
+        let suspension = self.load.sprung()?;
+        let rows = self.spring_rows.as_ref()?;
+        if !self.inertial() {
+            return Some(suspension.sprung_mass_kg * self.load.gravity_m_per_s2);
+        }
+        let n = self.basis.dimension();
+        let y = dense_dot(&rows.deflection, &q[..n]);
+        let y_rate =
+            dense_dot(&rows.deflection, &v[..n]) + at.speed * dense_dot(&rows.path_slope, &q[..n]);
+        Some(
+            suspension.stiffness_n_per_m * (q[n] - y)
+                + suspension.damping_n_s_per_m * (v[n] - y_rate),
+        )
     }
 
-    /// From now on the load is off the beam (it has left at the exit).
-    pub fn release_load(&mut self) {
-        self.on_beam_until_s = f64::NEG_INFINITY;
-    }
-
-    /// The force the load presses on the beam with at t, along y: m g, less
-    /// m times its transverse acceleration where it is inertial,
-    /// ÿ = N_w·q̈ + 2ṡN_ψ·q̇ + ṡ²N_w″·q + s̈N_ψ·q; 0 once it has left.
-    pub fn load_force_n(&mut self, t_s: f64, q: &[f64], v: &[f64], a: &[f64]) -> f64 {
+    /// The force each load presses on the beam with at t, along y, lead
+    /// first (with its sprung mass's force): m g, less m times its
+    /// transverse acceleration where it is inertial,
+    /// ÿ = N_w·q̈ + 2ṡN_ψ·q̇ + ṡ²N_w″·q + s̈N_ψ·q; 0 for a load off the beam.
+    pub fn load_forces_n(&mut self, t_s: f64, q: &[f64], v: &[f64], a: &[f64], out: &mut [f64]) {
+        out.iter_mut().for_each(|f| *f = 0.0);
         let Some(at) = self.at(t_s) else {
-            return 0.0;
+            return;
         };
+        let n = self.basis.dimension();
+        let (qb, vb, ab) = (&q[..n], &v[..n], &a[..n]);
         let g = self.load.gravity_m_per_s2;
         let inertial = self.inertial();
-        if self.has_patch() {
-            return self
-                .patch
-                .iter()
-                .map(|p| {
-                    let mut f = p.mass_kg * g;
-                    if inertial {
-                        let dot = |r, x: &[f64]| p.dot(r, x);
-                        f -= p.mass_kg
-                            * (p.dot(Row::Deflection, a) + Self::convective(&at, dot, q, v));
-                    }
-                    f
-                })
-                .sum();
+        if !self.general {
+            let m = self.load.mass_kg;
+            let mut force = m * g;
+            if inertial {
+                let b = &self.basis;
+                let dot = |r, x: &[f64]| b.dot(r, x);
+                force -= m * (b.dot(Row::Deflection, ab) + Self::convective(&at, dot, qb, vb));
+            }
+            out[0] = force;
+            return;
         }
-        let m = self.load.mass_kg;
-        let mut force = m * g;
-        if inertial {
-            let b = &self.basis;
-            let dot = |r, x: &[f64]| b.dot(r, x);
-            force -= m * (b.dot(Row::Deflection, a) + Self::convective(&at, dot, q, v));
+        for (j, p) in &self.contacts {
+            let mut f = p.mass_kg * g;
+            if inertial {
+                let dot = |r, x: &[f64]| p.dot(r, x);
+                f -= p.mass_kg * (p.dot(Row::Deflection, ab) + Self::convective(&at, dot, qb, vb));
+            }
+            out[*j] += f;
         }
-        force
+        if let Some(f) = self.spring_force_n(&at, q, v) {
+            out[0] += f;
+        }
     }
 
-    /// ‖N_w(s)‖_{M⁻¹} at t; 0 once the load has left.
+    /// The total force of the loads on the beam at t (see
+    /// [`Self::load_forces_n`]).
+    pub fn load_force_n(&mut self, t_s: f64, q: &[f64], v: &[f64], a: &[f64]) -> f64 {
+        let mut forces = vec![0.0; self.bearing.len()];
+        self.load_forces_n(t_s, q, v, a, &mut forces);
+        forces.iter().sum()
+    }
+
+    /// Σ m‖N_w(s)‖_{M⁻¹} over the loads at t (the sprung mass at its lead):
+    /// with g, the most force-norm they can press with; 0 with none on.
     pub fn load_vector_norm(&mut self, t_s: f64) -> f64 {
-        match self.at(t_s) {
-            // ‖Σ m_g N_g‖ ≤ m Σ (m_g/m)‖N_g‖.
-            Some(_) if self.has_patch() => {
-                let m = self.load.mass_kg;
-                self.patch
-                    .iter()
-                    .map(|p| p.mass_kg / m * p.deflection_norm)
-                    .sum()
-            }
-            Some(_) => self.basis.deflection_norm(),
-            None => 0.0,
+        if self.at(t_s).is_none() {
+            return 0.0;
         }
+        if !self.general {
+            return self.load.mass_kg * self.basis.deflection_norm();
+        }
+        // ‖Σ m_g N_g‖ ≤ Σ m_g‖N_g‖.
+        let points: f64 = self
+            .contacts
+            .iter()
+            .map(|(_, p)| p.mass_kg * p.deflection_norm)
+            .sum();
+        let sprung = match (self.load.sprung(), &self.spring_rows) {
+            (Some(s), Some(rows)) => s.sprung_mass_kg * rows.norm,
+            _ => 0.0,
+        };
+        points + sprung
     }
 
     pub fn energy(&mut self, q: &[f64], v: &[f64]) -> f64 {
-        self.basis.energy(q, v)
+        let n = self.basis.dimension();
+        self.basis.energy(&q[..n], &v[..n])
     }
 
     pub fn muzzle(&self, q: &[f64], v: &[f64]) -> MuzzleSample {
-        self.basis.muzzle(q, v)
+        let n = self.basis.dimension();
+        self.basis.muzzle(&q[..n], &v[..n])
     }
 
     /// x −= z · (row_u · x)/(1 + row_u · z), row_u = u given by its parts
@@ -201,46 +398,86 @@ impl<B: LoadBasis> MovingMass<B> {
     }
 }
 
-/// The patch's versions of the two solves: a sum over its Gauss points
-/// where the point mass has one term, Woodbury where it has
-/// Sherman–Morrison.
+fn dense_dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(p, q)| p * q).sum()
+}
+
+/// The share-weighted mean of the points' rows: where a force spread as
+/// they bear acts; `None` for no points.
+fn mean_rows(points: &[PatchPoint]) -> Option<SpringRows> {
+    let total: f64 = points.iter().map(|p| p.mass_kg).sum();
+    if !(total > 0.0) {
+        return None;
+    }
+    let n = points[0].deflection.len();
+    let mut rows = SpringRows {
+        deflection: vec![0.0; n],
+        path_slope: vec![0.0; n],
+        norm: 0.0,
+    };
+    for p in points {
+        let w = p.mass_kg / total;
+        p.scatter(Row::Deflection, w, &mut rows.deflection);
+        p.scatter(Row::PathSlope, w, &mut rows.path_slope);
+        rows.norm += w * p.deflection_norm;
+    }
+    Some(rows)
+}
+
+/// The bearing written as a list of points: a sum over them where the
+/// point mass has one term, Woodbury where it has Sherman–Morrison, and the
+/// sprung mass's coordinate eliminated.
 impl<B: LoadBasis> MovingMass<B> {
-    /// a = M(t)⁻¹(F − C(t)v − K(t)q), M(t) = M + Σ m_g N_gᵀN_g; `a` holds
-    /// −(Kq + Cv) on entry.
-    fn patch_acceleration(&mut self, at: &AtLoad, q: &[f64], v: &[f64], a: &mut [f64]) {
+    /// a = M(t)⁻¹(F − C(t)v − K(t)q), M(t) = M + Σ m_g N_gᵀN_g; `a[..n]`
+    /// holds −(Kq + Cv) on entry.
+    fn general_acceleration(&mut self, at: &AtLoad, q: &[f64], v: &[f64], a: &mut [f64]) {
+        let n = self.basis.dimension();
         let g = self.load.gravity_m_per_s2;
         let inertial = self.inertial();
-        for p in &self.patch {
+        let (qb, vb) = (&q[..n], &v[..n]);
+        for (_, p) in &self.contacts {
             let mut coefficient = p.mass_kg * g;
             if inertial {
                 let dot = |r, x: &[f64]| p.dot(r, x);
-                coefficient -= p.mass_kg * Self::convective(at, dot, q, v);
+                coefficient -= p.mass_kg * Self::convective(at, dot, qb, vb);
             }
-            p.scatter(Row::Deflection, coefficient, a);
+            p.scatter(Row::Deflection, coefficient, &mut a[..n]);
         }
-        self.basis.solve_mass(a);
+        let spring = self.spring_force_n(at, q, v);
+        if let (Some(f), Some(rows)) = (spring, &self.spring_rows) {
+            for (ai, r) in a[..n].iter_mut().zip(&rows.deflection) {
+                *ai += f * r;
+            }
+        }
+        self.basis.solve_mass(&mut a[..n]);
         if inertial {
             let z: Vec<Vec<f64>> = self
-                .patch
+                .contacts
                 .iter()
-                .map(|p| {
+                .map(|(_, p)| {
                     let mut z = p.deflection.clone();
                     self.basis.solve_mass(&mut z);
                     z
                 })
                 .collect();
             let u: Vec<Vec<f64>> = self
-                .patch
+                .contacts
                 .iter()
-                .map(|p| p.combination([1.0, 0.0, 0.0]))
+                .map(|(_, p)| p.combination([1.0, 0.0, 0.0]))
                 .collect();
-            woodbury(&u, &z, a);
+            woodbury(&u, &z, &mut a[..n]);
+        }
+        if let Some(suspension) = self.load.sprung() {
+            a[n] = match spring {
+                Some(f) if inertial => g - f / suspension.sprung_mass_kg,
+                _ => 0.0,
+            };
         }
     }
 
-    /// (K(t) + c_m M(t) + c_c C(t)) x = F + M(t) w_m + C(t) w_c, with `x`
-    /// holding M w_m + C w_c on entry.
-    fn patch_solve_effective(
+    /// (K(t) + c_m M(t) + c_c C(t)) x = F + M(t) w_m + C(t) w_c, with
+    /// `x[..n]` holding the beam's own M w_m + C w_c on entry.
+    fn general_solve_effective(
         &mut self,
         at: Option<&AtLoad>,
         c_m: f64,
@@ -249,36 +486,71 @@ impl<B: LoadBasis> MovingMass<B> {
         w_c: &[f64],
         x: &mut [f64],
     ) {
+        let n = self.basis.dimension();
         let g = self.load.gravity_m_per_s2;
         let inertial = self.inertial();
         if let Some(at) = at {
-            for p in &self.patch {
+            for (_, p) in &self.contacts {
                 let mut coefficient = p.mass_kg * g;
                 if inertial {
                     coefficient += p.mass_kg
-                        * (p.dot(Row::Deflection, w_m)
-                            + 2.0 * at.speed * p.dot(Row::PathSlope, w_c));
+                        * (p.dot(Row::Deflection, &w_m[..n])
+                            + 2.0 * at.speed * p.dot(Row::PathSlope, &w_c[..n]));
                 }
-                p.scatter(Row::Deflection, coefficient, x);
+                p.scatter(Row::Deflection, coefficient, &mut x[..n]);
             }
         }
-        self.basis.solve_effective(c_m, c_c, x);
+        // The sprung mass's row, −r·x_b + d·z = rhs_z, eliminated:
+        // r = e N̄_w + cṡ N̄_ψ, e = k + c_c c, d = e + c_m m_s.
+        let mut eliminated: Option<(f64, f64, Vec<f64>)> = None;
+        if let Some(suspension) = self.load.sprung().copied() {
+            match (&self.spring_rows, at) {
+                (Some(rows), Some(at)) if inertial => {
+                    let (k, c, m_s) = (
+                        suspension.stiffness_n_per_m,
+                        suspension.damping_n_s_per_m,
+                        suspension.sprung_mass_kg,
+                    );
+                    let delta = dense_dot(&rows.deflection, &w_c[..n]) - w_c[n];
+                    let rhs_z = m_s * g + m_s * w_m[n] - c * delta;
+                    let e = k + c_c * c;
+                    let d = e + c_m * m_s;
+                    let load = c * delta + e / d * rhs_z;
+                    for (xi, r) in x[..n].iter_mut().zip(&rows.deflection) {
+                        *xi += load * r;
+                    }
+                    let r: Vec<f64> = rows
+                        .deflection
+                        .iter()
+                        .zip(&rows.path_slope)
+                        .map(|(w, p)| e * w + c * at.speed * p)
+                        .collect();
+                    eliminated = Some((rhs_z, d, r));
+                }
+                (Some(rows), Some(_)) => {
+                    let weight = suspension.sprung_mass_kg * g;
+                    for (xi, r) in x[..n].iter_mut().zip(&rows.deflection) {
+                        *xi += weight * r;
+                    }
+                    x[n] = w_m[n];
+                }
+                // Off the beam the sprung mass is not followed.
+                _ => x[n] = w_m[n],
+            }
+        }
+        self.basis.solve_effective(c_m, c_c, &mut x[..n]);
         let Some(at) = at.filter(|_| inertial) else {
             return;
         };
-        let z: Vec<Vec<f64>> = self
-            .patch
+        let mut lefts: Vec<Vec<f64>> = self
+            .contacts
             .iter()
-            .map(|p| {
-                let mut z = p.deflection.clone();
-                self.basis.solve_effective(c_m, c_c, &mut z);
-                z
-            })
+            .map(|(_, p)| p.deflection.clone())
             .collect();
-        let u: Vec<Vec<f64>> = self
-            .patch
+        let mut u: Vec<Vec<f64>> = self
+            .contacts
             .iter()
-            .map(|p| {
+            .map(|(_, p)| {
                 p.combination([
                     c_m,
                     at.acceleration + 2.0 * c_c * at.speed,
@@ -286,24 +558,40 @@ impl<B: LoadBasis> MovingMass<B> {
                 ])
             })
             .collect();
-        woodbury(&u, &z, x);
+        if let (Some((_, d, r)), Some(rows), Some(s)) =
+            (&eliminated, &self.spring_rows, self.load.sprung())
+        {
+            let factor = c_m * s.sprung_mass_kg / d;
+            lefts.push(rows.deflection.clone());
+            u.push(r.iter().map(|ri| factor * ri).collect());
+        }
+        for z in &mut lefts {
+            self.basis.solve_effective(c_m, c_c, z);
+        }
+        woodbury(&u, &lefts, &mut x[..n]);
+        if let Some((rhs_z, d, r)) = eliminated {
+            x[n] = (rhs_z + dense_dot(&r, &x[..n])) / d;
+        }
     }
 }
 
 impl<B: LoadBasis> SecondOrderSystem for MovingMass<B> {
+    /// The beam's coordinates, and the sprung mass's where there is one.
     fn dimension(&self) -> usize {
-        self.basis.dimension()
+        self.basis.dimension() + usize::from(self.load.sprung().is_some())
     }
 
     /// a = M(t)⁻¹ (F − C(t)v − K(t)q), M(t) = M + mN_wᵀN_w by Sherman–Morrison.
     fn acceleration(&mut self, t_s: f64, q: &[f64], v: &[f64], a: &mut [f64]) {
-        self.basis.internal_forces(q, v, a);
+        let n = self.basis.dimension();
+        self.basis.internal_forces(&q[..n], &v[..n], &mut a[..n]);
         let Some(at) = self.at(t_s) else {
-            self.basis.solve_mass(a);
+            self.basis.solve_mass(&mut a[..n]);
+            a[n..].iter_mut().for_each(|x| *x = 0.0);
             return;
         };
-        if self.has_patch() {
-            self.patch_acceleration(&at, q, v, a);
+        if self.general {
+            self.general_acceleration(&at, q, v, a);
             return;
         }
         let m = self.load.mass_kg;
@@ -338,10 +626,12 @@ impl<B: LoadBasis> SecondOrderSystem for MovingMass<B> {
         w_c: &[f64],
         x: &mut [f64],
     ) {
-        self.basis.effective_load(c_m, c_c, w_m, w_c, x);
+        let n = self.basis.dimension();
+        self.basis
+            .effective_load(c_m, c_c, &w_m[..n], &w_c[..n], &mut x[..n]);
         let at = self.at(t_s);
-        if self.has_patch() {
-            self.patch_solve_effective(at.as_ref(), c_m, c_c, w_m, w_c, x);
+        if self.general {
+            self.general_solve_effective(at.as_ref(), c_m, c_c, w_m, w_c, x);
             return;
         }
         let m = self.load.mass_kg;

@@ -136,34 +136,41 @@ impl<'a> Recovery<'a> {
     fn at_step(&mut self, k: usize, out: &mut [Sample]) {
         let r = self.result;
         let (mut q, v) = (r.coordinates(k), r.coordinate_velocities(k));
-        let force = r.load_force_n.get(k).copied().unwrap_or(0.0);
         let mut statics: Option<Vec<[f64; 4]>> = None;
-        if let (Some(beam), Some(s)) = (self.fields.static_completion(), r.load_position_m(k))
-            && force != 0.0
+        let bearing = r.bearing_at(k);
+        if let Some(beam) = self.fields.static_completion()
+            && !bearing.is_empty()
         {
-            // The force where it bears: at s, or spread evenly over the
-            // part of the contact patch on the beam (Gauss points), as the
-            // transit spreads it.
+            // Each load's force where it bears: at its position, or spread
+            // evenly over the part of its contact patch on the beam (Gauss
+            // points), as the transit spreads it.
             let length = self.fields.length_m();
-            let points = bearing_points(s, r.load.patch_length_m(length), length);
-            let total: f64 = points.iter().map(|p| p.1).sum();
+            let patch = r.load.patch_length_m(length);
             self.shifted.copy_from_slice(q);
             let mut line = vec![[0.0; 4]; self.xs_m.len()];
-            let mut complete = total > 0.0;
-            for &(x, share) in &points {
-                let f = force * share / total;
-                let Ok(part) = beam.states_along(f, x, &self.xs_m) else {
+            let mut complete = true;
+            'loads: for &(s, force) in &bearing {
+                let points = bearing_points(s, patch, length);
+                let total: f64 = points.iter().map(|p| p.1).sum();
+                if !(total > 0.0) {
                     complete = false;
                     break;
-                };
-                for (l, p) in line.iter_mut().zip(part) {
-                    for c in 0..4 {
-                        l[c] += p[c];
-                    }
                 }
-                self.fields.unit_static_coordinates(x, &mut self.unit);
-                for (o, ui) in self.shifted.iter_mut().zip(&self.unit) {
-                    *o -= f * ui;
+                for &(x, share) in &points {
+                    let f = force * share / total;
+                    let Ok(part) = beam.states_along(f, x, &self.xs_m) else {
+                        complete = false;
+                        break 'loads;
+                    };
+                    for (l, p) in line.iter_mut().zip(part) {
+                        for c in 0..4 {
+                            l[c] += p[c];
+                        }
+                    }
+                    self.fields.unit_static_coordinates(x, &mut self.unit);
+                    for (o, ui) in self.shifted.iter_mut().zip(&self.unit) {
+                        *o -= f * ui;
+                    }
                 }
             }
             if complete {
@@ -351,15 +358,15 @@ pub fn summarise(
     statics: &StaticBeam,
 ) -> Vec<ProbeSummary> {
     let load = &result.load;
-    let force = load.mass_kg * load.gravity_m_per_s2;
+    let forces = load.static_forces_n();
     histories
         .iter()
         .map(|h| {
             let statics: Result<(f64, f64), StaticError> = statics.max_deflection_over_path(
-                force,
+                &forces,
                 h.x_m,
-                load.motion.start_m,
-                statics.length_m(),
+                load.motion.start_position_m(),
+                statics.length_m() + load.train_length_m(),
             );
             ProbeSummary::from_history(result, h, statics.ok().map(|s| s.0))
         })

@@ -6,7 +6,7 @@
 use super::basis::{LoadBasis, MuzzleSample};
 use super::load::MovingLoad;
 use super::modal_basis::ModalBasis;
-use super::moving_mass::MovingMass;
+use super::moving_mass::{Event, MovingMass, Side};
 use super::newmark::{Newmark, NewmarkParameters, NewmarkState, SecondOrderSystem};
 use crate::modal::{ModalValue, ModeSet};
 use crate::text;
@@ -105,6 +105,93 @@ pub enum TransitError {
     },
     #[error("there are no modes to integrate")]
     NoModes,
+    #[error(
+        "the sprung mass's own frequency √(k/m_s) = {} Hz needs Δt ≤ {} s to be followed (ω·Δt ≤ {SUSPENSION_STEP}, {} steps a period), and Δt = {} s is longer; use a smaller time step, or a softer suspension",
+        text::number(*frequency_hz),
+        text::number(*largest_time_step_s),
+        (std::f64::consts::TAU / SUSPENSION_STEP).floor(),
+        text::number(*time_step_s)
+    )]
+    SuspensionUnresolved {
+        frequency_hz: f64,
+        time_step_s: f64,
+        largest_time_step_s: f64,
+    },
+    #[error(
+        "Newmark β = {}, γ = {} is only conditionally stable, and a sprung mass adds a frequency (its wheel hop) the check of the time step does not bound; use β = 0.25, γ = 0.5 (the average acceleration rule, stable for every time step) with a suspension",
+        text::number(*beta),
+        text::number(*gamma)
+    )]
+    SuspensionNeedsStableScheme { beta: f64, gamma: f64 },
+}
+
+/// The largest ω_s·Δt at which the sprung mass's own motion is followed:
+/// the average acceleration rule's period error is (ωΔt)²/12, 2 % here.
+pub const SUSPENSION_STEP: f64 = 0.5;
+
+/// Refuses a suspension the time grid cannot follow.
+fn check_suspension(
+    suspension: &super::load::Suspension,
+    settings: &TransitSettings,
+) -> Result<(), TransitError> {
+    let newmark = settings.newmark;
+    if !newmark.is_unconditionally_stable() {
+        return Err(TransitError::SuspensionNeedsStableScheme {
+            beta: newmark.beta,
+            gamma: newmark.gamma,
+        });
+    }
+    let omega = suspension.frequency_rad_s();
+    if !(omega * settings.time_step_s <= SUSPENSION_STEP) {
+        return Err(TransitError::SuspensionUnresolved {
+            frequency_hz: omega / std::f64::consts::TAU,
+            time_step_s: settings.time_step_s,
+            largest_time_step_s: SUSPENSION_STEP / omega,
+        });
+    }
+    Ok(())
+}
+
+/// The landings of the time grid: each event's time, in order, those
+/// closer than [`MERGED_GAP`] Δt merged into one (at the lead's exit where
+/// that is one of them, so that the exit lands exactly).
+fn landing_times<B: LoadBasis>(
+    system: &MovingMass<B>,
+    load: &MovingLoad,
+    exit_time_s: f64,
+    time_step_s: f64,
+) -> Vec<Break> {
+    let start = load.motion.start_position_m();
+    let mut timed: Vec<(f64, Event)> = system
+        .landings()
+        .into_iter()
+        .filter(|&(x, _)| x > start)
+        .filter_map(|(x, event)| {
+            let t = if event == Event::Leaves(0) {
+                Some(exit_time_s)
+            } else {
+                load.motion.arrival_time_s(x)
+            };
+            t.map(|t| (t, event))
+        })
+        .collect();
+    timed.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let mut breaks: Vec<Break> = Vec::new();
+    for (t, event) in timed {
+        match breaks.last_mut() {
+            Some(b) if t - b.time_s <= MERGED_GAP * time_step_s => {
+                b.events.push(event);
+                if event == Event::Leaves(0) {
+                    b.time_s = t;
+                }
+            }
+            _ => breaks.push(Break {
+                time_s: t,
+                events: vec![event],
+            }),
+        }
+    }
+    breaks
 }
 
 /// The muzzle when the load leaves it.
@@ -127,11 +214,11 @@ impl ExitResponse {
 }
 
 /// A time the grid lands on: where the equations change.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 struct Break {
     time_s: f64,
-    /// The region the load enters, or `None` when it leaves the beam.
-    enters: Option<usize>,
+    /// What happens then (a load enters, leaves, crosses a discontinuity).
+    events: Vec<Event>,
 }
 
 /// A stepping transit, for callers that advance it themselves (the window's
@@ -139,30 +226,36 @@ struct Break {
 ///
 /// The time grid lands exactly on the exit and on every crossing of a
 /// discontinuity of the model (a step in the beam, where φ″ jumps with EI; a
-/// mesh node): a step straddling a jump would lose an order of accuracy. The
-/// step that ends on a crossing sees the region being left; the acceleration
-/// is then recomputed in the region entered.
+/// mesh node), by every load, and where a follower enters or leaves: a step
+/// straddling a jump would lose an order of accuracy. The step that ends on
+/// a crossing sees the region being left; the acceleration is then
+/// recomputed in the region entered.
 pub struct Transit<B: LoadBasis> {
     system: MovingMass<B>,
     load: MovingLoad,
     settings: TransitSettings,
     newmark: Newmark,
     state: NewmarkState,
+    /// When the lead leaves the beam: the exit the results are read at.
     exit_time_s: f64,
+    /// When the last load leaves it.
+    release_time_s: f64,
     end_time_s: f64,
     breaks: Vec<Break>,
     next_break: usize,
+    /// Whether the last step landed on the lead's exit.
+    landed_on_exit: bool,
     /// The index k of the last point of the grid kΔt reached: times come
     /// from the count, not a running sum, so that they print as 0.8 and not
     /// 0.799299999999956. A crossing between two grid points is a point of
     /// its own, and the step after it returns to the grid.
     grid_index: u64,
-    /// The load's force on the beam at the current time (0 once it has left).
-    load_force_n: f64,
-    /// ∫ m g ‖N(s)‖ dt / √2 so far: the most √energy a moving weight can
+    /// Each load's force on the beam at the current time (0 off it).
+    load_forces_n: Vec<f64>,
+    /// ∫ g Σ m‖N(s)‖ dt / √2 so far: the most √energy moving weights can
     /// have put in.
     energy_bound: f64,
-    /// ‖N(s)‖ at the current time.
+    /// Σ m‖N(s)‖ at the current time.
     load_norm: f64,
 }
 
@@ -213,7 +306,13 @@ impl<B: LoadBasis> Transit<B> {
         let exit_time_s = load
             .exit_time_s(length_m)
             .ok_or(TransitError::NeverExits { length_m })?;
-        let end_time_s = exit_time_s + settings.free_vibration_s;
+        let release_time_s = load
+            .release_time_s(length_m)
+            .ok_or(TransitError::NeverExits {
+                length_m: length_m + load.train_length_m(),
+            })?
+            .max(exit_time_s);
+        let end_time_s = release_time_s + settings.free_vibration_s;
         let newmark = settings.newmark;
         let limit = newmark.stability_limit(0.0);
         let highest = basis.highest_frequency_rad_s();
@@ -227,56 +326,55 @@ impl<B: LoadBasis> Transit<B> {
                 largest_stable_time_step_s: limit / highest,
             });
         }
-        let discontinuities = basis.discontinuities_m();
-        // Every crossing adds at most one step.
-        let steps = (end_time_s / settings.time_step_s).ceil() + 1.0 + discontinuities.len() as f64;
+        if let Some(suspension) = load.sprung() {
+            check_suspension(suspension, settings)?;
+        }
+        let dimension = basis.dimension();
+        let mut system = MovingMass::new(basis, load.clone());
+        let breaks = landing_times(&system, load, exit_time_s, settings.time_step_s);
+        // Every landing adds at most one step.
+        let steps = (end_time_s / settings.time_step_s).ceil() + 1.0 + breaks.len() as f64;
         if steps.is_nan() || steps > MAX_STEPS as f64 {
             return Err(TransitError::TooManySteps { steps });
         }
         // Estimated before anything is allocated: q and q̇ per step, plus
         // the muzzle, the force and the time.
-        let dimension = basis.dimension();
-        let bytes = steps * (2.0 * dimension as f64 + 5.0) * 8.0;
+        let bytes = steps * (2.0 * dimension as f64 + 5.0 + system.load_count() as f64) * 8.0;
         if bytes > MAX_RECORD_BYTES || steps * dimension as f64 > MAX_COORDINATE_STEPS {
             return Err(TransitError::TooLarge {
                 steps,
                 dimension,
                 bytes,
-                crossings: discontinuities.len(),
+                crossings: breaks.len(),
             });
         }
-        let mut breaks: Vec<Break> = discontinuities
-            .into_iter()
-            .enumerate()
-            .filter(|&(_, x)| x > load.motion.start_m)
-            .filter_map(|(k, x)| {
-                load.motion.arrival_time_s(x).map(|time_s| Break {
-                    time_s,
-                    enters: Some(k + 1),
-                })
-            })
-            .collect();
-        breaks.push(Break {
-            time_s: exit_time_s,
-            enters: None,
-        });
-        let mut system = MovingMass::new(basis, *load);
-        let state = NewmarkState::at_rest(&mut system, 0.0);
-        let load_force_n = system.load_force_n(0.0, &state.q, &state.v, &state.a);
+        let mut state = NewmarkState::at_rest(&mut system, 0.0);
+        if let Some(suspension) = load.sprung() {
+            // The sprung mass starts at rest on its spring, compressed by
+            // its weight: it enters the beam as a vehicle rolls on, not
+            // dropped onto it.
+            state.q[dimension] =
+                suspension.sprung_mass_kg * load.gravity_m_per_s2 / suspension.stiffness_n_per_m;
+            state.recompute_acceleration(&mut system);
+        }
+        let mut load_forces_n = vec![0.0; system.load_count()];
+        system.load_forces_n(0.0, &state.q, &state.v, &state.a, &mut load_forces_n);
         let load_norm = system.load_vector_norm(0.0);
-        let dimension = system.dimension();
+        let full_dimension = system.dimension();
         Ok(Transit {
             system,
-            load: *load,
+            load: load.clone(),
             settings: *settings,
-            newmark: Newmark::new(settings.newmark, dimension),
+            newmark: Newmark::new(settings.newmark, full_dimension),
             state,
             exit_time_s,
+            release_time_s,
             end_time_s,
             breaks,
             next_break: 0,
+            landed_on_exit: false,
             grid_index: 0,
-            load_force_n,
+            load_forces_n,
             energy_bound: 0.0,
             load_norm,
         })
@@ -296,6 +394,11 @@ impl<B: LoadBasis> Transit<B> {
 
     pub fn exit_time_s(&self) -> f64 {
         self.exit_time_s
+    }
+
+    /// When the last load leaves the beam (the lead's exit with no followers).
+    pub fn release_time_s(&self) -> f64 {
+        self.release_time_s
     }
 
     pub fn end_time_s(&self) -> f64 {
@@ -320,9 +423,25 @@ impl<B: LoadBasis> Transit<B> {
         self.system.muzzle(&self.state.q, &self.state.v)
     }
 
-    /// The load's force on the beam now (0 once it has left).
+    /// Every load's position now, the lead first (`None` off the beam).
+    pub fn load_positions_m(&self) -> Vec<Option<f64>> {
+        self.system.positions_m(self.state.t_s)
+    }
+
+    /// The loads' force on the beam now (0 once they have left).
     pub fn load_force_n(&self) -> f64 {
-        self.load_force_n
+        self.load_forces_n.iter().sum()
+    }
+
+    /// Each load's force on the beam now, the lead first.
+    pub fn load_forces_n(&self) -> &[f64] {
+        &self.load_forces_n
+    }
+
+    /// The sprung mass's displacement z along y, where there is one.
+    pub fn sprung_displacement_m(&self) -> Option<f64> {
+        let n = self.system.basis().dimension();
+        self.load.sprung().map(|_| self.state.q[n])
     }
 
     /// The next time: the next point of the grid kΔt, or the next crossing,
@@ -356,50 +475,49 @@ impl<B: LoadBasis> Transit<B> {
         let landing = self
             .breaks
             .get(self.next_break)
-            .copied()
-            .filter(|b| b.time_s == t_next);
-        // A step ending on a crossing sees the region it leaves.
-        if let Some(Break {
-            enters: Some(region),
-            ..
-        }) = landing
-        {
-            self.system.pin_region(Some(region - 1));
+            .filter(|b| b.time_s == t_next)
+            .cloned();
+        // A step ending on a landing sees the side it leaves.
+        if landing.is_some() {
+            self.system.set_side(Some(Side::Before));
         }
         if t_next >= self.next_grid_time_s() - MERGED_GAP * self.settings.time_step_s {
             self.grid_index += 1;
         }
         self.newmark.step(&mut self.system, &mut self.state, t_next);
-        // Before the load is released at the exit: the force it left with.
+        // Before a load is released at its exit: the force it left with.
         let s = &self.state;
-        self.load_force_n = self.system.load_force_n(t_next, &s.q, &s.v, &s.a);
+        self.system
+            .load_forces_n(t_next, &s.q, &s.v, &s.a, &mut self.load_forces_n);
+        self.landed_on_exit = false;
         if let Some(b) = landing {
             self.next_break += 1;
-            // The equations change here (the load crosses a discontinuity,
-            // or its force vanishes as it leaves): restart the acceleration
-            // from them so the next step does not carry the old one.
-            match b.enters {
-                Some(region) => self.system.pin_region(Some(region)),
-                None => self.system.release_load(),
+            // The equations change here (a load crosses a discontinuity,
+            // enters, or leaves): restart the acceleration from them so the
+            // next step does not carry the old one.
+            for event in &b.events {
+                self.system.apply(*event);
+                self.landed_on_exit |= *event == Event::Leaves(0);
             }
+            self.system.set_side(Some(Side::After));
             if !self.is_finished() {
                 self.state.recompute_acceleration(&mut self.system);
             }
-            self.system.pin_region(None);
+            self.system.set_side(None);
         }
         // Divergence, caught as it starts: the energy against the most a
         // moving weight could have put in (trapezoidal in time, 100 times
         // in amplitude to spare). The inertia terms may add some, not that.
         let norm = self.system.load_vector_norm(t_next);
-        let weight = self.load.mass_kg * self.load.gravity_m_per_s2;
+        let g = self.load.gravity_m_per_s2;
         self.energy_bound +=
-            weight * 0.5 * (self.load_norm + norm) * (t_next - t_before) / std::f64::consts::SQRT_2;
+            g * 0.5 * (self.load_norm + norm) * (t_next - t_before) / std::f64::consts::SQRT_2;
         self.load_norm = norm;
         let energy = self.system.energy(&self.state.q, &self.state.v);
         let allowed = (DIVERGENCE_MARGIN * self.energy_bound).powi(2);
         if !allowed.is_finite() {
             return Err(TransitError::Overflow {
-                force_n: weight,
+                force_n: self.load.total_mass_kg() * g,
                 time_s: t_next,
             });
         }
@@ -426,8 +544,16 @@ pub struct TransitResult {
     /// q̇, `dimension` per time.
     pub velocities: Vec<f64>,
     pub muzzle: Vec<MuzzleSample>,
-    /// The load's force on the beam at each time (0 after the exit).
+    /// The loads' force on the beam at each time (0 after the exit).
     pub load_force_n: Vec<f64>,
+    /// The loads that bear (the lead and its followers).
+    pub loads: usize,
+    /// Each load's force, `loads` per time, the lead first (with its
+    /// sprung mass's force).
+    pub bearing_forces_n: Vec<f64>,
+    /// The sprung mass's displacement z along y at each time, where there
+    /// is one (else empty).
+    pub sprung_displacement_m: Vec<f64>,
     pub exit_index: usize,
     pub exit_time_s: f64,
 }
@@ -443,10 +569,11 @@ pub fn simulate(
 
 /// Runs any transit to its end, recording every step.
 pub fn run_to_end<B: LoadBasis>(mut transit: Transit<B>) -> Result<TransitResult, TransitError> {
-    let n = transit.system.dimension();
+    let n = transit.system.basis().dimension();
+    let loads = transit.system.load_count();
     let capacity = (transit.end_time_s / transit.settings.time_step_s).ceil() as usize + 2;
     let mut result = TransitResult {
-        load: transit.load,
+        load: transit.load.clone(),
         settings: transit.settings,
         dimension: n,
         times_s: Vec::with_capacity(capacity),
@@ -454,16 +581,23 @@ pub fn run_to_end<B: LoadBasis>(mut transit: Transit<B>) -> Result<TransitResult
         velocities: Vec::with_capacity(capacity * n),
         muzzle: Vec::with_capacity(capacity),
         load_force_n: Vec::with_capacity(capacity),
+        loads,
+        bearing_forces_n: Vec::with_capacity(capacity * loads),
+        sprung_displacement_m: Vec::new(),
         exit_index: 0,
         exit_time_s: transit.exit_time_s,
     };
     let record = |t: &Transit<B>, r: &mut TransitResult| {
         r.times_s.push(t.state.t_s);
-        r.displacements.extend_from_slice(&t.state.q);
-        r.velocities.extend_from_slice(&t.state.v);
+        r.displacements.extend_from_slice(&t.state.q[..n]);
+        r.velocities.extend_from_slice(&t.state.v[..n]);
         r.muzzle.push(t.muzzle());
-        r.load_force_n.push(t.load_force_n);
-        if t.state.t_s == t.exit_time_s {
+        r.load_force_n.push(t.load_force_n());
+        r.bearing_forces_n.extend_from_slice(&t.load_forces_n);
+        if let Some(z) = t.sprung_displacement_m() {
+            r.sprung_displacement_m.push(z);
+        }
+        if t.landed_on_exit {
             r.exit_index = r.times_s.len() - 1;
         }
     };
@@ -543,6 +677,38 @@ impl TransitResult {
     /// The load's position at each recorded time (`None` once it has left).
     pub fn load_position_m(&self, index: usize) -> Option<f64> {
         (index <= self.exit_index).then(|| self.load.motion.position_m(self.times_s[index]))
+    }
+
+    /// The sprung mass's displacement from where it started on its spring
+    /// at any time within the transit (linear between steps), where there
+    /// is one.
+    pub fn sprung_displacement_at(&self, t_s: f64) -> Option<f64> {
+        let z = &self.sprung_displacement_m;
+        let (first, last) = (*z.first()?, z.len() - 1);
+        let t = t_s.clamp(self.times_s[0], self.times_s[last]);
+        let k = self
+            .times_s
+            .partition_point(|&ti| ti <= t)
+            .clamp(1, last.max(1));
+        if last == 0 {
+            return Some(0.0);
+        }
+        let (t0, t1) = (self.times_s[k - 1], self.times_s[k]);
+        let u = if t1 > t0 { (t - t0) / (t1 - t0) } else { 1.0 };
+        Some(z[k - 1] + u * (z[k] - z[k - 1]) - first)
+    }
+
+    /// Where each load bears at step `index` and with what force, for the
+    /// loads pressing on the beam then: (x, N).
+    pub fn bearing_at(&self, index: usize) -> Vec<(f64, f64)> {
+        let s = self.load.motion.position_m(self.times_s[index]);
+        let forces = &self.bearing_forces_n[index * self.loads..(index + 1) * self.loads];
+        self.load
+            .bearing_masses()
+            .zip(forces)
+            .filter(|(_, f)| **f != 0.0)
+            .map(|((d, _), f)| (s - d, *f))
+            .collect()
     }
 }
 

@@ -49,6 +49,17 @@ pub enum LoadKey {
     Start,
     Gravity,
     ContactLength,
+    /// A sprung mass on the load, its spring and damper.
+    SprungMass,
+    SuspensionStiffness,
+    SuspensionDamping,
+}
+
+/// A key of a `[[load.follower]]` table.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum FollowerKey {
+    Offset,
+    Mass,
 }
 
 /// A key of `[solver]` that holds a number.
@@ -72,6 +83,8 @@ pub enum NumberField {
     Solver(SolverKey),
     /// Observation point index from 0.
     Probe(usize),
+    /// A follower's key, index from 0 (the file counts from 1).
+    Follower(usize, FollowerKey),
 }
 
 /// What a field is, for people.
@@ -389,13 +402,16 @@ impl SegmentKey {
 }
 
 impl LoadKey {
-    pub const ALL: [LoadKey; 6] = [
+    pub const ALL: [LoadKey; 9] = [
         LoadKey::Mass,
         LoadKey::Speed,
         LoadKey::Acceleration,
         LoadKey::Start,
         LoadKey::Gravity,
         LoadKey::ContactLength,
+        LoadKey::SprungMass,
+        LoadKey::SuspensionStiffness,
+        LoadKey::SuspensionDamping,
     ];
 
     pub fn spec(self) -> &'static Spec {
@@ -405,8 +421,8 @@ impl LoadKey {
                 label: "mass m",
                 symbol: "m",
                 unit: "kg",
-                help: "m — mass of the moving load: its weight mg drives the beam, its inertia changes the answer",
-                rule: NumberRule::Positive,
+                help: "m — mass of the moving load (the unsprung mass under a suspension): its weight mg drives the beam, its inertia changes the answer",
+                rule: NumberRule::NonNegative,
                 flag: Some("--mass"),
                 aliases: &[],
             },
@@ -458,6 +474,65 @@ impl LoadKey {
                 help: "ℓ — the length the mass bears on, centred on its position (0: a point, as in the paper); a few calibres makes the inertial Timoshenko transit converge in the number of modes",
                 rule: NumberRule::NonNegative,
                 flag: Some("--contact-length"),
+                aliases: &[],
+            },
+            LoadKey::SprungMass => &Spec {
+                key: "sprung_mass",
+                label: "sprung mass m_s",
+                symbol: "m_s",
+                unit: "kg",
+                help: "m_s — a mass on a spring and damper above the load (a vehicle's body on its axle); 0: none",
+                rule: NumberRule::NonNegative,
+                flag: Some("--sprung-mass"),
+                aliases: &[],
+            },
+            LoadKey::SuspensionStiffness => &Spec {
+                key: "suspension_stiffness",
+                label: "suspension stiffness k_s",
+                symbol: "k_s",
+                unit: "N/m",
+                help: "k_s — the spring between the sprung mass and the load; with m_s it sets the body's frequency √(k_s/m_s)",
+                rule: NumberRule::NonNegative,
+                flag: Some("--suspension-stiffness"),
+                aliases: &[],
+            },
+            LoadKey::SuspensionDamping => &Spec {
+                key: "suspension_damping",
+                label: "suspension damping c_s",
+                symbol: "c_s",
+                unit: "N·s/m",
+                help: "c_s — the damper beside the suspension's spring",
+                rule: NumberRule::NonNegative,
+                flag: Some("--suspension-damping"),
+                aliases: &[],
+            },
+        }
+    }
+}
+
+impl FollowerKey {
+    pub const ALL: [FollowerKey; 2] = [FollowerKey::Offset, FollowerKey::Mass];
+
+    pub fn spec(self) -> &'static Spec {
+        match self {
+            FollowerKey::Offset => &Spec {
+                key: "offset",
+                label: "offset d",
+                symbol: "d",
+                unit: "m",
+                help: "d — how far the follower runs behind the lead load, along the path",
+                rule: NumberRule::NonNegative,
+                flag: None,
+                aliases: &[],
+            },
+            FollowerKey::Mass => &Spec {
+                key: "mass",
+                label: "mass m",
+                symbol: "m",
+                unit: "kg",
+                help: "m — the follower's mass: it bears and carries inertia as the lead does",
+                rule: NumberRule::Positive,
+                flag: None,
                 aliases: &[],
             },
         }
@@ -570,6 +645,9 @@ impl NumberField {
             );
         }
         out.extend(LoadKey::ALL.into_iter().map(NumberField::Load));
+        for i in 0..scenario.load.followers.len() {
+            out.extend(FollowerKey::ALL.map(|k| NumberField::Follower(i, k)));
+        }
         out.extend(SolverKey::ALL.into_iter().map(NumberField::Solver));
         out
     }
@@ -581,6 +659,7 @@ impl NumberField {
             NumberField::Load(k) => k.spec(),
             NumberField::Solver(k) => k.spec(),
             NumberField::Probe(_) => &PROBE_SPEC,
+            NumberField::Follower(_, k) => k.spec(),
         }
     }
 
@@ -594,6 +673,7 @@ impl NumberField {
             NumberField::Load(_) => format!("load.{key}"),
             NumberField::Solver(_) => format!("solver.{key}"),
             NumberField::Probe(i) => format!("probes.{}", i + 1),
+            NumberField::Follower(i, _) => format!("follower.{}.{key}", i + 1),
         }
     }
 
@@ -601,6 +681,13 @@ impl NumberField {
     /// an alias: `load.mass`, `mass`, `segment.3.bore`, `k`, `dt`.
     pub fn parse(name: &str) -> Option<NumberField> {
         let lower = name.trim().to_ascii_lowercase();
+        let follower = lower.strip_prefix("load.").unwrap_or(&lower);
+        if let Some(rest) = follower.strip_prefix("follower.") {
+            let (index, key) = rest.split_once('.')?;
+            let index: usize = index.parse().ok().filter(|&i| i >= 1)?;
+            let key = FollowerKey::ALL.into_iter().find(|k| k.spec().key == key)?;
+            return Some(NumberField::Follower(index - 1, key));
+        }
         if let Some(rest) = lower.strip_prefix("segment.") {
             let (index, key) = rest.split_once('.')?;
             let index: usize = index.parse().ok().filter(|&i| i >= 1)?;
@@ -644,7 +731,14 @@ impl NumberField {
                 LoadKey::Start => s.load.motion.start_m,
                 LoadKey::Gravity => s.load.gravity_m_per_s2,
                 LoadKey::ContactLength => s.load.contact_length_m,
+                LoadKey::SprungMass => s.load.suspension.sprung_mass_kg,
+                LoadKey::SuspensionStiffness => s.load.suspension.stiffness_n_per_m,
+                LoadKey::SuspensionDamping => s.load.suspension.damping_n_s_per_m,
             },
+            NumberField::Follower(i, k) => s.load.followers.get(i).map_or(f64::NAN, |f| match k {
+                FollowerKey::Offset => f.offset_m,
+                FollowerKey::Mass => f.mass_kg,
+            }),
             NumberField::Solver(k) => {
                 let t = &s.solver.transit;
                 match k {
@@ -688,6 +782,17 @@ impl NumberField {
                     LoadKey::Start => l.motion.start_m = value,
                     LoadKey::Gravity => l.gravity_m_per_s2 = value,
                     LoadKey::ContactLength => l.contact_length_m = value,
+                    LoadKey::SprungMass => l.suspension.sprung_mass_kg = value,
+                    LoadKey::SuspensionStiffness => l.suspension.stiffness_n_per_m = value,
+                    LoadKey::SuspensionDamping => l.suspension.damping_n_s_per_m = value,
+                }
+            }
+            NumberField::Follower(i, k) => {
+                if let Some(f) = s.load.followers.get_mut(i) {
+                    match k {
+                        FollowerKey::Offset => f.offset_m = value,
+                        FollowerKey::Mass => f.mass_kg = value,
+                    }
                 }
             }
             NumberField::Solver(k) => {
@@ -745,10 +850,13 @@ impl NumberField {
             "m/s" => "_m_per_s",
             "m/s²" => "_m_per_s2",
             "kg/m³" => "_kg_per_m3",
+            "N/m" => "_n_per_m",
+            "N·s/m" => "_n_s_per_m",
             _ => "",
         };
         match self {
             NumberField::Segment(i, _) => format!("segment{}_{}{unit}", i + 1, spec.key),
+            NumberField::Follower(i, _) => format!("follower{}_{}{unit}", i + 1, spec.key),
             NumberField::Probe(i) => format!("probe{}_x_m", i + 1),
             _ => format!("{}{unit}", spec.key),
         }
@@ -759,6 +867,7 @@ impl NumberField {
         let spec = self.spec();
         let what = match self {
             NumberField::Segment(i, _) => format!("segment {} {}", i + 1, spec.label),
+            NumberField::Follower(i, _) => format!("follower {} {}", i + 1, spec.label),
             _ => spec.label.to_string(),
         };
         if spec.unit.is_empty() {

@@ -12,18 +12,20 @@ pub mod fields;
 mod origin;
 mod presets;
 mod read;
+mod travel;
 mod validate;
 mod write;
 
 use std::collections::HashMap;
 
 pub use fields::{
-    KINEMATICS, LOAD_MODELS, LoadKey, MaterialKey, NameField, NumberField, SUPPORTS, SegmentKey,
-    SolverKey, Spec, THEORIES,
+    FollowerKey, KINEMATICS, LOAD_MODELS, LoadKey, MaterialKey, NameField, NumberField, SUPPORTS,
+    SegmentKey, SolverKey, Spec, THEORIES,
 };
 pub use origin::{Origin, Problem};
 pub use presets::{PRESETS, Preset};
 pub use read::MAX_FILE_BYTES;
+pub use travel::{MAX_TRAVEL_ROWS, read_travel};
 
 use crate::dynamics::{MovingLoad, TransitSettings};
 use crate::model::{Beam, BeamTheory, Material};
@@ -125,6 +127,9 @@ pub struct Draft {
     origins: HashMap<String, Origin>,
     /// Which `[material]` keys each segment overrides (segment index, key).
     overrides: Vec<(usize, MaterialKey)>,
+    /// What a flag gave that could not be taken (a travel table that does
+    /// not read), reported with the scenario's own problems.
+    flag_problems: Vec<Problem>,
 }
 
 impl Draft {
@@ -134,6 +139,7 @@ impl Draft {
             scenario,
             origins: HashMap::new(),
             overrides: Vec::new(),
+            flag_problems: Vec::new(),
         }
     }
 
@@ -155,6 +161,33 @@ impl Draft {
         field.set(&mut self.scenario, value);
         let flag = field.spec().flag.unwrap_or("a command-line flag");
         self.set_origin(&field.path(), flag);
+    }
+
+    /// The load's travel from the table at `path` (read now), given by `flag`.
+    pub fn set_travel_from_flag(&mut self, path: &std::path::Path, flag: &str) {
+        self.set_origin("load.travel", flag);
+        match read_travel(path) {
+            Ok(curve) => self.scenario.load.motion.travel = Some(std::sync::Arc::new(curve)),
+            Err(reason) => self.flag_problems.push(Problem {
+                origin: Origin::Flag(flag.into()),
+                error: crate::model::FieldError::new(
+                    "load.travel",
+                    path.display().to_string(),
+                    reason,
+                ),
+            }),
+        }
+    }
+
+    /// Replaces the load's followers with those of a flag.
+    pub fn set_followers_from_flag(&mut self, followers: &[crate::dynamics::Follower], flag: &str) {
+        self.scenario.load.followers = followers.to_vec();
+        self.set_origin("follower", flag);
+        for i in 0..followers.len() {
+            for key in FollowerKey::ALL {
+                self.set_origin(&NumberField::Follower(i, key).path(), flag);
+            }
+        }
     }
 
     /// Replaces the observation points with those of a flag.
@@ -191,8 +224,9 @@ impl Draft {
 
     /// The scenario, or every problem with it, in the order they appear.
     pub fn validate(self) -> Result<Scenario, ScenarioError> {
-        let errors = self.scenario.validate_with(&self.overrides);
-        if errors.is_empty() {
+        let mut errors = self.scenario.validate_with(&self.overrides);
+        errors.extend(self.travel_conflicts());
+        if errors.is_empty() && self.flag_problems.is_empty() {
             let mut scenario = self.scenario;
             for segment in &mut scenario.beam.segments {
                 *segment = segment.with_drawn_diameters();
@@ -201,14 +235,48 @@ impl Draft {
         } else {
             let mut problems: Vec<Problem> = errors
                 .into_iter()
+                .filter(|e| !self.flag_problems.iter().any(|p| p.error.field == e.field))
                 .map(|error| Problem {
                     origin: self.origin(&error.field),
                     error,
                 })
                 .collect();
+            problems.extend(self.flag_problems.iter().cloned());
             problems.sort_by_key(|p| p.origin.sort_key());
             Err(ScenarioError::Invalid { problems })
         }
+    }
+}
+
+impl Draft {
+    /// A travel curve sets the load's motion alone: a speed, an
+    /// acceleration or a start given beside it — both in the file, both by
+    /// flags, or a flag over the file's curve — is refused, not silently
+    /// dropped. A `--travel` flag replaces the file's motion.
+    fn travel_conflicts(&self) -> Vec<crate::model::FieldError> {
+        if self.scenario.load.motion.travel.is_none() {
+            return Vec::new();
+        }
+        let travel_by_flag = matches!(self.origin("load.travel"), Origin::Flag(_));
+        [LoadKey::Speed, LoadKey::Acceleration, LoadKey::Start]
+            .into_iter()
+            .map(NumberField::Load)
+            .filter(|field| match self.origin(&field.path()) {
+                Origin::Default => false,
+                Origin::Flag(_) => true,
+                _ => !travel_by_flag,
+            })
+            .map(|field| {
+                crate::model::FieldError::new(
+                    field.path(),
+                    shown(field.get(&self.scenario)),
+                    format!(
+                        "is given beside the travel curve (load.travel, set at {}), which sets the load's position, speed and acceleration: give one or the other",
+                        self.origin("load.travel")
+                    ),
+                )
+            })
+            .collect()
     }
 }
 

@@ -55,4 +55,9 @@ pub const PRESETS: &[Preset] = &[
         description: "a 30 m stepped girder on two bearings, 20 t at 40 m/s",
         toml: include_str!("../../../../assets/stepped-girder.toml"),
     },
+    Preset {
+        name: "axle-train",
+        description: "six 10 t axles 10 m apart on a 20 m simply supported bridge, at the resonant speed f₁·d",
+        toml: include_str!("../../../../assets/axle-train.toml"),
+    },
 ];

@@ -47,11 +47,22 @@ impl Draft {
             origin: first_bad_byte(e.as_bytes(), &shown),
             message: "the file is not UTF-8 text (a scenario is a TOML text file)".into(),
         })?;
-        Draft::from_toml(&text, &shown)
+        Draft::from_toml_in(&text, &shown, path.parent())
     }
 
     /// Reads TOML text; `source` names it in messages (a path, usually).
+    /// A travel table's path is taken from the working folder.
     pub fn from_toml(text: &str, source: &str) -> Result<Draft, ScenarioError> {
+        Draft::from_toml_in(text, source, None)
+    }
+
+    /// Reads TOML text whose relative paths (a travel table) start in
+    /// `folder`.
+    pub fn from_toml_in(
+        text: &str,
+        source: &str,
+        folder: Option<&Path>,
+    ) -> Result<Draft, ScenarioError> {
         let lines = LineIndex::new(text, source);
         let (document, syntax) = DeTable::parse_recoverable(text);
         if !syntax.is_empty() {
@@ -83,6 +94,7 @@ impl Draft {
         let mut reader = Reader {
             lines,
             source,
+            folder,
             scenario: Scenario::default(),
             origins: HashMap::from([("segment".to_string(), Origin::Source(source.into()))]),
             overrides: Vec::new(),
@@ -98,6 +110,7 @@ impl Draft {
                 scenario: reader.scenario,
                 origins: reader.origins,
                 overrides: reader.overrides,
+                flag_problems: Vec::new(),
             };
             for error in draft.scenario.validate_with(&draft.overrides) {
                 if !problems.iter().any(|p| p.error.field == error.field) {
@@ -114,6 +127,7 @@ impl Draft {
             scenario: reader.scenario,
             origins: reader.origins,
             overrides: reader.overrides,
+            flag_problems: Vec::new(),
         })
     }
 }
@@ -128,6 +142,8 @@ type Entry<'d, 'i> = (
 struct Reader<'a> {
     lines: LineIndex<'a>,
     source: &'a str,
+    /// Where relative paths start (the scenario's folder).
+    folder: Option<&'a Path>,
     scenario: Scenario,
     origins: HashMap<String, Origin>,
     overrides: Vec<(usize, MaterialKey)>,
@@ -509,14 +525,104 @@ impl Reader<'_> {
             match name {
                 "model" => self.name(NameField::LoadModel, value),
                 "kinematics" => self.name(NameField::Kinematics, value),
+                "travel" => self.travel(value),
+                "follower" => self.followers(value),
                 _ => match LoadKey::ALL.into_iter().find(|k| k.spec().key == name) {
                     Some(k) => self.number_field(NumberField::Load(k), value),
                     None => self.unknown_key(
                         "load",
                         key,
-                        "mass, speed, acceleration, start, gravity, contact_length, model and kinematics",
+                        "mass, speed, acceleration, start, gravity, contact_length, sprung_mass, suspension_stiffness, suspension_damping, travel, model, kinematics and [[load.follower]]",
                     ),
                 },
+            }
+        }
+    }
+
+    /// `travel = "FILE.csv"`: the table, read now, from the scenario's folder.
+    fn travel(&mut self, value: &Spanned<DeValue<'_>>) {
+        let origin = self.at(value.span());
+        self.origins.insert("load.travel".into(), origin.clone());
+        let DeValue::String(name) = value.get_ref() else {
+            let text = self.lines.snippet(value.span());
+            self.problem(
+                origin,
+                "load.travel",
+                &text,
+                "must be the path of a CSV file of time_s,position_m, such as \"travel.csv\"",
+            );
+            return;
+        };
+        let given = Path::new(name.as_ref());
+        let path = match self.folder {
+            Some(folder) if given.is_relative() => folder.join(given),
+            _ => given.to_path_buf(),
+        };
+        match super::travel::read_travel(&path) {
+            Ok(curve) => self.scenario.load.motion.travel = Some(std::sync::Arc::new(curve)),
+            Err(reason) => self.problem(origin, "load.travel", name, reason),
+        }
+    }
+
+    /// `[[load.follower]]` tables: offset and mass each.
+    fn followers(&mut self, value: &Spanned<DeValue<'_>>) {
+        use super::fields::FollowerKey;
+        let origin = self.at(value.span());
+        self.origins.insert("follower".into(), origin.clone());
+        let DeValue::Array(list) = value.get_ref() else {
+            let text = self.lines.snippet(value.span());
+            self.problem(
+                origin,
+                "load.follower",
+                &text,
+                "must be a list of [[load.follower]] tables",
+            );
+            return;
+        };
+        if list.len() > crate::dynamics::MAX_FOLLOWERS {
+            self.problem(
+                origin,
+                "load.follower",
+                &format!("{} followers", list.len()),
+                format!("at most {} followers", crate::dynamics::MAX_FOLLOWERS),
+            );
+            return;
+        }
+        self.scenario.load.followers.clear();
+        for (i, item) in list.iter().enumerate() {
+            let origin = self.at(item.span());
+            let path = format!("follower.{}", i + 1);
+            self.origins.insert(path.clone(), origin.clone());
+            self.scenario
+                .load
+                .followers
+                .push(crate::dynamics::Follower {
+                    offset_m: f64::NAN,
+                    mass_kg: f64::NAN,
+                });
+            let DeValue::Table(table) = item.get_ref() else {
+                let text = self.lines.snippet(item.span());
+                self.problem(origin, &path, &text, "must be a [[load.follower]] table");
+                continue;
+            };
+            for (key, value) in table.iter() {
+                match FollowerKey::ALL
+                    .into_iter()
+                    .find(|k| k.spec().key == key.get_ref().as_ref())
+                {
+                    Some(k) => self.number_field(NumberField::Follower(i, k), value),
+                    None => self.unknown_key(&path, key, "offset and mass"),
+                }
+            }
+            for k in FollowerKey::ALL {
+                if !table.contains_key(k.spec().key) {
+                    self.problem(
+                        origin.clone(),
+                        &NumberField::Follower(i, k).path(),
+                        "",
+                        "missing: a [[load.follower]] needs its offset (m behind the lead) and mass (kg)",
+                    );
+                }
             }
         }
     }

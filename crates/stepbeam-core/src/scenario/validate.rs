@@ -3,7 +3,7 @@
 //! below its outer diameter, a load that reaches the end, a transit of a
 //! sensible number of steps). Each problem names its field as the file does.
 
-use super::fields::{LoadKey, MaterialKey, NumberField, SegmentKey, SolverKey};
+use super::fields::{FollowerKey, LoadKey, MaterialKey, NumberField, SegmentKey, SolverKey};
 use super::{MAX_PROBES, Scenario, shown};
 use crate::dynamics::MAX_STEPS;
 use crate::model::{FieldError, NumberRule, check_number, validate_material};
@@ -58,10 +58,64 @@ impl Scenario {
                 field.spec().rule,
             ));
         }
+        errors.extend(self.validate_train());
         errors.extend(self.validate_solver());
         errors.extend(self.validate_probes());
         if errors.is_empty() {
             errors.extend(self.validate_transit());
+        }
+        errors
+    }
+
+    /// The followers, the suspension, and that something bears at all.
+    fn validate_train(&self) -> Vec<FieldError> {
+        let load = &self.load;
+        let mut errors = Vec::new();
+        if load.followers.len() > crate::dynamics::MAX_FOLLOWERS {
+            errors.push(FieldError::new(
+                "load.follower",
+                format!("{} followers", load.followers.len()),
+                format!("at most {} followers", crate::dynamics::MAX_FOLLOWERS),
+            ));
+        }
+        for i in 0..load.followers.len() {
+            for key in FollowerKey::ALL {
+                let field = NumberField::Follower(i, key);
+                errors.extend(check_number(
+                    &field.path(),
+                    field.get(self),
+                    field.spec().rule,
+                ));
+            }
+        }
+        let suspension = &load.suspension;
+        if suspension.sprung_mass_kg > 0.0 && suspension.stiffness_n_per_m == 0.0 {
+            errors.push(FieldError::new(
+                "load.suspension_stiffness",
+                "0",
+                "must be greater than 0 under a sprung mass: a spring of no stiffness carries nothing",
+            ));
+        }
+        if suspension.sprung_mass_kg == 0.0 {
+            for (key, value) in [
+                ("suspension_stiffness", suspension.stiffness_n_per_m),
+                ("suspension_damping", suspension.damping_n_s_per_m),
+            ] {
+                if value > 0.0 {
+                    errors.push(FieldError::new(
+                        format!("load.{key}"),
+                        shown(value),
+                        "is given, but there is no sprung mass for it to carry: set load.sprung_mass, or leave it out",
+                    ));
+                }
+            }
+            if load.mass_kg == 0.0 {
+                errors.push(FieldError::new(
+                    "load.mass",
+                    "0",
+                    "must be greater than 0 where there is no sprung mass: a load of no mass puts nothing on the beam",
+                ));
+            }
         }
         errors
     }
@@ -131,7 +185,40 @@ impl Scenario {
     fn validate_transit(&self) -> Vec<FieldError> {
         let length_m = self.beam.length_m();
         let motion = &self.load.motion;
-        if motion.start_m >= length_m {
+        if let Some(curve) = &motion.travel {
+            let far_m = length_m
+                + 0.5 * self.load.patch_length_m(length_m).unwrap_or(0.0)
+                + self.load.train_length_m();
+            let problem = if !(curve.start_m() >= 0.0 && curve.start_m() < length_m) {
+                Some(format!(
+                    "its first row puts the load at x = {} m, which must be on the beam, from 0 to before its end (L = {} m)",
+                    shown(curve.start_m()),
+                    shown(length_m)
+                ))
+            } else if curve.end_m() < far_m {
+                Some(format!(
+                    "its last row (row {}) puts the load at x = {} m, short of x = {} m where {} the beam: extend the table",
+                    curve.len(),
+                    shown(curve.end_m()),
+                    shown(far_m),
+                    if self.load.followers.is_empty() {
+                        "it has left"
+                    } else {
+                        "the last follower has left"
+                    }
+                ))
+            } else {
+                None
+            };
+            if let Some(reason) = problem {
+                let file = curve
+                    .source
+                    .as_ref()
+                    .map_or_else(|| "the table".to_string(), |p| p.display().to_string());
+                return vec![FieldError::new("load.travel", file, reason)];
+            }
+        }
+        if motion.travel.is_none() && motion.start_m >= length_m {
             return vec![FieldError::new(
                 "load.start",
                 shown(motion.start_m),
@@ -148,7 +235,7 @@ impl Scenario {
                 "must be below the speed of light (299 792 458 m/s): the model is Newtonian",
             )];
         }
-        let Some(exit_s) = motion.exit_time_s(length_m) else {
+        let Some(exit_s) = self.load.release_time_s(length_m) else {
             let (field, value) = if motion.acceleration_m_per_s2 < 0.0 {
                 ("load.acceleration", motion.acceleration_m_per_s2)
             } else {
@@ -172,7 +259,11 @@ impl Scenario {
         let exit_speed = motion.speed_at_m_per_s(exit_s);
         if exit_speed >= SPEED_OF_LIGHT_M_PER_S {
             return vec![FieldError::new(
-                "load.acceleration",
+                if motion.travel.is_some() {
+                    "load.travel"
+                } else {
+                    "load.acceleration"
+                },
                 shown(motion.acceleration_m_per_s2),
                 format!(
                     "the load would leave at {} m/s, beyond the speed of light: the model is Newtonian",

@@ -76,16 +76,48 @@ struct SavedSegment {
 #[derive(Debug, Serialize)]
 struct SavedLoad {
     mass: f64,
-    speed: f64,
-    acceleration: f64,
-    start: f64,
+    /// The motion: speed, acceleration and start, or a travel table.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    speed: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    acceleration: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    start: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    travel: Option<String>,
     gravity: f64,
     /// Written only where the load bears over a length, so that a point
     /// load's file (and digest) is as before the key existed.
     #[serde(skip_serializing_if = "is_zero")]
     contact_length: f64,
+    #[serde(skip_serializing_if = "is_zero")]
+    sprung_mass: f64,
+    #[serde(skip_serializing_if = "is_zero")]
+    suspension_stiffness: f64,
+    #[serde(skip_serializing_if = "is_zero")]
+    suspension_damping: f64,
     model: String,
     kinematics: String,
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    follower: Vec<SavedFollower>,
+}
+
+#[derive(Debug, Serialize)]
+struct SavedFollower {
+    offset: f64,
+    mass: f64,
+}
+
+/// How a travel table is named in the TOML written.
+#[derive(Debug, Clone, Copy)]
+enum TravelName<'a> {
+    /// Its absolute path.
+    Absolute,
+    /// Relative to the folder the scenario is saved in, where it lies
+    /// under it; else absolute.
+    From(&'a Path),
+    /// By the digest of its rows (the canonical form).
+    Digest,
 }
 
 fn is_zero(x: &f64) -> bool {
@@ -104,8 +136,13 @@ struct SavedSolver {
 }
 
 impl Scenario {
-    /// The scenario as TOML, the schema's keys, in SI units.
+    /// The scenario as TOML, the schema's keys, in SI units (a travel
+    /// table by its absolute path).
     pub fn to_toml(&self) -> Result<String, toml::ser::Error> {
+        self.to_toml_naming(TravelName::Absolute)
+    }
+
+    fn to_toml_naming(&self, travel_name: TravelName<'_>) -> Result<String, toml::ser::Error> {
         let shear = |k: ShearCoefficient| match k {
             ShearCoefficient::Value(v) => NumberOrName::Number(v),
             ShearCoefficient::Cowper => NumberOrName::Name("cowper".into()),
@@ -167,16 +204,7 @@ impl Scenario {
                     }
                 })
                 .collect(),
-            load: SavedLoad {
-                mass: self.load.mass_kg,
-                speed: self.load.motion.speed_m_per_s,
-                acceleration: self.load.motion.acceleration_m_per_s2,
-                start: self.load.motion.start_m,
-                gravity: self.load.gravity_m_per_s2,
-                contact_length: self.load.contact_length_m,
-                model: self.load.model.name().into(),
-                kinematics: self.load.kinematics.name().into(),
-            },
+            load: self.saved_load(travel_name),
             solver: SavedSolver {
                 modes: self.solver.mode_count as i64,
                 time_step: self.solver.transit.time_step_s,
@@ -190,15 +218,64 @@ impl Scenario {
         toml::to_string(&saved)
     }
 
+    fn saved_load(&self, travel_name: TravelName<'_>) -> SavedLoad {
+        let load = &self.load;
+        let motion = &load.motion;
+        let travel = motion.travel.as_ref().map(|curve| {
+            let path = curve.source.clone().unwrap_or_default();
+            match travel_name {
+                TravelName::Digest => format!("sha256:{}", curve.digest_sha256()),
+                TravelName::From(folder) => {
+                    let folder = std::path::absolute(folder).unwrap_or_else(|_| folder.into());
+                    path.strip_prefix(&folder)
+                        .unwrap_or(&path)
+                        .display()
+                        .to_string()
+                }
+                TravelName::Absolute => path.display().to_string(),
+            }
+        });
+        let uniform = travel.is_none();
+        SavedLoad {
+            mass: load.mass_kg,
+            speed: uniform.then_some(motion.speed_m_per_s),
+            acceleration: uniform.then_some(motion.acceleration_m_per_s2),
+            start: uniform.then_some(motion.start_m),
+            travel,
+            gravity: load.gravity_m_per_s2,
+            contact_length: load.contact_length_m,
+            sprung_mass: load.suspension.sprung_mass_kg,
+            suspension_stiffness: load.suspension.stiffness_n_per_m,
+            suspension_damping: load.suspension.damping_n_s_per_m,
+            model: load.model.name().into(),
+            kinematics: load.kinematics.name().into(),
+            follower: load
+                .followers
+                .iter()
+                .map(|f| SavedFollower {
+                    offset: f.offset_m,
+                    mass: f.mass_kg,
+                })
+                .collect(),
+        }
+    }
+
     /// Writes the scenario to `path` atomically: a temporary file beside it,
     /// then a rename, so a failed or interrupted save leaves the old file.
+    /// A travel table is named from the file's folder where it lies under it.
     pub fn save(&self, path: &Path) -> Result<(), ScenarioError> {
         let write_error = |source| ScenarioError::Write {
             path: path.display().to_string(),
             source,
         };
+        let folder = path.parent().unwrap_or(Path::new("."));
+        let folder = if folder.as_os_str().is_empty() {
+            Path::new(".")
+        } else {
+            folder
+        };
         let text = self
-            .to_toml()
+            .to_toml_naming(TravelName::From(folder))
             .map_err(|e| write_error(std::io::Error::other(e.to_string())))?;
         crate::files::write_bytes(path, text.as_bytes()).map_err(write_error)
     }
@@ -214,7 +291,10 @@ impl Scenario {
         use sha2::{Digest, Sha256};
         // The TOML writer fails only on values TOML cannot hold, which a
         // checked scenario has none of; the debug form stands in regardless.
-        let canonical = self.to_toml().unwrap_or_else(|_| format!("{self:?}"));
+        // A travel table counts by its rows, not by where its file lies.
+        let canonical = self
+            .to_toml_naming(TravelName::Digest)
+            .unwrap_or_else(|_| format!("{self:?}"));
         Sha256::digest(canonical.as_bytes())
             .iter()
             .map(|b| format!("{b:02x}"))

@@ -3,7 +3,9 @@
 //! `scenario::fields`), and the values it takes (`FROM:TO:STEP` or a list).
 
 pub use crate::scenario::NumberField as Parameter;
-use crate::scenario::{LoadKey, MaterialKey, NumberField, Scenario, SegmentKey, SolverKey};
+use crate::scenario::{
+    FollowerKey, LoadKey, MaterialKey, NumberField, Scenario, SegmentKey, SolverKey,
+};
 
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum ParameterError {
@@ -17,6 +19,12 @@ pub enum ParameterError {
     BadRange { name: String, reason: String },
     #[error("segment {index} does not exist: the beam has {count} segment{}", if *count == 1 { "" } else { "s" })]
     NoSuchSegment { index: usize, count: usize },
+    #[error("follower {index} does not exist: the load has {count} follower{} ([[load.follower]] in the scenario)", if *count == 1 { "" } else { "s" })]
+    NoSuchFollower { index: usize, count: usize },
+    #[error(
+        "{0} cannot vary: the scenario's load follows a travel curve (load.travel), which sets its position, speed and acceleration"
+    )]
+    SetByTravel(String),
 }
 
 /// The parameters a study may vary, for help texts: every number of a
@@ -33,6 +41,7 @@ pub fn parameter_names() -> String {
         .into_iter()
         .map(|k| short(NumberField::Load(k)))
         .collect();
+    names.extend(FollowerKey::ALL.map(|k| format!("follower.N.{}", k.spec().key)));
     names.extend(SegmentKey::all().map(|k| format!("segment.N.{}", k.spec().key)));
     names.extend(MaterialKey::ALL.map(|k| short(NumberField::Material(k))));
     names.extend(SolverKey::ALL.map(|k| short(NumberField::Solver(k))));
@@ -135,11 +144,25 @@ impl Axis {
 
     /// Checks the axis fits the scenario (its segment exists).
     pub fn check(&self, scenario: &Scenario) -> Result<(), ParameterError> {
-        match segment_of(self.parameter) {
-            Some(i) if i >= scenario.beam.segments.len() => Err(ParameterError::NoSuchSegment {
-                index: i + 1,
-                count: scenario.beam.segments.len(),
-            }),
+        let followers = scenario.load.followers.len();
+        match (segment_of(self.parameter), self.parameter) {
+            (Some(i), _) if i >= scenario.beam.segments.len() => {
+                Err(ParameterError::NoSuchSegment {
+                    index: i + 1,
+                    count: scenario.beam.segments.len(),
+                })
+            }
+            (_, NumberField::Load(LoadKey::Speed | LoadKey::Acceleration | LoadKey::Start))
+                if scenario.load.motion.travel.is_some() =>
+            {
+                Err(ParameterError::SetByTravel(self.parameter.path()))
+            }
+            (_, NumberField::Follower(i, _)) if i >= followers => {
+                Err(ParameterError::NoSuchFollower {
+                    index: i + 1,
+                    count: followers,
+                })
+            }
             _ => Ok(()),
         }
     }

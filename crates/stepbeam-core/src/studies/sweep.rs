@@ -361,7 +361,8 @@ impl Sweep {
     fn beam(&self, index: usize) -> Result<Beam, String> {
         let scenario = self.scenario(index);
         let analysed = AnalysedBeam::build(&scenario, self.method).map_err(|e| e.to_string())?;
-        let unit_static_m = self.unit_static_m(&analysed.statics, scenario.load.motion.start_m);
+        let unit_static_m =
+            self.unit_static_m(&analysed.statics, scenario.load.motion.start_position_m());
         Ok(Beam {
             analysed: Arc::new(analysed),
             unit_static_m,
@@ -375,7 +376,7 @@ impl Sweep {
             .iter()
             .map(|&x| {
                 statics
-                    .max_deflection_over_path(1.0, x, start_m, statics.length_m())
+                    .max_deflection_over_path(&[(0.0, 1.0)], x, start_m, statics.length_m())
                     .ok()
                     .map(|m| m.0)
             })
@@ -386,11 +387,12 @@ impl Sweep {
     fn point(&self, index: usize, beam: &Beam) -> Result<Point, String> {
         let mut s = self.scenario(index);
         s.probes_m = self.probes_m.clone();
-        let base_start = self.base.load.motion.start_m;
-        let unit_static = if s.load.motion.start_m == base_start {
+        let base_start = self.base.load.motion.start_position_m();
+        let start = s.load.motion.start_position_m();
+        let unit_static = if start == base_start {
             beam.unit_static_m.clone()
         } else {
-            self.unit_static_m(&beam.analysed.statics, s.load.motion.start_m)
+            self.unit_static_m(&beam.analysed.statics, start)
         };
         let request = Request {
             method: self.method,

@@ -110,7 +110,7 @@ fn moving_load_solve_equals_a_dense_solve_of_the_spec_matrices() {
         load.kinematics = kinematics;
         load.motion.acceleration_m_per_s2 = 1500.0;
         let t = 0.021;
-        let mut system = MovingMass::new(ModalBasis::new(&modes, zeta), load);
+        let mut system = MovingMass::new(ModalBasis::new(&modes, zeta), load.clone());
 
         let s = load.motion.position_m(t);
         let mut values = vec![ModalValue::default(); n];

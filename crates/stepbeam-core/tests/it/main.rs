@@ -7,6 +7,7 @@
 mod dynamics;
 mod fem;
 mod fuzz;
+mod loads;
 mod modal;
 mod probes;
 mod reliability;

@@ -228,7 +228,7 @@ fn the_static_envelope_is_the_refined_maximum_at_each_point() {
         .unwrap();
     for (x, e) in xs.iter().zip(&envelope) {
         let (refined, _) = statics
-            .max_deflection_over_path(1e4, *x, 0.0, 10.0)
+            .max_deflection_over_path(&[(0.0, 1e4)], *x, 0.0, 10.0)
             .unwrap();
         assert_relative(&format!("static envelope at {x}"), *e, refined, 1e-5);
     }

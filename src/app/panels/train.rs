@@ -1,0 +1,126 @@
+//! What the load carries and what follows it: a sprung mass on a spring
+//! and damper (a moving oscillator), and a table of followers (a train of
+//! axles), each row its offset behind the lead and its mass.
+
+use egui::Ui;
+
+use super::widgets::{drag, field_row};
+use crate::app::editor::ScenarioEditor;
+use crate::dynamics::{Follower, MAX_FOLLOWERS};
+use crate::scenario::{FollowerKey, LoadKey, NumberField};
+
+/// The sprung mass, its spring and damper; whether they changed.
+pub(super) fn suspension(ui: &mut Ui, editor: &mut ScenarioEditor) -> bool {
+    let mut changed = false;
+    let mut s = editor.draft.load.suspension;
+    egui::Grid::new("suspension").num_columns(2).show(ui, |ui| {
+        changed |= field_row(
+            ui,
+            editor,
+            NumberField::Load(LoadKey::SprungMass),
+            drag(&mut s.sprung_mass_kg, 1.0, " kg"),
+        );
+        changed |= field_row(
+            ui,
+            editor,
+            NumberField::Load(LoadKey::SuspensionStiffness),
+            drag(&mut s.stiffness_n_per_m, 1e3, " N/m"),
+        );
+        changed |= field_row(
+            ui,
+            editor,
+            NumberField::Load(LoadKey::SuspensionDamping),
+            drag(&mut s.damping_n_s_per_m, 10.0, " N·s/m"),
+        );
+    });
+    if s.sprung_mass_kg > 0.0 && s.stiffness_n_per_m > 0.0 {
+        ui.weak(format!(
+            "Its own frequency on its spring: {} Hz; the mass above is the unsprung one.",
+            crate::text::number_to(s.frequency_rad_s() / std::f64::consts::TAU, 4)
+        ));
+    }
+    editor.draft.load.suspension = s;
+    changed
+}
+
+/// The followers' table, with a row to add one; whether it changed.
+pub(super) fn followers(ui: &mut Ui, editor: &mut ScenarioEditor) -> bool {
+    let mut changed = false;
+    let mut list = editor.draft.load.followers.clone();
+    let mut remove = None;
+    if list.is_empty() {
+        ui.weak("None: the lead load runs alone.");
+    } else {
+        egui::Grid::new("followers")
+            .num_columns(4)
+            .striped(true)
+            .show(ui, |ui| {
+                ui.strong("#");
+                let headers = [
+                    ui.strong("offset d (m)")
+                        .on_hover_text(FollowerKey::Offset.spec().help)
+                        .id,
+                    ui.strong("mass (kg)")
+                        .on_hover_text(FollowerKey::Mass.spec().help)
+                        .id,
+                ];
+                ui.label("");
+                ui.end_row();
+                for (i, f) in list.iter_mut().enumerate() {
+                    ui.label(format!("{}", i + 1));
+                    for ((key, value, speed), header) in [
+                        (FollowerKey::Offset, &mut f.offset_m, 0.05),
+                        (FollowerKey::Mass, &mut f.mass_kg, 1.0),
+                    ]
+                    .into_iter()
+                    .zip(headers)
+                    {
+                        let path = NumberField::Follower(i, key).path();
+                        let response = ui
+                            .add(
+                                egui::DragValue::new(value)
+                                    .speed(speed)
+                                    .custom_formatter(|v, _| crate::text::number(v))
+                                    .custom_parser(super::widgets::parse_number),
+                            )
+                            .labelled_by(header);
+                        let response = match editor.error(&path) {
+                            Some(e) => response.on_hover_text(
+                                egui::RichText::new(e.to_string()).color(egui::Color32::RED),
+                            ),
+                            None => response,
+                        };
+                        changed |= response.changed();
+                    }
+                    if ui
+                        .small_button("remove")
+                        .on_hover_text("Remove this follower")
+                        .clicked()
+                    {
+                        remove = Some(i);
+                    }
+                    ui.end_row();
+                }
+            });
+    }
+    if let Some(i) = remove {
+        list.remove(i);
+        changed = true;
+    }
+    if list.len() < MAX_FOLLOWERS
+        && ui
+            .button("+ follower")
+            .on_hover_text("Another mass behind the lead, moving with it: an axle of a train")
+            .clicked()
+    {
+        let spacing = 0.25 * editor.draft.beam.length_m();
+        let last = list.last().map_or(0.0, |f| f.offset_m);
+        list.push(Follower {
+            offset_m: last + spacing,
+            mass_kg: editor.draft.load.mass_kg.max(1.0),
+        });
+        changed = true;
+    }
+    editor.draft.load.followers = list;
+    changed
+}
