@@ -34,6 +34,7 @@ fn scene() -> Scene {
     let beam = Beam {
         segments,
         supports: Supports::CANTILEVER,
+        attachments: Vec::new(),
     };
     let geometry = beam_geometry(&beam);
     let snapshot = Snapshot::sample(&geometry, 200, |_, x| {

@@ -113,6 +113,9 @@ pub fn execute(args: &ModesArgs, out: &mut Out<'_>) -> Result<(), CliError> {
                 "Natural frequencies: {}",
                 beam_summary(scenario, method)
             );
+            if let Some(line) = super::output::attachments_summary(scenario) {
+                say!(out, "{line}");
+            }
             say!(out, "Scenario: {}", loaded.source);
             say!(out);
             let shapes = rows.iter().any(|r| r.participation.is_some());
@@ -159,9 +162,17 @@ pub fn execute(args: &ModesArgs, out: &mut Out<'_>) -> Result<(), CliError> {
                 }
             }
             if shapes {
+                let (gamma, whose) = if scenario.beam.attachments.is_empty() {
+                    ("∫μφ dx", "the beam's")
+                } else {
+                    (
+                        "∫μφ dx + Σ m φ(x) at the attachments",
+                        "the beam's and its attachments'",
+                    )
+                };
                 say!(
                     out,
-                    "(Γ = ∫μφ dx of the mass-normalised shape; effective mass Γ², Σ its running share of the beam's {} kg)",
+                    "(Γ = {gamma} of the mass-normalised shape; effective mass Γ², Σ its running share of {whose} {} kg)",
                     crate::text::number_to(model.modes().map_or(0.0, ModeSet::mass_kg), 5)
                 );
             }

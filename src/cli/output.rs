@@ -8,8 +8,13 @@ use crate::scenario::Scenario;
 /// One line describing the analysis: method, segments, length, supports.
 pub fn beam_summary(scenario: &Scenario, method: Method) -> String {
     let beam: &Beam = &scenario.beam;
+    let attached = match beam.attachments.len() {
+        0 => String::new(),
+        1 => ", 1 attachment".to_string(),
+        n => format!(", {n} attachments"),
+    };
     format!(
-        "{}, {} segment{}, L = {} m, {}–{}",
+        "{}, {} segment{}, L = {} m, {}–{}{attached}",
         method.description(),
         beam.segments.len(),
         if beam.segments.len() == 1 { "" } else { "s" },
@@ -17,6 +22,30 @@ pub fn beam_summary(scenario: &Scenario, method: Method) -> String {
         beam.supports.left,
         beam.supports.right,
     )
+}
+
+/// What is attached to the beam, one line (none: empty).
+pub fn attachments_summary(scenario: &Scenario) -> Option<String> {
+    let list: Vec<String> = scenario
+        .beam
+        .attachments
+        .iter()
+        .map(|a| {
+            let mut parts = Vec::new();
+            for (value, unit) in [
+                (a.mass_kg, "kg"),
+                (a.rotary_inertia_kg_m2, "kg·m²"),
+                (a.stiffness_n_per_m, "N/m"),
+                (a.rotational_stiffness_n_m_per_rad, "N·m/rad"),
+            ] {
+                if value != 0.0 {
+                    parts.push(format!("{} {unit}", trim_number(value)));
+                }
+            }
+            format!("x = {} m: {}", trim_number(a.x_m), parts.join(", "))
+        })
+        .collect();
+    (!list.is_empty()).then(|| format!("Attached: {}", list.join("; ")))
 }
 
 /// The analysis and its time integration: the beam summary, then modes,

@@ -5,8 +5,8 @@ use serde_json::json;
 use super::flags::apply_load_flags;
 use super::out::{Out, say};
 use super::output::{
-    deflection_unit, json_number, load_summary, provenance, provenance_json, tidy, transit_summary,
-    trim_number,
+    attachments_summary, deflection_unit, json_number, load_summary, provenance, provenance_json,
+    tidy, transit_summary, trim_number,
 };
 use super::{CliError, Format, Method, RunArgs, load_scenario};
 use crate::analysis::{Analysis, Comparisons, KinematicsSpread, Request};
@@ -150,6 +150,9 @@ impl Report<'_> {
         );
         say!(out, "{}", load_summary(s));
         say!(out, "{}", transit_summary(s, self.method));
+        if let Some(line) = attachments_summary(s) {
+            say!(out, "{line}");
+        }
         say!(out, "Scenario: {source}");
         say!(out);
         say!(

@@ -4,7 +4,7 @@ use crate::analysis::BeamModel;
 use crate::dynamics::PointFields;
 use crate::modal::{ModalValue, ModeSet};
 use crate::model::{Beam, Section, Support};
-use crate::render::{BeamGeometry, EndSupport, SegmentGeometry, Snapshot};
+use crate::render::{AttachmentMark, BeamGeometry, EndSupport, SegmentGeometry, Snapshot};
 
 /// The beam's segments and supports, as the renderer draws them.
 pub fn beam_geometry(beam: &Beam) -> BeamGeometry {
@@ -40,6 +40,15 @@ pub fn beam_geometry(beam: &Beam) -> BeamGeometry {
     BeamGeometry {
         segments,
         supports: [beam.supports.left, beam.supports.right].map(end_support),
+        attachments: beam
+            .attachments
+            .iter()
+            .map(|a| AttachmentMark {
+                x_m: a.x_m,
+                mass: a.mass_kg > 0.0 || a.rotary_inertia_kg_m2 > 0.0,
+                spring: a.has_springs(),
+            })
+            .collect(),
     }
 }
 

@@ -12,7 +12,7 @@ use std::f32::consts::PI;
 use bytemuck::{Pod, Zeroable};
 use glam::Vec3;
 
-use super::scene::{EndSupport, Scene, SegmentGeometry};
+use super::scene::{AttachmentMark, EndSupport, Scene, SegmentGeometry};
 use crate::palette as colors;
 
 #[repr(C)]
@@ -369,6 +369,9 @@ pub fn build(scene: &Scene, options: &MeshOptions) -> Mesh {
         }
         supports(&mut mesh, scene, &f0, s0, &f1, s1);
     }
+    for mark in &scene.geometry.attachments {
+        attachment(&mut mesh, scene, mark, &angles);
+    }
     if let Some(s) = scene.load_position_m {
         if scene.contact_length_m > 0.0 {
             contact_band(&mut mesh, scene, s, &angles);
@@ -385,6 +388,62 @@ pub fn build(scene: &Scene, options: &MeshOptions) -> Mesh {
         projectile(&mut mesh, scene, x);
     }
     mesh
+}
+
+/// An attachment: a collar around the beam where it has mass (a ring a
+/// little wider than the section, a tenth of the largest diameter long on
+/// each side), and a spring down to a ground block where it has stiffness.
+fn attachment(mesh: &mut Mesh, scene: &Scene, mark: &AttachmentMark, angles: &[f32]) {
+    let length = scene.geometry.length_m();
+    let x = mark.x_m.clamp(0.0, length);
+    let segment = scene.geometry.segment_at(x);
+    let (outer, _) = Profile::of(segment);
+    let (_, top) = riding(segment);
+    let d = scene.geometry.max_outer_diameter_m();
+    if mark.mass {
+        let color = linear(colors::SUPPORT);
+        let (lo, hi) = ((x - 0.15 * d).max(0.0), (x + 0.15 * d).min(length));
+        let ring = with_corners(angles, [outer.scaled(1.25)]);
+        let frames: Vec<Frame> = (0..=4)
+            .map(|k| {
+                let at = lo + (hi - lo) * k as f64 / 4.0;
+                let (y, theta) = scene.snapshot.at(at);
+                Frame::at(at, y, theta, scene.exaggeration)
+            })
+            .collect();
+        surface(mesh, &frames, &ring, outer.scaled(1.25), color, false);
+        for (frame, facing) in [(&frames[0], -1.0), (&frames[frames.len() - 1], 1.0)] {
+            annulus(
+                mesh,
+                frame,
+                &ring,
+                Some(outer),
+                outer.scaled(1.25),
+                facing,
+                color,
+            );
+        }
+    }
+    if mark.spring {
+        let coil = linear(colors::SUPPORT);
+        let (y, _) = scene.snapshot.at(x);
+        let frame = Frame::at(x, y, 0.0, scene.exaggeration);
+        let r = top;
+        let base = frame.centre - frame.up * r;
+        let height = 2.5 * r.max(0.15 * d as f32);
+        let coils = 7;
+        for i in 0..coils {
+            let wide = if i % 2 == 0 { 0.6 } else { 0.35 };
+            let centre = base - frame.up * (height * (i as f32 + 0.5) / coils as f32);
+            mesh.cuboid(
+                centre,
+                Vec3::new(wide * r, 0.35 * height / coils as f32, wide * r),
+                coil,
+            );
+        }
+        let ground = Vec3::new(x as f32, base.y - height - 0.1 * r, 0.0);
+        mesh.cuboid(ground, Vec3::new(1.2 * r, 0.1 * r, 1.2 * r), coil);
+    }
 }
 
 /// A sprung mass over the load at s: a block on a spring (a stack of

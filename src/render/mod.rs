@@ -17,6 +17,6 @@ pub use mesh::{Mesh, MeshOptions, Vertex, build as build_mesh, linear};
 pub use overlay::{FrameLayout, PlotLayout, beam_x_at, nice_ticks};
 pub use renderer::{DEPTH_FORMAT, Renderer, SHADER, prepare_overlay};
 pub use scene::{
-    BeamGeometry, CurveStyle, EndSupport, Plot, PlotCurve, ProbeMarker, Quantity, Scene,
-    SegmentGeometry, Snapshot, Station, probe_label,
+    AttachmentMark, BeamGeometry, CurveStyle, EndSupport, Plot, PlotCurve, ProbeMarker, Quantity,
+    Scene, SegmentGeometry, Snapshot, Station, probe_label,
 };

@@ -38,6 +38,17 @@ pub struct BeamGeometry {
     pub segments: Vec<SegmentGeometry>,
     /// At x = 0 and at x = L.
     pub supports: [EndSupport; 2],
+    /// What is attached along the beam.
+    pub attachments: Vec<AttachmentMark>,
+}
+
+/// An attachment as drawn: a collar where it has mass, a spring to the
+/// ground where it has stiffness.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AttachmentMark {
+    pub x_m: f64,
+    pub mass: bool,
+    pub spring: bool,
 }
 
 impl BeamGeometry {

@@ -19,14 +19,25 @@ pub enum StaticError {
 /// A beam's static response to a point force.
 #[derive(Debug, Clone, PartialEq)]
 pub struct StaticBeam {
-    /// (equations, x at the left end, length) of each segment.
+    /// (equations, x at the left end, length) of each segment, cut at the
+    /// attachments.
     segments: Vec<(FieldEquations, f64, f64)>,
+    /// The springs to the ground at each joint (k, k_r): `springs[0]` at
+    /// x = 0, `springs[k + 1]` at the right end of segment k.
+    springs: Vec<[f64; 2]>,
     supports: Supports,
     length_m: f64,
 }
 
 impl StaticBeam {
     pub fn new(beam: &Beam, theory: BeamTheory) -> StaticBeam {
+        let jointed = beam.jointed();
+        let springs = jointed
+            .joints
+            .iter()
+            .map(|a| a.dynamic_stiffness(0.0))
+            .collect();
+        let beam = &jointed.beam;
         let mut x = 0.0;
         let segments = beam
             .segments
@@ -39,6 +50,7 @@ impl StaticBeam {
             .collect();
         StaticBeam {
             segments,
+            springs,
             supports: beam.supports,
             length_m: x,
         }
@@ -48,12 +60,26 @@ impl StaticBeam {
         self.length_m
     }
 
-    /// Carries the state from x = `from` to `to` (from ≤ to) through the segments.
+    /// Carries the state from x = `from` to `to` (from ≤ to) through the
+    /// segments, and the springs it passes: one at x in [from, to), or at
+    /// the right end when `to` reaches it from before.
     fn carry(&self, mut z: Vector4<f64>, from: f64, to: f64) -> Vector4<f64> {
-        for (eq, start, length) in &self.segments {
-            let (a, b) = (from.max(*start), to.min(start + length));
+        let spring = |z: &mut Vector4<f64>, [k, k_theta]: [f64; 2]| {
+            z[3] += k * z[0];
+            z[2] += k_theta * z[1];
+        };
+        if from <= 0.0 && to > 0.0 {
+            spring(&mut z, self.springs[0]);
+        }
+        let last = self.segments.len() - 1;
+        for (i, (eq, start, length)) in self.segments.iter().enumerate() {
+            let end = start + length;
+            let (a, b) = (from.max(*start), to.min(end));
             if b > a {
                 z = eq.field_matrix(0.0, b - a) * z;
+            }
+            if from <= end && (end < to || (i == last && to >= end && from < end)) {
+                spring(&mut z, self.springs[i + 1]);
             }
         }
         z

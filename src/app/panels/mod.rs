@@ -9,6 +9,7 @@
 //! reason; the last valid scenario keeps running. Every action says what it
 //! did in the status bar; an error stays there, in red, until dismissed.
 
+mod attachments;
 mod dialogs;
 mod files;
 mod frequencies;

@@ -5,6 +5,7 @@ use egui::Ui;
 
 use super::AppState;
 use super::Source;
+use super::attachments::attachments;
 use super::load::load;
 use super::material::material;
 use super::probes::probes;
@@ -33,6 +34,11 @@ impl AppState {
             .show(ui, |ui| {
                 changed |= segments_table(ui, &mut self.editor);
                 sketch(ui, &self.editor.draft);
+            });
+        egui::CollapsingHeader::new("Attachments")
+            .default_open(!self.editor.draft.beam.attachments.is_empty())
+            .show(ui, |ui| {
+                changed |= attachments(ui, &mut self.editor);
             });
         egui::CollapsingHeader::new("Material")
             .default_open(true)

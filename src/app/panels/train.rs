@@ -4,7 +4,7 @@
 
 use egui::Ui;
 
-use super::widgets::{drag, field_row};
+use super::widgets::{drag, field_row, number_cell};
 use crate::app::editor::ScenarioEditor;
 use crate::dynamics::{Follower, MAX_FOLLOWERS};
 use crate::scenario::{FollowerKey, LoadKey, NumberField};
@@ -76,21 +76,7 @@ pub(super) fn followers(ui: &mut Ui, editor: &mut ScenarioEditor) -> bool {
                     .zip(headers)
                     {
                         let path = NumberField::Follower(i, key).path();
-                        let response = ui
-                            .add(
-                                egui::DragValue::new(value)
-                                    .speed(speed)
-                                    .custom_formatter(|v, _| crate::text::number(v))
-                                    .custom_parser(super::widgets::parse_number),
-                            )
-                            .labelled_by(header);
-                        let response = match editor.error(&path) {
-                            Some(e) => response.on_hover_text(
-                                egui::RichText::new(e.to_string()).color(egui::Color32::RED),
-                            ),
-                            None => response,
-                        };
-                        changed |= response.changed();
+                        changed |= number_cell(ui, editor, &path, value, speed, header);
                     }
                     if ui
                         .small_button("remove")

@@ -133,3 +133,29 @@ pub(super) fn slider(
         )
     }
 }
+
+/// A number in a table's cell, named by its column's header for screen
+/// readers, its problem (by the field's path) shown in red on hover;
+/// whether it changed.
+pub(super) fn number_cell(
+    ui: &mut Ui,
+    editor: &ScenarioEditor,
+    path: &str,
+    value: &mut f64,
+    speed: f64,
+    header: egui::Id,
+) -> bool {
+    let response = ui
+        .add(
+            egui::DragValue::new(value)
+                .speed(speed)
+                .custom_formatter(|v, _| text::number(v))
+                .custom_parser(parse_number),
+        )
+        .labelled_by(header);
+    let response = match editor.error(path) {
+        Some(e) => response.on_hover_text(egui::RichText::new(e.to_string()).color(ERROR)),
+        None => response,
+    };
+    response.changed()
+}

@@ -98,7 +98,7 @@ impl BeamModel {
             }
             BeamModel::Elements(mesh) => {
                 let modes = fem_modes(mesh, count)?;
-                let rigid = rigid_body_mode_count(mesh.supports).min(count);
+                let rigid = rigid_body_mode_count(&mesh.beam).min(count);
                 Ok((modes.frequencies_hz(), rigid))
             }
         }

@@ -105,7 +105,7 @@ fn element_highest_eigenvalue(k: &Matrix4<f64>, m: &Matrix4<f64>) -> f64 {
 fn rigid_modes(model: &FemBeam) -> Vec<Vec<f64>> {
     let mut modes: Vec<Vec<f64>> = Vec::new();
     let mut mv = vec![0.0; model.size];
-    for [a, b] in rigid_body_motions(model.supports, model.length_m) {
+    for [a, b] in rigid_body_motions(&model.beam) {
         let mut v = vec![0.0; model.size];
         for e in &model.elements {
             let ends = [e.x_start_m, e.x_start_m + e.element.length_m];

@@ -153,22 +153,41 @@ impl FemBeam {
         if elements_per_segment > MAX_ELEMENTS {
             return Err(FemError::TooManyElements(elements_per_segment));
         }
-        FemBeam::with_elements(
-            beam,
-            theory,
-            &elements_by_length(beam, elements_per_segment),
-        )
+        // By length over the beam as cut at its attachments (a node at
+        // each); `with_elements` takes counts per segment as given.
+        let jointed = beam.jointed();
+        let mut counts = vec![0; beam.segments.len()];
+        for (n, &origin) in elements_by_length(&jointed.beam, elements_per_segment)
+            .iter()
+            .zip(&jointed.origin)
+        {
+            counts[origin] += n;
+        }
+        FemBeam::with_elements(beam, theory, &counts)
     }
 
-    /// `counts[k]` equal elements on segment k.
+    /// `counts[k]` elements on segment k: equal ones, or where attachments
+    /// cut it, shared among its parts by length (at least one each), with a
+    /// node at every attachment carrying its mass and springs.
     pub fn with_elements(
-        beam: &Beam,
+        original: &Beam,
         theory: BeamTheory,
         counts: &[usize],
     ) -> Result<FemBeam, FemError> {
-        if counts.len() != beam.segments.len() || counts.contains(&0) {
+        if counts.len() != original.segments.len() || counts.contains(&0) {
             return Err(FemError::NoElements);
         }
+        let jointed = original.jointed();
+        let beam = &jointed.beam;
+        let counts: Vec<usize> = beam
+            .segments
+            .iter()
+            .zip(&jointed.origin)
+            .map(|(part, &o)| {
+                let share = part.length_m / original.segments[o].length_m;
+                ((counts[o] as f64 * share).round() as usize).max(1)
+            })
+            .collect();
         let count: usize = counts.iter().fold(0usize, |a, &e| a.saturating_add(e));
         if count > MAX_ELEMENTS {
             return Err(FemError::TooManyElements(count));
@@ -215,6 +234,25 @@ impl FemBeam {
 
         let mut stiffness = SymmetricBanded::zeros(size, 3);
         let mut mass = SymmetricBanded::zeros(size, 3);
+        // What is attached at each joint, lumped at its node.
+        let mut node = 0;
+        for (j, a) in jointed.joints.iter().enumerate() {
+            if j > 0 {
+                node += counts[j - 1];
+            }
+            for (d, (m, k)) in [
+                (a.mass_kg, a.stiffness_n_per_m),
+                (a.rotary_inertia_kg_m2, a.rotational_stiffness_n_m_per_rad),
+            ]
+            .into_iter()
+            .enumerate()
+            {
+                if let Some(i) = reduced[2 * node + d] {
+                    mass.add(i, i, m);
+                    stiffness.add(i, i, k);
+                }
+            }
+        }
         for e in &elements {
             for (a, da) in e.dofs.iter().enumerate() {
                 for (b, db) in e.dofs.iter().enumerate().take(a + 1) {
@@ -227,7 +265,7 @@ impl FemBeam {
         }
         Ok(FemBeam {
             theory,
-            beam: beam.clone(),
+            beam: original.clone(),
             supports: beam.supports,
             length_m: x,
             elements,

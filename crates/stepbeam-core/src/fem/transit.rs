@@ -245,7 +245,7 @@ impl LoadBasis for FemBasis<'_> {
 /// The modes are computed whatever ζ: their solve checks that the mesh is
 /// well conditioned (see `modal`), which a transit needs as much.
 pub fn rayleigh_for(model: &FemBeam, zeta: f64) -> Result<RayleighDamping, FemError> {
-    let rigid = rigid_body_mode_count(model.supports);
+    let rigid = rigid_body_mode_count(&model.beam);
     let modes = fem_modes(model, (rigid + 2).min(model.size))?;
     if zeta == 0.0 || modes.omegas_rad_s.len() < rigid + 2 {
         return Ok(RayleighDamping::NONE);

@@ -6,7 +6,7 @@
 
 use super::stiffness::longest_piece_without_clamped_modes_m;
 use crate::field::FieldEquations;
-use crate::model::{Beam, BeamTheory, Supports};
+use crate::model::{Attachment, Beam, BeamTheory, Supports};
 
 /// The most pieces a beam may be cut into; more means a request beyond what
 /// the program resolves (an absurd number of modes for the geometry).
@@ -27,6 +27,10 @@ pub struct Discretization {
     pub segments: Vec<SegmentPieces>,
     pub supports: Supports,
     pub omega_max: f64,
+    /// What is attached at each joint between segments: `joints[0]` at
+    /// x = 0, `joints[k + 1]` at the right end of segment k (the beam is cut
+    /// at every attachment, see [`Beam::jointed`]).
+    pub joints: Vec<Attachment>,
 }
 
 /// Why a beam cannot be cut for a given ω.
@@ -47,6 +51,9 @@ impl Discretization {
         theory: BeamTheory,
         omega_max: f64,
     ) -> Result<Discretization, TooManyPieces> {
+        let jointed = beam.jointed();
+        let origin = jointed.origin;
+        let beam = &jointed.beam;
         let mut segments = Vec::with_capacity(beam.segments.len());
         let mut x = 0.0;
         let mut total = 0.0_f64;
@@ -65,7 +72,7 @@ impl Discretization {
             };
             if pieces > worst.pieces {
                 worst = TooManyPieces {
-                    segment: index,
+                    segment: origin[index],
                     pieces,
                 };
             }
@@ -90,6 +97,7 @@ impl Discretization {
             segments,
             supports: beam.supports,
             omega_max,
+            joints: jointed.joints,
         })
     }
 

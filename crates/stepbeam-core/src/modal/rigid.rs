@@ -2,12 +2,13 @@
 //! They carry no strain (M = Q = 0), so their frequency is 0; a free–free
 //! beam has two, and the modal model must carry them.
 
-use crate::model::{Support, Supports};
+use crate::model::{Beam, Support};
 
-/// (a, b) of each rigid motion y = a + b·x, θ = b allowed by the supports of
-/// a beam of length `length_m`, as an orthonormal basis of the null space of
-/// the support constraints (mass-orthonormalised later).
-pub fn rigid_body_motions(supports: Supports, length_m: f64) -> Vec<[f64; 2]> {
+/// (a, b) of each rigid motion y = a + b·x, θ = b allowed by the supports
+/// and the springs to the ground of a beam, as an orthonormal basis of the
+/// null space of their constraints (mass-orthonormalised later).
+pub fn rigid_body_motions(beam: &Beam) -> Vec<[f64; 2]> {
+    let (supports, length_m) = (beam.supports, beam.length_m());
     // Each held component at an end is one linear constraint on (a, b).
     let mut rows: Vec<[f64; 2]> = Vec::new();
     let mut constrain = |support: Support, x: f64| {
@@ -21,6 +22,15 @@ pub fn rigid_body_motions(supports: Supports, length_m: f64) -> Vec<[f64; 2]> {
     };
     constrain(supports.left, 0.0);
     constrain(supports.right, length_m);
+    // A spring to the ground holds what it is attached to as a support does.
+    for a in &beam.attachments {
+        if a.stiffness_n_per_m > 0.0 {
+            rows.push([1.0, a.x_m]);
+        }
+        if a.rotational_stiffness_n_m_per_rad > 0.0 {
+            rows.push([0.0, 1.0]);
+        }
+    }
     match rank(&rows) {
         0 => vec![[1.0, 0.0], [0.0, 1.0]],
         1 => {
@@ -36,8 +46,8 @@ pub fn rigid_body_motions(supports: Supports, length_m: f64) -> Vec<[f64; 2]> {
     }
 }
 
-pub fn rigid_body_mode_count(supports: Supports) -> usize {
-    rigid_body_motions(supports, 1.0).len()
+pub fn rigid_body_mode_count(beam: &Beam) -> usize {
+    rigid_body_motions(beam).len()
 }
 
 fn rank(rows: &[[f64; 2]]) -> usize {

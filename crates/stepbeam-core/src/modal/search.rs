@@ -20,7 +20,7 @@ pub fn natural_frequencies(
     theory: BeamTheory,
     count: usize,
 ) -> Result<(Vec<f64>, Discretization), ModalError> {
-    let rigid = rigid_body_mode_count(beam.supports);
+    let rigid = rigid_body_mode_count(beam);
     let mut omega_hi = initial_upper_bound(beam, count);
     if count <= rigid {
         // Only rigid-body modes asked: they are 0, and nothing is counted.

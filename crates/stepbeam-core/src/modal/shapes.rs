@@ -16,7 +16,7 @@ use super::rigid::rigid_body_motions;
 use super::search::natural_frequencies;
 use super::transfer_sweep::{self, boundary_block};
 use crate::field::{FieldEquations, TabulatedWaves};
-use crate::model::{Beam, BeamTheory, Supports, stations_m};
+use crate::model::{Attachment, Beam, BeamTheory, Supports, stations_m};
 use crate::numerics::GaussLegendre;
 use crate::statics::StaticBeam;
 
@@ -114,6 +114,9 @@ pub struct ModeSet {
     /// The exact static solution, where the supports hold the beam: what
     /// the truncated modes leave out of a point force's response.
     statics: Option<StaticBeam>,
+    /// What is attached at each joint (`joints[0]` at x = 0, `joints[k + 1]`
+    /// at the right end of segment k): their masses join the inner product.
+    joints: Vec<Attachment>,
 }
 
 impl ModeSet {
@@ -147,8 +150,9 @@ impl ModeSet {
             modes: Vec::with_capacity(count),
             rigid_body_modes: 0,
             statics: None,
+            joints: disc.joints.clone(),
         };
-        let rigid = rigid_body_motions(beam.supports, length_m);
+        let rigid = rigid_body_motions(beam);
         set.statics = rigid.is_empty().then(|| StaticBeam::new(beam, theory));
         let rigid_count = rigid.len().min(count);
         set.rigid_body_modes = rigid_count;
@@ -290,7 +294,28 @@ impl ModeSet {
     /// masses of all modes sum to the beam's mass where the supports hold it.
     pub fn translation_participation(&self, index: usize) -> f64 {
         let a = &self.modes[index];
-        self.integrate(a, a, |eq, za, _| eq.mass_per_length * za[0])
+        let lumped: f64 = (0..self.joints.len())
+            .map(|j| self.joints[j].mass_kg * self.joint_displacements(a, j)[0])
+            .sum();
+        self.integrate(a, a, |eq, za, _| eq.mass_per_length * za[0]) + lumped
+    }
+
+    /// (y, θ) of a mode at joint j, where they are continuous (what is
+    /// attached there makes only the shear and the moment jump).
+    fn joint_displacements(&self, mode: &Mode, j: usize) -> [f64; 2] {
+        let z = if j < self.segments.len() {
+            mode.pieces[self.first_piece[j]].column(0).into_owned()
+        } else {
+            let last = self.segments.len() - 1;
+            let length = self.segments[last].piece_length_m;
+            mode.pieces[mode.pieces.len() - 1] * mode.waves[last].propagation(length).as_vector()
+        };
+        [z[0], z[1]]
+    }
+
+    /// What is attached to the beam, joint by joint (all-zero where nothing).
+    pub fn joints(&self) -> &[Attachment] {
+        &self.joints
     }
 
     /// `intervals` + 1 evenly spaced points from 0 to L, with every step of
@@ -335,12 +360,13 @@ impl ModeSet {
         nodes
     }
 
-    /// The beam's mass, ∫ μ dx (kg).
+    /// The beam's mass, ∫ μ dx, with what is attached to it (kg).
     pub fn mass_kg(&self) -> f64 {
         self.segments
             .iter()
             .map(|s| s.equations.mass_per_length * s.piece_length_m * s.piece_count as f64)
-            .sum()
+            .sum::<f64>()
+            + self.joints.iter().map(|a| a.mass_kg).sum::<f64>()
     }
 
     /// ∫(μφ_iφ_j + ρIψ_iψ_j)dx, by Gauss–Legendre on every piece.
@@ -352,9 +378,22 @@ impl ModeSet {
     /// because each piece is shorter than a wavelength and the rule has
     /// points to spare.
     fn inner_product(&self, a: &Mode, b: &Mode) -> f64 {
+        let lumped: f64 = (0..self.joints.len())
+            .filter(|&j| {
+                self.joints[j].mass_kg != 0.0 || self.joints[j].rotary_inertia_kg_m2 != 0.0
+            })
+            .map(|j| {
+                let (za, zb) = (
+                    self.joint_displacements(a, j),
+                    self.joint_displacements(b, j),
+                );
+                self.joints[j].mass_kg * za[0] * zb[0]
+                    + self.joints[j].rotary_inertia_kg_m2 * za[1] * zb[1]
+            })
+            .sum();
         self.integrate(a, b, |eq, za, zb| {
             eq.mass_per_length * za[0] * zb[0] + eq.rotary_inertia * za[1] * zb[1]
-        })
+        }) + lumped
     }
 
     /// ∫ f(eq, [y, θ] of a, [y, θ] of b) dx over the beam, by Gauss–Legendre

@@ -13,6 +13,7 @@
 use nalgebra::{Matrix2, Matrix4, Matrix4x2, Vector4};
 
 use super::pieces::Discretization;
+use crate::model::Attachment;
 
 /// The result of one sweep at one ω.
 pub struct TransferSweep {
@@ -42,7 +43,7 @@ pub(super) fn state_scale(disc: &Discretization) -> Vector4<f64> {
 /// Sweeps at ω. With `keep` false only the final basis is kept (root finding).
 pub fn sweep(disc: &Discretization, omega: f64, keep: bool) -> TransferSweep {
     let scale = state_scale(disc);
-    let mut basis = left_basis(disc);
+    let mut basis = left_basis(disc, omega, &scale);
     let pieces = disc.piece_count();
     let capacity = if keep { pieces + 1 } else { 1 };
     let mut bases = Vec::with_capacity(capacity);
@@ -50,10 +51,15 @@ pub fn sweep(disc: &Discretization, omega: f64, keep: bool) -> TransferSweep {
     if keep {
         bases.push(basis);
     }
-    for s in &disc.segments {
+    for (k, s) in disc.segments.iter().enumerate() {
         let scaled = scaled_field_matrix(s, omega, &scale);
-        for _ in 0..s.piece_count {
-            let (q, r) = orthonormalise(&(scaled * basis));
+        let at_end = scaled_point_matrix(&disc.joints[k + 1], omega, &scale).map(|p| p * scaled);
+        for piece in 0..s.piece_count {
+            let step = match at_end {
+                Some(with_point) if piece + 1 == s.piece_count => with_point,
+                _ => scaled,
+            };
+            let (q, r) = orthonormalise(&(step * basis));
             basis = q;
             if keep {
                 bases.push(q);
@@ -72,13 +78,39 @@ pub fn sweep(disc: &Discretization, omega: f64, keep: bool) -> TransferSweep {
 }
 
 /// The states the left support admits: the unit vectors of its two free
-/// components.
-pub(super) fn left_basis(disc: &Discretization) -> Matrix4x2<f64> {
+/// components, through what is attached at x = 0.
+pub(super) fn left_basis(
+    disc: &Discretization,
+    omega: f64,
+    scale: &Vector4<f64>,
+) -> Matrix4x2<f64> {
     let mut basis = Matrix4x2::zeros();
     for (col, &component) in disc.supports.left.free_components().iter().enumerate() {
         basis[(component, col)] = 1.0;
     }
-    basis
+    match scaled_point_matrix(&disc.joints[0], omega, scale) {
+        Some(p) => p * basis,
+        None => basis,
+    }
+}
+
+/// The point matrix of an attachment at ω in the scaled units: the shear
+/// jumps by (k − mω²)·y and the moment by (k_r − Jω²)·θ (the dynamic
+/// stiffness of the point, in the sign of the forces conjugate to y and θ
+/// at a joint); `None` for nothing attached.
+pub(super) fn scaled_point_matrix(
+    attachment: &Attachment,
+    omega: f64,
+    scale: &Vector4<f64>,
+) -> Option<Matrix4<f64>> {
+    let [k_y, k_theta] = attachment.dynamic_stiffness(omega);
+    if k_y == 0.0 && k_theta == 0.0 {
+        return None;
+    }
+    let mut p = Matrix4::identity();
+    p[(3, 0)] = k_y * scale[3] / scale[0];
+    p[(2, 1)] = k_theta * scale[2] / scale[1];
+    Some(p)
 }
 
 /// The field matrix of a piece of segment `s` at ω in the scaled units.

@@ -31,7 +31,9 @@ use nalgebra::{Matrix2, Matrix4x2, Vector4};
 
 pub use super::pieces::Discretization;
 use super::stiffness::PieceStiffness;
-use super::transfer_sweep::{left_basis, orthonormalise, scaled_field_matrix, state_scale};
+use super::transfer_sweep::{
+    left_basis, orthonormalise, scaled_field_matrix, scaled_point_matrix, state_scale,
+};
 
 /// Below this |det U| (U from an orthonormal basis in scaled units) the
 /// left part of the beam, clamped at the joint, is at a natural frequency
@@ -46,17 +48,22 @@ impl Discretization {
         let scale = state_scale(self);
         let held_left = self.supports.left.holds_displacements();
         let held_right = self.supports.right.holds_displacements();
-        let mut basis = left_basis(self);
+        let mut basis = left_basis(self, omega, &scale);
         let mut negatives = 0usize;
         let mut at_left_end = true;
-        for s in &self.segments {
+        for (k, s) in self.segments.iter().enumerate() {
             let t = s.equations.field_matrix(omega, s.piece_length_m);
             let next_piece = PieceStiffness::from_field_matrix(&t)?;
             let scaled = scaled_field_matrix(s, omega, &scale);
-            for _ in 0..s.piece_count {
+            // What is attached at the segment's right end joins the beam
+            // to the left of that joint: its basis there has crossed it.
+            let at_end =
+                scaled_point_matrix(&self.joints[k + 1], omega, &scale).map(|p| p * scaled);
+            for piece in 0..s.piece_count {
                 // The pivot at the joint before this piece.
                 let pivot = if at_left_end {
-                    let mut pivot = next_piece.aa;
+                    let [k_y, k_theta] = self.joints[0].dynamic_stiffness(omega);
+                    let mut pivot = next_piece.aa + Matrix2::new(k_y, 0.0, 0.0, k_theta);
                     hold(&mut pivot, held_left);
                     pivot
                 } else {
@@ -64,7 +71,11 @@ impl Discretization {
                 };
                 negatives += negative_eigenvalues(&symmetrise(&pivot));
                 at_left_end = false;
-                basis = orthonormalise(&(scaled * basis)).0;
+                let step = match at_end {
+                    Some(with_point) if piece + 1 == s.piece_count => with_point,
+                    _ => scaled,
+                };
+                basis = orthonormalise(&(step * basis)).0;
             }
         }
         // The last joint, at the right support.

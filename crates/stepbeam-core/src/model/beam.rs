@@ -316,6 +316,8 @@ pub struct Beam {
     /// From the left end to the right end.
     pub segments: Vec<Segment>,
     pub supports: Supports,
+    /// Masses and springs at points of the beam, in any order.
+    pub attachments: Vec<super::Attachment>,
 }
 
 impl Beam {
@@ -373,6 +375,7 @@ impl Beam {
                 })
                 .collect(),
             supports: Supports::CANTILEVER,
+            attachments: Vec::new(),
         }
     }
 

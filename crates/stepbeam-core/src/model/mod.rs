@@ -1,9 +1,11 @@
 //! The beam model: segments, sections, material and supports (docs/theory.md §1).
 
+mod attachment;
 mod beam;
 mod material;
 mod validate;
 
+pub use attachment::{Attachment, JointedBeam, MAX_ATTACHMENTS};
 pub use beam::{
     Beam, BeamTheory, EndNames, Section, SectionProperties, Segment, Support, Supports, stations_m,
 };

@@ -55,6 +55,16 @@ pub enum LoadKey {
     SuspensionDamping,
 }
 
+/// A key of an `[[attachment]]` table.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum AttachmentKey {
+    Position,
+    Mass,
+    RotaryInertia,
+    Stiffness,
+    RotationalStiffness,
+}
+
 /// A key of a `[[load.follower]]` table.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum FollowerKey {
@@ -85,6 +95,8 @@ pub enum NumberField {
     Probe(usize),
     /// A follower's key, index from 0 (the file counts from 1).
     Follower(usize, FollowerKey),
+    /// An attachment's key, index from 0 (the file counts from 1).
+    Attachment(usize, AttachmentKey),
 }
 
 /// What a field is, for people.
@@ -510,6 +522,91 @@ impl LoadKey {
     }
 }
 
+impl AttachmentKey {
+    pub const ALL: [AttachmentKey; 5] = [
+        AttachmentKey::Position,
+        AttachmentKey::Mass,
+        AttachmentKey::RotaryInertia,
+        AttachmentKey::Stiffness,
+        AttachmentKey::RotationalStiffness,
+    ];
+
+    pub fn spec(self) -> &'static Spec {
+        match self {
+            AttachmentKey::Position => &Spec {
+                key: "x",
+                label: "at x",
+                symbol: "x",
+                unit: "m",
+                help: "x — where it is attached, m from the left end",
+                rule: NumberRule::NonNegative,
+                flag: None,
+                aliases: &[],
+            },
+            AttachmentKey::Mass => &Spec {
+                key: "mass",
+                label: "mass",
+                symbol: "m",
+                unit: "kg",
+                help: "m — a lumped mass at the point (a muzzle brake, a sight, a motor)",
+                rule: NumberRule::NonNegative,
+                flag: None,
+                aliases: &[],
+            },
+            AttachmentKey::RotaryInertia => &Spec {
+                key: "rotary_inertia",
+                label: "rotary inertia",
+                symbol: "J",
+                unit: "kg·m²",
+                help: "J — its rotary inertia about the bending axis",
+                rule: NumberRule::NonNegative,
+                flag: None,
+                aliases: &[],
+            },
+            AttachmentKey::Stiffness => &Spec {
+                key: "stiffness",
+                label: "spring",
+                symbol: "k",
+                unit: "N/m",
+                help: "k — a spring to the ground along y (an elastic bearing)",
+                rule: NumberRule::NonNegative,
+                flag: None,
+                aliases: &[],
+            },
+            AttachmentKey::RotationalStiffness => &Spec {
+                key: "rotational_stiffness",
+                label: "rotational spring",
+                symbol: "k_r",
+                unit: "N·m/rad",
+                help: "k_r — a rotational spring to the ground",
+                rule: NumberRule::NonNegative,
+                flag: None,
+                aliases: &[],
+            },
+        }
+    }
+
+    pub fn get(self, a: &crate::model::Attachment) -> f64 {
+        match self {
+            AttachmentKey::Position => a.x_m,
+            AttachmentKey::Mass => a.mass_kg,
+            AttachmentKey::RotaryInertia => a.rotary_inertia_kg_m2,
+            AttachmentKey::Stiffness => a.stiffness_n_per_m,
+            AttachmentKey::RotationalStiffness => a.rotational_stiffness_n_m_per_rad,
+        }
+    }
+
+    pub fn set(self, a: &mut crate::model::Attachment, value: f64) {
+        match self {
+            AttachmentKey::Position => a.x_m = value,
+            AttachmentKey::Mass => a.mass_kg = value,
+            AttachmentKey::RotaryInertia => a.rotary_inertia_kg_m2 = value,
+            AttachmentKey::Stiffness => a.stiffness_n_per_m = value,
+            AttachmentKey::RotationalStiffness => a.rotational_stiffness_n_m_per_rad = value,
+        }
+    }
+}
+
 impl FollowerKey {
     pub const ALL: [FollowerKey; 2] = [FollowerKey::Offset, FollowerKey::Mass];
 
@@ -645,6 +742,9 @@ impl NumberField {
             );
         }
         out.extend(LoadKey::ALL.into_iter().map(NumberField::Load));
+        for i in 0..scenario.beam.attachments.len() {
+            out.extend(AttachmentKey::ALL.map(|k| NumberField::Attachment(i, k)));
+        }
         for i in 0..scenario.load.followers.len() {
             out.extend(FollowerKey::ALL.map(|k| NumberField::Follower(i, k)));
         }
@@ -660,6 +760,7 @@ impl NumberField {
             NumberField::Solver(k) => k.spec(),
             NumberField::Probe(_) => &PROBE_SPEC,
             NumberField::Follower(_, k) => k.spec(),
+            NumberField::Attachment(_, k) => k.spec(),
         }
     }
 
@@ -674,6 +775,7 @@ impl NumberField {
             NumberField::Solver(_) => format!("solver.{key}"),
             NumberField::Probe(i) => format!("probes.{}", i + 1),
             NumberField::Follower(i, _) => format!("follower.{}.{key}", i + 1),
+            NumberField::Attachment(i, _) => format!("attachment.{}.{key}", i + 1),
         }
     }
 
@@ -681,6 +783,14 @@ impl NumberField {
     /// an alias: `load.mass`, `mass`, `segment.3.bore`, `k`, `dt`.
     pub fn parse(name: &str) -> Option<NumberField> {
         let lower = name.trim().to_ascii_lowercase();
+        if let Some(rest) = lower.strip_prefix("attachment.") {
+            let (index, key) = rest.split_once('.')?;
+            let index: usize = index.parse().ok().filter(|&i| i >= 1)?;
+            let key = AttachmentKey::ALL
+                .into_iter()
+                .find(|k| k.spec().key == key)?;
+            return Some(NumberField::Attachment(index - 1, key));
+        }
         let follower = lower.strip_prefix("load.").unwrap_or(&lower);
         if let Some(rest) = follower.strip_prefix("follower.") {
             let (index, key) = rest.split_once('.')?;
@@ -735,6 +845,9 @@ impl NumberField {
                 LoadKey::SuspensionStiffness => s.load.suspension.stiffness_n_per_m,
                 LoadKey::SuspensionDamping => s.load.suspension.damping_n_s_per_m,
             },
+            NumberField::Attachment(i, k) => {
+                s.beam.attachments.get(i).map_or(f64::NAN, |a| k.get(a))
+            }
             NumberField::Follower(i, k) => s.load.followers.get(i).map_or(f64::NAN, |f| match k {
                 FollowerKey::Offset => f.offset_m,
                 FollowerKey::Mass => f.mass_kg,
@@ -787,6 +900,11 @@ impl NumberField {
                     LoadKey::SuspensionDamping => l.suspension.damping_n_s_per_m = value,
                 }
             }
+            NumberField::Attachment(i, k) => {
+                if let Some(a) = s.beam.attachments.get_mut(i) {
+                    k.set(a, value);
+                }
+            }
             NumberField::Follower(i, k) => {
                 if let Some(f) = s.load.followers.get_mut(i) {
                     match k {
@@ -833,6 +951,7 @@ impl NumberField {
             self,
             NumberField::Material(_)
                 | NumberField::Segment(..)
+                | NumberField::Attachment(..)
                 | NumberField::Solver(SolverKey::Modes)
         )
     }
@@ -852,11 +971,14 @@ impl NumberField {
             "kg/m³" => "_kg_per_m3",
             "N/m" => "_n_per_m",
             "N·s/m" => "_n_s_per_m",
+            "kg·m²" => "_kg_m2",
+            "N·m/rad" => "_n_m_per_rad",
             _ => "",
         };
         match self {
             NumberField::Segment(i, _) => format!("segment{}_{}{unit}", i + 1, spec.key),
             NumberField::Follower(i, _) => format!("follower{}_{}{unit}", i + 1, spec.key),
+            NumberField::Attachment(i, _) => format!("attachment{}_{}{unit}", i + 1, spec.key),
             NumberField::Probe(i) => format!("probe{}_x_m", i + 1),
             _ => format!("{}{unit}", spec.key),
         }
@@ -868,6 +990,7 @@ impl NumberField {
         let what = match self {
             NumberField::Segment(i, _) => format!("segment {} {}", i + 1, spec.label),
             NumberField::Follower(i, _) => format!("follower {} {}", i + 1, spec.label),
+            NumberField::Attachment(i, _) => format!("attachment {} {}", i + 1, spec.label),
             _ => spec.label.to_string(),
         };
         if spec.unit.is_empty() {

@@ -19,8 +19,8 @@ mod write;
 use std::collections::HashMap;
 
 pub use fields::{
-    FollowerKey, KINEMATICS, LOAD_MODELS, LoadKey, MaterialKey, NameField, NumberField, SUPPORTS,
-    SegmentKey, SolverKey, Spec, THEORIES,
+    AttachmentKey, FollowerKey, KINEMATICS, LOAD_MODELS, LoadKey, MaterialKey, NameField,
+    NumberField, SUPPORTS, SegmentKey, SolverKey, Spec, THEORIES,
 };
 pub use origin::{Origin, Problem};
 pub use presets::{PRESETS, Preset};

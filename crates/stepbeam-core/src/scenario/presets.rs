@@ -56,6 +56,11 @@ pub const PRESETS: &[Preset] = &[
         toml: include_str!("../../../../assets/stepped-girder.toml"),
     },
     Preset {
+        name: "muzzle-brake",
+        description: "the paper's Table 1 barrel with a 40 kg muzzle brake (J = 0.5 kg·m²), 10 kg at 100 m/s",
+        toml: include_str!("../../../../assets/paper-muzzle-brake.toml"),
+    },
+    Preset {
         name: "axle-train",
         description: "six 10 t axles 10 m apart on a 20 m simply supported bridge, at the resonant speed f₁·d",
         toml: include_str!("../../../../assets/axle-train.toml"),

@@ -150,7 +150,7 @@ struct Reader<'a> {
     problems: Vec<Problem>,
 }
 
-const TOP_KEYS: &str = "material, supports, segment, load, solver and probes";
+const TOP_KEYS: &str = "material, supports, segment, attachment, load, solver and probes";
 
 impl Reader<'_> {
     fn problem(&mut self, origin: Origin, field: &str, value: &str, reason: impl Into<String>) {
@@ -196,6 +196,7 @@ impl Reader<'_> {
                     }
                 }
                 "probes" => self.probes(value, origin),
+                "attachment" => self.attachments(value, origin),
                 other => self.problem(
                     origin,
                     other,
@@ -561,6 +562,71 @@ impl Reader<'_> {
         match super::travel::read_travel(&path) {
             Ok(curve) => self.scenario.load.motion.travel = Some(std::sync::Arc::new(curve)),
             Err(reason) => self.problem(origin, "load.travel", name, reason),
+        }
+    }
+
+    /// `[[attachment]]` tables: x, and any of mass, rotary_inertia,
+    /// stiffness and rotational_stiffness (0 where left out).
+    fn attachments(&mut self, value: &Spanned<DeValue<'_>>, origin: Origin) {
+        use super::fields::AttachmentKey;
+        self.origins.insert("attachment".into(), origin.clone());
+        let DeValue::Array(list) = value.get_ref() else {
+            let text = self.lines.snippet(value.span());
+            self.problem(
+                origin,
+                "attachment",
+                &text,
+                "must be a list of [[attachment]] tables",
+            );
+            return;
+        };
+        if list.len() > crate::model::MAX_ATTACHMENTS {
+            self.problem(
+                origin,
+                "attachment",
+                &format!("{} attachments", list.len()),
+                format!("at most {} attachments", crate::model::MAX_ATTACHMENTS),
+            );
+            return;
+        }
+        self.scenario.beam.attachments.clear();
+        for (i, item) in list.iter().enumerate() {
+            let origin = self.at(item.span());
+            let path = format!("attachment.{}", i + 1);
+            self.origins.insert(path.clone(), origin.clone());
+            self.scenario
+                .beam
+                .attachments
+                .push(crate::model::Attachment {
+                    x_m: f64::NAN,
+                    ..Default::default()
+                });
+            let DeValue::Table(table) = item.get_ref() else {
+                let text = self.lines.snippet(item.span());
+                self.problem(origin, &path, &text, "must be an [[attachment]] table");
+                continue;
+            };
+            for (key, value) in table.iter() {
+                match AttachmentKey::ALL
+                    .into_iter()
+                    .find(|k| k.spec().key == key.get_ref().as_ref())
+                {
+                    Some(k) => self.number_field(NumberField::Attachment(i, k), value),
+                    None => self.unknown_key(
+                        &path,
+                        key,
+                        "x, mass, rotary_inertia, stiffness and rotational_stiffness",
+                    ),
+                }
+            }
+            if !table.contains_key("x") {
+                self.problem(
+                    origin.clone(),
+                    &NumberField::Attachment(i, AttachmentKey::Position).path(),
+                    "",
+                    "missing: an [[attachment]] needs its x (m from the left end)",
+                );
+            }
         }
     }
 

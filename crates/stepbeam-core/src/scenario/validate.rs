@@ -3,7 +3,9 @@
 //! below its outer diameter, a load that reaches the end, a transit of a
 //! sensible number of steps). Each problem names its field as the file does.
 
-use super::fields::{FollowerKey, LoadKey, MaterialKey, NumberField, SegmentKey, SolverKey};
+use super::fields::{
+    AttachmentKey, FollowerKey, LoadKey, MaterialKey, NumberField, SegmentKey, SolverKey,
+};
 use super::{MAX_PROBES, Scenario, shown};
 use crate::dynamics::MAX_STEPS;
 use crate::model::{FieldError, NumberRule, check_number, validate_material};
@@ -59,10 +61,43 @@ impl Scenario {
             ));
         }
         errors.extend(self.validate_train());
+        errors.extend(self.validate_attachments());
         errors.extend(self.validate_solver());
         errors.extend(self.validate_probes());
         if errors.is_empty() {
             errors.extend(self.validate_transit());
+        }
+        errors
+    }
+
+    /// Each attachment's numbers, on the beam.
+    fn validate_attachments(&self) -> Vec<FieldError> {
+        let mut errors = Vec::new();
+        let attachments = &self.beam.attachments;
+        if attachments.len() > crate::model::MAX_ATTACHMENTS {
+            errors.push(FieldError::new(
+                "attachment",
+                format!("{} attachments", attachments.len()),
+                format!("at most {} attachments", crate::model::MAX_ATTACHMENTS),
+            ));
+        }
+        let length_m = self.beam.length_m();
+        for (i, a) in attachments.iter().enumerate() {
+            for key in AttachmentKey::ALL {
+                let field = NumberField::Attachment(i, key);
+                errors.extend(check_number(
+                    &field.path(),
+                    field.get(self),
+                    field.spec().rule,
+                ));
+            }
+            if length_m.is_finite() && a.x_m > length_m {
+                errors.push(FieldError::new(
+                    NumberField::Attachment(i, AttachmentKey::Position).path(),
+                    shown(a.x_m),
+                    format!("must lie on the beam, from 0 to L = {} m", shown(length_m)),
+                ));
+            }
         }
         errors
     }

@@ -24,6 +24,8 @@ struct SavedScenario {
     material: SavedMaterial,
     supports: SavedSupports,
     segment: Vec<SavedSegment>,
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    attachment: Vec<SavedAttachment>,
     load: SavedLoad,
     solver: SavedSolver,
 }
@@ -100,6 +102,20 @@ struct SavedLoad {
     kinematics: String,
     #[serde(skip_serializing_if = "Vec::is_empty")]
     follower: Vec<SavedFollower>,
+}
+
+/// Only what is attached: a zero is left out.
+#[derive(Debug, Serialize)]
+struct SavedAttachment {
+    x: f64,
+    #[serde(skip_serializing_if = "is_zero")]
+    mass: f64,
+    #[serde(skip_serializing_if = "is_zero")]
+    rotary_inertia: f64,
+    #[serde(skip_serializing_if = "is_zero")]
+    stiffness: f64,
+    #[serde(skip_serializing_if = "is_zero")]
+    rotational_stiffness: f64,
 }
 
 #[derive(Debug, Serialize)]
@@ -202,6 +218,18 @@ impl Scenario {
                         shear_coefficient: (sm.shear_coefficient != m.shear_coefficient)
                             .then(|| shear(sm.shear_coefficient)),
                     }
+                })
+                .collect(),
+            attachment: self
+                .beam
+                .attachments
+                .iter()
+                .map(|a| SavedAttachment {
+                    x: a.x_m,
+                    mass: a.mass_kg,
+                    rotary_inertia: a.rotary_inertia_kg_m2,
+                    stiffness: a.stiffness_n_per_m,
+                    rotational_stiffness: a.rotational_stiffness_n_m_per_rad,
                 })
                 .collect(),
             load: self.saved_load(travel_name),

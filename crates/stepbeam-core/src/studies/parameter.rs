@@ -4,7 +4,7 @@
 
 pub use crate::scenario::NumberField as Parameter;
 use crate::scenario::{
-    FollowerKey, LoadKey, MaterialKey, NumberField, Scenario, SegmentKey, SolverKey,
+    AttachmentKey, FollowerKey, LoadKey, MaterialKey, NumberField, Scenario, SegmentKey, SolverKey,
 };
 
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -25,6 +25,8 @@ pub enum ParameterError {
         "{0} cannot vary: the scenario's load follows a travel curve (load.travel), which sets its position, speed and acceleration"
     )]
     SetByTravel(String),
+    #[error("attachment {index} does not exist: the beam has {count} attachment{} ([[attachment]] in the scenario)", if *count == 1 { "" } else { "s" })]
+    NoSuchAttachment { index: usize, count: usize },
 }
 
 /// The parameters a study may vary, for help texts: every number of a
@@ -42,6 +44,7 @@ pub fn parameter_names() -> String {
         .map(|k| short(NumberField::Load(k)))
         .collect();
     names.extend(FollowerKey::ALL.map(|k| format!("follower.N.{}", k.spec().key)));
+    names.extend(AttachmentKey::ALL.map(|k| format!("attachment.N.{}", k.spec().key)));
     names.extend(SegmentKey::all().map(|k| format!("segment.N.{}", k.spec().key)));
     names.extend(MaterialKey::ALL.map(|k| short(NumberField::Material(k))));
     names.extend(SolverKey::ALL.map(|k| short(NumberField::Solver(k))));
@@ -156,6 +159,12 @@ impl Axis {
                 if scenario.load.motion.travel.is_some() =>
             {
                 Err(ParameterError::SetByTravel(self.parameter.path()))
+            }
+            (_, NumberField::Attachment(i, _)) if i >= scenario.beam.attachments.len() => {
+                Err(ParameterError::NoSuchAttachment {
+                    index: i + 1,
+                    count: scenario.beam.attachments.len(),
+                })
             }
             (_, NumberField::Follower(i, _)) if i >= followers => {
                 Err(ParameterError::NoSuchFollower {

@@ -108,6 +108,7 @@ fn refined(beam: &Beam, elements: &[usize]) -> Beam {
     Beam {
         segments,
         supports: beam.supports,
+        attachments: Vec::new(),
     }
 }
 
@@ -138,7 +139,11 @@ fn beam_strategy() -> impl Strategy<Value = Beam> {
         prop::collection::vec(segment_strategy(), 1..=12),
         support_strategy(),
     )
-        .prop_map(|(segments, supports)| Beam { segments, supports });
+        .prop_map(|(segments, supports)| Beam {
+            segments,
+            supports,
+            attachments: Vec::new(),
+        });
     let dumbbell = (
         segment_strategy(),
         0.05_f64..0.2,
@@ -160,6 +165,7 @@ fn beam_strategy() -> impl Strategy<Value = Beam> {
             Beam {
                 segments: vec![a, link, b],
                 supports,
+                attachments: Vec::new(),
             }
         });
     prop_oneof![3 => random, 1 => dumbbell]

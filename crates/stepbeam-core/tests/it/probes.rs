@@ -34,6 +34,7 @@ fn stepped_girder(supports: Supports) -> Beam {
     Beam {
         segments: vec![segment(3.0, 0.3), segment(4.0, 0.45), segment(3.0, 0.3)],
         supports,
+        attachments: Vec::new(),
     }
 }
 

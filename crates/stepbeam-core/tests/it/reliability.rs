@@ -57,8 +57,14 @@ fn supports() -> impl Strategy<Value = Supports> {
 /// Random beams, and dumbbells (two near-equal segments joined by a thin
 /// link: close pairs of frequencies).
 fn beam() -> impl Strategy<Value = Beam> {
-    let random = (prop::collection::vec(segment(), 1..=8), supports())
-        .prop_map(|(segments, supports)| Beam { segments, supports });
+    let random =
+        (prop::collection::vec(segment(), 1..=8), supports()).prop_map(|(segments, supports)| {
+            Beam {
+                segments,
+                supports,
+                attachments: Vec::new(),
+            }
+        });
     let dumbbell = (
         segment(),
         log_uniform(1e-3, 0.3),
@@ -81,6 +87,7 @@ fn beam() -> impl Strategy<Value = Beam> {
                 },
             ],
             supports,
+            attachments: Vec::new(),
         });
     prop_oneof![3 => random, 1 => dumbbell]
 }

@@ -16,6 +16,7 @@ pub fn uniform_beam(lengths_m: &[f64], inner_m: f64, outer_m: f64, supports: Sup
             })
             .collect(),
         supports,
+        attachments: Vec::new(),
     }
 }
 

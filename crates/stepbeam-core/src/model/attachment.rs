@@ -1,0 +1,135 @@
+//! Attachments: a lumped mass with rotary inertia and springs to the
+//! ground at a point of the beam (a muzzle brake, an elastic bearing),
+//! any number. They have no degrees of freedom of their own: in the
+//! transfer matrices each is a point matrix between two field matrices
+//! (the shear and the moment jump by the point's dynamic stiffness), in
+//! the finite elements a lumped mass and springs at a node.
+
+use super::beam::{Beam, Segment};
+
+/// The most attachments a beam may have.
+pub const MAX_ATTACHMENTS: usize = 64;
+
+/// What is attached at x (m from the left end).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Attachment {
+    pub x_m: f64,
+    pub mass_kg: f64,
+    /// About the bending axis.
+    pub rotary_inertia_kg_m2: f64,
+    /// A spring to the ground, along y.
+    pub stiffness_n_per_m: f64,
+    /// A rotational spring to the ground.
+    pub rotational_stiffness_n_m_per_rad: f64,
+}
+
+impl Attachment {
+    /// Its dynamic stiffness at ω on (y, θ): (k − mω², k_r − Jω²). The shear
+    /// and the moment jump by these times y and θ across the point.
+    pub fn dynamic_stiffness(&self, omega_rad_s: f64) -> [f64; 2] {
+        let w2 = omega_rad_s * omega_rad_s;
+        [
+            self.stiffness_n_per_m - self.mass_kg * w2,
+            self.rotational_stiffness_n_m_per_rad - self.rotary_inertia_kg_m2 * w2,
+        ]
+    }
+
+    /// Whether it ties the beam to the ground.
+    pub fn has_springs(&self) -> bool {
+        self.stiffness_n_per_m > 0.0 || self.rotational_stiffness_n_m_per_rad > 0.0
+    }
+
+    /// Two attachments at one point, as one.
+    fn plus(self, other: Attachment) -> Attachment {
+        Attachment {
+            x_m: self.x_m,
+            mass_kg: self.mass_kg + other.mass_kg,
+            rotary_inertia_kg_m2: self.rotary_inertia_kg_m2 + other.rotary_inertia_kg_m2,
+            stiffness_n_per_m: self.stiffness_n_per_m + other.stiffness_n_per_m,
+            rotational_stiffness_n_m_per_rad: self.rotational_stiffness_n_m_per_rad
+                + other.rotational_stiffness_n_m_per_rad,
+        }
+    }
+}
+
+/// A beam cut where its attachments are, with what is attached at each
+/// joint: `joints[0]` at x = 0, `joints[k + 1]` at the right end of
+/// segment k (all-zero where nothing is).
+#[derive(Debug, Clone, PartialEq)]
+pub struct JointedBeam {
+    pub beam: Beam,
+    pub joints: Vec<Attachment>,
+    /// The segment of the beam as given that each segment came from.
+    pub origin: Vec<usize>,
+}
+
+/// An attachment within this share of L of a step is put on the step.
+const SNAP: f64 = 1e-9;
+
+impl Beam {
+    /// The beam with a joint at every attachment: a segment holding one
+    /// inside is cut there into two of the same section (its attachments
+    /// are dropped from the cut beam: they are in `joints`).
+    pub fn jointed(&self) -> JointedBeam {
+        let length = self.length_m();
+        let tolerance = SNAP * length;
+        let mut cuts: Vec<f64> = self
+            .attachments
+            .iter()
+            .map(|a| a.x_m)
+            .filter(|x| x.is_finite())
+            .collect();
+        cuts.sort_by(f64::total_cmp);
+        let mut segments: Vec<Segment> = Vec::with_capacity(self.segments.len() + cuts.len());
+        let mut origin = Vec::with_capacity(segments.capacity());
+        let mut start = 0.0;
+        for (index, segment) in self.segments.iter().enumerate() {
+            let end = start + segment.length_m;
+            let mut from = start;
+            for &c in &cuts {
+                if c > from + tolerance && c < end - tolerance {
+                    segments.push(Segment {
+                        length_m: c - from,
+                        ..*segment
+                    });
+                    origin.push(index);
+                    from = c;
+                }
+            }
+            segments.push(Segment {
+                length_m: end - from,
+                ..*segment
+            });
+            origin.push(index);
+            start = end;
+        }
+        let mut joints = vec![Attachment::default(); segments.len() + 1];
+        let mut x = 0.0;
+        let ends: Vec<f64> = std::iter::once(0.0)
+            .chain(segments.iter().map(|s| {
+                x += s.length_m;
+                x
+            }))
+            .collect();
+        for (j, &at) in ends.iter().enumerate() {
+            joints[j].x_m = at;
+        }
+        for a in &self.attachments {
+            // The nearest joint (the cuts put one at every attachment).
+            if let Some(j) = (0..ends.len())
+                .min_by(|&p, &q| (ends[p] - a.x_m).abs().total_cmp(&(ends[q] - a.x_m).abs()))
+            {
+                joints[j] = joints[j].plus(*a);
+            }
+        }
+        JointedBeam {
+            beam: Beam {
+                segments,
+                supports: self.supports,
+                attachments: Vec::new(),
+            },
+            joints,
+            origin,
+        }
+    }
+}
