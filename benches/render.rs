@@ -35,6 +35,7 @@ fn scene() -> Scene {
         segments,
         supports: Supports::CANTILEVER,
         attachments: Vec::new(),
+        intermediate_supports: Vec::new(),
     };
     let geometry = beam_geometry(&beam);
     let snapshot = Snapshot::sample(&geometry, 200, |_, x| {

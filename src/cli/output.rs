@@ -13,8 +13,15 @@ pub fn beam_summary(scenario: &Scenario, method: Method) -> String {
         1 => ", 1 attachment".to_string(),
         n => format!(", {n} attachments"),
     };
+    let mut between: Vec<&crate::model::IntermediateSupport> =
+        beam.intermediate_supports.iter().collect();
+    between.sort_by(|a, b| a.x_m.total_cmp(&b.x_m));
+    let between: String = between
+        .iter()
+        .map(|s| format!(", {} at {} m", s.hold.name(), trim_number(s.x_m)))
+        .collect();
     format!(
-        "{}, {} segment{}, L = {} m, {}–{}{attached}",
+        "{}, {} segment{}, L = {} m, {}–{}{between}{attached}",
         method.description(),
         beam.segments.len(),
         if beam.segments.len() == 1 { "" } else { "s" },

@@ -49,6 +49,17 @@ pub fn beam_geometry(beam: &Beam) -> BeamGeometry {
                 spring: a.has_springs(),
             })
             .collect(),
+        intermediate_supports: beam
+            .intermediate_supports
+            .iter()
+            .map(|s| {
+                let kind = match s.hold {
+                    crate::model::Hold::Pinned => EndSupport::Pinned,
+                    crate::model::Hold::Clamped => EndSupport::Clamped,
+                };
+                (s.x_m, kind)
+            })
+            .collect(),
     }
 }
 

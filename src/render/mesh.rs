@@ -372,6 +372,7 @@ pub fn build(scene: &Scene, options: &MeshOptions) -> Mesh {
     for mark in &scene.geometry.attachments {
         attachment(&mut mesh, scene, mark, &angles);
     }
+    intermediate_supports(&mut mesh, scene);
     if let Some(s) = scene.load_position_m {
         if scene.contact_length_m > 0.0 {
             contact_band(&mut mesh, scene, s, &angles);
@@ -748,6 +749,54 @@ fn projectile(mesh: &mut Mesh, scene: &Scene, s_m: f64) {
     }
 }
 
+/// A wedge under the beam at x, apex at the bottom of a section of outer
+/// radius r, on a base plate: a pinned support.
+fn wedge(mesh: &mut Mesh, x: f32, r: f32, d: f32, color: [f32; 4]) {
+    let apex = Vec3::new(x, -r, 0.0);
+    let h = 0.9 * r.max(0.25 * d);
+    let (w, z) = (0.6 * h, 0.9 * r.max(0.25 * d));
+    let (a, b) = (apex + Vec3::new(-w, -h, 0.0), apex + Vec3::new(w, -h, 0.0));
+    let zf = Vec3::new(0.0, 0.0, z);
+    mesh.quad(
+        [apex - zf, a - zf, a + zf, apex + zf],
+        Vec3::new(-h, w, 0.0),
+        color,
+    );
+    mesh.quad(
+        [apex + zf, b + zf, b - zf, apex - zf],
+        Vec3::new(h, w, 0.0),
+        color,
+    );
+    mesh.quad([a + zf, a - zf, b - zf, b + zf], -Vec3::Y, color);
+    mesh.quad([apex + zf, a + zf, b + zf, b + zf], Vec3::Z, color);
+    mesh.cuboid(
+        apex + Vec3::new(0.0, -h - 0.06 * h, 0.0),
+        Vec3::new(1.4 * w, 0.06 * h, z),
+        color,
+    );
+}
+
+/// The supports between the ends: a wedge under a pinned one; for a
+/// clamped one, blocks gripping the beam above and below.
+fn intermediate_supports(mesh: &mut Mesh, scene: &Scene) {
+    let color = linear(colors::SUPPORT);
+    let d = scene.geometry.max_outer_diameter_m() as f32;
+    for &(x, kind) in &scene.geometry.intermediate_supports {
+        let segment = scene.geometry.segment_at(x);
+        let (_, r) = riding(segment);
+        match kind {
+            EndSupport::Clamped => {
+                let half = Vec3::new(0.12 * d, 0.5 * r.max(0.35 * d), 1.2 * r.max(0.35 * d));
+                for side in [1.0_f32, -1.0] {
+                    let centre = Vec3::new(x as f32, side * (r + half.y), 0.0);
+                    mesh.cuboid(centre, half, color);
+                }
+            }
+            _ => wedge(mesh, x as f32, r, d, color),
+        }
+    }
+}
+
 /// Half the size of the wall drawn at a clamped end of outer radius
 /// `end_radius_m`, on a beam whose largest diameter is `max_diameter_m`.
 pub fn clamped_wall_half_size(max_diameter_m: f32, end_radius_m: f32) -> Vec3 {
@@ -780,31 +829,7 @@ fn supports(
                 let half = clamped_wall_half_size(d, r);
                 mesh.cuboid(Vec3::new(end.x + outward * half.x, 0.0, 0.0), half, color);
             }
-            EndSupport::Pinned => {
-                // A wedge under the end, apex at the bottom of the section.
-                let apex = Vec3::new(end.x, -r, 0.0);
-                let h = 0.9 * r.max(0.25 * d);
-                let (w, z) = (0.6 * h, 0.9 * r.max(0.25 * d));
-                let (a, b) = (apex + Vec3::new(-w, -h, 0.0), apex + Vec3::new(w, -h, 0.0));
-                let zf = Vec3::new(0.0, 0.0, z);
-                mesh.quad(
-                    [apex - zf, a - zf, a + zf, apex + zf],
-                    Vec3::new(-h, w, 0.0),
-                    color,
-                );
-                mesh.quad(
-                    [apex + zf, b + zf, b - zf, apex - zf],
-                    Vec3::new(h, w, 0.0),
-                    color,
-                );
-                mesh.quad([a + zf, a - zf, b - zf, b + zf], -Vec3::Y, color);
-                mesh.quad([apex + zf, a + zf, b + zf, b + zf], Vec3::Z, color);
-                mesh.cuboid(
-                    apex + Vec3::new(0.0, -h - 0.06 * h, 0.0),
-                    Vec3::new(1.4 * w, 0.06 * h, z),
-                    color,
-                );
-            }
+            EndSupport::Pinned => wedge(mesh, end.x, r, d, color),
             EndSupport::Sliding => {
                 // Guides above and below: the end may move along y, not turn.
                 let half = Vec3::new(0.6 * r, 0.12 * r, 1.2 * r);

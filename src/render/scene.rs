@@ -40,6 +40,8 @@ pub struct BeamGeometry {
     pub supports: [EndSupport; 2],
     /// What is attached along the beam.
     pub attachments: Vec<AttachmentMark>,
+    /// Supports between the ends: x, and pinned or clamped.
+    pub intermediate_supports: Vec<(f64, EndSupport)>,
 }
 
 /// An attachment as drawn: a collar where it has mass, a spring to the

@@ -98,6 +98,7 @@ fn a_stiffness_step_of_a_million_is_counted_in_the_euler_limit() {
         segments: vec![solid(0.4), solid(0.012649)],
         supports: Supports::CANTILEVER,
         attachments: Vec::new(),
+        intermediate_supports: Vec::new(),
     };
     let tmm = ModeSet::compute(&beam, BeamTheory::Euler, 20)
         .expect("20 Euler modes")

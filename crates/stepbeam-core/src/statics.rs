@@ -3,7 +3,7 @@
 //! the exact static field matrix (shear included for Timoshenko): no modal
 //! truncation. The force enters as a jump in the shear force.
 
-use nalgebra::{Matrix2, Vector2, Vector4};
+use nalgebra::{DMatrix, DVector, Vector4};
 
 use crate::field::FieldEquations;
 use crate::model::{Beam, BeamTheory, Supports};
@@ -25,6 +25,8 @@ pub struct StaticBeam {
     /// The springs to the ground at each joint (k, k_r): `springs[0]` at
     /// x = 0, `springs[k + 1]` at the right end of segment k.
     springs: Vec<[f64; 2]>,
+    /// The intermediate supports: (joint, x, what it holds).
+    holds: Vec<(usize, f64, [bool; 2])>,
     supports: Supports,
     length_m: f64,
 }
@@ -38,6 +40,13 @@ impl StaticBeam {
             .map(|a| a.dynamic_stiffness(0.0))
             .collect();
         let beam = &jointed.beam;
+        let boundaries = beam.segment_boundaries_m();
+        let holds = jointed
+            .holds
+            .iter()
+            .enumerate()
+            .filter_map(|(j, h)| h.map(|h| (j, boundaries[j], h.holds())))
+            .collect();
         let mut x = 0.0;
         let segments = beam
             .segments
@@ -51,6 +60,7 @@ impl StaticBeam {
         StaticBeam {
             segments,
             springs,
+            holds,
             supports: beam.supports,
             length_m: x,
         }
@@ -61,15 +71,28 @@ impl StaticBeam {
     }
 
     /// Carries the state from x = `from` to `to` (from ≤ to) through the
-    /// segments, and the springs it passes: one at x in [from, to), or at
-    /// the right end when `to` reaches it from before.
-    fn carry(&self, mut z: Vector4<f64>, from: f64, to: f64) -> Vector4<f64> {
-        let spring = |z: &mut Vector4<f64>, [k, k_theta]: [f64; 2]| {
+    /// segments, and the springs and the intermediate supports' reactions
+    /// it passes — `reactions[j]` = (ΔM, ΔQ) at joint j, none where the
+    /// list is short —: one at x in [from, to), or at the right end when
+    /// `to` reaches it from before.
+    fn carry(
+        &self,
+        mut z: Vector4<f64>,
+        from: f64,
+        to: f64,
+        reactions: &[[f64; 2]],
+    ) -> Vector4<f64> {
+        let spring = |z: &mut Vector4<f64>, j: usize| {
+            let [k, k_theta] = self.springs[j];
             z[3] += k * z[0];
             z[2] += k_theta * z[1];
+            if let Some([m, q]) = reactions.get(j) {
+                z[2] += m;
+                z[3] += q;
+            }
         };
         if from <= 0.0 && to > 0.0 {
-            spring(&mut z, self.springs[0]);
+            spring(&mut z, 0);
         }
         let last = self.segments.len() - 1;
         for (i, (eq, start, length)) in self.segments.iter().enumerate() {
@@ -79,7 +102,7 @@ impl StaticBeam {
                 z = eq.field_matrix(0.0, b - a) * z;
             }
             if from <= end && (end < to || (i == last && to >= end && from < end)) {
-                spring(&mut z, self.springs[i + 1]);
+                spring(&mut z, i + 1);
             }
         }
         z
@@ -88,12 +111,13 @@ impl StaticBeam {
     /// The state [y, θ, M, Q] at x with a force `force_n` (along y) at `a_m`.
     pub fn state_at(&self, force_n: f64, a_m: f64, x_m: f64) -> Result<Vector4<f64>, StaticError> {
         let a = a_m.clamp(0.0, self.length_m);
-        let z0 = self.left_state(force_n, a)?;
+        let (z0, r) = self.left_state(force_n, a)?;
         let x = x_m.clamp(0.0, self.length_m);
         Ok(if x < a {
-            self.carry(z0, 0.0, x)
+            self.carry(z0, 0.0, x, &r)
         } else {
-            self.carry(self.carry(z0, 0.0, a) + shear_jump(force_n), a, x)
+            let before = self.carry(z0, 0.0, a, &r) + shear_jump(force_n);
+            self.carry(before, a, x, &r)
         })
     }
 
@@ -107,16 +131,16 @@ impl StaticBeam {
         xs_m: &[f64],
     ) -> Result<Vec<Vector4<f64>>, StaticError> {
         let a = a_m.clamp(0.0, self.length_m);
-        let mut z = self.left_state(force_n, a)?;
+        let (mut z, r) = self.left_state(force_n, a)?;
         let (mut at, mut loaded) = (0.0, false);
         let mut line = Vec::with_capacity(xs_m.len());
         for &x in xs_m {
             let x = x.clamp(at, self.length_m);
             if !loaded && x >= a {
-                z = self.carry(z, at, a) + shear_jump(force_n);
+                z = self.carry(z, at, a, &r) + shear_jump(force_n);
                 (at, loaded) = (a, true);
             }
-            z = self.carry(z, at, x);
+            z = self.carry(z, at, x, &r);
             at = x;
             line.push(z);
         }
@@ -167,35 +191,108 @@ impl StaticBeam {
         positions
     }
 
-    /// The state at x = 0 that meets both supports with the force at `a`.
-    fn left_state(&self, force_n: f64, a: f64) -> Result<Vector4<f64>, StaticError> {
+    /// The state at x = 0 and the intermediate supports' reactions (ΔM,
+    /// ΔQ at each joint) that meet every support with the force at `a`: the
+    /// unknowns are the left end's two free components and one reaction per
+    /// held displacement between the ends; the conditions, the right end's
+    /// two and those displacements. One carry per unknown (the problem is
+    /// linear), then a small dense solve.
+    fn left_state(
+        &self,
+        force_n: f64,
+        a: f64,
+    ) -> Result<(Vector4<f64>, Vec<[f64; 2]>), StaticError> {
         let free = self.supports.left.free_components();
-        let basis = |k: usize| {
-            let mut e = Vector4::zeros();
-            e[free[k]] = 1.0;
-            e
-        };
-        let jump = shear_jump(force_n);
-        let to_end = |z0: Vector4<f64>, with_jump: bool| {
-            let before = self.carry(z0, 0.0, a);
-            let after = if with_jump { before + jump } else { before };
-            self.carry(after, a, self.length_m)
+        let joints = self.springs.len();
+        // (joint, component of the jump: 0 for M, 1 for Q) per reaction.
+        let reactions: Vec<(usize, usize)> = self
+            .holds
+            .iter()
+            .flat_map(|&(j, _, [y, theta])| {
+                [(theta, (j, 0)), (y, (j, 1))]
+                    .into_iter()
+                    .filter_map(|(held, r)| held.then_some(r))
+            })
+            .collect();
+        let n = 2 + reactions.len();
+        // The unknowns' state at x = 0 and jumps.
+        let unknown = |i: usize| {
+            let mut z0 = Vector4::zeros();
+            let mut jumps = vec![[0.0; 2]; joints];
+            if i < 2 {
+                z0[free[i]] = 1.0;
+            } else {
+                let (j, c) = reactions[i - 2];
+                jumps[j][c] = 1.0;
+            }
+            (z0, jumps)
         };
         let [r0, r1] = self.supports.right.zero_components();
-        let pick = |z: Vector4<f64>| Vector2::new(z[r0], z[r1]);
-        let (c0, c1) = (pick(to_end(basis(0), false)), pick(to_end(basis(1), false)));
-        let particular = pick(to_end(Vector4::zeros(), true));
-        let b = Matrix2::from_columns(&[c0, c1]);
-        let scale = b.abs().max();
-        let coefficients = b
-            .lu()
-            .solve(&(-particular))
-            .filter(|_| b.determinant().abs() > 1e-12 * scale * scale)
-            .ok_or_else(|| StaticError::NotHeld {
-                left: self.supports.left.name().into(),
-                right: self.supports.right.name().into(),
-            })?;
-        Ok(basis(0) * coefficients[0] + basis(1) * coefficients[1])
+        // The conditions for a state at 0 and jumps, with or without the force.
+        let conditions = |z0: Vector4<f64>, jumps: &[[f64; 2]], loaded: bool| {
+            let mut out = Vec::with_capacity(n);
+            let state = |x: f64| {
+                if loaded && x > a {
+                    let before = self.carry(z0, 0.0, a, jumps) + shear_jump(force_n);
+                    self.carry(before, a, x, jumps)
+                } else {
+                    self.carry(z0, 0.0, x, jumps)
+                }
+            };
+            for &(_, x, [y, theta]) in &self.holds {
+                let z = state(x);
+                if y {
+                    out.push(z[0]);
+                }
+                if theta {
+                    out.push(z[1]);
+                }
+            }
+            let end = if loaded {
+                let before = self.carry(z0, 0.0, a, jumps) + shear_jump(force_n);
+                self.carry(before, a, self.length_m, jumps)
+            } else {
+                self.carry(z0, 0.0, self.length_m, jumps)
+            };
+            out.push(end[r0]);
+            out.push(end[r1]);
+            DVector::from_vec(out)
+        };
+        let columns: Vec<DVector<f64>> = (0..n)
+            .map(|i| {
+                let (z0, jumps) = unknown(i);
+                conditions(z0, &jumps, false)
+            })
+            .collect();
+        let matrix = DMatrix::from_columns(&columns);
+        let particular = conditions(Vector4::zeros(), &vec![[0.0; 2]; joints], true);
+        let not_held = || StaticError::NotHeld {
+            left: self.supports.left.name().into(),
+            right: self.supports.right.name().into(),
+        };
+        // Columns scaled to one, the determinant compared with 1: a
+        // dependent set of conditions is a beam its supports do not hold.
+        let norms: Vec<f64> = columns
+            .iter()
+            .map(|c| c.norm().max(f64::MIN_POSITIVE))
+            .collect();
+        let scaled = DMatrix::from_fn(n, n, |r, c| matrix[(r, c)] / norms[c]);
+        if !(scaled.determinant().abs() > 1e-12) {
+            return Err(not_held());
+        }
+        let coefficients = scaled.lu().solve(&(-particular)).ok_or_else(not_held)?;
+        let mut z0 = Vector4::zeros();
+        let mut jumps = vec![[0.0; 2]; joints];
+        for i in 0..n {
+            let c = coefficients[i] / norms[i];
+            if i < 2 {
+                z0[free[i]] += c;
+            } else {
+                let (j, k) = reactions[i - 2];
+                jumps[j][k] += c;
+            }
+        }
+        Ok((z0, jumps))
     }
 
     /// The deflection at x for a force at a.

@@ -4,7 +4,7 @@
 
 use egui::Ui;
 
-use super::widgets::number_cell;
+use super::widgets::{finish_rows, number_cell, remove_button};
 use crate::app::editor::ScenarioEditor;
 use crate::model::{Attachment, MAX_ATTACHMENTS};
 use crate::scenario::{AttachmentKey, NumberField};
@@ -44,36 +44,26 @@ pub(super) fn attachments(ui: &mut Ui, editor: &mut ScenarioEditor) -> bool {
                             changed = true;
                         }
                     }
-                    if ui
-                        .small_button("remove")
-                        .on_hover_text("Remove this attachment")
-                        .clicked()
-                    {
-                        remove = Some(i);
-                    }
+                    remove_button(ui, "attachment", i, &mut remove);
                     ui.end_row();
                 }
             });
     }
-    if let Some(i) = remove {
-        list.remove(i);
-        changed = true;
-    }
-    if list.len() < MAX_ATTACHMENTS
-        && ui
-            .button("+ attachment")
-            .on_hover_text(
-                "A mass (with its rotary inertia) or springs to the ground at a point: a muzzle brake, an elastic bearing",
-            )
-            .clicked()
-    {
-        list.push(Attachment {
+    changed |= finish_rows(
+        ui,
+        &mut list,
+        remove,
+        MAX_ATTACHMENTS,
+        (
+            "+ attachment",
+            "A mass (with its rotary inertia) or springs to the ground at a point: a muzzle brake, an elastic bearing",
+        ),
+        |_| Attachment {
             x_m: editor.draft.beam.length_m(),
             mass_kg: 10.0,
             ..Attachment::default()
-        });
-        changed = true;
-    }
+        },
+    );
     editor.draft.beam.attachments = list;
     changed
 }

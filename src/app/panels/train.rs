@@ -4,7 +4,7 @@
 
 use egui::Ui;
 
-use super::widgets::{drag, field_row, number_cell};
+use super::widgets::{drag, field_row, finish_rows, number_cell, remove_button};
 use crate::app::editor::ScenarioEditor;
 use crate::dynamics::{Follower, MAX_FOLLOWERS};
 use crate::scenario::{FollowerKey, LoadKey, NumberField};
@@ -78,35 +78,29 @@ pub(super) fn followers(ui: &mut Ui, editor: &mut ScenarioEditor) -> bool {
                         let path = NumberField::Follower(i, key).path();
                         changed |= number_cell(ui, editor, &path, value, speed, header);
                     }
-                    if ui
-                        .small_button("remove")
-                        .on_hover_text("Remove this follower")
-                        .clicked()
-                    {
-                        remove = Some(i);
-                    }
+                    remove_button(ui, "follower", i, &mut remove);
                     ui.end_row();
                 }
             });
     }
-    if let Some(i) = remove {
-        list.remove(i);
-        changed = true;
-    }
-    if list.len() < MAX_FOLLOWERS
-        && ui
-            .button("+ follower")
-            .on_hover_text("Another mass behind the lead, moving with it: an axle of a train")
-            .clicked()
-    {
-        let spacing = 0.25 * editor.draft.beam.length_m();
-        let last = list.last().map_or(0.0, |f| f.offset_m);
-        list.push(Follower {
-            offset_m: last + spacing,
-            mass_kg: editor.draft.load.mass_kg.max(1.0),
-        });
-        changed = true;
-    }
+    changed |= finish_rows(
+        ui,
+        &mut list,
+        remove,
+        MAX_FOLLOWERS,
+        (
+            "+ follower",
+            "Another mass behind the lead, moving with it: an axle of a train",
+        ),
+        |list| {
+            let spacing = 0.25 * editor.draft.beam.length_m();
+            let last = list.last().map_or(0.0, |f| f.offset_m);
+            Follower {
+                offset_m: last + spacing,
+                mass_kg: editor.draft.load.mass_kg.max(1.0),
+            }
+        },
+    );
     editor.draft.load.followers = list;
     changed
 }

@@ -159,3 +159,38 @@ pub(super) fn number_cell(
     };
     response.changed()
 }
+
+/// A table row's "remove" button: `remove` is set to the row when clicked.
+pub(super) fn remove_button(ui: &mut Ui, what: &str, row: usize, remove: &mut Option<usize>) {
+    if ui
+        .small_button("remove")
+        .on_hover_text(format!("Remove this {what}"))
+        .clicked()
+    {
+        *remove = Some(row);
+    }
+}
+
+/// Below a table of rows: removes the row asked for, and adds the one
+/// `make` gives when the add button is clicked (below `limit` rows);
+/// whether the list changed.
+pub(super) fn finish_rows<T>(
+    ui: &mut Ui,
+    list: &mut Vec<T>,
+    remove: Option<usize>,
+    limit: usize,
+    (button, hover): (&str, &str),
+    make: impl FnOnce(&[T]) -> T,
+) -> bool {
+    let mut changed = false;
+    if let Some(i) = remove.filter(|&i| i < list.len()) {
+        list.remove(i);
+        changed = true;
+    }
+    if list.len() < limit && ui.button(button).on_hover_text(hover).clicked() {
+        let row = make(list);
+        list.push(row);
+        changed = true;
+    }
+    changed
+}

@@ -196,12 +196,24 @@ impl FemBeam {
         let nodes = count + 1;
         let [left_w, left_theta] = beam.supports.left.holds_displacements();
         let [right_w, right_theta] = beam.supports.right.holds_displacements();
+        // The intermediate supports hold their joint's node.
+        let mut node_of_joint = Vec::with_capacity(counts.len() + 1);
+        node_of_joint.push(0);
+        for &n in &counts {
+            node_of_joint.push(node_of_joint[node_of_joint.len() - 1] + n);
+        }
+        let mut interior = vec![[false; 2]; nodes];
+        for (j, hold) in jointed.holds.iter().enumerate() {
+            if let Some(h) = hold {
+                interior[node_of_joint[j]] = h.holds();
+            }
+        }
         let held = |dof: usize| match dof {
             0 => left_w,
             1 => left_theta,
             d if d == 2 * nodes - 2 => right_w,
             d if d == 2 * nodes - 1 => right_theta,
-            _ => false,
+            d => interior[d / 2][d % 2],
         };
         let mut reduced = vec![None; 2 * nodes];
         let mut size = 0;

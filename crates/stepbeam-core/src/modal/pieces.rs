@@ -6,7 +6,7 @@
 
 use super::stiffness::longest_piece_without_clamped_modes_m;
 use crate::field::FieldEquations;
-use crate::model::{Attachment, Beam, BeamTheory, Supports};
+use crate::model::{Attachment, Beam, BeamTheory, Hold, Supports};
 
 /// The most pieces a beam may be cut into; more means a request beyond what
 /// the program resolves (an absurd number of modes for the geometry).
@@ -31,6 +31,8 @@ pub struct Discretization {
     /// x = 0, `joints[k + 1]` at the right end of segment k (the beam is cut
     /// at every attachment, see [`Beam::jointed`]).
     pub joints: Vec<Attachment>,
+    /// The intermediate support at each joint, if any (never at the ends).
+    pub holds: Vec<Option<Hold>>,
 }
 
 /// Why a beam cannot be cut for a given ω.
@@ -98,6 +100,7 @@ impl Discretization {
             supports: beam.supports,
             omega_max,
             joints: jointed.joints,
+            holds: jointed.holds,
         })
     }
 

@@ -22,6 +22,15 @@ pub fn rigid_body_motions(beam: &Beam) -> Vec<[f64; 2]> {
     };
     constrain(supports.left, 0.0);
     constrain(supports.right, length_m);
+    for s in &beam.intermediate_supports {
+        let [y, theta] = s.hold.holds();
+        if y {
+            rows.push([1.0, s.x_m]);
+        }
+        if theta {
+            rows.push([0.0, 1.0]);
+        }
+    }
     // A spring to the ground holds what it is attached to as a support does.
     for a in &beam.attachments {
         if a.stiffness_n_per_m > 0.0 {

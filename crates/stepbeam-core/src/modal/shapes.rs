@@ -170,9 +170,16 @@ impl ModeSet {
             let omega = frequencies[i];
             let cluster = frequencies[i..].iter().take_while(|&&w| w == omega).count();
             let shapes = set.flexible_modes(&disc, omega, cluster, i + 1)?;
-            for m in set.mass_orthonormalised(shapes).into_iter().take(cluster) {
-                set.modes.push(m);
+            let shapes = set.mass_orthonormalised(shapes);
+            if shapes.len() < cluster {
+                return Err(ModalError::NotResolved {
+                    mode: i + 1,
+                    frequency_hz: omega / std::f64::consts::TAU,
+                    reason: "its shape could not be carried along the beam (the sweep lost rank)"
+                        .into(),
+                });
             }
+            set.modes.extend(shapes.into_iter().take(cluster));
             i += cluster;
         }
         for m in &mut set.modes {
@@ -496,36 +503,60 @@ impl ModeSet {
             reason: reason.into(),
         };
         let sweep = transfer_sweep::sweep(disc, omega, true);
-        let block = boundary_block(disc, sweep.last());
-        let rows = [block.row(0).transpose(), block.row(1).transpose()];
-        let norms = [rows[0].norm(), rows[1].norm()];
-        let nulls: Vec<Vector2<f64>> = if multiplicity >= 2 && norms[0].max(norms[1]) < 1e-8 {
-            vec![Vector2::new(1.0, 0.0), Vector2::new(0.0, 1.0)]
-        } else {
-            let row = if norms[0] >= norms[1] {
-                rows[0]
-            } else {
-                rows[1]
-            };
-            let n = row.norm();
-            if n == 0.0 || !n.is_finite() {
+        let pieces_total = sweep.back.len();
+        // Each span of the beam ends at the right end or at a clamped
+        // intermediate support, and vibrates alone; at a natural frequency
+        // of the whole, the block of one span (several, where they share
+        // it) is singular: (how nearly, the joint the span ends at, its null
+        // vectors in the coefficients of that joint's basis).
+        let mut candidates: Vec<(f64, usize, Vec<Vector2<f64>>)> = Vec::new();
+        let ends = std::iter::once((pieces_total, boundary_block(disc, sweep.last())))
+            .chain(sweep.clamped.iter().map(|&(p, u)| (p, u)));
+        for (joint, block) in ends {
+            let rows = [block.row(0).transpose(), block.row(1).transpose()];
+            let norms = [rows[0].norm(), rows[1].norm()];
+            if !(norms[0].is_finite() && norms[1].is_finite()) {
                 return Err(not_resolved("the sweep of transfer matrices overflowed"));
             }
-            vec![Vector2::new(-row[1] / n, row[0] / n)]
-        };
+            let nearness = block.determinant().abs() / (norms[0] * norms[1]).max(f64::MIN_POSITIVE);
+            let nulls = if multiplicity >= 2 && norms[0].max(norms[1]) < 1e-8 {
+                vec![Vector2::new(1.0, 0.0), Vector2::new(0.0, 1.0)]
+            } else {
+                let row = if norms[0] >= norms[1] {
+                    rows[0]
+                } else {
+                    rows[1]
+                };
+                let n = row.norm();
+                if n == 0.0 {
+                    continue;
+                }
+                vec![Vector2::new(-row[1] / n, row[0] / n)]
+            };
+            candidates.push((nearness, joint, nulls));
+        }
+        candidates.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let nulls: Vec<(usize, Vector2<f64>)> = candidates
+            .iter()
+            .flat_map(|(_, joint, nulls)| nulls.iter().map(|n| (*joint, *n)))
+            .take(multiplicity)
+            .collect();
+        if nulls.is_empty() {
+            return Err(not_resolved("the sweep of transfer matrices overflowed"));
+        }
 
-        let pieces_total = sweep.triangles.len();
         let waves = self.waves_at(omega);
         let mut modes = Vec::with_capacity(nulls.len());
-        for null in nulls {
-            // z_{p−1} = Z_{p−1} R_p⁻¹ c_p, from the right end back.
+        for (end, null) in nulls {
+            // z_{p−1} = Z_{p−1} back_p c_p, from the span's end back; the
+            // pieces beyond it are at rest.
             let mut c = null;
             let mut states = vec![Vector4::zeros(); pieces_total];
-            for p in (0..pieces_total).rev() {
-                c = sweep.triangles[p]
-                    .try_inverse()
-                    .ok_or_else(|| not_resolved("the transfer sweep lost rank"))?
-                    * c;
+            if end < pieces_total {
+                states[end] = (sweep.bases[end] * c).component_div(&sweep.scale);
+            }
+            for p in (0..end).rev() {
+                c = sweep.back[p] * c;
                 states[p] = (sweep.bases[p] * c).component_div(&sweep.scale);
             }
             // Carry each joint's state forward, within its own piece, to the

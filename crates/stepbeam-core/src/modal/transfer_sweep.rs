@@ -10,19 +10,27 @@
 //! each simple natural frequency. Its null vector, carried back through the
 //! R factors, is the mode.
 
-use nalgebra::{Matrix2, Matrix4, Matrix4x2, Vector4};
+use nalgebra::{Matrix2, Matrix4, Matrix4x2, Vector2, Vector4};
 
 use super::pieces::Discretization;
-use crate::model::Attachment;
+use crate::model::{Attachment, Hold};
 
 /// The result of one sweep at one ω.
 pub struct TransferSweep {
     /// The orthonormal basis at each joint (pieces + 1), in scaled units.
     pub bases: Vec<Matrix4x2<f64>>,
-    /// R of each piece: T̃ Z_p = Z_{p+1} R_p.
-    pub triangles: Vec<Matrix2<f64>>,
+    /// Per piece p, the coefficients at its left end from those at its
+    /// right: c_p = back_p c_{p+1} (R_p⁻¹ where T̃ Z_p = Z_{p+1} R_p; through
+    /// an intermediate support, the reduction it made).
+    pub back: Vec<Matrix2<f64>>,
     /// [y, θ, M, Q] → [y, ℓθ, ℓ²M/EI, ℓ³Q/EI]: comparable magnitudes.
     pub scale: Vector4<f64>,
+    /// The product of det U over the clamped intermediate supports (the
+    /// left part's frequency condition there); 1 with none.
+    pub factor: f64,
+    /// Where a clamped intermediate support ends a span: the piece that
+    /// ends there and the displacement rows U of the states reaching it.
+    pub clamped: Vec<(usize, Matrix2<f64>)>,
 }
 
 impl TransferSweep {
@@ -40,6 +48,47 @@ pub(super) fn state_scale(disc: &Discretization) -> Vector4<f64> {
     Vector4::new(1.0, ell, ell * ell / ei, ell * ell * ell / ei)
 }
 
+/// What an intermediate support does to the states W reaching it (in the
+/// scaled units): the admissible states after it, and how coefficients
+/// there map back to W's.
+pub(super) enum Reduced {
+    /// Pinned: y = 0 keeps the combination W c₀ (c₀ ⊥ W's y row), and the
+    /// reaction adds e_Q; c = [c₀ 0] R⁻¹ c⁺.
+    Pinned {
+        basis: Matrix4x2<f64>,
+        back: Matrix2<f64>,
+    },
+    /// Clamped: the states after it are [e_M, e_Q] (the reactions), and W's
+    /// coefficients must satisfy U c = 0: det U is the left part's condition.
+    Clamped { u: Matrix2<f64> },
+}
+
+pub(super) fn reduce(w: &Matrix4x2<f64>, hold: Hold) -> Reduced {
+    match hold {
+        Hold::Pinned => {
+            let c0 = Vector2::new(-w[(0, 1)], w[(0, 0)]);
+            let kept = w * c0;
+            let mut q = Vector4::zeros();
+            q[3] = 1.0;
+            let (basis, r) = orthonormalise(&Matrix4x2::from_columns(&[kept, q]));
+            let inverse = r.try_inverse().unwrap_or_else(Matrix2::zeros);
+            let back = Matrix2::from_columns(&[c0, Vector2::zeros()]) * inverse;
+            Reduced::Pinned { basis, back }
+        }
+        Hold::Clamped => Reduced::Clamped {
+            u: Matrix2::new(w[(0, 0)], w[(0, 1)], w[(1, 0)], w[(1, 1)]),
+        },
+    }
+}
+
+/// The states just after a clamped support: its two reactions.
+pub(super) fn reactions_basis() -> Matrix4x2<f64> {
+    let mut basis = Matrix4x2::zeros();
+    basis[(2, 0)] = 1.0;
+    basis[(3, 1)] = 1.0;
+    basis
+}
+
 /// Sweeps at ω. With `keep` false only the final basis is kept (root finding).
 pub fn sweep(disc: &Discretization, omega: f64, keep: bool) -> TransferSweep {
     let scale = state_scale(disc);
@@ -47,24 +96,43 @@ pub fn sweep(disc: &Discretization, omega: f64, keep: bool) -> TransferSweep {
     let pieces = disc.piece_count();
     let capacity = if keep { pieces + 1 } else { 1 };
     let mut bases = Vec::with_capacity(capacity);
-    let mut triangles = Vec::with_capacity(capacity);
+    let mut back = Vec::with_capacity(capacity);
+    let mut factor = 1.0;
+    let mut clamped = Vec::new();
     if keep {
         bases.push(basis);
     }
+    let mut piece_index = 0;
     for (k, s) in disc.segments.iter().enumerate() {
         let scaled = scaled_field_matrix(s, omega, &scale);
         let at_end = scaled_point_matrix(&disc.joints[k + 1], omega, &scale).map(|p| p * scaled);
         for piece in 0..s.piece_count {
+            let last = piece + 1 == s.piece_count;
             let step = match at_end {
-                Some(with_point) if piece + 1 == s.piece_count => with_point,
+                Some(with_point) if last => with_point,
                 _ => scaled,
             };
-            let (q, r) = orthonormalise(&(step * basis));
+            let w = step * basis;
+            let (q, back_p) = match disc.holds[k + 1].filter(|_| last) {
+                None => {
+                    let (q, r) = orthonormalise(&w);
+                    (q, r.try_inverse().unwrap_or_else(Matrix2::zeros))
+                }
+                Some(hold) => match reduce(&w, hold) {
+                    Reduced::Pinned { basis, back } => (basis, back),
+                    Reduced::Clamped { u } => {
+                        factor *= u.determinant();
+                        clamped.push((piece_index, u));
+                        (reactions_basis(), Matrix2::zeros())
+                    }
+                },
+            };
             basis = q;
             if keep {
                 bases.push(q);
-                triangles.push(r);
+                back.push(back_p);
             }
+            piece_index += 1;
         }
     }
     if !keep {
@@ -72,8 +140,10 @@ pub fn sweep(disc: &Discretization, omega: f64, keep: bool) -> TransferSweep {
     }
     TransferSweep {
         bases,
-        triangles,
+        back,
         scale,
+        factor,
+        clamped,
     }
 }
 
@@ -123,11 +193,12 @@ pub(super) fn scaled_field_matrix(
     Matrix4::from_fn(|r, c| t[(r, c)] * scale[r] / scale[c])
 }
 
-/// det B(ω), the frequency equation in orthonormalised form.
+/// det B(ω), the frequency equation in orthonormalised form, times the
+/// clamped intermediate supports' det U (their spans' conditions).
 pub fn boundary_determinant(disc: &Discretization, omega: f64) -> f64 {
     let sweep = sweep(disc, omega, false);
     let b = boundary_block(disc, sweep.last());
-    b.determinant()
+    sweep.factor * b.determinant()
 }
 
 /// The rows of a basis that the right support sets to zero.

@@ -32,7 +32,8 @@ use nalgebra::{Matrix2, Matrix4x2, Vector4};
 pub use super::pieces::Discretization;
 use super::stiffness::PieceStiffness;
 use super::transfer_sweep::{
-    left_basis, orthonormalise, scaled_field_matrix, scaled_point_matrix, state_scale,
+    Reduced, left_basis, orthonormalise, reactions_basis, reduce, scaled_field_matrix,
+    scaled_point_matrix, state_scale,
 };
 
 /// Below this |det U| (U from an orthonormal basis in scaled units) the
@@ -51,6 +52,9 @@ impl Discretization {
         let mut basis = left_basis(self, omega, &scale);
         let mut negatives = 0usize;
         let mut at_left_end = true;
+        // At an intermediate support: the states reaching it (the left
+        // part's stiffness is read off them), and what it holds.
+        let mut held_here: Option<(Matrix4x2<f64>, [bool; 2])> = None;
         for (k, s) in self.segments.iter().enumerate() {
             let t = s.equations.field_matrix(omega, s.piece_length_m);
             let next_piece = PieceStiffness::from_field_matrix(&t)?;
@@ -66,16 +70,33 @@ impl Discretization {
                     let mut pivot = next_piece.aa + Matrix2::new(k_y, 0.0, 0.0, k_theta);
                     hold(&mut pivot, held_left);
                     pivot
+                } else if let Some((reaching, held)) = held_here.take() {
+                    // The held displacements are removed from the joint, as
+                    // at an end; the states after it already obey them.
+                    let mut pivot = condensed_or_held(&reaching, &scale, held)? + next_piece.aa;
+                    hold(&mut pivot, held);
+                    pivot
                 } else {
                     condensed_stiffness(&basis, &scale, [false, false])? + next_piece.aa
                 };
                 negatives += negative_eigenvalues(&symmetrise(&pivot));
                 at_left_end = false;
+                let last = piece + 1 == s.piece_count;
                 let step = match at_end {
-                    Some(with_point) if piece + 1 == s.piece_count => with_point,
+                    Some(with_point) if last => with_point,
                     _ => scaled,
                 };
-                basis = orthonormalise(&(step * basis)).0;
+                let w = step * basis;
+                basis = match self.holds[k + 1].filter(|_| last) {
+                    None => orthonormalise(&w).0,
+                    Some(h) => {
+                        held_here = Some((orthonormalise(&w).0, h.holds()));
+                        match reduce(&w, h) {
+                            Reduced::Pinned { basis, .. } => basis,
+                            Reduced::Clamped { .. } => reactions_basis(),
+                        }
+                    }
+                };
             }
         }
         // The last joint, at the right support.
@@ -121,6 +142,18 @@ fn condensed_stiffness(
             k.is_finite().then_some(out)
         }
     }
+}
+
+/// K_L at an intermediate support, its held displacements' rows and columns
+/// replaced by the identity's: a clamped one needs none of it (the left
+/// part is cut off there, and its own frequencies are counted as the
+/// pieces' pivots already were); a pinned one the free θ's.
+fn condensed_or_held(
+    basis: &Matrix4x2<f64>,
+    scale: &Vector4<f64>,
+    held: [bool; 2],
+) -> Option<Matrix2<f64>> {
+    condensed_stiffness(basis, scale, held)
 }
 
 /// A held degree of freedom is removed: its row and column become those of

@@ -52,13 +52,51 @@ impl Attachment {
     }
 }
 
-/// A beam cut where its attachments are, with what is attached at each
-/// joint: `joints[0]` at x = 0, `joints[k + 1]` at the right end of
-/// segment k (all-zero where nothing is).
+/// How a support between the ends holds the beam.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Hold {
+    /// y = 0: the beam turns freely over it (a bearing, a bridge's pier).
+    Pinned,
+    /// y = θ = 0: it splits the beam into two that vibrate apart.
+    Clamped,
+}
+
+impl Hold {
+    pub fn name(self) -> &'static str {
+        match self {
+            Hold::Pinned => "pinned",
+            Hold::Clamped => "clamped",
+        }
+    }
+
+    /// Whether it holds (y, θ).
+    pub fn holds(self) -> [bool; 2] {
+        match self {
+            Hold::Pinned => [true, false],
+            Hold::Clamped => [true, true],
+        }
+    }
+}
+
+/// A support between the ends of the beam, at x (m from the left end).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct IntermediateSupport {
+    pub x_m: f64,
+    pub hold: Hold,
+}
+
+/// The most intermediate supports a beam may have.
+pub const MAX_INTERMEDIATE_SUPPORTS: usize = 32;
+
+/// A beam cut where its attachments and intermediate supports are, with
+/// what is at each joint: `joints[0]` at x = 0, `joints[k + 1]` at the
+/// right end of segment k (all-zero where nothing is attached), and the
+/// same for `holds` (an intermediate support, at an interior joint).
 #[derive(Debug, Clone, PartialEq)]
 pub struct JointedBeam {
     pub beam: Beam,
     pub joints: Vec<Attachment>,
+    pub holds: Vec<Option<Hold>>,
     /// The segment of the beam as given that each segment came from.
     pub origin: Vec<usize>,
 }
@@ -67,6 +105,27 @@ pub struct JointedBeam {
 const SNAP: f64 = 1e-9;
 
 impl Beam {
+    /// The observation points when none are asked for: the free end if
+    /// there is one, else midspan — or, over intermediate supports, the
+    /// middle of each span.
+    pub fn default_probes_m(&self) -> Vec<f64> {
+        let length = self.length_m();
+        if self.intermediate_supports.is_empty() {
+            return crate::dynamics::default_probes(self.supports, length);
+        }
+        let mut edges: Vec<f64> = self.intermediate_supports.iter().map(|s| s.x_m).collect();
+        edges.push(0.0);
+        edges.push(length);
+        edges.sort_by(f64::total_cmp);
+        edges.dedup();
+        let mut probes: Vec<f64> = edges.windows(2).map(|w| 0.5 * (w[0] + w[1])).collect();
+        // A free end is still the point to watch.
+        if self.supports.right == super::Support::Free {
+            probes.push(length);
+        }
+        probes
+    }
+
     /// The beam with a joint at every attachment: a segment holding one
     /// inside is cut there into two of the same section (its attachments
     /// are dropped from the cut beam: they are in `joints`).
@@ -77,6 +136,7 @@ impl Beam {
             .attachments
             .iter()
             .map(|a| a.x_m)
+            .chain(self.intermediate_supports.iter().map(|s| s.x_m))
             .filter(|x| x.is_finite())
             .collect();
         cuts.sort_by(f64::total_cmp);
@@ -114,12 +174,24 @@ impl Beam {
         for (j, &at) in ends.iter().enumerate() {
             joints[j].x_m = at;
         }
+        // The nearest joint (the cuts put one at every point).
+        let nearest = |x: f64| {
+            (0..ends.len()).min_by(|&p, &q| (ends[p] - x).abs().total_cmp(&(ends[q] - x).abs()))
+        };
         for a in &self.attachments {
-            // The nearest joint (the cuts put one at every attachment).
-            if let Some(j) = (0..ends.len())
-                .min_by(|&p, &q| (ends[p] - a.x_m).abs().total_cmp(&(ends[q] - a.x_m).abs()))
-            {
+            if let Some(j) = nearest(a.x_m) {
                 joints[j] = joints[j].plus(*a);
+            }
+        }
+        let mut holds = vec![None; ends.len()];
+        for s in &self.intermediate_supports {
+            // Only between the ends (the ends' own supports are [supports]);
+            // a clamped one wins over a pinned one at the same point.
+            if let Some(j) = nearest(s.x_m).filter(|&j| j > 0 && j + 1 < ends.len()) {
+                holds[j] = match (holds[j], s.hold) {
+                    (Some(Hold::Clamped), _) | (_, Hold::Clamped) => Some(Hold::Clamped),
+                    _ => Some(Hold::Pinned),
+                };
             }
         }
         JointedBeam {
@@ -127,8 +199,10 @@ impl Beam {
                 segments,
                 supports: self.supports,
                 attachments: Vec::new(),
+                intermediate_supports: Vec::new(),
             },
             joints,
+            holds,
             origin,
         }
     }

@@ -318,6 +318,8 @@ pub struct Beam {
     pub supports: Supports,
     /// Masses and springs at points of the beam, in any order.
     pub attachments: Vec<super::Attachment>,
+    /// Supports between the ends, in any order.
+    pub intermediate_supports: Vec<super::IntermediateSupport>,
 }
 
 impl Beam {
@@ -376,6 +378,7 @@ impl Beam {
                 .collect(),
             supports: Supports::CANTILEVER,
             attachments: Vec::new(),
+            intermediate_supports: Vec::new(),
         }
     }
 

@@ -5,7 +5,9 @@ mod beam;
 mod material;
 mod validate;
 
-pub use attachment::{Attachment, JointedBeam, MAX_ATTACHMENTS};
+pub use attachment::{
+    Attachment, Hold, IntermediateSupport, JointedBeam, MAX_ATTACHMENTS, MAX_INTERMEDIATE_SUPPORTS,
+};
 pub use beam::{
     Beam, BeamTheory, EndNames, Section, SectionProperties, Segment, Support, Supports, stations_m,
 };

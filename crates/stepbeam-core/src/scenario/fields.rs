@@ -97,6 +97,8 @@ pub enum NumberField {
     Follower(usize, FollowerKey),
     /// An attachment's key, index from 0 (the file counts from 1).
     Attachment(usize, AttachmentKey),
+    /// An intermediate support's position, index from 0.
+    IntermediateSupport(usize),
 }
 
 /// What a field is, for people.
@@ -715,6 +717,17 @@ impl SolverKey {
     }
 }
 
+const INTERMEDIATE_SPEC: Spec = Spec {
+    key: "x",
+    label: "support at x",
+    symbol: "x",
+    unit: "m",
+    help: "x — where an intermediate support holds the beam, m from the left end",
+    rule: NumberRule::Positive,
+    flag: None,
+    aliases: &[],
+};
+
 const PROBE_SPEC: Spec = Spec {
     key: "probes",
     label: "observation point x",
@@ -742,6 +755,9 @@ impl NumberField {
             );
         }
         out.extend(LoadKey::ALL.into_iter().map(NumberField::Load));
+        out.extend(
+            (0..scenario.beam.intermediate_supports.len()).map(NumberField::IntermediateSupport),
+        );
         for i in 0..scenario.beam.attachments.len() {
             out.extend(AttachmentKey::ALL.map(|k| NumberField::Attachment(i, k)));
         }
@@ -761,6 +777,7 @@ impl NumberField {
             NumberField::Probe(_) => &PROBE_SPEC,
             NumberField::Follower(_, k) => k.spec(),
             NumberField::Attachment(_, k) => k.spec(),
+            NumberField::IntermediateSupport(_) => &INTERMEDIATE_SPEC,
         }
     }
 
@@ -776,6 +793,7 @@ impl NumberField {
             NumberField::Probe(i) => format!("probes.{}", i + 1),
             NumberField::Follower(i, _) => format!("follower.{}.{key}", i + 1),
             NumberField::Attachment(i, _) => format!("attachment.{}.{key}", i + 1),
+            NumberField::IntermediateSupport(i) => format!("supports.intermediate.{}.x", i + 1),
         }
     }
 
@@ -783,6 +801,14 @@ impl NumberField {
     /// an alias: `load.mass`, `mass`, `segment.3.bore`, `k`, `dt`.
     pub fn parse(name: &str) -> Option<NumberField> {
         let lower = name.trim().to_ascii_lowercase();
+        if let Some(rest) = lower
+            .strip_prefix("supports.intermediate.")
+            .or_else(|| lower.strip_prefix("intermediate."))
+        {
+            let (index, key) = rest.split_once('.')?;
+            let index: usize = index.parse().ok().filter(|&i| i >= 1)?;
+            return (key == "x").then_some(NumberField::IntermediateSupport(index - 1));
+        }
         if let Some(rest) = lower.strip_prefix("attachment.") {
             let (index, key) = rest.split_once('.')?;
             let index: usize = index.parse().ok().filter(|&i| i >= 1)?;
@@ -845,6 +871,11 @@ impl NumberField {
                 LoadKey::SuspensionStiffness => s.load.suspension.stiffness_n_per_m,
                 LoadKey::SuspensionDamping => s.load.suspension.damping_n_s_per_m,
             },
+            NumberField::IntermediateSupport(i) => s
+                .beam
+                .intermediate_supports
+                .get(i)
+                .map_or(f64::NAN, |p| p.x_m),
             NumberField::Attachment(i, k) => {
                 s.beam.attachments.get(i).map_or(f64::NAN, |a| k.get(a))
             }
@@ -905,6 +936,11 @@ impl NumberField {
                     k.set(a, value);
                 }
             }
+            NumberField::IntermediateSupport(i) => {
+                if let Some(p) = s.beam.intermediate_supports.get_mut(i) {
+                    p.x_m = value;
+                }
+            }
             NumberField::Follower(i, k) => {
                 if let Some(f) = s.load.followers.get_mut(i) {
                     match k {
@@ -952,6 +988,7 @@ impl NumberField {
             NumberField::Material(_)
                 | NumberField::Segment(..)
                 | NumberField::Attachment(..)
+                | NumberField::IntermediateSupport(_)
                 | NumberField::Solver(SolverKey::Modes)
         )
     }
@@ -979,6 +1016,7 @@ impl NumberField {
             NumberField::Segment(i, _) => format!("segment{}_{}{unit}", i + 1, spec.key),
             NumberField::Follower(i, _) => format!("follower{}_{}{unit}", i + 1, spec.key),
             NumberField::Attachment(i, _) => format!("attachment{}_{}{unit}", i + 1, spec.key),
+            NumberField::IntermediateSupport(i) => format!("support{}_x_m", i + 1),
             NumberField::Probe(i) => format!("probe{}_x_m", i + 1),
             _ => format!("{}{unit}", spec.key),
         }
@@ -991,6 +1029,7 @@ impl NumberField {
             NumberField::Segment(i, _) => format!("segment {} {}", i + 1, spec.label),
             NumberField::Follower(i, _) => format!("follower {} {}", i + 1, spec.label),
             NumberField::Attachment(i, _) => format!("attachment {} {}", i + 1, spec.label),
+            NumberField::IntermediateSupport(i) => format!("intermediate support {} at x", i + 1),
             _ => spec.label.to_string(),
         };
         if spec.unit.is_empty() {

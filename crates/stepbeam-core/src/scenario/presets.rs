@@ -61,6 +61,16 @@ pub const PRESETS: &[Preset] = &[
         toml: include_str!("../../../../assets/paper-muzzle-brake.toml"),
     },
     Preset {
+        name: "two-span-girder",
+        description: "a 30 m box girder continuous over two 15 m spans, 20 t at 40 m/s",
+        toml: include_str!("../../../../assets/two-span-girder.toml"),
+    },
+    Preset {
+        name: "shaft-three-bearings",
+        description: "a stepped 3 m shaft on three bearings, a 50 kg carriage at 5 m/s",
+        toml: include_str!("../../../../assets/shaft-three-bearings.toml"),
+    },
+    Preset {
         name: "axle-train",
         description: "six 10 t axles 10 m apart on a 20 m simply supported bridge, at the resonant speed f₁·d",
         toml: include_str!("../../../../assets/axle-train.toml"),

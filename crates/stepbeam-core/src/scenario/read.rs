@@ -380,7 +380,98 @@ impl Reader<'_> {
             match key.get_ref().as_ref() {
                 "left" => self.name(NameField::LeftSupport, value),
                 "right" => self.name(NameField::RightSupport, value),
-                _ => self.unknown_key("supports", key, "left and right"),
+                "intermediate" => self.intermediate_supports(value),
+                _ => self.unknown_key("supports", key, "left, right and [[supports.intermediate]]"),
+            }
+        }
+    }
+
+    /// `[[supports.intermediate]]` tables: x and kind ("pinned" or
+    /// "clamped") each.
+    fn intermediate_supports(&mut self, value: &Spanned<DeValue<'_>>) {
+        use crate::model::{Hold, IntermediateSupport, MAX_INTERMEDIATE_SUPPORTS};
+        let origin = self.at(value.span());
+        self.origins
+            .insert("supports.intermediate".into(), origin.clone());
+        let DeValue::Array(list) = value.get_ref() else {
+            let text = self.lines.snippet(value.span());
+            self.problem(
+                origin,
+                "supports.intermediate",
+                &text,
+                "must be a list of [[supports.intermediate]] tables",
+            );
+            return;
+        };
+        if list.len() > MAX_INTERMEDIATE_SUPPORTS {
+            self.problem(
+                origin,
+                "supports.intermediate",
+                &format!("{} supports", list.len()),
+                format!("at most {MAX_INTERMEDIATE_SUPPORTS} intermediate supports"),
+            );
+            return;
+        }
+        self.scenario.beam.intermediate_supports.clear();
+        for (i, item) in list.iter().enumerate() {
+            let origin = self.at(item.span());
+            let path = format!("supports.intermediate.{}", i + 1);
+            self.origins.insert(path.clone(), origin.clone());
+            self.scenario
+                .beam
+                .intermediate_supports
+                .push(IntermediateSupport {
+                    x_m: f64::NAN,
+                    hold: Hold::Pinned,
+                });
+            let DeValue::Table(table) = item.get_ref() else {
+                let text = self.lines.snippet(item.span());
+                self.problem(
+                    origin,
+                    &path,
+                    &text,
+                    "must be a [[supports.intermediate]] table",
+                );
+                continue;
+            };
+            for (key, value) in table.iter() {
+                match key.get_ref().as_ref() {
+                    "x" => self.number_field(NumberField::IntermediateSupport(i), value),
+                    "kind" => {
+                        let field = format!("{path}.kind");
+                        let hold = match value.get_ref() {
+                            DeValue::String(name) => {
+                                match name.trim().to_ascii_lowercase().as_str() {
+                                    "pinned" | "pin" | "simple" => Some(Hold::Pinned),
+                                    "clamped" | "fixed" | "built-in" => Some(Hold::Clamped),
+                                    _ => None,
+                                }
+                            }
+                            _ => None,
+                        };
+                        match hold {
+                            Some(h) => self.scenario.beam.intermediate_supports[i].hold = h,
+                            None => {
+                                let text = self.lines.snippet(value.span());
+                                self.problem(
+                                    self.at(value.span()),
+                                    &field,
+                                    &text,
+                                    "must be \"pinned\" (y = 0) or \"clamped\" (y = θ = 0)",
+                                );
+                            }
+                        }
+                    }
+                    _ => self.unknown_key(&path, key, "x and kind"),
+                }
+            }
+            if !table.contains_key("x") {
+                self.problem(
+                    origin.clone(),
+                    &NumberField::IntermediateSupport(i).path(),
+                    "",
+                    "missing: a [[supports.intermediate]] needs its x (m from the left end)",
+                );
             }
         }
     }

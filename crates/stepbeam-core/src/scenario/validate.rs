@@ -62,10 +62,45 @@ impl Scenario {
         }
         errors.extend(self.validate_train());
         errors.extend(self.validate_attachments());
+        errors.extend(self.validate_intermediate_supports());
         errors.extend(self.validate_solver());
         errors.extend(self.validate_probes());
         if errors.is_empty() {
             errors.extend(self.validate_transit());
+        }
+        errors
+    }
+
+    /// Each intermediate support strictly between the ends (an end's own
+    /// support is `[supports] left` or `right`).
+    fn validate_intermediate_supports(&self) -> Vec<FieldError> {
+        let supports = &self.beam.intermediate_supports;
+        let mut errors = Vec::new();
+        if supports.len() > crate::model::MAX_INTERMEDIATE_SUPPORTS {
+            errors.push(FieldError::new(
+                "supports.intermediate",
+                format!("{} supports", supports.len()),
+                format!(
+                    "at most {} intermediate supports",
+                    crate::model::MAX_INTERMEDIATE_SUPPORTS
+                ),
+            ));
+        }
+        let length_m = self.beam.length_m();
+        for (i, s) in supports.iter().enumerate() {
+            let field = NumberField::IntermediateSupport(i);
+            if let Some(e) = check_number(&field.path(), s.x_m, field.spec().rule) {
+                errors.push(e);
+            } else if length_m.is_finite() && !(s.x_m < length_m * (1.0 - 1e-9)) {
+                errors.push(FieldError::new(
+                    field.path(),
+                    shown(s.x_m),
+                    format!(
+                        "must lie between the ends, 0 < x < L = {} m (an end's support is [supports] left or right)",
+                        shown(length_m)
+                    ),
+                ));
+            }
         }
         errors
     }
@@ -208,7 +243,7 @@ impl Scenario {
     /// is one, else midspan.
     pub fn probe_positions_m(&self) -> Vec<f64> {
         if self.probes_m.is_empty() {
-            crate::dynamics::default_probes(self.beam.supports, self.beam.length_m())
+            self.beam.default_probes_m()
         } else {
             self.probes_m.clone()
         }

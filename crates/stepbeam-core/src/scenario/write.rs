@@ -42,6 +42,14 @@ struct SavedMaterial {
 struct SavedSupports {
     left: String,
     right: String,
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    intermediate: Vec<SavedIntermediate>,
+}
+
+#[derive(Debug, Serialize)]
+struct SavedIntermediate {
+    x: f64,
+    kind: String,
 }
 
 #[derive(Debug, Serialize)]
@@ -175,6 +183,15 @@ impl Scenario {
             supports: SavedSupports {
                 left: self.beam.supports.left.name().into(),
                 right: self.beam.supports.right.name().into(),
+                intermediate: self
+                    .beam
+                    .intermediate_supports
+                    .iter()
+                    .map(|s| SavedIntermediate {
+                        x: s.x_m,
+                        kind: s.hold.name().into(),
+                    })
+                    .collect(),
             },
             segment: self
                 .beam

@@ -27,6 +27,10 @@ pub enum ParameterError {
     SetByTravel(String),
     #[error("attachment {index} does not exist: the beam has {count} attachment{} ([[attachment]] in the scenario)", if *count == 1 { "" } else { "s" })]
     NoSuchAttachment { index: usize, count: usize },
+    #[error(
+        "intermediate support {index} does not exist: the beam has {count} ([[supports.intermediate]] in the scenario)"
+    )]
+    NoSuchIntermediateSupport { index: usize, count: usize },
 }
 
 /// The parameters a study may vary, for help texts: every number of a
@@ -45,6 +49,7 @@ pub fn parameter_names() -> String {
         .collect();
     names.extend(FollowerKey::ALL.map(|k| format!("follower.N.{}", k.spec().key)));
     names.extend(AttachmentKey::ALL.map(|k| format!("attachment.N.{}", k.spec().key)));
+    names.push("supports.intermediate.N.x".into());
     names.extend(SegmentKey::all().map(|k| format!("segment.N.{}", k.spec().key)));
     names.extend(MaterialKey::ALL.map(|k| short(NumberField::Material(k))));
     names.extend(SolverKey::ALL.map(|k| short(NumberField::Solver(k))));
@@ -159,6 +164,14 @@ impl Axis {
                 if scenario.load.motion.travel.is_some() =>
             {
                 Err(ParameterError::SetByTravel(self.parameter.path()))
+            }
+            (_, NumberField::IntermediateSupport(i))
+                if i >= scenario.beam.intermediate_supports.len() =>
+            {
+                Err(ParameterError::NoSuchIntermediateSupport {
+                    index: i + 1,
+                    count: scenario.beam.intermediate_supports.len(),
+                })
             }
             (_, NumberField::Attachment(i, _)) if i >= scenario.beam.attachments.len() => {
                 Err(ParameterError::NoSuchAttachment {

@@ -15,7 +15,7 @@ use super::parameter::{Axis, Parameter, ParameterError};
 use crate::analysis::{
     AnalysedBeam, Analysis, AnalysisError, Comparisons, Method, ProbeStatics, Request,
 };
-use crate::dynamics::{LoadModel, default_probes};
+use crate::dynamics::LoadModel;
 use crate::model::FieldError;
 use crate::scenario::{Scenario, SolverKey};
 use crate::statics::StaticBeam;
@@ -136,7 +136,7 @@ impl Sweep {
         let probes_m = if !base.probes_m.is_empty() {
             base.probes_m.clone()
         } else if base.beam.supports.right.holds_displacements()[0] {
-            default_probes(base.beam.supports, base.beam.length_m())
+            base.beam.default_probes_m()
         } else {
             Vec::new()
         };

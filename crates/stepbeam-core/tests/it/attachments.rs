@@ -5,13 +5,13 @@
 use proptest::prelude::*;
 use stepbeam_core::analysis::BeamModel;
 use stepbeam_core::dynamics::{LoadComparison, LoadModel, MovingLoad, TransitSettings};
-use stepbeam_core::fem::{FemBeam, fem_modes};
+use stepbeam_core::fem::FemBeam;
 use stepbeam_core::modal::ModeSet;
-use stepbeam_core::model::{Attachment, Beam, BeamTheory, Material, Segment, Support, Supports};
+use stepbeam_core::model::{Attachment, Beam, BeamTheory, Material, Support, Supports};
 use stepbeam_core::numerics::brent;
 use stepbeam_core::statics::StaticBeam;
 
-use crate::support::{assert_relative, uniform_beam};
+use crate::support::{assert_relative, first_six_against_elements, random_segment, uniform_beam};
 
 const L: f64 = 2.0;
 const D: f64 = 0.1;
@@ -204,22 +204,12 @@ fn a_spring_carries_its_share_of_a_static_load() {
     assert_relative("tip", y, 1000.0 / (k + 3.0 * ei / L.powi(3)), 1e-10);
 }
 
-fn segment() -> impl Strategy<Value = Segment> {
-    (0.3_f64..1.5, 0.05_f64..0.3, 0.0_f64..0.8).prop_map(|(length_m, outer, inner)| Segment {
-        length_m,
-        inner_diameter_m: outer * inner,
-        outer_diameter_m: outer,
-        section: stepbeam_core::model::Section::Tube,
-        material: Material::PAPER_STEEL,
-    })
-}
-
 /// Random stepped beams, any supports (free–free too), with up to three random
 /// attachments anywhere (at the ends included); 600 cases passed when
 /// this was written, 32 run each time.
 fn beam_with_attachments() -> impl Strategy<Value = Beam> {
     (
-        prop::collection::vec(segment(), 1..=5),
+        prop::collection::vec(random_segment(), 1..=5),
         (0usize..4, 0usize..4),
         prop::collection::vec(
             (
@@ -241,6 +231,7 @@ fn beam_with_attachments() -> impl Strategy<Value = Beam> {
                 segments,
                 supports,
                 attachments: Vec::new(),
+                intermediate_supports: Vec::new(),
             };
             let length = beam.length_m();
             let mass = beam
@@ -284,21 +275,10 @@ proptest! {
     /// at 40 elements a segment).
     #[test]
     fn attachments_miss_no_mode_against_the_elements(beam in beam_with_attachments()) {
-        let tmm = ModeSet::compute(&beam, BeamTheory::Timoshenko, 6).unwrap().frequencies_hz();
-        let mesh = FemBeam::new(&beam, BeamTheory::Timoshenko, 40).unwrap();
-        // An attachment a hair from a step leaves the mesh a sliver element,
-        // which the elements refuse (and say so): nothing to compare then.
-        let fem = fem_modes(&mesh, 6);
-        prop_assume!(!matches!(fem, Err(stepbeam_core::fem::FemError::IllConditioned { .. })));
-        let fem = fem.unwrap().frequencies_hz();
-        // A rigid-body mode is 0 Hz in both: it is held to the highest's scale.
-        let floor = 1e-6 * tmm[5];
-        for i in 0..6 {
-            prop_assert!(
-                (fem[i] - tmm[i]).abs() <= 2e-3 * tmm[i].max(floor),
-                "mode {}: {} Hz (transfer matrices) against {} Hz (elements) on {:?}",
-                i + 1, tmm[i], fem[i], beam
-            );
+        let compared = first_six_against_elements(&beam, 40);
+        prop_assume!(compared.is_some());
+        if let Some(Err(message)) = compared {
+            prop_assert!(false, "{}", message);
         }
     }
 }

@@ -109,6 +109,7 @@ fn refined(beam: &Beam, elements: &[usize]) -> Beam {
         segments,
         supports: beam.supports,
         attachments: Vec::new(),
+        intermediate_supports: Vec::new(),
     }
 }
 
@@ -143,6 +144,7 @@ fn beam_strategy() -> impl Strategy<Value = Beam> {
             segments,
             supports,
             attachments: Vec::new(),
+            intermediate_supports: Vec::new(),
         });
     let dumbbell = (
         segment_strategy(),
@@ -166,6 +168,7 @@ fn beam_strategy() -> impl Strategy<Value = Beam> {
                 segments: vec![a, link, b],
                 supports,
                 attachments: Vec::new(),
+                intermediate_supports: Vec::new(),
             }
         });
     prop_oneof![3 => random, 1 => dumbbell]

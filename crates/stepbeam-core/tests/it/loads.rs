@@ -78,22 +78,30 @@ fn a_travel_table_reproduces_constant_acceleration() {
         );
         assert_relative("exit slope", t.slope_rad, e.slope_rad, 2e-3);
     }
-    // And the finite elements on the same table (1 %).
-    let fem = BeamModel::Elements(
-        FemBeam::new(&Beam::paper_table1(), BeamTheory::Timoshenko, 20).unwrap(),
-    );
-    let modal = BeamModel::Modes(paper_modes(60));
-    let gravity = table.with_model(LoadModel::GravityOnly);
-    let (m, f) = (
-        modal.transit(&gravity, &settings).unwrap().exit(),
-        fem.transit(&gravity, &settings).unwrap().exit(),
-    );
-    assert_relative(
-        "table: modes against elements",
-        m.deflection_m,
-        f.deflection_m,
-        1e-2,
-    );
+    // And the finite elements on the same table (1 %): gravity-only with
+    // both converged (60 modes, 20 elements a segment), inertial at matched
+    // resolution (48 modes, 10 elements), as the point mass's own check.
+    let all = paper_modes(60);
+    for (model, modes, per_segment) in [
+        (LoadModel::GravityOnly, 60, 20),
+        (LoadModel::Inertial, 48, 10),
+    ] {
+        let fem = BeamModel::Elements(
+            FemBeam::new(&Beam::paper_table1(), BeamTheory::Timoshenko, per_segment).unwrap(),
+        );
+        let modal = BeamModel::Modes(all.truncated(modes));
+        let load = table.with_model(model);
+        let (m, f) = (
+            modal.transit(&load, &settings).unwrap().exit(),
+            fem.transit(&load, &settings).unwrap().exit(),
+        );
+        assert_relative(
+            &format!("table, {}: modes against elements", model.name()),
+            m.deflection_m,
+            f.deflection_m,
+            1e-2,
+        );
+    }
 }
 
 /// A file of the table reads back to the same curve; a row that steps

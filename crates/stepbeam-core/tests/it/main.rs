@@ -8,6 +8,7 @@ mod attachments;
 mod dynamics;
 mod fem;
 mod fuzz;
+mod intermediate;
 mod loads;
 mod modal;
 mod probes;

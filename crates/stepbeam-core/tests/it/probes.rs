@@ -35,6 +35,7 @@ fn stepped_girder(supports: Supports) -> Beam {
         segments: vec![segment(3.0, 0.3), segment(4.0, 0.45), segment(3.0, 0.3)],
         supports,
         attachments: Vec::new(),
+        intermediate_supports: Vec::new(),
     }
 }
 

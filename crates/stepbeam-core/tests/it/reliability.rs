@@ -63,6 +63,7 @@ fn beam() -> impl Strategy<Value = Beam> {
                 segments,
                 supports,
                 attachments: Vec::new(),
+                intermediate_supports: Vec::new(),
             }
         });
     let dumbbell = (
@@ -88,6 +89,7 @@ fn beam() -> impl Strategy<Value = Beam> {
             ],
             supports,
             attachments: Vec::new(),
+            intermediate_supports: Vec::new(),
         });
     prop_oneof![3 => random, 1 => dumbbell]
 }
