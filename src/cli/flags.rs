@@ -15,6 +15,7 @@ pub fn apply_load_flags(args: &LoadFlags, draft: &mut Draft) {
         (LoadKey::SprungMass, args.sprung_mass),
         (LoadKey::SuspensionStiffness, args.suspension_stiffness),
         (LoadKey::SuspensionDamping, args.suspension_damping),
+        (LoadKey::Elevation, args.elevation),
     ]
     .map(|(k, v)| (NumberField::Load(k), v))
     .into_iter()
@@ -32,6 +33,10 @@ pub fn apply_load_flags(args: &LoadFlags, draft: &mut Draft) {
         if let Some(v) = value {
             draft.set_from_flag(field, v);
         }
+    }
+    if args.self_weight {
+        draft.scenario.load.self_weight = true;
+        draft.set_origin("load.self_weight", "--self-weight");
     }
     if !args.followers.is_empty() {
         draft.set_followers_from_flag(&args.followers, "--follower");

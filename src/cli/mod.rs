@@ -232,6 +232,15 @@ pub struct LoadFlags {
     /// kg), repeatable for a train; replaces the scenario's followers.
     #[arg(long = "follower", value_name = "OFFSET_M,MASS_KG", value_parser = parse_follower)]
     pub followers: Vec<crate::dynamics::Follower>,
+    /// The beam's own weight (and its attachments') loads it too: the
+    /// transit runs over its static droop, and the results give both the
+    /// total and the part due to the load.
+    #[arg(long)]
+    pub self_weight: bool,
+    /// The bore's elevation above the horizontal (degrees, −90 to 90):
+    /// gravity's part across the beam is g·cos(elevation).
+    #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
+    pub elevation: Option<f64>,
     /// A sprung mass on a spring and damper above the load (kg; 0 = none).
     #[arg(long, value_name = "KG", allow_negative_numbers = true)]
     pub sprung_mass: Option<f64>,

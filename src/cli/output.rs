@@ -103,6 +103,12 @@ pub fn load_summary(scenario: &Scenario) -> String {
         trim_number(load.mass_kg),
         load.kinematics.name(),
     );
+    if load.elevation_deg != 0.0 {
+        text += &format!(", the bore elevated {}°", trim_number(load.elevation_deg));
+    }
+    if load.self_weight {
+        text += ", over the beam's droop under its own weight";
+    }
     if let Some(s) = load.sprung() {
         text += &format!(
             "\nSprung mass {} kg on k = {} N/m, c = {} N·s/m (its own frequency {} Hz)",

@@ -213,6 +213,48 @@ impl Report<'_> {
             out,
             "(y positive along gravity; * the load model selected with --load)"
         );
+        if let Some(droop) = &self.comparison.inertial.load.droop {
+            let names = s.beam.supports.end_names();
+            let at_end = droop.at(s.beam.length_m());
+            say!(out);
+            say!(
+                out,
+                "With the beam's own weight (g·cos φ = {} m/s² across it), the results above are the load's part, about the drooped beam.",
+                trim_number(s.load.transverse_gravity_m_per_s2())
+            );
+            if moves {
+                let total = |e: &ExitResponse| {
+                    (
+                        (e.deflection_m + at_end.deflection_m) * 1e6,
+                        (e.slope_rad + at_end.slope_rad) * 1e6,
+                        (e.launch_angle_disturbance_rad() + at_end.slope_rad) * 1e3,
+                    )
+                };
+                let (ti, tg) = (total(&inertial), total(&gravity));
+                say!(
+                    out,
+                    "The {}'s droop: y = {:.4} µm, slope {:.4} µrad. In all, at exit (inertial; gravity-only): y = {:.4}; {:.4} µm, slope {:.4}; {:.4} µrad, launch angle {:.4}; {:.4} mrad from the undrooped bore.",
+                    names.right,
+                    at_end.deflection_m * 1e6,
+                    at_end.slope_rad * 1e6,
+                    ti.0,
+                    tg.0,
+                    ti.1,
+                    tg.1,
+                    ti.2,
+                    tg.2
+                );
+            } else {
+                for p in self.probes {
+                    say!(
+                        out,
+                        "The droop at x = {} m: y = {:.4} mm (add it to the point's y for the total).",
+                        trim_number(p.x_m),
+                        droop.at(p.x_m).deflection_m * 1e3
+                    );
+                }
+            }
+        }
         self.print_probes(out);
         self.print_envelope(out);
         if let Some(k) = self.spread {
@@ -432,7 +474,7 @@ impl Report<'_> {
             })
         };
         let selected = self.selected();
-        json!({
+        let mut value = json!({
             "model": self.method.name(),
             "load_model": s.load.model.name(),
             "kinematics": s.load.kinematics.name(),
@@ -460,7 +502,26 @@ impl Report<'_> {
                 "centreline_m": json_number(k.centreline_m),
                 "relative": json_number(k.spread),
             })),
-        })
+        });
+        // Only where the beam's own weight is on: the droop and the totals.
+        if let Some(d) = &self.comparison.inertial.load.droop {
+            let end = d.at(s.beam.length_m());
+            value["self_weight"] = json!({
+                "transverse_gravity_m_per_s2": json_number(s.load.transverse_gravity_m_per_s2()),
+                "droop_at_right_end_deflection_m": json_number(end.deflection_m),
+                "droop_at_right_end_slope_rad": json_number(end.slope_rad),
+                "total_exit_deflection_m": json_number(selected.deflection_m + end.deflection_m),
+                "total_exit_slope_rad": json_number(selected.slope_rad + end.slope_rad),
+                "total_launch_angle_mrad":
+                    json_number((selected.launch_angle_disturbance_rad() + end.slope_rad) * 1e3),
+                "probes_droop_m": self
+                    .probes
+                    .iter()
+                    .map(|p| json_number(d.at(p.x_m).deflection_m))
+                    .collect::<Vec<_>>(),
+            });
+        }
+        value
     }
 }
 

@@ -253,6 +253,8 @@ fn screenshots_are_numbered_not_overwritten() {
 fn followers_and_a_travel_curve_are_edited_in_the_load_panel() {
     let mut h = harness(AppState::new(Scenario::default()));
     h.run();
+    h.get_by_label("Beyond the paper's load").click();
+    h.run();
     h.get_by_label("Followers (a train)").click();
     h.run();
     h.get_by_label("+ follower").click();

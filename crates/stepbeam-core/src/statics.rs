@@ -27,6 +27,11 @@ pub struct StaticBeam {
     springs: Vec<[f64; 2]>,
     /// The intermediate supports: (joint, x, what it holds).
     holds: Vec<(usize, f64, [bool; 2])>,
+    /// The mass attached at each joint (kg), for the self-weight.
+    joint_masses: Vec<f64>,
+    /// The transverse gravity the beam's own weight loads it with (m/s²;
+    /// 0: weightless, the point force's problem alone).
+    weight_g: f64,
     supports: Supports,
     length_m: f64,
 }
@@ -34,6 +39,7 @@ pub struct StaticBeam {
 impl StaticBeam {
     pub fn new(beam: &Beam, theory: BeamTheory) -> StaticBeam {
         let jointed = beam.jointed();
+        let joint_masses = jointed.joints.iter().map(|a| a.mass_kg).collect();
         let springs = jointed
             .joints
             .iter()
@@ -61,6 +67,8 @@ impl StaticBeam {
             segments,
             springs,
             holds,
+            joint_masses,
+            weight_g: 0.0,
             supports: beam.supports,
             length_m: x,
         }
@@ -75,13 +83,21 @@ impl StaticBeam {
     /// it passes — `reactions[j]` = (ΔM, ΔQ) at joint j, none where the
     /// list is short —: one at x in [from, to), or at the right end when
     /// `to` reaches it from before.
-    fn carry(
+    fn carry(&self, z: Vector4<f64>, from: f64, to: f64, reactions: &[[f64; 2]]) -> Vector4<f64> {
+        self.carry_weighted(z, from, to, reactions, true)
+    }
+
+    /// [`Self::carry`], the beam's own weight (where it has one) included
+    /// or, for the homogeneous responses of a boundary solve, not.
+    fn carry_weighted(
         &self,
         mut z: Vector4<f64>,
         from: f64,
         to: f64,
         reactions: &[[f64; 2]],
+        weighted: bool,
     ) -> Vector4<f64> {
+        let g = if weighted { self.weight_g } else { 0.0 };
         let spring = |z: &mut Vector4<f64>, j: usize| {
             let [k, k_theta] = self.springs[j];
             z[3] += k * z[0];
@@ -90,6 +106,8 @@ impl StaticBeam {
                 z[2] += m;
                 z[3] += q;
             }
+            // An attached mass's weight, a force along y: Q jumps by −F.
+            z[3] -= self.joint_masses[j] * g;
         };
         if from <= 0.0 && to > 0.0 {
             spring(&mut z, 0);
@@ -100,6 +118,9 @@ impl StaticBeam {
             let (a, b) = (from.max(*start), to.min(end));
             if b > a {
                 z = eq.field_matrix(0.0, b - a) * z;
+                if g != 0.0 {
+                    z += weight_particular(eq, b - a, eq.mass_per_length * g);
+                }
             }
             if from <= end && (end < to || (i == last && to >= end && from < end)) {
                 spring(&mut z, i + 1);
@@ -159,11 +180,48 @@ impl StaticBeam {
         to_m: f64,
         samples: usize,
     ) -> Result<Vec<f64>, StaticError> {
+        self.train_deflection_envelope_m(&[(0.0, force_n)], xs_m, from_m, to_m, samples)
+    }
+
+    /// The same for a train of forces (offset behind the lead, N), the lead
+    /// in [from, to] (past L while the train is on the beam): at each lead
+    /// position the forces on the beam superposed.
+    pub fn train_deflection_envelope_m(
+        &self,
+        forces: &[(f64, f64)],
+        xs_m: &[f64],
+        from_m: f64,
+        to_m: f64,
+        samples: usize,
+    ) -> Result<Vec<f64>, StaticError> {
         let mut envelope = vec![0.0_f64; xs_m.len()];
-        for a in self.load_positions(from_m, to_m, samples, None) {
-            let line = self.states_along(force_n, a, xs_m)?;
-            for (e, z) in envelope.iter_mut().zip(line) {
-                *e = e.max(z[0].abs());
+        let mut positions = self.load_positions(from_m, to_m, samples, None);
+        let train = forces.iter().map(|f| f.0).fold(0.0, f64::max);
+        if train > 0.0 {
+            // The lead beyond L while the others cross, and every load's
+            // own steps.
+            let extra = samples.max(1) as f64;
+            positions.extend((1..=samples).map(|k| self.length_m + train * k as f64 / extra));
+            for &(d, _) in forces {
+                positions.extend(self.segments.iter().map(|s| s.1 + d));
+            }
+            positions.retain(|&a| a >= from_m && a <= to_m.max(self.length_m) + train);
+            positions.sort_by(f64::total_cmp);
+        }
+        let mut total = vec![0.0_f64; xs_m.len()];
+        for a in positions {
+            total.iter_mut().for_each(|t| *t = 0.0);
+            for &(d, f) in forces {
+                let at = a - d;
+                if !(0.0..=self.length_m).contains(&at) {
+                    continue;
+                }
+                for (t, z) in total.iter_mut().zip(self.states_along(f, at, xs_m)?) {
+                    *t += z[0];
+                }
+            }
+            for (e, t) in envelope.iter_mut().zip(&total) {
+                *e = e.max(t.abs());
             }
         }
         Ok(envelope)
@@ -231,12 +289,12 @@ impl StaticBeam {
         // The conditions for a state at 0 and jumps, with or without the force.
         let conditions = |z0: Vector4<f64>, jumps: &[[f64; 2]], loaded: bool| {
             let mut out = Vec::with_capacity(n);
+            let carry = |z, from, to| self.carry_weighted(z, from, to, jumps, loaded);
             let state = |x: f64| {
                 if loaded && x > a {
-                    let before = self.carry(z0, 0.0, a, jumps) + shear_jump(force_n);
-                    self.carry(before, a, x, jumps)
+                    carry(carry(z0, 0.0, a) + shear_jump(force_n), a, x)
                 } else {
-                    self.carry(z0, 0.0, x, jumps)
+                    carry(z0, 0.0, x)
                 }
             };
             for &(_, x, [y, theta]) in &self.holds {
@@ -249,10 +307,9 @@ impl StaticBeam {
                 }
             }
             let end = if loaded {
-                let before = self.carry(z0, 0.0, a, jumps) + shear_jump(force_n);
-                self.carry(before, a, self.length_m, jumps)
+                carry(carry(z0, 0.0, a) + shear_jump(force_n), a, self.length_m)
             } else {
-                self.carry(z0, 0.0, self.length_m, jumps)
+                carry(z0, 0.0, self.length_m)
             };
             out.push(end[r0]);
             out.push(end[r1]);
@@ -366,6 +423,79 @@ impl StaticBeam {
 
     fn train_offset(&self, forces: &[(f64, f64)]) -> f64 {
         forces.iter().map(|f| f.0).fold(0.0, f64::max)
+    }
+}
+
+/// The state a distributed load p (along y) adds over a length h of a
+/// segment, from a zero state: ∫₀ʰ T(0, s) b ds with b = (0, 0, 0, −p)
+/// (Q′ = −p). T is cubic in s, so two Gauss points are exact.
+fn weight_particular(eq: &FieldEquations, h: f64, p: f64) -> Vector4<f64> {
+    let b = Vector4::new(0.0, 0.0, 0.0, -p);
+    let offset = 0.5 * h / 3.0_f64.sqrt();
+    [0.5 * h - offset, 0.5 * h + offset]
+        .into_iter()
+        .map(|s| eq.field_matrix(0.0, s) * b * (0.5 * h))
+        .sum()
+}
+
+/// The beam under its own weight (and its attachments'), g·cos(elevation)
+/// across it: the static droop the load runs over.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SelfWeight {
+    beam: StaticBeam,
+    z0: Vector4<f64>,
+    reactions: Vec<[f64; 2]>,
+}
+
+/// The droop's fields at a point.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Droop {
+    pub deflection_m: f64,
+    /// θ, the section rotation.
+    pub rotation_rad: f64,
+    /// y′ = θ + Q/kGA.
+    pub slope_rad: f64,
+    /// y″ = M/EI − p/kGA.
+    pub curvature_per_m: f64,
+    pub moment_n_m: f64,
+    pub shear_n: f64,
+}
+
+impl SelfWeight {
+    /// The droop under `g` across the beam; refused where the supports do
+    /// not hold the beam (it would fall).
+    pub fn new(beam: &Beam, theory: BeamTheory, g: f64) -> Result<SelfWeight, StaticError> {
+        let mut statics = StaticBeam::new(beam, theory);
+        statics.weight_g = g;
+        let (z0, reactions) = statics.left_state(0.0, 0.0)?;
+        Ok(SelfWeight {
+            beam: statics,
+            z0,
+            reactions,
+        })
+    }
+
+    /// The droop at x (on a joint, its right side).
+    pub fn at(&self, x_m: f64) -> Droop {
+        let b = &self.beam;
+        let x = x_m.clamp(0.0, b.length_m);
+        let z = b.carry(self.z0, 0.0, x, &self.reactions);
+        let (eq, _, _) = b
+            .segments
+            .iter()
+            .find(|(_, start, length)| x < start + length)
+            .or(b.segments.last())
+            .copied()
+            .unwrap_or_else(|| b.segments[0]);
+        Droop {
+            deflection_m: z[0],
+            rotation_rad: z[1],
+            slope_rad: z[1] + eq.shear_compliance * z[3],
+            curvature_per_m: eq.bending_compliance * z[2]
+                - eq.shear_compliance * eq.mass_per_length * b.weight_g,
+            moment_n_m: z[2],
+            shear_n: z[3],
+        }
     }
 }
 

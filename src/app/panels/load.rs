@@ -79,6 +79,7 @@ pub(super) fn load(ui: &mut Ui, editor: &mut ScenarioEditor) -> bool {
         }
         changed |= field_row(ui, editor, NumberField::Load(LoadKey::Gravity), drag(&mut l.gravity_m_per_s2, 0.01, " m/s²"));
         changed |= field_row(ui, editor, NumberField::Load(LoadKey::ContactLength), slider(&mut l.contact_length_m, 0.0..=(0.25 * length), false, " m"));
+
         let label = ui.label("model").on_hover_text("Inertial: gravity plus the transverse, Coriolis, centripetal and tangential inertia of the mass. Gravity only: a moving constant force.");
         egui::ComboBox::from_id_salt("load model")
             .selected_text(match l.model {

@@ -12,7 +12,7 @@ use super::probes::probes;
 use super::segments::{segments_table, sketch};
 use super::solver::solver;
 use super::supports::supports;
-use super::train::{followers, suspension};
+use super::train::{followers, gravity, suspension};
 use super::widgets::problem;
 use crate::scenario::{Draft, PRESETS};
 
@@ -54,20 +54,16 @@ impl AppState {
             .default_open(true)
             .show(ui, |ui| {
                 changed |= load(ui, &mut self.editor);
-                egui::CollapsingHeader::new("Travel curve")
-                    .default_open(self.editor.draft.load.motion.travel.is_some())
+                let draft = &self.editor.draft.load;
+                let beyond = draft.motion.travel.is_some()
+                    || !draft.followers.is_empty()
+                    || draft.sprung().is_some()
+                    || draft.self_weight
+                    || draft.elevation_deg != 0.0;
+                egui::CollapsingHeader::new("Beyond the paper's load")
+                    .default_open(beyond)
                     .show(ui, |ui| {
-                        changed |= self.travel(ui);
-                    });
-                egui::CollapsingHeader::new("Followers (a train)")
-                    .default_open(!self.editor.draft.load.followers.is_empty())
-                    .show(ui, |ui| {
-                        changed |= followers(ui, &mut self.editor);
-                    });
-                egui::CollapsingHeader::new("Sprung mass")
-                    .default_open(self.editor.draft.load.sprung().is_some())
-                    .show(ui, |ui| {
-                        changed |= suspension(ui, &mut self.editor);
+                        changed |= self.load_extras(ui);
                     });
             });
         egui::CollapsingHeader::new("Observation points")
@@ -83,6 +79,32 @@ impl AppState {
         if changed {
             self.commit();
         }
+        self.whole_beam_problems(ui);
+    }
+
+    /// Elevation, self-weight, the travel curve, followers, sprung mass.
+    fn load_extras(&mut self, ui: &mut Ui) -> bool {
+        let mut changed = gravity(ui, &mut self.editor);
+        egui::CollapsingHeader::new("Travel curve")
+            .default_open(self.editor.draft.load.motion.travel.is_some())
+            .show(ui, |ui| {
+                changed |= self.travel(ui);
+            });
+        egui::CollapsingHeader::new("Followers (a train)")
+            .default_open(!self.editor.draft.load.followers.is_empty())
+            .show(ui, |ui| {
+                changed |= followers(ui, &mut self.editor);
+            });
+        egui::CollapsingHeader::new("Sprung mass")
+            .default_open(self.editor.draft.load.sprung().is_some())
+            .show(ui, |ui| {
+                changed |= suspension(ui, &mut self.editor);
+            });
+        changed
+    }
+
+    /// The problems of the beam as a whole (no segment, say), in red.
+    fn whole_beam_problems(&mut self, ui: &mut Ui) {
         let whole_beam: Vec<String> = self
             .editor
             .errors()

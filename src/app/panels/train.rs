@@ -9,6 +9,30 @@ use crate::app::editor::ScenarioEditor;
 use crate::dynamics::{Follower, MAX_FOLLOWERS};
 use crate::scenario::{FollowerKey, LoadKey, NumberField};
 
+/// The bore's elevation and the beam's own weight; whether they changed.
+pub(super) fn gravity(ui: &mut Ui, editor: &mut ScenarioEditor) -> bool {
+    let mut changed = false;
+    let mut l = editor.draft.load.clone();
+    egui::Grid::new("gravity").num_columns(2).show(ui, |ui| {
+        changed |= field_row(
+            ui,
+            editor,
+            NumberField::Load(LoadKey::Elevation),
+            super::widgets::slider(&mut l.elevation_deg, -90.0..=90.0, false, "°"),
+        );
+        let label = ui.label("self-weight").on_hover_text(
+            "The beam's own weight (and its attachments') loads it too: the transit runs over its static droop; the results are the load's part, and run gives the totals",
+        );
+        changed |= ui
+            .checkbox(&mut l.self_weight, "the beam's own weight")
+            .labelled_by(label.id)
+            .changed();
+        ui.end_row();
+    });
+    editor.draft.load = l;
+    changed
+}
+
 /// The sprung mass, its spring and damper; whether they changed.
 pub(super) fn suspension(ui: &mut Ui, editor: &mut ScenarioEditor) -> bool {
     let mut changed = false;

@@ -38,6 +38,8 @@ pub enum AnalysisError {
         steps: usize,
         bytes: f64,
     },
+    #[error("self_weight: {0}; its own weight has no static droop to run over")]
+    SelfWeight(crate::statics::StaticError),
 }
 
 /// How the beam is analysed.

@@ -171,7 +171,8 @@ impl Analysis {
         probe_statics: ProbeStatics<'_>,
     ) -> Result<Analysis, AnalysisError> {
         let settings = &scenario.solver.transit;
-        let transits = beam.model.transits(&scenario.load, settings)?;
+        let load = with_droop(scenario, beam.model.theory())?;
+        let transits = beam.model.transits(&load, settings)?;
         let probes = if request.probes {
             probes(scenario, &beam, &transits, probe_statics)?
         } else {
@@ -253,15 +254,32 @@ impl Analysis {
         let xs: Vec<f64> = envelope.points.iter().map(|p| p.x_m).collect();
         let statics = &self.beam.statics;
         statics
-            .deflection_envelope_m(
-                load.mass_kg * load.gravity_m_per_s2,
+            .train_deflection_envelope_m(
+                &load.static_forces_n(),
                 &xs,
-                load.motion.start_m,
+                load.motion.start_position_m(),
                 statics.length_m(),
                 STATIC_PATH_SAMPLES,
             )
             .ok()
     }
+}
+
+/// The scenario's load, carrying the beam's droop under its own weight
+/// where `self_weight` is set (on `theory`'s statics, g·cos(elevation)
+/// across the beam).
+pub fn with_droop(scenario: &Scenario, theory: BeamTheory) -> Result<MovingLoad, AnalysisError> {
+    let mut load = scenario.load.clone();
+    load.droop = if load.self_weight {
+        let g = load.transverse_gravity_m_per_s2();
+        Some(Arc::new(
+            crate::statics::SelfWeight::new(&scenario.beam, theory, g)
+                .map_err(AnalysisError::SelfWeight)?,
+        ))
+    } else {
+        None
+    };
+    Ok(load)
 }
 
 impl Compared {
@@ -273,9 +291,8 @@ impl Compared {
         with_probes: bool,
     ) -> Result<Compared, AnalysisError> {
         let beam = AnalysedBeam::build(scenario, method)?;
-        let transits = beam
-            .model
-            .transits(&scenario.load, &scenario.solver.transit)?;
+        let load = with_droop(scenario, beam.model.theory())?;
+        let transits = beam.model.transits(&load, &scenario.solver.transit)?;
         let probes = if with_probes {
             probes(scenario, &beam, &transits, ProbeStatics::Exact)?
         } else {
@@ -394,7 +411,8 @@ impl Analysis {
         {
             return None;
         }
-        let inertial = s.load.with_model(LoadModel::Inertial);
+        // The load as the transits ran it (with its droop, where it has one).
+        let inertial = self.transits.inertial.load.with_model(LoadModel::Inertial);
         let centreline = simulate(
             modes,
             &MovingLoad {

@@ -36,12 +36,16 @@ pub const MAX_POINTS: usize = 64;
 /// dense (one value per coordinate).
 #[derive(Debug, Clone)]
 pub struct PatchPoint {
+    pub x_m: f64,
     pub mass_kg: f64,
     pub deflection: Vec<f64>,
     pub path_slope: Vec<f64>,
     pub curvature: Vec<f64>,
     /// ‖N_w‖ in the M⁻¹ norm (or the basis's bound on it).
     pub deflection_norm: f64,
+    /// The static droop's curvature and path slope here, (y″, ψ), where
+    /// the beam's own weight loads it; zeros else.
+    pub static_path: [f64; 2],
 }
 
 impl PatchPoint {
@@ -129,11 +133,13 @@ pub fn patch_point<B: LoadBasis>(
     let n = basis.dimension();
     basis.locate(x_m, Some(region), kinematics);
     let mut point = PatchPoint {
+        x_m,
         mass_kg,
         deflection: vec![0.0; n],
         path_slope: vec![0.0; n],
         curvature: vec![0.0; n],
         deflection_norm: basis.deflection_norm(),
+        static_path: [0.0; 2],
     };
     basis.scatter(Row::Deflection, 1.0, &mut point.deflection);
     basis.scatter(Row::PathSlope, 1.0, &mut point.path_slope);

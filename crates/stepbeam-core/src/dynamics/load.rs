@@ -86,9 +86,31 @@ pub struct MovingLoad {
     pub kinematics: Kinematics,
     pub followers: Vec<Follower>,
     pub suspension: Suspension,
+    /// Whether the beam's own weight (and its attachments') loads it too:
+    /// the transit then runs over its static droop.
+    pub self_weight: bool,
+    /// The bore's elevation above the horizontal (degrees): gravity's part
+    /// across the beam is g·cos(elevation).
+    pub elevation_deg: f64,
+    /// The droop under the beam's own weight, where `self_weight` is set
+    /// (filled in by the analysis, which knows the beam).
+    pub droop: Option<std::sync::Arc<crate::statics::SelfWeight>>,
 }
 
 impl MovingLoad {
+    /// Gravity's part across the beam, g·cos(elevation) (m/s²): what the
+    /// load's weight and the beam's press on it with. The part along the
+    /// beam is not modelled (no axial force, no change of the load's
+    /// motion, which its speed and acceleration or its table give).
+    pub fn transverse_gravity_m_per_s2(&self) -> f64 {
+        // cos(90°) is 6e-17 in radians: a vertical bore has no transverse part.
+        if self.elevation_deg.abs() == 90.0 {
+            0.0
+        } else {
+            self.gravity_m_per_s2 * self.elevation_deg.to_radians().cos()
+        }
+    }
+
     /// The same load under another load model.
     pub fn with_model(&self, model: LoadModel) -> MovingLoad {
         MovingLoad {
@@ -144,7 +166,7 @@ impl MovingLoad {
     /// The weights the loads press with standing still, lead first (the
     /// lead's includes its sprung mass): (offset, N).
     pub fn static_forces_n(&self) -> Vec<(f64, f64)> {
-        let g = self.gravity_m_per_s2;
+        let g = self.transverse_gravity_m_per_s2();
         let sprung = self.suspension.sprung_mass_kg.max(0.0);
         self.bearing_masses()
             .enumerate()
@@ -162,7 +184,7 @@ impl MovingLoad {
 
     /// Everything that moves: the lead, its sprung mass and the followers.
     pub fn total_mass_kg(&self) -> f64 {
-        self.static_forces_n().iter().map(|f| f.1).sum::<f64>() / self.gravity_m_per_s2
+        self.bearing_masses().map(|(_, m)| m).sum::<f64>() + self.suspension.sprung_mass_kg.max(0.0)
     }
 
     /// When the last load has left a beam of `length_m` (the lead's exit
@@ -211,6 +233,9 @@ impl MovingLoad {
             kinematics: Kinematics::Paper,
             followers: Vec::new(),
             suspension: Suspension::default(),
+            self_weight: false,
+            elevation_deg: 0.0,
+            droop: None,
         }
     }
 }

@@ -65,8 +65,17 @@ pub enum Event {
 
 /// The load's kinematic state at one time, with the rows located for it.
 struct AtLoad {
+    position: f64,
     speed: f64,
     acceleration: f64,
+}
+
+impl AtLoad {
+    /// ṡ²y″ + s̈ψ of the static droop at a point of (y″, ψ): what running
+    /// over the drooped beam adds to a mass's transverse acceleration.
+    fn over_droop(&self, [curvature, path_slope]: [f64; 2]) -> f64 {
+        self.speed * self.speed * curvature + self.acceleration * path_slope
+    }
 }
 
 /// The lead's rows averaged over the part of it on the beam: where the
@@ -103,6 +112,11 @@ pub struct MovingMass<B: LoadBasis> {
     contacts: Vec<(usize, PatchPoint)>,
     /// Where the sprung mass acts, while the lead is on the beam.
     spring_rows: Option<SpringRows>,
+    /// g·cos(elevation): gravity across the beam.
+    gravity: f64,
+    /// The droop's (y″, ψ) under the lead, as last located (the paper's
+    /// single point).
+    lead_static_path: [f64; 2],
 }
 
 impl<B: LoadBasis> MovingMass<B> {
@@ -136,6 +150,8 @@ impl<B: LoadBasis> MovingMass<B> {
             general,
             contacts: Vec::new(),
             spring_rows: None,
+            gravity: load.transverse_gravity_m_per_s2(),
+            lead_static_path: [0.0; 2],
             load,
         }
     }
@@ -228,11 +244,13 @@ impl<B: LoadBasis> MovingMass<B> {
             } else {
                 let region = self.region(s);
                 self.basis.locate(s, region, self.load.kinematics);
+                self.lead_static_path = self.static_path(s);
             }
             self.located_for = Some(key);
         }
         let motion = &self.load.motion;
         Some(AtLoad {
+            position: motion.position_m(t_s),
             speed: motion.speed_at_m_per_s(t_s),
             acceleration: motion.acceleration_at_m_per_s2(t_s),
         })
@@ -269,6 +287,7 @@ impl<B: LoadBasis> MovingMass<B> {
             }
             for p in &mut points {
                 p.mass_kg *= mass;
+                p.static_path = self.static_path(p.x_m);
             }
             self.contacts.extend(points.into_iter().map(|p| (j, p)));
         }
@@ -276,6 +295,23 @@ impl<B: LoadBasis> MovingMass<B> {
 
     fn inertial(&self) -> bool {
         self.load.model == LoadModel::Inertial
+    }
+
+    /// The static droop's (y″, ψ) at x, ψ the path's slope as the
+    /// kinematics take it; zeros without self-weight or for a load without
+    /// inertia.
+    fn static_path(&self, x_m: f64) -> [f64; 2] {
+        match (&self.load.droop, self.inertial()) {
+            (Some(droop), true) => {
+                let d = droop.at(x_m.clamp(0.0, self.basis.length_m()));
+                let slope = match self.load.kinematics {
+                    super::load::Kinematics::Paper => d.rotation_rad,
+                    super::load::Kinematics::Centreline => d.slope_rad,
+                };
+                [d.curvature_per_m, slope]
+            }
+            _ => [0.0; 2],
+        }
     }
 
     /// The mass's kinematic terms at one point, 2ṡN_ψ·v + ṡ²N_w″·q + s̈N_ψ·q:
@@ -293,12 +329,24 @@ impl<B: LoadBasis> MovingMass<B> {
         let suspension = self.load.sprung()?;
         let rows = self.spring_rows.as_ref()?;
         if !self.inertial() {
-            return Some(suspension.sprung_mass_kg * self.load.gravity_m_per_s2);
+            return Some(suspension.sprung_mass_kg * self.gravity);
         }
         let n = self.basis.dimension();
-        let y = dense_dot(&rows.deflection, &q[..n]);
-        let y_rate =
-            dense_dot(&rows.deflection, &v[..n]) + at.speed * dense_dot(&rows.path_slope, &q[..n]);
+        // The lead runs over the droop too: its height along the path.
+        let (droop_y, droop_slope) = match &self.load.droop {
+            Some(d) => {
+                let d = d.at(at.position.clamp(0.0, self.basis.length_m()));
+                let slope = match self.load.kinematics {
+                    super::load::Kinematics::Paper => d.rotation_rad,
+                    super::load::Kinematics::Centreline => d.slope_rad,
+                };
+                (d.deflection_m, slope)
+            }
+            None => (0.0, 0.0),
+        };
+        let y = dense_dot(&rows.deflection, &q[..n]) + droop_y;
+        let y_rate = dense_dot(&rows.deflection, &v[..n])
+            + at.speed * (dense_dot(&rows.path_slope, &q[..n]) + droop_slope);
         Some(
             suspension.stiffness_n_per_m * (q[n] - y)
                 + suspension.damping_n_s_per_m * (v[n] - y_rate),
@@ -316,7 +364,7 @@ impl<B: LoadBasis> MovingMass<B> {
         };
         let n = self.basis.dimension();
         let (qb, vb, ab) = (&q[..n], &v[..n], &a[..n]);
-        let g = self.load.gravity_m_per_s2;
+        let g = self.gravity;
         let inertial = self.inertial();
         if !self.general {
             let m = self.load.mass_kg;
@@ -324,7 +372,10 @@ impl<B: LoadBasis> MovingMass<B> {
             if inertial {
                 let b = &self.basis;
                 let dot = |r, x: &[f64]| b.dot(r, x);
-                force -= m * (b.dot(Row::Deflection, ab) + Self::convective(&at, dot, qb, vb));
+                force -= m
+                    * (b.dot(Row::Deflection, ab)
+                        + Self::convective(&at, dot, qb, vb)
+                        + at.over_droop(self.lead_static_path));
             }
             out[0] = force;
             return;
@@ -333,7 +384,10 @@ impl<B: LoadBasis> MovingMass<B> {
             let mut f = p.mass_kg * g;
             if inertial {
                 let dot = |r, x: &[f64]| p.dot(r, x);
-                f -= p.mass_kg * (p.dot(Row::Deflection, ab) + Self::convective(&at, dot, qb, vb));
+                f -= p.mass_kg
+                    * (p.dot(Row::Deflection, ab)
+                        + Self::convective(&at, dot, qb, vb)
+                        + at.over_droop(p.static_path));
             }
             out[*j] += f;
         }
@@ -432,14 +486,15 @@ impl<B: LoadBasis> MovingMass<B> {
     /// holds −(Kq + Cv) on entry.
     fn general_acceleration(&mut self, at: &AtLoad, q: &[f64], v: &[f64], a: &mut [f64]) {
         let n = self.basis.dimension();
-        let g = self.load.gravity_m_per_s2;
+        let g = self.gravity;
         let inertial = self.inertial();
         let (qb, vb) = (&q[..n], &v[..n]);
         for (_, p) in &self.contacts {
             let mut coefficient = p.mass_kg * g;
             if inertial {
                 let dot = |r, x: &[f64]| p.dot(r, x);
-                coefficient -= p.mass_kg * Self::convective(at, dot, qb, vb);
+                coefficient -=
+                    p.mass_kg * (Self::convective(at, dot, qb, vb) + at.over_droop(p.static_path));
             }
             p.scatter(Row::Deflection, coefficient, &mut a[..n]);
         }
@@ -487,7 +542,7 @@ impl<B: LoadBasis> MovingMass<B> {
         x: &mut [f64],
     ) {
         let n = self.basis.dimension();
-        let g = self.load.gravity_m_per_s2;
+        let g = self.gravity;
         let inertial = self.inertial();
         if let Some(at) = at {
             for (_, p) in &self.contacts {
@@ -495,7 +550,8 @@ impl<B: LoadBasis> MovingMass<B> {
                 if inertial {
                     coefficient += p.mass_kg
                         * (p.dot(Row::Deflection, &w_m[..n])
-                            + 2.0 * at.speed * p.dot(Row::PathSlope, &w_c[..n]));
+                            + 2.0 * at.speed * p.dot(Row::PathSlope, &w_c[..n])
+                            - at.over_droop(p.static_path));
                 }
                 p.scatter(Row::Deflection, coefficient, &mut x[..n]);
             }
@@ -596,11 +652,12 @@ impl<B: LoadBasis> SecondOrderSystem for MovingMass<B> {
         }
         let m = self.load.mass_kg;
         let inertial = self.inertial();
-        let mut coefficient = m * self.load.gravity_m_per_s2;
+        let mut coefficient = m * self.gravity;
         if inertial {
             let b = &self.basis;
             let dot = |r, x: &[f64]| b.dot(r, x);
-            coefficient -= m * Self::convective(&at, dot, q, v);
+            coefficient -=
+                m * (Self::convective(&at, dot, q, v) + at.over_droop(self.lead_static_path));
         }
         self.basis.scatter(Row::Deflection, coefficient, a);
         self.basis.solve_mass(a);
@@ -638,10 +695,11 @@ impl<B: LoadBasis> SecondOrderSystem for MovingMass<B> {
         let inertial = self.inertial();
         if let Some(at) = &at {
             let b = &self.basis;
-            let mut coefficient = m * self.load.gravity_m_per_s2;
+            let mut coefficient = m * self.gravity;
             if inertial {
                 coefficient += m * b.dot(Row::Deflection, w_m)
-                    + 2.0 * m * at.speed * b.dot(Row::PathSlope, w_c);
+                    + 2.0 * m * at.speed * b.dot(Row::PathSlope, w_c)
+                    - m * at.over_droop(self.lead_static_path);
             }
             self.basis.scatter(Row::Deflection, coefficient, x);
         }

@@ -353,8 +353,13 @@ impl<B: LoadBasis> Transit<B> {
             // The sprung mass starts at rest on its spring, compressed by
             // its weight: it enters the beam as a vehicle rolls on, not
             // dropped onto it.
-            state.q[dimension] =
-                suspension.sprung_mass_kg * load.gravity_m_per_s2 / suspension.stiffness_n_per_m;
+            let droop = load
+                .droop
+                .as_ref()
+                .map_or(0.0, |d| d.at(load.motion.start_position_m()).deflection_m);
+            state.q[dimension] = suspension.sprung_mass_kg * load.transverse_gravity_m_per_s2()
+                / suspension.stiffness_n_per_m
+                + droop;
             state.recompute_acceleration(&mut system);
         }
         let mut load_forces_n = vec![0.0; system.load_count()];
@@ -509,7 +514,7 @@ impl<B: LoadBasis> Transit<B> {
         // moving weight could have put in (trapezoidal in time, 100 times
         // in amplitude to spare). The inertia terms may add some, not that.
         let norm = self.system.load_vector_norm(t_next);
-        let g = self.load.gravity_m_per_s2;
+        let g = self.load.transverse_gravity_m_per_s2();
         self.energy_bound +=
             g * 0.5 * (self.load_norm + norm) * (t_next - t_before) / std::f64::consts::SQRT_2;
         self.load_norm = norm;

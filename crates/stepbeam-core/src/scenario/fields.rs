@@ -53,6 +53,8 @@ pub enum LoadKey {
     SprungMass,
     SuspensionStiffness,
     SuspensionDamping,
+    /// The bore's elevation: gravity's part across the beam is g·cos.
+    Elevation,
 }
 
 /// A key of an `[[attachment]]` table.
@@ -416,7 +418,7 @@ impl SegmentKey {
 }
 
 impl LoadKey {
-    pub const ALL: [LoadKey; 9] = [
+    pub const ALL: [LoadKey; 10] = [
         LoadKey::Mass,
         LoadKey::Speed,
         LoadKey::Acceleration,
@@ -426,6 +428,7 @@ impl LoadKey {
         LoadKey::SprungMass,
         LoadKey::SuspensionStiffness,
         LoadKey::SuspensionDamping,
+        LoadKey::Elevation,
     ];
 
     pub fn spec(self) -> &'static Spec {
@@ -509,6 +512,19 @@ impl LoadKey {
                 rule: NumberRule::NonNegative,
                 flag: Some("--suspension-stiffness"),
                 aliases: &[],
+            },
+            LoadKey::Elevation => &Spec {
+                key: "elevation_deg",
+                label: "elevation",
+                symbol: "φ",
+                unit: "°",
+                help: "φ — the bore's elevation above the horizontal, from −90° to 90°: gravity's part across the beam, g·cos φ, loads it and the load (the part along it is not modelled)",
+                rule: NumberRule::Range {
+                    min: -90.0,
+                    max: 90.0,
+                },
+                flag: Some("--elevation"),
+                aliases: &["elevation"],
             },
             LoadKey::SuspensionDamping => &Spec {
                 key: "suspension_damping",
@@ -870,6 +886,7 @@ impl NumberField {
                 LoadKey::SprungMass => s.load.suspension.sprung_mass_kg,
                 LoadKey::SuspensionStiffness => s.load.suspension.stiffness_n_per_m,
                 LoadKey::SuspensionDamping => s.load.suspension.damping_n_s_per_m,
+                LoadKey::Elevation => s.load.elevation_deg,
             },
             NumberField::IntermediateSupport(i) => s
                 .beam
@@ -929,6 +946,7 @@ impl NumberField {
                     LoadKey::SprungMass => l.suspension.sprung_mass_kg = value,
                     LoadKey::SuspensionStiffness => l.suspension.stiffness_n_per_m = value,
                     LoadKey::SuspensionDamping => l.suspension.damping_n_s_per_m = value,
+                    LoadKey::Elevation => l.elevation_deg = value,
                 }
             }
             NumberField::Attachment(i, k) => {
@@ -1009,6 +1027,7 @@ impl NumberField {
             "N/m" => "_n_per_m",
             "N·s/m" => "_n_s_per_m",
             "kg·m²" => "_kg_m2",
+            "°" => "",
             "N·m/rad" => "_n_m_per_rad",
             _ => "",
         };

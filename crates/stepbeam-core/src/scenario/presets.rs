@@ -71,6 +71,11 @@ pub const PRESETS: &[Preset] = &[
         toml: include_str!("../../../../assets/shaft-three-bearings.toml"),
     },
     Preset {
+        name: "rectangular-cantilever",
+        description: "a solid 60 × 120 mm steel cantilever, 2 m, Cowper's k, 20 kg at 30 m/s",
+        toml: include_str!("../../../../assets/rectangular-cantilever.toml"),
+    },
+    Preset {
         name: "axle-train",
         description: "six 10 t axles 10 m apart on a 20 m simply supported bridge, at the resonant speed f₁·d",
         toml: include_str!("../../../../assets/axle-train.toml"),

@@ -618,13 +618,24 @@ impl Reader<'_> {
                 "model" => self.name(NameField::LoadModel, value),
                 "kinematics" => self.name(NameField::Kinematics, value),
                 "travel" => self.travel(value),
+                "self_weight" => {
+                    let origin = self.at(value.span());
+                    self.origins.insert("load.self_weight".into(), origin.clone());
+                    match value.get_ref() {
+                        DeValue::Boolean(b) => self.scenario.load.self_weight = *b,
+                        _ => {
+                            let text = self.lines.snippet(value.span());
+                            self.problem(origin, "load.self_weight", &text, "must be true or false");
+                        }
+                    }
+                }
                 "follower" => self.followers(value),
                 _ => match LoadKey::ALL.into_iter().find(|k| k.spec().key == name) {
                     Some(k) => self.number_field(NumberField::Load(k), value),
                     None => self.unknown_key(
                         "load",
                         key,
-                        "mass, speed, acceleration, start, gravity, contact_length, sprung_mass, suspension_stiffness, suspension_damping, travel, model, kinematics and [[load.follower]]",
+                        "mass, speed, acceleration, start, gravity, contact_length, sprung_mass, suspension_stiffness, suspension_damping, elevation_deg, self_weight, travel, model, kinematics and [[load.follower]]",
                     ),
                 },
             }

@@ -106,6 +106,10 @@ struct SavedLoad {
     suspension_stiffness: f64,
     #[serde(skip_serializing_if = "is_zero")]
     suspension_damping: f64,
+    #[serde(skip_serializing_if = "is_zero")]
+    elevation_deg: f64,
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    self_weight: bool,
     model: String,
     kinematics: String,
     #[serde(skip_serializing_if = "Vec::is_empty")]
@@ -292,6 +296,8 @@ impl Scenario {
             sprung_mass: load.suspension.sprung_mass_kg,
             suspension_stiffness: load.suspension.stiffness_n_per_m,
             suspension_damping: load.suspension.damping_n_s_per_m,
+            elevation_deg: load.elevation_deg,
+            self_weight: load.self_weight,
             model: load.model.name().into(),
             kinematics: load.kinematics.name().into(),
             follower: load

@@ -16,3 +16,4 @@ mod reliability;
 mod scenario;
 mod support;
 mod table4;
+mod weight;

@@ -45,11 +45,18 @@ fn table4_presets_are_the_scaled_table1_beam() {
         }
     }
     // Every preset, the paper's and the others, is a valid scenario, under a
-    // name of its own.
+    // name of its own, and runs: its transits, points and envelope.
     for (i, p) in PRESETS.iter().enumerate() {
-        Draft::preset(p.name)
+        let scenario = Draft::preset(p.name)
             .and_then(Draft::validate)
             .unwrap_or_else(|e| panic!("preset {}: {e}", p.name));
+        let request = stepbeam_core::analysis::Request {
+            envelope: true,
+            probes: true,
+            ..stepbeam_core::analysis::Request::of(&scenario)
+        };
+        stepbeam_core::analysis::Analysis::run(&scenario, &request)
+            .unwrap_or_else(|e| panic!("preset {} does not run: {e}", p.name));
         assert!(
             PRESETS[..i].iter().all(|q| q.name != p.name),
             "{} twice",
