@@ -105,8 +105,16 @@ pub fn execute(args: &RunArgs, out: &mut Out<'_>) -> Result<(), CliError> {
             .map_err(write_error(dir))?;
     }
     let spread = analysis.kinematics_spread();
+    // Over intermediate supports, every support's reaction; at the ends
+    // alone the envelope's shear there is the reaction already.
+    let reactions = if scenario.beam.intermediate_supports.is_empty() {
+        Vec::new()
+    } else {
+        analysis.support_reactions()
+    };
     let report = Report {
         spread,
+        reactions: &reactions,
         scenario,
         method: loaded.method,
         comparison: &analysis.transits,
@@ -126,6 +134,8 @@ pub fn execute(args: &RunArgs, out: &mut Out<'_>) -> Result<(), CliError> {
 struct Report<'a> {
     /// Where the paper's kinematics has not converged in the modes.
     spread: Option<KinematicsSpread>,
+    /// The supports' reactions under the selected load model.
+    reactions: &'a [crate::analysis::SupportReaction],
     scenario: &'a Scenario,
     method: Method,
     comparison: &'a LoadComparison,
@@ -381,6 +391,47 @@ impl Report<'_> {
             out,
             "(signed: y positive along gravity, M = EI θ′ positive where the beam hogs, Q = −M′)"
         );
+        if !self.reactions.is_empty() {
+            say!(out);
+            say!(
+                out,
+                "Support reactions ({} load; kN, positive against gravity):",
+                self.scenario.load.model.name()
+            );
+            say!(
+                out,
+                "{:>14}  {:<13}{:>12}{:>11}{:>12}{:>11}",
+                "x (m)",
+                "support",
+                "max",
+                "t (ms)",
+                "min",
+                "t (ms)"
+            );
+            for r in self.reactions {
+                say!(
+                    out,
+                    "{:>14}  {:<13}{:>12.4}{:>11.4}{:>12.4}{:>11.4}",
+                    trim_number(r.x_m),
+                    r.which,
+                    r.max_n * 1e-3,
+                    r.max_time_s * 1e3,
+                    r.min_n * 1e-3,
+                    r.min_time_s * 1e3
+                );
+                if let Some([high, low]) = r.moment_n_m {
+                    say!(
+                        out,
+                        "{:>14}  {:<13}{:>12.4}{:>11}{:>12.4}  (its moment, kN·m: the jump of M)",
+                        "",
+                        "",
+                        high * 1e-3,
+                        "",
+                        low * 1e-3
+                    );
+                }
+            }
+        }
     }
 
     /// The table's results as one CSV row: the exit under both load
@@ -496,6 +547,7 @@ impl Report<'_> {
                 .map(|(p, lambda)| probe_json(p, *lambda))
                 .collect::<Vec<_>>(),
             "envelope": envelope_json(self.envelope),
+
             "provenance": provenance_json(self.provenance),
             "kinematics_spread": self.spread.map_or(serde_json::Value::Null, |k| json!({
                 "paper_m": json_number(k.paper_m),
@@ -503,6 +555,26 @@ impl Report<'_> {
                 "relative": json_number(k.spread),
             })),
         });
+        if !self.reactions.is_empty() {
+            value["support_reactions"] = self
+                .reactions
+                .iter()
+                .map(|r| {
+                    json!({
+                        "x_m": json_number(r.x_m),
+                        "support": r.which,
+                        "max_n": json_number(r.max_n),
+                        "max_time_s": json_number(r.max_time_s),
+                        "min_n": json_number(r.min_n),
+                        "min_time_s": json_number(r.min_time_s),
+                        "moment_n_m": r.moment_n_m.map_or(serde_json::Value::Null, |[h, l]| json!({
+                            "max": json_number(h),
+                            "min": json_number(l),
+                        })),
+                    })
+                })
+                .collect();
+        }
         // Only where the beam's own weight is on: the droop and the totals.
         if let Some(d) = &self.comparison.inertial.load.droop {
             let end = d.at(s.beam.length_m());

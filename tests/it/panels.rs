@@ -285,3 +285,41 @@ fn followers_and_a_travel_curve_are_edited_in_the_load_panel() {
     let _ = std::fs::remove_file(table);
     let _ = std::fs::remove_file(bad);
 }
+
+/// The Scenario panel adds an attachment (at the right end, 10 kg) and an
+/// intermediate support (pinned, at midspan), and each reaches the
+/// scenario the simulation runs; "remove" takes them off again.
+#[test]
+fn attachments_and_intermediate_supports_are_added_and_removed_in_the_panels() {
+    let mut h = harness(AppState::new(Scenario::default()));
+    h.run();
+    h.get_by_label("Attachments").click();
+    h.run();
+    h.get_by_label("+ attachment").click();
+    h.run();
+    let running = &h.state().editor.running.beam;
+    assert_eq!(running.attachments.len(), 1);
+    assert_eq!(
+        (running.attachments[0].x_m, running.attachments[0].mass_kg),
+        (4.0, 10.0)
+    );
+    h.get_by_label("+ intermediate support").click();
+    h.run();
+    let running = &h.state().editor.running.beam;
+    assert_eq!(running.intermediate_supports.len(), 1);
+    assert_eq!(running.intermediate_supports[0].x_m, 2.0);
+    let removes = h.query_all_by_label("remove").count();
+    assert_eq!(removes, 2, "a remove button per attachment and per support");
+    h.query_all_by_label("remove")
+        .next()
+        .expect("a button")
+        .click();
+    h.run();
+    h.query_all_by_label("remove")
+        .next()
+        .expect("a button")
+        .click();
+    h.run();
+    let running = &h.state().editor.running.beam;
+    assert!(running.attachments.is_empty() && running.intermediate_supports.is_empty());
+}

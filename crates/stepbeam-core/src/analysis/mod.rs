@@ -6,9 +6,11 @@
 //! ([`Analysis::run`]), with typed errors.
 
 mod model;
+mod reactions;
 mod run;
 
 pub use model::{BeamModel, ENVELOPE_STATIONS, frequencies_hz};
+pub use reactions::SupportReaction;
 pub use run::{
     AnalysedBeam, Analysis, Compared, Comparisons, KINEMATICS_SPREAD, KinematicsSpread, Probe,
     ProbeStatics, Request,

@@ -270,3 +270,48 @@ fn a_continuous_girder_transit_agrees_between_modes_and_elements() {
         .to_string();
     assert!(error.contains("must lie between the ends"), "{error}");
 }
+
+/// The reactions under a slow crossing of two equal spans are the static
+/// ones: with the load at the middle of the first span, 13/32, 11/16 and
+/// −3/32 of its weight at the left end, the pier and the right end (the
+/// continuous beam's closed form), within 1 %; over the crossing the pier
+/// carries the whole weight as the load passes over it.
+#[test]
+fn a_slow_crossing_gives_the_static_reactions() {
+    use stepbeam_core::analysis::{Analysis, Request};
+    use stepbeam_core::dynamics::LoadModel;
+    use stepbeam_core::scenario::Draft;
+    let mut scenario = Draft::preset("two-span-girder")
+        .unwrap()
+        .validate()
+        .unwrap();
+    scenario.load.model = LoadModel::GravityOnly;
+    scenario.load.motion.speed_m_per_s = 0.3;
+    scenario.solver.transit.time_step_s = 0.005;
+    scenario.solver.transit.free_vibration_s = 0.0;
+    let analysis = Analysis::run(&scenario, &Request::of(&scenario)).unwrap();
+    let reactions = analysis.support_reactions();
+    assert_eq!(reactions.len(), 3);
+    let weight = scenario.load.mass_kg * scenario.load.gravity_m_per_s2;
+    let times = &analysis.shown().times_s;
+    // The load at 7.5 m, midway along the first span.
+    let k = times.partition_point(|&t| t < 7.5 / 0.3);
+    for (r, share) in reactions
+        .iter()
+        .zip([13.0 / 32.0, 11.0 / 16.0, -3.0 / 32.0])
+    {
+        let value = r.history_n[k];
+        assert!(
+            (value - share * weight).abs() < 1e-2 * weight,
+            "{} at {}: {value} against {}",
+            r.which,
+            r.x_m,
+            share * weight
+        );
+    }
+    assert!(
+        (reactions[1].max_n / weight - 1.0).abs() < 1e-2,
+        "{}",
+        reactions[1].max_n
+    );
+}

@@ -459,6 +459,26 @@ fn rectangles_and_handbook_sections_are_beams_like_the_tube() {
         cowper_rectangle(0.3)
     );
     assert!((cowper_rectangle(0.3) - 0.8497).abs() < 1e-4);
+    // The simply supported Timoshenko rectangle: with w = W sin kx,
+    // θ = Θ cos kx (k = nπ/L), ω² is the lower root of
+    // (κGAk² − ρAω²)(EIk² + κGA − ρIω²) = (κGAk)², to 1e-10.
+    let timoshenko = ModeSet::compute(&cowper.beam, BeamTheory::Timoshenko, 3).expect("modes");
+    let (kappa, g) = (cowper_rectangle(0.3), e / (2.0 * 1.3));
+    for (n, omega) in timoshenko.omegas_rad_s().iter().enumerate() {
+        let k = (n + 1) as f64 * std::f64::consts::PI / l;
+        let (kga, ei, rho_a, rho_i) = (kappa * g * a, e * i, rho * a, rho * i);
+        // a ω⁴ − b ω² + c = 0.
+        let qa = rho_a * rho_i;
+        let qb = rho_a * (ei * k * k + kga) + rho_i * kga * k * k;
+        let qc = kga * k * k * (ei * k * k + kga) - kga * kga * k * k;
+        let lower = (qb - (qb * qb - 4.0 * qa * qc).sqrt()) / (2.0 * qa);
+        crate::support::assert_relative(
+            &format!("Timoshenko rectangle mode {}", n + 1),
+            *omega,
+            lower.sqrt(),
+            1e-9,
+        );
+    }
 
     let tube = read(&beam_with(
         "inner_diameter = 0.1\nouter_diameter = 0.3",
