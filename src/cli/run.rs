@@ -508,6 +508,49 @@ impl Report<'_> {
                 });
             }
         }
+        // With the beam's own weight: its droop at the right end and at the
+        // points, and the selected model's exit totals.
+        if let Some(d) = &self.comparison.inertial.load.droop {
+            let end = d.at(self.scenario.beam.length_m());
+            let e = self.selected();
+            let mut fields = vec![
+                ("droop_right_end_deflection_m", end.deflection_m),
+                ("droop_right_end_slope_rad", end.slope_rad),
+                ("total_exit_slope_rad", e.slope_rad + end.slope_rad),
+            ];
+            if moves {
+                fields.extend([
+                    ("total_exit_deflection_m", e.deflection_m + end.deflection_m),
+                    (
+                        "total_launch_angle_mrad",
+                        (e.launch_angle_disturbance_rad() + end.slope_rad) * 1e3,
+                    ),
+                ]);
+            }
+            for (name, value) in fields {
+                header.push(name.into());
+                row.push(exact(value));
+            }
+            for (i, p) in self.probes.iter().enumerate() {
+                header.push(format!("probe{}_droop_m", i + 1));
+                row.push(exact(d.at(p.x_m).deflection_m));
+            }
+        }
+        // Over intermediate supports, each support's reaction.
+        for (i, r) in self.reactions.iter().enumerate() {
+            let n = i + 1;
+            header.extend(
+                ["x_m", "max_n", "max_time_s", "min_n", "min_time_s"]
+                    .map(|k| format!("support{n}_reaction_{k}")),
+            );
+            row.extend([
+                exact(r.x_m),
+                exact(r.max_n),
+                exact(r.max_time_s),
+                exact(r.min_n),
+                exact(r.min_time_s),
+            ]);
+        }
         say!(out, "{}", header.join(","));
         say!(out, "{}", row.join(","));
     }

@@ -852,3 +852,42 @@ fn no_display_is_said_plainly() {
     );
     assert!(!err.contains(".rs:") && !err.contains("registry"), "{err}");
 }
+
+/// With `--self-weight`, `run` gives the droop and the totals in every
+/// format: the table's line, the CSV's columns and the JSON's object agree,
+/// and the total is the droop plus the load's part.
+#[test]
+fn self_weight_totals_are_in_every_format() {
+    let json = stepbeam(&["run", "--self-weight", "--format", "json"]);
+    assert!(json.status.success(), "{}", stderr(&json));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&json)).expect("JSON");
+    let w = &v["self_weight"];
+    let droop = w["droop_at_right_end_deflection_m"]
+        .as_f64()
+        .expect("a number");
+    let total = w["total_exit_deflection_m"].as_f64().expect("a number");
+    let part = v["exit"]["deflection_m"].as_f64().expect("a number");
+    assert!(
+        (total - (droop + part)).abs() <= 1e-15 * total.abs(),
+        "{total} {droop} {part}"
+    );
+    let csv = stepbeam(&["run", "--self-weight", "--format", "csv"]);
+    let text = stdout(&csv);
+    let mut lines = text.lines().filter(|l| !l.starts_with('#'));
+    let (header, row) = (lines.next().expect("header"), lines.next().expect("row"));
+    let column = |name: &str| {
+        let i = header.split(',').position(|h| h == name).expect(name);
+        row.split(',')
+            .nth(i)
+            .expect("a value")
+            .parse::<f64>()
+            .expect("a number")
+    };
+    assert_eq!(column("droop_right_end_deflection_m"), droop);
+    assert_eq!(column("total_exit_deflection_m"), total);
+    let table = stdout(&stepbeam(&["run", "--self-weight"]));
+    assert!(table.contains("The muzzle's droop: y = "), "{table}");
+    // Without it, no such key or columns.
+    let plain = stdout(&stepbeam(&["run", "--format", "json"]));
+    assert!(!plain.contains("self_weight"));
+}

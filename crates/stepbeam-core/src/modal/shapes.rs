@@ -381,7 +381,8 @@ impl ModeSet {
         self.inner_product(&self.modes[i], &self.modes[j])
     }
 
-    /// ∫ (μ y_a y_b + ρI θ_a θ_b) dx of two modes' fields; exact to rounding
+    /// ∫ (μ y_a y_b + ρI θ_a θ_b) dx of two modes' fields, plus
+    /// Σ (m y_a y_b + J θ_a θ_b) at the attachments; exact to rounding
     /// because each piece is shorter than a wavelength and the rule has
     /// points to spare.
     fn inner_product(&self, a: &Mode, b: &Mode) -> f64 {
@@ -489,7 +490,9 @@ impl ModeSet {
 
     /// The (not yet normalised) modes at a natural frequency of multiplicity
     /// `multiplicity`, from the orthonormalised sweep: the null vector(s) of
-    /// the boundary block, carried back through the R factors.
+    /// the singular block — the right end's, or a clamped intermediate
+    /// support's, whose span then vibrates alone — carried back through the
+    /// sweep's steps.
     fn flexible_modes(
         &self,
         disc: &Discretization,

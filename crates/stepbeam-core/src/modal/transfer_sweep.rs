@@ -9,6 +9,11 @@
 //! diagonal) of the sign of the classical det H_block, so it changes sign at
 //! each simple natural frequency. Its null vector, carried back through the
 //! R factors, is the mode.
+//!
+//! An attachment's point matrix (det 1) multiplies the piece that ends at
+//! it; an intermediate support reduces the states reaching it (see
+//! [`reduce`]), a clamped one multiplying the equation by its left part's
+//! condition det U.
 
 use nalgebra::{Matrix2, Matrix4, Matrix4x2, Vector2, Vector4};
 

@@ -1,5 +1,10 @@
 //! The Wittrick–Williams count: how many natural frequencies lie below a trial ω.
 //!
+//! Attachments (point masses and springs) add their dynamic stiffness to
+//! their joint's pivot, read off the sweep after their point matrix;
+//! intermediate supports remove their held displacements from it, as an
+//! end's do. Neither has a freedom of its own, so J₀ is unchanged.
+//!
 //! J(ω) = J₀(ω) + s{K(ω)}, where K is the dynamic stiffness of the joints
 //! between the pieces, s{K} its number of negative eigenvalues, and J₀ the
 //! number of natural frequencies below ω of the pieces with their ends
@@ -72,8 +77,11 @@ impl Discretization {
                     pivot
                 } else if let Some((reaching, held)) = held_here.take() {
                     // The held displacements are removed from the joint, as
-                    // at an end; the states after it already obey them.
-                    let mut pivot = condensed_or_held(&reaching, &scale, held)? + next_piece.aa;
+                    // at an end (a pinned support keeps K_L's θθ term, a
+                    // clamped one nothing: its left part's frequencies were
+                    // counted by the pivots before it); the states after it
+                    // already obey them.
+                    let mut pivot = condensed_stiffness(&reaching, &scale, held)? + next_piece.aa;
                     hold(&mut pivot, held);
                     pivot
                 } else {
@@ -142,18 +150,6 @@ fn condensed_stiffness(
             k.is_finite().then_some(out)
         }
     }
-}
-
-/// K_L at an intermediate support, its held displacements' rows and columns
-/// replaced by the identity's: a clamped one needs none of it (the left
-/// part is cut off there, and its own frequencies are counted as the
-/// pieces' pivots already were); a pinned one the free θ's.
-fn condensed_or_held(
-    basis: &Matrix4x2<f64>,
-    scale: &Vector4<f64>,
-    held: [bool; 2],
-) -> Option<Matrix2<f64>> {
-    condensed_stiffness(basis, scale, held)
 }
 
 /// A held degree of freedom is removed: its row and column become those of
