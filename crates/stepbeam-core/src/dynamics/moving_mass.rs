@@ -65,7 +65,6 @@ pub enum Event {
 
 /// The load's kinematic state at one time, with the rows located for it.
 struct AtLoad {
-    position: f64,
     speed: f64,
     acceleration: f64,
 }
@@ -114,9 +113,9 @@ pub struct MovingMass<B: LoadBasis> {
     spring_rows: Option<SpringRows>,
     /// g·cos(elevation): gravity across the beam.
     gravity: f64,
-    /// The droop's (y″, ψ) under the lead, as last located (the paper's
-    /// single point).
-    lead_static_path: [f64; 2],
+    /// The droop under the lead as its path sees it, (y, y″, ψ), as last
+    /// located; zeros without self-weight.
+    lead_droop: [f64; 3],
 }
 
 impl<B: LoadBasis> MovingMass<B> {
@@ -151,7 +150,7 @@ impl<B: LoadBasis> MovingMass<B> {
             contacts: Vec::new(),
             spring_rows: None,
             gravity: load.transverse_gravity_m_per_s2(),
-            lead_static_path: [0.0; 2],
+            lead_droop: [0.0; 3],
             load,
         }
     }
@@ -244,13 +243,12 @@ impl<B: LoadBasis> MovingMass<B> {
             } else {
                 let region = self.region(s);
                 self.basis.locate(s, region, self.load.kinematics);
-                self.lead_static_path = self.static_path(s);
             }
+            self.lead_droop = self.droop_along(s).unwrap_or([0.0; 3]);
             self.located_for = Some(key);
         }
         let motion = &self.load.motion;
         Some(AtLoad {
-            position: motion.position_m(t_s),
             speed: motion.speed_at_m_per_s(t_s),
             acceleration: motion.acceleration_at_m_per_s2(t_s),
         })
@@ -297,20 +295,37 @@ impl<B: LoadBasis> MovingMass<B> {
         self.load.model == LoadModel::Inertial
     }
 
-    /// The static droop's (y″, ψ) at x, ψ the path's slope as the
-    /// kinematics take it; zeros without self-weight or for a load without
-    /// inertia.
+    /// The static droop at x as the load's path sees it: (y, y″, ψ), ψ the
+    /// path's slope as the kinematics take it; `None` without self-weight.
+    fn droop_along(&self, x_m: f64) -> Option<[f64; 3]> {
+        let d = self
+            .load
+            .droop
+            .as_ref()?
+            .at(x_m.clamp(0.0, self.basis.length_m()));
+        let slope = match self.load.kinematics {
+            super::load::Kinematics::Paper => d.rotation_rad,
+            super::load::Kinematics::Centreline => d.slope_rad,
+        };
+        Some([d.deflection_m, d.curvature_per_m, slope])
+    }
+
+    /// The droop's (y″, ψ) a mass with inertia feels at x; zeros without
+    /// self-weight or for a load without inertia.
     fn static_path(&self, x_m: f64) -> [f64; 2] {
-        match (&self.load.droop, self.inertial()) {
-            (Some(droop), true) => {
-                let d = droop.at(x_m.clamp(0.0, self.basis.length_m()));
-                let slope = match self.load.kinematics {
-                    super::load::Kinematics::Paper => d.rotation_rad,
-                    super::load::Kinematics::Centreline => d.slope_rad,
-                };
-                [d.curvature_per_m, slope]
-            }
+        match self.droop_along(x_m) {
+            Some([_, curvature, slope]) if self.inertial() => [curvature, slope],
             _ => [0.0; 2],
+        }
+    }
+
+    /// [`Self::static_path`] under the lead, as last located.
+    fn lead_static_path(&self) -> [f64; 2] {
+        let [_, curvature, slope] = self.lead_droop;
+        if self.inertial() {
+            [curvature, slope]
+        } else {
+            [0.0; 2]
         }
     }
 
@@ -333,17 +348,7 @@ impl<B: LoadBasis> MovingMass<B> {
         }
         let n = self.basis.dimension();
         // The lead runs over the droop too: its height along the path.
-        let (droop_y, droop_slope) = match &self.load.droop {
-            Some(d) => {
-                let d = d.at(at.position.clamp(0.0, self.basis.length_m()));
-                let slope = match self.load.kinematics {
-                    super::load::Kinematics::Paper => d.rotation_rad,
-                    super::load::Kinematics::Centreline => d.slope_rad,
-                };
-                (d.deflection_m, slope)
-            }
-            None => (0.0, 0.0),
-        };
+        let [droop_y, _, droop_slope] = self.lead_droop;
         let y = dense_dot(&rows.deflection, &q[..n]) + droop_y;
         let y_rate = dense_dot(&rows.deflection, &v[..n])
             + at.speed * (dense_dot(&rows.path_slope, &q[..n]) + droop_slope);
@@ -375,7 +380,7 @@ impl<B: LoadBasis> MovingMass<B> {
                 force -= m
                     * (b.dot(Row::Deflection, ab)
                         + Self::convective(&at, dot, qb, vb)
-                        + at.over_droop(self.lead_static_path));
+                        + at.over_droop(self.lead_static_path()));
             }
             out[0] = force;
             return;
@@ -394,14 +399,6 @@ impl<B: LoadBasis> MovingMass<B> {
         if let Some(f) = self.spring_force_n(&at, q, v) {
             out[0] += f;
         }
-    }
-
-    /// The total force of the loads on the beam at t (see
-    /// [`Self::load_forces_n`]).
-    pub fn load_force_n(&mut self, t_s: f64, q: &[f64], v: &[f64], a: &[f64]) -> f64 {
-        let mut forces = vec![0.0; self.bearing.len()];
-        self.load_forces_n(t_s, q, v, a, &mut forces);
-        forces.iter().sum()
     }
 
     /// Σ m‖N_w(s)‖_{M⁻¹} over the loads at t (the sprung mass at its lead):
@@ -657,7 +654,7 @@ impl<B: LoadBasis> SecondOrderSystem for MovingMass<B> {
             let b = &self.basis;
             let dot = |r, x: &[f64]| b.dot(r, x);
             coefficient -=
-                m * (Self::convective(&at, dot, q, v) + at.over_droop(self.lead_static_path));
+                m * (Self::convective(&at, dot, q, v) + at.over_droop(self.lead_static_path()));
         }
         self.basis.scatter(Row::Deflection, coefficient, a);
         self.basis.solve_mass(a);
@@ -699,7 +696,7 @@ impl<B: LoadBasis> SecondOrderSystem for MovingMass<B> {
             if inertial {
                 coefficient += m * b.dot(Row::Deflection, w_m)
                     + 2.0 * m * at.speed * b.dot(Row::PathSlope, w_c)
-                    - m * at.over_droop(self.lead_static_path);
+                    - m * at.over_droop(self.lead_static_path());
             }
             self.basis.scatter(Row::Deflection, coefficient, x);
         }
