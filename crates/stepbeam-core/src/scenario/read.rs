@@ -152,7 +152,106 @@ struct Reader<'a> {
 
 const TOP_KEYS: &str = "material, supports, segment, attachment, load, solver and probes";
 
+/// A list of tables in the file, as its messages name it.
+struct TableList {
+    /// The field the list's own problems name: `load.follower`.
+    field: &'static str,
+    /// Where its origin is kept and its items' paths start: `follower`.
+    path: &'static str,
+    /// As the file writes it, with its article: ("a", "[[load.follower]]").
+    table: (&'static str, &'static str),
+    /// The most items, and how the count and the limit are worded.
+    most: usize,
+    counted: &'static str,
+    limit: &'static str,
+}
+
+const FOLLOWERS: TableList = TableList {
+    field: "load.follower",
+    path: "follower",
+    table: ("a", "[[load.follower]]"),
+    most: crate::dynamics::MAX_FOLLOWERS,
+    counted: "followers",
+    limit: "followers",
+};
+
+const ATTACHMENTS: TableList = TableList {
+    field: "attachment",
+    path: "attachment",
+    table: ("an", "[[attachment]]"),
+    most: crate::model::MAX_ATTACHMENTS,
+    counted: "attachments",
+    limit: "attachments",
+};
+
+const INTERMEDIATE_SUPPORTS: TableList = TableList {
+    field: "supports.intermediate",
+    path: "supports.intermediate",
+    table: ("a", "[[supports.intermediate]]"),
+    most: crate::model::MAX_INTERMEDIATE_SUPPORTS,
+    counted: "supports",
+    limit: "intermediate supports",
+};
+
+/// One item of a list of tables: its origin, its path (`follower.2`), and
+/// its table (`None` where it is not one, which is reported).
+type TableItem<'d, 'i> = (Origin, String, Option<&'d DeTable<'i>>);
+
 impl Reader<'_> {
+    /// The items of a list of tables at `origin`, each noted with its
+    /// origin; `None` (reported) where the value is not a list or holds
+    /// more than the list's most.
+    fn table_list<'d, 'i>(
+        &mut self,
+        value: &'d Spanned<DeValue<'i>>,
+        origin: Origin,
+        list: &TableList,
+    ) -> Option<Vec<TableItem<'d, 'i>>> {
+        self.origins.insert(list.path.into(), origin.clone());
+        let (article, table) = list.table;
+        let DeValue::Array(items) = value.get_ref() else {
+            let text = self.lines.snippet(value.span());
+            self.problem(
+                origin,
+                list.field,
+                &text,
+                format!("must be a list of {table} tables"),
+            );
+            return None;
+        };
+        if items.len() > list.most {
+            self.problem(
+                origin,
+                list.field,
+                &format!("{} {}", items.len(), list.counted),
+                format!("at most {} {}", list.most, list.limit),
+            );
+            return None;
+        }
+        Some(
+            items
+                .iter()
+                .enumerate()
+                .map(|(i, item)| {
+                    let origin = self.at(item.span());
+                    let path = format!("{}.{}", list.path, i + 1);
+                    self.origins.insert(path.clone(), origin.clone());
+                    let DeValue::Table(t) = item.get_ref() else {
+                        let text = self.lines.snippet(item.span());
+                        self.problem(
+                            origin.clone(),
+                            &path,
+                            &text,
+                            format!("must be {article} {table} table"),
+                        );
+                        return (origin, path, None);
+                    };
+                    (origin, path, Some(t))
+                })
+                .collect(),
+        )
+    }
+
     fn problem(&mut self, origin: Origin, field: &str, value: &str, reason: impl Into<String>) {
         self.problems.push(Problem {
             origin,
@@ -389,34 +488,13 @@ impl Reader<'_> {
     /// `[[supports.intermediate]]` tables: x and kind ("pinned" or
     /// "clamped") each.
     fn intermediate_supports(&mut self, value: &Spanned<DeValue<'_>>) {
-        use crate::model::{Hold, IntermediateSupport, MAX_INTERMEDIATE_SUPPORTS};
+        use crate::model::{Hold, IntermediateSupport};
         let origin = self.at(value.span());
-        self.origins
-            .insert("supports.intermediate".into(), origin.clone());
-        let DeValue::Array(list) = value.get_ref() else {
-            let text = self.lines.snippet(value.span());
-            self.problem(
-                origin,
-                "supports.intermediate",
-                &text,
-                "must be a list of [[supports.intermediate]] tables",
-            );
+        let Some(items) = self.table_list(value, origin, &INTERMEDIATE_SUPPORTS) else {
             return;
         };
-        if list.len() > MAX_INTERMEDIATE_SUPPORTS {
-            self.problem(
-                origin,
-                "supports.intermediate",
-                &format!("{} supports", list.len()),
-                format!("at most {MAX_INTERMEDIATE_SUPPORTS} intermediate supports"),
-            );
-            return;
-        }
         self.scenario.beam.intermediate_supports.clear();
-        for (i, item) in list.iter().enumerate() {
-            let origin = self.at(item.span());
-            let path = format!("supports.intermediate.{}", i + 1);
-            self.origins.insert(path.clone(), origin.clone());
+        for (i, (origin, path, table)) in items.into_iter().enumerate() {
             self.scenario
                 .beam
                 .intermediate_supports
@@ -424,14 +502,7 @@ impl Reader<'_> {
                     x_m: f64::NAN,
                     hold: Hold::Pinned,
                 });
-            let DeValue::Table(table) = item.get_ref() else {
-                let text = self.lines.snippet(item.span());
-                self.problem(
-                    origin,
-                    &path,
-                    &text,
-                    "must be a [[supports.intermediate]] table",
-                );
+            let Some(table) = table else {
                 continue;
             };
             for (key, value) in table.iter() {
@@ -671,31 +742,11 @@ impl Reader<'_> {
     /// stiffness and rotational_stiffness (0 where left out).
     fn attachments(&mut self, value: &Spanned<DeValue<'_>>, origin: Origin) {
         use super::fields::AttachmentKey;
-        self.origins.insert("attachment".into(), origin.clone());
-        let DeValue::Array(list) = value.get_ref() else {
-            let text = self.lines.snippet(value.span());
-            self.problem(
-                origin,
-                "attachment",
-                &text,
-                "must be a list of [[attachment]] tables",
-            );
+        let Some(items) = self.table_list(value, origin, &ATTACHMENTS) else {
             return;
         };
-        if list.len() > crate::model::MAX_ATTACHMENTS {
-            self.problem(
-                origin,
-                "attachment",
-                &format!("{} attachments", list.len()),
-                format!("at most {} attachments", crate::model::MAX_ATTACHMENTS),
-            );
-            return;
-        }
         self.scenario.beam.attachments.clear();
-        for (i, item) in list.iter().enumerate() {
-            let origin = self.at(item.span());
-            let path = format!("attachment.{}", i + 1);
-            self.origins.insert(path.clone(), origin.clone());
+        for (i, (origin, path, table)) in items.into_iter().enumerate() {
             self.scenario
                 .beam
                 .attachments
@@ -703,9 +754,7 @@ impl Reader<'_> {
                     x_m: f64::NAN,
                     ..Default::default()
                 });
-            let DeValue::Table(table) = item.get_ref() else {
-                let text = self.lines.snippet(item.span());
-                self.problem(origin, &path, &text, "must be an [[attachment]] table");
+            let Some(table) = table else {
                 continue;
             };
             for (key, value) in table.iter() {
@@ -736,31 +785,11 @@ impl Reader<'_> {
     fn followers(&mut self, value: &Spanned<DeValue<'_>>) {
         use super::fields::FollowerKey;
         let origin = self.at(value.span());
-        self.origins.insert("follower".into(), origin.clone());
-        let DeValue::Array(list) = value.get_ref() else {
-            let text = self.lines.snippet(value.span());
-            self.problem(
-                origin,
-                "load.follower",
-                &text,
-                "must be a list of [[load.follower]] tables",
-            );
+        let Some(items) = self.table_list(value, origin, &FOLLOWERS) else {
             return;
         };
-        if list.len() > crate::dynamics::MAX_FOLLOWERS {
-            self.problem(
-                origin,
-                "load.follower",
-                &format!("{} followers", list.len()),
-                format!("at most {} followers", crate::dynamics::MAX_FOLLOWERS),
-            );
-            return;
-        }
         self.scenario.load.followers.clear();
-        for (i, item) in list.iter().enumerate() {
-            let origin = self.at(item.span());
-            let path = format!("follower.{}", i + 1);
-            self.origins.insert(path.clone(), origin.clone());
+        for (i, (origin, path, table)) in items.into_iter().enumerate() {
             self.scenario
                 .load
                 .followers
@@ -768,9 +797,7 @@ impl Reader<'_> {
                     offset_m: f64::NAN,
                     mass_kg: f64::NAN,
                 });
-            let DeValue::Table(table) = item.get_ref() else {
-                let text = self.lines.snippet(item.span());
-                self.problem(origin, &path, &text, "must be a [[load.follower]] table");
+            let Some(table) = table else {
                 continue;
             };
             for (key, value) in table.iter() {
