@@ -445,6 +445,9 @@ pub fn transit_scene(analysis: &Analysis, t_s: f64, settings: &SceneSettings) ->
     if settings.previous.is_some() {
         subtitle.push_str("; faint: before the last change");
     }
+    if analysis.scenario.load.self_weight {
+        subtitle.push_str("; the load's part, about the beam's droop under its own weight");
+    }
     let muzzle_plotted = sources
         .iter()
         .any(|s| matches!(s.values, Series::Muzzle(_)));
