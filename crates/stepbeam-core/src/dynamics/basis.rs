@@ -25,6 +25,19 @@ pub struct MuzzleSample {
     pub velocity_m_per_s: f64,
 }
 
+/// A point mass's terms in one effective solve ([`LoadBasis::solve_point_mass`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PointMassTerms {
+    /// What presses regardless of the motion: its weight, less its mass
+    /// times what running over the static droop adds.
+    pub force_n: f64,
+    /// m; 0 for a load without inertia (no rank-one term then).
+    pub mass_kg: f64,
+    pub speed_m_per_s: f64,
+    /// m(c_m, s̈ + 2c_cṡ, ṡ²): u's parts along N_w, N_ψ, N_w″.
+    pub parts: [f64; 3],
+}
+
 /// What the moving mass needs of a model of the beam: its own equations
 /// M q̈ + C q̇ + K q = 0, and its rows at the load.
 pub trait LoadBasis {
@@ -52,6 +65,45 @@ pub trait LoadBasis {
     fn effective_load(&mut self, c_m: f64, c_c: f64, w_m: &[f64], w_c: &[f64], x: &mut [f64]);
     /// x ← (K + c_m M + c_c C)⁻¹ x.
     fn solve_effective(&mut self, c_m: f64, c_c: f64, x: &mut [f64]);
+    /// One point mass's effective solve: x = (A + N_wᵀu)⁻¹ (M w_m + C w_c +
+    /// N_wᵀ(f + m N_w·w_m + 2mṡ N_ψ·w_c)) with A = K + c_m M + c_c C and
+    /// u = c₀N_w + c₁N_ψ + c₂N_w″ (Sherman–Morrison), the terms in `point`.
+    /// `scratch` holds the dimension's worth of working space.
+    fn solve_point_mass(
+        &mut self,
+        c_m: f64,
+        c_c: f64,
+        point: &PointMassTerms,
+        (w_m, w_c): (&[f64], &[f64]),
+        x: &mut [f64],
+        scratch: &mut [f64],
+    ) {
+        self.effective_load(c_m, c_c, w_m, w_c, x);
+        let coefficient = point.force_n
+            + point.mass_kg
+                * (self.dot(Row::Deflection, w_m)
+                    + 2.0 * point.speed_m_per_s * self.dot(Row::PathSlope, w_c));
+        self.scatter(Row::Deflection, coefficient, x);
+        self.solve_effective(c_m, c_c, x);
+        if point.mass_kg == 0.0 {
+            return;
+        }
+        let z = scratch;
+        z.iter_mut().for_each(|v| *v = 0.0);
+        self.scatter(Row::Deflection, 1.0, z);
+        self.solve_effective(c_m, c_c, z);
+        let parts = point.parts;
+        let u_dot = |v: &[f64]| {
+            parts[0] * self.dot(Row::Deflection, v)
+                + parts[1] * self.dot(Row::PathSlope, v)
+                + parts[2] * self.dot(Row::Curvature, v)
+        };
+        let factor = u_dot(x) / (1.0 + u_dot(z));
+        for (xi, zi) in x.iter_mut().zip(z.iter()) {
+            *xi -= factor * zi;
+        }
+    }
+
     /// The highest natural frequency (rad/s), or a bound on it.
     fn highest_frequency_rad_s(&self) -> f64;
     /// ½q̇ᵀMq̇ + ½qᵀKq.

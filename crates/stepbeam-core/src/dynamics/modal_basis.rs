@@ -4,9 +4,9 @@
 //! kinematics) and φᵢ″(s). Every solve of the beam's own is diagonal, so a
 //! step costs O(n).
 
-use super::basis::{LoadBasis, MuzzleSample, Row};
+use super::basis::{LoadBasis, MuzzleSample, PointMassTerms, Row};
 use super::load::Kinematics;
-use crate::modal::{ModalValue, ModeSet};
+use crate::modal::{ModalValue, ModeRows, ModeSet, ShapeTable};
 
 /// A mode set with modal damping ζ, as a basis.
 #[derive(Debug, Clone)]
@@ -17,7 +17,12 @@ pub struct ModalBasis<'m> {
     damping: Vec<f64>,
     /// The modes at the muzzle (x = L).
     muzzle_values: Vec<ModalValue>,
+    /// The shapes tabulated (`None` where the table is too large: the
+    /// modes are then evaluated exactly).
+    table: Option<&'m ShapeTable>,
     /// The modes under the load, as last located.
+    rows: ModeRows,
+    /// Scratch for the exact evaluation.
     values: Vec<ModalValue>,
     kinematics: Kinematics,
     /// D⁻¹ = (ωᵢ² + c_m + 2ζᵢωᵢc_c)⁻¹ for the (c_m, c_c) in `inverse_for`:
@@ -37,6 +42,8 @@ impl<'m> ModalBasis<'m> {
             omega_sq: omegas.iter().map(|w| w * w).collect(),
             damping: omegas.iter().map(|w| 2.0 * damping_ratio * w).collect(),
             muzzle_values,
+            table: modes.table(),
+            rows: ModeRows::zeros(n),
             values: vec![ModalValue::default(); n],
             kinematics: Kinematics::Paper,
             inverse_diagonal: vec![0.0; n],
@@ -48,15 +55,13 @@ impl<'m> ModalBasis<'m> {
         self.modes
     }
 
+    /// A row under the load, one value per mode.
     #[inline]
-    fn row_value(&self, row: Row, v: &ModalValue) -> f64 {
+    fn row(&self, row: Row) -> &[f64] {
         match row {
-            Row::Deflection => v.deflection,
-            Row::PathSlope => match self.kinematics {
-                Kinematics::Paper => v.rotation,
-                Kinematics::Centreline => v.slope,
-            },
-            Row::Curvature => v.curvature,
+            Row::Deflection => &self.rows.deflection,
+            Row::PathSlope => &self.rows.path_slope,
+            Row::Curvature => &self.rows.curvature,
         }
     }
 
@@ -89,46 +94,52 @@ impl LoadBasis for ModalBasis<'_> {
     fn locate(&mut self, s_m: f64, region: Option<usize>, kinematics: Kinematics) {
         self.kinematics = kinematics;
         let segment = region.unwrap_or_else(|| self.modes.segment_at(s_m));
+        let centreline = kinematics == Kinematics::Centreline;
+        if let Some(table) = self.table {
+            table.evaluate(segment, s_m, centreline, &mut self.rows);
+            return;
+        }
         let location = self.modes.locate_in(segment, s_m);
         self.modes.values_at_location(location, &mut self.values);
+        for (i, v) in self.values.iter().enumerate() {
+            self.rows.deflection[i] = v.deflection;
+            self.rows.path_slope[i] = if centreline { v.slope } else { v.rotation };
+            self.rows.curvature[i] = v.curvature;
+        }
     }
 
     #[inline]
     fn dot(&self, row: Row, x: &[f64]) -> f64 {
-        self.values
-            .iter()
-            .zip(x)
-            .map(|(v, xi)| self.row_value(row, v) * xi)
-            .sum()
+        dot(self.row(row), x)
     }
 
     #[inline]
     fn scatter(&self, row: Row, c: f64, x: &mut [f64]) {
-        for (xi, v) in x.iter_mut().zip(&self.values) {
-            *xi += c * self.row_value(row, v);
+        for (xi, r) in x.iter_mut().zip(self.row(row)) {
+            *xi += c * r;
         }
     }
 
     /// |φ(s)|: M is the identity in modal coordinates.
     fn deflection_norm(&self) -> f64 {
-        self.values
-            .iter()
-            .map(|v| v.deflection * v.deflection)
-            .sum::<f64>()
-            .sqrt()
+        dot(&self.rows.deflection, &self.rows.deflection).sqrt()
     }
 
     fn internal_forces(&mut self, q: &[f64], v: &[f64], out: &mut [f64]) {
-        for i in 0..out.len() {
-            out[i] = -self.damping[i] * v[i] - self.omega_sq[i] * q[i];
+        for ((o, (&c, &k)), (&qi, &vi)) in out
+            .iter_mut()
+            .zip(self.damping.iter().zip(&self.omega_sq))
+            .zip(q.iter().zip(v))
+        {
+            *o = -c * vi - k * qi;
         }
     }
 
     fn solve_mass(&mut self, _x: &mut [f64]) {}
 
     fn effective_load(&mut self, _c_m: f64, _c_c: f64, w_m: &[f64], w_c: &[f64], x: &mut [f64]) {
-        for i in 0..x.len() {
-            x[i] = w_m[i] + self.damping[i] * w_c[i];
+        for ((xi, &c), (&m, &wc)) in x.iter_mut().zip(&self.damping).zip(w_m.iter().zip(w_c)) {
+            *xi = m + c * wc;
         }
     }
 
@@ -136,6 +147,85 @@ impl LoadBasis for ModalBasis<'_> {
         self.refresh_inverse_diagonal(c_m, c_c);
         for (xi, d) in x.iter_mut().zip(&self.inverse_diagonal) {
             *xi *= d;
+        }
+    }
+
+    /// The same in three passes over the modes: the two products the
+    /// load's coefficient needs, then the diagonal solves of the load and
+    /// of N_w with the correction's two products, then the correction.
+    fn solve_point_mass(
+        &mut self,
+        c_m: f64,
+        c_c: f64,
+        point: &PointMassTerms,
+        (w_m, w_c): (&[f64], &[f64]),
+        x: &mut [f64],
+        scratch: &mut [f64],
+    ) {
+        self.refresh_inverse_diagonal(c_m, c_c);
+        let n = x.len();
+        let r = &self.rows;
+        let (deflection, path_slope, curvature) =
+            (&r.deflection[..n], &r.path_slope[..n], &r.curvature[..n]);
+        let (w_m, w_c, z) = (&w_m[..n], &w_c[..n], &mut scratch[..n]);
+        let (inverse, damping) = (&self.inverse_diagonal[..n], &self.damping[..n]);
+        // Four modes at a time (array lanes the compiler keeps in
+        // registers), the rest one by one.
+        let whole = n / 4;
+        fn lanes(v: &[f64], whole: usize) -> &[[f64; 4]] {
+            &v.as_chunks::<4>().0[..whole]
+        }
+        let (dw, dp, dk) = (
+            lanes(deflection, whole),
+            lanes(path_slope, whole),
+            lanes(curvature, whole),
+        );
+        let (wm, wc) = (lanes(w_m, whole), lanes(w_c, whole));
+        let (inv, damp) = (lanes(inverse, whole), lanes(damping, whole));
+        let mut partial = [[0.0; 4]; 2];
+        for c in 0..whole {
+            for l in 0..4 {
+                partial[0][l] += dw[c][l] * wm[c][l];
+                partial[1][l] += dp[c][l] * wc[c][l];
+            }
+        }
+        let [mut along_w, mut along_c] = [lane_sum(partial[0]), lane_sum(partial[1])];
+        for i in whole * 4..n {
+            along_w += deflection[i] * w_m[i];
+            along_c += path_slope[i] * w_c[i];
+        }
+        let coefficient =
+            point.force_n + point.mass_kg * (along_w + 2.0 * point.speed_m_per_s * along_c);
+        let [p0, p1, p2] = point.parts;
+        let mut partial = [[0.0; 4]; 2];
+        {
+            let x4 = &mut x.as_chunks_mut::<4>().0[..whole];
+            let z4 = &mut z.as_chunks_mut::<4>().0[..whole];
+            for c in 0..whole {
+                for l in 0..4 {
+                    let d = inv[c][l];
+                    let xi = d * (wm[c][l] + damp[c][l] * wc[c][l] + coefficient * dw[c][l]);
+                    let zi = d * dw[c][l];
+                    let u = p0 * dw[c][l] + p1 * dp[c][l] + p2 * dk[c][l];
+                    x4[c][l] = xi;
+                    z4[c][l] = zi;
+                    partial[0][l] += u * xi;
+                    partial[1][l] += u * zi;
+                }
+            }
+        }
+        let [mut ux, mut uz] = [lane_sum(partial[0]), lane_sum(partial[1])];
+        for i in whole * 4..n {
+            let d = inverse[i];
+            x[i] = d * (w_m[i] + damping[i] * w_c[i] + coefficient * deflection[i]);
+            z[i] = d * deflection[i];
+            let u = p0 * deflection[i] + p1 * path_slope[i] + p2 * curvature[i];
+            ux += u * x[i];
+            uz += u * z[i];
+        }
+        let factor = ux / (1.0 + uz);
+        for (xi, zi) in x.iter_mut().zip(z.iter()) {
+            *xi -= factor * zi;
         }
     }
 
@@ -167,4 +257,27 @@ impl LoadBasis for ModalBasis<'_> {
         }
         sample
     }
+}
+
+/// The sum of four partial sums, pairwise.
+#[inline(always)]
+fn lane_sum(p: [f64; 4]) -> f64 {
+    (p[0] + p[2]) + (p[1] + p[3])
+}
+
+/// a · b with four partial sums, so that the sum vectorises.
+#[inline]
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    let len = a.len().min(b.len());
+    let (a, b) = (&a[..len], &b[..len]);
+    let mut partial = [0.0; 4];
+    let (a4, a_rest) = a.split_at(len / 4 * 4);
+    let (b4, b_rest) = b.split_at(len / 4 * 4);
+    for (ca, cb) in a4.chunks_exact(4).zip(b4.chunks_exact(4)) {
+        for k in 0..4 {
+            partial[k] += ca[k] * cb[k];
+        }
+    }
+    let rest: f64 = a_rest.iter().zip(b_rest).map(|(x, y)| x * y).sum();
+    (partial[0] + partial[2]) + (partial[1] + partial[3]) + rest
 }

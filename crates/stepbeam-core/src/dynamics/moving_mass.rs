@@ -28,7 +28,7 @@
 //! equation is eliminated from each solve (it is one scalar), which leaves
 //! the beam's own plus one more rank-one term.
 
-use super::basis::{LoadBasis, MuzzleSample, Row};
+use super::basis::{LoadBasis, MuzzleSample, PointMassTerms, Row};
 use super::contact::{PatchPoint, locate_patch, patch_point, woodbury};
 use super::load::{LoadModel, MovingLoad};
 use super::newmark::SecondOrderSystem;
@@ -64,6 +64,7 @@ pub enum Event {
 }
 
 /// The load's kinematic state at one time, with the rows located for it.
+#[derive(Debug, Clone, Copy, Default)]
 struct AtLoad {
     speed: f64,
     acceleration: f64,
@@ -99,6 +100,8 @@ pub struct MovingMass<B: LoadBasis> {
     cuts: Vec<f64>,
     /// The (time, side, phase generation) the rows were last located for.
     located_for: Option<(f64, Option<Side>, u64)>,
+    /// The load's speed and acceleration then.
+    located_at: AtLoad,
     /// Counts the changes of phase.
     generation: u64,
     /// M⁻¹N_w or K₀⁻¹N_w, made by the solves.
@@ -144,6 +147,7 @@ impl<B: LoadBasis> MovingMass<B> {
             phases,
             side: None,
             located_for: None,
+            located_at: AtLoad::default(),
             generation: 0,
             scratch: vec![0.0; n],
             general,
@@ -245,13 +249,14 @@ impl<B: LoadBasis> MovingMass<B> {
                 self.basis.locate(s, region, self.load.kinematics);
             }
             self.lead_droop = self.droop_along(s).unwrap_or([0.0; 3]);
+            let motion = &self.load.motion;
+            self.located_at = AtLoad {
+                speed: motion.speed_at_m_per_s(t_s),
+                acceleration: motion.acceleration_at_m_per_s2(t_s),
+            };
             self.located_for = Some(key);
         }
-        let motion = &self.load.motion;
-        Some(AtLoad {
-            speed: motion.speed_at_m_per_s(t_s),
-            acceleration: motion.acceleration_at_m_per_s2(t_s),
-        })
+        Some(self.located_at)
     }
 
     /// Every bearing point of the loads on the beam with the lead at s, and
@@ -681,38 +686,48 @@ impl<B: LoadBasis> SecondOrderSystem for MovingMass<B> {
         x: &mut [f64],
     ) {
         let n = self.basis.dimension();
-        self.basis
-            .effective_load(c_m, c_c, &w_m[..n], &w_c[..n], &mut x[..n]);
         let at = self.at(t_s);
         if self.general {
+            self.basis
+                .effective_load(c_m, c_c, &w_m[..n], &w_c[..n], &mut x[..n]);
             self.general_solve_effective(at.as_ref(), c_m, c_c, w_m, w_c, x);
             return;
         }
+        let Some(at) = at else {
+            self.basis
+                .effective_load(c_m, c_c, &w_m[..n], &w_c[..n], &mut x[..n]);
+            self.basis.solve_effective(c_m, c_c, &mut x[..n]);
+            return;
+        };
         let m = self.load.mass_kg;
-        let inertial = self.inertial();
-        if let Some(at) = &at {
-            let b = &self.basis;
-            let mut coefficient = m * self.gravity;
-            if inertial {
-                coefficient += m * b.dot(Row::Deflection, w_m)
-                    + 2.0 * m * at.speed * b.dot(Row::PathSlope, w_c)
-                    - m * at.over_droop(self.lead_static_path());
+        let point = if self.inertial() {
+            PointMassTerms {
+                force_n: m * self.gravity - m * at.over_droop(self.lead_static_path()),
+                mass_kg: m,
+                speed_m_per_s: at.speed,
+                parts: [
+                    m * c_m,
+                    m * (at.acceleration + 2.0 * c_c * at.speed),
+                    m * at.speed * at.speed,
+                ],
             }
-            self.basis.scatter(Row::Deflection, coefficient, x);
-        }
-        self.basis.solve_effective(c_m, c_c, x);
-        if let Some(at) = at.filter(|_| inertial) {
-            let mut z = std::mem::take(&mut self.scratch);
-            z.iter_mut().for_each(|v| *v = 0.0);
-            self.basis.scatter(Row::Deflection, 1.0, &mut z);
-            self.basis.solve_effective(c_m, c_c, &mut z);
-            let parts = [
-                m * c_m,
-                m * (at.acceleration + 2.0 * c_c * at.speed),
-                m * at.speed * at.speed,
-            ];
-            self.rank_one_correction(parts, &z, x);
-            self.scratch = z;
-        }
+        } else {
+            PointMassTerms {
+                force_n: m * self.gravity,
+                mass_kg: 0.0,
+                speed_m_per_s: at.speed,
+                parts: [0.0; 3],
+            }
+        };
+        let mut z = std::mem::take(&mut self.scratch);
+        self.basis.solve_point_mass(
+            c_m,
+            c_c,
+            &point,
+            (&w_m[..n], &w_c[..n]),
+            &mut x[..n],
+            &mut z[..n],
+        );
+        self.scratch = z;
     }
 }

@@ -146,10 +146,14 @@ impl Newmark {
         state: &mut NewmarkState,
         t_next_s: f64,
     ) {
+        // Steps of one length on a grid of times kΔt differ in their last
+        // bits; they keep the constants (and the system its factorisation)
+        // of the first, a step 10⁻¹² longer or shorter.
         let dt = t_next_s - state.t_s;
-        if self.constants.dt != dt {
+        if !((self.constants.dt - dt).abs() <= 1e-12 * dt) {
             self.constants = Constants::new(self.parameters, dt);
         }
+        let dt = self.constants.dt;
         let Constants {
             a0,
             a1,
@@ -163,17 +167,25 @@ impl Newmark {
         let n = state.q.len();
         let (q, v, a) = (&mut state.q[..n], &mut state.v[..n], &mut state.a[..n]);
         let (w_m, w_c) = (&mut self.w_m[..n], &mut self.w_c[..n]);
-        for i in 0..n {
-            w_m[i] = a0 * q[i] + a2 * v[i] + a3 * a[i];
-            w_c[i] = a1 * q[i] + a4 * v[i] + a5 * a[i];
+        for ((wm, wc), ((&qi, &vi), &ai)) in w_m
+            .iter_mut()
+            .zip(w_c.iter_mut())
+            .zip(q.iter().zip(v.iter()).zip(a.iter()))
+        {
+            *wm = a0 * qi + a2 * vi + a3 * ai;
+            *wc = a1 * qi + a4 * vi + a5 * ai;
         }
         system.solve_effective(t_next_s, a0, a1, w_m, w_c, &mut self.q_next[..n]);
-        for i in 0..n {
-            let q_new = self.q_next[i];
-            let a_new = a0 * (q_new - q[i]) - a2 * v[i] - a3 * a[i];
-            v[i] += dt * ((1.0 - gamma) * a[i] + gamma * a_new);
-            a[i] = a_new;
-            q[i] = q_new;
+        for (((qi, vi), ai), &q_new) in q
+            .iter_mut()
+            .zip(v.iter_mut())
+            .zip(a.iter_mut())
+            .zip(&self.q_next[..n])
+        {
+            let a_new = a0 * (q_new - *qi) - a2 * *vi - a3 * *ai;
+            *vi += dt * ((1.0 - gamma) * *ai + gamma * a_new);
+            *ai = a_new;
+            *qi = q_new;
         }
         state.t_s = t_next_s;
     }

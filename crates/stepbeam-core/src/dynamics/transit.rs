@@ -250,6 +250,7 @@ pub struct Transit<B: LoadBasis> {
     /// 0.799299999999956. A crossing between two grid points is a point of
     /// its own, and the step after it returns to the grid.
     grid_index: u64,
+    grid: Grid,
     /// Each load's force on the beam at the current time (0 off it).
     load_forces_n: Vec<f64>,
     /// ∫ g Σ m‖N(s)‖ dt / √2 so far: the most √energy moving weights can
@@ -268,12 +269,29 @@ const MERGED_GAP: f64 = 1e-6;
 /// number n, as for 0.2 ms) it is k/n, the double nearest the decimal time,
 /// which prints as written (0.0006, where 3 × 0.0002 gives
 /// 0.0006000000000000001); else kΔt.
-fn grid_time_s(k: u64, time_step_s: f64) -> f64 {
-    let per_second = (1.0 / time_step_s).round();
-    if per_second >= 1.0 && (per_second * time_step_s - 1.0).abs() <= 1e-12 {
-        k as f64 / per_second
-    } else {
-        k as f64 * time_step_s
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Grid {
+    /// k/n for 1/Δt = n.
+    PerSecond(f64),
+    /// kΔt.
+    Step(f64),
+}
+
+impl Grid {
+    fn new(time_step_s: f64) -> Grid {
+        let per_second = (1.0 / time_step_s).round();
+        if per_second >= 1.0 && (per_second * time_step_s - 1.0).abs() <= 1e-12 {
+            Grid::PerSecond(per_second)
+        } else {
+            Grid::Step(time_step_s)
+        }
+    }
+
+    fn time_s(self, k: u64) -> f64 {
+        match self {
+            Grid::PerSecond(n) => k as f64 / n,
+            Grid::Step(dt) => k as f64 * dt,
+        }
     }
 }
 
@@ -379,6 +397,7 @@ impl<B: LoadBasis> Transit<B> {
             next_break: 0,
             landed_on_exit: false,
             grid_index: 0,
+            grid: Grid::new(settings.time_step_s),
             load_forces_n,
             energy_bound: 0.0,
             load_norm,
@@ -467,7 +486,7 @@ impl<B: LoadBasis> Transit<B> {
     }
 
     fn next_grid_time_s(&self) -> f64 {
-        grid_time_s(self.grid_index + 1, self.settings.time_step_s)
+        self.grid.time_s(self.grid_index + 1)
     }
 
     /// One step; `false` (and nothing done) once the transit is finished.
@@ -480,10 +499,9 @@ impl<B: LoadBasis> Transit<B> {
         let landing = self
             .breaks
             .get(self.next_break)
-            .filter(|b| b.time_s == t_next)
-            .cloned();
+            .is_some_and(|b| b.time_s == t_next);
         // A step ending on a landing sees the side it leaves.
-        if landing.is_some() {
+        if landing {
             self.system.set_side(Some(Side::Before));
         }
         if t_next >= self.next_grid_time_s() - MERGED_GAP * self.settings.time_step_s {
@@ -495,15 +513,15 @@ impl<B: LoadBasis> Transit<B> {
         self.system
             .load_forces_n(t_next, &s.q, &s.v, &s.a, &mut self.load_forces_n);
         self.landed_on_exit = false;
-        if let Some(b) = landing {
-            self.next_break += 1;
+        if landing {
             // The equations change here (a load crosses a discontinuity,
             // enters, or leaves): restart the acceleration from them so the
             // next step does not carry the old one.
-            for event in &b.events {
+            for event in &self.breaks[self.next_break].events {
                 self.system.apply(*event);
                 self.landed_on_exit |= *event == Event::Leaves(0);
             }
+            self.next_break += 1;
             self.system.set_side(Some(Side::After));
             if !self.is_finished() {
                 self.state.recompute_acceleration(&mut self.system);

@@ -8,6 +8,7 @@ mod rigid;
 mod search;
 mod shapes;
 mod stiffness;
+mod table;
 mod transfer_sweep;
 mod wittrick_williams;
 
@@ -18,6 +19,7 @@ pub use rigid::{rigid_body_mode_count, rigid_body_motions};
 pub use search::natural_frequencies;
 pub use shapes::{Location, ModalValue, Mode, ModeSet};
 pub use stiffness::{PieceStiffness, longest_piece_without_clamped_modes_m};
+pub use table::{MAX_TABLE_BYTES, ModeRows, ShapeTable};
 pub use transfer_sweep::boundary_determinant;
 
 /// The most modes the program computes for one beam.

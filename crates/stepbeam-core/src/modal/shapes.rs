@@ -8,12 +8,15 @@
 //! W = [z, Az, A²z, A³z] stored per piece: exact, and cheap enough to run at
 //! every time step of a transit.
 
+use std::sync::OnceLock;
+
 use nalgebra::{Matrix4, Vector2, Vector4};
 
 use super::ModalError;
 use super::pieces::{Discretization, SegmentPieces};
 use super::rigid::rigid_body_motions;
 use super::search::natural_frequencies;
+use super::table::ShapeTable;
 use super::transfer_sweep::{self, boundary_block};
 use crate::field::{FieldEquations, TabulatedWaves};
 use crate::model::{Attachment, Beam, BeamTheory, Supports, stations_m};
@@ -117,6 +120,30 @@ pub struct ModeSet {
     /// What is attached at each joint (`joints[0]` at x = 0, `joints[k + 1]`
     /// at the right end of segment k): their masses join the inner product.
     joints: Vec<Attachment>,
+    /// The shapes tabulated for the transit, built on first use.
+    table: TableCache,
+}
+
+/// A [`ShapeTable`] built once, on first use, and shared by every transit
+/// on the mode set. It is derived from the rest of the set, so it takes no
+/// part in comparisons.
+#[derive(Clone, Default)]
+struct TableCache(OnceLock<Option<ShapeTable>>);
+
+impl PartialEq for TableCache {
+    fn eq(&self, _: &TableCache) -> bool {
+        true
+    }
+}
+
+impl std::fmt::Debug for TableCache {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self.0.get() {
+            None => "not built",
+            Some(None) => "too large",
+            Some(Some(_)) => "built",
+        })
+    }
 }
 
 impl ModeSet {
@@ -151,6 +178,7 @@ impl ModeSet {
             rigid_body_modes: 0,
             statics: None,
             joints: disc.joints.clone(),
+            table: TableCache::default(),
         };
         let rigid = rigid_body_motions(beam);
         set.statics = rigid.is_empty().then(|| StaticBeam::new(beam, theory));
@@ -233,6 +261,7 @@ impl ModeSet {
     pub fn truncated(&self, count: usize) -> ModeSet {
         let mut set = self.clone();
         set.modes.truncate(count);
+        set.table = TableCache::default();
         set.rigid_body_modes = set.rigid_body_modes.min(count);
         set
     }
@@ -283,6 +312,25 @@ impl ModeSet {
             let z = mode.pieces[loc.piece] * p;
             *o = ModalValue::from_state(eq, mode.omega_rad_s, &z);
         }
+    }
+
+    /// The shapes tabulated for the transit (built on the first call), or
+    /// `None` where the table would be too large to keep.
+    pub fn table(&self) -> Option<&ShapeTable> {
+        self.table
+            .0
+            .get_or_init(|| ShapeTable::build(self))
+            .as_ref()
+    }
+
+    pub(super) fn segment_pieces(&self) -> &[SegmentPieces] {
+        &self.segments
+    }
+
+    /// The state [y, θ, M, Q] of mode `index` at a located point, exactly.
+    pub(super) fn exact_state(&self, index: usize, loc: Location) -> Vector4<f64> {
+        let mode = &self.modes[index];
+        mode.pieces[loc.piece] * mode.waves[loc.segment].propagation(loc.xi_m).as_vector()
     }
 
     /// The value of mode `index` at x.

@@ -4,6 +4,7 @@
 
 #![allow(clippy::unwrap_used)] // a failed unwrap is a failed test
 
+mod allocation;
 mod attachments;
 mod dynamics;
 mod fem;
@@ -15,5 +16,6 @@ mod probes;
 mod reliability;
 mod scenario;
 mod support;
+mod table;
 mod table4;
 mod weight;

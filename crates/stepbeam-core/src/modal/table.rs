@@ -1,0 +1,241 @@
+//! The mode shapes tabulated for the transit (docs/theory.md §2, "The shape
+//! table"): on short pieces of each segment, the Taylor polynomial of every
+//! mode's state [y, θ, M, Q] about the piece's centre, stored mode-fastest
+//! so that one Horner sweep evaluates all the modes at once.
+//!
+//! The exact evaluation ([`ModeSet::values_at`]) carries the state through
+//! T(ω, ξ) by a power series per mode; the transit asks for all the modes at
+//! one point hundreds of times, and the table's sweep costs a few vector
+//! multiply-adds per mode instead. The polynomial's coefficients are exact
+//! (z⁽ʲ⁾ = Aʲz at the centre); only its truncation errs: with k the largest
+//! wavenumber √|p| of any mode on the segment and r the piece's
+//! half-length, each wave's remainder is at most (kr)⁸/8!·e^{kr} of its
+//! amplitude, and the pieces keep kr ≤ 1/6: 1.8·10⁻¹¹.
+
+use nalgebra::Vector4;
+
+use super::shapes::ModeSet;
+
+/// The polynomials' degree.
+const DEGREE: usize = 7;
+const TERMS: usize = DEGREE + 1;
+/// The components tabulated: φ, ψ, φ′, φ″ (each a fixed combination of
+/// the state, so its Taylor coefficients are as exact as the state's).
+const COMPONENTS: usize = 4;
+/// Modes are stored in groups of this many, so that a group's Horner
+/// sweep of the three components a load needs stays in registers.
+const LANES: usize = 4;
+/// One group's coefficients on one piece.
+const GROUP: usize = COMPONENTS * TERMS * LANES;
+/// kr on every piece: the truncation bound above.
+const REACH: f64 = 1.0 / 6.0;
+/// The most memory a table may take; a mode set that would need more is
+/// evaluated exactly instead (its transits are then slower, not different).
+pub const MAX_TABLE_BYTES: f64 = (1u64 << 26) as f64;
+
+/// One segment's pieces.
+#[derive(Debug, Clone, PartialEq)]
+struct TableSegment {
+    x_start_m: f64,
+    piece_length_m: f64,
+    /// 1/piece_length_m: a multiplication where a division would stall.
+    pieces_per_m: f64,
+    piece_count: usize,
+    first_piece: usize,
+}
+
+/// The rows of every mode at one point (one entry per mode in each): what
+/// a load's inertia needs of the beam under it.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct ModeRows {
+    pub deflection: Vec<f64>,
+    /// The path's slope: the section rotation ψ, or the centreline's slope
+    /// φ′ = ψ + Q/kGA.
+    pub path_slope: Vec<f64>,
+    /// φ″ = M/EI − μω²φ/kGA.
+    pub curvature: Vec<f64>,
+}
+
+impl ModeRows {
+    pub fn zeros(modes: usize) -> ModeRows {
+        ModeRows {
+            deflection: vec![0.0; modes],
+            path_slope: vec![0.0; modes],
+            curvature: vec![0.0; modes],
+        }
+    }
+}
+
+/// The table's components, in the order stored.
+const DEFLECTION: usize = 0;
+const ROTATION: usize = 1;
+const SLOPE: usize = 2;
+const CURVATURE: usize = 3;
+
+/// The Taylor table of a mode set.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ShapeTable {
+    modes: usize,
+    segments: Vec<TableSegment>,
+    /// Piece by piece, group of modes by group, component by component,
+    /// term by term, the group's modes (zeros past the last).
+    coefficients: Vec<f64>,
+}
+
+impl ShapeTable {
+    /// The table of `set`, or `None` where it would take more than
+    /// [`MAX_TABLE_BYTES`].
+    pub fn build(set: &ModeSet) -> Option<ShapeTable> {
+        let n = set.len();
+        let groups = n.div_ceil(LANES);
+        let omegas = set.omegas_rad_s();
+        let mut segments = Vec::new();
+        let mut pieces = 0;
+        for s in set.segment_pieces() {
+            let length = s.piece_length_m * s.piece_count as f64;
+            let wavenumber = omegas
+                .iter()
+                .map(|&w| {
+                    let waves = s.equations.waves(w);
+                    waves.p1.abs().max(waves.p2.abs()).sqrt()
+                })
+                .fold(0.0_f64, f64::max);
+            let count = ((length * wavenumber / (2.0 * REACH)).ceil()).max(1.0);
+            if !(count * (groups * GROUP * 8) as f64 <= MAX_TABLE_BYTES) {
+                return None;
+            }
+            let count = count as usize;
+            segments.push(TableSegment {
+                x_start_m: s.x_start_m,
+                piece_length_m: length / count as f64,
+                pieces_per_m: count as f64 / length,
+                piece_count: count,
+                first_piece: pieces,
+            });
+            pieces += count;
+        }
+        if !(pieces as f64 * (groups * GROUP * 8) as f64 <= MAX_TABLE_BYTES) {
+            return None;
+        }
+        let block = groups * GROUP;
+        let mut coefficients = vec![0.0; pieces * block];
+        for (si, (seg, s)) in segments.iter().zip(set.segment_pieces()).enumerate() {
+            for p in 0..seg.piece_count {
+                let centre = seg.x_start_m + (p as f64 + 0.5) * seg.piece_length_m;
+                let location = set.locate_in(si, centre);
+                let out = &mut coefficients[(seg.first_piece + p) * block..][..block];
+                let eq = &s.equations;
+                for (i, &omega) in omegas.iter().enumerate() {
+                    let mut z = set.exact_state(i, location);
+                    let a = eq.system_matrix(omega);
+                    let shear_inertia = eq.shear_compliance * eq.mass_per_length * omega * omega;
+                    let mut factorial = 1.0;
+                    for j in 0..TERMS {
+                        if j > 0 {
+                            factorial *= j as f64;
+                            z = a * z;
+                        }
+                        let z: Vector4<f64> = z / factorial;
+                        let rows = [
+                            (DEFLECTION, z[0]),
+                            (ROTATION, z[1]),
+                            (SLOPE, z[1] + eq.shear_compliance * z[3]),
+                            (
+                                CURVATURE,
+                                eq.bending_compliance * z[2] - shear_inertia * z[0],
+                            ),
+                        ];
+                        let group = &mut out[(i / LANES) * GROUP..][..GROUP];
+                        for (c, value) in rows {
+                            group[(c * TERMS + j) * LANES + i % LANES] = value;
+                        }
+                    }
+                }
+            }
+        }
+        Some(ShapeTable {
+            modes: n,
+            segments,
+            coefficients,
+        })
+    }
+
+    /// Every mode's rows at x in segment `segment` (x clamped into it),
+    /// the path's slope the centreline's where `centreline`, else the
+    /// section rotation.
+    pub fn evaluate(&self, segment: usize, x_m: f64, centreline: bool, rows: &mut ModeRows) {
+        let seg = &self.segments[segment];
+        let length = seg.piece_length_m * seg.piece_count as f64;
+        let local = (x_m - seg.x_start_m).clamp(0.0, length);
+        let piece = ((local * seg.pieces_per_m) as usize).min(seg.piece_count - 1);
+        let t = local - (piece as f64 + 0.5) * seg.piece_length_m;
+        let size = self.modes.div_ceil(LANES) * GROUP;
+        let block = &self.coefficients[(seg.first_piece + piece) * size..][..size];
+        let slope = if centreline { SLOPE } else { ROTATION };
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
+        {
+            // SAFETY: the CPU has just been found to have both features.
+            unsafe { horner_fma(block, t, slope, rows) };
+            return;
+        }
+        horner(block, t, slope, rows, |a, t, c| a * t + c);
+    }
+
+    /// The number of modes tabulated.
+    pub fn len(&self) -> usize {
+        self.modes
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.modes == 0
+    }
+}
+
+/// [`horner`] compiled for AVX2 with fused multiply-adds: four modes in one
+/// register, a multiply-add one instruction.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn horner_fma(block: &[f64], t: f64, slope: usize, rows: &mut ModeRows) {
+    horner(block, t, slope, rows, f64::mul_add);
+}
+
+/// The three rows a load needs, every group of modes at once, by Horner's
+/// rule on one piece's coefficients (`block`) at t from its centre.
+#[inline(always)]
+fn horner(
+    block: &[f64],
+    t: f64,
+    slope: usize,
+    rows: &mut ModeRows,
+    multiply_add: impl Fn(f64, f64, f64) -> f64,
+) {
+    let n = rows.deflection.len();
+    let components = [DEFLECTION, slope, CURVATURE];
+    for (g, group) in block.chunks_exact(GROUP).enumerate() {
+        let mut acc = [[0.0; LANES]; 3];
+        for (a, &c) in acc.iter_mut().zip(&components) {
+            a.copy_from_slice(&group[(c * TERMS + DEGREE) * LANES..][..LANES]);
+        }
+        for j in (0..DEGREE).rev() {
+            for (a, &c) in acc.iter_mut().zip(&components) {
+                let terms = &group[(c * TERMS + j) * LANES..][..LANES];
+                for l in 0..LANES {
+                    a[l] = multiply_add(a[l], t, terms[l]);
+                }
+            }
+        }
+        let first = g * LANES;
+        let count = LANES.min(n - first);
+        for (out, values) in [
+            &mut rows.deflection,
+            &mut rows.path_slope,
+            &mut rows.curvature,
+        ]
+        .into_iter()
+        .zip(&acc)
+        {
+            out[first..first + count].copy_from_slice(&values[..count]);
+        }
+    }
+}
