@@ -157,6 +157,21 @@ impl FieldEquations {
         )
     }
 
+    /// T(0, x) z, the static field matrix applied, written out: at ω = 0,
+    /// A⁴ = 0 and T = I + Ax + A²x²/2 + A³x³/6, a cubic in x. The same as
+    /// `field_matrix(0.0, x) * z`, in a tenth of the work.
+    pub fn carry_static(&self, x: f64, z: &Vector4<f64>) -> Vector4<f64> {
+        let (f, b) = (self.shear_compliance, self.bending_compliance);
+        let (y, theta, m, q) = (z[0], z[1], z[2], z[3]);
+        let x2 = 0.5 * x * x;
+        Vector4::new(
+            y + x * theta + b * x2 * m + (f * x - b * x2 * x * (1.0 / 3.0)) * q,
+            theta + b * x * m - b * x2 * q,
+            m - x * q,
+            q,
+        )
+    }
+
     /// [z, Az, A²z, A³z]: with it, T(ω, x) z = W·[α₀, β₀, α₁, β₁] costs 16
     /// multiplications once the four scalars are known.
     pub fn krylov_basis(&self, omega: f64, z: &Vector4<f64>) -> Matrix4<f64> {

@@ -98,6 +98,17 @@ impl StaticBeam {
         weighted: bool,
     ) -> Vector4<f64> {
         let g = if weighted { self.weight_g } else { 0.0 };
+        // Inside one segment, clear of its joints (the common case of a
+        // sweep along stations): one field matrix, nothing attached.
+        if let Some((eq, start, _)) = self.segments.iter().find(|s| to < s.1 + s.2)
+            && from > *start
+        {
+            let mut z = eq.carry_static(to - from, &z);
+            if g != 0.0 {
+                z += weight_particular(eq, to - from, eq.mass_per_length * g);
+            }
+            return z;
+        }
         let spring = |z: &mut Vector4<f64>, j: usize| {
             let [k, k_theta] = self.springs[j];
             z[3] += k * z[0];
@@ -117,7 +128,7 @@ impl StaticBeam {
             let end = start + length;
             let (a, b) = (from.max(*start), to.min(end));
             if b > a {
-                z = eq.field_matrix(0.0, b - a) * z;
+                z = eq.carry_static(b - a, &z);
                 if g != 0.0 {
                     z += weight_particular(eq, b - a, eq.mass_per_length * g);
                 }
@@ -151,21 +162,52 @@ impl StaticBeam {
         a_m: f64,
         xs_m: &[f64],
     ) -> Result<Vec<Vector4<f64>>, StaticError> {
+        let mut line = Vec::with_capacity(xs_m.len());
+        self.states_along_into(force_n, a_m, xs_m, |_, z| line.push(z))?;
+        Ok(line)
+    }
+
+    /// [`Self::states_along`], each state handed to `out` with its index.
+    pub fn states_along_into(
+        &self,
+        force_n: f64,
+        a_m: f64,
+        xs_m: &[f64],
+        mut out: impl FnMut(usize, Vector4<f64>),
+    ) -> Result<(), StaticError> {
         let a = a_m.clamp(0.0, self.length_m);
         let (mut z, r) = self.left_state(force_n, a)?;
         let (mut at, mut loaded) = (0.0, false);
-        let mut line = Vec::with_capacity(xs_m.len());
-        for &x in xs_m {
+        // The last state carried through a joint or the force: stations
+        // after it in the same segment are reached from it directly, each
+        // independent of the one before (the processor overlaps them).
+        let mut anchor = (0.0, z);
+        let mut segment = 0;
+        for (j, &x) in xs_m.iter().enumerate() {
             let x = x.clamp(at, self.length_m);
             if !loaded && x >= a {
                 z = self.carry(z, at, a, &r) + shear_jump(force_n);
                 (at, loaded) = (a, true);
+                anchor = (a, z);
             }
-            z = self.carry(z, at, x, &r);
+            while segment + 1 < self.segments.len() && anchor.0 >= self.segments[segment + 1].1 {
+                segment += 1;
+            }
+            let (eq, start, length) = &self.segments[segment];
+            if anchor.0 > *start && x < start + length {
+                let dx = x - anchor.0;
+                z = eq.carry_static(dx, &anchor.1);
+                if self.weight_g != 0.0 {
+                    z += weight_particular(eq, dx, eq.mass_per_length * self.weight_g);
+                }
+            } else {
+                z = self.carry(z, at, x, &r);
+                anchor = (x, z);
+            }
             at = x;
-            line.push(z);
+            out(j, z);
         }
-        Ok(line)
+        Ok(())
     }
 
     /// The static envelope: the largest |deflection| at each of `xs_m`

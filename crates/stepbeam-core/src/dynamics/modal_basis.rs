@@ -7,6 +7,7 @@
 use super::basis::{LoadBasis, MuzzleSample, PointMassTerms, Row};
 use super::load::Kinematics;
 use crate::modal::{ModalValue, ModeRows, ModeSet, ShapeTable};
+use crate::numerics::dot;
 
 /// A mode set with modal damping ζ, as a basis.
 #[derive(Debug, Clone)]
@@ -263,21 +264,4 @@ impl LoadBasis for ModalBasis<'_> {
 #[inline(always)]
 fn lane_sum(p: [f64; 4]) -> f64 {
     (p[0] + p[2]) + (p[1] + p[3])
-}
-
-/// a · b with four partial sums, so that the sum vectorises.
-#[inline]
-fn dot(a: &[f64], b: &[f64]) -> f64 {
-    let len = a.len().min(b.len());
-    let (a, b) = (&a[..len], &b[..len]);
-    let mut partial = [0.0; 4];
-    let (a4, a_rest) = a.split_at(len / 4 * 4);
-    let (b4, b_rest) = b.split_at(len / 4 * 4);
-    for (ca, cb) in a4.chunks_exact(4).zip(b4.chunks_exact(4)) {
-        for k in 0..4 {
-            partial[k] += ca[k] * cb[k];
-        }
-    }
-    let rest: f64 = a_rest.iter().zip(b_rest).map(|(x, y)| x * y).sum();
-    (partial[0] + partial[2]) + (partial[1] + partial[3]) + rest
 }

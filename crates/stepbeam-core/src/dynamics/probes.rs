@@ -6,6 +6,7 @@
 use super::transit::TransitResult;
 use crate::modal::{ModalValue, ModeSet};
 use crate::model::{Support, Supports};
+use crate::numerics::{add_columns, dot};
 use crate::statics::{StaticBeam, StaticError};
 
 /// The observation points when none are asked for: the free end if there is
@@ -103,9 +104,13 @@ struct Recovery<'a> {
     result: &'a TransitResult,
     fields: &'a dyn PointFields,
     xs_m: Vec<f64>,
-    weights: Vec<Vec<FieldWeight>>,
+    weights: Weights,
     unit: Vec<f64>,
     shifted: Vec<f64>,
+    /// The static completion along the points at the step.
+    line: Vec<[f64; 4]>,
+    /// Whether the rotation and the velocity are wanted too.
+    all_fields: bool,
 }
 
 /// y, θ, M, Q and ẏ at a point at one time.
@@ -118,10 +123,135 @@ struct Sample {
     shear: f64,
 }
 
+/// The points' weights: for the modes (every coordinate at every point) a
+/// column per coordinate over the points, so that a step's fields are a
+/// few long multiply-adds; for the elements (a few coordinates a point)
+/// a row per point.
+#[derive(Debug, Clone)]
+enum Weights {
+    Dense(DenseWeights),
+    Sparse(Vec<PointWeights>),
+}
+
+/// Column i holds coordinate i's weight at every point, field by field.
+#[derive(Debug, Clone)]
+struct DenseWeights {
+    points: usize,
+    deflection: Vec<f64>,
+    rotation: Vec<f64>,
+    moment: Vec<f64>,
+    shear: Vec<f64>,
+    /// Scratch: the step's sums, field by field over the points.
+    sums: [Vec<f64>; 5],
+}
+
+impl DenseWeights {
+    /// `None` unless every point weighs every coordinate in order.
+    fn new(rows: &[Vec<FieldWeight>], dimension: usize) -> Option<DenseWeights> {
+        let dense = rows
+            .iter()
+            .all(|r| r.len() == dimension && r.iter().enumerate().all(|(k, w)| w.coordinate == k));
+        if !dense {
+            return None;
+        }
+        let points = rows.len();
+        let column = |f: fn(&FieldWeight) -> f64| -> Vec<f64> {
+            (0..dimension)
+                .flat_map(|i| rows.iter().map(move |r| f(&r[i])))
+                .collect()
+        };
+        Some(DenseWeights {
+            points,
+            deflection: column(|w| w.deflection),
+            rotation: column(|w| w.rotation),
+            moment: column(|w| w.moment),
+            shear: column(|w| w.shear),
+            sums: std::array::from_fn(|_| vec![0.0; points]),
+        })
+    }
+
+    /// Every point's fields from q and v, into `out`; the rotation and the
+    /// velocity only where `all` (the envelope has no use for them).
+    fn samples(&mut self, q: &[f64], v: &[f64], all: bool, out: &mut [Sample]) {
+        let p = self.points;
+        let [y, theta, velocity, m, shear] = &mut self.sums;
+        for s in [&mut *y, &mut *theta, &mut *velocity, &mut *m, &mut *shear] {
+            s.fill(0.0);
+        }
+        add_columns(y, &self.deflection, q);
+        add_columns(m, &self.moment, q);
+        add_columns(shear, &self.shear, q);
+        if all {
+            add_columns(theta, &self.rotation, q);
+            add_columns(velocity, &self.deflection, v);
+        }
+        for (j, o) in out.iter_mut().enumerate().take(p) {
+            *o = Sample {
+                deflection: y[j],
+                rotation: theta[j],
+                velocity: velocity[j],
+                moment: m[j],
+                shear: shear[j],
+            };
+        }
+    }
+}
+
+/// One point's weights, field by field (a row each over the coordinates
+/// they name): contiguous, so that each field is one dot product.
+#[derive(Debug, Clone)]
+struct PointWeights {
+    /// The coordinates, where they are not simply 0, 1, 2, …
+    coordinates: Option<Vec<usize>>,
+    deflection: Vec<f64>,
+    rotation: Vec<f64>,
+    moment: Vec<f64>,
+    shear: Vec<f64>,
+}
+
+impl PointWeights {
+    fn new(weights: &[FieldWeight]) -> PointWeights {
+        let in_order = weights.iter().enumerate().all(|(k, w)| w.coordinate == k);
+        let row = |f: fn(&FieldWeight) -> f64| weights.iter().map(f).collect();
+        PointWeights {
+            coordinates: (!in_order).then(|| weights.iter().map(|w| w.coordinate).collect()),
+            deflection: row(|w| w.deflection),
+            rotation: row(|w| w.rotation),
+            moment: row(|w| w.moment),
+            shear: row(|w| w.shear),
+        }
+    }
+
+    /// y, θ, M, Q from the coordinates q and ẏ from their velocities v;
+    /// `gathered` is scratch for a point's own coordinates.
+    fn sample(&self, q: &[f64], v: &[f64], gathered: &mut Vec<f64>) -> Sample {
+        let (q, v): (&[f64], &[f64]) = match &self.coordinates {
+            None => (q, v),
+            Some(c) => {
+                gathered.clear();
+                gathered.extend(c.iter().map(|&i| q[i]));
+                gathered.extend(c.iter().map(|&i| v[i]));
+                gathered.split_at(c.len())
+            }
+        };
+        Sample {
+            deflection: dot(&self.deflection, q),
+            rotation: dot(&self.rotation, q),
+            velocity: dot(&self.deflection, v),
+            moment: dot(&self.moment, q),
+            shear: dot(&self.shear, q),
+        }
+    }
+}
+
 impl<'a> Recovery<'a> {
     /// `xs_m` increasing.
     fn new(result: &'a TransitResult, fields: &'a dyn PointFields, xs_m: Vec<f64>) -> Self {
-        let weights = xs_m.iter().map(|&x| fields.weights_at(x)).collect();
+        let rows: Vec<Vec<FieldWeight>> = xs_m.iter().map(|&x| fields.weights_at(x)).collect();
+        let weights = match DenseWeights::new(&rows, result.dimension) {
+            Some(dense) => Weights::Dense(dense),
+            None => Weights::Sparse(rows.iter().map(|r| PointWeights::new(r)).collect()),
+        };
         Recovery {
             result,
             fields,
@@ -129,6 +259,8 @@ impl<'a> Recovery<'a> {
             weights,
             unit: vec![0.0; result.dimension],
             shifted: vec![0.0; result.dimension],
+            line: Vec::new(),
+            all_fields: true,
         }
     }
 
@@ -136,7 +268,7 @@ impl<'a> Recovery<'a> {
     fn at_step(&mut self, k: usize, out: &mut [Sample]) {
         let r = self.result;
         let (mut q, v) = (r.coordinates(k), r.coordinate_velocities(k));
-        let mut statics: Option<Vec<[f64; 4]>> = None;
+        let mut statics = false;
         let bearing = r.bearing_at(k);
         if let Some(beam) = self.fields.static_completion()
             && !bearing.is_empty()
@@ -147,7 +279,9 @@ impl<'a> Recovery<'a> {
             let length = self.fields.length_m();
             let patch = r.load.patch_length_m(length);
             self.shifted.copy_from_slice(q);
-            let mut line = vec![[0.0; 4]; self.xs_m.len()];
+            let mut line = std::mem::take(&mut self.line);
+            line.clear();
+            line.resize(self.xs_m.len(), [0.0; 4]);
             let mut complete = true;
             'loads: for &(s, force) in &bearing {
                 let points = bearing_points(s, patch, length);
@@ -158,14 +292,14 @@ impl<'a> Recovery<'a> {
                 }
                 for &(x, share) in &points {
                     let f = force * share / total;
-                    let Ok(part) = beam.states_along(f, x, &self.xs_m) else {
+                    let added = beam.states_along_into(f, x, &self.xs_m, |j, p| {
+                        for c in 0..4 {
+                            line[j][c] += p[c];
+                        }
+                    });
+                    if added.is_err() {
                         complete = false;
                         break 'loads;
-                    };
-                    for (l, p) in line.iter_mut().zip(part) {
-                        for c in 0..4 {
-                            l[c] += p[c];
-                        }
                     }
                     self.fields.unit_static_coordinates(x, &mut self.unit);
                     for (o, ui) in self.shifted.iter_mut().zip(&self.unit) {
@@ -173,28 +307,28 @@ impl<'a> Recovery<'a> {
                     }
                 }
             }
+            self.line = line;
             if complete {
                 q = &self.shifted;
-                statics = Some(line);
+                statics = true;
             }
         }
-        for (j, (weights, o)) in self.weights.iter().zip(out.iter_mut()).enumerate() {
-            let mut sample = Sample::default();
-            for w in weights {
-                let (qi, vi) = (q[w.coordinate], v[w.coordinate]);
-                sample.deflection += w.deflection * qi;
-                sample.rotation += w.rotation * qi;
-                sample.velocity += w.deflection * vi;
-                sample.moment += w.moment * qi;
-                sample.shear += w.shear * qi;
+        match &mut self.weights {
+            Weights::Dense(dense) => dense.samples(q, v, self.all_fields, out),
+            Weights::Sparse(points) => {
+                let mut gathered = Vec::new();
+                for (point, o) in points.iter().zip(out.iter_mut()) {
+                    *o = point.sample(q, v, &mut gathered);
+                }
             }
-            if let Some(z) = statics.as_ref().map(|line| line[j]) {
-                sample.deflection += z[0];
-                sample.rotation += z[1];
-                sample.moment += z[2];
-                sample.shear += z[3];
+        }
+        if statics {
+            for (o, z) in out.iter_mut().zip(&self.line) {
+                o.deflection += z[0];
+                o.rotation += z[1];
+                o.moment += z[2];
+                o.shear += z[3];
             }
-            *o = sample;
         }
     }
 }
@@ -486,6 +620,7 @@ impl Envelope {
         xs.sort_by(f64::total_cmp);
         xs.dedup();
         let mut recovery = Recovery::new(result, fields, xs.clone());
+        recovery.all_fields = false;
         let mut samples = vec![Sample::default(); xs.len()];
         let t0 = result.times_s[0];
         recovery.at_step(0, &mut samples);

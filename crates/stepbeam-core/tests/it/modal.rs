@@ -408,3 +408,32 @@ fn the_count_equals_the_number_of_frequencies_found_below() {
         }
     }
 }
+
+/// The static carry written out (statics and the envelope use it at every
+/// station) is the field matrix at ω = 0 applied: both theories, lengths
+/// from a millimetre to a segment, to 1e-13 of the state's scale.
+#[test]
+fn the_static_carry_is_the_field_matrix_at_rest() {
+    use nalgebra::Vector4;
+    use stepbeam_core::field::FieldEquations;
+    let beam = Beam::paper_table1();
+    for theory in [BeamTheory::Timoshenko, BeamTheory::Euler] {
+        for segment in &beam.segments {
+            let eq = FieldEquations::new(&segment.section(), theory);
+            let z = Vector4::new(1e-3, -2e-4, 5e3, -7e4);
+            for x in [1e-3, 0.1, 0.37, segment.length_m] {
+                let by_matrix = eq.field_matrix(0.0, x) * z;
+                let carried = eq.carry_static(x, &z);
+                for c in 0..4 {
+                    let scale = by_matrix[c].abs().max(z[c].abs());
+                    assert!(
+                        (carried[c] - by_matrix[c]).abs() <= 1e-13 * scale,
+                        "{theory:?}, x = {x}: component {c} is {} by the carry, {} by the matrix",
+                        carried[c],
+                        by_matrix[c]
+                    );
+                }
+            }
+        }
+    }
+}

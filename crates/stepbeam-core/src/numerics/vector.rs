@@ -1,0 +1,71 @@
+//! Products of short vectors, written so that the compiler vectorises them.
+
+/// a · b with four partial sums, so that the sum vectorises.
+#[inline]
+pub fn dot(a: &[f64], b: &[f64]) -> f64 {
+    let len = a.len().min(b.len());
+    let (a, b) = (&a[..len], &b[..len]);
+    let mut partial = [0.0; 4];
+    let (a4, a_rest) = a.split_at(len / 4 * 4);
+    let (b4, b_rest) = b.split_at(len / 4 * 4);
+    for (ca, cb) in a4.chunks_exact(4).zip(b4.chunks_exact(4)) {
+        for k in 0..4 {
+            partial[k] += ca[k] * cb[k];
+        }
+    }
+    let rest: f64 = a_rest.iter().zip(b_rest).map(|(x, y)| x * y).sum();
+    (partial[0] + partial[2]) + (partial[1] + partial[3]) + rest
+}
+
+/// sum[j] += Σᵢ coefficients[i] · columns[i·p + j], p = sum.len(): a
+/// matrix stored by columns times a vector, added. With AVX2 and fused
+/// multiply-adds where the CPU has them.
+pub fn add_columns(sum: &mut [f64], columns: &[f64], coefficients: &[f64]) {
+    assert!(columns.len() >= sum.len() * coefficients.len());
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
+        // SAFETY: the CPU has just been found to have both features.
+        unsafe { add_columns_fma(sum, columns, coefficients) };
+        return;
+    }
+    add_columns_with(sum, columns, coefficients, |a, b, c| a * b + c);
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn add_columns_fma(sum: &mut [f64], columns: &[f64], coefficients: &[f64]) {
+    add_columns_with(sum, columns, coefficients, f64::mul_add);
+}
+
+/// Four columns at a time, so that each pass over `sum` does four
+/// multiply-adds per load and store.
+#[inline(always)]
+fn add_columns_with(
+    sum: &mut [f64],
+    columns: &[f64],
+    coefficients: &[f64],
+    multiply_add: impl Fn(f64, f64, f64) -> f64,
+) {
+    let p = sum.len();
+    let column = |i: usize| &columns[i * p..(i + 1) * p];
+    let mut quads = coefficients.chunks_exact(4);
+    let mut i = 0;
+    for c in &mut quads {
+        let (c0, c1, c2, c3) = (column(i), column(i + 1), column(i + 2), column(i + 3));
+        for (s, ((&w0, &w1), (&w2, &w3))) in
+            sum.iter_mut().zip(c0.iter().zip(c1).zip(c2.iter().zip(c3)))
+        {
+            let t = multiply_add(c[0], w0, *s);
+            let t = multiply_add(c[1], w1, t);
+            let t = multiply_add(c[2], w2, t);
+            *s = multiply_add(c[3], w3, t);
+        }
+        i += 4;
+    }
+    for &c in quads.remainder() {
+        for (s, &w) in sum.iter_mut().zip(column(i)) {
+            *s = multiply_add(c, w, *s);
+        }
+        i += 1;
+    }
+}
