@@ -9,22 +9,54 @@ use std::time::{Duration, Instant};
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use stepbeam::app::panels::AppState;
-use stepbeam::app::simulation::{Command, Simulation};
+use stepbeam::app::simulation::{Command, Comparisons, Simulation};
 use stepbeam::scenario::Scenario;
 
 fn slider_to_frame(c: &mut Criterion) {
+    slider_change(
+        c,
+        "slider change to the first frame of the new transit",
+        false,
+    );
+    slider_change(
+        c,
+        "slider change to the first frame, finite-element comparison on (100 elements)",
+        true,
+    );
+}
+
+/// From a change of the load's mass to the first frame of the new
+/// analysis, with or without the finite elements beside the modes.
+fn slider_change(c: &mut Criterion, name: &str, fem: bool) {
     let simulation = Simulation::spawn(Scenario::default(), || {}).unwrap();
     let mut generation = 1;
     simulation
         .wait_for_frame(Duration::from_secs(10), |f| f.generation == 1)
         .expect("running");
-    c.bench_function("slider change to the first frame of the new transit", |b| {
+    if fem {
+        simulation.send(Command::SetComparisons(Comparisons {
+            fem: true,
+            ..Comparisons::default()
+        }));
+        generation += 1;
+        simulation
+            .wait_for_frame(Duration::from_secs(10), |f| f.generation == generation)
+            .expect("a frame with the comparison");
+    }
+    c.bench_function(name, |b| {
         b.iter_custom(|iterations| {
             let mut total = Duration::ZERO;
             for i in 0..iterations {
                 let mut scenario = Scenario::default();
                 scenario.load.mass_kg = 10.0 + (i % 7) as f64;
                 generation += 1;
+                // The worker sends at most a frame each 8 ms (a 120 Hz
+                // display's worth): changes closer than that would time the
+                // pacing, not the analysis.
+                std::thread::sleep(Duration::from_millis(9));
+                // Frames of the old transit still queued are taken first,
+                // as the window takes them: the queue holds two.
+                let _ = simulation.wait_for_frame(Duration::from_millis(1), |_| false);
                 let started = Instant::now();
                 simulation.send(Command::SetScenario(Box::new(scenario)));
                 simulation

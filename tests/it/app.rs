@@ -91,6 +91,39 @@ fn a_new_scenario_restarts_the_transit() {
     );
 }
 
+/// A paused window that is slow to take its frames (software rendering
+/// takes 150 ms a frame) still gets the new analysis: its first frame,
+/// dropped while the queue is full, is sent again until there is room.
+#[test]
+fn a_paused_window_slow_to_take_frames_still_gets_the_new_analysis() {
+    let sim = simulation();
+    sim.send(Command::Pause);
+    done(&sim, "pause");
+    // Every step is a frame nobody takes: the queue (two frames) fills.
+    for _ in 0..4 {
+        sim.send(Command::Step);
+        done(&sim, "step");
+        // Past the frame pacing (8 ms), so that each step is sent.
+        std::thread::sleep(Duration::from_millis(12));
+    }
+    let mut heavy = Scenario::default();
+    heavy.load.mass_kg = 50.0;
+    sim.send(Command::SetScenario(Box::new(heavy)));
+    assert!(
+        sim.wait_for_event(WAIT, |e| matches!(e, Event::Prepared { .. }))
+            .is_some(),
+        "the new scenario is analysed"
+    );
+    // Only now are the old frames taken, as a slow window would.
+    std::thread::sleep(Duration::from_millis(50));
+    let frame = sim
+        .wait_for_frame(Duration::from_secs(2), |f| {
+            f.analysis.scenario.load.mass_kg == 50.0
+        })
+        .expect("the new analysis reaches the paused window");
+    assert!(!frame.playing);
+}
+
 /// A scenario that cannot be analysed is refused and the previous one keeps running.
 #[test]
 fn a_bad_scenario_keeps_the_previous_one_running() {

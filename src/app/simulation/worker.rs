@@ -138,7 +138,7 @@ impl Worker {
         let mut dirty = true;
         loop {
             let moving = self.settings.playing || self.settings.mode.is_some();
-            let wait = if moving {
+            let wait = if moving || dirty {
                 FRAME_INTERVAL.saturating_sub(last_frame.elapsed())
             } else {
                 Duration::from_millis(250)
@@ -147,9 +147,16 @@ impl Worker {
                 Ok((Command::Quit, _)) | Err(RecvTimeoutError::Disconnected) => return,
                 Ok((command, at)) => {
                     let kind = command.kind();
+                    let generation = self.generation;
                     self.apply(command, at);
                     self.event(Event::Done(kind));
                     dirty = true;
+                    if self.generation != generation {
+                        // A new analysis is shown at once, not at the next
+                        // tick of the frame pacing: a slider answers within
+                        // the time it takes to compute.
+                        last_frame = Instant::now() - FRAME_INTERVAL;
+                    }
                 }
                 Err(RecvTimeoutError::Timeout) => {}
             }
@@ -168,13 +175,17 @@ impl Worker {
                 let Some(frame) = self.frame(mode_clock) else {
                     continue;
                 };
-                match self.frames.try_send(frame) {
-                    Ok(()) | Err(TrySendError::Full(_)) => {}
+                // A window slow to take its frames (software rendering)
+                // leaves the queue full: this frame is dropped and sent
+                // again next interval, so that a paused window still gets
+                // the first frame of a new analysis.
+                dirty = match self.frames.try_send(frame) {
+                    Ok(()) => false,
+                    Err(TrySendError::Full(_)) => true,
                     Err(TrySendError::Disconnected(_)) => return,
-                }
+                };
                 (self.wake)();
                 last_frame = Instant::now();
-                dirty = false;
             }
         }
     }

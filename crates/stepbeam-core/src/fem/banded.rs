@@ -61,17 +61,21 @@ impl SymmetricBanded {
 
     /// y = A x.
     pub fn multiply(&self, x: &[f64], y: &mut [f64]) {
-        let b = self.half_bandwidth;
+        let (n, b) = (self.size, self.half_bandwidth);
+        let w = b + 1;
+        let (x, y) = (&x[..n], &mut y[..n]);
         y.iter_mut().for_each(|v| *v = 0.0);
-        for i in 0..self.size {
-            for k in 0..=b.min(i) {
-                let a = self.band[i * (b + 1) + k];
-                let j = i - k;
-                y[i] += a * x[j];
-                if k > 0 {
-                    y[j] += a * x[i];
-                }
+        for (i, row) in self.band.chunks_exact(w).enumerate().take(n) {
+            // Row i's band: A[i][i], A[i][i − 1], …; each off-diagonal
+            // entry acts on both sides of the diagonal.
+            let xi = x[i];
+            let mut yi = y[i] + row[0] * xi;
+            for k in 1..=b.min(i) {
+                let a = row[k];
+                yi += a * x[i - k];
+                y[i - k] += a * xi;
             }
+            y[i] = yi;
         }
     }
 
@@ -86,6 +90,9 @@ pub struct BandedCholesky {
     size: usize,
     half_bandwidth: usize,
     band: Vec<f64>,
+    /// 1/L[i][i]: the substitutions multiply, where a division on their
+    /// chain of dependent rows would stall each one.
+    inverse_diagonal: Vec<f64>,
 }
 
 impl BandedCholesky {
@@ -113,10 +120,12 @@ impl BandedCholesky {
                 }
             }
         }
+        let inverse_diagonal = (0..n).map(|i| 1.0 / l[i * w]).collect();
         Some(BandedCholesky {
             size: n,
             half_bandwidth: b,
             band: l,
+            inverse_diagonal,
         })
     }
 
@@ -124,19 +133,27 @@ impl BandedCholesky {
     pub fn solve_in_place(&self, x: &mut [f64]) {
         let (n, b) = (self.size, self.half_bandwidth);
         let w = b + 1;
+        let x = &mut x[..n];
+        let (band, inverse) = (&self.band[..n * w], &self.inverse_diagonal[..n]);
+        // L y = x: row i of L against the solved entries before it.
         for i in 0..n {
+            let row = &band[i * w..(i + 1) * w];
             let mut sum = x[i];
             for k in 1..=b.min(i) {
-                sum -= self.band[i * w + k] * x[i - k];
+                sum -= row[k] * x[i - k];
             }
-            x[i] = sum / self.band[i * w];
+            x[i] = sum * inverse[i];
         }
+        // Lᵀ x = y: column i of L below the diagonal, row by row. The
+        // solved entry x[i] is spread to the rows above it at once, so
+        // that each row's sum is ready when its turn comes.
         for i in (0..n).rev() {
-            let mut sum = x[i];
-            for k in 1..=b.min(n - 1 - i) {
-                sum -= self.band[(i + k) * w + k] * x[i + k];
+            let xi = x[i] * inverse[i];
+            x[i] = xi;
+            let row = &band[i * w..(i + 1) * w];
+            for k in 1..=b.min(i) {
+                x[i - k] -= row[k] * xi;
             }
-            x[i] = sum / self.band[i * w];
         }
     }
 }

@@ -99,6 +99,11 @@ impl<'a> FemBasis<'a> {
     /// out = (αM + βK) v, using `scratch`.
     fn damping_times(&self, v: &[f64], out: &mut [f64], scratch: &mut [f64]) {
         let d = self.damping;
+        if d.alpha == 0.0 && d.beta == 0.0 {
+            // Undamped (the paper's case): nothing to multiply.
+            out.iter_mut().for_each(|o| *o = 0.0);
+            return;
+        }
         self.model.mass.multiply(v, out);
         self.model.stiffness.multiply(v, scratch);
         for (o, k) in out.iter_mut().zip(scratch.iter()) {
@@ -244,16 +249,22 @@ impl LoadBasis for FemBasis<'_> {
 /// Rayleigh damping giving ζ at the model's first two flexible frequencies.
 /// The modes are computed whatever ζ: their solve checks that the mesh is
 /// well conditioned (see `modal`), which a transit needs as much.
+/// They are solved once per mesh and kept (both load models' transits
+/// share them).
 pub fn rayleigh_for(model: &FemBeam, zeta: f64) -> Result<RayleighDamping, FemError> {
     let rigid = rigid_body_mode_count(&model.beam);
-    let modes = fem_modes(model, (rigid + 2).min(model.size))?;
-    if zeta == 0.0 || modes.omegas_rad_s.len() < rigid + 2 {
+    let omegas = model
+        .first_frequencies
+        .0
+        .get_or_init(|| fem_modes(model, (rigid + 2).min(model.size)).map(|m| m.omegas_rad_s))
+        .clone()?;
+    if zeta == 0.0 || omegas.len() < rigid + 2 {
         return Ok(RayleighDamping::NONE);
     }
     Ok(RayleighDamping::matching(
         zeta,
-        modes.omegas_rad_s[rigid],
-        modes.omegas_rad_s[rigid + 1],
+        omegas[rigid],
+        omegas[rigid + 1],
     ))
 }
 
