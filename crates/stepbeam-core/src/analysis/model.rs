@@ -98,7 +98,13 @@ impl BeamModel {
             }
             BeamModel::Elements(mesh) => {
                 let modes = fem_modes(mesh, count)?;
-                let rigid = rigid_body_mode_count(&mesh.beam).min(count);
+                let all_rigid = rigid_body_mode_count(&mesh.beam);
+                // The transits' frequency check asks for the first two
+                // flexible ones: they are among these, solved and checked.
+                if let Some(first) = modes.omegas_rad_s.get(..all_rigid + 2) {
+                    let _ = mesh.first_frequencies.0.set(Ok(first.to_vec()));
+                }
+                let rigid = all_rigid.min(count);
                 Ok((modes.frequencies_hz(), rigid))
             }
         }

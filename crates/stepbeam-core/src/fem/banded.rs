@@ -129,6 +129,35 @@ impl BandedCholesky {
         })
     }
 
+    /// x ← A⁻¹ x and z ← A⁻¹ z in one pass over the factor: the two
+    /// substitutions' chains interleave, each step's rows loaded once.
+    pub fn solve_two_in_place(&self, x: &mut [f64], z: &mut [f64]) {
+        let (n, b) = (self.size, self.half_bandwidth);
+        let w = b + 1;
+        let (x, z) = (&mut x[..n], &mut z[..n]);
+        let (band, inverse) = (&self.band[..n * w], &self.inverse_diagonal[..n]);
+        for i in 0..n {
+            let row = &band[i * w..(i + 1) * w];
+            let (mut sx, mut sz) = (x[i], z[i]);
+            for k in 1..=b.min(i) {
+                sx -= row[k] * x[i - k];
+                sz -= row[k] * z[i - k];
+            }
+            x[i] = sx * inverse[i];
+            z[i] = sz * inverse[i];
+        }
+        for i in (0..n).rev() {
+            let (xi, zi) = (x[i] * inverse[i], z[i] * inverse[i]);
+            x[i] = xi;
+            z[i] = zi;
+            let row = &band[i * w..(i + 1) * w];
+            for k in 1..=b.min(i) {
+                x[i - k] -= row[k] * xi;
+                z[i - k] -= row[k] * zi;
+            }
+        }
+    }
+
     /// x ← A⁻¹ x.
     pub fn solve_in_place(&self, x: &mut [f64]) {
         let (n, b) = (self.size, self.half_bandwidth);
