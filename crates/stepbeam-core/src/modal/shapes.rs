@@ -466,14 +466,18 @@ impl ModeSet {
             let wavenumber = (-wa.waves.p2).sqrt().max((-wb.waves.p2).sqrt());
             let points = ((wavenumber * s.piece_length_m).ceil() as usize + 8).clamp(8, 64);
             let rule = GaussLegendre::get(points);
+            // A mode's own norm (the common case) evaluates it once.
+            let same = std::ptr::eq(a, b);
             let samples: Vec<(Vector4<f64>, Vector4<f64>, f64)> = rule
                 .on_interval(s.piece_length_m)
                 .map(|(xi, w)| {
-                    (
-                        wa.propagation(xi).as_vector(),
-                        wb.propagation(xi).as_vector(),
-                        w,
-                    )
+                    let pa = wa.propagation(xi).as_vector();
+                    let pb = if same {
+                        pa
+                    } else {
+                        wb.propagation(xi).as_vector()
+                    };
+                    (pa, pb, w)
                 })
                 .collect();
             let eq = &s.equations;
@@ -482,7 +486,11 @@ impl ModeSet {
                 let (ma, mb) = (&a.pieces[p], &b.pieces[p]);
                 for (pa, pb, w) in &samples {
                     let za = ma.fixed_view::<2, 4>(0, 0) * pa;
-                    let zb = mb.fixed_view::<2, 4>(0, 0) * pb;
+                    let zb = if same {
+                        za
+                    } else {
+                        mb.fixed_view::<2, 4>(0, 0) * pb
+                    };
                     total += w * f(eq, &za, &zb);
                 }
             }

@@ -121,7 +121,13 @@ pub fn sweep(disc: &Discretization, omega: f64, keep: bool) -> TransferSweep {
             let (q, back_p) = match disc.holds[k + 1].filter(|_| last) {
                 None => {
                     let (q, r) = orthonormalise(&w);
-                    (q, r.try_inverse().unwrap_or_else(Matrix2::zeros))
+                    // The way back is needed only to carry a shape back.
+                    let back = if keep {
+                        r.try_inverse().unwrap_or_else(Matrix2::zeros)
+                    } else {
+                        Matrix2::zeros()
+                    };
+                    (q, back)
                 }
                 Some(hold) => match reduce(&w, hold) {
                     Reduced::Pinned { basis, back } => (basis, back),
