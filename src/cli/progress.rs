@@ -8,7 +8,7 @@ use std::time::{Duration, Instant};
 use indicatif::{ProgressBar, ProgressStyle};
 
 use super::CliError;
-use crate::studies::{Sweep, SweepResult};
+use crate::studies::{StreamSummary, Sweep, SweepResult};
 
 /// Set by Ctrl-C.
 static CANCEL: AtomicBool = AtomicBool::new(false);
@@ -23,6 +23,34 @@ pub fn catch_interrupt() {
 /// Runs `sweep` with a progress bar labelled `what`; the time it took.
 pub fn run(sweep: &Sweep, what: &str) -> Result<(SweepResult, Duration), CliError> {
     catch_interrupt();
+    let bar = bar(sweep, what);
+    let started = Instant::now();
+    let result = sweep.run(&|_| bar.inc(1), &CANCEL);
+    bar.finish_and_clear();
+    Ok((result?, started.elapsed()))
+}
+
+/// The same, the points streamed to the CSV at `path` as they finish.
+pub fn run_streamed(
+    sweep: &Sweep,
+    what: &str,
+    path: &std::path::Path,
+    comment: &str,
+) -> Result<(StreamSummary, Duration), CliError> {
+    catch_interrupt();
+    let bar = bar(sweep, what);
+    let started = Instant::now();
+    let summary =
+        crate::export::write_sweep_streamed(path, comment, sweep, &|_| bar.inc(1), &CANCEL)
+            .map_err(|source| CliError::Write {
+                path: path.display().to_string(),
+                source,
+            })?;
+    bar.finish_and_clear();
+    Ok((summary, started.elapsed()))
+}
+
+fn bar(sweep: &Sweep, what: &str) -> ProgressBar {
     let bar = ProgressBar::new(sweep.len() as u64);
     bar.set_style(
         ProgressStyle::with_template(
@@ -32,8 +60,5 @@ pub fn run(sweep: &Sweep, what: &str) -> Result<(SweepResult, Duration), CliErro
         .progress_chars("=> "),
     );
     bar.set_message(what.to_string());
-    let started = Instant::now();
-    let result = sweep.run(&|_| bar.inc(1), &CANCEL);
-    bar.finish_and_clear();
-    Ok((result?, started.elapsed()))
+    bar
 }

@@ -70,6 +70,12 @@ pub fn execute(args: &SweepArgs, out: &mut Out<'_>) -> Result<(), CliError> {
     // The folder is checked before the work, and replaced only once the new
     // run is written whole.
     let staged = StagedFolder::new(&args.output)?;
+    // Without plots the table format needs no point after it is written
+    // (but a short one-parameter sweep, which is printed as a table).
+    let printed = sweep.axes().len() == 1 && sweep.len() <= 30;
+    if args.no_plots && matches!(args.scenario.format, Format::Table) && !printed {
+        return streamed(args, &loaded, &sweep, staged, out);
+    }
     let (result, took) = progress::run(&sweep, "sweep")?;
     let written = write_outputs(
         &result,
@@ -139,6 +145,70 @@ pub fn execute(args: &SweepArgs, out: &mut Out<'_>) -> Result<(), CliError> {
     points_failed(&result)
 }
 
+/// A sweep with no plots and the table format: its CSV is written row by
+/// row as the points finish, so memory stays flat however many there are
+/// (up to 10⁷); nothing else needs the points.
+fn streamed(
+    args: &SweepArgs,
+    loaded: &super::Loaded,
+    sweep: &Sweep,
+    staged: StagedFolder,
+    out: &mut Out<'_>,
+) -> Result<(), CliError> {
+    std::fs::create_dir_all(staged.path()).map_err(|source| CliError::Write {
+        path: staged.path().display().to_string(),
+        source,
+    })?;
+    let csv = staged.path().join("sweep.csv");
+    let provenance = provenance(&loaded.scenario);
+    let (summary, took) = progress::run_streamed(sweep, "sweep", &csv, &provenance.line())?;
+    let status = if summary.cancelled {
+        format!(
+            "interrupted: {} of {} points done",
+            summary.done,
+            sweep.len()
+        )
+    } else {
+        "complete".to_string()
+    };
+    staged
+        .commit(
+            &format!("stepbeam {} sweep", env!("CARGO_PKG_VERSION")),
+            &status,
+        )
+        .map_err(|source| CliError::Write {
+            path: args.output.display().to_string(),
+            source,
+        })?;
+    say!(out, "Sweep: {}", describe_sweep_axes(sweep.axes()));
+    say!(out, "{}", transit_summary(&loaded.scenario, loaded.method));
+    say!(out, "Scenario: {}", loaded.source);
+    say!(
+        out,
+        "{} points in {:.2} s ({:.0} points/s on {} threads), streamed to the CSV",
+        summary.done,
+        took.as_secs_f64(),
+        summary.done as f64 / took.as_secs_f64().max(1e-9),
+        rayon::current_num_threads()
+    );
+    say!(out);
+    say!(out, "wrote {}", args.output.join("sweep.csv").display());
+    if summary.cancelled {
+        return Err(CliError::Interrupted {
+            done: summary.done,
+            total: sweep.len(),
+        });
+    }
+    match summary.first_failure {
+        None => Ok(()),
+        Some(first) => Err(CliError::PointsFailed {
+            failed: summary.failed,
+            total: summary.done,
+            first,
+        }),
+    }
+}
+
 /// Every good point is kept and written; the failed ones make the status 2.
 pub(crate) fn points_failed(result: &SweepResult) -> Result<(), CliError> {
     let mut failed = result.failed();
@@ -203,9 +273,11 @@ pub(crate) fn write_outputs(
 
 /// "load.mass = 5 … 500 (100 values)", one per axis.
 fn describe_axes(result: &SweepResult) -> String {
-    result
-        .axes
-        .iter()
+    describe_sweep_axes(&result.axes)
+}
+
+fn describe_sweep_axes(axes: &[crate::studies::Axis]) -> String {
+    axes.iter()
         .map(|a| {
             let (first, last) = (a.values[0], a.values[a.values.len() - 1]);
             if a.values.len() == 1 {

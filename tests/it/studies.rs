@@ -388,6 +388,79 @@ fn ctrl_c_writes_the_points_done() {
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
+/// A sweep streamed to its CSV (no plots) writes the rows the kept one
+/// does, in grid order across the blocks it is computed in; one too large
+/// to keep is refused unless it is streamed.
+#[test]
+fn a_streamed_sweep_writes_what_the_kept_one_does() {
+    let grid = [
+        "--vary",
+        "mass=5:50:5",
+        "--vary",
+        "speed=100:140:10",
+        "--modes",
+        "6",
+    ];
+    let kept = stepbeam(&[&["sweep", "--format", "csv"][..], &grid[..]].concat());
+    assert!(kept.status.success(), "{}", stderr(&kept));
+    let dir = temp_path("sweep-streamed");
+    let dir_arg = dir.to_str().unwrap();
+    let streamed =
+        stepbeam(&[&["sweep", "--no-plots", "--output", dir_arg][..], &grid[..]].concat());
+    assert!(streamed.status.success(), "{}", stderr(&streamed));
+    assert!(
+        stdout(&streamed).contains("streamed to the CSV"),
+        "{}",
+        stdout(&streamed)
+    );
+    let rows = |text: &str| -> Vec<String> {
+        text.lines()
+            .filter(|l| !l.starts_with('#'))
+            .map(String::from)
+            .collect()
+    };
+    let written = crate::support::csv_file(&dir.join("sweep.csv"));
+    assert_eq!(rows(&written), rows(&stdout(&kept)));
+    assert_eq!(rows(&written).len(), 1 + 50);
+    std::fs::remove_dir_all(&dir).unwrap();
+
+    // Over the blocks of 4096 points the sweep is computed in: the same
+    // points, in the same order, as the kept run.
+    let base = Scenario::default();
+    let sweep = Sweep::new(
+        base,
+        TIMOSHENKO,
+        vec![Axis::parse("mass=1:5000:1").unwrap()],
+    )
+    .unwrap();
+    let kept = run(&sweep);
+    let mut streamed = Vec::new();
+    let summary = sweep.run_in_order(&|_| {}, &AtomicBool::new(false), &mut |p| {
+        streamed.push(p);
+        true
+    });
+    assert_eq!(summary.done, 5000);
+    assert!(!summary.cancelled && summary.failed == 0);
+    assert_eq!(streamed, kept.points);
+
+    let too_many = stepbeam(&[
+        "sweep",
+        "--vary",
+        "mass=1:600:1",
+        "--vary",
+        "speed=100:599:1",
+        "--output",
+        dir_arg,
+    ]);
+    assert_eq!(too_many.status.code(), Some(2));
+    assert!(
+        stderr(&too_many).contains("with no plots (a CSV only) a sweep is streamed"),
+        "{}",
+        stderr(&too_many)
+    );
+    assert!(!dir.exists(), "nothing is written for a refused sweep");
+}
+
 /// Bad specifications: a message naming what is wrong, exit status 2.
 #[test]
 fn bad_sweeps_are_refused_with_status_2() {

@@ -1,11 +1,12 @@
 //! Results to files other programs read.
 
 use std::path::Path;
+use std::sync::atomic::AtomicBool;
 
 use crate::dynamics::{Envelope, Field, ProbeHistory, TransitResult};
 use crate::modal::{ModalValue, ModeSet};
 use crate::model::Supports;
-use crate::studies::SweepResult;
+use crate::studies::{Axis, Column, Point, StreamSummary, Sweep, SweepResult};
 use crate::text::exact;
 
 /// The header of the columns of one observation point at x.
@@ -222,29 +223,77 @@ pub fn write_sweep(path: &Path, comment: &str, result: &SweepResult) -> std::io:
     })
 }
 
+/// Runs `sweep` and writes its CSV row by row as the points finish, in
+/// grid order (memory flat in the number of points); the file is written
+/// whole or not at all. An interrupted sweep keeps the points done.
+pub fn write_sweep_streamed(
+    path: &Path,
+    comment: &str,
+    sweep: &Sweep,
+    done: &(dyn Fn(&Point) + Sync),
+    cancel: &AtomicBool,
+) -> std::io::Result<StreamSummary> {
+    let mut summary = StreamSummary::default();
+    crate::files::write_atomically(path, |file| {
+        write_comment(file, comment)?;
+        let mut writer = csv::Writer::from_writer(file);
+        writer
+            .write_record(sweep_header(sweep.axes(), &sweep.columns()))
+            .map_err(std::io::Error::from)?;
+        let mut failure = None;
+        summary = sweep.run_in_order(
+            done,
+            cancel,
+            &mut |p| match writer.write_record(sweep_row(&p)) {
+                Ok(()) => true,
+                Err(e) => {
+                    failure = Some(e);
+                    false
+                }
+            },
+        );
+        if let Some(e) = failure {
+            return Err(e.into());
+        }
+        writer.flush()
+    })?;
+    Ok(summary)
+}
+
 /// The same rows into any CSV writer (stdout for `--format csv`).
 pub fn write_sweep_to<W: std::io::Write>(
     writer: &mut csv::Writer<W>,
     result: &SweepResult,
 ) -> std::io::Result<()> {
-    let header: Vec<String> = result
-        .axes
-        .iter()
-        .map(|a| a.parameter.column())
-        .chain(result.columns.iter().map(|c| c.name.clone()))
-        .chain(["status".to_string(), "reason".to_string()])
-        .collect();
-    writer.write_record(&header).map_err(std::io::Error::from)?;
+    writer
+        .write_record(sweep_header(&result.axes, &result.columns))
+        .map_err(std::io::Error::from)?;
     for p in &result.points {
-        let mut row: Vec<String> = p
-            .values
-            .iter()
-            .chain(&p.outputs)
-            .map(|v| exact(*v))
-            .collect();
-        row.push(if p.failure.is_some() { "failed" } else { "ok" }.into());
-        row.push(p.failure.clone().unwrap_or_default());
-        writer.write_record(&row).map_err(std::io::Error::from)?;
+        writer
+            .write_record(sweep_row(p))
+            .map_err(std::io::Error::from)?;
     }
     Ok(())
+}
+
+/// A sweep CSV's header: the axes, the result columns, status and reason.
+pub fn sweep_header(axes: &[Axis], columns: &[Column]) -> Vec<String> {
+    axes.iter()
+        .map(|a| a.parameter.column())
+        .chain(columns.iter().map(|c| c.name.clone()))
+        .chain(["status".to_string(), "reason".to_string()])
+        .collect()
+}
+
+/// One point's row, every number exact.
+pub fn sweep_row(p: &Point) -> Vec<String> {
+    let mut row: Vec<String> = p
+        .values
+        .iter()
+        .chain(&p.outputs)
+        .map(|v| exact(*v))
+        .collect();
+    row.push(if p.failure.is_some() { "failed" } else { "ok" }.into());
+    row.push(p.failure.clone().unwrap_or_default());
+    row
 }

@@ -7,4 +7,6 @@ pub mod parameter;
 pub mod sweep;
 
 pub use parameter::{Axis, Parameter, ParameterError, parameter_names};
-pub use sweep::{Column, Point, Sweep, SweepError, SweepResult};
+pub use sweep::{
+    Column, MAX_POINTS, MAX_STREAMED_POINTS, Point, StreamSummary, Sweep, SweepError, SweepResult,
+};

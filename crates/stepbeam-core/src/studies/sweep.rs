@@ -20,8 +20,17 @@ use crate::model::FieldError;
 use crate::scenario::{Scenario, SolverKey};
 use crate::statics::StaticBeam;
 
-/// The most points a sweep may have.
+/// The most points a sweep may keep in memory ([`Sweep::run`]: the window,
+/// plots, JSON).
 pub const MAX_POINTS: usize = 250_000;
+
+/// The most points a sweep may stream ([`Sweep::run_in_order`]: a CSV
+/// written row by row, memory flat in the number of points).
+pub const MAX_STREAMED_POINTS: usize = 10_000_000;
+
+/// Points computed together (in parallel) before they are handed on in
+/// order: what a streamed sweep holds at once.
+const BLOCK_POINTS: usize = 4096;
 
 #[derive(Debug, thiserror::Error)]
 pub enum SweepError {
@@ -31,8 +40,16 @@ pub enum SweepError {
     AxisCount(usize),
     #[error("{0} is varied twice")]
     Repeated(String),
-    #[error("{points} points, more than the limit of {MAX_POINTS}")]
-    TooManyPoints { points: usize },
+    #[error(
+        "{points} points, more than the limit of {}{}",
+        crate::text::number(*limit as f64),
+        if *limit == MAX_POINTS {
+            format!("; with no plots (a CSV only) a sweep is streamed to its file and may have up to {}", crate::text::number(MAX_STREAMED_POINTS as f64))
+        } else {
+            String::new()
+        }
+    )]
+    TooManyPoints { points: usize, limit: usize },
     #[error("at {at}: {problem}")]
     Invalid { at: String, problem: FieldError },
     /// Not from a sweep's run (each point's failure is its own row), but
@@ -106,6 +123,21 @@ impl SweepResult {
     }
 }
 
+/// What a streamed sweep did ([`Sweep::run_in_order`]).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct StreamSummary {
+    /// Points handed on.
+    pub done: usize,
+    /// Of them, the points that could not be computed.
+    pub failed: usize,
+    /// The first of those, described, with its reason.
+    pub first_failure: Option<String>,
+    /// Cancelled before every point was done.
+    pub cancelled: bool,
+    /// The sink asked to stop.
+    pub stopped: bool,
+}
+
 /// A sweep, checked: every point is a valid scenario.
 #[derive(Debug, Clone)]
 pub struct Sweep {
@@ -130,8 +162,11 @@ impl Sweep {
             axis.check(&base)?;
         }
         let points = axes.iter().map(|a| a.values.len()).product::<usize>();
-        if points > MAX_POINTS {
-            return Err(SweepError::TooManyPoints { points });
+        if points > MAX_STREAMED_POINTS {
+            return Err(SweepError::TooManyPoints {
+                points,
+                limit: MAX_STREAMED_POINTS,
+            });
         }
         let probes_m = if !base.probes_m.is_empty() {
             base.probes_m.clone()
@@ -146,14 +181,20 @@ impl Sweep {
             axes,
             probes_m,
         };
-        for index in 0..sweep.len() {
-            let scenario = sweep.scenario(index);
-            if let Some(problem) = scenario.validate().into_iter().next() {
-                return Err(SweepError::Invalid {
-                    at: sweep.describe(index),
-                    problem,
-                });
-            }
+        // Every point checked (in parallel: a million take seconds), the
+        // first bad one in grid order named.
+        let first_bad = (0..sweep.len())
+            .into_par_iter()
+            .filter_map(|index| {
+                let problem = sweep.scenario(index).validate().into_iter().next()?;
+                Some((index, problem))
+            })
+            .find_first(|_| true);
+        if let Some((index, problem)) = first_bad {
+            return Err(SweepError::Invalid {
+                at: sweep.describe(index),
+                problem,
+            });
         }
         Ok(sweep)
     }
@@ -293,67 +334,125 @@ impl Sweep {
         c
     }
 
-    /// Runs every point; `done` is given each one as it is computed (from
-    /// any thread, in no particular order); once `cancel` is set no new
-    /// point starts, and the result holds the points done.
+    /// Runs every point and keeps them all (at most [`MAX_POINTS`]); `done`
+    /// is given each one as it is computed (from any thread, in no
+    /// particular order); once `cancel` is set no new point starts, and the
+    /// result holds the points done.
     pub fn run(
         &self,
         done: &(dyn Fn(&Point) + Sync),
         cancel: &AtomicBool,
     ) -> Result<SweepResult, SweepError> {
-        // The beams: one per distinct value of the axes that change it.
-        let beam_axes: Vec<usize> = (0..self.axes.len())
-            .filter(|&a| self.axes[a].parameter.changes_the_beam())
-            .collect();
-        let beam_key = |index: usize| -> Vec<u64> {
-            let values = self.values(index);
-            beam_axes.iter().map(|&a| values[a].to_bits()).collect()
-        };
-        let mut first_of: HashMap<Vec<u64>, usize> = HashMap::new();
-        let mut group_of = Vec::with_capacity(self.len());
-        let mut representatives = Vec::new();
-        for index in 0..self.len() {
-            let next = representatives.len();
-            let group = *first_of.entry(beam_key(index)).or_insert(next);
-            if group == next {
-                representatives.push(index);
-            }
-            group_of.push(group);
+        if self.len() > MAX_POINTS {
+            return Err(SweepError::TooManyPoints {
+                points: self.len(),
+                limit: MAX_POINTS,
+            });
         }
-        // A beam that cannot be analysed fails its points, not the sweep.
-        let ready: Vec<Option<Result<Beam, String>>> = representatives
-            .par_iter()
-            .map(|&index| (!cancel.load(Ordering::Relaxed)).then(|| self.beam(index)))
-            .collect();
-        let columns = self.columns().len();
-        let points: Vec<Point> = (0..self.len())
-            .into_par_iter()
-            .filter_map(|index| {
-                if cancel.load(Ordering::Relaxed) {
-                    return None;
-                }
-                let point = match ready[group_of[index]].as_ref()? {
-                    Ok(beam) => self.point(index, beam),
-                    Err(reason) => Err(reason.clone()),
-                }
-                .unwrap_or_else(|reason| Point {
-                    index,
-                    values: self.values(index),
-                    outputs: vec![f64::NAN; columns],
-                    failure: Some(reason),
-                });
-                done(&point);
-                Some(point)
-            })
-            .collect();
+        let mut points = Vec::with_capacity(self.len());
+        let summary = self.run_in_order(done, cancel, &mut |p| {
+            points.push(p);
+            true
+        });
         Ok(SweepResult {
             axes: self.axes.clone(),
             columns: self.columns(),
-            cancelled: points.len() < self.len(),
+            cancelled: summary.cancelled,
             total: self.len(),
             muzzle_moves: !self.base.beam.supports.right.holds_displacements()[0],
             points,
         })
+    }
+
+    /// Runs every point, handing each to `sink` in grid order as soon as it
+    /// and those before it are done: blocks of points are computed in
+    /// parallel, so memory stays flat in the number of points. `sink`
+    /// returns `false` to stop (a write that failed); `cancel` stops the
+    /// sweep after the points under way, which are handed on.
+    pub fn run_in_order(
+        &self,
+        done: &(dyn Fn(&Point) + Sync),
+        cancel: &AtomicBool,
+        sink: &mut dyn FnMut(Point) -> bool,
+    ) -> StreamSummary {
+        // The beams: one per combination of the values of the axes that
+        // change it, built for the blocks that need them and kept while
+        // they do (a load-only sweep builds one).
+        let mut beams: HashMap<usize, Option<Result<Beam, String>>> = HashMap::new();
+        let columns = self.columns().len();
+        let mut summary = StreamSummary::default();
+        let mut start = 0;
+        while start < self.len() && !summary.cancelled {
+            let end = (start + BLOCK_POINTS).min(self.len());
+            let mut needed: Vec<usize> = (start..end).map(|i| self.beam_of(i)).collect();
+            needed.sort_unstable();
+            needed.dedup();
+            beams.retain(|b, _| needed.binary_search(b).is_ok());
+            // A beam that cannot be analysed fails its points, not the sweep.
+            let built: Vec<(usize, Option<Result<Beam, String>>)> = needed
+                .par_iter()
+                .filter(|b| !beams.contains_key(b))
+                .map(|&b| (b, (!cancel.load(Ordering::Relaxed)).then(|| self.beam(b))))
+                .collect();
+            beams.extend(built);
+            let block: Vec<Point> = (start..end)
+                .into_par_iter()
+                .filter_map(|index| {
+                    if cancel.load(Ordering::Relaxed) {
+                        return None;
+                    }
+                    let point = match beams.get(&self.beam_of(index))?.as_ref()? {
+                        Ok(beam) => self.point(index, beam),
+                        Err(reason) => Err(reason.clone()),
+                    }
+                    .unwrap_or_else(|reason| Point {
+                        index,
+                        values: self.values(index),
+                        outputs: vec![f64::NAN; columns],
+                        failure: Some(reason),
+                    });
+                    done(&point);
+                    Some(point)
+                })
+                .collect();
+            summary.cancelled = block.len() < end - start;
+            for point in block {
+                summary.done += 1;
+                if point.failure.is_some() {
+                    summary.failed += 1;
+                    summary.first_failure.get_or_insert_with(|| {
+                        format!(
+                            "{}: {}",
+                            self.describe(point.index),
+                            point.failure.as_deref().unwrap_or("")
+                        )
+                    });
+                }
+                if !sink(point) {
+                    summary.stopped = true;
+                    return summary;
+                }
+            }
+            start = end;
+        }
+        summary
+    }
+
+    /// The first point with point `index`'s beam, which stands for it:
+    /// points differing only in axes that leave the beam alone share one.
+    fn beam_of(&self, index: usize) -> usize {
+        let inner = self.axes.get(1).map_or(1, |a| a.values.len());
+        let (i0, i1) = (index / inner, index % inner);
+        let changes = |a: usize| {
+            self.axes
+                .get(a)
+                .is_some_and(|x| x.parameter.changes_the_beam())
+        };
+        let (j0, j1) = (
+            if changes(0) { i0 } else { 0 },
+            if changes(1) { i1 } else { 0 },
+        );
+        j0 * inner + j1
     }
 
     /// The model of point `index`'s beam, with each probe's static maximum
