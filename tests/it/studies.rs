@@ -401,8 +401,24 @@ fn a_streamed_sweep_writes_what_the_kept_one_does() {
         "--modes",
         "6",
     ];
-    let kept = stepbeam(&[&["sweep", "--format", "csv"][..], &grid[..]].concat());
+    let kept_dir = temp_path("sweep-kept");
+    let kept_arg = kept_dir.to_str().unwrap();
+    let kept = stepbeam(
+        &[
+            &[
+                "sweep",
+                "--format",
+                "csv",
+                "--no-plots",
+                "--output",
+                kept_arg,
+            ][..],
+            &grid[..],
+        ]
+        .concat(),
+    );
     assert!(kept.status.success(), "{}", stderr(&kept));
+    std::fs::remove_dir_all(&kept_dir).unwrap();
     let dir = temp_path("sweep-streamed");
     let dir_arg = dir.to_str().unwrap();
     let streamed =
