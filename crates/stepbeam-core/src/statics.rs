@@ -34,6 +34,38 @@ pub struct StaticBeam {
     weight_g: f64,
     supports: Supports,
     length_m: f64,
+    /// The boundary conditions' factored system, built on first use.
+    boundary: BoundaryCache,
+}
+
+/// The unknowns of a static solve and the factored conditions on them.
+#[derive(Debug, Clone)]
+struct BoundarySystem {
+    lu: nalgebra::LU<f64, nalgebra::Dyn, nalgebra::Dyn>,
+    /// Each unknown's column norm (the columns were scaled to one).
+    norms: Vec<f64>,
+    /// (joint, 0 for M or 1 for Q) of each reaction, after the left end's two.
+    reactions: Vec<(usize, usize)>,
+}
+
+/// Derived from the rest of the beam once; no part of comparisons.
+#[derive(Clone, Default)]
+struct BoundaryCache(std::sync::OnceLock<Result<BoundarySystem, StaticError>>);
+
+impl PartialEq for BoundaryCache {
+    fn eq(&self, _: &BoundaryCache) -> bool {
+        true
+    }
+}
+
+impl std::fmt::Debug for BoundaryCache {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(if self.0.get().is_some() {
+            "factored"
+        } else {
+            "not factored"
+        })
+    }
 }
 
 impl StaticBeam {
@@ -71,6 +103,7 @@ impl StaticBeam {
             weight_g: 0.0,
             supports: beam.supports,
             length_m: x,
+            boundary: BoundaryCache::default(),
         }
     }
 
@@ -183,8 +216,9 @@ impl StaticBeam {
         // independent of the one before (the processor overlaps them).
         let mut anchor = (0.0, z);
         let mut segment = 0;
-        for (j, &x) in xs_m.iter().enumerate() {
-            let x = x.clamp(at, self.length_m);
+        let mut j = 0;
+        while j < xs_m.len() {
+            let x = xs_m[j].clamp(at, self.length_m);
             if !loaded && x >= a {
                 z = self.carry(z, at, a, &r) + shear_jump(force_n);
                 (at, loaded) = (a, true);
@@ -194,18 +228,30 @@ impl StaticBeam {
                 segment += 1;
             }
             let (eq, start, length) = &self.segments[segment];
-            if anchor.0 > *start && x < start + length {
-                let dx = x - anchor.0;
-                z = eq.carry_static(dx, &anchor.1);
-                if self.weight_g != 0.0 {
-                    z += weight_particular(eq, dx, eq.mass_per_length * self.weight_g);
-                }
-            } else {
+            let end = start + length;
+            if !(anchor.0 > *start && x < end) {
                 z = self.carry(z, at, x, &r);
                 anchor = (x, z);
+                at = x;
+                out(j, z);
+                j += 1;
+                continue;
             }
-            at = x;
-            out(j, z);
+            // The run of stations up to the segment's end (or the force),
+            // each from the anchor, none waiting on the one before.
+            let limit = if loaded { end } else { end.min(a) };
+            let run = xs_m[j..].partition_point(|&xk| xk < limit).max(1);
+            let load = eq.mass_per_length * self.weight_g;
+            for (k, &xk) in xs_m[j..j + run].iter().enumerate() {
+                let dx = xk.clamp(at, self.length_m) - anchor.0;
+                z = eq.carry_static(dx, &anchor.1);
+                if load != 0.0 {
+                    z += weight_particular(eq, dx, load);
+                }
+                out(j + k, z);
+            }
+            at = xs_m[j + run - 1].clamp(at, self.length_m);
+            j += run;
         }
         Ok(())
     }
@@ -302,96 +348,125 @@ impl StaticBeam {
         force_n: f64,
         a: f64,
     ) -> Result<(Vector4<f64>, Vec<[f64; 2]>), StaticError> {
-        let free = self.supports.left.free_components();
+        let system = self
+            .boundary
+            .0
+            .get_or_init(|| self.boundary_system())
+            .as_ref()
+            .map_err(Clone::clone)?;
         let joints = self.springs.len();
-        // (joint, component of the jump: 0 for M, 1 for Q) per reaction.
-        let reactions: Vec<(usize, usize)> = self
-            .holds
+        let particular = self.conditions(
+            Vector4::zeros(),
+            &vec![[0.0; 2]; joints],
+            Some((force_n, a)),
+        );
+        let not_held = || StaticError::NotHeld {
+            left: self.supports.left.name().into(),
+            right: self.supports.right.name().into(),
+        };
+        let coefficients = system.lu.solve(&(-particular)).ok_or_else(not_held)?;
+        let free = self.supports.left.free_components();
+        let mut z0 = Vector4::zeros();
+        let mut jumps = vec![[0.0; 2]; joints];
+        for (i, &norm) in system.norms.iter().enumerate() {
+            let c = coefficients[i] / norm;
+            if i < 2 {
+                z0[free[i]] += c;
+            } else {
+                let (j, k) = system.reactions[i - 2];
+                jumps[j][k] += c;
+            }
+        }
+        Ok((z0, jumps))
+    }
+
+    /// (joint, component of the jump: 0 for M, 1 for Q) per reaction of
+    /// the intermediate supports.
+    fn reactions(&self) -> Vec<(usize, usize)> {
+        self.holds
             .iter()
             .flat_map(|&(j, _, [y, theta])| {
                 [(theta, (j, 0)), (y, (j, 1))]
                     .into_iter()
                     .filter_map(|(held, r)| held.then_some(r))
             })
-            .collect();
-        let n = 2 + reactions.len();
-        // The unknowns' state at x = 0 and jumps.
-        let unknown = |i: usize| {
-            let mut z0 = Vector4::zeros();
-            let mut jumps = vec![[0.0; 2]; joints];
-            if i < 2 {
-                z0[free[i]] = 1.0;
-            } else {
-                let (j, c) = reactions[i - 2];
-                jumps[j][c] = 1.0;
-            }
-            (z0, jumps)
+            .collect()
+    }
+
+    /// The held displacements and the right end's zero components for a
+    /// state z0 at x = 0 and joint jumps, with the force (N, at x) or not.
+    fn conditions(
+        &self,
+        z0: Vector4<f64>,
+        jumps: &[[f64; 2]],
+        force: Option<(f64, f64)>,
+    ) -> DVector<f64> {
+        let loaded = force.is_some();
+        let carry = |z, from, to| self.carry_weighted(z, from, to, jumps, loaded);
+        let state = |x: f64| match force {
+            Some((f, a)) if x > a => carry(carry(z0, 0.0, a) + shear_jump(f), a, x),
+            _ => carry(z0, 0.0, x),
         };
+        let mut out = Vec::with_capacity(2 + self.holds.len() * 2);
+        for &(_, x, [y, theta]) in &self.holds {
+            let z = state(x);
+            if y {
+                out.push(z[0]);
+            }
+            if theta {
+                out.push(z[1]);
+            }
+        }
+        // The force acts even where it stands at the right end itself.
         let [r0, r1] = self.supports.right.zero_components();
-        // The conditions for a state at 0 and jumps, with or without the force.
-        let conditions = |z0: Vector4<f64>, jumps: &[[f64; 2]], loaded: bool| {
-            let mut out = Vec::with_capacity(n);
-            let carry = |z, from, to| self.carry_weighted(z, from, to, jumps, loaded);
-            let state = |x: f64| {
-                if loaded && x > a {
-                    carry(carry(z0, 0.0, a) + shear_jump(force_n), a, x)
-                } else {
-                    carry(z0, 0.0, x)
-                }
-            };
-            for &(_, x, [y, theta]) in &self.holds {
-                let z = state(x);
-                if y {
-                    out.push(z[0]);
-                }
-                if theta {
-                    out.push(z[1]);
-                }
-            }
-            let end = if loaded {
-                carry(carry(z0, 0.0, a) + shear_jump(force_n), a, self.length_m)
-            } else {
-                carry(z0, 0.0, self.length_m)
-            };
-            out.push(end[r0]);
-            out.push(end[r1]);
-            DVector::from_vec(out)
+        let end = match force {
+            Some((f, a)) => carry(carry(z0, 0.0, a) + shear_jump(f), a, self.length_m),
+            None => carry(z0, 0.0, self.length_m),
         };
+        out.push(end[r0]);
+        out.push(end[r1]);
+        DVector::from_vec(out)
+    }
+
+    /// The conditions' matrix over the unknowns (the left end's two free
+    /// components, the reactions), its columns scaled to one and
+    /// factored: the same wherever the force is, so built once.
+    fn boundary_system(&self) -> Result<BoundarySystem, StaticError> {
+        let free = self.supports.left.free_components();
+        let joints = self.springs.len();
+        let reactions = self.reactions();
+        let n = 2 + reactions.len();
         let columns: Vec<DVector<f64>> = (0..n)
             .map(|i| {
-                let (z0, jumps) = unknown(i);
-                conditions(z0, &jumps, false)
+                let mut z0 = Vector4::zeros();
+                let mut jumps = vec![[0.0; 2]; joints];
+                if i < 2 {
+                    z0[free[i]] = 1.0;
+                } else {
+                    let (j, c) = reactions[i - 2];
+                    jumps[j][c] = 1.0;
+                }
+                self.conditions(z0, &jumps, None)
             })
             .collect();
-        let matrix = DMatrix::from_columns(&columns);
-        let particular = conditions(Vector4::zeros(), &vec![[0.0; 2]; joints], true);
-        let not_held = || StaticError::NotHeld {
-            left: self.supports.left.name().into(),
-            right: self.supports.right.name().into(),
-        };
         // Columns scaled to one, the determinant compared with 1: a
         // dependent set of conditions is a beam its supports do not hold.
         let norms: Vec<f64> = columns
             .iter()
             .map(|c| c.norm().max(f64::MIN_POSITIVE))
             .collect();
-        let scaled = DMatrix::from_fn(n, n, |r, c| matrix[(r, c)] / norms[c]);
+        let scaled = DMatrix::from_fn(n, n, |r, c| columns[c][r] / norms[c]);
         if !(scaled.determinant().abs() > 1e-12) {
-            return Err(not_held());
+            return Err(StaticError::NotHeld {
+                left: self.supports.left.name().into(),
+                right: self.supports.right.name().into(),
+            });
         }
-        let coefficients = scaled.lu().solve(&(-particular)).ok_or_else(not_held)?;
-        let mut z0 = Vector4::zeros();
-        let mut jumps = vec![[0.0; 2]; joints];
-        for i in 0..n {
-            let c = coefficients[i] / norms[i];
-            if i < 2 {
-                z0[free[i]] += c;
-            } else {
-                let (j, k) = reactions[i - 2];
-                jumps[j][k] += c;
-            }
-        }
-        Ok((z0, jumps))
+        Ok(BoundarySystem {
+            lu: scaled.lu(),
+            norms,
+            reactions,
+        })
     }
 
     /// The deflection at x for a force at a.
