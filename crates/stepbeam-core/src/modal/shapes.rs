@@ -5,8 +5,9 @@
 //! orthonormalised transfer sweep ([`transfer_sweep`]), so the growing
 //! e^{λx} waves of high modes never swamp the rest; the null vector at the
 //! right end is then carried back. Inside a piece the state is T(ω, ξ) z = W·[α₀, β₀, α₁, β₁] with
-//! W = [z, Az, A²z, A³z] stored per piece: exact, and cheap enough to run at
-//! every time step of a transit.
+//! W = [z, Az, A²z, A³z] stored per piece: exact. The transit, which asks
+//! for every mode at one point at every time step, reads the Taylor table
+//! built from it instead ([`super::table`]).
 
 use std::sync::OnceLock;
 
@@ -81,8 +82,7 @@ pub struct Location {
 
 /// The pieces the modes are stored on: those of the count, cut further where
 /// needed so that |p₂|ξ² ≤ 1 in every piece for every mode. Every evaluation
-/// then takes the power series, which is cheaper than the exponentials and
-/// runs at every time step of a transit.
+/// then takes the power series, which is cheaper than the exponentials.
 fn evaluation_pieces(disc: &Discretization, omega_max: f64) -> Vec<SegmentPieces> {
     disc.segments
         .iter()
