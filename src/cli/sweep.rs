@@ -87,24 +87,13 @@ pub fn execute(args: &SweepArgs, out: &mut Out<'_>) -> Result<(), CliError> {
         x_axis.as_ref(),
     )?;
     let written = in_target(&written, staged.path(), &args.output);
-    let status = if result.cancelled {
-        format!(
-            "interrupted: {} of {} points done",
-            result.points.len(),
-            result.total
-        )
-    } else {
-        "complete".to_string()
-    };
-    staged
-        .commit(
-            &format!("stepbeam {} sweep", env!("CARGO_PKG_VERSION")),
-            &status,
-        )
-        .map_err(|source| CliError::Write {
-            path: args.output.display().to_string(),
-            source,
-        })?;
+    commit_run(
+        staged,
+        &args.output,
+        result.cancelled,
+        result.points.len(),
+        result.total,
+    )?;
     match args.scenario.format {
         Format::Table => {
             say!(out, "Sweep: {}", describe_axes(&result));
@@ -145,6 +134,31 @@ pub fn execute(args: &SweepArgs, out: &mut Out<'_>) -> Result<(), CliError> {
     points_failed(&result)
 }
 
+/// Puts the staged run in place of the output folder, its status saying
+/// whether it is whole or how many points an interrupted one holds.
+fn commit_run(
+    staged: StagedFolder,
+    output: &Path,
+    cancelled: bool,
+    done: usize,
+    total: usize,
+) -> Result<(), CliError> {
+    let status = if cancelled {
+        format!("interrupted: {done} of {total} points done")
+    } else {
+        "complete".to_string()
+    };
+    staged
+        .commit(
+            &format!("stepbeam {} sweep", env!("CARGO_PKG_VERSION")),
+            &status,
+        )
+        .map_err(|source| CliError::Write {
+            path: output.display().to_string(),
+            source,
+        })
+}
+
 /// A sweep with no plots and the table format: its CSV is written row by
 /// row as the points finish, so memory stays flat however many there are
 /// (up to 10⁷); nothing else needs the points.
@@ -162,24 +176,13 @@ fn streamed(
     let csv = staged.path().join("sweep.csv");
     let provenance = provenance(&loaded.scenario);
     let (summary, took) = progress::run_streamed(sweep, "sweep", &csv, &provenance.line())?;
-    let status = if summary.cancelled {
-        format!(
-            "interrupted: {} of {} points done",
-            summary.done,
-            sweep.len()
-        )
-    } else {
-        "complete".to_string()
-    };
-    staged
-        .commit(
-            &format!("stepbeam {} sweep", env!("CARGO_PKG_VERSION")),
-            &status,
-        )
-        .map_err(|source| CliError::Write {
-            path: args.output.display().to_string(),
-            source,
-        })?;
+    commit_run(
+        staged,
+        &args.output,
+        summary.cancelled,
+        summary.done,
+        sweep.len(),
+    )?;
     say!(out, "Sweep: {}", describe_sweep_axes(sweep.axes()));
     say!(out, "{}", transit_summary(&loaded.scenario, loaded.method));
     say!(out, "Scenario: {}", loaded.source);
