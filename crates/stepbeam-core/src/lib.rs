@@ -13,6 +13,7 @@
 //! `docs/theory.md`, its checks in `docs/verification.md`.
 
 pub mod analysis;
+pub mod derived;
 pub mod dynamics;
 pub mod export;
 pub mod fem;

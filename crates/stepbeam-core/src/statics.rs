@@ -5,6 +5,7 @@
 
 use nalgebra::{DMatrix, DVector, Vector4};
 
+use crate::derived::Derived;
 use crate::field::FieldEquations;
 use crate::model::{Beam, BeamTheory, Supports};
 
@@ -35,7 +36,7 @@ pub struct StaticBeam {
     supports: Supports,
     length_m: f64,
     /// The boundary conditions' factored system, built on first use.
-    boundary: BoundaryCache,
+    boundary: Derived<Result<BoundarySystem, StaticError>>,
 }
 
 /// The unknowns of a static solve and the factored conditions on them.
@@ -46,26 +47,6 @@ struct BoundarySystem {
     norms: Vec<f64>,
     /// (joint, 0 for M or 1 for Q) of each reaction, after the left end's two.
     reactions: Vec<(usize, usize)>,
-}
-
-/// Derived from the rest of the beam once; no part of comparisons.
-#[derive(Clone, Default)]
-struct BoundaryCache(std::sync::OnceLock<Result<BoundarySystem, StaticError>>);
-
-impl PartialEq for BoundaryCache {
-    fn eq(&self, _: &BoundaryCache) -> bool {
-        true
-    }
-}
-
-impl std::fmt::Debug for BoundaryCache {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(if self.0.get().is_some() {
-            "factored"
-        } else {
-            "not factored"
-        })
-    }
 }
 
 impl StaticBeam {
@@ -103,7 +84,7 @@ impl StaticBeam {
             weight_g: 0.0,
             supports: beam.supports,
             length_m: x,
-            boundary: BoundaryCache::default(),
+            boundary: Derived::default(),
         }
     }
 
@@ -350,7 +331,6 @@ impl StaticBeam {
     ) -> Result<(Vector4<f64>, Vec<[f64; 2]>), StaticError> {
         let system = self
             .boundary
-            .0
             .get_or_init(|| self.boundary_system())
             .as_ref()
             .map_err(Clone::clone)?;

@@ -102,7 +102,7 @@ impl BeamModel {
                 // The transits' frequency check asks for the first two
                 // flexible ones: they are among these, solved and checked.
                 if let Some(first) = modes.omegas_rad_s.get(..all_rigid + 2) {
-                    let _ = mesh.first_frequencies.0.set(Ok(first.to_vec()));
+                    mesh.first_frequencies.offer(Ok(first.to_vec()));
                 }
                 let rigid = all_rigid.min(count);
                 Ok((modes.frequencies_hz(), rigid))

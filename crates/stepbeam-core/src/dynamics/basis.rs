@@ -65,6 +65,12 @@ pub trait LoadBasis {
     fn effective_load(&mut self, c_m: f64, c_c: f64, w_m: &[f64], w_c: &[f64], x: &mut [f64]);
     /// x ← (K + c_m M + c_c C)⁻¹ x.
     fn solve_effective(&mut self, c_m: f64, c_c: f64, x: &mut [f64]);
+    /// The same for two right-hand sides; a basis with a factorisation
+    /// may do both in one pass over it.
+    fn solve_effective_pair(&mut self, c_m: f64, c_c: f64, x: &mut [f64], z: &mut [f64]) {
+        self.solve_effective(c_m, c_c, x);
+        self.solve_effective(c_m, c_c, z);
+    }
     /// One point mass's effective solve: x = (A + N_wᵀu)⁻¹ (M w_m + C w_c +
     /// N_wᵀ(f + m N_w·w_m + 2mṡ N_ψ·w_c)) with A = K + c_m M + c_c C and
     /// u = c₀N_w + c₁N_ψ + c₂N_w″ (Sherman–Morrison), the terms in `point`.
@@ -84,15 +90,21 @@ pub trait LoadBasis {
                 * (self.dot(Row::Deflection, w_m)
                     + 2.0 * point.speed_m_per_s * self.dot(Row::PathSlope, w_c));
         self.scatter(Row::Deflection, coefficient, x);
-        self.solve_effective(c_m, c_c, x);
         if point.mass_kg == 0.0 {
+            self.solve_effective(c_m, c_c, x);
             return;
         }
         let z = scratch;
         z.iter_mut().for_each(|v| *v = 0.0);
         self.scatter(Row::Deflection, 1.0, z);
-        self.solve_effective(c_m, c_c, z);
-        let parts = point.parts;
+        self.solve_effective_pair(c_m, c_c, x, z);
+        self.rank_one_correction(point.parts, z, x);
+    }
+
+    /// x −= z · (u·x)/(1 + u·z), u = c₀N_w + c₁N_ψ + c₂N_w″ from `parts`
+    /// at the rows last located: Sherman–Morrison for (A + N_wᵀu), given
+    /// x = A⁻¹b and z = A⁻¹N_w.
+    fn rank_one_correction(&self, parts: [f64; 3], z: &[f64], x: &mut [f64]) {
         let u_dot = |v: &[f64]| {
             parts[0] * self.dot(Row::Deflection, v)
                 + parts[1] * self.dot(Row::PathSlope, v)

@@ -23,7 +23,7 @@ use nalgebra::{DMatrix, DVector};
 
 use super::basis::{LoadBasis, Row};
 use super::load::Kinematics;
-use crate::numerics::GaussLegendre;
+use crate::numerics::{GaussLegendre, dot};
 
 /// Gauss points per piece of the patch.
 const POINTS_PER_PIECE: usize = 4;
@@ -58,7 +58,7 @@ impl PatchPoint {
     }
 
     pub fn dot(&self, row: Row, x: &[f64]) -> f64 {
-        self.row(row).iter().zip(x).map(|(a, b)| a * b).sum()
+        dot(self.row(row), x)
     }
 
     pub fn scatter(&self, row: Row, c: f64, x: &mut [f64]) {
@@ -156,7 +156,6 @@ pub fn woodbury(u: &[Vec<f64>], z: &[Vec<f64>], x: &mut [f64]) {
     if k == 0 {
         return;
     }
-    let dot = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(p, q)| p * q).sum::<f64>();
     let capacitance = DMatrix::from_fn(k, k, |a, b| f64::from(a == b) + dot(&u[a], &z[b]));
     let ux = DVector::from_fn(k, |a, _| dot(&u[a], x));
     if let Some(y) = capacitance.lu().solve(&ux) {

@@ -32,6 +32,7 @@ use super::basis::{LoadBasis, MuzzleSample, PointMassTerms, Row};
 use super::contact::{PatchPoint, locate_patch, patch_point, woodbury};
 use super::load::{LoadModel, MovingLoad};
 use super::newmark::SecondOrderSystem;
+use crate::numerics::dot;
 
 /// Which side of a landing of the time grid the rows are taken from: a load
 /// on a discontinuity then sees the region it leaves during the step that
@@ -354,9 +355,9 @@ impl<B: LoadBasis> MovingMass<B> {
         let n = self.basis.dimension();
         // The lead runs over the droop too: its height along the path.
         let [droop_y, _, droop_slope] = self.lead_droop;
-        let y = dense_dot(&rows.deflection, &q[..n]) + droop_y;
-        let y_rate = dense_dot(&rows.deflection, &v[..n])
-            + at.speed * (dense_dot(&rows.path_slope, &q[..n]) + droop_slope);
+        let y = dot(&rows.deflection, &q[..n]) + droop_y;
+        let y_rate = dot(&rows.deflection, &v[..n])
+            + at.speed * (dot(&rows.path_slope, &q[..n]) + droop_slope);
         Some(
             suspension.stiffness_n_per_m * (q[n] - y)
                 + suspension.damping_n_s_per_m * (v[n] - y_rate),
@@ -437,25 +438,6 @@ impl<B: LoadBasis> MovingMass<B> {
         let n = self.basis.dimension();
         self.basis.muzzle(&q[..n], &v[..n])
     }
-
-    /// x −= z · (row_u · x)/(1 + row_u · z), row_u = u given by its parts
-    /// (c₀N_w + c₁N_ψ + c₂N_w″): Sherman–Morrison for (A + N_wᵀu).
-    fn rank_one_correction(&self, parts: [f64; 3], z: &[f64], x: &mut [f64]) {
-        let b = &self.basis;
-        let u_dot = |v: &[f64]| {
-            parts[0] * b.dot(Row::Deflection, v)
-                + parts[1] * b.dot(Row::PathSlope, v)
-                + parts[2] * b.dot(Row::Curvature, v)
-        };
-        let factor = u_dot(x) / (1.0 + u_dot(z));
-        for (xi, zi) in x.iter_mut().zip(z) {
-            *xi -= factor * zi;
-        }
-    }
-}
-
-fn dense_dot(a: &[f64], b: &[f64]) -> f64 {
-    a.iter().zip(b).map(|(p, q)| p * q).sum()
 }
 
 /// The share-weighted mean of the points' rows: where a force spread as
@@ -569,7 +551,7 @@ impl<B: LoadBasis> MovingMass<B> {
                         suspension.damping_n_s_per_m,
                         suspension.sprung_mass_kg,
                     );
-                    let delta = dense_dot(&rows.deflection, &w_c[..n]) - w_c[n];
+                    let delta = dot(&rows.deflection, &w_c[..n]) - w_c[n];
                     let rhs_z = m_s * g + m_s * w_m[n] - c * delta;
                     let e = k + c_c * c;
                     let d = e + c_m * m_s;
@@ -628,7 +610,7 @@ impl<B: LoadBasis> MovingMass<B> {
         }
         woodbury(&u, &lefts, &mut x[..n]);
         if let Some((rhs_z, d, r)) = eliminated {
-            x[n] = (rhs_z + dense_dot(&r, &x[..n])) / d;
+            x[n] = (rhs_z + dot(&r, &x[..n])) / d;
         }
     }
 }
@@ -668,7 +650,7 @@ impl<B: LoadBasis> SecondOrderSystem for MovingMass<B> {
             z.iter_mut().for_each(|v| *v = 0.0);
             self.basis.scatter(Row::Deflection, 1.0, &mut z);
             self.basis.solve_mass(&mut z);
-            self.rank_one_correction([m, 0.0, 0.0], &z, a);
+            self.basis.rank_one_correction([m, 0.0, 0.0], &z, a);
             self.scratch = z;
         }
     }

@@ -19,6 +19,7 @@
 use nalgebra::{DMatrix, SymmetricEigen};
 
 use super::banded::{BandedCholesky, SymmetricBanded};
+use crate::numerics::dot;
 
 /// What can stop the eigen-solve.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -120,10 +121,6 @@ impl Operator<'_> {
         self.m.multiply(b, scratch);
         dot(a, scratch)
     }
-}
-
-fn dot(a: &[f64], b: &[f64]) -> f64 {
-    a.iter().zip(b).map(|(x, y)| x * y).sum()
 }
 
 /// A deterministic start vector with components along every mode.

@@ -10,6 +10,7 @@
 
 use super::banded::SymmetricBanded;
 use super::element::Element;
+use crate::derived::Derived;
 use crate::field::FieldEquations;
 use crate::model::{Beam, BeamTheory, Supports};
 use crate::text;
@@ -45,27 +46,7 @@ pub struct FemBeam {
     /// The first two flexible frequencies (rad/s), solved on first use by a
     /// transit (for its damping, and as the check that the mesh is well
     /// conditioned) and shared by every transit on the mesh.
-    pub(crate) first_frequencies: FrequencyCache,
-}
-
-/// Derived from the rest of the mesh once; no part of comparisons.
-#[derive(Clone, Default)]
-pub(crate) struct FrequencyCache(pub(crate) std::sync::OnceLock<Result<Vec<f64>, FemError>>);
-
-impl PartialEq for FrequencyCache {
-    fn eq(&self, _: &FrequencyCache) -> bool {
-        true
-    }
-}
-
-impl std::fmt::Debug for FrequencyCache {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(if self.0.get().is_some() {
-            "solved"
-        } else {
-            "not solved"
-        })
-    }
+    pub(crate) first_frequencies: Derived<Result<Vec<f64>, FemError>>,
 }
 
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -308,7 +289,7 @@ impl FemBeam {
             size,
             stiffness,
             mass,
-            first_frequencies: FrequencyCache::default(),
+            first_frequencies: Derived::default(),
         })
     }
 

@@ -12,8 +12,8 @@ use super::banded::{BandedCholesky, SymmetricBanded};
 use super::modal::{fem_modes, highest_eigenvalue_bound};
 use super::model::{FemBeam, FemError};
 use crate::dynamics::{
-    Kinematics, LoadBasis, MovingLoad, MuzzleSample, PointMassTerms, Row, Transit, TransitResult,
-    TransitSettings, run_to_end,
+    Kinematics, LoadBasis, MovingLoad, MuzzleSample, Row, Transit, TransitResult, TransitSettings,
+    run_to_end,
 };
 use crate::modal::rigid_body_mode_count;
 
@@ -226,45 +226,16 @@ impl LoadBasis for FemBasis<'_> {
         }
     }
 
-    /// The trait's solve, with the load's and N_w's substitutions in one
-    /// pass over the factor.
-    fn solve_point_mass(
-        &mut self,
-        c_m: f64,
-        c_c: f64,
-        point: &PointMassTerms,
-        (w_m, w_c): (&[f64], &[f64]),
-        x: &mut [f64],
-        scratch: &mut [f64],
-    ) {
-        self.effective_load(c_m, c_c, w_m, w_c, x);
-        let coefficient = point.force_n
-            + point.mass_kg
-                * (self.dot(Row::Deflection, w_m)
-                    + 2.0 * point.speed_m_per_s * self.dot(Row::PathSlope, w_c));
-        self.scatter(Row::Deflection, coefficient, x);
-        if point.mass_kg == 0.0 {
-            self.solve_effective(c_m, c_c, x);
-            return;
-        }
-        let z = scratch;
-        z.iter_mut().for_each(|v| *v = 0.0);
-        self.scatter(Row::Deflection, 1.0, z);
+    /// Both substitutions in one pass over the factor (the load's and
+    /// N_w's, in a point mass's solve).
+    fn solve_effective_pair(&mut self, c_m: f64, c_c: f64, x: &mut [f64], z: &mut [f64]) {
         self.refresh_effective(c_m, c_c);
-        let Some((_, factor)) = &self.effective else {
-            x.iter_mut().for_each(|v| *v = f64::NAN);
-            return;
-        };
-        factor.solve_two_in_place(x, z);
-        let parts = point.parts;
-        let u_dot = |v: &[f64]| {
-            parts[0] * self.dot(Row::Deflection, v)
-                + parts[1] * self.dot(Row::PathSlope, v)
-                + parts[2] * self.dot(Row::Curvature, v)
-        };
-        let factor = u_dot(x) / (1.0 + u_dot(z));
-        for (xi, zi) in x.iter_mut().zip(z.iter()) {
-            *xi -= factor * zi;
+        match &self.effective {
+            Some((_, factor)) => factor.solve_two_in_place(x, z),
+            None => {
+                x.iter_mut().for_each(|v| *v = f64::NAN);
+                z.iter_mut().for_each(|v| *v = f64::NAN);
+            }
         }
     }
 
@@ -303,7 +274,6 @@ pub fn rayleigh_for(model: &FemBeam, zeta: f64) -> Result<RayleighDamping, FemEr
     let rigid = rigid_body_mode_count(&model.beam);
     let omegas = model
         .first_frequencies
-        .0
         .get_or_init(|| fem_modes(model, (rigid + 2).min(model.size)).map(|m| m.omegas_rad_s))
         .clone()?;
     if zeta == 0.0 || omegas.len() < rigid + 2 {

@@ -9,8 +9,6 @@
 //! for every mode at one point at every time step, reads the Taylor table
 //! built from it instead ([`super::table`]).
 
-use std::sync::OnceLock;
-
 use nalgebra::{Matrix4, Vector2, Vector4};
 
 use super::ModalError;
@@ -19,6 +17,7 @@ use super::rigid::rigid_body_motions;
 use super::search::natural_frequencies;
 use super::table::ShapeTable;
 use super::transfer_sweep::{self, boundary_block};
+use crate::derived::Derived;
 use crate::field::{FieldEquations, TabulatedWaves};
 use crate::model::{Attachment, Beam, BeamTheory, Supports, stations_m};
 use crate::numerics::GaussLegendre;
@@ -120,30 +119,9 @@ pub struct ModeSet {
     /// What is attached at each joint (`joints[0]` at x = 0, `joints[k + 1]`
     /// at the right end of segment k): their masses join the inner product.
     joints: Vec<Attachment>,
-    /// The shapes tabulated for the transit, built on first use.
-    table: TableCache,
-}
-
-/// A [`ShapeTable`] built once, on first use, and shared by every transit
-/// on the mode set. It is derived from the rest of the set, so it takes no
-/// part in comparisons.
-#[derive(Clone, Default)]
-struct TableCache(OnceLock<Option<ShapeTable>>);
-
-impl PartialEq for TableCache {
-    fn eq(&self, _: &TableCache) -> bool {
-        true
-    }
-}
-
-impl std::fmt::Debug for TableCache {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(match self.0.get() {
-            None => "not built",
-            Some(None) => "too large",
-            Some(Some(_)) => "built",
-        })
-    }
+    /// The shapes tabulated for the transit, built on first use and shared
+    /// by every transit on the set (`None`: too large to keep).
+    table: Derived<Option<ShapeTable>>,
 }
 
 impl ModeSet {
@@ -178,7 +156,7 @@ impl ModeSet {
             rigid_body_modes: 0,
             statics: None,
             joints: disc.joints.clone(),
-            table: TableCache::default(),
+            table: Derived::default(),
         };
         let rigid = rigid_body_motions(beam);
         set.statics = rigid.is_empty().then(|| StaticBeam::new(beam, theory));
@@ -261,7 +239,7 @@ impl ModeSet {
     pub fn truncated(&self, count: usize) -> ModeSet {
         let mut set = self.clone();
         set.modes.truncate(count);
-        set.table = TableCache::default();
+        set.table = Derived::default();
         set.rigid_body_modes = set.rigid_body_modes.min(count);
         set
     }
@@ -317,10 +295,7 @@ impl ModeSet {
     /// The shapes tabulated for the transit (built on the first call), or
     /// `None` where the table would be too large to keep.
     pub fn table(&self) -> Option<&ShapeTable> {
-        self.table
-            .0
-            .get_or_init(|| ShapeTable::build(self))
-            .as_ref()
+        self.table.get_or_init(|| ShapeTable::build(self)).as_ref()
     }
 
     pub(super) fn segment_pieces(&self) -> &[SegmentPieces] {

@@ -101,6 +101,8 @@ impl ShapeTable {
                 })
                 .fold(0.0_f64, f64::max);
             let count = ((length * wavenumber / (2.0 * REACH)).ceil()).max(1.0);
+            // Checked before it becomes an integer (the sum below could
+            // overflow), and again for the whole beam after.
             if !(count * (groups * GROUP * 8) as f64 <= MAX_TABLE_BYTES) {
                 return None;
             }
