@@ -82,12 +82,24 @@ impl PointFields for ModeSet {
         self.statics()
     }
 
+    /// φᵢ(s) from the shape table where there is one (as the transit
+    /// reads it), else exactly.
     fn unit_static_coordinates(&self, s_m: f64, out: &mut [f64]) {
-        let mut values = vec![ModalValue::default(); self.len()];
-        self.values_at(s_m.clamp(0.0, ModeSet::length_m(self)), &mut values);
-        for ((o, mode), v) in out.iter_mut().zip(self.modes()).zip(&values) {
+        let s = s_m.clamp(0.0, ModeSet::length_m(self));
+        let out = &mut out[..self.len()];
+        match self.table() {
+            Some(table) => table.deflections(s, out),
+            None => {
+                let mut values = vec![ModalValue::default(); self.len()];
+                self.values_at(s, &mut values);
+                for (o, v) in out.iter_mut().zip(&values) {
+                    *o = v.deflection;
+                }
+            }
+        }
+        for (o, mode) in out.iter_mut().zip(self.modes()) {
             let w = mode.omega_rad_s;
-            *o = if w > 0.0 { v.deflection / (w * w) } else { 0.0 };
+            *o = if w > 0.0 { *o / (w * w) } else { 0.0 };
         }
     }
 }
@@ -107,20 +119,56 @@ struct Recovery<'a> {
     weights: Weights,
     unit: Vec<f64>,
     shifted: Vec<f64>,
-    /// The static completion along the points at the step.
-    line: Vec<[f64; 4]>,
+    /// The step's forces where they bear, (x, N): scratch.
+    forces: Vec<(f64, f64)>,
     /// Whether the rotation and the velocity are wanted too.
     all_fields: bool,
 }
 
-/// y, θ, M, Q and ẏ at a point at one time.
-#[derive(Debug, Clone, Copy, Default)]
-struct Sample {
-    deflection: f64,
-    rotation: f64,
-    velocity: f64,
-    moment: f64,
-    shear: f64,
+/// y, θ, ẏ, M and Q at every point at one time, field by field (each
+/// one run over the points, as the column products and the static line
+/// write them and the envelope reads them).
+#[derive(Debug, Clone, Default)]
+struct Samples {
+    deflection: Vec<f64>,
+    rotation: Vec<f64>,
+    velocity: Vec<f64>,
+    moment: Vec<f64>,
+    shear: Vec<f64>,
+}
+
+impl Samples {
+    fn zeros(points: usize) -> Samples {
+        Samples {
+            deflection: vec![0.0; points],
+            rotation: vec![0.0; points],
+            velocity: vec![0.0; points],
+            moment: vec![0.0; points],
+            shear: vec![0.0; points],
+        }
+    }
+
+    fn fields(&mut self) -> [&mut Vec<f64>; 5] {
+        [
+            &mut self.deflection,
+            &mut self.rotation,
+            &mut self.velocity,
+            &mut self.moment,
+            &mut self.shear,
+        ]
+    }
+
+    /// Point j's fields.
+    fn point(&self, j: usize, x_m: f64) -> PointState {
+        PointState {
+            x_m,
+            deflection_m: self.deflection[j],
+            rotation_rad: self.rotation[j],
+            velocity_m_per_s: self.velocity[j],
+            moment_n_m: self.moment[j],
+            shear_n: self.shear[j],
+        }
+    }
 }
 
 /// The points' weights: for the modes (every coordinate at every point) a
@@ -141,8 +189,6 @@ struct DenseWeights {
     rotation: Vec<f64>,
     moment: Vec<f64>,
     shear: Vec<f64>,
-    /// Scratch: the step's sums, field by field over the points.
-    sums: [Vec<f64>; 5],
 }
 
 impl DenseWeights {
@@ -166,33 +212,33 @@ impl DenseWeights {
             rotation: column(|w| w.rotation),
             moment: column(|w| w.moment),
             shear: column(|w| w.shear),
-            sums: std::array::from_fn(|_| vec![0.0; points]),
         })
     }
 
     /// Every point's fields from q and v, into `out`; the rotation and the
-    /// velocity only where `all` (the envelope has no use for them).
-    fn samples(&mut self, q: &[f64], v: &[f64], all: bool, out: &mut [Sample]) {
-        let p = self.points;
-        let [y, theta, velocity, m, shear] = &mut self.sums;
-        for s in [&mut *y, &mut *theta, &mut *velocity, &mut *m, &mut *shear] {
-            s.fill(0.0);
+    /// velocity only where `all` (the envelope has no use for them: they
+    /// are left as they were).
+    fn samples(&self, q: &[f64], v: &[f64], all: bool, out: &mut Samples) {
+        for field in out.fields() {
+            field.resize(self.points, 0.0);
         }
-        add_columns(y, &self.deflection, q);
-        add_columns(m, &self.moment, q);
-        add_columns(shear, &self.shear, q);
+        let fields = [
+            (&mut out.deflection, &self.deflection, q),
+            (&mut out.moment, &self.moment, q),
+            (&mut out.shear, &self.shear, q),
+        ];
+        for (sum, columns, x) in fields {
+            sum.fill(0.0);
+            add_columns(sum, columns, x);
+        }
         if all {
-            add_columns(theta, &self.rotation, q);
-            add_columns(velocity, &self.deflection, v);
-        }
-        for (j, o) in out.iter_mut().enumerate().take(p) {
-            *o = Sample {
-                deflection: y[j],
-                rotation: theta[j],
-                velocity: velocity[j],
-                moment: m[j],
-                shear: shear[j],
-            };
+            for (sum, columns, x) in [
+                (&mut out.rotation, &self.rotation, q),
+                (&mut out.velocity, &self.deflection, v),
+            ] {
+                sum.fill(0.0);
+                add_columns(sum, columns, x);
+            }
         }
     }
 }
@@ -224,7 +270,7 @@ impl PointWeights {
 
     /// y, θ, M, Q from the coordinates q and ẏ from their velocities v;
     /// `gathered` is scratch for a point's own coordinates.
-    fn sample(&self, q: &[f64], v: &[f64], gathered: &mut Vec<f64>) -> Sample {
+    fn sample(&self, q: &[f64], v: &[f64], gathered: &mut Vec<f64>) -> [f64; 5] {
         let (q, v): (&[f64], &[f64]) = match &self.coordinates {
             None => (q, v),
             Some(c) => {
@@ -234,13 +280,13 @@ impl PointWeights {
                 gathered.split_at(c.len())
             }
         };
-        Sample {
-            deflection: dot(&self.deflection, q),
-            rotation: dot(&self.rotation, q),
-            velocity: dot(&self.deflection, v),
-            moment: dot(&self.moment, q),
-            shear: dot(&self.shear, q),
-        }
+        [
+            dot(&self.deflection, q),
+            dot(&self.rotation, q),
+            dot(&self.deflection, v),
+            dot(&self.moment, q),
+            dot(&self.shear, q),
+        ]
     }
 }
 
@@ -259,75 +305,85 @@ impl<'a> Recovery<'a> {
             weights,
             unit: vec![0.0; result.dimension],
             shifted: vec![0.0; result.dimension],
-            line: Vec::new(),
+            forces: Vec::new(),
             all_fields: true,
         }
     }
 
     /// Every point's fields at step k, into `out`.
-    fn at_step(&mut self, k: usize, out: &mut [Sample]) {
+    fn at_step(&mut self, k: usize, out: &mut Samples) {
         let r = self.result;
-        let (mut q, v) = (r.coordinates(k), r.coordinate_velocities(k));
-        let mut statics = false;
+        let (q, v) = (r.coordinates(k), r.coordinate_velocities(k));
         let bearing = r.bearing_at(k);
-        if let Some(beam) = self.fields.static_completion()
-            && !bearing.is_empty()
-        {
-            // Each load's force where it bears: at its position, or spread
-            // evenly over the part of its contact patch on the beam (Gauss
-            // points), as the transit spreads it.
-            let length = self.fields.length_m();
-            let patch = r.load.patch_length_m(length);
-            self.shifted.copy_from_slice(q);
-            let mut line = std::mem::take(&mut self.line);
-            line.clear();
-            line.resize(self.xs_m.len(), [0.0; 4]);
-            let mut complete = true;
-            'loads: for &(s, force) in &bearing {
-                let points = bearing_points(s, patch, length);
-                let total: f64 = points.iter().map(|p| p.1).sum();
-                if !(total > 0.0) {
-                    complete = false;
-                    break;
-                }
-                for &(x, share) in &points {
-                    let f = force * share / total;
-                    let added = beam.states_along_into(f, x, &self.xs_m, |j, p| {
-                        for c in 0..4 {
-                            line[j][c] += p[c];
-                        }
-                    });
-                    if added.is_err() {
-                        complete = false;
-                        break 'loads;
-                    }
-                    self.fields.unit_static_coordinates(x, &mut self.unit);
-                    for (o, ui) in self.shifted.iter_mut().zip(&self.unit) {
-                        *o -= f * ui;
-                    }
-                }
+        let Some(beam) = self
+            .fields
+            .static_completion()
+            .filter(|_| !bearing.is_empty())
+        else {
+            self.samples(q, v, out);
+            return;
+        };
+        // Each load's force where it bears: at its position, or spread
+        // evenly over the part of its contact patch on the beam (Gauss
+        // points), as the transit spreads it.
+        let length = self.fields.length_m();
+        let patch = r.load.patch_length_m(length);
+        let mut forces = std::mem::take(&mut self.forces);
+        forces.clear();
+        for &(s, force) in &bearing {
+            let points = bearing_points(s, patch, length);
+            let total: f64 = points.iter().map(|p| p.1).sum();
+            if !(total > 0.0) {
+                self.forces = forces;
+                self.samples(q, v, out);
+                return;
             }
-            self.line = line;
-            if complete {
-                q = &self.shifted;
-                statics = true;
+            forces.extend(points.iter().map(|&(x, share)| (x, force * share / total)));
+        }
+        // The modal sum of the dynamic part, q less each force's modal
+        // static response, then the exact static solution added point by
+        // point.
+        let mut shifted = std::mem::take(&mut self.shifted);
+        shifted.copy_from_slice(q);
+        for &(x, f) in &forces {
+            self.fields.unit_static_coordinates(x, &mut self.unit);
+            for (o, ui) in shifted.iter_mut().zip(&self.unit) {
+                *o -= f * ui;
             }
         }
-        match &mut self.weights {
+        self.samples(&shifted, v, out);
+        self.shifted = shifted;
+        for &(x, f) in &forces {
+            let added = beam.states_along_into(f, x, &self.xs_m, |j, p| {
+                out.deflection[j] += p[0];
+                out.rotation[j] += p[1];
+                out.moment[j] += p[2];
+                out.shear[j] += p[3];
+            });
+            if added.is_err() {
+                // No static solution here: the plain modal sum instead.
+                self.samples(q, v, out);
+                break;
+            }
+        }
+        self.forces = forces;
+    }
+
+    /// The modal sums at every point from q and v, into `out`.
+    fn samples(&self, q: &[f64], v: &[f64], out: &mut Samples) {
+        match &self.weights {
             Weights::Dense(dense) => dense.samples(q, v, self.all_fields, out),
             Weights::Sparse(points) => {
                 let mut gathered = Vec::new();
-                for (point, o) in points.iter().zip(out.iter_mut()) {
-                    *o = point.sample(q, v, &mut gathered);
+                for field in out.fields() {
+                    field.resize(points.len(), 0.0);
                 }
-            }
-        }
-        if statics {
-            for (o, z) in out.iter_mut().zip(&self.line) {
-                o.deflection += z[0];
-                o.rotation += z[1];
-                o.moment += z[2];
-                o.shear += z[3];
+                for (j, point) in points.iter().enumerate() {
+                    let values = point.sample(q, v, &mut gathered);
+                    for (field, value) in out.fields().into_iter().zip(values) {
+                        field[j] = value;
+                    }
+                }
             }
         }
     }
@@ -378,15 +434,15 @@ impl ProbeHistory {
             moment_n_m: Vec::with_capacity(steps),
             shear_n: Vec::with_capacity(steps),
         };
-        let mut sample = [Sample::default()];
+        let mut sample = Samples::zeros(1);
         for k in 0..steps {
             recovery.at_step(k, &mut sample);
-            let s = sample[0];
-            h.deflection_m.push(s.deflection);
-            h.rotation_rad.push(s.rotation);
-            h.velocity_m_per_s.push(s.velocity);
-            h.moment_n_m.push(s.moment);
-            h.shear_n.push(s.shear);
+            let s = sample.point(0, x);
+            h.deflection_m.push(s.deflection_m);
+            h.rotation_rad.push(s.rotation_rad);
+            h.velocity_m_per_s.push(s.velocity_m_per_s);
+            h.moment_n_m.push(s.moment_n_m);
+            h.shear_n.push(s.shear_n);
         }
         h
     }
@@ -420,18 +476,11 @@ pub fn beam_at_step(
     let length = fields.length_m();
     let xs: Vec<f64> = xs_m.iter().map(|x| x.clamp(0.0, length)).collect();
     let mut recovery = Recovery::new(result, fields, xs.clone());
-    let mut samples = vec![Sample::default(); xs.len()];
+    let mut samples = Samples::zeros(xs.len());
     recovery.at_step(k.min(result.times_s.len().saturating_sub(1)), &mut samples);
     xs.iter()
-        .zip(&samples)
-        .map(|(&x_m, s)| PointState {
-            x_m,
-            deflection_m: s.deflection,
-            rotation_rad: s.rotation,
-            velocity_m_per_s: s.velocity,
-            moment_n_m: s.moment,
-            shear_n: s.shear,
-        })
+        .enumerate()
+        .map(|(j, &x_m)| samples.point(j, x_m))
         .collect()
 }
 
@@ -621,25 +670,26 @@ impl Envelope {
         xs.dedup();
         let mut recovery = Recovery::new(result, fields, xs.clone());
         recovery.all_fields = false;
-        let mut samples = vec![Sample::default(); xs.len()];
+        let mut samples = Samples::zeros(xs.len());
         let t0 = result.times_s[0];
         recovery.at_step(0, &mut samples);
         let mut points: Vec<EnvelopePoint> = xs
             .iter()
-            .zip(&samples)
-            .map(|(&x_m, s)| EnvelopePoint {
+            .enumerate()
+            .map(|(j, &x_m)| EnvelopePoint {
                 x_m,
-                deflection_m: Extremes::starting(s.deflection, t0),
-                moment_n_m: Extremes::starting(s.moment, t0),
-                shear_n: Extremes::starting(s.shear, t0),
+                deflection_m: Extremes::starting(samples.deflection[j], t0),
+                moment_n_m: Extremes::starting(samples.moment[j], t0),
+                shear_n: Extremes::starting(samples.shear[j], t0),
             })
             .collect();
         for (k, &t) in result.times_s.iter().enumerate().skip(1) {
             recovery.at_step(k, &mut samples);
-            for (p, s) in points.iter_mut().zip(&samples) {
-                p.deflection_m.record(s.deflection, t);
-                p.moment_n_m.record(s.moment, t);
-                p.shear_n.record(s.shear, t);
+            let fields = (&samples.deflection, &samples.moment, &samples.shear);
+            for (j, p) in points.iter_mut().enumerate() {
+                p.deflection_m.record(fields.0[j], t);
+                p.moment_n_m.record(fields.1[j], t);
+                p.shear_n.record(fields.2[j], t);
             }
         }
         Envelope { points }

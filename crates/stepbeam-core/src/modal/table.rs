@@ -166,13 +166,7 @@ impl ShapeTable {
     /// the path's slope the centreline's where `centreline`, else the
     /// section rotation.
     pub fn evaluate(&self, segment: usize, x_m: f64, centreline: bool, rows: &mut ModeRows) {
-        let seg = &self.segments[segment];
-        let length = seg.piece_length_m * seg.piece_count as f64;
-        let local = (x_m - seg.x_start_m).clamp(0.0, length);
-        let piece = ((local * seg.pieces_per_m) as usize).min(seg.piece_count - 1);
-        let t = local - (piece as f64 + 0.5) * seg.piece_length_m;
-        let size = self.modes.div_ceil(LANES) * GROUP;
-        let block = &self.coefficients[(seg.first_piece + piece) * size..][..size];
+        let (block, t) = self.piece(segment, x_m);
         let slope = if centreline { SLOPE } else { ROTATION };
         #[cfg(target_arch = "x86_64")]
         if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
@@ -182,6 +176,42 @@ impl ShapeTable {
             return;
         }
         horner(block, t, slope, rows, |a, t, c| a * t + c);
+    }
+
+    /// Every mode's deflection φ at x, into `out`: φ is continuous across
+    /// the steps, so the segment is any that holds x.
+    pub fn deflections(&self, x_m: f64, out: &mut [f64]) {
+        let segment = self
+            .segments
+            .iter()
+            .rposition(|s| x_m >= s.x_start_m)
+            .unwrap_or(0);
+        let (block, t) = self.piece(segment, x_m);
+        let out = &mut out[..self.modes];
+        for (g, group) in block.chunks_exact(GROUP).enumerate() {
+            let terms = &group[DEFLECTION * TERMS * LANES..][..TERMS * LANES];
+            for (l, o) in out.iter_mut().skip(g * LANES).take(LANES).enumerate() {
+                *o = (0..TERMS)
+                    .rev()
+                    .fold(0.0, |a, j| a * t + terms[j * LANES + l]);
+            }
+        }
+    }
+
+    /// The coefficients of the piece of `segment` holding x (clamped into
+    /// it), and x's offset from the piece's centre.
+    #[inline(always)]
+    fn piece(&self, segment: usize, x_m: f64) -> (&[f64], f64) {
+        let seg = &self.segments[segment];
+        let length = seg.piece_length_m * seg.piece_count as f64;
+        let local = (x_m - seg.x_start_m).clamp(0.0, length);
+        let piece = ((local * seg.pieces_per_m) as usize).min(seg.piece_count - 1);
+        let t = local - (piece as f64 + 0.5) * seg.piece_length_m;
+        let size = self.modes.div_ceil(LANES) * GROUP;
+        (
+            &self.coefficients[(seg.first_piece + piece) * size..][..size],
+            t,
+        )
     }
 
     /// The number of modes tabulated.

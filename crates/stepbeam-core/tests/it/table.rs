@@ -38,11 +38,12 @@ fn worst_table_error(
         xs.push((step, Some(k)));
         xs.push((step, Some(k + 1)));
     }
-    let mut records: Vec<[Vec<f64>; 6]> = Vec::new();
+    let mut records: Vec<[Vec<f64>; 7]> = Vec::new();
+    let mut alone = vec![0.0; n];
     for &(x, segment) in &xs {
         let segment = segment.unwrap_or_else(|| modes.segment_at(x));
         modes.values_at_location(modes.locate_in(segment, x), &mut exact);
-        let mut record: [Vec<f64>; 6] = Default::default();
+        let mut record: [Vec<f64>; 7] = Default::default();
         for centreline in [false, true] {
             table.evaluate(segment, x, centreline, &mut rows);
             let slope: Vec<f64> = exact
@@ -58,6 +59,10 @@ fn worst_table_error(
                 .map(|i| rows.curvature[i] - exact[i].curvature)
                 .collect();
         }
+        // The deflections alone (the static completion's φ(s)), the segment
+        // found by the table itself.
+        table.deflections(x, &mut alone);
+        record[6] = (0..n).map(|i| alone[i] - exact[i].deflection).collect();
         records.push(record);
     }
     // Each mode's largest exact magnitude of φ, ψ, φ′, φ″, then its
@@ -83,8 +88,8 @@ fn worst_table_error(
             [amplitude, amplitude * k, amplitude * k, amplitude * k * k]
         })
         .collect();
-    let names = ["φ", "ψ", "φ″", "φ", "φ′", "φ″"];
-    let scale_of = [0, 1, 3, 0, 2, 3];
+    let names = ["φ", "ψ", "φ″", "φ", "φ′", "φ″", "φ alone"];
+    let scale_of = [0, 1, 3, 0, 2, 3, 0];
     let mut worst = (0.0, 0, "", 0.0);
     for (record, &(x, _)) in records.iter().zip(&xs) {
         for (r, errors) in record.iter().enumerate() {
