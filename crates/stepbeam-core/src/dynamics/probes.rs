@@ -88,7 +88,7 @@ impl PointFields for ModeSet {
         let s = s_m.clamp(0.0, ModeSet::length_m(self));
         let out = &mut out[..self.len()];
         match self.table() {
-            Some(table) => table.deflections(s, out),
+            Some(table) => table.deflections(self.segment_at(s), s, out),
             None => {
                 let mut values = vec![ModalValue::default(); self.len()];
                 self.values_at(s, &mut values);

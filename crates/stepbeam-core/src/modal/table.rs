@@ -178,14 +178,10 @@ impl ShapeTable {
         horner(block, t, slope, rows, |a, t, c| a * t + c);
     }
 
-    /// Every mode's deflection φ at x, into `out`: φ is continuous across
-    /// the steps, so the segment is any that holds x.
-    pub fn deflections(&self, x_m: f64, out: &mut [f64]) {
-        let segment = self
-            .segments
-            .iter()
-            .rposition(|s| x_m >= s.x_start_m)
-            .unwrap_or(0);
+    /// Every mode's deflection φ at x in segment `segment` (x clamped into
+    /// it), into `out`: φ is continuous across the steps, so on one either
+    /// side's segment gives it.
+    pub fn deflections(&self, segment: usize, x_m: f64, out: &mut [f64]) {
         let (block, t) = self.piece(segment, x_m);
         let out = &mut out[..self.modes];
         for (g, group) in block.chunks_exact(GROUP).enumerate() {

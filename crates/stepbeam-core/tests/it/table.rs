@@ -59,9 +59,8 @@ fn worst_table_error(
                 .map(|i| rows.curvature[i] - exact[i].curvature)
                 .collect();
         }
-        // The deflections alone (the static completion's φ(s)), the segment
-        // found by the table itself.
-        table.deflections(x, &mut alone);
+        // The deflections alone (the static completion's φ(s)).
+        table.deflections(segment, x, &mut alone);
         record[6] = (0..n).map(|i| alone[i] - exact[i].deflection).collect();
         records.push(record);
     }
