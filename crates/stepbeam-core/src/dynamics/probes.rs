@@ -7,7 +7,7 @@ use super::transit::TransitResult;
 use crate::modal::{ModalValue, ModeSet};
 use crate::model::{Support, Supports};
 use crate::numerics::{add_columns, dot};
-use crate::statics::{StaticBeam, StaticError};
+use crate::statics::{StateSums, StaticBeam, StaticError};
 
 /// The observation points when none are asked for: the free end if there is
 /// one (the muzzle first), else midspan.
@@ -354,12 +354,14 @@ impl<'a> Recovery<'a> {
         self.samples(&shifted, v, out);
         self.shifted = shifted;
         for &(x, f) in &forces {
-            let added = beam.states_along_into(f, x, &self.xs_m, |j, p| {
-                out.deflection[j] += p[0];
-                out.rotation[j] += p[1];
-                out.moment[j] += p[2];
-                out.shear[j] += p[3];
-            });
+            let sums = StateSums {
+                deflection: &mut out.deflection,
+                // The envelope reads no rotation.
+                rotation: self.all_fields.then_some(&mut out.rotation[..]),
+                moment: &mut out.moment,
+                shear: &mut out.shear,
+            };
+            let added = beam.add_states_along(f, x, &self.xs_m, sums);
             if added.is_err() {
                 // No static solution here: the plain modal sum instead.
                 self.samples(q, v, out);
@@ -567,24 +569,6 @@ pub struct Extremes {
 }
 
 impl Extremes {
-    fn starting(value: f64, time_s: f64) -> Self {
-        Extremes {
-            max: value,
-            max_time_s: time_s,
-            min: value,
-            min_time_s: time_s,
-        }
-    }
-
-    fn record(&mut self, value: f64, time_s: f64) {
-        if value > self.max {
-            (self.max, self.max_time_s) = (value, time_s);
-        }
-        if value < self.min {
-            (self.min, self.min_time_s) = (value, time_s);
-        }
-    }
-
     /// The larger magnitude of the two.
     pub fn largest_abs(&self) -> f64 {
         self.max.abs().max(self.min.abs())
@@ -650,6 +634,92 @@ impl EnvelopePoint {
     }
 }
 
+/// One field's extremes at every point so far, kept field by field: the
+/// update is then a compare-and-select over whole vectors, which runs
+/// several points at a time (per point, with branches, it cannot).
+struct RunningExtremes {
+    max: Vec<f64>,
+    max_time_s: Vec<f64>,
+    min: Vec<f64>,
+    min_time_s: Vec<f64>,
+}
+
+impl RunningExtremes {
+    fn starting(values: &[f64], time_s: f64) -> RunningExtremes {
+        RunningExtremes {
+            max: values.to_vec(),
+            max_time_s: vec![time_s; values.len()],
+            min: values.to_vec(),
+            min_time_s: vec![time_s; values.len()],
+        }
+    }
+
+    /// A value above the largest so far (below the smallest) replaces it
+    /// and its time; a NaN changes nothing.
+    fn record(&mut self, values: &[f64], time_s: f64) {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU has just been found to have the feature.
+            unsafe { self.record_avx2(values, time_s) };
+            return;
+        }
+        self.record_with(values, time_s);
+    }
+
+    /// The same, four points a time.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    fn record_avx2(&mut self, values: &[f64], time_s: f64) {
+        self.record_with(values, time_s);
+    }
+
+    #[inline(always)]
+    fn record_with(&mut self, values: &[f64], time_s: f64) {
+        keep_where(
+            values,
+            &mut self.max,
+            &mut self.max_time_s,
+            time_s,
+            |v, m| v > m,
+        );
+        keep_where(
+            values,
+            &mut self.min,
+            &mut self.min_time_s,
+            time_s,
+            |v, m| v < m,
+        );
+    }
+
+    fn at(&self, j: usize) -> Extremes {
+        Extremes {
+            max: self.max[j],
+            max_time_s: self.max_time_s[j],
+            min: self.min[j],
+            min_time_s: self.min_time_s[j],
+        }
+    }
+}
+
+/// Where `better(value, kept)`, the value and the time replace the kept
+/// ones; written as bit masks, without branches, so that it runs several
+/// points at a time.
+#[inline(always)]
+fn keep_where(
+    values: &[f64],
+    kept: &mut [f64],
+    kept_time_s: &mut [f64],
+    time_s: f64,
+    better: impl Fn(f64, f64) -> bool,
+) {
+    let t = time_s.to_bits();
+    for ((k, kt), &v) in kept.iter_mut().zip(kept_time_s.iter_mut()).zip(values) {
+        let mask = 0u64.wrapping_sub(u64::from(better(v, *k)));
+        *k = f64::from_bits((v.to_bits() & mask) | (k.to_bits() & !mask));
+        *kt = f64::from_bits((t & mask) | (kt.to_bits() & !mask));
+    }
+}
+
 #[derive(Debug, Clone, PartialEq)]
 pub struct Envelope {
     pub points: Vec<EnvelopePoint>,
@@ -673,25 +743,25 @@ impl Envelope {
         let mut samples = Samples::zeros(xs.len());
         let t0 = result.times_s[0];
         recovery.at_step(0, &mut samples);
-        let mut points: Vec<EnvelopePoint> = xs
+        let mut deflection = RunningExtremes::starting(&samples.deflection, t0);
+        let mut moment = RunningExtremes::starting(&samples.moment, t0);
+        let mut shear = RunningExtremes::starting(&samples.shear, t0);
+        for (k, &t) in result.times_s.iter().enumerate().skip(1) {
+            recovery.at_step(k, &mut samples);
+            deflection.record(&samples.deflection, t);
+            moment.record(&samples.moment, t);
+            shear.record(&samples.shear, t);
+        }
+        let points = xs
             .iter()
             .enumerate()
             .map(|(j, &x_m)| EnvelopePoint {
                 x_m,
-                deflection_m: Extremes::starting(samples.deflection[j], t0),
-                moment_n_m: Extremes::starting(samples.moment[j], t0),
-                shear_n: Extremes::starting(samples.shear[j], t0),
+                deflection_m: deflection.at(j),
+                moment_n_m: moment.at(j),
+                shear_n: shear.at(j),
             })
             .collect();
-        for (k, &t) in result.times_s.iter().enumerate().skip(1) {
-            recovery.at_step(k, &mut samples);
-            let fields = (&samples.deflection, &samples.moment, &samples.shear);
-            for (j, p) in points.iter_mut().enumerate() {
-                p.deflection_m.record(fields.0[j], t);
-                p.moment_n_m.record(fields.1[j], t);
-                p.shear_n.record(fields.2[j], t);
-            }
-        }
         Envelope { points }
     }
 

@@ -13,7 +13,7 @@ use stepbeam_core::fem::{BandedCholesky, FemBeam, simulate as fem_simulate};
 use stepbeam_core::modal::ModeSet;
 use stepbeam_core::model::{Beam, BeamTheory, Material, Segment, Support, Supports};
 use stepbeam_core::scenario::{Draft, Scenario};
-use stepbeam_core::statics::{StaticBeam, StaticError};
+use stepbeam_core::statics::{StateSums, StaticBeam, StaticError};
 
 use crate::support::{assert_relative, uniform_beam};
 
@@ -183,6 +183,55 @@ fn stepped_static_deflection_matches_the_finite_elements_when_indeterminate() {
         let fem = f[at_node(x, 0).unwrap()];
         let exact = statics.deflection_m(force, a, x).unwrap();
         assert_relative(&format!("y({x}) by elements"), fem, exact, 1e-8);
+    }
+}
+
+#[test]
+fn the_static_line_added_field_by_field_is_the_states_along() {
+    // add_states_along is states_along's arithmetic written over slices
+    // (the envelope's path): the same expressions in the same order, so
+    // the same values to the bit, with or without the rotation, wherever
+    // the force stands (an end, a step, inside a segment, between stations).
+    let stations: Vec<f64> = (0..=40).map(|k| 0.25 * k as f64).collect();
+    let start = |k: usize| {
+        (0..stations.len())
+            .map(|j| (j * 7 + k) as f64 * 0.1)
+            .collect::<Vec<_>>()
+    };
+    let clamped_pinned = Supports {
+        left: Support::Clamped,
+        right: Support::Pinned,
+    };
+    for supports in [PINNED, clamped_pinned] {
+        let statics = StaticBeam::new(&stepped_girder(supports), BeamTheory::Timoshenko);
+        for a in [0.0, 1.1, 3.0, 5.125, 7.0, 9.99, 10.0] {
+            let line = statics.states_along(2.5e4, a, &stations).unwrap();
+            for with_rotation in [true, false] {
+                let mut fields = [start(0), start(1), start(2), start(3)];
+                let [deflection, rotation, moment, shear] = &mut fields;
+                let sums = StateSums {
+                    deflection,
+                    rotation: with_rotation.then_some(&mut rotation[..]),
+                    moment,
+                    shear,
+                };
+                statics.add_states_along(2.5e4, a, &stations, sums).unwrap();
+                for (j, z) in line.iter().enumerate() {
+                    for (field, component) in [(0, 0), (1, 1), (2, 2), (3, 3)] {
+                        let expected = if component == 1 && !with_rotation {
+                            start(field)[j]
+                        } else {
+                            start(field)[j] + z[component]
+                        };
+                        assert_eq!(
+                            fields[field][j], expected,
+                            "field {field} at x = {} with the force at {a}",
+                            stations[j]
+                        );
+                    }
+                }
+            }
+        }
     }
 }
 
