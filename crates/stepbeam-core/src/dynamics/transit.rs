@@ -350,8 +350,7 @@ impl<B: LoadBasis> Transit<B> {
         let dimension = basis.dimension();
         let mut system = MovingMass::new(basis, load.clone());
         let breaks = landing_times(&system, load, exit_time_s, settings.time_step_s);
-        // Every landing adds at most one step.
-        let steps = (end_time_s / settings.time_step_s).ceil() + 1.0 + breaks.len() as f64;
+        let steps = step_bound(end_time_s, settings.time_step_s, breaks.len());
         if steps.is_nan() || steps > MAX_STEPS as f64 {
             return Err(TransitError::TooManySteps { steps });
         }
@@ -485,6 +484,15 @@ impl<B: LoadBasis> Transit<B> {
         }
     }
 
+    /// The most states a run to the end records.
+    fn step_bound(&self) -> usize {
+        step_bound(
+            self.end_time_s,
+            self.settings.time_step_s,
+            self.breaks.len(),
+        ) as usize
+    }
+
     fn next_grid_time_s(&self) -> f64 {
         self.grid.time_s(self.grid_index + 1)
     }
@@ -581,6 +589,13 @@ pub struct TransitResult {
     pub exit_time_s: f64,
 }
 
+/// The most states a transit to `end_time_s` records: the grid's points,
+/// the start, and one more for every landing (a crossing, an entry or an
+/// exit off the grid).
+fn step_bound(end_time_s: f64, time_step_s: f64, landings: usize) -> f64 {
+    (end_time_s / time_step_s).ceil() + 1.0 + landings as f64
+}
+
 /// Runs a transit on the modal model from rest to its end.
 pub fn simulate(
     modes: &ModeSet,
@@ -594,7 +609,10 @@ pub fn simulate(
 pub fn run_to_end<B: LoadBasis>(mut transit: Transit<B>) -> Result<TransitResult, TransitError> {
     let n = transit.system.basis().dimension();
     let loads = transit.system.load_count();
-    let capacity = (transit.end_time_s / transit.settings.time_step_s).ceil() as usize + 2;
+    // The bound the transit was checked against: every landing off the
+    // grid adds a step, and a record that outgrew its capacity would be
+    // copied over again.
+    let capacity = transit.step_bound();
     let mut result = TransitResult {
         load: transit.load.clone(),
         settings: transit.settings,

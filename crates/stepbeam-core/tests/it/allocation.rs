@@ -6,7 +6,9 @@
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 
-use stepbeam_core::dynamics::{Kinematics, LoadModel, MovingLoad, Transit, TransitSettings};
+use stepbeam_core::dynamics::{
+    Kinematics, LoadModel, LoadMotion, MovingLoad, Transit, TransitSettings, run_to_end,
+};
 use stepbeam_core::modal::ModeSet;
 use stepbeam_core::model::{Beam, BeamTheory};
 
@@ -82,4 +84,35 @@ fn the_time_loop_allocates_nothing() {
         assert!(steps >= 200, "{name}: {steps} steps");
         assert_eq!(count, 0, "{name}: {count} allocations in {steps} steps");
     }
+}
+
+#[test]
+fn the_record_of_a_transit_is_allocated_once() {
+    // Every landing off the time grid (a step of section crossed, the
+    // exit) adds a step beyond the grid's; a record sized for the grid
+    // alone outgrew its vectors and copied them over. Sized for the bound
+    // the transit is checked against, each vector is allocated once,
+    // whatever the speed puts off the grid.
+    let beam = Beam::paper_table1();
+    let modes = ModeSet::compute(&beam, BeamTheory::Timoshenko, 8).expect("modes");
+    assert!(modes.table().is_some());
+    let settings = TransitSettings::default();
+    let mut counts = Vec::new();
+    for speed_m_per_s in [100.0, 333.3, 757.0, 1099.0] {
+        let mut load = MovingLoad::paper();
+        load.motion = LoadMotion::uniform(0.0, speed_m_per_s, 0.0);
+        let transit = Transit::modal(&modes, &load, &settings).expect("transit");
+        let before = allocations();
+        let result = run_to_end(transit).expect("transit");
+        counts.push((speed_m_per_s, allocations() - before, result.times_s.len()));
+    }
+    // times, q, q̇, the muzzle, the force, each load's force, and the
+    // clone of the load that the result keeps (its followers: none).
+    for &(speed, count, steps) in &counts {
+        assert!(
+            count <= 6,
+            "{speed} m/s: {count} allocations for {steps} steps"
+        );
+    }
+    assert!(counts.iter().all(|c| c.1 == counts[0].1), "{counts:?}");
 }
