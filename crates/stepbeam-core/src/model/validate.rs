@@ -43,9 +43,14 @@ impl fmt::Display for FieldError {
 }
 
 /// A check on one number; `None` when it passes. The value is shown to six
-/// significant digits.
-pub fn check_number(field: &str, value: f64, rule: NumberRule) -> Option<FieldError> {
-    let bad = |reason: String| Some(FieldError::new(field, text::number(value), reason));
+/// significant digits. The field's name is built only for a problem: a
+/// sweep checks a million scenarios, nearly all of them sound.
+pub fn check_number(
+    field: impl FnOnce() -> String,
+    value: f64,
+    rule: NumberRule,
+) -> Option<FieldError> {
+    let bad = |reason: String| Some(FieldError::new(field(), text::number(value), reason));
     if !value.is_finite() {
         return bad("must be a finite number".into());
     }
@@ -111,12 +116,12 @@ pub fn validate_material(prefix: &str, m: &Material) -> Vec<FieldError> {
     let mut errors = Vec::new();
     let field = |name: &str| format!("{prefix}.{name}");
     errors.extend(check_number(
-        &field("youngs_modulus"),
+        || field("youngs_modulus"),
         m.youngs_modulus_pa,
         NumberRule::Positive,
     ));
     errors.extend(check_number(
-        &field("poisson_ratio"),
+        || field("poisson_ratio"),
         m.poisson_ratio,
         NumberRule::OpenRange {
             min: -1.0,
@@ -124,17 +129,17 @@ pub fn validate_material(prefix: &str, m: &Material) -> Vec<FieldError> {
         },
     ));
     errors.extend(check_number(
-        &field("density"),
+        || field("density"),
         m.density_kg_per_m3,
         NumberRule::Positive,
     ));
     if let ShearCoefficient::Value(k) = m.shear_coefficient {
-        let name = field("shear_coefficient");
-        if let Some(e) = check_number(&name, k, NumberRule::Positive) {
+        let name = || field("shear_coefficient");
+        if let Some(e) = check_number(name, k, NumberRule::Positive) {
             errors.push(e);
         } else if k > 1.0 {
             errors.push(FieldError::new(
-                name,
+                name(),
                 text::number(k),
                 "the shear correction factor k must not exceed 1 (a form factor such as 1.2 is 1/k)",
             ));
@@ -167,10 +172,9 @@ impl Beam {
             ));
         }
         for (i, s) in self.segments.iter().enumerate() {
-            let prefix = format!("segment.{}", i + 1);
-            let field = |name: &str| format!("{prefix}.{name}");
+            let field = |name: &str| format!("segment.{}.{name}", i + 1);
             errors.extend(check_number(
-                &field("length"),
+                || field("length"),
                 s.length_m,
                 NumberRule::Positive,
             ));
@@ -181,14 +185,18 @@ impl Beam {
                     height_m,
                     wall_m,
                 } => {
-                    errors.extend(check_number(&field("width"), width_m, NumberRule::Positive));
                     errors.extend(check_number(
-                        &field("height"),
+                        || field("width"),
+                        width_m,
+                        NumberRule::Positive,
+                    ));
+                    errors.extend(check_number(
+                        || field("height"),
                         height_m,
                         NumberRule::Positive,
                     ));
                     errors.extend(check_number(
-                        &field("wall"),
+                        || field("wall"),
                         wall_m,
                         NumberRule::NonNegative,
                     ));
@@ -216,9 +224,13 @@ impl Beam {
                     area_m2,
                     second_moment_m4,
                 } => {
-                    errors.extend(check_number(&field("area"), area_m2, NumberRule::Positive));
                     errors.extend(check_number(
-                        &field("second_moment_of_area"),
+                        || field("area"),
+                        area_m2,
+                        NumberRule::Positive,
+                    ));
+                    errors.extend(check_number(
+                        || field("second_moment_of_area"),
                         second_moment_m4,
                         NumberRule::Positive,
                     ));
@@ -233,12 +245,12 @@ impl Beam {
                 }
             }
             errors.extend(check_number(
-                &field("inner_diameter"),
+                || field("inner_diameter"),
                 s.inner_diameter_m,
                 NumberRule::NonNegative,
             ));
             let outer = check_number(
-                &field("outer_diameter"),
+                || field("outer_diameter"),
                 s.outer_diameter_m,
                 NumberRule::Positive,
             );

@@ -364,7 +364,7 @@ impl Reader<'_> {
             return;
         };
         if let rule @ NumberRule::Whole { .. } = field.spec().rule
-            && let Some(error) = check_number(&path, v, rule)
+            && let Some(error) = check_number(|| path.clone(), v, rule)
         {
             let origin = self.at(value.span());
             self.problems.push(Problem { origin, error });

@@ -41,6 +41,11 @@ impl Scenario {
         let mut errors = validate_material("material", &self.material);
         errors.extend(self.beam.validate_geometry());
         for (i, s) in self.beam.segments.iter().enumerate() {
+            // A segment's material is checked only where it differs from
+            // [material], which was checked above.
+            if !overrides.iter().any(|&(j, _)| j == i) {
+                continue;
+            }
             let prefix = format!("segment.{}", i + 1);
             errors.extend(
                 validate_material(&prefix, &s.material)
@@ -55,7 +60,7 @@ impl Scenario {
         for key in LoadKey::ALL {
             let field = NumberField::Load(key);
             errors.extend(check_number(
-                &field.path(),
+                || field.path(),
                 field.get(self),
                 field.spec().rule,
             ));
@@ -89,7 +94,7 @@ impl Scenario {
         let length_m = self.beam.length_m();
         for (i, s) in supports.iter().enumerate() {
             let field = NumberField::IntermediateSupport(i);
-            if let Some(e) = check_number(&field.path(), s.x_m, field.spec().rule) {
+            if let Some(e) = check_number(|| field.path(), s.x_m, field.spec().rule) {
                 errors.push(e);
             } else if length_m.is_finite() && !(s.x_m < length_m * (1.0 - 1e-9)) {
                 errors.push(FieldError::new(
@@ -121,7 +126,7 @@ impl Scenario {
             for key in AttachmentKey::ALL {
                 let field = NumberField::Attachment(i, key);
                 errors.extend(check_number(
-                    &field.path(),
+                    || field.path(),
                     field.get(self),
                     field.spec().rule,
                 ));
@@ -152,7 +157,7 @@ impl Scenario {
             for key in FollowerKey::ALL {
                 let field = NumberField::Follower(i, key);
                 errors.extend(check_number(
-                    &field.path(),
+                    || field.path(),
                     field.get(self),
                     field.spec().rule,
                 ));
@@ -195,7 +200,7 @@ impl Scenario {
         for key in SolverKey::ALL {
             let field = NumberField::Solver(key);
             errors.extend(check_number(
-                &field.path(),
+                || field.path(),
                 field.get(self),
                 field.spec().rule,
             ));
@@ -224,12 +229,12 @@ impl Scenario {
             .iter()
             .enumerate()
             .filter_map(|(i, &x)| {
-                let field = NumberField::Probe(i).path();
-                check_number(&field, x, NumberRule::NonNegative).or_else(|| {
+                let field = || NumberField::Probe(i).path();
+                check_number(field, x, NumberRule::NonNegative).or_else(|| {
                     // A beam with bad lengths has no L to hold the point against.
                     (length_m.is_finite() && x > length_m).then(|| {
                         FieldError::new(
-                            &field,
+                            field(),
                             shown(x),
                             format!("must lie on the beam, from 0 to L = {} m", shown(length_m)),
                         )
