@@ -76,7 +76,12 @@ impl BeamModel {
         load: &MovingLoad,
         settings: &TransitSettings,
     ) -> Result<LoadComparison, AnalysisError> {
-        LoadComparison::with(load, self.muzzle_moves(), |l| self.transit(l, settings))
+        // A mesh's transit takes milliseconds (a banded solve of every
+        // degree of freedom each step), a modal one tens of microseconds.
+        let side_by_side = matches!(self, BeamModel::Elements(_));
+        LoadComparison::with(load, self.muzzle_moves(), side_by_side, |l| {
+            self.transit(l, settings)
+        })
     }
 
     /// Whether the right end's deflection is free (a muzzle).

@@ -172,47 +172,55 @@ impl Analysis {
     ) -> Result<Analysis, AnalysisError> {
         let settings = &scenario.solver.transit;
         let load = with_droop(scenario, beam.model.theory())?;
-        let transits = beam.model.transits(&load, settings)?;
-        let probes = if request.probes {
-            probes(scenario, &beam, &transits, probe_statics)?
-        } else {
-            Vec::new()
+        let c = request.comparisons;
+        let euler = (c.euler && request.method != Method::TransferMatrix(BeamTheory::Euler))
+            .then_some(Method::TransferMatrix(BeamTheory::Euler));
+        let fem = c
+            .fem
+            .filter(|_| !matches!(request.method, Method::FiniteElements { .. }))
+            .map(|elements_per_segment| Method::FiniteElements {
+                elements_per_segment,
+            });
+        let compared = |method: Option<Method>| {
+            method
+                .map(|m| Compared::run(scenario, m, request.probes))
+                .transpose()
         };
-        let mut analysis = Analysis {
+        let own = || -> Result<_, AnalysisError> {
+            let transits = beam.model.transits(&load, settings)?;
+            let probes = if request.probes {
+                probes(scenario, &beam, &transits, probe_statics)?
+            } else {
+                Vec::new()
+            };
+            let envelope = request.envelope.then(|| {
+                let shown = transits.of(scenario.load.model);
+                let envelope = Envelope::of(shown, beam.model.fields(), ENVELOPE_STATIONS);
+                let statics = static_envelope_m(&scenario.load, &beam.statics, &envelope);
+                (envelope, statics)
+            });
+            Ok((transits, probes, envelope))
+        };
+        // The comparisons share nothing with the scenario's own analysis:
+        // where there are any, each runs beside the others where a core is
+        // free (rayon). The errors are taken in the order they were found
+        // in sequence.
+        let (own, (euler, fem)) = if euler.is_none() && fem.is_none() {
+            (own(), (Ok(None), Ok(None)))
+        } else {
+            rayon::join(own, || rayon::join(|| compared(euler), || compared(fem)))
+        };
+        let (transits, probes, envelope) = own?;
+        let analysis = Analysis {
             scenario: scenario.clone(),
             request: *request,
             beam,
             transits,
-            euler: None,
-            fem: None,
+            euler: euler?,
+            fem: fem?,
             probes,
-            envelope: None,
+            envelope,
         };
-        let c = request.comparisons;
-        if c.euler && request.method != Method::TransferMatrix(BeamTheory::Euler) {
-            analysis.euler = Some(Compared::run(
-                scenario,
-                Method::TransferMatrix(BeamTheory::Euler),
-                request.probes,
-            )?);
-        }
-        if let Some(elements_per_segment) = c.fem
-            && !matches!(request.method, Method::FiniteElements { .. })
-        {
-            analysis.fem = Some(Compared::run(
-                scenario,
-                Method::FiniteElements {
-                    elements_per_segment,
-                },
-                request.probes,
-            )?);
-        }
-        if request.envelope {
-            let shown = analysis.transits.of(scenario.load.model);
-            let envelope = Envelope::of(shown, analysis.beam.model.fields(), ENVELOPE_STATIONS);
-            let statics = analysis.static_envelope_m(&envelope);
-            analysis.envelope = Some((envelope, statics));
-        }
         Ok(analysis)
     }
 
@@ -245,24 +253,26 @@ impl Analysis {
     pub fn muzzle_moves(&self) -> bool {
         self.transits.muzzle_moves
     }
+}
 
-    /// The largest static deflection at each point of `envelope` with the
-    /// load's weight anywhere on its path; `None` where the supports do not
-    /// hold the beam statically.
-    fn static_envelope_m(&self, envelope: &Envelope) -> Option<Vec<f64>> {
-        let load = &self.scenario.load;
-        let xs: Vec<f64> = envelope.points.iter().map(|p| p.x_m).collect();
-        let statics = &self.beam.statics;
-        statics
-            .train_deflection_envelope_m(
-                &load.static_forces_n(),
-                &xs,
-                load.motion.start_position_m(),
-                statics.length_m(),
-                STATIC_PATH_SAMPLES,
-            )
-            .ok()
-    }
+/// The largest static deflection at each point of `envelope` with the
+/// load's weight anywhere on its path; `None` where the supports do not
+/// hold the beam statically.
+fn static_envelope_m(
+    load: &MovingLoad,
+    statics: &StaticBeam,
+    envelope: &Envelope,
+) -> Option<Vec<f64>> {
+    let xs: Vec<f64> = envelope.points.iter().map(|p| p.x_m).collect();
+    statics
+        .train_deflection_envelope_m(
+            &load.static_forces_n(),
+            &xs,
+            load.motion.start_position_m(),
+            statics.length_m(),
+            STATIC_PATH_SAMPLES,
+        )
+        .ok()
 }
 
 /// The scenario's load, carrying the beam's droop under its own weight

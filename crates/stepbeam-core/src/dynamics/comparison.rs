@@ -21,15 +21,26 @@ pub struct LoadComparison {
 impl LoadComparison {
     /// `load` under both load models, each transit by `transit` (on any
     /// model of the beam); `muzzle_moves` whether the right end is free.
-    pub fn with<E>(
+    /// The two are independent: `side_by_side`, they run on two cores
+    /// where rayon has one free (worth it for transits of milliseconds, not
+    /// for those shorter than handing one to another thread). The inertial
+    /// one's error comes first either way.
+    pub fn with<E: Send>(
         load: &MovingLoad,
         muzzle_moves: bool,
-        mut transit: impl FnMut(&MovingLoad) -> Result<TransitResult, E>,
+        side_by_side: bool,
+        transit: impl Fn(&MovingLoad) -> Result<TransitResult, E> + Sync,
     ) -> Result<LoadComparison, E> {
-        let with = |model| load.with_model(model);
+        let inertial = || transit(&load.with_model(LoadModel::Inertial));
+        let gravity_only = || transit(&load.with_model(LoadModel::GravityOnly));
+        let (inertial, gravity_only) = if side_by_side {
+            rayon::join(inertial, gravity_only)
+        } else {
+            (inertial(), gravity_only())
+        };
         Ok(LoadComparison {
-            inertial: transit(&with(LoadModel::Inertial))?,
-            gravity_only: transit(&with(LoadModel::GravityOnly))?,
+            inertial: inertial?,
+            gravity_only: gravity_only?,
             muzzle_moves,
         })
     }
@@ -41,7 +52,7 @@ impl LoadComparison {
         settings: &TransitSettings,
     ) -> Result<LoadComparison, TransitError> {
         let moves = !modes.supports().right.holds_displacements()[0];
-        LoadComparison::with(load, moves, |l| simulate(modes, l, settings))
+        LoadComparison::with(load, moves, false, |l| simulate(modes, l, settings))
     }
 
     /// λ_I at the muzzle at exit, in percent; `None` where the right end is
