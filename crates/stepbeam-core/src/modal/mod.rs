@@ -3,6 +3,7 @@
 //! natural frequency exactly once, and mass-normalised mode shapes evaluated
 //! from the state vector.
 
+mod compound;
 mod pieces;
 mod rigid;
 mod search;
@@ -14,13 +15,13 @@ mod wittrick_williams;
 
 use crate::text;
 
+pub use compound::boundary_determinant;
 pub use pieces::{Discretization, MAX_PIECES, SegmentPieces, TooManyPieces};
 pub use rigid::{rigid_body_mode_count, rigid_body_motions};
 pub use search::natural_frequencies;
 pub use shapes::{Location, ModalValue, Mode, ModeSet};
 pub use stiffness::{PieceStiffness, longest_piece_without_clamped_modes_m};
 pub use table::{MAX_TABLE_BYTES, ModeRows, ShapeTable};
-pub use transfer_sweep::boundary_determinant;
 
 /// The most modes the program computes for one beam.
 pub const MAX_MODES: usize = 100;

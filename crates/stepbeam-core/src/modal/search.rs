@@ -1,15 +1,15 @@
 //! Finding the natural frequencies: Wittrick–Williams bisection to isolate
-//! each one, then Brent's method on the boundary determinant of the
-//! orthonormalised transfer sweep.
+//! each one, then Brent's method on the boundary determinant (at the
+//! bracket's ends from the counts' sweeps, inside it by compound matrices).
 //!
 //! The count makes the search exact in the sense that matters: mode i is the
 //! i-th value of ω at which the count steps up, so no mode is skipped and none
 //! is found twice, however close two frequencies are.
 
 use super::ModalError;
+use super::compound::boundary_determinant;
 use super::pieces::Discretization;
 use super::rigid::rigid_body_mode_count;
-use super::transfer_sweep::boundary_determinant;
 use crate::model::{Beam, BeamTheory};
 use crate::numerics::brent;
 
@@ -43,9 +43,10 @@ pub fn natural_frequencies(
         }
     };
 
-    // Every evaluated (ω, count below), sorted by ω; ω = 0 counts the
-    // rigid-body modes (the eigenvalues ≤ 0).
-    let mut known: Vec<(f64, usize)> = vec![(0.0, rigid), top];
+    // Every evaluated (ω, count below, boundary determinant), sorted by ω;
+    // ω = 0 counts the rigid-body modes (the eigenvalues ≤ 0), and its
+    // determinant is not needed (no bracket starts there).
+    let mut known: Vec<Known> = vec![(0.0, rigid, f64::NAN), top];
 
     // The guess can be far above the highest frequency sought, and the
     // pieces are cut for it: narrow it to within 10 % by counting (cheap),
@@ -64,7 +65,10 @@ pub fn natural_frequencies(
             break;
         }
         let evaluated = count_near(&disc, mid, count)?;
-        known.insert(known.partition_point(|(w, _)| *w < evaluated.0), evaluated);
+        known.insert(
+            known.partition_point(|(w, _, _)| *w < evaluated.0),
+            evaluated,
+        );
         if evaluated.1 >= count {
             hi_w = evaluated.0;
         } else {
@@ -73,7 +77,12 @@ pub fn natural_frequencies(
     }
     let disc = cut(beam, theory, hi_w, count)?;
     // The count at hi_w may have been taken a few parts in 10⁹ above it.
-    known.retain(|&(w, _)| w <= hi_w * (1.0 + 1e-8));
+    known.retain(|&(w, _, _)| w <= hi_w * (1.0 + 1e-8));
+    // The counts hold on the new pieces; the determinants, of the old
+    // pieces, are not those the root finder will take: taken again there.
+    for k in &mut known {
+        k.2 = f64::NAN;
+    }
     let mut frequencies = vec![0.0; rigid.min(count)];
     let mut mode = rigid + 1;
     // Each bisection halves a bracket: 64 per mode reach rounding from any
@@ -89,14 +98,16 @@ pub fn natural_frequencies(
             });
         }
         let (lo, hi) = bracket(&known, mode);
-        let (lo_w, lo_count) = known[lo];
-        let (hi_w, hi_count) = known[hi];
+        let (lo_w, lo_count, lo_det) = known[lo];
+        let (hi_w, hi_count, hi_det) = known[hi];
         if lo_count == mode - 1 && hi_count == mode && lo_w > 0.0 {
             let f = |w: f64| boundary_determinant(&disc, w);
             // The root is in (lo, hi]: a count is of the frequencies strictly
             // below. Where hi is itself a root it is the next mode's (this
-            // one is below it), so it is not taken as this one.
-            let (f_lo, f_hi) = (f(lo_w), f(hi_w));
+            // one is below it), so it is not taken as this one. The ends'
+            // determinants came with their counts.
+            let known_or = |det: f64, w: f64| if det.is_nan() { f(w) } else { det };
+            let (f_lo, f_hi) = (known_or(lo_det, lo_w), known_or(hi_det, hi_w));
             if f_hi != 0.0
                 && let Some(w) = brent(f, lo_w, hi_w, f_lo, f_hi, 0.0, 200)
                 && w.is_finite()
@@ -142,7 +153,7 @@ pub fn natural_frequencies(
             continue;
         }
         let evaluated = count_near(&disc, mid, mode)?;
-        let at = known.partition_point(|(w, _)| *w < evaluated.0);
+        let at = known.partition_point(|(w, _, _)| *w < evaluated.0);
         known.insert(at, evaluated);
     }
     Ok((frequencies, disc))
@@ -172,14 +183,14 @@ fn root_near(f: &impl Fn(f64) -> f64, lo: f64, hi: f64, previous: Option<f64>) -
 
 /// Indices into `known` of the tightest bracket of mode `mode`:
 /// lo = the largest ω with count ≤ mode − 1, hi = the smallest ω with count ≥ mode.
-fn bracket(known: &[(f64, usize)], mode: usize) -> (usize, usize) {
+fn bracket(known: &[Known], mode: usize) -> (usize, usize) {
     let hi = known
         .iter()
-        .position(|&(_, c)| c >= mode)
+        .position(|&(_, c, _)| c >= mode)
         .unwrap_or(known.len() - 1);
     let lo = known[..hi]
         .iter()
-        .rposition(|&(_, c)| c < mode)
+        .rposition(|&(_, c, _)| c < mode)
         .unwrap_or(0);
     (lo, hi)
 }
@@ -200,14 +211,18 @@ fn cut(
     })
 }
 
-/// The count at ω, or at ω nudged by a few parts in 10¹² to 10⁹ where a
-/// part of the beam clamped at a joint is at a natural frequency to
-/// rounding (a set of measure zero); `mode` names the mode sought.
-fn count_near(disc: &Discretization, omega: f64, mode: usize) -> Result<(f64, usize), ModalError> {
+/// (ω, the count below it, the boundary determinant there).
+type Known = (f64, usize, f64);
+
+/// The count at ω (and the determinant there), or at ω nudged by a few
+/// parts in 10¹² to 10⁹ where a part of the beam clamped at a joint is at a
+/// natural frequency to rounding (a set of measure zero); `mode` names the
+/// mode sought.
+fn count_near(disc: &Discretization, omega: f64, mode: usize) -> Result<Known, ModalError> {
     let mut w = omega;
     for attempt in 0..12 {
-        if let Some(c) = disc.count_below(w) {
-            return Ok((w, c));
+        if let Some((c, det)) = disc.count_and_determinant(w) {
+            return Ok((w, c, det));
         }
         // Alternating sides, growing: 3e-12, −6e-12, 1.2e-11, … 6e-9.
         let size = 3e-12 * 2f64.powi(attempt);

@@ -536,7 +536,7 @@ impl ModeSet {
             frequency_hz: omega / std::f64::consts::TAU,
             reason: reason.into(),
         };
-        let sweep = transfer_sweep::sweep(disc, omega, true);
+        let sweep = transfer_sweep::sweep(disc, omega);
         let pieces_total = sweep.back.len();
         // Each span of the beam ends at the right end or at a clamped
         // intermediate support, and vibrates alone; at a natural frequency

@@ -30,9 +30,6 @@ pub struct TransferSweep {
     pub back: Vec<Matrix2<f64>>,
     /// [y, θ, M, Q] → [y, ℓθ, ℓ²M/EI, ℓ³Q/EI]: comparable magnitudes.
     pub scale: Vector4<f64>,
-    /// The product of det U over the clamped intermediate supports (the
-    /// left part's frequency condition there); 1 with none.
-    pub factor: f64,
     /// Where a clamped intermediate support ends a span: the piece that
     /// ends there and the displacement rows U of the states reaching it.
     pub clamped: Vec<(usize, Matrix2<f64>)>,
@@ -94,19 +91,16 @@ pub(super) fn reactions_basis() -> Matrix4x2<f64> {
     basis
 }
 
-/// Sweeps at ω. With `keep` false only the final basis is kept (root finding).
-pub fn sweep(disc: &Discretization, omega: f64, keep: bool) -> TransferSweep {
+/// Sweeps at ω, keeping every joint's basis and the way back (a shape's
+/// sweep; the root finder's evaluations take [`super::compound`]).
+pub fn sweep(disc: &Discretization, omega: f64) -> TransferSweep {
     let scale = state_scale(disc);
     let mut basis = left_basis(disc, omega, &scale);
     let pieces = disc.piece_count();
-    let capacity = if keep { pieces + 1 } else { 1 };
-    let mut bases = Vec::with_capacity(capacity);
-    let mut back = Vec::with_capacity(capacity);
-    let mut factor = 1.0;
+    let mut bases = Vec::with_capacity(pieces + 1);
+    let mut back = Vec::with_capacity(pieces + 1);
     let mut clamped = Vec::new();
-    if keep {
-        bases.push(basis);
-    }
+    bases.push(basis);
     let mut piece_index = 0;
     for (k, s) in disc.segments.iter().enumerate() {
         let scaled = scaled_field_matrix(s, omega, &scale);
@@ -121,39 +115,26 @@ pub fn sweep(disc: &Discretization, omega: f64, keep: bool) -> TransferSweep {
             let (q, back_p) = match disc.holds[k + 1].filter(|_| last) {
                 None => {
                     let (q, r) = orthonormalise(&w);
-                    // The way back is needed only to carry a shape back.
-                    let back = if keep {
-                        r.try_inverse().unwrap_or_else(Matrix2::zeros)
-                    } else {
-                        Matrix2::zeros()
-                    };
-                    (q, back)
+                    (q, r.try_inverse().unwrap_or_else(Matrix2::zeros))
                 }
                 Some(hold) => match reduce(&w, hold) {
                     Reduced::Pinned { basis, back } => (basis, back),
                     Reduced::Clamped { u } => {
-                        factor *= u.determinant();
                         clamped.push((piece_index, u));
                         (reactions_basis(), Matrix2::zeros())
                     }
                 },
             };
             basis = q;
-            if keep {
-                bases.push(q);
-                back.push(back_p);
-            }
+            bases.push(q);
+            back.push(back_p);
             piece_index += 1;
         }
-    }
-    if !keep {
-        bases.push(basis);
     }
     TransferSweep {
         bases,
         back,
         scale,
-        factor,
         clamped,
     }
 }
@@ -201,15 +182,9 @@ pub(super) fn scaled_field_matrix(
     scale: &Vector4<f64>,
 ) -> Matrix4<f64> {
     let t = s.equations.field_matrix(omega, s.piece_length_m);
-    Matrix4::from_fn(|r, c| t[(r, c)] * scale[r] / scale[c])
-}
-
-/// det B(ω), the frequency equation in orthonormalised form, times the
-/// clamped intermediate supports' det U (their spans' conditions).
-pub fn boundary_determinant(disc: &Discretization, omega: f64) -> f64 {
-    let sweep = sweep(disc, omega, false);
-    let b = boundary_block(disc, sweep.last());
-    sweep.factor * b.determinant()
+    // The reciprocals once: sixteen divisions cost more than the rest.
+    let inverse = scale.map(|v| 1.0 / v);
+    Matrix4::from_fn(|r, c| t[(r, c)] * scale[r] * inverse[c])
 }
 
 /// The rows of a basis that the right support sets to zero.

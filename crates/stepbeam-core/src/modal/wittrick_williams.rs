@@ -37,8 +37,8 @@ use nalgebra::{Matrix2, Matrix4x2, Vector4};
 pub use super::pieces::Discretization;
 use super::stiffness::PieceStiffness;
 use super::transfer_sweep::{
-    Reduced, left_basis, orthonormalise, reactions_basis, reduce, scaled_field_matrix,
-    scaled_point_matrix, state_scale,
+    Reduced, boundary_block, left_basis, orthonormalise, reactions_basis, reduce,
+    scaled_field_matrix, scaled_point_matrix, state_scale,
 };
 
 /// Below this |det U| (U from an orthonormal basis in scaled units) the
@@ -51,11 +51,23 @@ impl Discretization {
     /// `None` when a part of the beam clamped at a joint is at a natural
     /// frequency to rounding (the count is undefined there): try a nearby ω.
     pub fn count_below(&self, omega: f64) -> Option<usize> {
+        self.count_and_determinant(omega).map(|(count, _)| count)
+    }
+
+    /// The count at ω and, from the same sweep, the boundary determinant
+    /// there: det B of the orthonormalised basis times the clamped
+    /// intermediate supports' det U, the function
+    /// [`super::boundary_determinant`] evaluates by compound matrices (to
+    /// rounding). A count's point is so a root finder's bracket end at no
+    /// further cost.
+    pub fn count_and_determinant(&self, omega: f64) -> Option<(usize, f64)> {
         let scale = state_scale(self);
         let held_left = self.supports.left.holds_displacements();
         let held_right = self.supports.right.holds_displacements();
         let mut basis = left_basis(self, omega, &scale);
         let mut negatives = 0usize;
+        // The clamped intermediate supports' det U, as the sweep takes it.
+        let mut factor = 1.0;
         let mut at_left_end = true;
         // At an intermediate support: the states reaching it (the left
         // part's stiffness is read off them), and what it holds.
@@ -101,7 +113,10 @@ impl Discretization {
                         held_here = Some((orthonormalise(&w).0, h.holds()));
                         match reduce(&w, h) {
                             Reduced::Pinned { basis, .. } => basis,
-                            Reduced::Clamped { .. } => reactions_basis(),
+                            Reduced::Clamped { u } => {
+                                factor *= u.determinant();
+                                reactions_basis()
+                            }
                         }
                     }
                 };
@@ -109,7 +124,8 @@ impl Discretization {
         }
         // The last joint, at the right support.
         let pivot = condensed_stiffness(&basis, &scale, held_right)?;
-        Some(negatives + negative_eigenvalues(&symmetrise(&pivot)))
+        let count = negatives + negative_eigenvalues(&symmetrise(&pivot));
+        Some((count, factor * boundary_block(self, &basis).determinant()))
     }
 }
 

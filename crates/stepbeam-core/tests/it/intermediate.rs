@@ -208,6 +208,53 @@ proptest! {
     }
 }
 
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 24, .. ProptestConfig::default() })]
+
+    /// The root finder's determinant, carried as Plücker coordinates by
+    /// compound matrices, is the orthonormalised sweep's det B (the one the
+    /// count's sweep gives beside it), to rounding: on random stepped beams
+    /// on random intermediate supports, pinned and clamped, with a mass on
+    /// a spring attached, at 60 frequencies up to past the sixth mode, both
+    /// theories. det B is bounded by 1 (the rows of an orthonormal basis),
+    /// so the difference is held to 1e-10 absolute: ten thousand roundings.
+    #[test]
+    fn the_compound_determinant_is_the_orthonormalised_one(
+        beam in beam_with_supports(),
+        at in 0.05_f64..0.95,
+    ) {
+        use stepbeam_core::modal::{Discretization, boundary_determinant};
+        use stepbeam_core::model::Attachment;
+        let mut beam = beam;
+        let length = beam.length_m();
+        beam.attachments.push(Attachment {
+            x_m: at * length,
+            mass_kg: 3.0,
+            rotary_inertia_kg_m2: 0.01,
+            stiffness_n_per_m: 1e5,
+            rotational_stiffness_n_m_per_rad: 0.0,
+        });
+        for theory in [BeamTheory::Timoshenko, BeamTheory::Euler] {
+            let Ok(modes) = ModeSet::compute(&beam, theory, 6) else {
+                continue;
+            };
+            let top = modes.omegas_rad_s()[5] * 1.2;
+            let disc = Discretization::new(&beam, theory, top).expect("pieces");
+            for k in 1..=60 {
+                let w = top * k as f64 / 60.0;
+                let Some((_, orthonormalised)) = disc.count_and_determinant(w) else {
+                    continue;
+                };
+                let compound = boundary_determinant(&disc, w);
+                prop_assert!(
+                    (compound - orthonormalised).abs() <= 1e-10,
+                    "ω = {w}: {compound} by compound matrices, {orthonormalised} orthonormalised"
+                );
+            }
+        }
+    }
+}
+
 /// The check of the transit: the two-span girder preset, its pier
 /// and a 2 t attachment at the first span's middle, modes against the
 /// elements within 1 % on the largest deflection there (gravity-only with

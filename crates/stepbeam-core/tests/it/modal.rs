@@ -115,6 +115,44 @@ fn euler_cantilever_matches_cos_cosh_equal_minus_one() {
     }
 }
 
+/// Far up the spectrum, where the sweep crosses a hundred pieces and the
+/// root finder's Plücker coordinates grow past 2^400 and are rescaled on
+/// the way: the uniform Euler cantilever's modes 1–120 against the roots of
+/// cos βL cosh βL = −1, found here by bisection on cos x + 1/cosh x
+/// (no overflow) about (2n − 1)π/2, to 1e-9.
+#[test]
+fn euler_cantilever_matches_cos_cosh_far_up_the_spectrum() {
+    let root_near = |n: usize| {
+        let g = |x: f64| x.cos() + 1.0 / x.cosh();
+        let centre = (2 * n - 1) as f64 * PI / 2.0;
+        let (mut a, mut b) = (centre - 0.5, centre + 0.5);
+        for _ in 0..200 {
+            let m = 0.5 * (a + b);
+            if g(m).signum() == g(a).signum() {
+                a = m;
+            } else {
+                b = m;
+            }
+        }
+        0.5 * (a + b)
+    };
+    let length_m = 3.0;
+    let beam = uniform_beam(&[length_m], 0.0, 0.3, Supports::CANTILEVER);
+    let modes = ModeSet::compute(&beam, BeamTheory::Euler, 120).expect("modes");
+    let p = beam.segments[0].section();
+    for (i, omega) in modes.omegas_rad_s().into_iter().enumerate() {
+        let beta_l = (p.mass_per_length_kg_per_m * omega * omega / p.bending_stiffness_n_m2)
+            .powf(0.25)
+            * length_m;
+        assert_relative(
+            &format!("βL of mode {}", i + 1),
+            beta_l,
+            root_near(i + 1),
+            1e-9,
+        );
+    }
+}
+
 /// The effective mass of a uniform Euler cantilever's modes in transverse
 /// translation, closed form: Γₙ²/(μL) = 4σₙ²/(βₙL)² with
 /// σₙ = (sinh βₙL − sin βₙL)/(cosh βₙL + cos βₙL) (0.6131, 0.1883, 0.0647,
