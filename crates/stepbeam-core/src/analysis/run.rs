@@ -186,38 +186,32 @@ impl Analysis {
                 .map(|m| Compared::run(scenario, m, request.probes))
                 .transpose()
         };
-        let own = || -> Result<_, AnalysisError> {
-            let transits = beam.model.transits(&load, settings)?;
-            let probes = if request.probes {
-                probes(scenario, &beam, &transits, probe_statics)?
-            } else {
-                Vec::new()
-            };
-            let envelope = request.envelope.then(|| {
-                let shown = transits.of(scenario.load.model);
-                let envelope = Envelope::of(shown, beam.model.fields(), ENVELOPE_STATIONS);
-                let statics = static_envelope_m(&scenario.load, &beam.statics, &envelope);
-                (envelope, statics)
-            });
-            Ok((transits, probes, envelope))
-        };
-        // The comparisons share nothing with the scenario's own analysis:
-        // where there are any, each runs beside the others where a core is
-        // free (rayon). The errors are taken in the order they were found
-        // in sequence.
-        let (own, (euler, fem)) = if euler.is_none() && fem.is_none() {
-            (own(), (Ok(None), Ok(None)))
+        let transits = beam.model.transits(&load, settings)?;
+        let probes = if request.probes {
+            probes(scenario, &beam, &transits, probe_statics)?
         } else {
-            rayon::join(own, || rayon::join(|| compared(euler), || compared(fem)))
+            Vec::new()
         };
-        let (transits, probes, envelope) = own?;
+        // The comparisons run after, in sequence: joined beside the
+        // analysis above (rayon::join), they made every sweep point about
+        // 10 % slower (measured: the mass sweep 3.3 -> 3.8 ms), more than
+        // the window gained, whose pool's threads must be woken for each
+        // change. A mesh's two load models run side by side instead.
+        let euler = compared(euler)?;
+        let fem = compared(fem)?;
+        let envelope = request.envelope.then(|| {
+            let shown = transits.of(scenario.load.model);
+            let envelope = Envelope::of(shown, beam.model.fields(), ENVELOPE_STATIONS);
+            let statics = static_envelope_m(&scenario.load, &beam.statics, &envelope);
+            (envelope, statics)
+        });
         let analysis = Analysis {
             scenario: scenario.clone(),
             request: *request,
             beam,
             transits,
-            euler: euler?,
-            fem: fem?,
+            euler,
+            fem,
             probes,
             envelope,
         };
