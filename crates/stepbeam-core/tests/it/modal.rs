@@ -86,6 +86,23 @@ fn field_matrix_is_a_one_parameter_group() {
     assert!(error < 1e-12, "T(−a)T(a) − I: {error:.2e}");
 }
 
+/// βL = (μω²/EI)^¼ L of the first `count` modes of a 3 m uniform Euler
+/// cantilever, 300 mm across with a bore of `bore_m`.
+fn euler_cantilever_beta_l(bore_m: f64, count: usize) -> Vec<f64> {
+    let length_m = 3.0;
+    let beam = uniform_beam(&[length_m], bore_m, 0.3, Supports::CANTILEVER);
+    let modes = ModeSet::compute(&beam, BeamTheory::Euler, count).expect("modes");
+    let p = beam.segments[0].section();
+    modes
+        .omegas_rad_s()
+        .into_iter()
+        .map(|omega| {
+            (p.mass_per_length_kg_per_m * omega * omega / p.bending_stiffness_n_m2).powf(0.25)
+                * length_m
+        })
+        .collect()
+}
+
 /// β_iL of the uniform Euler cantilever: the roots of cos βL cosh βL = −1.
 /// Printed in the issue as 1.8751, 4.6941, 7.8548, 10.9955 (to 5e-5); to
 /// 1e-10 against the roots to 16 digits.
@@ -98,14 +115,7 @@ fn euler_cantilever_matches_cos_cosh_equal_minus_one() {
         10.995_540_734_875_47,
     ];
     let printed = [1.8751, 4.6941, 7.8548, 10.9955];
-    let length_m = 3.0;
-    let beam = uniform_beam(&[length_m], 0.1, 0.3, Supports::CANTILEVER);
-    let modes = ModeSet::compute(&beam, BeamTheory::Euler, 4).expect("modes");
-    let p = beam.segments[0].section();
-    for (i, omega) in modes.omegas_rad_s().into_iter().enumerate() {
-        let beta_l = (p.mass_per_length_kg_per_m * omega * omega / p.bending_stiffness_n_m2)
-            .powf(0.25)
-            * length_m;
+    for (i, beta_l) in euler_cantilever_beta_l(0.1, 4).into_iter().enumerate() {
         assert!(
             (beta_l - printed[i]).abs() <= 5e-5,
             "mode {}: βL = {beta_l}",
@@ -136,14 +146,7 @@ fn euler_cantilever_matches_cos_cosh_far_up_the_spectrum() {
         }
         0.5 * (a + b)
     };
-    let length_m = 3.0;
-    let beam = uniform_beam(&[length_m], 0.0, 0.3, Supports::CANTILEVER);
-    let modes = ModeSet::compute(&beam, BeamTheory::Euler, 120).expect("modes");
-    let p = beam.segments[0].section();
-    for (i, omega) in modes.omegas_rad_s().into_iter().enumerate() {
-        let beta_l = (p.mass_per_length_kg_per_m * omega * omega / p.bending_stiffness_n_m2)
-            .powf(0.25)
-            * length_m;
+    for (i, beta_l) in euler_cantilever_beta_l(0.0, 120).into_iter().enumerate() {
         assert_relative(
             &format!("βL of mode {}", i + 1),
             beta_l,
