@@ -666,7 +666,7 @@ impl RunningExtremes {
         self.record_with(values, time_s);
     }
 
-    /// The same, four points a time.
+    /// The same, four points at a time.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
     fn record_avx2(&mut self, values: &[f64], time_s: f64) {
