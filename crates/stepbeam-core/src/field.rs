@@ -160,6 +160,7 @@ impl FieldEquations {
     /// T(0, x) z, the static field matrix applied, written out: at ω = 0,
     /// A⁴ = 0 and T = I + Ax + A²x²/2 + A³x³/6, a cubic in x. The same as
     /// `field_matrix(0.0, x) * z`, in a tenth of the work.
+    #[inline]
     pub fn carry_static(&self, x: f64, z: &Vector4<f64>) -> Vector4<f64> {
         let (f, b) = (self.shear_compliance, self.bending_compliance);
         let (y, theta, m, q) = (z[0], z[1], z[2], z[3]);

@@ -193,8 +193,7 @@ impl StaticBeam {
             Reached::One(j, z) => out(j, z),
             Reached::Run(run) => {
                 for (k, &x) in run.xs_m.iter().enumerate() {
-                    let dx = x.clamp(run.from_m, self.length_m) - run.anchor_m;
-                    out(run.first + k, run.equations.carry_static(dx, &run.anchor));
+                    out(run.first + k, run.state_at(x, self.length_m));
                 }
             }
         })
@@ -412,11 +411,10 @@ impl StaticBeam {
             &vec![[0.0; 2]; joints],
             Some((force_n, a)),
         );
-        let not_held = || StaticError::NotHeld {
-            left: self.supports.left.name().into(),
-            right: self.supports.right.name().into(),
-        };
-        let coefficients = system.lu.solve(&(-particular)).ok_or_else(not_held)?;
+        let coefficients = system
+            .lu
+            .solve(&(-particular))
+            .ok_or_else(|| self.not_held())?;
         let free = self.supports.left.free_components();
         let mut z0 = Vector4::zeros();
         let mut jumps = vec![[0.0; 2]; joints];
@@ -430,6 +428,14 @@ impl StaticBeam {
             }
         }
         Ok((z0, jumps))
+    }
+
+    /// The refusal of a beam its supports do not hold.
+    fn not_held(&self) -> StaticError {
+        StaticError::NotHeld {
+            left: self.supports.left.name().into(),
+            right: self.supports.right.name().into(),
+        }
     }
 
     /// (joint, component of the jump: 0 for M, 1 for Q) per reaction of
@@ -509,10 +515,7 @@ impl StaticBeam {
             .collect();
         let scaled = DMatrix::from_fn(n, n, |r, c| columns[c][r] / norms[c]);
         if !(scaled.determinant().abs() > 1e-12) {
-            return Err(StaticError::NotHeld {
-                left: self.supports.left.name().into(),
-                right: self.supports.right.name().into(),
-            });
+            return Err(self.not_held());
         }
         Ok(BoundarySystem {
             lu: scaled.lu(),
@@ -697,9 +700,8 @@ struct Run<'a> {
 }
 
 impl Run<'_> {
-    /// y, M and Q of [`FieldEquations::carry_static`] added, station by
-    /// station, the same expressions in the same order (so the same
-    /// values), written over slices so that they run several at a time.
+    /// y, M and Q of each station's state added, written over slices so
+    /// that the stations run several at a time.
     fn add_into(
         &self,
         length_m: f64,
@@ -737,16 +739,6 @@ impl Run<'_> {
         moment: &mut [f64],
         shear: &mut [f64],
     ) {
-        let (f, b) = (
-            self.equations.shear_compliance,
-            self.equations.bending_compliance,
-        );
-        let [y, theta, m, q] = [
-            self.anchor[0],
-            self.anchor[1],
-            self.anchor[2],
-            self.anchor[3],
-        ];
         let n = self.xs_m.len();
         let (deflection, moment, shear) = (&mut deflection[..n], &mut moment[..n], &mut shear[..n]);
         for (((d, mo), s), &x) in deflection
@@ -755,23 +747,25 @@ impl Run<'_> {
             .zip(shear.iter_mut())
             .zip(self.xs_m)
         {
-            let dx = x.clamp(self.from_m, length_m) - self.anchor_m;
-            let x2 = 0.5 * dx * dx;
-            *d += y + dx * theta + b * x2 * m + (f * dx - b * x2 * dx * (1.0 / 3.0)) * q;
-            *mo += m - dx * q;
-            *s += q;
+            let z = self.state_at(x, length_m);
+            *d += z[0];
+            *mo += z[2];
+            *s += z[3];
         }
     }
 
-    /// θ of [`FieldEquations::carry_static`] added, station by station.
+    /// θ of the same states added, station by station.
     fn add_rotation_into(&self, length_m: f64, rotation: &mut [f64]) {
-        let b = self.equations.bending_compliance;
-        let [theta, m, q] = [self.anchor[1], self.anchor[2], self.anchor[3]];
         for (r, &x) in rotation.iter_mut().zip(self.xs_m) {
-            let dx = x.clamp(self.from_m, length_m) - self.anchor_m;
-            let x2 = 0.5 * dx * dx;
-            *r += theta + b * dx * m - b * x2 * q;
+            *r += self.state_at(x, length_m)[1];
         }
+    }
+
+    /// The state at station x, carried from the anchor.
+    #[inline(always)]
+    fn state_at(&self, x_m: f64, length_m: f64) -> Vector4<f64> {
+        let dx = x_m.clamp(self.from_m, length_m) - self.anchor_m;
+        self.equations.carry_static(dx, &self.anchor)
     }
 }
 
