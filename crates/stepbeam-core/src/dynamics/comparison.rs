@@ -33,17 +33,15 @@ impl LoadComparison {
     ) -> Result<LoadComparison, E> {
         let inertial = || transit(&load.with_model(LoadModel::Inertial));
         let gravity_only = || transit(&load.with_model(LoadModel::GravityOnly));
-        if side_by_side {
+        let (inertial, gravity_only) = if side_by_side {
             let (inertial, gravity_only) = rayon::join(inertial, gravity_only);
-            return Ok(LoadComparison {
-                inertial: inertial?,
-                gravity_only: gravity_only?,
-                muzzle_moves,
-            });
-        }
+            (inertial?, gravity_only?)
+        } else {
+            (inertial()?, gravity_only()?)
+        };
         Ok(LoadComparison {
-            inertial: inertial()?,
-            gravity_only: gravity_only()?,
+            inertial,
+            gravity_only,
             muzzle_moves,
         })
     }
