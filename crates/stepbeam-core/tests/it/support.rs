@@ -47,8 +47,10 @@ pub fn random_segment() -> impl proptest::strategy::Strategy<Value = Segment> {
 /// The first six frequencies of the transfer matrices against a mesh of
 /// `elements` a mean segment, one to one within 2e-3 (a rigid-body mode,
 /// 0 Hz in both, held to the sixth's scale). `None` where the elements
-/// refuse the mesh as ill-conditioned (a sliver element beside a point
-/// placed a hair from a step): nothing to compare then.
+/// refuse the mesh, as ill-conditioned (a sliver element beside a point
+/// placed a hair from a step) or for the round-off their first mode
+/// carries (a nearly free beam on a soft spring, whose lowest frequency
+/// is far below the mesh's highest): nothing to compare then.
 pub fn first_six_against_elements(beam: &Beam, elements: usize) -> Option<Result<(), String>> {
     use stepbeam_core::fem::{FemBeam, FemError, fem_modes};
     use stepbeam_core::modal::ModeSet;
@@ -58,7 +60,7 @@ pub fn first_six_against_elements(beam: &Beam, elements: usize) -> Option<Result
         .frequencies_hz();
     let mesh = FemBeam::new(beam, BeamTheory::Timoshenko, elements).expect("mesh");
     let fem = match fem_modes(&mesh, 6) {
-        Err(FemError::IllConditioned { .. }) => return None,
+        Err(FemError::IllConditioned { .. } | FemError::RoundOff { .. }) => return None,
         other => other.expect("element modes").frequencies_hz(),
     };
     let floor = 1e-6 * tmm[5];
