@@ -59,10 +59,11 @@ impl<'m> ModalBasis<'m> {
     /// A row under the load, one value per mode.
     #[inline]
     fn row(&self, row: Row) -> &[f64] {
+        let n = self.omega_sq.len();
         match row {
-            Row::Deflection => &self.rows.deflection,
-            Row::PathSlope => &self.rows.path_slope,
-            Row::Curvature => &self.rows.curvature,
+            Row::Deflection => &self.rows.deflection[..n],
+            Row::PathSlope => &self.rows.path_slope[..n],
+            Row::Curvature => &self.rows.curvature[..n],
         }
     }
 
@@ -123,7 +124,8 @@ impl LoadBasis for ModalBasis<'_> {
 
     /// |φ(s)|: M is the identity in modal coordinates.
     fn deflection_norm(&self) -> f64 {
-        dot(&self.rows.deflection, &self.rows.deflection).sqrt()
+        let deflection = self.row(Row::Deflection);
+        dot(deflection, deflection).sqrt()
     }
 
     fn internal_forces(&mut self, q: &[f64], v: &[f64], out: &mut [f64]) {
@@ -151,9 +153,12 @@ impl LoadBasis for ModalBasis<'_> {
         }
     }
 
-    /// The same in three passes over the modes: the two products the
-    /// load's coefficient needs, then the diagonal solves of the load and
-    /// of N_w with the correction's two products, then the correction.
+    /// The same in one pass over the modes and a correction. With
+    /// y = D⁻¹(w_m + C w_c) and z = D⁻¹N_w (D the diagonal of A), the
+    /// solution is x = y + z·(f′ − u·y)/(1 + u·z), f′ the load's
+    /// coefficient f + m(N_w·w_m + 2ṡN_ψ·w_c): every product comes from
+    /// one pass, and the division depends on the position alone, not on
+    /// the state the step carries.
     fn solve_point_mass(
         &mut self,
         c_m: f64,
@@ -166,68 +171,20 @@ impl LoadBasis for ModalBasis<'_> {
         self.refresh_inverse_diagonal(c_m, c_c);
         let n = x.len();
         let r = &self.rows;
-        let (deflection, path_slope, curvature) =
-            (&r.deflection[..n], &r.path_slope[..n], &r.curvature[..n]);
-        let (w_m, w_c, z) = (&w_m[..n], &w_c[..n], &mut scratch[..n]);
-        let (inverse, damping) = (&self.inverse_diagonal[..n], &self.damping[..n]);
-        // Four modes at a time (array lanes the compiler keeps in
-        // registers), the rest one by one.
-        let whole = n / 4;
-        fn lanes(v: &[f64], whole: usize) -> &[[f64; 4]] {
-            &v.as_chunks::<4>().0[..whole]
+        let solve = PointMassSolve {
+            rows: [&r.deflection[..n], &r.path_slope[..n], &r.curvature[..n]],
+            diagonal: [&self.inverse_diagonal[..n], &self.damping[..n]],
+            w: [&w_m[..n], &w_c[..n]],
+            parts: point.parts,
+        };
+        let z = &mut scratch[..n];
+        #[cfg(target_arch = "x86_64")]
+        if crate::numerics::has_avx2_fma() {
+            // SAFETY: the CPU has just been found to have both features.
+            unsafe { point_mass_avx(&solve, point, x, z) };
+            return;
         }
-        let (dw, dp, dk) = (
-            lanes(deflection, whole),
-            lanes(path_slope, whole),
-            lanes(curvature, whole),
-        );
-        let (wm, wc) = (lanes(w_m, whole), lanes(w_c, whole));
-        let (inv, damp) = (lanes(inverse, whole), lanes(damping, whole));
-        let mut partial = [[0.0; 4]; 2];
-        for c in 0..whole {
-            for l in 0..4 {
-                partial[0][l] += dw[c][l] * wm[c][l];
-                partial[1][l] += dp[c][l] * wc[c][l];
-            }
-        }
-        let [mut along_w, mut along_c] = [lane_sum(partial[0]), lane_sum(partial[1])];
-        for i in whole * 4..n {
-            along_w += deflection[i] * w_m[i];
-            along_c += path_slope[i] * w_c[i];
-        }
-        let coefficient =
-            point.force_n + point.mass_kg * (along_w + 2.0 * point.speed_m_per_s * along_c);
-        let [p0, p1, p2] = point.parts;
-        let mut partial = [[0.0; 4]; 2];
-        {
-            let x4 = &mut x.as_chunks_mut::<4>().0[..whole];
-            let z4 = &mut z.as_chunks_mut::<4>().0[..whole];
-            for c in 0..whole {
-                for l in 0..4 {
-                    let d = inv[c][l];
-                    let xi = d * (wm[c][l] + damp[c][l] * wc[c][l] + coefficient * dw[c][l]);
-                    let zi = d * dw[c][l];
-                    let u = p0 * dw[c][l] + p1 * dp[c][l] + p2 * dk[c][l];
-                    x4[c][l] = xi;
-                    z4[c][l] = zi;
-                    partial[0][l] += u * xi;
-                    partial[1][l] += u * zi;
-                }
-            }
-        }
-        let [mut ux, mut uz] = [lane_sum(partial[0]), lane_sum(partial[1])];
-        for i in whole * 4..n {
-            let d = inverse[i];
-            x[i] = d * (w_m[i] + damping[i] * w_c[i] + coefficient * deflection[i]);
-            z[i] = d * deflection[i];
-            let u = p0 * deflection[i] + p1 * path_slope[i] + p2 * curvature[i];
-            ux += u * x[i];
-            uz += u * z[i];
-        }
-        let factor = ux / (1.0 + uz);
-        for (xi, zi) in x.iter_mut().zip(z.iter()) {
-            *xi -= factor * zi;
-        }
+        point_mass_with(&solve, point, x, z, |a, b, c| a * b + c);
     }
 
     fn highest_frequency_rad_s(&self) -> f64 {
@@ -260,8 +217,215 @@ impl LoadBasis for ModalBasis<'_> {
     }
 }
 
-/// The sum of four partial sums, pairwise.
+/// A slice's whole groups of four.
+fn chunks(v: &[f64]) -> &[[f64; 4]] {
+    v.as_chunks::<4>().0
+}
+
+/// What [`ModalBasis::solve_point_mass`] works on, all of one length n.
+struct PointMassSolve<'a> {
+    /// N_w, N_ψ, N_w″ at the load.
+    rows: [&'a [f64]; 3],
+    /// D⁻¹ and C's diagonal 2ζω.
+    diagonal: [&'a [f64]; 2],
+    /// The right-hand side's w_m and w_c.
+    w: [&'a [f64]; 2],
+    /// The load's parts of u along N_w, N_ψ, N_w″.
+    parts: [f64; 3],
+}
+
+/// y = D⁻¹(w_m + C w_c) into x and z = D⁻¹N_w into z, mode by mode, with
+/// the four products N_w·w_m, N_ψ·w_c, u·y and u·z, each summed in four
+/// lanes over the whole groups of four modes (added pairwise), the rest
+/// one by one.
 #[inline(always)]
-fn lane_sum(p: [f64; 4]) -> f64 {
-    (p[0] + p[2]) + (p[1] + p[3])
+fn point_mass_products(
+    solve: &PointMassSolve,
+    x: &mut [f64],
+    z: &mut [f64],
+    whole_groups: impl FnOnce(&PointMassSolve, &mut [[f64; 4]], &mut [[f64; 4]]) -> [f64; 4],
+    multiply_add: impl Fn(f64, f64, f64) -> f64,
+) -> [f64; 4] {
+    let n = x.len();
+    let [deflection, path_slope, curvature] = solve.rows.map(|r| &r[..n]);
+    let [inverse, damping] = solve.diagonal.map(|r| &r[..n]);
+    let [w_m, w_c] = solve.w.map(|r| &r[..n]);
+    let z = &mut z[..n];
+    let [p0, p1, p2] = solve.parts;
+    let mut sums = whole_groups(solve, x.as_chunks_mut::<4>().0, z.as_chunks_mut::<4>().0);
+    for i in n / 4 * 4..n {
+        x[i] = inverse[i] * multiply_add(damping[i], w_c[i], w_m[i]);
+        z[i] = inverse[i] * deflection[i];
+        let u = multiply_add(
+            p0,
+            deflection[i],
+            multiply_add(p1, path_slope[i], p2 * curvature[i]),
+        );
+        sums[0] = multiply_add(deflection[i], w_m[i], sums[0]);
+        sums[1] = multiply_add(path_slope[i], w_c[i], sums[1]);
+        sums[2] = multiply_add(u, x[i], sums[2]);
+        sums[3] = multiply_add(u, z[i], sums[3]);
+    }
+    sums
+}
+
+/// [`point_mass_products`]' whole groups, lane by lane.
+#[inline(always)]
+fn point_mass_groups(
+    solve: &PointMassSolve,
+    x4: &mut [[f64; 4]],
+    z4: &mut [[f64; 4]],
+    multiply_add: impl Fn(f64, f64, f64) -> f64,
+) -> [f64; 4] {
+    let [dw, dp, dk] = solve.rows.map(chunks);
+    let [inv, damp] = solve.diagonal.map(chunks);
+    let [wm, wc] = solve.w.map(chunks);
+    let [p0, p1, p2] = solve.parts;
+    let mut lanes = [[0.0; 4]; 4];
+    for (c, (xc, zc)) in x4.iter_mut().zip(z4.iter_mut()).enumerate() {
+        for l in 0..4 {
+            xc[l] = inv[c][l] * multiply_add(damp[c][l], wc[c][l], wm[c][l]);
+            zc[l] = inv[c][l] * dw[c][l];
+            let u = multiply_add(p0, dw[c][l], multiply_add(p1, dp[c][l], p2 * dk[c][l]));
+            lanes[0][l] = multiply_add(dw[c][l], wm[c][l], lanes[0][l]);
+            lanes[1][l] = multiply_add(dp[c][l], wc[c][l], lanes[1][l]);
+            lanes[2][l] = multiply_add(u, xc[l], lanes[2][l]);
+            lanes[3][l] = multiply_add(u, zc[l], lanes[3][l]);
+        }
+    }
+    lanes.map(|p| (p[0] + p[2]) + (p[1] + p[3]))
+}
+
+/// [`point_mass_groups`] four lanes a register.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn point_mass_groups_avx(
+    solve: &PointMassSolve,
+    x4: &mut [[f64; 4]],
+    z4: &mut [[f64; 4]],
+) -> [f64; 4] {
+    use crate::numerics::lanes::F64x4;
+    let [dw, dp, dk] = solve.rows.map(chunks);
+    let [inv, damp] = solve.diagonal.map(chunks);
+    let [wm, wc] = solve.w.map(chunks);
+    let [p0, p1, p2] = solve.parts;
+    let (p0, p1, p2) = (F64x4::splat(p0), F64x4::splat(p1), F64x4::splat(p2));
+    let mut lanes = [F64x4::zero(); 4];
+    for (c, (xc, zc)) in x4.iter_mut().zip(z4.iter_mut()).enumerate() {
+        let (deflection, path_slope, curvature) = (
+            F64x4::load(&dw[c]),
+            F64x4::load(&dp[c]),
+            F64x4::load(&dk[c]),
+        );
+        let (w_m, w_c, inverse) = (
+            F64x4::load(&wm[c]),
+            F64x4::load(&wc[c]),
+            F64x4::load(&inv[c]),
+        );
+        let y = inverse.mul(F64x4::load(&damp[c]).mul_add(w_c, w_m));
+        let zi = inverse.mul(deflection);
+        let u = p0.mul_add(deflection, p1.mul_add(path_slope, p2.mul(curvature)));
+        y.store(xc);
+        zi.store(zc);
+        lanes[0] = deflection.mul_add(w_m, lanes[0]);
+        lanes[1] = path_slope.mul_add(w_c, lanes[1]);
+        lanes[2] = u.mul_add(y, lanes[2]);
+        lanes[3] = u.mul_add(zi, lanes[3]);
+    }
+    [
+        lanes[0].sum(),
+        lanes[1].sum(),
+        lanes[2].sum(),
+        lanes[3].sum(),
+    ]
+}
+
+/// x = y + z·(f′ − u·y)/(1 + u·z) from the products.
+#[inline(always)]
+fn point_mass_finish(
+    point: &PointMassTerms,
+    [along_w, along_c, u_y, u_z]: [f64; 4],
+    x: &mut [f64],
+    z: &[f64],
+    multiply_add: impl Fn(f64, f64, f64) -> f64,
+) {
+    let coefficient = multiply_add(
+        point.mass_kg,
+        multiply_add(2.0 * point.speed_m_per_s, along_c, along_w),
+        point.force_n,
+    );
+    let k = (coefficient - u_y) / (1.0 + u_z);
+    for (xi, zi) in x.iter_mut().zip(z) {
+        *xi = multiply_add(k, *zi, *xi);
+    }
+}
+
+/// The whole solve, its groups by `multiply_add` in lanes (the scalar
+/// path, and the AVX path's reference in the tests).
+#[inline(always)]
+fn point_mass_with(
+    solve: &PointMassSolve,
+    point: &PointMassTerms,
+    x: &mut [f64],
+    z: &mut [f64],
+    multiply_add: impl Fn(f64, f64, f64) -> f64 + Copy,
+) {
+    let groups = |s: &PointMassSolve, x4: &mut [[f64; 4]], z4: &mut [[f64; 4]]| {
+        point_mass_groups(s, x4, z4, multiply_add)
+    };
+    let sums = point_mass_products(solve, x, z, groups, multiply_add);
+    point_mass_finish(point, sums, x, z, multiply_add);
+}
+
+/// The whole solve with AVX2 and fused multiply-adds.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn point_mass_avx(solve: &PointMassSolve, point: &PointMassTerms, x: &mut [f64], z: &mut [f64]) {
+    // A closure inherits the function's features.
+    let groups = |s: &PointMassSolve, x4: &mut [[f64; 4]], z4: &mut [[f64; 4]]| {
+        point_mass_groups_avx(s, x4, z4)
+    };
+    let sums = point_mass_products(solve, x, z, groups, f64::mul_add);
+    point_mass_finish(point, sums, x, z, f64::mul_add);
+}
+
+#[cfg(all(test, target_arch = "x86_64"))]
+mod tests {
+    use super::*;
+    use crate::numerics::lanes::test_values;
+
+    #[test]
+    fn the_avx_point_mass_solve_is_the_scalar_one_with_fused_multiply_adds() {
+        if !crate::numerics::has_avx2_fma() {
+            eprintln!("no AVX2 and FMA on this CPU: the scalar solve is the only one run");
+            return;
+        }
+        for n in 0..=13 {
+            let inputs: Vec<Vec<f64>> = (0..7)
+                .map(|k| test_values(n, 100 + 7 * n as u64 + k))
+                .collect();
+            let solve = PointMassSolve {
+                rows: [&inputs[0], &inputs[1], &inputs[2]],
+                diagonal: [&inputs[3], &inputs[4]],
+                w: [&inputs[5], &inputs[6]],
+                parts: [1.5e6, -3.0, 2.5e4],
+            };
+            let point = PointMassTerms {
+                force_n: 98.1,
+                mass_kg: 10.0,
+                speed_m_per_s: 300.0,
+                parts: solve.parts,
+            };
+            let (mut x, mut z) = (vec![0.0; n], vec![0.0; n]);
+            let (mut x_ref, mut z_ref) = (vec![0.0; n], vec![0.0; n]);
+            // SAFETY: the CPU has both features (checked above).
+            unsafe { point_mass_avx(&solve, &point, &mut x, &mut z) };
+            point_mass_with(&solve, &point, &mut x_ref, &mut z_ref, f64::mul_add);
+            assert_eq!((&x, &z), (&x_ref, &z_ref), "{n} modes");
+            assert!(
+                x.iter().all(|v| v.is_finite() && *v != 0.0),
+                "{n} modes: {x:?}"
+            );
+        }
+    }
 }

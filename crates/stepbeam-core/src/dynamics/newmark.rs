@@ -153,40 +153,197 @@ impl Newmark {
         if !((self.constants.dt - dt).abs() <= 1e-12 * dt) {
             self.constants = Constants::new(self.parameters, dt);
         }
-        let dt = self.constants.dt;
-        let Constants {
-            a0,
-            a1,
-            a2,
-            a3,
-            a4,
-            a5,
-            ..
-        } = self.constants;
+        let constants = self.constants;
         let gamma = self.parameters.gamma;
         let n = state.q.len();
         let (q, v, a) = (&mut state.q[..n], &mut state.v[..n], &mut state.a[..n]);
         let (w_m, w_c) = (&mut self.w_m[..n], &mut self.w_c[..n]);
-        for ((wm, wc), ((&qi, &vi), &ai)) in w_m
-            .iter_mut()
-            .zip(w_c.iter_mut())
-            .zip(q.iter().zip(v.iter()).zip(a.iter()))
-        {
-            *wm = a0 * qi + a2 * vi + a3 * ai;
-            *wc = a1 * qi + a4 * vi + a5 * ai;
-        }
-        system.solve_effective(t_next_s, a0, a1, w_m, w_c, &mut self.q_next[..n]);
-        for (((qi, vi), ai), &q_new) in q
-            .iter_mut()
-            .zip(v.iter_mut())
-            .zip(a.iter_mut())
-            .zip(&self.q_next[..n])
-        {
-            let a_new = a0 * (q_new - *qi) - a2 * *vi - a3 * *ai;
-            *vi += dt * ((1.0 - gamma) * *ai + gamma * a_new);
-            *ai = a_new;
-            *qi = q_new;
-        }
+        predict(&constants, (q, v, a), w_m, w_c);
+        system.solve_effective(
+            t_next_s,
+            constants.a0,
+            constants.a1,
+            w_m,
+            w_c,
+            &mut self.q_next[..n],
+        );
+        correct(&constants, gamma, &self.q_next[..n], (q, v, a));
         state.t_s = t_next_s;
+    }
+}
+
+/// w_m = a₀q + a₂q̇ + a₃q̈ and w_c = a₁q + a₄q̇ + a₅q̈: what the state
+/// before the step puts on the effective equations' right-hand side.
+fn predict(c: &Constants, (q, v, a): (&[f64], &[f64], &[f64]), w_m: &mut [f64], w_c: &mut [f64]) {
+    #[cfg(target_arch = "x86_64")]
+    if crate::numerics::has_avx2_fma() {
+        // SAFETY: the CPU has just been found to have both features.
+        unsafe { predict_fma(c, (q, v, a), w_m, w_c) };
+        return;
+    }
+    predict_with(c, (q, v, a), w_m, w_c, |x, y, z| x * y + z);
+}
+
+/// [`predict_with`] by `f64::mul_add`, four modes a register; the rest
+/// one by one.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn predict_fma(
+    c: &Constants,
+    (q, v, a): (&[f64], &[f64], &[f64]),
+    w_m: &mut [f64],
+    w_c: &mut [f64],
+) {
+    use crate::numerics::lanes::F64x4;
+    let n = w_m.len();
+    let whole = n / 4 * 4;
+    let (q_groups, v_groups, a_groups) = (chunks(&q[..n]), chunks(&v[..n]), chunks(&a[..n]));
+    let [a0, a1, a2, a3, a4, a5] = [c.a0, c.a1, c.a2, c.a3, c.a4, c.a5].map(|x| F64x4::splat(x));
+    let w_m_groups = w_m.as_chunks_mut::<4>().0;
+    let w_c_groups = w_c[..n].as_chunks_mut::<4>().0;
+    for (k, (wm, wc)) in w_m_groups.iter_mut().zip(w_c_groups).enumerate() {
+        let (qk, vk, ak) = (
+            F64x4::load(&q_groups[k]),
+            F64x4::load(&v_groups[k]),
+            F64x4::load(&a_groups[k]),
+        );
+        a0.mul_add(qk, a2.mul_add(vk, a3.mul(ak))).store(wm);
+        a1.mul_add(qk, a4.mul_add(vk, a5.mul(ak))).store(wc);
+    }
+    predict_with(
+        c,
+        (&q[whole..n], &v[whole..n], &a[whole..n]),
+        &mut w_m[whole..],
+        &mut w_c[whole..n],
+        f64::mul_add,
+    );
+}
+
+/// A slice's whole groups of four.
+fn chunks(v: &[f64]) -> &[[f64; 4]] {
+    v.as_chunks::<4>().0
+}
+
+#[inline(always)]
+fn predict_with(
+    c: &Constants,
+    (q, v, a): (&[f64], &[f64], &[f64]),
+    w_m: &mut [f64],
+    w_c: &mut [f64],
+    multiply_add: impl Fn(f64, f64, f64) -> f64,
+) {
+    let n = w_m.len();
+    let (q, v, a, w_c) = (&q[..n], &v[..n], &a[..n], &mut w_c[..n]);
+    for i in 0..n {
+        w_m[i] = multiply_add(c.a0, q[i], multiply_add(c.a2, v[i], c.a3 * a[i]));
+        w_c[i] = multiply_add(c.a1, q[i], multiply_add(c.a4, v[i], c.a5 * a[i]));
+    }
+}
+
+/// The state after the step from the new displacements: q̈ from the
+/// displacement's change, q̇ by the trapezoid of γ.
+fn correct(c: &Constants, gamma: f64, q_new: &[f64], qva: (&mut [f64], &mut [f64], &mut [f64])) {
+    #[cfg(target_arch = "x86_64")]
+    if crate::numerics::has_avx2_fma() {
+        // SAFETY: the CPU has just been found to have both features.
+        unsafe { correct_fma(c, gamma, q_new, qva) };
+        return;
+    }
+    correct_with(c, gamma, q_new, qva, |x, y, z| x * y + z);
+}
+
+/// [`correct_with`] by `f64::mul_add`, four modes a register; the rest one
+/// by one.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn correct_fma(
+    c: &Constants,
+    gamma: f64,
+    q_new: &[f64],
+    (q, v, a): (&mut [f64], &mut [f64], &mut [f64]),
+) {
+    use crate::numerics::lanes::F64x4;
+    let n = q.len();
+    let whole = n / 4 * 4;
+    let (v, a) = (&mut v[..n], &mut a[..n]);
+    let q_new_groups = chunks(&q_new[..n]);
+    let (a0, a2, a3) = (F64x4::splat(c.a0), F64x4::splat(c.a2), F64x4::splat(c.a3));
+    let old_share = F64x4::splat(c.dt * (1.0 - gamma));
+    let new_share = F64x4::splat(c.dt * gamma);
+    let q_groups = q.as_chunks_mut::<4>().0;
+    let v_groups = v.as_chunks_mut::<4>().0;
+    let a_groups = a.as_chunks_mut::<4>().0;
+    let groups = q_groups.iter_mut().zip(v_groups).zip(a_groups);
+    for (k, ((qk, vk), ak)) in groups.enumerate() {
+        let (q_old, v_old, a_old) = (F64x4::load(qk), F64x4::load(vk), F64x4::load(ak));
+        let q_next = F64x4::load(&q_new_groups[k]);
+        let a_next = a0.mul_add(q_next.sub(q_old), a2.mul_add(v_old, a3.mul(a_old)).neg());
+        old_share
+            .mul_add(a_old, new_share.mul_add(a_next, v_old))
+            .store(vk);
+        a_next.store(ak);
+        q_next.store(qk);
+    }
+    correct_with(
+        c,
+        gamma,
+        &q_new[whole..n],
+        (&mut q[whole..], &mut v[whole..], &mut a[whole..]),
+        f64::mul_add,
+    );
+}
+
+#[inline(always)]
+fn correct_with(
+    c: &Constants,
+    gamma: f64,
+    q_new: &[f64],
+    (q, v, a): (&mut [f64], &mut [f64], &mut [f64]),
+    multiply_add: impl Fn(f64, f64, f64) -> f64,
+) {
+    let n = q.len();
+    let (q_new, v, a) = (&q_new[..n], &mut v[..n], &mut a[..n]);
+    let (old_share, new_share) = (c.dt * (1.0 - gamma), c.dt * gamma);
+    for i in 0..n {
+        let a_new = multiply_add(
+            c.a0,
+            q_new[i] - q[i],
+            -multiply_add(c.a2, v[i], c.a3 * a[i]),
+        );
+        v[i] = multiply_add(old_share, a[i], multiply_add(new_share, a_new, v[i]));
+        a[i] = a_new;
+        q[i] = q_new[i];
+    }
+}
+
+#[cfg(all(test, target_arch = "x86_64"))]
+mod tests {
+    use super::*;
+    use crate::numerics::lanes::test_values;
+
+    #[test]
+    fn the_avx_steps_are_the_scalar_ones_with_fused_multiply_adds() {
+        if !crate::numerics::has_avx2_fma() {
+            eprintln!("no AVX2 and FMA on this CPU: the scalar steps are the only ones run");
+            return;
+        }
+        let c = Constants::new(NewmarkParameters::default(), 2e-4);
+        for n in 0..=13 {
+            let [q, v, a, q_new] = [1, 2, 3, 4].map(|seed| test_values(n, seed + 10 * n as u64));
+            let (mut wm, mut wc) = (vec![0.0; n], vec![0.0; n]);
+            let (mut wm_ref, mut wc_ref) = (vec![0.0; n], vec![0.0; n]);
+            // SAFETY: the CPU has both features (checked above).
+            unsafe { predict_fma(&c, (&q, &v, &a), &mut wm, &mut wc) };
+            predict_with(&c, (&q, &v, &a), &mut wm_ref, &mut wc_ref, f64::mul_add);
+            assert_eq!((&wm, &wc), (&wm_ref, &wc_ref), "w_m, w_c with {n} modes");
+
+            let (mut q1, mut v1, mut a1) = (q.clone(), v.clone(), a.clone());
+            let (mut q2, mut v2, mut a2) = (q.clone(), v.clone(), a.clone());
+            // SAFETY: as above.
+            unsafe { correct_fma(&c, 0.5, &q_new, (&mut q1, &mut v1, &mut a1)) };
+            correct_with(&c, 0.5, &q_new, (&mut q2, &mut v2, &mut a2), f64::mul_add);
+            assert_eq!((&q1, &v1, &a1), (&q2, &v2, &a2), "q, q̇, q̈ with {n} modes");
+            assert!(n == 0 || v1 != v, "the step moved nothing with {n} modes");
+        }
     }
 }

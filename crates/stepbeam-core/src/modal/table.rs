@@ -44,8 +44,9 @@ struct TableSegment {
     first_piece: usize,
 }
 
-/// The rows of every mode at one point (one entry per mode in each): what
-/// a load's inertia needs of the beam under it.
+/// The rows of every mode at one point (one entry per mode in each, then
+/// zeros to a whole group): what a load's inertia needs of the beam under
+/// it.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct ModeRows {
     pub deflection: Vec<f64>,
@@ -57,11 +58,15 @@ pub struct ModeRows {
 }
 
 impl ModeRows {
+    /// Rows for `modes` modes, padded with zeros to whole groups of
+    /// [`LANES`] (the table writes a group at a time): the first `modes`
+    /// entries are the modes'.
     pub fn zeros(modes: usize) -> ModeRows {
+        let padded = modes.div_ceil(LANES) * LANES;
         ModeRows {
-            deflection: vec![0.0; modes],
-            path_slope: vec![0.0; modes],
-            curvature: vec![0.0; modes],
+            deflection: vec![0.0; padded],
+            path_slope: vec![0.0; padded],
+            curvature: vec![0.0; padded],
         }
     }
 }
@@ -169,8 +174,7 @@ impl ShapeTable {
         let (block, t) = self.piece(segment, x_m);
         let slope = if centreline { SLOPE } else { ROTATION };
         #[cfg(target_arch = "x86_64")]
-        if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
-        {
+        if crate::numerics::has_avx2_fma() {
             // SAFETY: the CPU has just been found to have both features.
             unsafe { horner_fma(block, t, slope, rows) };
             return;
@@ -220,16 +224,36 @@ impl ShapeTable {
     }
 }
 
-/// [`horner`] compiled for AVX2 with fused multiply-adds: four modes in one
-/// register, a multiply-add one instruction.
+/// [`horner`] by `f64::mul_add`, four modes in one AVX2 register.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 fn horner_fma(block: &[f64], t: f64, slope: usize, rows: &mut ModeRows) {
-    horner(block, t, slope, rows, f64::mul_add);
+    use crate::numerics::lanes::F64x4;
+    let components = [DEFLECTION, slope, CURVATURE];
+    let mut outs = [
+        &mut rows.deflection,
+        &mut rows.path_slope,
+        &mut rows.curvature,
+    ];
+    let t = F64x4::splat(t);
+    let (groups, _) = block.as_chunks::<GROUP>();
+    for (g, group) in groups.iter().enumerate() {
+        for (out, &c) in outs.iter_mut().zip(&components) {
+            let (terms, _) = group[c * TERMS * LANES..][..TERMS * LANES].as_chunks::<LANES>();
+            let mut acc = F64x4::load(&terms[DEGREE]);
+            for term in terms[..DEGREE].iter().rev() {
+                acc = acc.mul_add(t, F64x4::load(term));
+            }
+            let (out, _) = out[g * LANES..].as_chunks_mut::<LANES>();
+            acc.store(&mut out[0]);
+        }
+    }
 }
 
 /// The three rows a load needs, every group of modes at once, by Horner's
-/// rule on one piece's coefficients (`block`) at t from its centre.
+/// rule on one piece's coefficients (`block`) at t from its centre. Each
+/// group's four modes are one register's lanes, stored whole: the rows are
+/// padded to whole groups.
 #[inline(always)]
 fn horner(
     block: &[f64],
@@ -238,32 +262,48 @@ fn horner(
     rows: &mut ModeRows,
     multiply_add: impl Fn(f64, f64, f64) -> f64,
 ) {
-    let n = rows.deflection.len();
     let components = [DEFLECTION, slope, CURVATURE];
-    for (g, group) in block.chunks_exact(GROUP).enumerate() {
-        let mut acc = [[0.0; LANES]; 3];
-        for (a, &c) in acc.iter_mut().zip(&components) {
-            a.copy_from_slice(&group[(c * TERMS + DEGREE) * LANES..][..LANES]);
-        }
-        for j in (0..DEGREE).rev() {
-            for (a, &c) in acc.iter_mut().zip(&components) {
-                let terms = &group[(c * TERMS + j) * LANES..][..LANES];
+    let mut outs = [
+        &mut rows.deflection,
+        &mut rows.path_slope,
+        &mut rows.curvature,
+    ];
+    let (groups, _) = block.as_chunks::<GROUP>();
+    for (g, group) in groups.iter().enumerate() {
+        for (out, &c) in outs.iter_mut().zip(&components) {
+            let (terms, _) = group[c * TERMS * LANES..][..TERMS * LANES].as_chunks::<LANES>();
+            let mut acc = terms[DEGREE];
+            for term in terms[..DEGREE].iter().rev() {
                 for l in 0..LANES {
-                    a[l] = multiply_add(a[l], t, terms[l]);
+                    acc[l] = multiply_add(acc[l], t, term[l]);
                 }
             }
+            out[g * LANES..][..LANES].copy_from_slice(&acc);
         }
-        let first = g * LANES;
-        let count = LANES.min(n - first);
-        for (out, values) in [
-            &mut rows.deflection,
-            &mut rows.path_slope,
-            &mut rows.curvature,
-        ]
-        .into_iter()
-        .zip(&acc)
-        {
-            out[first..first + count].copy_from_slice(&values[..count]);
+    }
+}
+
+#[cfg(all(test, target_arch = "x86_64"))]
+mod tests {
+    use super::*;
+    use crate::numerics::lanes::test_values;
+
+    #[test]
+    fn the_avx_sweep_is_the_scalar_one_with_fused_multiply_adds() {
+        if !crate::numerics::has_avx2_fma() {
+            eprintln!("no AVX2 and FMA on this CPU: the scalar sweep is the only one run");
+            return;
+        }
+        for modes in 1..=13_usize {
+            let block = test_values(modes.div_ceil(LANES) * GROUP, modes as u64);
+            for slope in [ROTATION, SLOPE] {
+                let (mut rows, mut reference) = (ModeRows::zeros(modes), ModeRows::zeros(modes));
+                // SAFETY: the CPU has both features (checked above).
+                unsafe { horner_fma(&block, 0.037, slope, &mut rows) };
+                horner(&block, 0.037, slope, &mut reference, f64::mul_add);
+                assert_eq!(rows, reference, "{modes} modes");
+                assert!(rows.deflection[..modes].iter().all(|v| *v != 0.0));
+            }
         }
     }
 }

@@ -1,10 +1,13 @@
 //! Small numerical tools the physics needs: Gauss–Legendre quadrature, a
-//! bracketing root finder and the dot product of short vectors.
+//! bracketing root finder, the dot product of short vectors, and four
+//! lanes of AVX2 arithmetic for the transit's per-step kernels.
 
+#[cfg(target_arch = "x86_64")]
+pub(crate) mod lanes;
 mod quadrature;
 mod roots;
 mod vector;
 
 pub use quadrature::GaussLegendre;
 pub use roots::brent;
-pub use vector::{add_columns, dot};
+pub use vector::{add_columns, dot, has_avx2_fma};

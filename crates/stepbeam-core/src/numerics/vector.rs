@@ -17,13 +17,29 @@ pub fn dot(a: &[f64], b: &[f64]) -> f64 {
     (partial[0] + partial[2]) + (partial[1] + partial[3]) + rest
 }
 
+/// Whether this CPU has AVX2 and fused multiply-adds: the hot loops then
+/// run a version compiled for them (four doubles a register, a
+/// multiply-add one instruction), chosen at run time so that the program
+/// still runs on a CPU without.
+#[inline]
+pub fn has_avx2_fma() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        false
+    }
+}
+
 /// sum[j] += Σᵢ coefficients[i] · columns[i·p + j], p = sum.len(): a
 /// matrix stored by columns times a vector, added. With AVX2 and fused
 /// multiply-adds where the CPU has them.
 pub fn add_columns(sum: &mut [f64], columns: &[f64], coefficients: &[f64]) {
     assert!(columns.len() >= sum.len() * coefficients.len());
     #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
+    if has_avx2_fma() {
         // SAFETY: the CPU has just been found to have both features.
         unsafe { add_columns_fma(sum, columns, coefficients) };
         return;
