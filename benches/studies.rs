@@ -57,7 +57,7 @@ fn million_points(c: &mut Criterion) {
     group.bench_function("1,000,000 points, streamed", |b| {
         b.iter(|| {
             let mut rows = 0_usize;
-            let summary = sweep.run_in_order(&|_| {}, &cancel, &mut |p| {
+            let summary = sweep.run_in_order(&|_| {}, &cancel, &|_| (), &mut |p, ()| {
                 rows += black_box(p.outputs.len());
                 true
             });

@@ -450,11 +450,20 @@ fn a_streamed_sweep_writes_what_the_kept_one_does() {
     )
     .unwrap();
     let kept = run(&sweep);
+    // What each point was prepared into, where it was computed, comes
+    // with it.
     let mut streamed = Vec::new();
-    let summary = sweep.run_in_order(&|_| {}, &AtomicBool::new(false), &mut |p| {
-        streamed.push(p);
-        true
-    });
+    let prepare = |p: &stepbeam::studies::Point| p.index;
+    let summary = sweep.run_in_order(
+        &|_| {},
+        &AtomicBool::new(false),
+        &prepare,
+        &mut |p, index| {
+            assert_eq!(index, p.index);
+            streamed.push(p);
+            true
+        },
+    );
     assert_eq!(summary.done, 5000);
     assert!(!summary.cancelled && summary.failed == 0);
     assert_eq!(streamed, kept.points);

@@ -7,7 +7,7 @@ use crate::dynamics::{Envelope, Field, ProbeHistory, TransitResult};
 use crate::modal::{ModalValue, ModeSet};
 use crate::model::Supports;
 use crate::studies::{Axis, Column, Point, StreamSummary, Sweep, SweepResult};
-use crate::text::exact;
+use crate::text::{exact, write_exact};
 
 /// The header of the columns of one observation point at x.
 pub fn probe_columns(x_m: f64) -> [String; 5] {
@@ -236,26 +236,28 @@ pub fn write_sweep_streamed(
     let mut summary = StreamSummary::default();
     crate::files::write_atomically(path, |file| {
         write_comment(file, comment)?;
-        let mut writer = csv::Writer::from_writer(file);
-        writer
+        let mut header = csv::Writer::from_writer(&mut *file);
+        header
             .write_record(sweep_header(sweep.axes(), &sweep.columns()))
             .map_err(std::io::Error::from)?;
+        header.flush()?;
+        drop(header);
+        // Each row is formatted where its point is computed, in parallel;
+        // the writer only copies them out in order.
         let mut failure = None;
-        summary = sweep.run_in_order(
-            done,
-            cancel,
-            &mut |p| match writer.write_record(sweep_row(&p)) {
-                Ok(()) => true,
-                Err(e) => {
-                    failure = Some(e);
-                    false
-                }
-            },
-        );
-        if let Some(e) = failure {
-            return Err(e.into());
+        summary = sweep.run_in_order(done, cancel, &sweep_row_csv, &mut |_, row| match row
+            .and_then(|bytes| file.write_all(&bytes))
+        {
+            Ok(()) => true,
+            Err(e) => {
+                failure = Some(e);
+                false
+            }
+        });
+        match failure {
+            Some(e) => Err(e),
+            None => Ok(()),
         }
-        writer.flush()
     })?;
     Ok(summary)
 }
@@ -283,6 +285,25 @@ pub fn sweep_header(axes: &[Axis], columns: &[Column]) -> Vec<String> {
         .chain(columns.iter().map(|c| c.name.clone()))
         .chain(["status".to_string(), "reason".to_string()])
         .collect()
+}
+
+/// [`sweep_row`] as the CSV text a writer gives it, its end of line
+/// included.
+fn sweep_row_csv(p: &Point) -> std::io::Result<Vec<u8>> {
+    let mut writer = csv::WriterBuilder::new()
+        .buffer_capacity(512)
+        .from_writer(Vec::with_capacity(512));
+    let mut cell = String::with_capacity(32);
+    for v in p.values.iter().chain(&p.outputs) {
+        cell.clear();
+        write_exact(&mut cell, *v);
+        writer.write_field(&cell)?;
+    }
+    writer.write_field(if p.failure.is_some() { "failed" } else { "ok" })?;
+    writer.write_field(p.failure.as_deref().unwrap_or(""))?;
+    // An empty record ends the one the fields began.
+    writer.write_record(None::<&[u8]>)?;
+    writer.into_inner().map_err(|e| e.into_error())
 }
 
 /// One point's row, every number exact.

@@ -38,17 +38,28 @@ pub fn number_to(x: f64, digits: usize) -> String {
 /// not 23 zeros); an exact zero (either sign) as `0`; empty where there is
 /// no number (NaN, the infinities): an undefined cell of a CSV file.
 pub fn exact(x: f64) -> String {
+    let mut text = String::new();
+    write_exact(&mut text, x);
+    text
+}
+
+/// [`exact`] added to `out`, with no allocation of its own (a study's
+/// millions of cells).
+pub fn write_exact(out: &mut String, x: f64) {
+    use std::fmt::Write;
     if !x.is_finite() {
-        return String::new();
+        return;
     }
     if x == 0.0 {
-        return "0".into();
+        out.push('0');
+        return;
     }
-    if (1e-4..1e6).contains(&x.abs()) {
-        format!("{x}")
+    // Writing into a String cannot fail.
+    let _ = if (1e-4..1e6).contains(&x.abs()) {
+        write!(out, "{x}")
     } else {
-        format!("{x:e}")
-    }
+        write!(out, "{x:e}")
+    };
 }
 
 /// A unit for deflections of this size: µm for a barrel's, mm for a

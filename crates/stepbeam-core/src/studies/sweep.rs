@@ -350,7 +350,7 @@ impl Sweep {
             });
         }
         let mut points = Vec::with_capacity(self.len());
-        let summary = self.run_in_order(done, cancel, &mut |p| {
+        let summary = self.run_in_order(done, cancel, &|_| (), &mut |p, ()| {
             points.push(p);
             true
         });
@@ -365,15 +365,18 @@ impl Sweep {
     }
 
     /// Runs every point, handing each to `sink` in grid order as soon as it
-    /// and those before it are done: blocks of points are computed in
-    /// parallel, so memory stays flat in the number of points. `sink`
-    /// returns `false` to stop (a write that failed); `cancel` stops the
-    /// sweep after the points under way, which are handed on.
-    pub fn run_in_order(
+    /// and those before it are done, with what `prepare` made of it where
+    /// it was computed (a CSV row, formatted in parallel): blocks of
+    /// points are computed in parallel, so memory stays flat in the number
+    /// of points. `sink` returns `false` to stop (a write that failed);
+    /// `cancel` stops the sweep after the points under way, which are
+    /// handed on.
+    pub fn run_in_order<T: Send>(
         &self,
         done: &(dyn Fn(&Point) + Sync),
         cancel: &AtomicBool,
-        sink: &mut dyn FnMut(Point) -> bool,
+        prepare: &(dyn Fn(&Point) -> T + Sync),
+        sink: &mut dyn FnMut(Point, T) -> bool,
     ) -> StreamSummary {
         // The beams: one per combination of the values of the axes that
         // change it, built for the blocks that need them and kept while
@@ -395,7 +398,7 @@ impl Sweep {
                 .map(|&b| (b, (!cancel.load(Ordering::Relaxed)).then(|| self.beam(b))))
                 .collect();
             beams.extend(built);
-            let block: Vec<Point> = (start..end)
+            let block: Vec<(Point, T)> = (start..end)
                 .into_par_iter()
                 .filter_map(|index| {
                     if cancel.load(Ordering::Relaxed) {
@@ -412,11 +415,12 @@ impl Sweep {
                         failure: Some(reason),
                     });
                     done(&point);
-                    Some(point)
+                    let prepared = prepare(&point);
+                    Some((point, prepared))
                 })
                 .collect();
             summary.cancelled = block.len() < end - start;
-            for point in block {
+            for (point, prepared) in block {
                 summary.done += 1;
                 if point.failure.is_some() {
                     summary.failed += 1;
@@ -428,7 +432,7 @@ impl Sweep {
                         )
                     });
                 }
-                if !sink(point) {
+                if !sink(point, prepared) {
                     summary.stopped = true;
                     return summary;
                 }
