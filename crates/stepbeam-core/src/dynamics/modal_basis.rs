@@ -392,12 +392,11 @@ fn point_mass_avx(solve: &PointMassSolve, point: &PointMassTerms, x: &mut [f64],
 #[cfg(all(test, target_arch = "x86_64"))]
 mod tests {
     use super::*;
-    use crate::numerics::lanes::test_values;
+    use crate::numerics::lanes::{runs_the_kernels, test_values};
 
     #[test]
     fn the_avx_point_mass_solve_is_the_scalar_one_with_fused_multiply_adds() {
-        if !crate::numerics::has_avx2_fma() {
-            eprintln!("no AVX2 and FMA on this CPU: the scalar solve is the only one run");
+        if !runs_the_kernels("the scalar solve") {
             return;
         }
         for n in 0..=13 {

@@ -319,12 +319,11 @@ fn correct_with(
 #[cfg(all(test, target_arch = "x86_64"))]
 mod tests {
     use super::*;
-    use crate::numerics::lanes::test_values;
+    use crate::numerics::lanes::{runs_the_kernels, test_values};
 
     #[test]
     fn the_avx_steps_are_the_scalar_ones_with_fused_multiply_adds() {
-        if !crate::numerics::has_avx2_fma() {
-            eprintln!("no AVX2 and FMA on this CPU: the scalar steps are the only ones run");
+        if !runs_the_kernels("the scalar steps") {
             return;
         }
         let c = Constants::new(NewmarkParameters::default(), 2e-4);

@@ -286,12 +286,11 @@ fn horner(
 #[cfg(all(test, target_arch = "x86_64"))]
 mod tests {
     use super::*;
-    use crate::numerics::lanes::test_values;
+    use crate::numerics::lanes::{runs_the_kernels, test_values};
 
     #[test]
     fn the_avx_sweep_is_the_scalar_one_with_fused_multiply_adds() {
-        if !crate::numerics::has_avx2_fma() {
-            eprintln!("no AVX2 and FMA on this CPU: the scalar sweep is the only one run");
+        if !runs_the_kernels("the scalar sweep") {
             return;
         }
         for modes in 1..=13_usize {

@@ -83,6 +83,17 @@ impl F64x4 {
     }
 }
 
+/// Whether this CPU runs the AVX kernels, for their tests: where it does
+/// not, the scalar twin (`twin`) is the only one run, and the test says so.
+#[cfg(test)]
+pub(crate) fn runs_the_kernels(twin: &str) -> bool {
+    let runs = super::has_avx2_fma();
+    if !runs {
+        eprintln!("no AVX2 and FMA on this CPU: {twin} is the only one run");
+    }
+    runs
+}
+
 /// Numbers of mixed signs and sizes (10⁻³ to 10³), the same on every run:
 /// inputs for the tests that hold each AVX kernel to its scalar twin.
 #[cfg(test)]
