@@ -47,9 +47,9 @@ fn right_end_columns(supports: Supports) -> Vec<String> {
 
 /// The right end's history and the histories at the observation points,
 /// one row per time step: the right end's columns (see
-/// [`right_end_columns`]), then five per point, named by its x
+/// `right_end_columns`), then five per point, named by its x
 /// (`deflection_at_2m_m`, `rotation_at_2m_rad`, `velocity_at_2m_m_per_s`,
-/// `moment_at_2m_n_m`, `shear_at_2m_n`). Numbers as [`text::exact`] writes
+/// `moment_at_2m_n_m`, `shear_at_2m_n`). Numbers as [`crate::text::exact`] writes
 /// them; the load's position is empty once it has left.
 pub fn write_history(
     path: &Path,

@@ -423,7 +423,7 @@ pub struct ProbeHistory {
 impl ProbeHistory {
     /// The fields at x for every recorded time of a transit: for the modal
     /// model by the mode-acceleration method where the beam is held (see
-    /// [`Recovery`]), else as the plain sum over the coordinates.
+    /// `Recovery`), else as the plain sum over the coordinates.
     pub fn of(result: &TransitResult, fields: &dyn PointFields, x_m: f64) -> ProbeHistory {
         let x = x_m.clamp(0.0, fields.length_m());
         let steps = result.times_s.len();

@@ -30,7 +30,7 @@ impl SymmetricBanded {
         self.index(i, j).map_or(0.0, |k| self.band[k])
     }
 
-    /// Adds v to A[i][j] (and so to A[j][i]); entries outside the band are
+    /// Adds v to `A[i][j]` (and so to `A[j][i]`); entries outside the band are
     /// ignored (there are none in an assembled beam).
     pub fn add(&mut self, i: usize, j: usize, v: f64) {
         if let Some(k) = self.index(i, j) {

@@ -58,8 +58,8 @@ pub struct ModeRows {
 }
 
 impl ModeRows {
-    /// Rows for `modes` modes, padded with zeros to whole groups of
-    /// [`LANES`] (the table writes a group at a time): the first `modes`
+    /// Rows for `modes` modes, padded with zeros to whole groups of four
+    /// (the table writes a group at a time): the first `modes`
     /// entries are the modes'.
     pub fn zeros(modes: usize) -> ModeRows {
         let padded = modes.div_ceil(LANES) * LANES;

@@ -33,7 +33,7 @@ pub fn has_avx2_fma() -> bool {
     }
 }
 
-/// sum[j] += Σᵢ coefficients[i] · columns[i·p + j], p = sum.len(): a
+/// `sum[j] += Σᵢ coefficients[i] · columns[i·p + j]`, p = sum.len(): a
 /// matrix stored by columns times a vector, added. With AVX2 and fused
 /// multiply-adds where the CPU has them.
 pub fn add_columns(sum: &mut [f64], columns: &[f64], coefficients: &[f64]) {
