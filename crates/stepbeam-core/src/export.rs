@@ -271,9 +271,7 @@ pub fn write_sweep_to<W: std::io::Write>(
         .write_record(sweep_header(&result.axes, &result.columns))
         .map_err(std::io::Error::from)?;
     for p in &result.points {
-        writer
-            .write_record(sweep_row(p))
-            .map_err(std::io::Error::from)?;
+        write_sweep_row(writer, p)?;
     }
     Ok(())
 }
@@ -287,12 +285,22 @@ pub fn sweep_header(axes: &[Axis], columns: &[Column]) -> Vec<String> {
         .collect()
 }
 
-/// [`sweep_row`] as the CSV text a writer gives it, its end of line
-/// included.
+/// One point's row, every number exact, its end of line included, as the
+/// CSV text a writer gives it (formatted where the point is computed).
 fn sweep_row_csv(p: &Point) -> std::io::Result<Vec<u8>> {
     let mut writer = csv::WriterBuilder::new()
         .buffer_capacity(512)
         .from_writer(Vec::with_capacity(512));
+    write_sweep_row(&mut writer, p)?;
+    writer.into_inner().map_err(|e| e.into_error())
+}
+
+/// One point's row into `writer`: its values and outputs, every number
+/// exact, then its status and why it failed.
+fn write_sweep_row<W: std::io::Write>(
+    writer: &mut csv::Writer<W>,
+    p: &Point,
+) -> std::io::Result<()> {
     let mut cell = String::with_capacity(32);
     for v in p.values.iter().chain(&p.outputs) {
         cell.clear();
@@ -303,18 +311,5 @@ fn sweep_row_csv(p: &Point) -> std::io::Result<Vec<u8>> {
     writer.write_field(p.failure.as_deref().unwrap_or(""))?;
     // An empty record ends the one the fields began.
     writer.write_record(None::<&[u8]>)?;
-    writer.into_inner().map_err(|e| e.into_error())
-}
-
-/// One point's row, every number exact.
-pub fn sweep_row(p: &Point) -> Vec<String> {
-    let mut row: Vec<String> = p
-        .values
-        .iter()
-        .chain(&p.outputs)
-        .map(|v| exact(*v))
-        .collect();
-    row.push(if p.failure.is_some() { "failed" } else { "ok" }.into());
-    row.push(p.failure.clone().unwrap_or_default());
-    row
+    Ok(())
 }
