@@ -168,6 +168,12 @@ impl<B: LoadBasis> MovingMass<B> {
         &self.load
     }
 
+    /// g·cos(elevation), the weights' part across the beam (its cosine
+    /// taken once, when the load was put on the beam).
+    pub fn transverse_gravity_m_per_s2(&self) -> f64 {
+        self.gravity
+    }
+
     /// The number of loads that bear (the lead and its followers).
     pub fn load_count(&self) -> usize {
         self.bearing.len()

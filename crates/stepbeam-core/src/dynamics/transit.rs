@@ -258,9 +258,6 @@ pub struct Transit<B: LoadBasis> {
     energy_bound: f64,
     /// Σ m‖N(s)‖ at the current time.
     load_norm: f64,
-    /// g·cos(elevation), the weights' part across the beam (a cosine
-    /// taken once, not every step).
-    transverse_gravity_m_per_s2: f64,
 }
 
 /// A step shorter than this share of Δt is merged into the one before:
@@ -403,7 +400,6 @@ impl<B: LoadBasis> Transit<B> {
             load_forces_n,
             energy_bound: 0.0,
             load_norm,
-            transverse_gravity_m_per_s2: load.transverse_gravity_m_per_s2(),
         })
     }
 
@@ -544,7 +540,7 @@ impl<B: LoadBasis> Transit<B> {
         // moving weight could have put in (trapezoidal in time, 100 times
         // in amplitude to spare). The inertia terms may add some, not that.
         let norm = self.system.load_vector_norm(t_next);
-        let g = self.transverse_gravity_m_per_s2;
+        let g = self.system.transverse_gravity_m_per_s2();
         self.energy_bound +=
             g * 0.5 * (self.load_norm + norm) * (t_next - t_before) / std::f64::consts::SQRT_2;
         self.load_norm = norm;
