@@ -3,6 +3,7 @@
 //! (`modal_basis`), and the finite elements (`fem::transit`).
 
 use super::load::Kinematics;
+use super::newmark::StepConstants;
 
 /// One of the rows a basis gives at the load.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -38,6 +39,19 @@ pub struct PointMassTerms {
     pub parts: [f64; 3],
 }
 
+/// What the transit reads of the beam under one point mass after each
+/// step ([`LoadBasis::point_mass_measures`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PointMassMeasures {
+    /// N_w·q̈, N_ψ·q̇, N_w″·q and N_ψ·q: the products of the mass's
+    /// transverse acceleration.
+    pub riding: [f64; 4],
+    /// ‖N_w‖ in the M⁻¹ norm, or a bound on it.
+    pub deflection_norm: f64,
+    /// ½q̇ᵀMq̇ + ½qᵀKq.
+    pub energy: f64,
+}
+
 /// What the moving mass needs of a model of the beam: its own equations
 /// M q̈ + C q̇ + K q = 0, and its rows at the load.
 pub trait LoadBasis {
@@ -51,6 +65,11 @@ pub trait LoadBasis {
     /// Evaluates the rows at s, in region `region` (a crossing's left or
     /// right limit), or with `None` in the region holding s.
     fn locate(&mut self, s_m: f64, region: Option<usize>, kinematics: Kinematics);
+    /// Tells the basis that the rows located from now on enter only
+    /// through N_w (a single point load without inertia, whose force is its
+    /// weight): it may then locate N_w alone, and N_ψ and N_w″ are not to
+    /// be read.
+    fn locate_deflection_only(&mut self) {}
     /// row · x for the rows last located.
     fn dot(&self, row: Row, x: &[f64]) -> f64;
     /// x += c · row.
@@ -99,6 +118,34 @@ pub trait LoadBasis {
         self.scatter(Row::Deflection, 1.0, z);
         self.solve_effective_pair(c_m, c_c, x, z);
         self.rank_one_correction(point.parts, z, x);
+    }
+
+    /// One whole Newmark step under one point mass — the predictor, then
+    /// [`Self::solve_point_mass`] at `c_m = a₀`, `c_c = a₁`, then the
+    /// corrector — in one pass over (q, q̇, q̈), where the basis has one;
+    /// `false`, with nothing done, where it has not.
+    fn point_mass_step(
+        &mut self,
+        _step: &StepConstants,
+        _point: &PointMassTerms,
+        _state: (&mut [f64], &mut [f64], &mut [f64]),
+    ) -> bool {
+        false
+    }
+
+    /// [`PointMassMeasures`] at the rows last located, in one pass where
+    /// the basis has one.
+    fn point_mass_measures(&mut self, q: &[f64], v: &[f64], a: &[f64]) -> PointMassMeasures {
+        PointMassMeasures {
+            riding: [
+                self.dot(Row::Deflection, a),
+                self.dot(Row::PathSlope, v),
+                self.dot(Row::Curvature, q),
+                self.dot(Row::PathSlope, q),
+            ],
+            deflection_norm: self.deflection_norm(),
+            energy: self.energy(q, v),
+        }
     }
 
     /// x −= z · (u·x)/(1 + u·z), u = c₀N_w + c₁N_ψ + c₂N_w″ from `parts`

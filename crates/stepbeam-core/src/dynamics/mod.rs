@@ -16,13 +16,13 @@ mod probes;
 mod transit;
 mod travel;
 
-pub use basis::{LoadBasis, MuzzleSample, PointMassTerms, Row};
+pub use basis::{LoadBasis, MuzzleSample, PointMassMeasures, PointMassTerms, Row};
 pub use comparison::LoadComparison;
 pub use load::{Follower, Kinematics, LoadModel, MAX_FOLLOWERS, MovingLoad, Suspension};
 pub use modal_basis::ModalBasis;
 pub use motion::LoadMotion;
 pub use moving_mass::MovingMass;
-pub use newmark::{Newmark, NewmarkParameters, NewmarkState, SecondOrderSystem};
+pub use newmark::{Newmark, NewmarkParameters, NewmarkState, SecondOrderSystem, StepConstants};
 pub use probes::{
     Envelope, EnvelopePoint, Extremes, Field, FieldWeight, PointFields, PointState, ProbeHistory,
     ProbeSummary, beam_at_step, default_probes, summarise,

@@ -4,8 +4,11 @@
 //! kinematics) and φᵢ″(s). Every solve of the beam's own is diagonal, so a
 //! step costs O(n).
 
-use super::basis::{LoadBasis, MuzzleSample, PointMassTerms, Row};
+use super::basis::{LoadBasis, MuzzleSample, PointMassMeasures, PointMassTerms, Row};
 use super::load::Kinematics;
+use super::newmark::{StepConstants, corrected, predicted};
+#[cfg(target_arch = "x86_64")]
+use super::newmark::{corrected4, predicted4};
 use crate::modal::{ModalValue, ModeRows, ModeSet, ShapeTable};
 use crate::numerics::dot;
 
@@ -30,6 +33,10 @@ pub struct ModalBasis<'m> {
     /// recomputed only when the step length changes.
     inverse_diagonal: Vec<f64>,
     inverse_for: (f64, f64),
+    /// y and z of [`LoadBasis::point_mass_step`], between its passes.
+    step_scratch: [Vec<f64>; 2],
+    /// Whether only N_w is located ([`LoadBasis::locate_deflection_only`]).
+    deflection_only: bool,
 }
 
 impl<'m> ModalBasis<'m> {
@@ -49,6 +56,8 @@ impl<'m> ModalBasis<'m> {
             kinematics: Kinematics::Paper,
             inverse_diagonal: vec![0.0; n],
             inverse_for: (f64::NAN, f64::NAN),
+            step_scratch: [vec![0.0; n], vec![0.0; n]],
+            deflection_only: false,
         }
     }
 
@@ -93,12 +102,17 @@ impl LoadBasis for ModalBasis<'_> {
 
     /// On a step the two sides' fields differ (φ″, φ′ jump), and s(t) at a
     /// crossing is only known to rounding: the region is the segment.
+    #[inline]
     fn locate(&mut self, s_m: f64, region: Option<usize>, kinematics: Kinematics) {
         self.kinematics = kinematics;
         let segment = region.unwrap_or_else(|| self.modes.segment_at(s_m));
         let centreline = kinematics == Kinematics::Centreline;
         if let Some(table) = self.table {
-            table.evaluate(segment, s_m, centreline, &mut self.rows);
+            if self.deflection_only {
+                table.evaluate_deflection(segment, s_m, &mut self.rows);
+            } else {
+                table.evaluate(segment, s_m, centreline, &mut self.rows);
+            }
             return;
         }
         let location = self.modes.locate_in(segment, s_m);
@@ -108,6 +122,11 @@ impl LoadBasis for ModalBasis<'_> {
             self.rows.path_slope[i] = if centreline { v.slope } else { v.rotation };
             self.rows.curvature[i] = v.curvature;
         }
+    }
+
+    /// A third of the table's sweep.
+    fn locate_deflection_only(&mut self) {
+        self.deflection_only = true;
     }
 
     #[inline]
@@ -153,38 +172,61 @@ impl LoadBasis for ModalBasis<'_> {
         }
     }
 
-    /// The same in one pass over the modes and a correction. With
-    /// y = D⁻¹(w_m + C w_c) and z = D⁻¹N_w (D the diagonal of A), the
-    /// solution is x = y + z·(f′ − u·y)/(1 + u·z), f′ the load's
-    /// coefficient f + m(N_w·w_m + 2ṡN_ψ·w_c): every product comes from
-    /// one pass, and the division depends on the position alone, not on
-    /// the state the step carries.
-    fn solve_point_mass(
+    /// The predictor, the solve and the corrector in two passes over the
+    /// modes. With y = D⁻¹(w_m + C w_c) and z = D⁻¹N_w (D the diagonal of
+    /// A), the solve is x = y + z·(f′ − u·y)/(1 + u·z), f′ the load's
+    /// coefficient f + m(N_w·w_m + 2ṡN_ψ·w_c): the first pass makes w_m,
+    /// w_c, y, z and the four products, the second the new state.
+    #[inline]
+    fn point_mass_step(
         &mut self,
-        c_m: f64,
-        c_c: f64,
+        step: &StepConstants,
         point: &PointMassTerms,
-        (w_m, w_c): (&[f64], &[f64]),
-        x: &mut [f64],
-        scratch: &mut [f64],
-    ) {
-        self.refresh_inverse_diagonal(c_m, c_c);
-        let n = x.len();
+        (q, v, a): (&mut [f64], &mut [f64], &mut [f64]),
+    ) -> bool {
+        self.refresh_inverse_diagonal(step.a0, step.a1);
+        let n = self.omega_sq.len();
         let r = &self.rows;
-        let solve = PointMassSolve {
+        let kernel = PointMassStep {
             rows: [&r.deflection[..n], &r.path_slope[..n], &r.curvature[..n]],
             diagonal: [&self.inverse_diagonal[..n], &self.damping[..n]],
-            w: [&w_m[..n], &w_c[..n]],
-            parts: point.parts,
+            step,
+            point,
         };
-        let z = &mut scratch[..n];
+        let [y, z] = &mut self.step_scratch;
+        let state = (&mut q[..n], &mut v[..n], &mut a[..n]);
         #[cfg(target_arch = "x86_64")]
         if crate::numerics::has_avx2_fma() {
             // SAFETY: the CPU has just been found to have both features.
-            unsafe { point_mass_avx(&solve, point, x, z) };
-            return;
+            unsafe { point_mass_step_avx(&kernel, state, (&mut y[..n], &mut z[..n])) };
+            return true;
         }
-        point_mass_with(&solve, point, x, z, |a, b, c| a * b + c);
+        point_mass_step_with(&kernel, state, (&mut y[..n], &mut z[..n]), |a, b, c| {
+            a * b + c
+        });
+        true
+    }
+
+    /// The five products and the energy in one pass over the modes, each
+    /// summed as [`dot`] sums (four lanes, added pairwise, then the rest).
+    #[inline]
+    fn point_mass_measures(&mut self, q: &[f64], v: &[f64], a: &[f64]) -> PointMassMeasures {
+        let n = self.omega_sq.len();
+        let r = &self.rows;
+        let rows = [&r.deflection[..n], &r.path_slope[..n], &r.curvature[..n]];
+        let state = (&q[..n], &v[..n], &a[..n]);
+        let sums = {
+            #[cfg(target_arch = "x86_64")]
+            if crate::numerics::has_avx2_fma() {
+                // SAFETY: the CPU has just been found to have both features.
+                unsafe { measures_avx(rows, &self.omega_sq[..n], state) }
+            } else {
+                measures_with(rows, &self.omega_sq[..n], state)
+            }
+            #[cfg(not(target_arch = "x86_64"))]
+            measures_with(rows, &self.omega_sq[..n], state)
+        };
+        measures_from(sums)
     }
 
     fn highest_frequency_rad_s(&self) -> f64 {
@@ -222,208 +264,355 @@ fn chunks(v: &[f64]) -> &[[f64; 4]] {
     v.as_chunks::<4>().0
 }
 
-/// What [`ModalBasis::solve_point_mass`] works on, all of one length n.
-struct PointMassSolve<'a> {
+/// What [`ModalBasis::point_mass_step`] works on, the slices all of one
+/// length n.
+struct PointMassStep<'a> {
     /// N_w, N_ψ, N_w″ at the load.
     rows: [&'a [f64]; 3],
     /// D⁻¹ and C's diagonal 2ζω.
     diagonal: [&'a [f64]; 2],
-    /// The right-hand side's w_m and w_c.
-    w: [&'a [f64]; 2],
-    /// The load's parts of u along N_w, N_ψ, N_w″.
-    parts: [f64; 3],
+    step: &'a StepConstants,
+    point: &'a PointMassTerms,
 }
 
-/// y = D⁻¹(w_m + C w_c) into x and z = D⁻¹N_w into z, mode by mode, with
-/// the four products N_w·w_m, N_ψ·w_c, u·y and u·z, each summed in four
-/// lanes over the whole groups of four modes (added pairwise), the rest
-/// one by one.
+/// The first pass at mode i: w_m = a₀q + a₂q̇ + a₃q̈, w_c = a₁q + a₄q̇ +
+/// a₅q̈, y = D⁻¹(w_m + C w_c) and z = D⁻¹N_w, with N_w·w_m, N_ψ·w_c, u·y
+/// and u·z summed into `sums`.
 #[inline(always)]
-fn point_mass_products(
-    solve: &PointMassSolve,
-    x: &mut [f64],
-    z: &mut [f64],
-    whole_groups: impl FnOnce(&PointMassSolve, &mut [[f64; 4]], &mut [[f64; 4]]) -> [f64; 4],
-    multiply_add: impl Fn(f64, f64, f64) -> f64,
-) -> [f64; 4] {
-    let n = x.len();
-    let [deflection, path_slope, curvature] = solve.rows.map(|r| &r[..n]);
-    let [inverse, damping] = solve.diagonal.map(|r| &r[..n]);
-    let [w_m, w_c] = solve.w.map(|r| &r[..n]);
-    let z = &mut z[..n];
-    let [p0, p1, p2] = solve.parts;
-    let mut sums = whole_groups(solve, x.as_chunks_mut::<4>().0, z.as_chunks_mut::<4>().0);
-    for i in n / 4 * 4..n {
-        x[i] = inverse[i] * multiply_add(damping[i], w_c[i], w_m[i]);
-        z[i] = inverse[i] * deflection[i];
-        let u = multiply_add(
-            p0,
-            deflection[i],
-            multiply_add(p1, path_slope[i], p2 * curvature[i]),
-        );
-        sums[0] = multiply_add(deflection[i], w_m[i], sums[0]);
-        sums[1] = multiply_add(path_slope[i], w_c[i], sums[1]);
-        sums[2] = multiply_add(u, x[i], sums[2]);
-        sums[3] = multiply_add(u, z[i], sums[3]);
-    }
-    sums
-}
-
-/// [`point_mass_products`]' whole groups, lane by lane.
-#[inline(always)]
-fn point_mass_groups(
-    solve: &PointMassSolve,
-    x4: &mut [[f64; 4]],
-    z4: &mut [[f64; 4]],
-    multiply_add: impl Fn(f64, f64, f64) -> f64,
-) -> [f64; 4] {
-    let [dw, dp, dk] = solve.rows.map(chunks);
-    let [inv, damp] = solve.diagonal.map(chunks);
-    let [wm, wc] = solve.w.map(chunks);
-    let [p0, p1, p2] = solve.parts;
-    let mut lanes = [[0.0; 4]; 4];
-    for (c, (xc, zc)) in x4.iter_mut().zip(z4.iter_mut()).enumerate() {
-        for l in 0..4 {
-            xc[l] = inv[c][l] * multiply_add(damp[c][l], wc[c][l], wm[c][l]);
-            zc[l] = inv[c][l] * dw[c][l];
-            let u = multiply_add(p0, dw[c][l], multiply_add(p1, dp[c][l], p2 * dk[c][l]));
-            lanes[0][l] = multiply_add(dw[c][l], wm[c][l], lanes[0][l]);
-            lanes[1][l] = multiply_add(dp[c][l], wc[c][l], lanes[1][l]);
-            lanes[2][l] = multiply_add(u, xc[l], lanes[2][l]);
-            lanes[3][l] = multiply_add(u, zc[l], lanes[3][l]);
-        }
-    }
-    lanes.map(|p| (p[0] + p[2]) + (p[1] + p[3]))
-}
-
-/// [`point_mass_groups`] four lanes a register.
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2,fma")]
-fn point_mass_groups_avx(
-    solve: &PointMassSolve,
-    x4: &mut [[f64; 4]],
-    z4: &mut [[f64; 4]],
-) -> [f64; 4] {
-    use crate::numerics::lanes::F64x4;
-    let [dw, dp, dk] = solve.rows.map(chunks);
-    let [inv, damp] = solve.diagonal.map(chunks);
-    let [wm, wc] = solve.w.map(chunks);
-    let [p0, p1, p2] = solve.parts;
-    let (p0, p1, p2) = (F64x4::splat(p0), F64x4::splat(p1), F64x4::splat(p2));
-    let mut lanes = [F64x4::zero(); 4];
-    for (c, (xc, zc)) in x4.iter_mut().zip(z4.iter_mut()).enumerate() {
-        let (deflection, path_slope, curvature) = (
-            F64x4::load(&dw[c]),
-            F64x4::load(&dp[c]),
-            F64x4::load(&dk[c]),
-        );
-        let (w_m, w_c, inverse) = (
-            F64x4::load(&wm[c]),
-            F64x4::load(&wc[c]),
-            F64x4::load(&inv[c]),
-        );
-        let y = inverse.mul(F64x4::load(&damp[c]).mul_add(w_c, w_m));
-        let zi = inverse.mul(deflection);
-        let u = p0.mul_add(deflection, p1.mul_add(path_slope, p2.mul(curvature)));
-        y.store(xc);
-        zi.store(zc);
-        lanes[0] = deflection.mul_add(w_m, lanes[0]);
-        lanes[1] = path_slope.mul_add(w_c, lanes[1]);
-        lanes[2] = u.mul_add(y, lanes[2]);
-        lanes[3] = u.mul_add(zi, lanes[3]);
-    }
-    [
-        lanes[0].sum(),
-        lanes[1].sum(),
-        lanes[2].sum(),
-        lanes[3].sum(),
-    ]
-}
-
-/// x = y + z·(f′ − u·y)/(1 + u·z) from the products.
-#[inline(always)]
-fn point_mass_finish(
-    point: &PointMassTerms,
-    [along_w, along_c, u_y, u_z]: [f64; 4],
-    x: &mut [f64],
-    z: &[f64],
+fn first_pass_mode(
+    kernel: &PointMassStep,
+    i: usize,
+    (q, v, a): (&[f64], &[f64], &[f64]),
+    (y, z): (&mut [f64], &mut [f64]),
+    sums: &mut [f64; 4],
     multiply_add: impl Fn(f64, f64, f64) -> f64,
 ) {
+    let [deflection, path_slope, curvature] = kernel.rows.map(|r| r[i]);
+    let [inverse, damping] = kernel.diagonal.map(|r| r[i]);
+    let [p0, p1, p2] = kernel.point.parts;
+    let (w_m, w_c) = predicted(kernel.step, (q[i], v[i], a[i]), &multiply_add);
+    y[i] = inverse * multiply_add(damping, w_c, w_m);
+    z[i] = inverse * deflection;
+    let u = multiply_add(p0, deflection, multiply_add(p1, path_slope, p2 * curvature));
+    sums[0] = multiply_add(deflection, w_m, sums[0]);
+    sums[1] = multiply_add(path_slope, w_c, sums[1]);
+    sums[2] = multiply_add(u, y[i], sums[2]);
+    sums[3] = multiply_add(u, z[i], sums[3]);
+}
+
+/// k = (f′ − u·y)/(1 + u·z), f′ = f + m(N_w·w_m + 2ṡN_ψ·w_c): the load's
+/// share of the new displacements, x = y + k z.
+#[inline(always)]
+fn load_share(
+    point: &PointMassTerms,
+    [along_w, along_c, u_y, u_z]: [f64; 4],
+    multiply_add: impl Fn(f64, f64, f64) -> f64,
+) -> f64 {
     let coefficient = multiply_add(
         point.mass_kg,
         multiply_add(2.0 * point.speed_m_per_s, along_c, along_w),
         point.force_n,
     );
-    let k = (coefficient - u_y) / (1.0 + u_z);
-    for (xi, zi) in x.iter_mut().zip(z) {
-        *xi = multiply_add(k, *zi, *xi);
+    (coefficient - u_y) / (1.0 + u_z)
+}
+
+/// The second pass at mode i: q′ = y + k z, q̈′ = a₀(q′ − q) − a₂q̇ − a₃q̈,
+/// q̇′ = q̇ + Δt(1 − γ)q̈ + Δtγq̈′.
+#[inline(always)]
+fn second_pass_mode(
+    c: &StepConstants,
+    i: usize,
+    k: f64,
+    (y, z): (&[f64], &[f64]),
+    (q, v, a): (&mut [f64], &mut [f64], &mut [f64]),
+    multiply_add: impl Fn(f64, f64, f64) -> f64,
+) {
+    let q_next = multiply_add(k, z[i], y[i]);
+    (v[i], a[i]) = corrected(c, (q[i], v[i], a[i]), q_next, &multiply_add);
+    q[i] = q_next;
+}
+
+/// The whole step by `multiply_add`: the products summed in four lanes
+/// over the whole groups of four modes (added pairwise), the rest one by
+/// one (the scalar path, and the AVX path's reference in the tests).
+#[inline(always)]
+fn point_mass_step_with(
+    kernel: &PointMassStep,
+    (q, v, a): (&mut [f64], &mut [f64], &mut [f64]),
+    (y, z): (&mut [f64], &mut [f64]),
+    multiply_add: impl Fn(f64, f64, f64) -> f64 + Copy,
+) {
+    let n = q.len();
+    let whole = n / 4 * 4;
+    let mut lanes = [[0.0; 4]; 4];
+    for i in 0..whole {
+        let state = (&q[..], &v[..], &a[..]);
+        first_pass_mode(kernel, i, state, (y, z), &mut lanes[i % 4], multiply_add);
+    }
+    let mut sums = [0, 1, 2, 3].map(|p| (lanes[0][p] + lanes[2][p]) + (lanes[1][p] + lanes[3][p]));
+    for i in whole..n {
+        let state = (&q[..], &v[..], &a[..]);
+        first_pass_mode(kernel, i, state, (y, z), &mut sums, multiply_add);
+    }
+    let k = load_share(kernel.point, sums, multiply_add);
+    for i in 0..n {
+        second_pass_mode(kernel.step, i, k, (y, z), (q, v, a), multiply_add);
     }
 }
 
-/// The whole solve, its groups by `multiply_add` in lanes (the scalar
-/// path, and the AVX path's reference in the tests).
-#[inline(always)]
-fn point_mass_with(
-    solve: &PointMassSolve,
-    point: &PointMassTerms,
-    x: &mut [f64],
-    z: &mut [f64],
-    multiply_add: impl Fn(f64, f64, f64) -> f64 + Copy,
-) {
-    let groups = |s: &PointMassSolve, x4: &mut [[f64; 4]], z4: &mut [[f64; 4]]| {
-        point_mass_groups(s, x4, z4, multiply_add)
-    };
-    let sums = point_mass_products(solve, x, z, groups, multiply_add);
-    point_mass_finish(point, sums, x, z, multiply_add);
-}
-
-/// The whole solve with AVX2 and fused multiply-adds.
+/// [`point_mass_step_with`] by `f64::mul_add`, four modes a register.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
-fn point_mass_avx(solve: &PointMassSolve, point: &PointMassTerms, x: &mut [f64], z: &mut [f64]) {
-    // A closure inherits the function's features.
-    let groups = |s: &PointMassSolve, x4: &mut [[f64; 4]], z4: &mut [[f64; 4]]| {
-        point_mass_groups_avx(s, x4, z4)
-    };
-    let sums = point_mass_products(solve, x, z, groups, f64::mul_add);
-    point_mass_finish(point, sums, x, z, f64::mul_add);
+fn point_mass_step_avx(
+    kernel: &PointMassStep,
+    (q, v, a): (&mut [f64], &mut [f64], &mut [f64]),
+    (y, z): (&mut [f64], &mut [f64]),
+) {
+    use crate::numerics::lanes::F64x4;
+    let n = q.len();
+    let whole = n / 4 * 4;
+    let c = kernel.step;
+    let splat = |x: f64| F64x4::splat(x);
+    let [dw, dp, dk] = kernel.rows.map(chunks);
+    let [inv, damp] = kernel.diagonal.map(chunks);
+    let [p0, p1, p2] = kernel.point.parts.map(splat);
+    let mut lanes = [F64x4::zero(); 4];
+    {
+        let (q4, v4, a4s) = (chunks(q), chunks(v), chunks(a));
+        let (y4, z4) = (y.as_chunks_mut::<4>().0, z.as_chunks_mut::<4>().0);
+        for (g, (yg, zg)) in y4.iter_mut().zip(z4.iter_mut()).enumerate() {
+            let state = (
+                F64x4::load(&q4[g]),
+                F64x4::load(&v4[g]),
+                F64x4::load(&a4s[g]),
+            );
+            let (deflection, path_slope, curvature) = (
+                F64x4::load(&dw[g]),
+                F64x4::load(&dp[g]),
+                F64x4::load(&dk[g]),
+            );
+            let inverse = F64x4::load(&inv[g]);
+            let (w_m, w_c) = predicted4(c, state);
+            let yi = inverse.mul(F64x4::load(&damp[g]).mul_add(w_c, w_m));
+            let zi = inverse.mul(deflection);
+            let u = p0.mul_add(deflection, p1.mul_add(path_slope, p2.mul(curvature)));
+            yi.store(yg);
+            zi.store(zg);
+            lanes[0] = deflection.mul_add(w_m, lanes[0]);
+            lanes[1] = path_slope.mul_add(w_c, lanes[1]);
+            lanes[2] = u.mul_add(yi, lanes[2]);
+            lanes[3] = u.mul_add(zi, lanes[3]);
+        }
+    }
+    let mut sums = lanes.map(|l| l.sum());
+    for i in whole..n {
+        let state = (&q[..], &v[..], &a[..]);
+        first_pass_mode(kernel, i, state, (y, z), &mut sums, f64::mul_add);
+    }
+    let k = load_share(kernel.point, sums, f64::mul_add);
+    let k4 = splat(k);
+    {
+        let (y4, z4) = (chunks(y), chunks(z));
+        let q4 = q.as_chunks_mut::<4>().0;
+        let v4 = v.as_chunks_mut::<4>().0;
+        let a4s = a.as_chunks_mut::<4>().0;
+        for (g, ((qg, vg), ag)) in q4.iter_mut().zip(v4).zip(a4s).enumerate() {
+            let old = (F64x4::load(qg), F64x4::load(vg), F64x4::load(ag));
+            let q_next = k4.mul_add(F64x4::load(&z4[g]), F64x4::load(&y4[g]));
+            let (v_next, a_next) = corrected4(c, old, q_next);
+            v_next.store(vg);
+            a_next.store(ag);
+            q_next.store(qg);
+        }
+    }
+    for i in whole..n {
+        second_pass_mode(c, i, k, (y, z), (q, v, a), f64::mul_add);
+    }
+}
+
+/// The sums of [`ModalBasis::point_mass_measures`]: N_w·q̈, N_ψ·q̇,
+/// N_w″·q, N_ψ·q, N_w·N_w, and Σ(q̇ᵢ² + ωᵢ²qᵢ²).
+type MeasureSums = [f64; 6];
+
+/// The terms mode i adds to each sum.
+#[inline(always)]
+fn measure_terms(
+    rows: [&[f64]; 3],
+    omega_sq: &[f64],
+    (q, v, a): (&[f64], &[f64], &[f64]),
+    i: usize,
+) -> MeasureSums {
+    let [deflection, path_slope, curvature] = rows.map(|r| r[i]);
+    [
+        deflection * a[i],
+        path_slope * v[i],
+        curvature * q[i],
+        path_slope * q[i],
+        deflection * deflection,
+        v[i] * v[i] + omega_sq[i] * q[i] * q[i],
+    ]
+}
+
+/// The lanes' sums added pairwise, then the rest of the modes one by one
+/// (as [`dot`] adds them).
+#[inline(always)]
+fn measure_total(
+    lanes: [[f64; 4]; 6],
+    rows: [&[f64]; 3],
+    omega_sq: &[f64],
+    state: (&[f64], &[f64], &[f64]),
+) -> MeasureSums {
+    let n = omega_sq.len();
+    let mut rest = [0.0; 6];
+    for i in n / 4 * 4..n {
+        let terms = measure_terms(rows, omega_sq, state, i);
+        for (r, t) in rest.iter_mut().zip(terms) {
+            *r += t;
+        }
+    }
+    let mut total = [0.0; 6];
+    for (k, t) in total.iter_mut().enumerate() {
+        let l = lanes[k];
+        *t = (l[0] + l[2]) + (l[1] + l[3]) + rest[k];
+    }
+    total
+}
+
+/// The measures from their sums.
+fn measures_from(sums: MeasureSums) -> PointMassMeasures {
+    PointMassMeasures {
+        riding: [sums[0], sums[1], sums[2], sums[3]],
+        deflection_norm: sums[4].sqrt(),
+        energy: 0.5 * sums[5],
+    }
+}
+
+/// The sums lane by lane over the whole groups of four modes.
+fn measures_with(
+    rows: [&[f64]; 3],
+    omega_sq: &[f64],
+    state: (&[f64], &[f64], &[f64]),
+) -> MeasureSums {
+    let mut lanes = [[0.0; 4]; 6];
+    for i in 0..omega_sq.len() / 4 * 4 {
+        let terms = measure_terms(rows, omega_sq, state, i);
+        for (lane, t) in lanes.iter_mut().zip(terms) {
+            lane[i % 4] += t;
+        }
+    }
+    measure_total(lanes, rows, omega_sq, state)
+}
+
+/// [`measures_with`] four lanes a register: the same multiplications and
+/// additions (no fused ones), so the same sums.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn measures_avx(
+    rows: [&[f64]; 3],
+    omega_sq: &[f64],
+    state: (&[f64], &[f64], &[f64]),
+) -> MeasureSums {
+    use crate::numerics::lanes::F64x4;
+    let (q, v, a) = state;
+    let [dw, dp, dk] = rows.map(chunks);
+    let (q4, v4, a4, w4) = (chunks(q), chunks(v), chunks(a), chunks(omega_sq));
+    let mut sums = [F64x4::zero(); 6];
+    for g in 0..w4.len() {
+        let (qg, vg, ag) = (
+            F64x4::load(&q4[g]),
+            F64x4::load(&v4[g]),
+            F64x4::load(&a4[g]),
+        );
+        let (deflection, path_slope) = (F64x4::load(&dw[g]), F64x4::load(&dp[g]));
+        let terms = [
+            deflection.mul(ag),
+            path_slope.mul(vg),
+            F64x4::load(&dk[g]).mul(qg),
+            path_slope.mul(qg),
+            deflection.mul(deflection),
+            vg.mul(vg).add(F64x4::load(&w4[g]).mul(qg).mul(qg)),
+        ];
+        for (s, t) in sums.iter_mut().zip(terms) {
+            *s = s.add(t);
+        }
+    }
+    let mut lanes = [[0.0; 4]; 6];
+    for (lane, s) in lanes.iter_mut().zip(sums) {
+        s.store(lane);
+    }
+    measure_total(lanes, rows, omega_sq, state)
 }
 
 #[cfg(all(test, target_arch = "x86_64"))]
 mod tests {
     use super::*;
+    use crate::dynamics::NewmarkParameters;
     use crate::numerics::lanes::{runs_the_kernels, test_values};
 
     #[test]
-    fn the_avx_point_mass_solve_is_the_scalar_one_with_fused_multiply_adds() {
-        if !runs_the_kernels("the scalar solve") {
+    fn the_avx_measures_are_the_scalar_ones_and_dot_products() {
+        if !runs_the_kernels("the scalar measures") {
             return;
         }
         for n in 0..=13 {
             let inputs: Vec<Vec<f64>> = (0..7)
-                .map(|k| test_values(n, 100 + 7 * n as u64 + k))
+                .map(|k| test_values(n, 300 + 7 * n as u64 + k))
                 .collect();
-            let solve = PointMassSolve {
-                rows: [&inputs[0], &inputs[1], &inputs[2]],
-                diagonal: [&inputs[3], &inputs[4]],
-                w: [&inputs[5], &inputs[6]],
-                parts: [1.5e6, -3.0, 2.5e4],
-            };
+            let rows = [&inputs[0][..], &inputs[1][..], &inputs[2][..]];
+            let state = (&inputs[4][..], &inputs[5][..], &inputs[6][..]);
+            // SAFETY: the CPU has both features (checked above).
+            let sums = unsafe { measures_avx(rows, &inputs[3], state) };
+            assert_eq!(sums, measures_with(rows, &inputs[3], state), "{n} modes");
+            let (q, v, a) = state;
+            let products = [
+                dot(rows[0], a),
+                dot(rows[1], v),
+                dot(rows[2], q),
+                dot(rows[1], q),
+                dot(rows[0], rows[0]),
+            ];
+            assert_eq!(sums[..5], products, "{n} modes: as dot sums them");
+        }
+    }
+
+    #[test]
+    fn the_avx_point_mass_step_is_the_scalar_one_with_fused_multiply_adds() {
+        if !runs_the_kernels("the scalar step") {
+            return;
+        }
+        let step = StepConstants::new(NewmarkParameters::default(), 2e-4);
+        for n in 0..=13 {
+            let inputs: Vec<Vec<f64>> = (0..8)
+                .map(|k| test_values(n, 100 + 8 * n as u64 + k))
+                .collect();
             let point = PointMassTerms {
                 force_n: 98.1,
                 mass_kg: 10.0,
                 speed_m_per_s: 300.0,
-                parts: solve.parts,
+                parts: [1.5e6, -3.0, 2.5e4],
             };
-            let (mut x, mut z) = (vec![0.0; n], vec![0.0; n]);
-            let (mut x_ref, mut z_ref) = (vec![0.0; n], vec![0.0; n]);
+            let kernel = PointMassStep {
+                rows: [&inputs[0], &inputs[1], &inputs[2]],
+                diagonal: [&inputs[3], &inputs[4]],
+                step: &step,
+                point: &point,
+            };
+            let [mut q, mut v, mut a] = [5, 6, 7].map(|k| inputs[k].clone());
+            let [mut q_ref, mut v_ref, mut a_ref] = [5, 6, 7].map(|k| inputs[k].clone());
+            let (mut y, mut z) = (vec![0.0; n], vec![0.0; n]);
+            let (mut y_ref, mut z_ref) = (vec![0.0; n], vec![0.0; n]);
             // SAFETY: the CPU has both features (checked above).
-            unsafe { point_mass_avx(&solve, &point, &mut x, &mut z) };
-            point_mass_with(&solve, &point, &mut x_ref, &mut z_ref, f64::mul_add);
-            assert_eq!((&x, &z), (&x_ref, &z_ref), "{n} modes");
+            unsafe { point_mass_step_avx(&kernel, (&mut q, &mut v, &mut a), (&mut y, &mut z)) };
+            point_mass_step_with(
+                &kernel,
+                (&mut q_ref, &mut v_ref, &mut a_ref),
+                (&mut y_ref, &mut z_ref),
+                f64::mul_add,
+            );
+            assert_eq!((&q, &v, &a), (&q_ref, &v_ref, &a_ref), "{n} modes");
             assert!(
-                x.iter().all(|v| v.is_finite() && *v != 0.0),
-                "{n} modes: {x:?}"
+                n == 0 || (q != inputs[5] && v != inputs[6] && a != inputs[7]),
+                "{n} modes: the step moved nothing"
             );
         }
     }

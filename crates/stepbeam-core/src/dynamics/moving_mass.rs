@@ -31,7 +31,7 @@
 use super::basis::{LoadBasis, MuzzleSample, PointMassTerms, Row};
 use super::contact::{PatchPoint, locate_patch, patch_point, woodbury};
 use super::load::{LoadModel, MovingLoad};
-use super::newmark::SecondOrderSystem;
+use super::newmark::{SecondOrderSystem, StepConstants};
 use crate::numerics::dot;
 
 /// Which side of a landing of the time grid the rows are taken from: a load
@@ -123,7 +123,7 @@ pub struct MovingMass<B: LoadBasis> {
 }
 
 impl<B: LoadBasis> MovingMass<B> {
-    pub fn new(basis: B, load: MovingLoad) -> MovingMass<B> {
+    pub fn new(mut basis: B, load: MovingLoad) -> MovingMass<B> {
         let n = basis.dimension();
         let length = basis.length_m();
         let half_patch = 0.5 * load.patch_length_m(length).unwrap_or(0.0);
@@ -141,6 +141,9 @@ impl<B: LoadBasis> MovingMass<B> {
             })
             .collect();
         let general = bearing.len() > 1 || half_patch > 0.0 || load.sprung().is_some();
+        if !general && load.model == LoadModel::GravityOnly {
+            basis.locate_deflection_only();
+        }
         MovingMass {
             cuts: basis.discontinuities_m(),
             basis,
@@ -230,6 +233,7 @@ impl<B: LoadBasis> MovingMass<B> {
     /// The region of x on this side of a landing; `None` (the basis's own
     /// choice) away from one. A load on a discontinuity at a landing is
     /// there only to rounding: within 10⁻⁶ L it is taken as on it.
+    #[inline]
     fn region(&self, x_m: f64) -> Option<usize> {
         let tolerance = 1e-6 * self.basis.length_m();
         let side = self.side?;
@@ -242,6 +246,7 @@ impl<B: LoadBasis> MovingMass<B> {
 
     /// The rows at the loads at t, located once per (t, side, phases);
     /// `None` while no load is on the beam.
+    #[inline]
     fn at(&mut self, t_s: f64) -> Option<AtLoad> {
         if !self.phases.contains(&Phase::On) {
             return None;
@@ -341,12 +346,21 @@ impl<B: LoadBasis> MovingMass<B> {
         }
     }
 
-    /// The mass's kinematic terms at one point, 2ṡN_ψ·v + ṡ²N_w″·q + s̈N_ψ·q:
-    /// its transverse acceleration less N_w·a.
-    fn convective(at: &AtLoad, dot: impl Fn(Row, &[f64]) -> f64, q: &[f64], v: &[f64]) -> f64 {
-        2.0 * at.speed * dot(Row::PathSlope, v)
-            + at.speed * at.speed * dot(Row::Curvature, q)
-            + at.acceleration * dot(Row::PathSlope, q)
+    /// The mass's kinematic terms at one point, 2ṡN_ψ·v + ṡ²N_w″·q + s̈N_ψ·q,
+    /// from the products N_ψ·v, N_w″·q, N_ψ·q: its transverse acceleration
+    /// less N_w·a.
+    #[inline]
+    fn convective(at: &AtLoad, [slope_v, curvature_q, slope_q]: [f64; 3]) -> f64 {
+        2.0 * at.speed * slope_v + at.speed * at.speed * curvature_q + at.acceleration * slope_q
+    }
+
+    /// The products [`Self::convective`] takes, by `dot`.
+    fn convective_products(dot: impl Fn(Row, &[f64]) -> f64, q: &[f64], v: &[f64]) -> [f64; 3] {
+        [
+            dot(Row::PathSlope, v),
+            dot(Row::Curvature, q),
+            dot(Row::PathSlope, q),
+        ]
     }
 
     /// The force between the sprung mass and the lead, pressing on the
@@ -384,17 +398,14 @@ impl<B: LoadBasis> MovingMass<B> {
         let g = self.gravity;
         let inertial = self.inertial();
         if !self.general {
-            let m = self.load.mass_kg;
-            let mut force = m * g;
-            if inertial {
-                let b = &self.basis;
-                let dot = |r, x: &[f64]| b.dot(r, x);
-                force -= m
-                    * (b.dot(Row::Deflection, ab)
-                        + Self::convective(&at, dot, qb, vb)
-                        + at.over_droop(self.lead_static_path()));
-            }
-            out[0] = force;
+            let b = &self.basis;
+            let riding = [
+                b.dot(Row::Deflection, ab),
+                b.dot(Row::PathSlope, vb),
+                b.dot(Row::Curvature, qb),
+                b.dot(Row::PathSlope, qb),
+            ];
+            out[0] = self.point_mass_force_n(&at, riding);
             return;
         }
         for (j, p) in &self.contacts {
@@ -403,7 +414,7 @@ impl<B: LoadBasis> MovingMass<B> {
                 let dot = |r, x: &[f64]| p.dot(r, x);
                 f -= p.mass_kg
                     * (p.dot(Row::Deflection, ab)
-                        + Self::convective(&at, dot, qb, vb)
+                        + Self::convective(&at, Self::convective_products(dot, qb, vb))
                         + at.over_droop(p.static_path));
             }
             out[*j] += f;
@@ -411,6 +422,47 @@ impl<B: LoadBasis> MovingMass<B> {
         if let Some(f) = self.spring_force_n(&at, q, v) {
             out[0] += f;
         }
+    }
+
+    /// The single point mass's force on the beam from the products of its
+    /// riding acceleration N_w·q̈, N_ψ·q̇, N_w″·q, N_ψ·q: m g, less m ÿ
+    /// where it is inertial.
+    #[inline]
+    fn point_mass_force_n(&self, at: &AtLoad, [n_a, p_v, k_q, p_q]: [f64; 4]) -> f64 {
+        let m = self.load.mass_kg;
+        let mut force = m * self.gravity;
+        if self.inertial() {
+            let convective = Self::convective(at, [p_v, k_q, p_q]);
+            force -= m * (n_a + convective + at.over_droop(self.lead_static_path()));
+        }
+        force
+    }
+
+    /// What the transit reads after a step to t, in one call: each load's
+    /// force into `forces` ([`Self::load_forces_n`]), and the load vector's
+    /// norm ([`Self::load_vector_norm`]) and the beam's energy
+    /// ([`Self::energy`]), returned. The single point mass has them from
+    /// one pass of the basis over the modes.
+    #[inline]
+    pub fn after_step(
+        &mut self,
+        t_s: f64,
+        (q, v, a): (&[f64], &[f64], &[f64]),
+        forces: &mut [f64],
+    ) -> (f64, f64) {
+        let at = if self.general { None } else { self.at(t_s) };
+        let Some(at) = at else {
+            self.load_forces_n(t_s, q, v, a, forces);
+            return (self.load_vector_norm(t_s), self.energy(q, v));
+        };
+        let n = self.basis.dimension();
+        let measures = self.basis.point_mass_measures(&q[..n], &v[..n], &a[..n]);
+        forces.iter_mut().for_each(|f| *f = 0.0);
+        forces[0] = self.point_mass_force_n(&at, measures.riding);
+        (
+            self.load.mass_kg * measures.deflection_norm,
+            measures.energy,
+        )
     }
 
     /// Σ m‖N_w(s)‖_{M⁻¹} over the loads at t (the sprung mass at its lead):
@@ -483,8 +535,9 @@ impl<B: LoadBasis> MovingMass<B> {
             let mut coefficient = p.mass_kg * g;
             if inertial {
                 let dot = |r, x: &[f64]| p.dot(r, x);
-                coefficient -=
-                    p.mass_kg * (Self::convective(at, dot, qb, vb) + at.over_droop(p.static_path));
+                coefficient -= p.mass_kg
+                    * (Self::convective(at, Self::convective_products(dot, qb, vb))
+                        + at.over_droop(p.static_path));
             }
             p.scatter(Row::Deflection, coefficient, &mut a[..n]);
         }
@@ -646,8 +699,9 @@ impl<B: LoadBasis> SecondOrderSystem for MovingMass<B> {
         if inertial {
             let b = &self.basis;
             let dot = |r, x: &[f64]| b.dot(r, x);
-            coefficient -=
-                m * (Self::convective(&at, dot, q, v) + at.over_droop(self.lead_static_path()));
+            coefficient -= m
+                * (Self::convective(&at, Self::convective_products(dot, q, v))
+                    + at.over_droop(self.lead_static_path()));
         }
         self.basis.scatter(Row::Deflection, coefficient, a);
         self.basis.solve_mass(a);
@@ -687,8 +741,49 @@ impl<B: LoadBasis> SecondOrderSystem for MovingMass<B> {
             self.basis.solve_effective(c_m, c_c, &mut x[..n]);
             return;
         };
+        let point = self.point_mass_terms(&at, c_m, c_c);
+        let mut z = std::mem::take(&mut self.scratch);
+        self.basis.solve_point_mass(
+            c_m,
+            c_c,
+            &point,
+            (&w_m[..n], &w_c[..n]),
+            &mut x[..n],
+            &mut z[..n],
+        );
+        self.scratch = z;
+    }
+
+    /// The paper's single point mass on the beam, where the basis steps it
+    /// in one pass.
+    #[inline]
+    fn step_in_one_pass(
+        &mut self,
+        t_next_s: f64,
+        step: &StepConstants,
+        (q, v, a): (&mut [f64], &mut [f64], &mut [f64]),
+    ) -> bool {
+        if self.general {
+            return false;
+        }
+        let Some(at) = self.at(t_next_s) else {
+            return false;
+        };
+        let point = self.point_mass_terms(&at, step.a0, step.a1);
+        let n = self.basis.dimension();
+        self.basis
+            .point_mass_step(step, &point, (&mut q[..n], &mut v[..n], &mut a[..n]))
+    }
+}
+
+impl<B: LoadBasis> MovingMass<B> {
+    /// The single point mass's terms in the effective solve at (c_m, c_c):
+    /// its weight less what running over the droop adds, and u's parts
+    /// m(c_m, s̈ + 2c_cṡ, ṡ²) where it has inertia.
+    #[inline]
+    fn point_mass_terms(&self, at: &AtLoad, c_m: f64, c_c: f64) -> PointMassTerms {
         let m = self.load.mass_kg;
-        let point = if self.inertial() {
+        if self.inertial() {
             PointMassTerms {
                 force_n: m * self.gravity - m * at.over_droop(self.lead_static_path()),
                 mass_kg: m,
@@ -706,16 +801,6 @@ impl<B: LoadBasis> SecondOrderSystem for MovingMass<B> {
                 speed_m_per_s: at.speed,
                 parts: [0.0; 3],
             }
-        };
-        let mut z = std::mem::take(&mut self.scratch);
-        self.basis.solve_point_mass(
-            c_m,
-            c_c,
-            &point,
-            (&w_m[..n], &w_c[..n]),
-            &mut x[..n],
-            &mut z[..n],
-        );
-        self.scratch = z;
+        }
     }
 }

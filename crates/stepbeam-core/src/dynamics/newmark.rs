@@ -3,6 +3,9 @@
 //! equations, so the modal model can use its rank-one structure and a finite
 //! element model its sparsity.
 
+#[cfg(target_arch = "x86_64")]
+use crate::numerics::lanes::F64x4;
+
 /// β and γ of the Newmark family (β = 1/4, γ = 1/2: the average acceleration rule).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct NewmarkParameters {
@@ -58,6 +61,19 @@ pub trait SecondOrderSystem {
         w_c: &[f64],
         x: &mut [f64],
     );
+
+    /// The whole step to `t_next_s` — the predictor, the effective solve
+    /// at `c_m = a₀`, `c_c = a₁`, and the corrector — in one pass over the
+    /// state, where the system has one (the modes under a point mass);
+    /// `false`, with nothing done, where it has not.
+    fn step_in_one_pass(
+        &mut self,
+        _t_next_s: f64,
+        _step: &StepConstants,
+        _state: (&mut [f64], &mut [f64], &mut [f64]),
+    ) -> bool {
+        false
+    }
 }
 
 /// Displacement, velocity and acceleration at one time.
@@ -98,24 +114,30 @@ pub struct Newmark {
     w_c: Vec<f64>,
     q_next: Vec<f64>,
     /// The integration constants of the last step length used.
-    constants: Constants,
+    constants: StepConstants,
 }
 
-/// a₀…a₅ of the Newmark update for one step length.
+/// a₀…a₅ of the Newmark update for one step length Δt:
+/// w_m = a₀q + a₂q̇ + a₃q̈ and w_c = a₁q + a₄q̇ + a₅q̈ before the solve,
+/// q̈′ = a₀(q′ − q) − a₂q̇ − a₃q̈ and q̇′ = q̇ + Δt(1 − γ)q̈ + Δtγq̈′ after it.
 #[derive(Debug, Clone, Copy, PartialEq)]
-struct Constants {
-    dt: f64,
-    a0: f64,
-    a1: f64,
-    a2: f64,
-    a3: f64,
-    a4: f64,
-    a5: f64,
+pub struct StepConstants {
+    pub dt: f64,
+    pub a0: f64,
+    pub a1: f64,
+    pub a2: f64,
+    pub a3: f64,
+    pub a4: f64,
+    pub a5: f64,
+    /// Δt(1 − γ): the old acceleration's share of the velocity's change.
+    pub old_share: f64,
+    /// Δtγ: the new acceleration's share.
+    pub new_share: f64,
 }
 
-impl Constants {
-    fn new(NewmarkParameters { beta, gamma }: NewmarkParameters, dt: f64) -> Constants {
-        Constants {
+impl StepConstants {
+    pub fn new(NewmarkParameters { beta, gamma }: NewmarkParameters, dt: f64) -> StepConstants {
+        StepConstants {
             dt,
             a0: 1.0 / (beta * dt * dt),
             a1: gamma / (beta * dt),
@@ -123,6 +145,8 @@ impl Constants {
             a3: 0.5 / beta - 1.0,
             a4: gamma / beta - 1.0,
             a5: 0.5 * dt * (gamma / beta - 2.0),
+            old_share: dt * (1.0 - gamma),
+            new_share: dt * gamma,
         }
     }
 }
@@ -134,7 +158,7 @@ impl Newmark {
             w_m: vec![0.0; dimension],
             w_c: vec![0.0; dimension],
             q_next: vec![0.0; dimension],
-            constants: Constants::new(parameters, f64::NAN),
+            constants: StepConstants::new(parameters, f64::NAN),
         }
     }
 
@@ -151,12 +175,15 @@ impl Newmark {
         // of the first, a step 10⁻¹² longer or shorter.
         let dt = t_next_s - state.t_s;
         if !((self.constants.dt - dt).abs() <= 1e-12 * dt) {
-            self.constants = Constants::new(self.parameters, dt);
+            self.constants = StepConstants::new(self.parameters, dt);
         }
         let constants = self.constants;
-        let gamma = self.parameters.gamma;
         let n = state.q.len();
         let (q, v, a) = (&mut state.q[..n], &mut state.v[..n], &mut state.a[..n]);
+        if system.step_in_one_pass(t_next_s, &constants, (&mut *q, &mut *v, &mut *a)) {
+            state.t_s = t_next_s;
+            return;
+        }
         let (w_m, w_c) = (&mut self.w_m[..n], &mut self.w_c[..n]);
         predict(&constants, (q, v, a), w_m, w_c);
         system.solve_effective(
@@ -167,14 +194,76 @@ impl Newmark {
             w_c,
             &mut self.q_next[..n],
         );
-        correct(&constants, gamma, &self.q_next[..n], (q, v, a));
+        correct(&constants, &self.q_next[..n], (q, v, a));
         state.t_s = t_next_s;
     }
 }
 
+/// One coordinate's (w_m, w_c) before the step: a₀q + a₂q̇ + a₃q̈ and
+/// a₁q + a₄q̇ + a₅q̈ (every kernel that steps Newmark writes them so).
+#[inline(always)]
+pub(crate) fn predicted(
+    c: &StepConstants,
+    (q, v, a): (f64, f64, f64),
+    multiply_add: impl Fn(f64, f64, f64) -> f64,
+) -> (f64, f64) {
+    (
+        multiply_add(c.a0, q, multiply_add(c.a2, v, c.a3 * a)),
+        multiply_add(c.a1, q, multiply_add(c.a4, v, c.a5 * a)),
+    )
+}
+
+/// One coordinate's (q̇′, q̈′) from its new displacement q′:
+/// q̈′ = a₀(q′ − q) − (a₂q̇ + a₃q̈), q̇′ = q̇ + Δt(1 − γ)q̈ + Δtγq̈′.
+#[inline(always)]
+pub(crate) fn corrected(
+    c: &StepConstants,
+    (q, v, a): (f64, f64, f64),
+    q_next: f64,
+    multiply_add: impl Fn(f64, f64, f64) -> f64,
+) -> (f64, f64) {
+    let a_next = multiply_add(c.a0, q_next - q, -multiply_add(c.a2, v, c.a3 * a));
+    (
+        multiply_add(c.old_share, a, multiply_add(c.new_share, a_next, v)),
+        a_next,
+    )
+}
+
+/// [`predicted`] for four coordinates a register.
+#[cfg(target_arch = "x86_64")]
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+pub(crate) fn predicted4(c: &StepConstants, (q, v, a): (F64x4, F64x4, F64x4)) -> (F64x4, F64x4) {
+    let [a0, a1, a2, a3, a4, a5] = [c.a0, c.a1, c.a2, c.a3, c.a4, c.a5].map(|x| F64x4::splat(x));
+    (
+        a0.mul_add(q, a2.mul_add(v, a3.mul(a))),
+        a1.mul_add(q, a4.mul_add(v, a5.mul(a))),
+    )
+}
+
+/// [`corrected`] for four coordinates a register.
+#[cfg(target_arch = "x86_64")]
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+pub(crate) fn corrected4(
+    c: &StepConstants,
+    (q, v, a): (F64x4, F64x4, F64x4),
+    q_next: F64x4,
+) -> (F64x4, F64x4) {
+    let [a0, a2, a3] = [c.a0, c.a2, c.a3].map(|x| F64x4::splat(x));
+    let a_next = a0.mul_add(q_next.sub(q), a2.mul_add(v, a3.mul(a)).neg());
+    let [old_share, new_share] = [c.old_share, c.new_share].map(|x| F64x4::splat(x));
+    (old_share.mul_add(a, new_share.mul_add(a_next, v)), a_next)
+}
+
 /// w_m = a₀q + a₂q̇ + a₃q̈ and w_c = a₁q + a₄q̇ + a₅q̈: what the state
 /// before the step puts on the effective equations' right-hand side.
-fn predict(c: &Constants, (q, v, a): (&[f64], &[f64], &[f64]), w_m: &mut [f64], w_c: &mut [f64]) {
+fn predict(
+    c: &StepConstants,
+    (q, v, a): (&[f64], &[f64], &[f64]),
+    w_m: &mut [f64],
+    w_c: &mut [f64],
+) {
     #[cfg(target_arch = "x86_64")]
     if crate::numerics::has_avx2_fma() {
         // SAFETY: the CPU has just been found to have both features.
@@ -189,26 +278,25 @@ fn predict(c: &Constants, (q, v, a): (&[f64], &[f64], &[f64]), w_m: &mut [f64], 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 fn predict_fma(
-    c: &Constants,
+    c: &StepConstants,
     (q, v, a): (&[f64], &[f64], &[f64]),
     w_m: &mut [f64],
     w_c: &mut [f64],
 ) {
-    use crate::numerics::lanes::F64x4;
     let n = w_m.len();
     let whole = n / 4 * 4;
     let (q_groups, v_groups, a_groups) = (chunks(&q[..n]), chunks(&v[..n]), chunks(&a[..n]));
-    let [a0, a1, a2, a3, a4, a5] = [c.a0, c.a1, c.a2, c.a3, c.a4, c.a5].map(|x| F64x4::splat(x));
     let w_m_groups = w_m.as_chunks_mut::<4>().0;
     let w_c_groups = w_c[..n].as_chunks_mut::<4>().0;
     for (k, (wm, wc)) in w_m_groups.iter_mut().zip(w_c_groups).enumerate() {
-        let (qk, vk, ak) = (
+        let state = (
             F64x4::load(&q_groups[k]),
             F64x4::load(&v_groups[k]),
             F64x4::load(&a_groups[k]),
         );
-        a0.mul_add(qk, a2.mul_add(vk, a3.mul(ak))).store(wm);
-        a1.mul_add(qk, a4.mul_add(vk, a5.mul(ak))).store(wc);
+        let (w_m, w_c) = predicted4(c, state);
+        w_m.store(wm);
+        w_c.store(wc);
     }
     predict_with(
         c,
@@ -226,7 +314,7 @@ fn chunks(v: &[f64]) -> &[[f64; 4]] {
 
 #[inline(always)]
 fn predict_with(
-    c: &Constants,
+    c: &StepConstants,
     (q, v, a): (&[f64], &[f64], &[f64]),
     w_m: &mut [f64],
     w_c: &mut [f64],
@@ -235,58 +323,45 @@ fn predict_with(
     let n = w_m.len();
     let (q, v, a, w_c) = (&q[..n], &v[..n], &a[..n], &mut w_c[..n]);
     for i in 0..n {
-        w_m[i] = multiply_add(c.a0, q[i], multiply_add(c.a2, v[i], c.a3 * a[i]));
-        w_c[i] = multiply_add(c.a1, q[i], multiply_add(c.a4, v[i], c.a5 * a[i]));
+        (w_m[i], w_c[i]) = predicted(c, (q[i], v[i], a[i]), &multiply_add);
     }
 }
 
 /// The state after the step from the new displacements: q̈ from the
 /// displacement's change, q̇ by the trapezoid of γ.
-fn correct(c: &Constants, gamma: f64, q_new: &[f64], qva: (&mut [f64], &mut [f64], &mut [f64])) {
+fn correct(c: &StepConstants, q_new: &[f64], qva: (&mut [f64], &mut [f64], &mut [f64])) {
     #[cfg(target_arch = "x86_64")]
     if crate::numerics::has_avx2_fma() {
         // SAFETY: the CPU has just been found to have both features.
-        unsafe { correct_fma(c, gamma, q_new, qva) };
+        unsafe { correct_fma(c, q_new, qva) };
         return;
     }
-    correct_with(c, gamma, q_new, qva, |x, y, z| x * y + z);
+    correct_with(c, q_new, qva, |x, y, z| x * y + z);
 }
 
 /// [`correct_with`] by `f64::mul_add`, four modes a register; the rest one
 /// by one.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
-fn correct_fma(
-    c: &Constants,
-    gamma: f64,
-    q_new: &[f64],
-    (q, v, a): (&mut [f64], &mut [f64], &mut [f64]),
-) {
-    use crate::numerics::lanes::F64x4;
+fn correct_fma(c: &StepConstants, q_new: &[f64], (q, v, a): (&mut [f64], &mut [f64], &mut [f64])) {
     let n = q.len();
     let whole = n / 4 * 4;
     let (v, a) = (&mut v[..n], &mut a[..n]);
     let q_new_groups = chunks(&q_new[..n]);
-    let (a0, a2, a3) = (F64x4::splat(c.a0), F64x4::splat(c.a2), F64x4::splat(c.a3));
-    let old_share = F64x4::splat(c.dt * (1.0 - gamma));
-    let new_share = F64x4::splat(c.dt * gamma);
     let q_groups = q.as_chunks_mut::<4>().0;
     let v_groups = v.as_chunks_mut::<4>().0;
     let a_groups = a.as_chunks_mut::<4>().0;
     let groups = q_groups.iter_mut().zip(v_groups).zip(a_groups);
     for (k, ((qk, vk), ak)) in groups.enumerate() {
-        let (q_old, v_old, a_old) = (F64x4::load(qk), F64x4::load(vk), F64x4::load(ak));
+        let old = (F64x4::load(qk), F64x4::load(vk), F64x4::load(ak));
         let q_next = F64x4::load(&q_new_groups[k]);
-        let a_next = a0.mul_add(q_next.sub(q_old), a2.mul_add(v_old, a3.mul(a_old)).neg());
-        old_share
-            .mul_add(a_old, new_share.mul_add(a_next, v_old))
-            .store(vk);
+        let (v_next, a_next) = corrected4(c, old, q_next);
+        v_next.store(vk);
         a_next.store(ak);
         q_next.store(qk);
     }
     correct_with(
         c,
-        gamma,
         &q_new[whole..n],
         (&mut q[whole..], &mut v[whole..], &mut a[whole..]),
         f64::mul_add,
@@ -295,23 +370,15 @@ fn correct_fma(
 
 #[inline(always)]
 fn correct_with(
-    c: &Constants,
-    gamma: f64,
+    c: &StepConstants,
     q_new: &[f64],
     (q, v, a): (&mut [f64], &mut [f64], &mut [f64]),
     multiply_add: impl Fn(f64, f64, f64) -> f64,
 ) {
     let n = q.len();
     let (q_new, v, a) = (&q_new[..n], &mut v[..n], &mut a[..n]);
-    let (old_share, new_share) = (c.dt * (1.0 - gamma), c.dt * gamma);
     for i in 0..n {
-        let a_new = multiply_add(
-            c.a0,
-            q_new[i] - q[i],
-            -multiply_add(c.a2, v[i], c.a3 * a[i]),
-        );
-        v[i] = multiply_add(old_share, a[i], multiply_add(new_share, a_new, v[i]));
-        a[i] = a_new;
+        (v[i], a[i]) = corrected(c, (q[i], v[i], a[i]), q_new[i], &multiply_add);
         q[i] = q_new[i];
     }
 }
@@ -326,7 +393,7 @@ mod tests {
         if !runs_the_kernels("the scalar steps") {
             return;
         }
-        let c = Constants::new(NewmarkParameters::default(), 2e-4);
+        let c = StepConstants::new(NewmarkParameters::default(), 2e-4);
         for n in 0..=13 {
             let [q, v, a, q_new] = [1, 2, 3, 4].map(|seed| test_values(n, seed + 10 * n as u64));
             let (mut wm, mut wc) = (vec![0.0; n], vec![0.0; n]);
@@ -339,8 +406,8 @@ mod tests {
             let (mut q1, mut v1, mut a1) = (q.clone(), v.clone(), a.clone());
             let (mut q2, mut v2, mut a2) = (q.clone(), v.clone(), a.clone());
             // SAFETY: as above.
-            unsafe { correct_fma(&c, 0.5, &q_new, (&mut q1, &mut v1, &mut a1)) };
-            correct_with(&c, 0.5, &q_new, (&mut q2, &mut v2, &mut a2), f64::mul_add);
+            unsafe { correct_fma(&c, &q_new, (&mut q1, &mut v1, &mut a1)) };
+            correct_with(&c, &q_new, (&mut q2, &mut v2, &mut a2), f64::mul_add);
             assert_eq!((&q1, &v1, &a1), (&q2, &v2, &a2), "q, q̇, q̈ with {n} modes");
             assert!(n == 0 || v1 != v, "the step moved nothing with {n} modes");
         }

@@ -516,12 +516,12 @@ impl<B: LoadBasis> Transit<B> {
             self.grid_index += 1;
         }
         self.newmark.step(&mut self.system, &mut self.state, t_next);
-        // Before a load is released at its exit: the force it left with.
-        let s = &self.state;
-        self.system
-            .load_forces_n(t_next, &s.q, &s.v, &s.a, &mut self.load_forces_n);
         self.landed_on_exit = false;
-        if landing {
+        let (norm, energy) = if landing {
+            // Before a load is released at its exit: the force it left with.
+            let s = &self.state;
+            self.system
+                .load_forces_n(t_next, &s.q, &s.v, &s.a, &mut self.load_forces_n);
             // The equations change here (a load crosses a discontinuity,
             // enters, or leaves): restart the acceleration from them so the
             // next step does not carry the old one.
@@ -535,16 +535,20 @@ impl<B: LoadBasis> Transit<B> {
                 self.state.recompute_acceleration(&mut self.system);
             }
             self.system.set_side(None);
-        }
+            let energy = self.system.energy(&self.state.q, &self.state.v);
+            (self.system.load_vector_norm(t_next), energy)
+        } else {
+            let s = &self.state;
+            self.system
+                .after_step(t_next, (&s.q, &s.v, &s.a), &mut self.load_forces_n)
+        };
         // Divergence, caught as it starts: the energy against the most a
         // moving weight could have put in (trapezoidal in time, 100 times
         // in amplitude to spare). The inertia terms may add some, not that.
-        let norm = self.system.load_vector_norm(t_next);
         let g = self.system.transverse_gravity_m_per_s2();
         self.energy_bound +=
             g * 0.5 * (self.load_norm + norm) * (t_next - t_before) / std::f64::consts::SQRT_2;
         self.load_norm = norm;
-        let energy = self.system.energy(&self.state.q, &self.state.v);
         let allowed = (DIVERGENCE_MARGIN * self.energy_bound).powi(2);
         if !allowed.is_finite() {
             return Err(TransitError::Overflow {

@@ -69,6 +69,15 @@ impl ModeRows {
             curvature: vec![0.0; padded],
         }
     }
+
+    /// The three rows, in the order [`ShapeTable::evaluate`] writes them.
+    fn all_mut(&mut self) -> [&mut [f64]; 3] {
+        [
+            &mut self.deflection,
+            &mut self.path_slope,
+            &mut self.curvature,
+        ]
+    }
 }
 
 /// The table's components, in the order stored.
@@ -170,16 +179,36 @@ impl ShapeTable {
     /// Every mode's rows at x in segment `segment` (x clamped into it),
     /// the path's slope the centreline's where `centreline`, else the
     /// section rotation.
+    #[inline]
     pub fn evaluate(&self, segment: usize, x_m: f64, centreline: bool, rows: &mut ModeRows) {
-        let (block, t) = self.piece(segment, x_m);
         let slope = if centreline { SLOPE } else { ROTATION };
+        self.sweep(segment, x_m, [DEFLECTION, slope, CURVATURE], rows.all_mut());
+    }
+
+    /// Only the deflection row of [`Self::evaluate`] (the other two left
+    /// as they are): all a load without inertia needs.
+    #[inline]
+    pub fn evaluate_deflection(&self, segment: usize, x_m: f64, rows: &mut ModeRows) {
+        self.sweep(segment, x_m, [DEFLECTION], [&mut rows.deflection[..]]);
+    }
+
+    /// The components `components` at x into `outs`, one Horner sweep.
+    #[inline(always)]
+    fn sweep<const K: usize>(
+        &self,
+        segment: usize,
+        x_m: f64,
+        components: [usize; K],
+        outs: [&mut [f64]; K],
+    ) {
+        let (block, t) = self.piece(segment, x_m);
         #[cfg(target_arch = "x86_64")]
         if crate::numerics::has_avx2_fma() {
             // SAFETY: the CPU has just been found to have both features.
-            unsafe { horner_fma(block, t, slope, rows) };
+            unsafe { horner_fma(block, t, components, outs) };
             return;
         }
-        horner(block, t, slope, rows, |a, t, c| a * t + c);
+        horner(block, t, components, outs, |a, t, c| a * t + c);
     }
 
     /// Every mode's deflection φ at x in segment `segment` (x clamped into
@@ -227,14 +256,13 @@ impl ShapeTable {
 /// [`horner`] by `f64::mul_add`, four modes in one AVX2 register.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
-fn horner_fma(block: &[f64], t: f64, slope: usize, rows: &mut ModeRows) {
+fn horner_fma<const K: usize>(
+    block: &[f64],
+    t: f64,
+    components: [usize; K],
+    mut outs: [&mut [f64]; K],
+) {
     use crate::numerics::lanes::F64x4;
-    let components = [DEFLECTION, slope, CURVATURE];
-    let mut outs = [
-        &mut rows.deflection,
-        &mut rows.path_slope,
-        &mut rows.curvature,
-    ];
     let t = F64x4::splat(t);
     let (groups, _) = block.as_chunks::<GROUP>();
     for (g, group) in groups.iter().enumerate() {
@@ -250,24 +278,18 @@ fn horner_fma(block: &[f64], t: f64, slope: usize, rows: &mut ModeRows) {
     }
 }
 
-/// The three rows a load needs, every group of modes at once, by Horner's
-/// rule on one piece's coefficients (`block`) at t from its centre. Each
-/// group's four modes are one register's lanes, stored whole: the rows are
-/// padded to whole groups.
+/// The rows of `components` (into `outs`, in order), every group of modes
+/// at once, by Horner's rule on one piece's coefficients (`block`) at t
+/// from its centre. Each group's four modes are one register's lanes,
+/// stored whole: the rows are padded to whole groups.
 #[inline(always)]
-fn horner(
+fn horner<const K: usize>(
     block: &[f64],
     t: f64,
-    slope: usize,
-    rows: &mut ModeRows,
+    components: [usize; K],
+    mut outs: [&mut [f64]; K],
     multiply_add: impl Fn(f64, f64, f64) -> f64,
 ) {
-    let components = [DEFLECTION, slope, CURVATURE];
-    let mut outs = [
-        &mut rows.deflection,
-        &mut rows.path_slope,
-        &mut rows.curvature,
-    ];
     let (groups, _) = block.as_chunks::<GROUP>();
     for (g, group) in groups.iter().enumerate() {
         for (out, &c) in outs.iter_mut().zip(&components) {
@@ -296,13 +318,31 @@ mod tests {
         for modes in 1..=13_usize {
             let block = test_values(modes.div_ceil(LANES) * GROUP, modes as u64);
             for slope in [ROTATION, SLOPE] {
+                let components = [DEFLECTION, slope, CURVATURE];
                 let (mut rows, mut reference) = (ModeRows::zeros(modes), ModeRows::zeros(modes));
                 // SAFETY: the CPU has both features (checked above).
-                unsafe { horner_fma(&block, 0.037, slope, &mut rows) };
-                horner(&block, 0.037, slope, &mut reference, f64::mul_add);
+                unsafe { horner_fma(&block, 0.037, components, rows.all_mut()) };
+                horner(&block, 0.037, components, reference.all_mut(), f64::mul_add);
                 assert_eq!(rows, reference, "{modes} modes");
                 assert!(rows.deflection[..modes].iter().all(|v| *v != 0.0));
             }
+        }
+    }
+
+    /// The deflection row alone is the full sweep's, bit for bit (a load
+    /// without inertia locates only it).
+    #[test]
+    fn the_deflection_alone_is_the_full_sweeps() {
+        let beam = crate::model::Beam::paper_table1();
+        let set = ModeSet::compute(&beam, crate::model::BeamTheory::Timoshenko, 7).expect("modes");
+        let table = set.table().expect("a table");
+        for (segment, x) in [(0, 0.0), (0, 0.31), (2, 1.9), (4, 4.0)] {
+            let (mut full, mut alone) = (ModeRows::zeros(7), ModeRows::zeros(7));
+            table.evaluate(segment, x, true, &mut full);
+            table.evaluate_deflection(segment, x, &mut alone);
+            assert_eq!(alone.deflection, full.deflection, "x = {x}");
+            assert!(full.deflection[..7].iter().any(|v| *v != 0.0) || x == 0.0);
+            assert!(alone.curvature.iter().all(|v| *v == 0.0), "left as it was");
         }
     }
 }

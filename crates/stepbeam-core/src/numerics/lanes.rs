@@ -11,8 +11,8 @@
 //! tests hold it to, bit for bit.
 
 use std::arch::x86_64::{
-    __m256d, _mm256_fmadd_pd, _mm256_loadu_pd, _mm256_mul_pd, _mm256_set1_pd, _mm256_setzero_pd,
-    _mm256_storeu_pd, _mm256_sub_pd, _mm256_xor_pd,
+    __m256d, _mm256_add_pd, _mm256_fmadd_pd, _mm256_loadu_pd, _mm256_mul_pd, _mm256_set1_pd,
+    _mm256_setzero_pd, _mm256_storeu_pd, _mm256_sub_pd, _mm256_xor_pd,
 };
 
 /// Four lanes of f64.
@@ -44,6 +44,12 @@ impl F64x4 {
     #[target_feature(enable = "avx2,fma")]
     pub(crate) fn zero() -> F64x4 {
         F64x4(_mm256_setzero_pd())
+    }
+
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    pub(crate) fn add(self, other: F64x4) -> F64x4 {
+        F64x4(_mm256_add_pd(self.0, other.0))
     }
 
     #[inline]

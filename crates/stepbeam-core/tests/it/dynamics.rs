@@ -4,7 +4,8 @@
 use nalgebra::{DMatrix, DVector};
 use stepbeam_core::dynamics::{
     Kinematics, LoadComparison, LoadModel, ModalBasis, MovingLoad, MovingMass, Newmark,
-    NewmarkParameters, NewmarkState, SecondOrderSystem, TransitResult, TransitSettings, simulate,
+    NewmarkParameters, NewmarkState, SecondOrderSystem, StepConstants, TransitResult,
+    TransitSettings, simulate,
 };
 use stepbeam_core::modal::{ModalValue, ModeSet};
 use stepbeam_core::model::{Beam, BeamTheory, Support, Supports};
@@ -141,7 +142,7 @@ fn moving_load_solve_equals_a_dense_solve_of_the_spec_matrices() {
         let w_c = DVector::from_fn(n, |i, _| (i as f64 * 1.3).cos() * 1e-2);
         let effective = &stiffness + &mass * c_m + &damping * c_c;
         let rhs = &force + &mass * &w_m + &damping * &w_c;
-        let dense = effective.lu().solve(&rhs).expect("regular");
+        let dense = effective.clone().lu().solve(&rhs).expect("regular");
         let mut ours = vec![0.0; n];
         system.solve_effective(t, c_m, c_c, w_m.as_slice(), w_c.as_slice(), &mut ours);
         for i in 0..n {
@@ -154,6 +155,7 @@ fn moving_load_solve_equals_a_dense_solve_of_the_spec_matrices() {
         let q = DVector::from_fn(n, |i, _| 1e-6 / (1.0 + i as f64));
         let v = DVector::from_fn(n, |i, _| 1e-4 * (i as f64).cos());
         let dense_a = mass
+            .clone()
             .lu()
             .solve(&(&force - &damping * &v - &stiffness * &q))
             .expect("regular");
@@ -165,6 +167,50 @@ fn moving_load_solve_equals_a_dense_solve_of_the_spec_matrices() {
                 "{kinematics:?}, a[{i}]"
             );
         }
+
+        // The whole step in one pass: Newmark's predictor, the dense solve
+        // and the corrector written out.
+        let step = StepConstants::new(NewmarkParameters::default(), 2e-4);
+        let a_old = DVector::from_vec(a.clone());
+        let w_m = &q * step.a0 + &v * step.a2 + &a_old * step.a3;
+        let w_c = &q * step.a1 + &v * step.a4 + &a_old * step.a5;
+        let rhs = &force + &mass * &w_m + &damping * &w_c;
+        let q_next = effective.lu().solve(&rhs).expect("regular");
+        let a_next = (&q_next - &q) * step.a0 - &v * step.a2 - &a_old * step.a3;
+        let v_next = &v + &a_old * step.old_share + &a_next * step.new_share;
+        let (mut qs, mut vs, mut as_) = (q.as_slice().to_vec(), v.as_slice().to_vec(), a.clone());
+        assert!(system.step_in_one_pass(t, &step, (&mut qs, &mut vs, &mut as_)));
+        for (ours, dense, name) in [
+            (&qs, &q_next, "q"),
+            (&vs, &v_next, "q̇"),
+            (&as_, &a_next, "q̈"),
+        ] {
+            for i in 0..n {
+                assert!(
+                    (ours[i] - dense[i]).abs() <= 1e-11 * dense.amax(),
+                    "{kinematics:?}, one-pass step, {name}[{i}]"
+                );
+            }
+        }
+
+        // What the transit reads after a step, in one call, against the
+        // calls one by one: the same sums (the energy summed in another
+        // order).
+        let mut forces = [0.0];
+        let (load_norm, step_energy) = system.after_step(t, (&qs, &vs, &as_), &mut forces);
+        let mut one_by_one = [0.0];
+        system.load_forces_n(t, &qs, &vs, &as_, &mut one_by_one);
+        assert_eq!(forces, one_by_one, "{kinematics:?}, the force");
+        assert_eq!(load_norm, system.load_vector_norm(t), "{kinematics:?}");
+        let energy = system.energy(&qs, &vs);
+        assert!(
+            (step_energy - energy).abs() <= 1e-14 * energy,
+            "{kinematics:?}: energy {step_energy} against {energy}"
+        );
+        assert!(
+            forces[0] != m * g,
+            "{kinematics:?}: the inertia terms left out"
+        );
     }
 }
 
