@@ -52,6 +52,33 @@ pub struct PointMassMeasures {
     pub energy: f64,
 }
 
+/// N_ψ·q̇, N_w″·q and N_ψ·q by `dot`: the products of a mass's convective
+/// acceleration 2ṡN_ψ·q̇ + ṡ²N_w″·q + s̈N_ψ·q.
+pub(super) fn convective_products(
+    dot: impl Fn(Row, &[f64]) -> f64,
+    q: &[f64],
+    v: &[f64],
+) -> [f64; 3] {
+    [
+        dot(Row::PathSlope, v),
+        dot(Row::Curvature, q),
+        dot(Row::PathSlope, q),
+    ]
+}
+
+/// N_w·q̈ and the [`convective_products`]: every product of a mass's
+/// transverse acceleration ([`PointMassMeasures::riding`]).
+pub(super) fn riding_products(
+    dot: impl Fn(Row, &[f64]) -> f64,
+    q: &[f64],
+    v: &[f64],
+    a: &[f64],
+) -> [f64; 4] {
+    let along = dot(Row::Deflection, a);
+    let [slope_v, curvature_q, slope_q] = convective_products(dot, q, v);
+    [along, slope_v, curvature_q, slope_q]
+}
+
 /// What the moving mass needs of a model of the beam: its own equations
 /// M q̈ + C q̇ + K q = 0, and its rows at the load.
 pub trait LoadBasis {
@@ -67,8 +94,8 @@ pub trait LoadBasis {
     fn locate(&mut self, s_m: f64, region: Option<usize>, kinematics: Kinematics);
     /// Tells the basis that the rows located from now on enter only
     /// through N_w (a single point load without inertia, whose force is its
-    /// weight): it may then locate N_w alone, and N_ψ and N_w″ are not to
-    /// be read.
+    /// weight): it may then locate N_w alone, and leave N_ψ and N_w″ as
+    /// they were; nothing may depend on them.
     fn locate_deflection_only(&mut self) {}
     /// row · x for the rows last located.
     fn dot(&self, row: Row, x: &[f64]) -> f64;
@@ -137,12 +164,7 @@ pub trait LoadBasis {
     /// the basis has one.
     fn point_mass_measures(&mut self, q: &[f64], v: &[f64], a: &[f64]) -> PointMassMeasures {
         PointMassMeasures {
-            riding: [
-                self.dot(Row::Deflection, a),
-                self.dot(Row::PathSlope, v),
-                self.dot(Row::Curvature, q),
-                self.dot(Row::PathSlope, q),
-            ],
+            riding: riding_products(|r, x| self.dot(r, x), q, v, a),
             deflection_norm: self.deflection_norm(),
             energy: self.energy(q, v),
         }

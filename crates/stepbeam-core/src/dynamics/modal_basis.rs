@@ -11,6 +11,8 @@ use super::newmark::{StepConstants, corrected, predicted};
 use super::newmark::{corrected4, predicted4};
 use crate::modal::{ModalValue, ModeRows, ModeSet, ShapeTable};
 use crate::numerics::dot;
+#[cfg(target_arch = "x86_64")]
+use crate::numerics::lanes::{whole_groups, whole_groups_mut};
 
 /// A mode set with modal damping ζ, as a basis.
 #[derive(Debug, Clone)]
@@ -215,18 +217,12 @@ impl LoadBasis for ModalBasis<'_> {
         let r = &self.rows;
         let rows = [&r.deflection[..n], &r.path_slope[..n], &r.curvature[..n]];
         let state = (&q[..n], &v[..n], &a[..n]);
-        let sums = {
-            #[cfg(target_arch = "x86_64")]
-            if crate::numerics::has_avx2_fma() {
-                // SAFETY: the CPU has just been found to have both features.
-                unsafe { measures_avx(rows, &self.omega_sq[..n], state) }
-            } else {
-                measures_with(rows, &self.omega_sq[..n], state)
-            }
-            #[cfg(not(target_arch = "x86_64"))]
-            measures_with(rows, &self.omega_sq[..n], state)
-        };
-        measures_from(sums)
+        #[cfg(target_arch = "x86_64")]
+        if crate::numerics::has_avx2_fma() {
+            // SAFETY: the CPU has just been found to have both features.
+            return measures_from(unsafe { measures_avx(rows, &self.omega_sq[..n], state) });
+        }
+        measures_from(measures_with(rows, &self.omega_sq[..n], state))
     }
 
     fn highest_frequency_rad_s(&self) -> f64 {
@@ -257,11 +253,6 @@ impl LoadBasis for ModalBasis<'_> {
         }
         sample
     }
-}
-
-/// A slice's whole groups of four.
-fn chunks(v: &[f64]) -> &[[f64; 4]] {
-    v.as_chunks::<4>().0
 }
 
 /// What [`ModalBasis::point_mass_step`] works on, the slices all of one
@@ -373,13 +364,13 @@ fn point_mass_step_avx(
     let whole = n / 4 * 4;
     let c = kernel.step;
     let splat = |x: f64| F64x4::splat(x);
-    let [dw, dp, dk] = kernel.rows.map(chunks);
-    let [inv, damp] = kernel.diagonal.map(chunks);
+    let [dw, dp, dk] = kernel.rows.map(whole_groups);
+    let [inv, damp] = kernel.diagonal.map(whole_groups);
     let [p0, p1, p2] = kernel.point.parts.map(splat);
     let mut lanes = [F64x4::zero(); 4];
     {
-        let (q4, v4, a4s) = (chunks(q), chunks(v), chunks(a));
-        let (y4, z4) = (y.as_chunks_mut::<4>().0, z.as_chunks_mut::<4>().0);
+        let (q4, v4, a4s) = (whole_groups(q), whole_groups(v), whole_groups(a));
+        let (y4, z4) = (whole_groups_mut(y), whole_groups_mut(z));
         for (g, (yg, zg)) in y4.iter_mut().zip(z4.iter_mut()).enumerate() {
             let state = (
                 F64x4::load(&q4[g]),
@@ -412,10 +403,10 @@ fn point_mass_step_avx(
     let k = load_share(kernel.point, sums, f64::mul_add);
     let k4 = splat(k);
     {
-        let (y4, z4) = (chunks(y), chunks(z));
-        let q4 = q.as_chunks_mut::<4>().0;
-        let v4 = v.as_chunks_mut::<4>().0;
-        let a4s = a.as_chunks_mut::<4>().0;
+        let (y4, z4) = (whole_groups(y), whole_groups(z));
+        let q4 = whole_groups_mut(q);
+        let v4 = whole_groups_mut(v);
+        let a4s = whole_groups_mut(a);
         for (g, ((qg, vg), ag)) in q4.iter_mut().zip(v4).zip(a4s).enumerate() {
             let old = (F64x4::load(qg), F64x4::load(vg), F64x4::load(ag));
             let q_next = k4.mul_add(F64x4::load(&z4[g]), F64x4::load(&y4[g]));
@@ -514,8 +505,13 @@ fn measures_avx(
 ) -> MeasureSums {
     use crate::numerics::lanes::F64x4;
     let (q, v, a) = state;
-    let [dw, dp, dk] = rows.map(chunks);
-    let (q4, v4, a4, w4) = (chunks(q), chunks(v), chunks(a), chunks(omega_sq));
+    let [dw, dp, dk] = rows.map(whole_groups);
+    let (q4, v4, a4, w4) = (
+        whole_groups(q),
+        whole_groups(v),
+        whole_groups(a),
+        whole_groups(omega_sq),
+    );
     let mut sums = [F64x4::zero(); 6];
     for g in 0..w4.len() {
         let (qg, vg, ag) = (

@@ -28,7 +28,9 @@
 //! equation is eliminated from each solve (it is one scalar), which leaves
 //! the beam's own plus one more rank-one term.
 
-use super::basis::{LoadBasis, MuzzleSample, PointMassTerms, Row};
+use super::basis::{
+    LoadBasis, MuzzleSample, PointMassTerms, Row, convective_products, riding_products,
+};
 use super::contact::{PatchPoint, locate_patch, patch_point, woodbury};
 use super::load::{LoadModel, MovingLoad};
 use super::newmark::{SecondOrderSystem, StepConstants};
@@ -354,15 +356,6 @@ impl<B: LoadBasis> MovingMass<B> {
         2.0 * at.speed * slope_v + at.speed * at.speed * curvature_q + at.acceleration * slope_q
     }
 
-    /// The products [`Self::convective`] takes, by `dot`.
-    fn convective_products(dot: impl Fn(Row, &[f64]) -> f64, q: &[f64], v: &[f64]) -> [f64; 3] {
-        [
-            dot(Row::PathSlope, v),
-            dot(Row::Curvature, q),
-            dot(Row::PathSlope, q),
-        ]
-    }
-
     /// The force between the sprung mass and the lead, pressing on the
     /// beam: k(z − ȳ) + c(ż − dȳ/dt) when inertial, the sprung weight m_s g
     /// when gravity-only; `None` with no sprung mass or the lead off.
@@ -398,13 +391,14 @@ impl<B: LoadBasis> MovingMass<B> {
         let g = self.gravity;
         let inertial = self.inertial();
         if !self.general {
+            // A load without inertia presses with its weight alone: its
+            // products are not taken (nor are the rows they need located).
             let b = &self.basis;
-            let riding = [
-                b.dot(Row::Deflection, ab),
-                b.dot(Row::PathSlope, vb),
-                b.dot(Row::Curvature, qb),
-                b.dot(Row::PathSlope, qb),
-            ];
+            let riding = if inertial {
+                riding_products(|r, x| b.dot(r, x), qb, vb, ab)
+            } else {
+                [0.0; 4]
+            };
             out[0] = self.point_mass_force_n(&at, riding);
             return;
         }
@@ -414,7 +408,7 @@ impl<B: LoadBasis> MovingMass<B> {
                 let dot = |r, x: &[f64]| p.dot(r, x);
                 f -= p.mass_kg
                     * (p.dot(Row::Deflection, ab)
-                        + Self::convective(&at, Self::convective_products(dot, qb, vb))
+                        + Self::convective(&at, convective_products(dot, qb, vb))
                         + at.over_droop(p.static_path));
             }
             out[*j] += f;
@@ -536,7 +530,7 @@ impl<B: LoadBasis> MovingMass<B> {
             if inertial {
                 let dot = |r, x: &[f64]| p.dot(r, x);
                 coefficient -= p.mass_kg
-                    * (Self::convective(at, Self::convective_products(dot, qb, vb))
+                    * (Self::convective(at, convective_products(dot, qb, vb))
                         + at.over_droop(p.static_path));
             }
             p.scatter(Row::Deflection, coefficient, &mut a[..n]);
@@ -700,7 +694,7 @@ impl<B: LoadBasis> SecondOrderSystem for MovingMass<B> {
             let b = &self.basis;
             let dot = |r, x: &[f64]| b.dot(r, x);
             coefficient -= m
-                * (Self::convective(&at, Self::convective_products(dot, q, v))
+                * (Self::convective(&at, convective_products(dot, q, v))
                     + at.over_droop(self.lead_static_path()));
         }
         self.basis.scatter(Row::Deflection, coefficient, a);

@@ -4,7 +4,7 @@
 //! element model its sparsity.
 
 #[cfg(target_arch = "x86_64")]
-use crate::numerics::lanes::F64x4;
+use crate::numerics::lanes::{F64x4, whole_groups, whole_groups_mut};
 
 /// β and γ of the Newmark family (β = 1/4, γ = 1/2: the average acceleration rule).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -285,9 +285,13 @@ fn predict_fma(
 ) {
     let n = w_m.len();
     let whole = n / 4 * 4;
-    let (q_groups, v_groups, a_groups) = (chunks(&q[..n]), chunks(&v[..n]), chunks(&a[..n]));
-    let w_m_groups = w_m.as_chunks_mut::<4>().0;
-    let w_c_groups = w_c[..n].as_chunks_mut::<4>().0;
+    let (q_groups, v_groups, a_groups) = (
+        whole_groups(&q[..n]),
+        whole_groups(&v[..n]),
+        whole_groups(&a[..n]),
+    );
+    let w_m_groups = whole_groups_mut(w_m);
+    let w_c_groups = whole_groups_mut(&mut w_c[..n]);
     for (k, (wm, wc)) in w_m_groups.iter_mut().zip(w_c_groups).enumerate() {
         let state = (
             F64x4::load(&q_groups[k]),
@@ -305,11 +309,6 @@ fn predict_fma(
         &mut w_c[whole..n],
         f64::mul_add,
     );
-}
-
-/// A slice's whole groups of four.
-fn chunks(v: &[f64]) -> &[[f64; 4]] {
-    v.as_chunks::<4>().0
 }
 
 #[inline(always)]
@@ -347,10 +346,10 @@ fn correct_fma(c: &StepConstants, q_new: &[f64], (q, v, a): (&mut [f64], &mut [f
     let n = q.len();
     let whole = n / 4 * 4;
     let (v, a) = (&mut v[..n], &mut a[..n]);
-    let q_new_groups = chunks(&q_new[..n]);
-    let q_groups = q.as_chunks_mut::<4>().0;
-    let v_groups = v.as_chunks_mut::<4>().0;
-    let a_groups = a.as_chunks_mut::<4>().0;
+    let q_new_groups = whole_groups(&q_new[..n]);
+    let q_groups = whole_groups_mut(q);
+    let v_groups = whole_groups_mut(v);
+    let a_groups = whole_groups_mut(a);
     let groups = q_groups.iter_mut().zip(v_groups).zip(a_groups);
     for (k, ((qk, vk), ak)) in groups.enumerate() {
         let old = (F64x4::load(qk), F64x4::load(vk), F64x4::load(ak));

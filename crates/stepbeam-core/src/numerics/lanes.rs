@@ -15,6 +15,17 @@ use std::arch::x86_64::{
     _mm256_setzero_pd, _mm256_storeu_pd, _mm256_sub_pd, _mm256_xor_pd,
 };
 
+/// A slice's whole groups of four: what a kernel loads a register at a
+/// time (the rest, fewer than four, it takes one by one).
+pub(crate) fn whole_groups(v: &[f64]) -> &[[f64; 4]] {
+    v.as_chunks::<4>().0
+}
+
+/// [`whole_groups`], to write.
+pub(crate) fn whole_groups_mut(v: &mut [f64]) -> &mut [[f64; 4]] {
+    v.as_chunks_mut::<4>().0
+}
+
 /// Four lanes of f64.
 #[derive(Clone, Copy)]
 pub(crate) struct F64x4(__m256d);
