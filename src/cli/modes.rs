@@ -148,7 +148,8 @@ pub fn execute(args: &ModesArgs, out: &mut Out<'_>) -> Result<(), CliError> {
                         i + 1,
                         r.hz,
                         r.hz * TAU,
-                        gamma,
+                        // An antisymmetric mode's Γ is rounding, of either sign.
+                        super::output::tidy(gamma),
                         mass,
                         share
                     ),

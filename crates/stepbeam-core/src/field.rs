@@ -176,12 +176,18 @@ impl FieldEquations {
     /// [z, Az, A²z, A³z]: with it, T(ω, x) z = W·[α₀, β₀, α₁, β₁] costs 16
     /// multiplications once the four scalars are known.
     pub fn krylov_basis(&self, omega: f64, z: &Vector4<f64>) -> Matrix4<f64> {
-        let a = self.system_matrix(omega);
-        let az = a * z;
-        let a2z = a * az;
-        let a3z = a * a2z;
-        Matrix4::from_columns(&[*z, az, a2z, a3z])
+        krylov_basis_of(&self.system_matrix(omega), z)
     }
+}
+
+/// [z, Az, A²z, A³z] for a system matrix A already formed (a caller that
+/// takes many bases at one ω forms it once).
+#[inline]
+pub fn krylov_basis_of(a: &Matrix4<f64>, z: &Vector4<f64>) -> Matrix4<f64> {
+    let az = a * z;
+    let a2z = a * az;
+    let a3z = a * a2z;
+    Matrix4::from_columns(&[*z, az, a2z, a3z])
 }
 
 /// p₁ > p₂, the eigenvalues of A(ω)², and what propagation needs of them.

@@ -18,7 +18,7 @@ use super::search::natural_frequencies;
 use super::table::ShapeTable;
 use super::transfer_sweep::{self, boundary_block};
 use crate::derived::Derived;
-use crate::field::{FieldEquations, TabulatedWaves};
+use crate::field::{FieldEquations, TabulatedWaves, krylov_basis_of};
 use crate::model::{Attachment, Beam, BeamTheory, Supports, stations_m};
 use crate::numerics::GaussLegendre;
 use crate::statics::StaticBeam;
@@ -436,6 +436,8 @@ impl ModeSet {
         f: impl Fn(&FieldEquations, &Vector2<f64>, &Vector2<f64>) -> f64,
     ) -> f64 {
         let mut total = 0.0;
+        // One buffer for every segment's samples.
+        let mut samples: Vec<(Vector4<f64>, Vector4<f64>, f64)> = Vec::new();
         for (si, s) in self.segments.iter().enumerate() {
             let (wa, wb) = (&a.waves[si], &b.waves[si]);
             let wavenumber = (-wa.waves.p2).sqrt().max((-wb.waves.p2).sqrt());
@@ -443,18 +445,16 @@ impl ModeSet {
             let rule = GaussLegendre::get(points);
             // A mode's own norm (the common case) evaluates it once.
             let same = std::ptr::eq(a, b);
-            let samples: Vec<(Vector4<f64>, Vector4<f64>, f64)> = rule
-                .on_interval(s.piece_length_m)
-                .map(|(xi, w)| {
-                    let pa = wa.propagation(xi).as_vector();
-                    let pb = if same {
-                        pa
-                    } else {
-                        wb.propagation(xi).as_vector()
-                    };
-                    (pa, pb, w)
-                })
-                .collect();
+            samples.clear();
+            samples.extend(rule.on_interval(s.piece_length_m).map(|(xi, w)| {
+                let pa = wa.propagation(xi).as_vector();
+                let pb = if same {
+                    pa
+                } else {
+                    wb.propagation(xi).as_vector()
+                };
+                (pa, pb, w)
+            }));
             let eq = &s.equations;
             let first = self.first_piece[si];
             for p in first..first + s.piece_count {
@@ -597,17 +597,24 @@ impl ModeSet {
             // start of every evaluation piece it holds.
             let mut pieces = Vec::with_capacity(self.first_piece.last().map_or(0, |&f| f + 1));
             let mut first_state = 0;
-            for (coarse, fine) in disc.segments.iter().zip(&self.segments) {
-                let waves = coarse.equations.waves(omega);
+            // The fine pieces' waves are the coarse ones' (the same
+            // equations), with their series already tabulated.
+            for ((coarse, fine), waves) in disc.segments.iter().zip(&self.segments).zip(&waves) {
+                let a = coarse.equations.system_matrix(omega);
+                // The basis of the coarse piece the last fine one started in:
+                // consecutive fine pieces mostly share it.
+                let mut coarse_basis: Option<(usize, Matrix4<f64>)> = None;
                 for p in 0..fine.piece_count {
                     let local = p as f64 * fine.piece_length_m;
                     let c = ((local / coarse.piece_length_m) as usize).min(coarse.piece_count - 1);
                     let xi = local - c as f64 * coarse.piece_length_m;
-                    let basis = coarse
-                        .equations
-                        .krylov_basis(omega, &states[first_state + c]);
+                    let basis = match coarse_basis {
+                        Some((held, basis)) if held == c => basis,
+                        _ => krylov_basis_of(&a, &states[first_state + c]),
+                    };
+                    coarse_basis = Some((c, basis));
                     let z = basis * waves.propagation(xi).as_vector();
-                    pieces.push(coarse.equations.krylov_basis(omega, &z));
+                    pieces.push(krylov_basis_of(&a, &z));
                 }
                 first_state += coarse.piece_count;
             }
@@ -625,17 +632,19 @@ impl ModeSet {
 }
 
 /// Signs are arbitrary; fix them so that the right end moves positively (or,
-/// where it is held, the point of largest deflection among the joints).
+/// where it is held, the point of largest deflection among the joints: the
+/// leftmost of those within 10⁻⁹ of it, so that where joints tie, as a
+/// symmetric beam's antinodes do, rounding does not pick the sign).
 fn fix_sign(mode: &mut Mode, segments: &[SegmentPieces]) {
     let last_segment = segments.len() - 1;
     let last = segments[last_segment].piece_length_m;
     let tip = (mode.pieces[mode.pieces.len() - 1]
         * mode.waves[last_segment].propagation(last).as_vector())[0];
-    let largest = mode
-        .pieces
-        .iter()
-        .map(|p| p[(0, 0)])
-        .fold(0.0_f64, |acc, y| if y.abs() > acc.abs() { y } else { acc });
+    let deflections = || mode.pieces.iter().map(|p| p[(0, 0)]);
+    let peak = deflections().fold(0.0_f64, |acc, y| acc.max(y.abs()));
+    let largest = deflections()
+        .find(|y| y.abs() >= (1.0 - 1e-9) * peak)
+        .unwrap_or(0.0);
     let reference = if tip.abs() > 1e-3 * largest.abs() {
         tip
     } else {

@@ -181,7 +181,12 @@ pub(super) fn scaled_field_matrix(
     omega: f64,
     scale: &Vector4<f64>,
 ) -> Matrix4<f64> {
-    let t = s.equations.field_matrix(omega, s.piece_length_m);
+    in_scaled_units(&s.equations.field_matrix(omega, s.piece_length_m), scale)
+}
+
+/// A matrix acting on states [y, θ, M, Q], in the scaled units.
+#[inline]
+pub(super) fn in_scaled_units(t: &Matrix4<f64>, scale: &Vector4<f64>) -> Matrix4<f64> {
     // The reciprocals once: sixteen divisions cost more than the rest.
     let inverse = scale.map(|v| 1.0 / v);
     Matrix4::from_fn(|r, c| t[(r, c)] * scale[r] * inverse[c])

@@ -37,8 +37,8 @@ use nalgebra::{Matrix2, Matrix4x2, Vector4};
 pub use super::pieces::Discretization;
 use super::stiffness::PieceStiffness;
 use super::transfer_sweep::{
-    Reduced, boundary_block, left_basis, orthonormalise, reactions_basis, reduce,
-    scaled_field_matrix, scaled_point_matrix, state_scale,
+    Reduced, boundary_block, in_scaled_units, left_basis, orthonormalise, reactions_basis, reduce,
+    scaled_point_matrix, state_scale,
 };
 
 /// Below this |det U| (U from an orthonormal basis in scaled units) the
@@ -75,7 +75,7 @@ impl Discretization {
         for (k, s) in self.segments.iter().enumerate() {
             let t = s.equations.field_matrix(omega, s.piece_length_m);
             let next_piece = PieceStiffness::from_field_matrix(&t)?;
-            let scaled = scaled_field_matrix(s, omega, &scale);
+            let scaled = in_scaled_units(&t, &scale);
             // What is attached at the segment's right end joins the beam
             // to the left of that joint: its basis there has crossed it.
             let at_end =

@@ -478,3 +478,54 @@ fn the_static_carry_is_the_field_matrix_at_rest() {
         }
     }
 }
+
+/// A mode's sign is a convention (the right end up, or where that is held,
+/// the largest deflection among the joints up), and rounding must not pick
+/// it: on symmetric beams, whose antinodes tie, the same beam with its
+/// modulus changed by parts in 10¹³ (which moves every rounding) gives
+/// every mode the same sign, for both theories. Before the tie was broken
+/// by position, some modes of these beams came out flipped.
+#[test]
+fn rounding_does_not_pick_a_mode_s_sign() {
+    let pinned = Supports {
+        left: Support::Pinned,
+        right: Support::Pinned,
+    };
+    let simply_supported = uniform_beam(&[2.0, 2.0, 2.0, 2.0, 2.0], 0.1, 0.3, pinned);
+    let two_spans = stepbeam_core::scenario::Draft::preset("two-span-girder")
+        .and_then(|d| d.validate())
+        .expect("the preset")
+        .beam;
+    for beam in [simply_supported, two_spans] {
+        for theory in [BeamTheory::Timoshenko, BeamTheory::Euler] {
+            let reference = ModeSet::compute(&beam, theory, 30).expect("modes");
+            let xs = reference.stations_m(400);
+            for k in 1..=3 {
+                let mut nudged = beam.clone();
+                for s in &mut nudged.segments {
+                    s.material.youngs_modulus_pa *= 1.0 + k as f64 * 1e-13;
+                }
+                let other = ModeSet::compute(&nudged, theory, 30).expect("modes");
+                for i in 0..reference.len() {
+                    let agreement: f64 = xs
+                        .iter()
+                        .map(|&x| reference.value(i, x).deflection * other.value(i, x).deflection)
+                        .sum();
+                    let size: f64 = xs
+                        .iter()
+                        .map(|&x| reference.value(i, x).deflection.powi(2))
+                        .sum();
+                    // A mode with no deflection to speak of (Timoshenko's
+                    // shear modes of a pinned beam) has no sign to keep.
+                    if size > 1e-20 {
+                        assert!(
+                            agreement > 0.0,
+                            "{theory:?} mode {} flipped by E × (1 + {k}e-13)",
+                            i + 1
+                        );
+                    }
+                }
+            }
+        }
+    }
+}
