@@ -634,21 +634,35 @@ impl ModeSet {
 /// Signs are arbitrary; fix them so that the right end moves positively (or,
 /// where it is held, the point of largest deflection among the joints: the
 /// leftmost of those within 10⁻⁹ of it, so that where joints tie, as a
-/// symmetric beam's antinodes do, rounding does not pick the sign).
+/// symmetric beam's antinodes do, rounding does not pick the sign). A mode
+/// that hardly deflects at all (a Timoshenko beam's shear modes: rotation
+/// alone, its deflection rounding) takes the sign of its largest rotation
+/// among the joints instead, chosen alike.
 fn fix_sign(mode: &mut Mode, segments: &[SegmentPieces]) {
     let last_segment = segments.len() - 1;
     let last = segments[last_segment].piece_length_m;
+    let length: f64 = segments
+        .iter()
+        .map(|s| s.piece_length_m * s.piece_count as f64)
+        .sum();
     let tip = (mode.pieces[mode.pieces.len() - 1]
         * mode.waves[last_segment].propagation(last).as_vector())[0];
-    let deflections = || mode.pieces.iter().map(|p| p[(0, 0)]);
-    let peak = deflections().fold(0.0_f64, |acc, y| acc.max(y.abs()));
-    let largest = deflections()
-        .find(|y| y.abs() >= (1.0 - 1e-9) * peak)
-        .unwrap_or(0.0);
-    let reference = if tip.abs() > 1e-3 * largest.abs() {
+    // The largest value of row `row` (y or θ) among the joints: the leftmost
+    // within 10⁻⁹ of the largest magnitude, and that magnitude.
+    let largest = |row: usize| {
+        let values = || mode.pieces.iter().map(move |p| p[(row, 0)]);
+        let peak = values().fold(0.0_f64, |acc, v| acc.max(v.abs()));
+        let first = values().find(|v| v.abs() >= (1.0 - 1e-9) * peak);
+        (first.unwrap_or(0.0), peak)
+    };
+    let (deflection, peak_deflection) = largest(0);
+    let (rotation, peak_rotation) = largest(1);
+    let reference = if peak_deflection <= 1e-9 * peak_rotation * length {
+        rotation
+    } else if tip.abs() > 1e-3 * deflection.abs() {
         tip
     } else {
-        largest
+        deflection
     };
     if reference < 0.0 {
         for p in &mut mode.pieces {

@@ -483,8 +483,10 @@ fn the_static_carry_is_the_field_matrix_at_rest() {
 /// the largest deflection among the joints up), and rounding must not pick
 /// it: on symmetric beams, whose antinodes tie, the same beam with its
 /// modulus changed by parts in 10¹³ (which moves every rounding) gives
-/// every mode the same sign, for both theories. Before the tie was broken
-/// by position, some modes of these beams came out flipped.
+/// every mode the same sign, for both theories, the shear modes that
+/// hardly deflect included. Before ties were broken by position, and those
+/// modes signed by their rotations, some modes of these beams came out
+/// flipped.
 #[test]
 fn rounding_does_not_pick_a_mode_s_sign() {
     let pinned = Supports {
@@ -506,24 +508,22 @@ fn rounding_does_not_pick_a_mode_s_sign() {
                     s.material.youngs_modulus_pa *= 1.0 + k as f64 * 1e-13;
                 }
                 let other = ModeSet::compute(&nudged, theory, 30).expect("modes");
+                let length = beam.length_m();
                 for i in 0..reference.len() {
+                    // φ and Lψ together: a Timoshenko beam's shear modes
+                    // hardly deflect, and their rotations carry the sign.
                     let agreement: f64 = xs
                         .iter()
-                        .map(|&x| reference.value(i, x).deflection * other.value(i, x).deflection)
+                        .map(|&x| {
+                            let (a, b) = (reference.value(i, x), other.value(i, x));
+                            a.deflection * b.deflection + length * length * a.rotation * b.rotation
+                        })
                         .sum();
-                    let size: f64 = xs
-                        .iter()
-                        .map(|&x| reference.value(i, x).deflection.powi(2))
-                        .sum();
-                    // A mode with no deflection to speak of (Timoshenko's
-                    // shear modes of a pinned beam) has no sign to keep.
-                    if size > 1e-20 {
-                        assert!(
-                            agreement > 0.0,
-                            "{theory:?} mode {} flipped by E × (1 + {k}e-13)",
-                            i + 1
-                        );
-                    }
+                    assert!(
+                        agreement > 0.0,
+                        "{theory:?} mode {} flipped by E × (1 + {k}e-13)",
+                        i + 1
+                    );
                 }
             }
         }
