@@ -10,9 +10,9 @@ use super::newmark::{StepConstants, corrected, predicted};
 #[cfg(target_arch = "x86_64")]
 use super::newmark::{corrected4, predicted4};
 use crate::modal::{ModalValue, ModeRows, ModeSet, ShapeTable};
-use crate::numerics::dot;
 #[cfg(target_arch = "x86_64")]
 use crate::numerics::lanes::{whole_groups, whole_groups_mut};
+use crate::numerics::{dot, lanes_total};
 
 /// A mode set with modal damping ζ, as a basis.
 #[derive(Debug, Clone)]
@@ -340,7 +340,7 @@ fn point_mass_step_with(
         let state = (&q[..], &v[..], &a[..]);
         first_pass_mode(kernel, i, state, (y, z), &mut lanes[i % 4], multiply_add);
     }
-    let mut sums = [0, 1, 2, 3].map(|p| (lanes[0][p] + lanes[2][p]) + (lanes[1][p] + lanes[3][p]));
+    let mut sums = [0, 1, 2, 3].map(|p| lanes_total(lanes.map(|lane| lane[p])));
     for i in whole..n {
         let state = (&q[..], &v[..], &a[..]);
         first_pass_mode(kernel, i, state, (y, z), &mut sums, multiply_add);
@@ -461,12 +461,7 @@ fn measure_total(
             *r += t;
         }
     }
-    let mut total = [0.0; 6];
-    for (k, t) in total.iter_mut().enumerate() {
-        let l = lanes[k];
-        *t = (l[0] + l[2]) + (l[1] + l[3]) + rest[k];
-    }
-    total
+    std::array::from_fn(|k| lanes_total(lanes[k]) + rest[k])
 }
 
 /// The measures from their sums.

@@ -96,7 +96,7 @@ impl F64x4 {
     pub(crate) fn sum(self) -> f64 {
         let mut l = [0.0; 4];
         self.store(&mut l);
-        (l[0] + l[2]) + (l[1] + l[3])
+        super::lanes_total(l)
     }
 }
 

@@ -10,4 +10,5 @@ mod vector;
 
 pub use quadrature::GaussLegendre;
 pub use roots::brent;
+pub(crate) use vector::lanes_total;
 pub use vector::{add_columns, dot, has_avx2_fma};

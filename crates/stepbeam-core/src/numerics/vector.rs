@@ -14,7 +14,15 @@ pub fn dot(a: &[f64], b: &[f64]) -> f64 {
         }
     }
     let rest: f64 = a_rest.iter().zip(b_rest).map(|(x, y)| x * y).sum();
-    (partial[0] + partial[2]) + (partial[1] + partial[3]) + rest
+    lanes_total(partial) + rest
+}
+
+/// Four partial sums added as [`dot`] adds them, lanes 0 and 2, 1 and 3,
+/// then the pair: the one order every kernel that sums like `dot` uses, so
+/// that its sums are `dot`'s to the bit.
+#[inline(always)]
+pub(crate) fn lanes_total(partial: [f64; 4]) -> f64 {
+    (partial[0] + partial[2]) + (partial[1] + partial[3])
 }
 
 /// Whether this CPU has AVX2 and fused multiply-adds: the hot loops then
