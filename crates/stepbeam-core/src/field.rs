@@ -128,15 +128,20 @@ impl FieldEquations {
     /// r = ρIω², m = μω², A² and A³ are sparse and T has the checkerboard
     /// structure of the paper's Eq. 22.
     pub fn field_matrix(&self, omega: f64, x: f64) -> Matrix4<f64> {
-        let w2 = omega * omega;
+        self.field_matrix_from(omega * omega, &self.waves(omega).propagation(x))
+    }
+
+    /// T = α₀I + β₀A + α₁A² + β₁A³ at ω² = `w2`, from its four scalars.
+    #[inline]
+    fn field_matrix_from(&self, w2: f64, propagation: &Propagation) -> Matrix4<f64> {
         let (f, b) = (self.shear_compliance, self.bending_compliance);
         let (r, m) = (self.rotary_inertia * w2, self.mass_per_length * w2);
-        let Propagation {
+        let &Propagation {
             alpha0: a0,
             beta0: b0,
             alpha1: a1,
             beta1: b1,
-        } = self.waves(omega).propagation(x);
+        } = propagation;
         Matrix4::new(
             a0 - a1 * f * m,
             b0 - b1 * (f * m + b * r),
@@ -227,6 +232,154 @@ impl TabulatedWaves {
         } else {
             self.waves.closed_form(x)
         }
+    }
+}
+
+/// T(ω, h) at one length h for many ω: its four scalars as polynomials in
+/// λ = ω², for the root finder, which takes a piece's field matrix at some
+/// hundred frequencies and never at another length.
+///
+/// The series of [`series_coefficients`] at x = h, regrouped by powers of
+/// λ: g² and a⁴ are polynomials in λ (of degree 1 and 2), so Pₖ and Qₖ are
+/// of degree ≤ k, and each scalar is Σⱼ cⱼλʲ with cⱼ fixed by the segment
+/// and h. Evaluating it is one Horner sweep, where the series at each ω
+/// first builds its terms and, past |p₂|h² = 1, the closed form takes a
+/// sine, a cosine and an exponential. It is written in λ̂ = λ/λ_max and in
+/// units of h (g²h² and a⁴h⁴ are then numbers of the order of |p₂|h² and
+/// its square), so nothing overflows or underflows on the way. The terms
+/// are kept until the next is below 2⁻⁶⁰ of each scalar's first at λ_max,
+/// (1.01 ω_max)², ω_max the frequency the pieces were cut for; above it the
+/// closed form answers, so the polynomials are never evaluated where their
+/// tail was not bounded.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FieldAtLength {
+    equations: FieldEquations,
+    length_m: f64,
+    /// λ_max, the largest ω² at which the polynomials are used, and 1/λ_max.
+    omega2_limit: f64,
+    inverse_limit: f64,
+    /// [α₀, β₀, α₁, β₁]'s coefficients of λ̂ʲ at index j, j < `terms`.
+    coefficients: [[f64; 4]; Self::MOST_TERMS + 1],
+    terms: usize,
+}
+
+impl FieldAtLength {
+    /// The most powers of x² kept: a piece cut for the count has |p₂|h²
+    /// below about π² at the ω it was cut for, where 20 suffice.
+    const MOST_TERMS: usize = 30;
+
+    /// The polynomials of T(ω, `length_m`) for ω up to 1.01 `omega_max`.
+    pub fn new(equations: &FieldEquations, length_m: f64, omega_max: f64) -> FieldAtLength {
+        let omega2_limit = (1.01 * omega_max).powi(2);
+        let mut table = FieldAtLength {
+            equations: *equations,
+            length_m,
+            omega2_limit: f64::NEG_INFINITY,
+            inverse_limit: 0.0,
+            coefficients: [[0.0; 4]; Self::MOST_TERMS + 1],
+            terms: 0,
+        };
+        let usable = |v: f64| v.is_finite() && v > 0.0;
+        if !(usable(omega2_limit) && usable(length_m)) {
+            return table;
+        }
+        let eq = equations;
+        let h2 = length_m * length_m;
+        // g²h² = gλ̂ and a⁴h⁴ = a₁λ̂ − a₂λ̂², from `FieldEquations::waves`.
+        let g = (eq.bending_compliance * eq.rotary_inertia
+            + eq.mass_per_length * eq.shear_compliance)
+            * omega2_limit
+            * h2;
+        let a1 = eq.mass_per_length * eq.bending_compliance * omega2_limit * h2 * h2;
+        let a2 = a1 * eq.shear_compliance * eq.rotary_inertia * omega2_limit;
+        // First the number of terms, from a bound on each term at every
+        // λ̂ ≤ 1: Pₖ and Qₖ with every coefficient's size, by the same
+        // recurrence with |g|, |a₁|, |a₂| (the triangle inequality, term by
+        // term), at λ̂ = 1. Past its largest term the series falls faster
+        // than a quarter a term, so the tail is below 4/3 of the first left
+        // out. Each term is against its scalar's first: 1, h, h²/2, h³/6.
+        let (mut p_bound, mut q_bound) = (0.0, 1.0);
+        let a_bound = a1.abs() + a2.abs();
+        let mut previous_size = f64::INFINITY;
+        let mut terms = None;
+        for k in 0..=Self::MOST_TERMS {
+            if k > 0 {
+                (p_bound, q_bound) = (q_bound + g.abs() * p_bound, a_bound * p_bound);
+            }
+            let (even, odd) = (INVERSE_FACTORIAL[2 * k], INVERSE_FACTORIAL[2 * k + 1]);
+            let size = (q_bound * even)
+                .max(2.0 * p_bound * even)
+                .max(6.0 * p_bound * odd);
+            if k >= 2 && size <= ROUNDING_BELOW && size <= 0.25 * previous_size {
+                terms = Some(k + 1);
+                break;
+            }
+            previous_size = size;
+        }
+        // Not converged within the terms kept (or not finite): the closed
+        // form everywhere.
+        let Some(terms) = terms else {
+            return table;
+        };
+        // Then the coefficients of Pₖ and Qₖ (degrees k − 1 and k in λ̂),
+        // each scalar's in a row of its own while they are summed.
+        const N: usize = FieldAtLength::MOST_TERMS + 1;
+        let (mut p, mut q) = ([0.0; N], [0.0; N]);
+        q[0] = 1.0;
+        let mut sums = [[0.0; N]; 4];
+        for k in 0..terms {
+            if k > 0 {
+                // (Pₖ, Qₖ) = (Qₖ₋₁ − g²Pₖ₋₁, a⁴Pₖ₋₁) in place, from the
+                // bottom up, with the two coefficients of Pₖ₋₁ below j kept.
+                let (mut below, mut two_below) = (0.0, 0.0);
+                for (p, q) in p[..=k].iter_mut().zip(&mut q[..=k]) {
+                    let old = *p;
+                    *p = *q - g * below;
+                    *q = a1 * below - a2 * two_below;
+                    (two_below, below) = (below, old);
+                }
+            }
+            let (even, odd) = (INVERSE_FACTORIAL[2 * k], INVERSE_FACTORIAL[2 * k + 1]);
+            let [alpha0, beta0, alpha1, beta1] = &mut sums;
+            for (j, (&p, &q)) in p[..=k].iter().zip(&q[..=k]).enumerate() {
+                alpha0[j] += q * even;
+                beta0[j] += q * odd;
+                alpha1[j] += p * even;
+                beta1[j] += p * odd;
+            }
+        }
+        // Back from units of h: α₀ ~ 1, β₀ ~ h, α₁ ~ h², β₁ ~ h³.
+        let units = [1.0, length_m, h2, h2 * length_m];
+        for (j, row) in table.coefficients[..terms].iter_mut().enumerate() {
+            *row = std::array::from_fn(|lane| sums[lane][j] * units[lane]);
+        }
+        table.terms = terms;
+        table.omega2_limit = omega2_limit;
+        table.inverse_limit = 1.0 / omega2_limit;
+        table
+    }
+
+    /// T(ω, h).
+    #[inline]
+    pub fn field_matrix(&self, omega: f64) -> Matrix4<f64> {
+        let w2 = omega * omega;
+        if !(w2 <= self.omega2_limit) {
+            return self.equations.field_matrix(omega, self.length_m);
+        }
+        let scaled = w2 * self.inverse_limit;
+        let mut sum = [0.0; 4];
+        for term in self.coefficients[..self.terms].iter().rev() {
+            for (s, c) in sum.iter_mut().zip(term) {
+                *s = *s * scaled + c;
+            }
+        }
+        let propagation = Propagation {
+            alpha0: sum[0],
+            beta0: sum[1],
+            alpha1: sum[2],
+            beta1: sum[3],
+        };
+        self.equations.field_matrix_from(w2, &propagation)
     }
 }
 
@@ -352,9 +505,13 @@ fn series_coefficients(g2: f64, a4: f64) -> Series {
 /// The highest power of x² in the series (enough for |p₂|x² = 1: 1/20! ≈ 4e-19).
 const SERIES_TERMS: usize = 10;
 
-/// 1/n! for n = 0..=2·SERIES_TERMS + 1.
-const INVERSE_FACTORIAL: [f64; 2 * SERIES_TERMS + 2] = {
-    let mut table = [1.0; 2 * SERIES_TERMS + 2];
+/// A term of [`FieldAtLength`]'s series below this part of the first is left out.
+const ROUNDING_BELOW: f64 = 1.0 / (1u64 << 60) as f64;
+
+/// 1/n! for n = 0..=2·`FieldAtLength::MOST_TERMS` + 1 (the series in x
+/// reads the first 2·SERIES_TERMS + 2).
+const INVERSE_FACTORIAL: [f64; 2 * FieldAtLength::MOST_TERMS + 2] = {
+    let mut table = [1.0; 2 * FieldAtLength::MOST_TERMS + 2];
     let mut n = 1;
     while n < table.len() {
         table[n] = table[n - 1] / n as f64;

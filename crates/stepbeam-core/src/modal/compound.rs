@@ -40,7 +40,7 @@ pub fn boundary_determinant(disc: &Discretization, omega: f64) -> f64 {
     let mut p = plucker(&left_basis(disc, omega, &scale));
     let mut factor = 1.0;
     for (k, s) in disc.segments.iter().enumerate() {
-        let scaled = scaled_field_matrix(s, omega, &scale);
+        let scaled = scaled_field_matrix(disc, k, omega, &scale);
         let step = compound(&scaled);
         let at_end = scaled_point_matrix(&disc.joints[k + 1], omega, &scale)
             .map(|point| compound(&(point * scaled)));

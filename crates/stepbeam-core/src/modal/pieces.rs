@@ -4,8 +4,10 @@
 //! The transfer sweep, the count and the stored mode shapes all walk these
 //! pieces.
 
+use nalgebra::Matrix4;
+
 use super::stiffness::longest_piece_without_clamped_modes_m;
-use crate::field::FieldEquations;
+use crate::field::{FieldAtLength, FieldEquations};
 use crate::model::{Attachment, Beam, BeamTheory, Hold, Supports};
 
 /// The most pieces a beam may be cut into; more means a request beyond what
@@ -33,6 +35,10 @@ pub struct Discretization {
     pub joints: Vec<Attachment>,
     /// The intermediate support at each joint, if any (never at the ends).
     pub holds: Vec<Option<Hold>>,
+    /// Each segment's field matrix at its piece length as polynomials in
+    /// ω², once [`Discretization::tabulate_fields`] has made them (for a
+    /// search's many evaluations on one discretization); empty before.
+    pub fields: Vec<FieldAtLength>,
 }
 
 /// Why a beam cannot be cut for a given ω.
@@ -96,12 +102,35 @@ impl Discretization {
             s.piece_length_m = segment.length_m / s.piece_count as f64;
         }
         Ok(Discretization {
+            fields: Vec::new(),
             segments,
             supports: beam.supports,
             omega_max,
             joints: jointed.joints,
             holds: jointed.holds,
         })
+    }
+
+    /// Tabulates each segment's field matrix for every ω ≤ 1.01 `omega_max`
+    /// (a few µs: worth it where the pieces serve some tens of ω).
+    pub fn tabulate_fields(&mut self) {
+        self.fields = self
+            .segments
+            .iter()
+            .map(|s| FieldAtLength::new(&s.equations, s.piece_length_m, self.omega_max))
+            .collect();
+    }
+
+    /// T(ω) of a piece of segment `k`: tabulated, or in closed form.
+    #[inline]
+    pub fn field_matrix(&self, k: usize, omega: f64) -> Matrix4<f64> {
+        match self.fields.get(k) {
+            Some(table) => table.field_matrix(omega),
+            None => {
+                let s = &self.segments[k];
+                s.equations.field_matrix(omega, s.piece_length_m)
+            }
+        }
     }
 
     pub fn piece_count(&self) -> usize {

@@ -75,7 +75,9 @@ pub fn natural_frequencies(
             lo_w = evaluated.0;
         }
     }
-    let disc = cut(beam, theory, hi_w, count)?;
+    let mut disc = cut(beam, theory, hi_w, count)?;
+    // Every evaluation from here on is on these pieces.
+    disc.tabulate_fields();
     // The count at hi_w may have been taken a few parts in 10⁹ above it.
     known.retain(|&(w, _, _)| w <= hi_w * (1.0 + 1e-8));
     // The counts hold on the new pieces; the determinants, of the old

@@ -327,7 +327,7 @@ impl ModeSet {
         let lumped: f64 = (0..self.joints.len())
             .map(|j| self.joints[j].mass_kg * self.joint_displacements(a, j)[0])
             .sum();
-        self.integrate(a, a, |eq, za, _| eq.mass_per_length * za[0]) + lumped
+        self.distributed_mass_moment(a) + lumped
     }
 
     /// (y, θ) of a mode at joint j, where they are continuous (what is
@@ -422,55 +422,74 @@ impl ModeSet {
                     + self.joints[j].rotary_inertia_kg_m2 * za[1] * zb[1]
             })
             .sum();
-        self.integrate(a, b, |eq, za, zb| {
-            eq.mass_per_length * za[0] * zb[0] + eq.rotary_inertia * za[1] * zb[1]
-        }) + lumped
+        self.distributed_mass_product(a, b) + lumped
     }
 
-    /// ∫ f(eq, [y, θ] of a, [y, θ] of b) dx over the beam, by Gauss–Legendre
-    /// on every piece with points to spare for both modes' wavelengths.
-    fn integrate(
-        &self,
-        a: &Mode,
-        b: &Mode,
-        f: impl Fn(&FieldEquations, &Vector2<f64>, &Vector2<f64>) -> f64,
-    ) -> f64 {
+    /// ∫ (μ y_a y_b + ρI θ_a θ_b) dx over the beam. On a piece,
+    /// [y, θ] = R p(ξ): R the first two rows of the piece's basis, and
+    /// p = [α₀, β₀, α₁, β₁](ξ) of the segment's waves, the same on all its
+    /// pieces. So a piece gives μ R₀ᵃ G R₀ᵇᵀ + ρI R₁ᵃ G R₁ᵇᵀ with the
+    /// segment's G = ∫ p_a p_bᵀ dξ, sampled once for all its pieces.
+    fn distributed_mass_product(&self, a: &Mode, b: &Mode) -> f64 {
+        // A mode's own norm (the common case) evaluates it once.
+        let same = std::ptr::eq(a, b);
         let mut total = 0.0;
-        // One buffer for every segment's samples.
-        let mut samples: Vec<(Vector4<f64>, Vector4<f64>, f64)> = Vec::new();
         for (si, s) in self.segments.iter().enumerate() {
             let (wa, wb) = (&a.waves[si], &b.waves[si]);
-            let wavenumber = (-wa.waves.p2).sqrt().max((-wb.waves.p2).sqrt());
-            let points = ((wavenumber * s.piece_length_m).ceil() as usize + 8).clamp(8, 64);
-            let rule = GaussLegendre::get(points);
-            // A mode's own norm (the common case) evaluates it once.
-            let same = std::ptr::eq(a, b);
-            samples.clear();
-            samples.extend(rule.on_interval(s.piece_length_m).map(|(xi, w)| {
+            let mut gram = Matrix4::zeros();
+            for (xi, w) in self.rule(si, a, b) {
                 let pa = wa.propagation(xi).as_vector();
                 let pb = if same {
                     pa
                 } else {
                     wb.propagation(xi).as_vector()
                 };
-                (pa, pb, w)
-            }));
+                gram += (pa * w) * pb.transpose();
+            }
             let eq = &s.equations;
             let first = self.first_piece[si];
-            for p in first..first + s.piece_count {
-                let (ma, mb) = (&a.pieces[p], &b.pieces[p]);
-                for (pa, pb, w) in &samples {
-                    let za = ma.fixed_view::<2, 4>(0, 0) * pa;
-                    let zb = if same {
-                        za
-                    } else {
-                        mb.fixed_view::<2, 4>(0, 0) * pb
-                    };
-                    total += w * f(eq, &za, &zb);
+            for (ma, mb) in a.pieces[first..first + s.piece_count]
+                .iter()
+                .zip(&b.pieces[first..first + s.piece_count])
+            {
+                let along = |row: usize| {
+                    (ma.fixed_rows::<1>(row) * gram * mb.fixed_rows::<1>(row).transpose())[0]
+                };
+                total += eq.mass_per_length * along(0);
+                if eq.rotary_inertia != 0.0 {
+                    total += eq.rotary_inertia * along(1);
                 }
             }
         }
         total
+    }
+
+    /// ∫ μ y dx over the beam, the same way: a piece gives μ R₀ ∫ p dξ.
+    fn distributed_mass_moment(&self, a: &Mode) -> f64 {
+        let mut total = 0.0;
+        for (si, s) in self.segments.iter().enumerate() {
+            let mut mean = Vector4::zeros();
+            for (xi, w) in self.rule(si, a, a) {
+                mean += a.waves[si].propagation(xi).as_vector() * w;
+            }
+            let first = self.first_piece[si];
+            for m in &a.pieces[first..first + s.piece_count] {
+                total += s.equations.mass_per_length * (m.fixed_rows::<1>(0) * mean)[0];
+            }
+        }
+        total
+    }
+
+    /// The Gauss–Legendre rule on a piece of segment `si`, with points to
+    /// spare for both modes' wavelengths (exact to rounding: a piece is
+    /// shorter than a wavelength).
+    fn rule(&self, si: usize, a: &Mode, b: &Mode) -> impl Iterator<Item = (f64, f64)> {
+        let wavenumber = (-a.waves[si].waves.p2)
+            .sqrt()
+            .max((-b.waves[si].waves.p2).sqrt());
+        let length = self.segments[si].piece_length_m;
+        let points = ((wavenumber * length).ceil() as usize + 8).clamp(8, 64);
+        GaussLegendre::get(points).on_interval(length)
     }
 
     /// Gram–Schmidt in the mass inner product (one pass for a simple mode:

@@ -103,7 +103,7 @@ pub fn sweep(disc: &Discretization, omega: f64) -> TransferSweep {
     bases.push(basis);
     let mut piece_index = 0;
     for (k, s) in disc.segments.iter().enumerate() {
-        let scaled = scaled_field_matrix(s, omega, &scale);
+        let scaled = scaled_field_matrix(disc, k, omega, &scale);
         let at_end = scaled_point_matrix(&disc.joints[k + 1], omega, &scale).map(|p| p * scaled);
         for piece in 0..s.piece_count {
             let last = piece + 1 == s.piece_count;
@@ -175,13 +175,14 @@ pub(super) fn scaled_point_matrix(
     Some(p)
 }
 
-/// The field matrix of a piece of segment `s` at ω in the scaled units.
+/// The field matrix of a piece of segment `k` at ω in the scaled units.
 pub(super) fn scaled_field_matrix(
-    s: &super::pieces::SegmentPieces,
+    disc: &Discretization,
+    k: usize,
     omega: f64,
     scale: &Vector4<f64>,
 ) -> Matrix4<f64> {
-    in_scaled_units(&s.equations.field_matrix(omega, s.piece_length_m), scale)
+    in_scaled_units(&disc.field_matrix(k, omega), scale)
 }
 
 /// A matrix acting on states [y, θ, M, Q], in the scaled units.

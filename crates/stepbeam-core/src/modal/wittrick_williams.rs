@@ -73,7 +73,7 @@ impl Discretization {
         // part's stiffness is read off them), and what it holds.
         let mut held_here: Option<(Matrix4x2<f64>, [bool; 2])> = None;
         for (k, s) in self.segments.iter().enumerate() {
-            let t = s.equations.field_matrix(omega, s.piece_length_m);
+            let t = self.field_matrix(k, omega);
             let next_piece = PieceStiffness::from_field_matrix(&t)?;
             let scaled = in_scaled_units(&t, &scale);
             // What is attached at the segment's right end joins the beam

@@ -5,8 +5,10 @@ use std::f64::consts::PI;
 
 use nalgebra::Matrix4;
 use stepbeam_core::field::FieldEquations;
-use stepbeam_core::modal::{Discretization, ModeSet};
+use stepbeam_core::modal::{Discretization, ModalValue, ModeSet, natural_frequencies};
 use stepbeam_core::model::{Beam, BeamTheory, Support, Supports};
+use stepbeam_core::numerics::GaussLegendre;
+use stepbeam_core::scenario::{Draft, PRESETS};
 
 use crate::support::{assert_relative, uniform_beam};
 
@@ -84,6 +86,139 @@ fn field_matrix_is_a_one_parameter_group() {
     let identity = eq.field_matrix(omega, -a) * eq.field_matrix(omega, a);
     let error = (dimensionless(&identity, 1.0, ei) - Matrix4::identity()).amax();
     assert!(error < 1e-12, "T(−a)T(a) − I: {error:.2e}");
+}
+
+/// docs/theory.md §3: the field matrix the search takes at its many ω, tabulated
+/// as polynomials in ω² per piece length, against the closed form (the
+/// series, or past |p₂|h² = 1 the sines, cosines and exponentials) on every
+/// built-in beam, both theories, the pieces cut for 8, 30 and 100 modes,
+/// at 401 ω from 0 to the table's limit. Tolerance 1e-13 of the largest
+/// dimensionless entry (seen: 2.4e-14, a thick Timoshenko beam's 30th mode).
+#[test]
+fn the_tabulated_field_matrix_equals_the_closed_form_over_its_range() {
+    let mut worst = 0.0_f64;
+    for preset in PRESETS {
+        let beam = Draft::preset(preset.name)
+            .expect("preset")
+            .validate()
+            .expect("valid")
+            .beam;
+        for theory in [BeamTheory::Timoshenko, BeamTheory::Euler] {
+            for count in [8, 30, 100] {
+                let (frequencies, _) =
+                    natural_frequencies(&beam, theory, count).expect("frequencies");
+                let omega_max = frequencies.last().copied().unwrap_or(0.0);
+                let mut disc = Discretization::new(&beam, theory, omega_max).expect("pieces");
+                disc.tabulate_fields();
+                for (k, s) in disc.segments.iter().enumerate() {
+                    let (h, ei) = (s.piece_length_m, s.equations.bending_stiffness());
+                    for i in 0..=400 {
+                        let omega = 1.01 * omega_max * i as f64 / 400.0;
+                        let tabulated = dimensionless(&disc.field_matrix(k, omega), h, ei);
+                        let closed = dimensionless(&s.equations.field_matrix(omega, h), h, ei);
+                        let error = (tabulated - closed).amax() / closed.amax();
+                        worst = worst.max(error);
+                        assert!(
+                            error < 1e-13,
+                            "{}, {theory}, {count} modes, segment {k}, ω = {omega}: {error:.2e}",
+                            preset.name
+                        );
+                    }
+                }
+            }
+        }
+    }
+    // The two ways are not the same arithmetic: they differ by rounding.
+    assert!(worst > 0.0);
+}
+
+/// Above the range it was made for, and before it is made at all, the
+/// field matrix of a piece is the closed form itself, bit for bit.
+#[test]
+fn outside_the_table_the_field_matrix_is_the_closed_form() {
+    let beam = Beam::paper_table1();
+    let omega_max = 10_000.0;
+    let mut disc = Discretization::new(&beam, BeamTheory::Timoshenko, omega_max).expect("pieces");
+    let closed = |disc: &Discretization, k: usize, omega: f64| {
+        let s = &disc.segments[k];
+        s.equations.field_matrix(omega, s.piece_length_m)
+    };
+    for k in 0..disc.segments.len() {
+        assert_eq!(
+            disc.field_matrix(k, 0.7 * omega_max),
+            closed(&disc, k, 0.7 * omega_max)
+        );
+    }
+    disc.tabulate_fields();
+    let mut differ = 0;
+    for k in 0..disc.segments.len() {
+        for omega in [1.0101 * omega_max, 2.0 * omega_max, 1e9] {
+            assert_eq!(disc.field_matrix(k, omega), closed(&disc, k, omega));
+        }
+        // Inside the range the table answers (other arithmetic, other rounding).
+        for i in 1..=10 {
+            let omega = 0.1 * i as f64 * omega_max;
+            differ += usize::from(disc.field_matrix(k, omega) != closed(&disc, k, omega));
+        }
+    }
+    assert!(differ > 0);
+}
+
+/// docs/theory.md §2: the mass inner product the modes are normalised with
+/// (per segment, one Gram matrix of the propagation scalars for all its
+/// pieces) against a fine quadrature of the evaluated shapes: 16-point
+/// Gauss–Legendre on 64 intervals of every segment, of μφᵢφⱼ + ρIψᵢψⱼ,
+/// on three stepped beams without attachments, both theories, 12 modes.
+/// Tolerance 1e-11.
+#[test]
+fn the_mass_inner_product_equals_a_fine_quadrature_of_the_shapes() {
+    let rule = GaussLegendre::get(16);
+    for name in ["paper", "stepped-girder", "two-span-girder"] {
+        let beam = Draft::preset(name)
+            .expect("preset")
+            .validate()
+            .expect("valid")
+            .beam;
+        for theory in [BeamTheory::Timoshenko, BeamTheory::Euler] {
+            let modes = ModeSet::compute(&beam, theory, 12).expect("modes");
+            let n = modes.len();
+            let mut fine = vec![vec![0.0; n]; n];
+            let mut values = vec![ModalValue::default(); n];
+            let mut x0 = 0.0;
+            for segment in &beam.segments {
+                let section = segment.section();
+                let mu = section.mass_per_length_kg_per_m;
+                let rho_i = match theory {
+                    BeamTheory::Timoshenko => section.rotary_inertia_kg_m,
+                    BeamTheory::Euler => 0.0,
+                };
+                let h = segment.length_m / 64.0;
+                for interval in 0..64 {
+                    let start = x0 + interval as f64 * h;
+                    for (xi, w) in rule.on_interval(h) {
+                        modes.values_at(start + xi, &mut values);
+                        for (row, vi) in fine.iter_mut().zip(&values) {
+                            for (entry, vj) in row.iter_mut().zip(&values) {
+                                *entry += w
+                                    * (mu * vi.deflection * vj.deflection
+                                        + rho_i * vi.rotation * vj.rotation);
+                            }
+                        }
+                    }
+                }
+                x0 += segment.length_m;
+            }
+            for (i, row) in fine.iter().enumerate() {
+                for (j, &by_quadrature) in row.iter().enumerate() {
+                    let product = modes.mass_product(i, j);
+                    assert!(
+                        (product - by_quadrature).abs() < 1e-11,
+                        "{name}, {theory}, ⟨{i}, {j}⟩: {product:e} against {by_quadrature:e}"
+                    );
+                }
+            }
+        }
+    }
 }
 
 /// βL = (μω²/EI)^¼ L of the first `count` modes of a 3 m uniform Euler
