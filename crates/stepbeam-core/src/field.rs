@@ -27,6 +27,7 @@
 use nalgebra::{Matrix4, Vector4};
 
 use crate::model::{BeamTheory, SectionProperties};
+use crate::numerics::horner_four;
 
 /// The constant coefficients of one segment's field equations under one theory.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -366,13 +367,7 @@ impl FieldAtLength {
         if !(w2 <= self.omega2_limit) {
             return self.equations.field_matrix(omega, self.length_m);
         }
-        let scaled = w2 * self.inverse_limit;
-        let mut sum = [0.0; 4];
-        for term in self.coefficients[..self.terms].iter().rev() {
-            for (s, c) in sum.iter_mut().zip(term) {
-                *s = *s * scaled + c;
-            }
-        }
+        let sum = horner_four(&self.coefficients[..self.terms], w2 * self.inverse_limit);
         let propagation = Propagation {
             alpha0: sum[0],
             beta0: sum[1],

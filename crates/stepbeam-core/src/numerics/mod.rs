@@ -1,6 +1,7 @@
 //! Small numerical tools the physics needs: Gauss–Legendre quadrature, a
-//! bracketing root finder, the dot product of short vectors, and four
-//! lanes of AVX2 arithmetic for the transit's per-step kernels.
+//! bracketing root finder, the dot product of short vectors, four
+//! polynomials at once, and four lanes of AVX2 arithmetic for the
+//! transit's per-step kernels.
 
 #[cfg(target_arch = "x86_64")]
 pub(crate) mod lanes;
@@ -11,4 +12,4 @@ mod vector;
 pub use quadrature::GaussLegendre;
 pub use roots::brent;
 pub(crate) use vector::lanes_total;
-pub use vector::{add_columns, dot, has_avx2_fma};
+pub use vector::{add_columns, dot, has_avx2_fma, horner_four};

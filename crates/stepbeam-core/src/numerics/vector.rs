@@ -93,3 +93,68 @@ fn add_columns_with(
         i += 1;
     }
 }
+
+/// The four polynomials Σⱼ cⱼ[lane] xʲ of `coefficients` (cⱼ at index j)
+/// at one x, by Horner's rule: one multiply-add a term for all four, with
+/// AVX2 and fused multiply-adds where the CPU has them.
+#[inline]
+pub fn horner_four(coefficients: &[[f64; 4]], x: f64) -> [f64; 4] {
+    #[cfg(target_arch = "x86_64")]
+    if has_avx2_fma() {
+        // SAFETY: the CPU has just been found to have both features.
+        return unsafe { horner_four_fma(coefficients, x) };
+    }
+    horner_four_with(coefficients, x, |a, b, c| a * b + c)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn horner_four_fma(coefficients: &[[f64; 4]], x: f64) -> [f64; 4] {
+    horner_four_with(coefficients, x, f64::mul_add)
+}
+
+#[inline(always)]
+fn horner_four_with(
+    coefficients: &[[f64; 4]],
+    x: f64,
+    multiply_add: impl Fn(f64, f64, f64) -> f64,
+) -> [f64; 4] {
+    let mut sum = [0.0; 4];
+    for term in coefficients.iter().rev() {
+        for (s, &c) in sum.iter_mut().zip(term) {
+            *s = multiply_add(*s, x, c);
+        }
+    }
+    sum
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Each lane is its own polynomial: against Σ cⱼxʲ term by term, with
+    /// every coefficient positive (no cancellation), 12 terms, x from 0 to 2.
+    /// Tolerance 1e-15 relative.
+    #[test]
+    fn horner_four_evaluates_each_lane_s_polynomial() {
+        let coefficients: Vec<[f64; 4]> = (0..12)
+            .map(|j| std::array::from_fn(|lane| 1.0 / ((j + 1) * (lane + 2)) as f64))
+            .collect();
+        for step in 0..=20 {
+            let x = 0.1 * step as f64;
+            let values = horner_four(&coefficients, x);
+            for (lane, value) in values.iter().enumerate() {
+                let direct: f64 = coefficients
+                    .iter()
+                    .enumerate()
+                    .map(|(j, c)| c[lane] * x.powi(j as i32))
+                    .sum();
+                assert!(
+                    (value - direct).abs() <= 1e-15 * direct.abs(),
+                    "lane {lane} at {x}: {value} against {direct}"
+                );
+            }
+        }
+        assert_eq!(horner_four(&[], 1.0), [0.0; 4]);
+    }
+}
