@@ -216,8 +216,16 @@ proptest! {
     /// count's sweep gives beside it), to rounding: on random stepped beams
     /// on random intermediate supports, pinned and clamped, with a mass on
     /// a spring attached, at 60 frequencies up to past the sixth mode, both
-    /// theories. det B is bounded by 1 (the rows of an orthonormal basis),
-    /// so the difference is held to 1e-10 absolute: ten thousand roundings.
+    /// theories. det B is bounded by 1 (the rows of an orthonormal basis);
+    /// a clamped intermediate support's det U is of the states reaching it,
+    /// which the piece before it has grown (6500 seen). So the difference
+    /// is held to 1e-10 of the larger of 1 and the value: ten thousand
+    /// roundings. The frequencies are the midpoints of 60 equal steps up to
+    /// 1.2 ω₆, so that none is ω₆ itself: at a root both are rounding alone,
+    /// which on a free–free shaft on three close bearings reached 10⁻⁹ (the
+    /// bearings' reductions keep two of six coordinates), that is, a
+    /// frequency to 10⁻¹⁰ of itself, not a disagreement of the two methods.
+    /// 5000 cases passed when this was changed; 24 run each time.
     #[test]
     fn the_compound_determinant_is_the_orthonormalised_one(
         beam in beam_with_supports(),
@@ -241,13 +249,13 @@ proptest! {
             let top = modes.omegas_rad_s()[5] * 1.2;
             let disc = Discretization::new(&beam, theory, top).expect("pieces");
             for k in 1..=60 {
-                let w = top * k as f64 / 60.0;
+                let w = top * (k as f64 - 0.5) / 60.0;
                 let Some((_, orthonormalised)) = disc.count_and_determinant(w) else {
                     continue;
                 };
                 let compound = boundary_determinant(&disc, w);
                 prop_assert!(
-                    (compound - orthonormalised).abs() <= 1e-10,
+                    (compound - orthonormalised).abs() <= 1e-10 * orthonormalised.abs().max(1.0),
                     "ω = {w}: {compound} by compound matrices, {orthonormalised} orthonormalised"
                 );
             }
