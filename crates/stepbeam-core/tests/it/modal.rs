@@ -88,7 +88,7 @@ fn field_matrix_is_a_one_parameter_group() {
     assert!(error < 1e-12, "T(−a)T(a) − I: {error:.2e}");
 }
 
-/// docs/theory.md §3: the field matrix the search takes at its many ω, tabulated
+/// docs/theory.md §2: the field matrix the search takes at its many ω, tabulated
 /// as polynomials in ω² per piece length, against the closed form (the
 /// series, or past |p₂|h² = 1 the sines, cosines and exponentials) on every
 /// built-in beam, both theories, the pieces cut for 8, 30 and 100 modes,
