@@ -27,7 +27,7 @@
 use nalgebra::{Matrix4, Vector4};
 
 use crate::model::{BeamTheory, SectionProperties};
-use crate::numerics::horner_four;
+use crate::numerics::{Lanes, Real, horner_four};
 
 /// The constant coefficients of one segment's field equations under one theory.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -135,19 +135,46 @@ impl FieldEquations {
     /// T = α₀I + β₀A + α₁A² + β₁A³ at ω² = `w2`, from its four scalars.
     #[inline]
     fn field_matrix_from(&self, w2: f64, propagation: &Propagation) -> Matrix4<f64> {
-        let (f, b) = (self.shear_compliance, self.bending_compliance);
-        let (r, m) = (self.rotary_inertia * w2, self.mass_per_length * w2);
         let &Propagation {
-            alpha0: a0,
-            beta0: b0,
-            alpha1: a1,
-            beta1: b1,
+            alpha0,
+            beta0,
+            alpha1,
+            beta1,
         } = propagation;
+        let [
+            t00,
+            t01,
+            t02,
+            t03,
+            t10,
+            t11,
+            t12,
+            t13,
+            t20,
+            t21,
+            t22,
+            t23,
+            t30,
+            t31,
+            t32,
+            t33,
+        ] = self.field_entries(w2, [alpha0, beta0, alpha1, beta1]);
         Matrix4::new(
+            t00, t01, t02, t03, t10, t11, t12, t13, t20, t21, t22, t23, t30, t31, t32, t33,
+        )
+    }
+
+    /// T's entries row by row, from ω² and [α₀, β₀, α₁, β₁]: in f64, or
+    /// in lanes for several frequencies at once (the same operations).
+    #[inline(always)]
+    fn field_entries<T: Real>(&self, w2: T, [a0, b0, a1, b1]: [T; 4]) -> [T; 16] {
+        let (f, b) = (self.shear_compliance, self.bending_compliance);
+        let (r, m) = (w2 * self.rotary_inertia, w2 * self.mass_per_length);
+        [
             a0 - a1 * f * m,
-            b0 - b1 * (f * m + b * r),
+            b0 - b1 * (m * f + r * b),
             a1 * b,
-            b0 * f - b1 * (f * f * m + b),
+            b0 * f - b1 * (m * (f * f) + T::splat(b)),
             b1 * b * m,
             a0 - a1 * b * r,
             b0 * b - b1 * b * b * r,
@@ -160,7 +187,7 @@ impl FieldEquations {
             -a1 * m,
             -b1 * m * b,
             a0 - a1 * m * f,
-        )
+        ]
     }
 
     /// T(0, x) z, the static field matrix applied, written out: at ω = 0,
@@ -375,6 +402,42 @@ impl FieldAtLength {
             beta1: sum[3],
         };
         self.equations.field_matrix_from(w2, &propagation)
+    }
+
+    /// T at N frequencies at once, its entries row by row, each lane
+    /// `field_matrix`'s bit for bit where `multiply_add` is the one
+    /// [`horner_four`] takes on this CPU; `None` unless every ω is within
+    /// the table (then the caller takes them one by one).
+    #[inline(always)]
+    pub(crate) fn field_entries_at<const N: usize>(
+        &self,
+        omegas: &[f64; N],
+        multiply_add: impl Fn(f64, f64, f64) -> f64,
+    ) -> Option<[Lanes<N>; 16]> {
+        let mut w2 = *omegas;
+        for w in &mut w2 {
+            *w = *w * *w;
+        }
+        if !w2.iter().all(|&v| v <= self.omega2_limit) {
+            return None;
+        }
+        let mut x = w2;
+        for v in &mut x {
+            *v *= self.inverse_limit;
+        }
+        let mut sum = [[0.0; N]; 4];
+        for term in self.coefficients[..self.terms].iter().rev() {
+            for (s, &c) in sum.iter_mut().zip(term) {
+                for (lane, &x) in s.iter_mut().zip(&x) {
+                    *lane = multiply_add(*lane, x, c);
+                }
+            }
+        }
+        let [a0, b0, a1, b1] = sum;
+        Some(
+            self.equations
+                .field_entries(Lanes(w2), [Lanes(a0), Lanes(b0), Lanes(a1), Lanes(b1)]),
+        )
     }
 }
 

@@ -20,8 +20,9 @@
 use nalgebra::{Matrix4, Matrix4x2};
 
 use super::pieces::Discretization;
-use super::transfer_sweep::{left_basis, scaled_field_matrix, scaled_point_matrix, state_scale};
+use super::transfer_sweep::{left_basis, scaled_point_matrix, state_scale};
 use crate::model::Hold;
+use crate::numerics::{Lanes, Real};
 
 /// The index pairs (i, j), i < j, in the order of the coordinates.
 const PAIRS: [(usize, usize); 6] = [(0, 1), (0, 2), (0, 3), (1, 2), (1, 3), (2, 3)];
@@ -32,43 +33,145 @@ type Plucker = [f64; 6];
 /// C₂(T), by rows.
 type Compound = [[f64; 6]; 6];
 
+/// How many frequencies [`boundary_determinants`] takes at once.
+pub const DETERMINANTS_AT_ONCE: usize = 4;
+
 /// det B(ω), the frequency equation in orthonormalised form, times the
 /// clamped intermediate supports' det U: the orthonormalised sweep's
 /// value, to rounding.
 pub fn boundary_determinant(disc: &Discretization, omega: f64) -> f64 {
+    let [value] = determinants_in_lanes(disc, &[omega]);
+    value
+}
+
+/// [`boundary_determinant`] at several frequencies at once, each the
+/// same value bit for bit.
+pub fn boundary_determinants(
+    disc: &Discretization,
+    omegas: &[f64; DETERMINANTS_AT_ONCE],
+) -> [f64; DETERMINANTS_AT_ONCE] {
+    determinants_in_lanes(disc, omegas)
+}
+
+fn determinants_in_lanes<const N: usize>(disc: &Discretization, omegas: &[f64; N]) -> [f64; N] {
+    // The tables' Horner sweep fuses its multiply-adds where the CPU can,
+    // as `horner_four` does.
+    #[cfg(target_arch = "x86_64")]
+    if crate::numerics::has_avx2_fma() {
+        // SAFETY: the CPU has just been found to have both features.
+        return unsafe { determinants_fma(disc, omegas) };
+    }
+    determinants_with(disc, omegas, |a, b, c| a * b + c)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn determinants_fma<const N: usize>(disc: &Discretization, omegas: &[f64; N]) -> [f64; N] {
+    determinants_with(disc, omegas, f64::mul_add)
+}
+
+/// The sweep in lanes: the field matrices, their compounds and the
+/// products in lanes, the supports' and attachments' matrices lane by lane.
+#[inline(always)]
+fn determinants_with<const N: usize>(
+    disc: &Discretization,
+    omegas: &[f64; N],
+    multiply_add: impl Fn(f64, f64, f64) -> f64 + Copy,
+) -> [f64; N] {
     let scale = state_scale(disc);
-    let mut p = plucker(&left_basis(disc, omega, &scale));
-    let mut factor = 1.0;
+    let inverse = scale.map(|v| 1.0 / v);
+    let mut p = [Lanes::splat(0.0); 6];
+    for (lane, &w) in omegas.iter().enumerate() {
+        for (v, x) in p.iter_mut().zip(plucker(&left_basis(disc, w, &scale))) {
+            v.0[lane] = x;
+        }
+    }
+    let mut factor = [1.0; N];
     for (k, s) in disc.segments.iter().enumerate() {
-        let scaled = scaled_field_matrix(disc, k, omega, &scale);
-        let step = compound(&scaled);
-        let at_end = scaled_point_matrix(&disc.joints[k + 1], omega, &scale)
-            .map(|point| compound(&(point * scaled)));
+        let t = field_entries(disc, k, omegas, multiply_add);
+        // `in_scaled_units`, entry by entry.
+        let mut scaled = [[Lanes::splat(0.0); 4]; 4];
+        for (r, row) in scaled.iter_mut().enumerate() {
+            for (c, entry) in row.iter_mut().enumerate() {
+                *entry = t[4 * r + c] * scale[r] * inverse[c];
+            }
+        }
+        let step = compound_of_rows(&scaled);
+        let joint = &disc.joints[k + 1];
         for piece in 0..s.piece_count {
             let last = piece + 1 == s.piece_count;
-            let c = match &at_end {
-                Some(with_point) if last => with_point,
-                _ => &step,
+            let w = if last && !joint.is_nothing() {
+                // The point matrix of what is attached, lane by lane (in
+                // one, its dynamic stiffness may vanish).
+                let mut w = [Lanes::splat(0.0); 6];
+                for (lane, &omega) in omegas.iter().enumerate() {
+                    let c = match scaled_point_matrix(joint, omega, &scale) {
+                        Some(point) => compound(&(point * lane_matrix(&scaled, lane))),
+                        None => lane_compound(&step, lane),
+                    };
+                    for (v, x) in w.iter_mut().zip(apply(&c, &lane_of(&p, lane))) {
+                        v.0[lane] = x;
+                    }
+                }
+                w
+            } else {
+                apply(&step, &p)
             };
-            let w = apply(c, &p);
             p = match disc.holds[k + 1].filter(|_| last) {
                 None => rescaled(w),
                 // y = 0 keeps the states W c₀, c₀ = (−W₀₁, W₀₀), whose
                 // components are p₀ᵢ; the reaction adds e_Q: the span of
                 // the two has p₁₃ = p₀₁, p₂₃ = p₀₂ and nothing else.
-                Some(Hold::Pinned) => rescaled([0.0, 0.0, 0.0, 0.0, w[0], w[1]]),
+                Some(Hold::Pinned) => {
+                    let zero = Lanes::splat(0.0);
+                    rescaled([zero, zero, zero, zero, w[0], w[1]])
+                }
                 // det U of the states reaching it from an orthonormal
                 // basis (‖p‖ = 1); after it, the reactions e_M, e_Q.
                 Some(Hold::Clamped) => {
-                    factor *= w[0] / norm(&p);
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 1.0]
+                    for (lane, f) in factor.iter_mut().enumerate() {
+                        *f *= w[0].0[lane] / norm(&lane_of(&p, lane));
+                    }
+                    let mut reactions = [Lanes::splat(0.0); 6];
+                    reactions[5] = Lanes::splat(1.0);
+                    reactions
                 }
             };
         }
     }
     let [r0, r1] = disc.supports.right.zero_components();
     let held = PAIRS.iter().position(|&pair| pair == (r0, r1)).unwrap_or(0);
-    factor * p[held] / norm(&p)
+    std::array::from_fn(|lane| {
+        let p = lane_of(&p, lane);
+        factor[lane] * p[held] / norm(&p)
+    })
+}
+
+/// T of a piece of segment `k` at each ω, entries row by row: from the
+/// table in lanes where every ω is within it, else each lane as
+/// [`Discretization::field_matrix`] gives it.
+#[inline(always)]
+fn field_entries<const N: usize>(
+    disc: &Discretization,
+    k: usize,
+    omegas: &[f64; N],
+    multiply_add: impl Fn(f64, f64, f64) -> f64,
+) -> [Lanes<N>; 16] {
+    if let Some(t) = disc
+        .fields
+        .get(k)
+        .and_then(|table| table.field_entries_at(omegas, multiply_add))
+    {
+        return t;
+    }
+    let mut t = [Lanes::splat(0.0); 16];
+    for (lane, &omega) in omegas.iter().enumerate() {
+        let matrix = disc.field_matrix(k, omega);
+        for (i, entry) in t.iter_mut().enumerate() {
+            entry.0[lane] = matrix[(i / 4, i % 4)];
+        }
+    }
+    t
 }
 
 fn plucker(z: &Matrix4x2<f64>) -> Plucker {
@@ -80,8 +183,13 @@ fn plucker(z: &Matrix4x2<f64>) -> Plucker {
 }
 
 fn compound(t: &Matrix4<f64>) -> Compound {
-    let t: [[f64; 4]; 4] = t.transpose().into();
-    let mut c = [[0.0; 6]; 6];
+    compound_of_rows(&t.transpose().into())
+}
+
+/// C₂ of the matrix with rows `t`, in f64 or in lanes.
+#[inline(always)]
+fn compound_of_rows<T: Real>(t: &[[T; 4]; 4]) -> [[T; 6]; 6] {
+    let mut c = [[T::splat(0.0); 6]; 6];
     for (row, &(i, j)) in c.iter_mut().zip(&PAIRS) {
         for (entry, &(k, l)) in row.iter_mut().zip(&PAIRS) {
             *entry = t[i][k] * t[j][l] - t[i][l] * t[j][k];
@@ -91,9 +199,9 @@ fn compound(t: &Matrix4<f64>) -> Compound {
 }
 
 /// C p, each row summed as a tree (three levels, not six).
-#[inline]
-fn apply(c: &Compound, p: &Plucker) -> Plucker {
-    let mut out = [0.0; 6];
+#[inline(always)]
+fn apply<T: Real>(c: &[[T; 6]; 6], p: &[T; 6]) -> [T; 6] {
+    let mut out = [T::splat(0.0); 6];
     for (o, r) in out.iter_mut().zip(c) {
         *o =
             (r[0] * p[0] + r[1] * p[1]) + (r[2] * p[2] + r[3] * p[3]) + (r[4] * p[4] + r[5] * p[5]);
@@ -107,15 +215,44 @@ fn norm(p: &Plucker) -> f64 {
 
 /// p times the power of two that brings its largest coordinate to [1, 2),
 /// once it has strayed beyond 2^±400: exact, and kept far from overflow.
-fn rescaled(p: Plucker) -> Plucker {
-    let largest = p.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+/// In lanes, the largest is found in lanes, and only a lane that strayed
+/// is scaled, by its own power of two.
+#[inline(always)]
+fn rescaled<const N: usize>(p: [Lanes<N>; 6]) -> [Lanes<N>; 6] {
+    let largest = p.iter().fold(Lanes::splat(0.0), |m, v| v.abs_max(m));
     const FAR: f64 = 2.6e120; // 2^400
-    if largest > FAR || (largest < 1.0 / FAR && largest > 0.0) {
-        let exponent = largest.log2().floor() as i32;
-        let factor = 2f64.powi(-exponent);
-        let mut scaled = p;
-        scaled.iter_mut().for_each(|v| *v *= factor);
-        return scaled;
+    let strayed = |l: f64| l > FAR || (l < 1.0 / FAR && l > 0.0);
+    if !largest.0.iter().any(|&l| strayed(l)) {
+        return p;
     }
-    p
+    let mut out = p;
+    for (lane, &l) in largest.0.iter().enumerate() {
+        if strayed(l) {
+            let factor = 2f64.powi(-(l.log2().floor() as i32));
+            for v in &mut out {
+                v.0[lane] *= factor;
+            }
+        }
+    }
+    out
+}
+
+fn lane_of<const N: usize>(p: &[Lanes<N>; 6], lane: usize) -> Plucker {
+    let mut out = [0.0; 6];
+    for (o, v) in out.iter_mut().zip(p) {
+        *o = v.0[lane];
+    }
+    out
+}
+
+fn lane_compound<const N: usize>(c: &[[Lanes<N>; 6]; 6], lane: usize) -> Compound {
+    let mut out = [[0.0; 6]; 6];
+    for (o, row) in out.iter_mut().zip(c) {
+        *o = lane_of(row, lane);
+    }
+    out
+}
+
+fn lane_matrix<const N: usize>(t: &[[Lanes<N>; 4]; 4], lane: usize) -> Matrix4<f64> {
+    Matrix4::from_fn(|r, c| t[r][c].0[lane])
 }

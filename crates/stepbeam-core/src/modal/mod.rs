@@ -15,7 +15,7 @@ mod wittrick_williams;
 
 use crate::text;
 
-pub use compound::boundary_determinant;
+pub use compound::{DETERMINANTS_AT_ONCE, boundary_determinant, boundary_determinants};
 pub use pieces::{Discretization, MAX_PIECES, SegmentPieces, TooManyPieces};
 pub use rigid::{rigid_body_mode_count, rigid_body_motions};
 pub use search::natural_frequencies;

@@ -7,11 +7,11 @@
 //! is found twice, however close two frequencies are.
 
 use super::ModalError;
-use super::compound::boundary_determinant;
+use super::compound::{DETERMINANTS_AT_ONCE, boundary_determinant, boundary_determinants};
 use super::pieces::Discretization;
 use super::rigid::rigid_body_mode_count;
 use crate::model::{Beam, BeamTheory};
-use crate::numerics::brent;
+use crate::numerics::{Brent, BrentStep, brent};
 
 /// The first `count` natural frequencies (rad/s), lowest first, rigid-body
 /// modes included as 0, and the discretization valid up to the highest.
@@ -85,6 +85,10 @@ pub fn natural_frequencies(
     for k in &mut known {
         k.2 = f64::NAN;
     }
+    // The counts the loop below takes until its root finder is needed,
+    // taken first, and the roots of all the brackets they make found side
+    // by side: what the loop then finds ready, it takes.
+    let presolved = presolve(&disc, &mut known, rigid + 1, count)?;
     let mut frequencies = vec![0.0; rigid.min(count)];
     let mut mode = rigid + 1;
     // Each bisection halves a bracket: 64 per mode reach rounding from any
@@ -108,10 +112,22 @@ pub fn natural_frequencies(
             // below. Where hi is itself a root it is the next mode's (this
             // one is below it), so it is not taken as this one. The ends'
             // determinants came with their counts.
-            let known_or = |det: f64, w: f64| if det.is_nan() { f(w) } else { det };
-            let (f_lo, f_hi) = (known_or(lo_det, lo_w), known_or(hi_det, hi_w));
+            let ready = presolved
+                .iter()
+                .find(|p| p.mode == mode && p.lo_w == lo_w && p.hi_w == hi_w);
+            let (f_hi, root) = match ready {
+                Some(p) => (p.f_hi, p.root),
+                None => {
+                    let known_or = |det: f64, w: f64| if det.is_nan() { f(w) } else { det };
+                    let (f_lo, f_hi) = (known_or(lo_det, lo_w), known_or(hi_det, hi_w));
+                    let root = (f_hi != 0.0)
+                        .then(|| brent(f, lo_w, hi_w, f_lo, f_hi, 0.0, 200))
+                        .flatten();
+                    (f_hi, root)
+                }
+            };
             if f_hi != 0.0
-                && let Some(w) = brent(f, lo_w, hi_w, f_lo, f_hi, 0.0, 200)
+                && let Some(w) = root
                 && w.is_finite()
             {
                 frequencies.push(w);
@@ -159,6 +175,128 @@ pub fn natural_frequencies(
         known.insert(at, evaluated);
     }
     Ok((frequencies, disc))
+}
+
+/// A mode's bracket and what Brent's method found in it.
+struct Presolved {
+    mode: usize,
+    lo_w: f64,
+    hi_w: f64,
+    /// The determinant at hi (0: hi is a root, the next mode's).
+    f_hi: f64,
+    root: Option<f64>,
+}
+
+/// What `natural_frequencies`' loop does up to its first call of the root
+/// finder, for every mode from `first`: bisected by counting until its
+/// bracket holds it alone (the same counts, in the same order, since the
+/// root finder adds none), until a mode needs more than counting. Then
+/// Brent's method in all those brackets side by side, their determinants
+/// evaluated [`DETERMINANTS_AT_ONCE`] frequencies at a time: each search
+/// takes the iterates it would take alone, so the roots are the same, bit
+/// for bit. What needs more (no sign change in a bracket, frequencies
+/// closer than counting separates) the loop does as before.
+fn presolve(
+    disc: &Discretization,
+    known: &mut Vec<Known>,
+    first: usize,
+    count: usize,
+) -> Result<Vec<Presolved>, ModalError> {
+    let mut brackets: Vec<(usize, Known, Known)> = Vec::new();
+    let mut mode = first;
+    let mut bisections = 0;
+    // As many passes as the loop allows itself before it gives up.
+    while mode <= count && bisections < 64 * count + 256 {
+        bisections += 1;
+        let (lo, hi) = bracket(known, mode);
+        let (lo_w, lo_count, _) = known[lo];
+        let (hi_w, hi_count, _) = known[hi];
+        if lo_count == mode - 1 && hi_count == mode && lo_w > 0.0 {
+            brackets.push((mode, known[lo], known[hi]));
+            mode += 1;
+            continue;
+        }
+        let mid = 0.5 * (lo_w + hi_w);
+        if hi_w - lo_w <= 8.0 * f64::EPSILON * hi_w || mid <= lo_w || mid >= hi_w {
+            break;
+        }
+        let evaluated = count_near(disc, mid, mode)?;
+        known.insert(
+            known.partition_point(|(w, _, _)| *w < evaluated.0),
+            evaluated,
+        );
+    }
+    // The ends' determinants the counts did not give (a mode's upper end
+    // is often the next one's lower: once).
+    let mut missing: Vec<f64> = brackets
+        .iter()
+        .flat_map(|(_, lo, hi)| [lo, hi])
+        .filter(|k| k.2.is_nan())
+        .map(|k| k.0)
+        .collect();
+    missing.sort_by(f64::total_cmp);
+    missing.dedup();
+    let values = determinants(disc, &missing);
+    let end = |k: &Known| match missing.binary_search_by(|w| w.total_cmp(&k.0)) {
+        Ok(i) if k.2.is_nan() => values[i],
+        _ => k.2,
+    };
+    let mut searches: Vec<(Presolved, Option<Brent>)> = brackets
+        .iter()
+        .map(|(mode, lo, hi)| {
+            let (f_lo, f_hi) = (end(lo), end(hi));
+            let search = (f_hi != 0.0).then(|| Brent::new(lo.0, hi.0, f_lo, f_hi, 0.0, 200));
+            let presolved = Presolved {
+                mode: *mode,
+                lo_w: lo.0,
+                hi_w: hi.0,
+                f_hi,
+                root: None,
+            };
+            (presolved, search)
+        })
+        .collect();
+    loop {
+        // Every running search's next frequency, evaluated together.
+        let mut asked: Vec<(usize, f64)> = Vec::new();
+        for (i, (presolved, search)) in searches.iter_mut().enumerate() {
+            if let Some(s) = search {
+                match s.step() {
+                    BrentStep::Evaluate(w) => asked.push((i, w)),
+                    BrentStep::Done(root) => {
+                        presolved.root = root;
+                        *search = None;
+                    }
+                }
+            }
+        }
+        if asked.is_empty() {
+            break;
+        }
+        let omegas: Vec<f64> = asked.iter().map(|&(_, w)| w).collect();
+        for ((i, _), value) in asked.iter().zip(determinants(disc, &omegas)) {
+            if let Some(s) = &mut searches[*i].1 {
+                s.supply(value);
+            }
+        }
+    }
+    Ok(searches.into_iter().map(|(p, _)| p).collect())
+}
+
+/// The boundary determinant at each ω, [`DETERMINANTS_AT_ONCE`] at a time
+/// (one left over alone: a call padded with copies would cost more).
+fn determinants(disc: &Discretization, omegas: &[f64]) -> Vec<f64> {
+    let mut values = Vec::with_capacity(omegas.len());
+    for chunk in omegas.chunks(DETERMINANTS_AT_ONCE) {
+        if let [w] = chunk {
+            values.push(boundary_determinant(disc, *w));
+            continue;
+        }
+        let batch: [f64; DETERMINANTS_AT_ONCE] =
+            std::array::from_fn(|l| chunk.get(l).copied().unwrap_or(chunk[0]));
+        values.extend_from_slice(&boundary_determinants(disc, &batch)[..chunk.len()]);
+    }
+    values
 }
 
 /// A sign change of `f` just outside [lo, hi] (a bracket inside a band of

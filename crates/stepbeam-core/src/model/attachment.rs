@@ -34,6 +34,15 @@ impl Attachment {
         ]
     }
 
+    /// Whether nothing is there (all four zero): its dynamic stiffness is
+    /// then zero at every ω.
+    pub fn is_nothing(&self) -> bool {
+        self.mass_kg == 0.0
+            && self.rotary_inertia_kg_m2 == 0.0
+            && self.stiffness_n_per_m == 0.0
+            && self.rotational_stiffness_n_m_per_rad == 0.0
+    }
+
     /// Whether it ties the beam to the ground.
     pub fn has_springs(&self) -> bool {
         self.stiffness_n_per_m > 0.0 || self.rotational_stiffness_n_m_per_rad > 0.0

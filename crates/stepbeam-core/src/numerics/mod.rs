@@ -5,11 +5,13 @@
 
 #[cfg(target_arch = "x86_64")]
 pub(crate) mod lanes;
+mod lanewise;
 mod quadrature;
 mod roots;
 mod vector;
 
+pub(crate) use lanewise::{Lanes, Real};
 pub use quadrature::GaussLegendre;
-pub use roots::brent;
+pub use roots::{Brent, BrentStep, brent};
 pub(crate) use vector::lanes_total;
 pub use vector::{add_columns, dot, has_avx2_fma, horner_four};

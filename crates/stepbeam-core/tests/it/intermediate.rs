@@ -225,13 +225,14 @@ proptest! {
     /// which on a free–free shaft on three close bearings reached 10⁻⁹ (the
     /// bearings' reductions keep two of six coordinates), that is, a
     /// frequency to 10⁻¹⁰ of itself, not a disagreement of the two methods.
-    /// 5000 cases passed when this was changed; 24 run each time.
+    /// 5000 cases passed when this was changed; 24 run each time. The same
+    /// frequencies taken four at a time give each one's value bit for bit.
     #[test]
     fn the_compound_determinant_is_the_orthonormalised_one(
         beam in beam_with_supports(),
         at in 0.05_f64..0.95,
     ) {
-        use stepbeam_core::modal::{Discretization, boundary_determinant};
+        use stepbeam_core::modal::{Discretization, boundary_determinant, boundary_determinants};
         use stepbeam_core::model::Attachment;
         let mut beam = beam;
         let length = beam.length_m();
@@ -247,7 +248,7 @@ proptest! {
                 continue;
             };
             let top = modes.omegas_rad_s()[5] * 1.2;
-            let disc = Discretization::new(&beam, theory, top).expect("pieces");
+            let mut disc = Discretization::new(&beam, theory, top).expect("pieces");
             for k in 1..=60 {
                 let w = top * (k as f64 - 0.5) / 60.0;
                 let Some((_, orthonormalised)) = disc.count_and_determinant(w) else {
@@ -258,6 +259,20 @@ proptest! {
                     (compound - orthonormalised).abs() <= 1e-10 * orthonormalised.abs().max(1.0),
                     "ω = {w}: {compound} by compound matrices, {orthonormalised} orthonormalised"
                 );
+            }
+            // Taken four at a time, closed form and tabulated, each
+            // frequency's value is its own, bit for bit.
+            for tabulated in [false, true] {
+                if tabulated {
+                    disc.tabulate_fields();
+                }
+                for k in 0..15 {
+                    let omegas = std::array::from_fn(|lane| top * (k as f64 + 15.0 * lane as f64 + 0.5) / 60.0);
+                    let together = boundary_determinants(&disc, &omegas);
+                    for (lane, &w) in omegas.iter().enumerate() {
+                        prop_assert_eq!(together[lane].to_bits(), boundary_determinant(&disc, w).to_bits(), "ω = {}", w);
+                    }
+                }
             }
         }
     }

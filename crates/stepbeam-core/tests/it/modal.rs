@@ -5,7 +5,10 @@ use std::f64::consts::PI;
 
 use nalgebra::Matrix4;
 use stepbeam_core::field::FieldEquations;
-use stepbeam_core::modal::{Discretization, ModalValue, ModeSet, natural_frequencies};
+use stepbeam_core::modal::{
+    DETERMINANTS_AT_ONCE, Discretization, ModalValue, ModeSet, boundary_determinant,
+    boundary_determinants, natural_frequencies,
+};
 use stepbeam_core::model::{Beam, BeamTheory, Support, Supports};
 use stepbeam_core::numerics::GaussLegendre;
 use stepbeam_core::scenario::{Draft, PRESETS};
@@ -130,6 +133,58 @@ fn the_tabulated_field_matrix_equals_the_closed_form_over_its_range() {
     }
     // The two ways are not the same arithmetic: they differ by rounding.
     assert!(worst > 0.0);
+}
+
+/// The root finder's determinants taken several frequencies at once are
+/// each frequency's own, bit for bit: on every built-in beam (the pier of
+/// the two-span girder, the shaft's bearings and the attachments among
+/// them), both theories, the pieces cut and tabulated for 8 and 30 modes,
+/// at 4 × 101 ω from 0 past the table's limit (where lanes on either side
+/// of it share a call), and before tabulation. One frequency is the same
+/// sweep in one lane, so what this catches is lanes that mix (a lane's
+/// value taken from, or scaled by, another's); the sweep itself is held
+/// to the orthonormalised one in `intermediate`, also four at a time.
+#[test]
+fn determinants_taken_together_are_each_frequency_s_own() {
+    let mut compared = 0;
+    for preset in PRESETS {
+        let beam = Draft::preset(preset.name)
+            .expect("preset")
+            .validate()
+            .expect("valid")
+            .beam;
+        for theory in [BeamTheory::Timoshenko, BeamTheory::Euler] {
+            for count in [8, 30] {
+                let (frequencies, tabulated) =
+                    natural_frequencies(&beam, theory, count).expect("frequencies");
+                let omega_max = frequencies.last().copied().unwrap_or(0.0);
+                let untabulated =
+                    Discretization::new(&beam, theory, tabulated.omega_max).expect("pieces");
+                for disc in [&tabulated, &untabulated] {
+                    for i in 0..=100 {
+                        // Four frequencies spread over the range, so that a
+                        // call holds very different ones.
+                        let omegas: [f64; DETERMINANTS_AT_ONCE] = std::array::from_fn(|lane| {
+                            1.1 * omega_max * ((i as f64 + 0.37 * lane as f64) / 100.0) % 1.1
+                        });
+                        let together = boundary_determinants(disc, &omegas);
+                        for (lane, &omega) in omegas.iter().enumerate() {
+                            let alone = boundary_determinant(disc, omega);
+                            assert_eq!(
+                                together[lane].to_bits(),
+                                alone.to_bits(),
+                                "{}, {theory}, {count} modes, ω = {omega}: {} together, {alone} alone",
+                                preset.name,
+                                together[lane]
+                            );
+                            compared += 1;
+                        }
+                    }
+                }
+            }
+        }
+    }
+    assert!(compared > 10_000);
 }
 
 /// Above the range it was made for, and before it is made at all, the

@@ -1,0 +1,126 @@
+//! Arithmetic on a few independent problems at once, lane by lane: the
+//! root finder's searches for several modes evaluate their determinants
+//! together (docs/theory.md §2), through code written once for [`f64`]
+//! and for [`Lanes`].
+//!
+//! Each operation is the scalar one in every lane, so a lane's result is
+//! the scalar code's bit for bit; the compiler turns the loops over lanes
+//! into vector instructions (AVX2 inside a function compiled for it).
+
+use std::ops::{Add, Mul, Neg, Sub};
+
+/// What the shared code needs of a number: the field operations, a scale
+/// by a plain f64, and a plain f64 made one.
+pub(crate) trait Real:
+    Copy
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Neg<Output = Self>
+    + Mul<f64, Output = Self>
+{
+    fn splat(x: f64) -> Self;
+}
+
+impl Real for f64 {
+    #[inline(always)]
+    fn splat(x: f64) -> f64 {
+        x
+    }
+}
+
+/// `N` independent values, one per lane.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Lanes<const N: usize>(pub [f64; N]);
+
+impl<const N: usize> Lanes<N> {
+    #[inline(always)]
+    fn zip(self, other: Lanes<N>, op: impl Fn(f64, f64) -> f64) -> Lanes<N> {
+        let mut out = self.0;
+        for (a, b) in out.iter_mut().zip(other.0) {
+            *a = op(*a, b);
+        }
+        Lanes(out)
+    }
+
+    /// The lane-wise largest of |self| and `floor` (f64::max in each lane).
+    #[inline(always)]
+    pub(crate) fn abs_max(self, floor: Lanes<N>) -> Lanes<N> {
+        self.zip(floor, |v, m| m.max(v.abs()))
+    }
+}
+
+impl<const N: usize> Add for Lanes<N> {
+    type Output = Lanes<N>;
+    #[inline(always)]
+    fn add(self, other: Lanes<N>) -> Lanes<N> {
+        self.zip(other, |a, b| a + b)
+    }
+}
+
+impl<const N: usize> Sub for Lanes<N> {
+    type Output = Lanes<N>;
+    #[inline(always)]
+    fn sub(self, other: Lanes<N>) -> Lanes<N> {
+        self.zip(other, |a, b| a - b)
+    }
+}
+
+impl<const N: usize> Mul for Lanes<N> {
+    type Output = Lanes<N>;
+    #[inline(always)]
+    fn mul(self, other: Lanes<N>) -> Lanes<N> {
+        self.zip(other, |a, b| a * b)
+    }
+}
+
+impl<const N: usize> Mul<f64> for Lanes<N> {
+    type Output = Lanes<N>;
+    #[inline(always)]
+    fn mul(self, x: f64) -> Lanes<N> {
+        self.zip(Lanes([x; N]), |a, x| a * x)
+    }
+}
+
+impl<const N: usize> Neg for Lanes<N> {
+    type Output = Lanes<N>;
+    #[inline(always)]
+    fn neg(self) -> Lanes<N> {
+        let mut out = self.0;
+        for a in &mut out {
+            *a = -*a;
+        }
+        Lanes(out)
+    }
+}
+
+impl<const N: usize> Real for Lanes<N> {
+    #[inline(always)]
+    fn splat(x: f64) -> Lanes<N> {
+        Lanes([x; N])
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The same expression in f64 and in lanes: each lane equal bit for bit.
+    #[test]
+    fn each_lane_is_the_scalar_result() {
+        fn expression<T: Real>(a: T, b: T, c: T) -> T {
+            -(a * b - c * 3.0) * (a + c) - b
+        }
+        let (a, b, c) = (
+            [0.1, -2.5, 1e300, 7.0],
+            [3.3, 0.7, 1e10, -0.0],
+            [1e-7, 4.0, -2.0, 5.5],
+        );
+        let lanes = expression(Lanes(a), Lanes(b), Lanes(c));
+        for l in 0..4 {
+            assert_eq!(lanes.0[l].to_bits(), expression(a[l], b[l], c[l]).to_bits());
+        }
+        let floor = Lanes([0.5, 3.0, 0.0, f64::NAN]).abs_max(Lanes::splat(1.0));
+        assert_eq!(floor.0, [1.0, 3.0, 1.0, 1.0]);
+    }
+}
