@@ -263,6 +263,71 @@ impl TabulatedWaves {
     }
 }
 
+/// N waves' series side by side, for their [α₀, β₀, α₁, β₁] in lanes: lane
+/// l is [`TabulatedWaves::propagation`] of the l-th, bit for bit.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct WavesInLanes<const N: usize> {
+    waves: [Waves; N],
+    /// Term j of every lane's series.
+    series: [[Lanes<N>; 4]; SERIES_TERMS + 1],
+}
+
+impl<const N: usize> WavesInLanes<N> {
+    #[inline(always)]
+    pub(crate) fn new(waves: [&TabulatedWaves; N]) -> WavesInLanes<N> {
+        WavesInLanes {
+            waves: waves.map(|w| w.waves),
+            series: std::array::from_fn(|j| {
+                std::array::from_fn(|k| Lanes(waves.map(|w| w.series[j][k])))
+            }),
+        }
+    }
+
+    /// Lane l at `x[l]`; `None` unless every lane takes its series. A lane
+    /// that needs fewer terms than another sweeps zeros first, which leave
+    /// its sum at zero until its own last term (0·x² + c = c, exactly).
+    #[inline(always)]
+    pub(crate) fn propagation(&self, x: [f64; N]) -> Option<[Lanes<N>; 4]> {
+        // u = |p₂|x² as `Waves::uses_series` and `series_terms` take it,
+        // and which of the longer sweeps each lane needs (1) or not (0).
+        let mut u = [0.0; N];
+        let (mut past_5, mut past_7) = ([0.0; N], [0.0; N]);
+        for l in 0..N {
+            u[l] = -self.waves[l].p2 * x[l] * x[l];
+            past_5[l] = if u[l] <= 1e-2 { 0.0 } else { 1.0 };
+            past_7[l] = if u[l] <= 1e-1 { 0.0 } else { 1.0 };
+        }
+        if !u.iter().all(|&u| u <= Waves::SERIES_LIMIT) {
+            return None;
+        }
+        let most = if past_7.contains(&1.0) {
+            horner_length(SERIES_TERMS)
+        } else if past_5.contains(&1.0) {
+            horner_length(7)
+        } else {
+            horner_length(5)
+        };
+        let (past_5, past_7) = (Lanes(past_5), Lanes(past_7));
+        let x2 = Lanes(x) * Lanes(x);
+        let mut sum = [Lanes::splat(0.0); 4];
+        for (j, term) in self.series[..most].iter().enumerate().rev() {
+            let mask = if j >= horner_length(7) {
+                Some(past_7)
+            } else if j >= horner_length(5) {
+                Some(past_5)
+            } else {
+                None
+            };
+            for (s, &c) in sum.iter_mut().zip(term) {
+                *s = *s * x2 + mask.map_or(c, |m| c * m);
+            }
+        }
+        let [a0, b0, a1, b1] = sum;
+        let x = Lanes(x);
+        Some([a0, b0 * x, a1, b1 * x])
+    }
+}
+
 /// T(ω, h) at one length h for many ω: its four scalars as polynomials in
 /// λ = ω², for the root finder, which takes a piece's field matrix at some
 /// hundred frequencies and never at another length.
@@ -522,6 +587,15 @@ fn horner_fixed(series: &Series, terms: usize, x: f64) -> Propagation {
     }
 }
 
+/// The coefficients `horner_fixed` sweeps for `terms`.
+fn horner_length(terms: usize) -> usize {
+    match terms {
+        5 => 6,
+        7 => 8,
+        _ => SERIES_TERMS + 1,
+    }
+}
+
 /// Horner's rule on the first N terms of a series from [`series_coefficients`].
 #[inline(always)]
 fn horner<const N: usize>(series: &Series, x: f64) -> Propagation {
@@ -597,5 +671,53 @@ fn cosh_and_sinh_over_root(p: f64, x: f64) -> (f64, f64) {
         (c, s / k)
     } else {
         (1.0, x)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::Beam;
+
+    /// Four modes' waves in lanes, each at its own x, against each one
+    /// alone, bit for bit: x spread so that one call mixes the 5-, 7- and
+    /// 10-term sweeps, on every segment of the paper's beam, both
+    /// theories; and a lane past the series gives `None` (the caller then
+    /// takes each alone).
+    #[test]
+    fn waves_in_lanes_are_each_wave_s_own_series() {
+        let beam = Beam::paper_table1();
+        let mut compared = 0;
+        for theory in [BeamTheory::Timoshenko, BeamTheory::Euler] {
+            for segment in &beam.segments {
+                let eq = FieldEquations::new(&segment.section(), theory);
+                let waves: Vec<TabulatedWaves> = [200.0, 1900.0, 4700.0, 9000.0]
+                    .map(|omega| TabulatedWaves::new(eq.waves(omega)))
+                    .to_vec();
+                let lanes = WavesInLanes::new([&waves[0], &waves[1], &waves[2], &waves[3]]);
+                // The shortest wavelength's |p₂|x² = 1 at x_max.
+                let x_max = 1.0 / (-waves[3].waves.p2).sqrt();
+                for i in 0..=200 {
+                    let x: [f64; 4] = std::array::from_fn(|l| {
+                        x_max * ((i as f64 / 200.0 + 0.29 * l as f64) % 1.0)
+                    });
+                    let together = lanes.propagation(x).expect("every lane in its series");
+                    for l in 0..4 {
+                        let alone = waves[l].propagation(x[l]).as_vector();
+                        for k in 0..4 {
+                            assert_eq!(
+                                together[k].0[l].to_bits(),
+                                alone[k].to_bits(),
+                                "x = {}",
+                                x[l]
+                            );
+                        }
+                        compared += 1;
+                    }
+                }
+                assert!(lanes.propagation([0.0, 0.0, 0.0, 1.01 * x_max]).is_none());
+            }
+        }
+        assert!(compared > 3000);
     }
 }

@@ -3,6 +3,7 @@
 //! natural frequency exactly once, and mass-normalised mode shapes evaluated
 //! from the state vector.
 
+mod carry;
 mod compound;
 mod pieces;
 mod rigid;

@@ -12,15 +12,15 @@
 use nalgebra::{Matrix4, Vector2, Vector4};
 
 use super::ModalError;
+use super::carry::{Weighed, carried, distributed_mass_products, piece_rule};
 use super::pieces::{Discretization, SegmentPieces};
 use super::rigid::rigid_body_motions;
 use super::search::natural_frequencies;
 use super::table::ShapeTable;
 use super::transfer_sweep::{self, boundary_block};
 use crate::derived::Derived;
-use crate::field::{FieldEquations, TabulatedWaves, krylov_basis_of};
+use crate::field::{FieldEquations, TabulatedWaves};
 use crate::model::{Attachment, Beam, BeamTheory, Supports, stations_m};
-use crate::numerics::GaussLegendre;
 use crate::statics::StaticBeam;
 
 /// A mode's (or a modal sum's) values at one point.
@@ -68,6 +68,14 @@ pub struct Mode {
 impl Mode {
     pub fn frequency_hz(&self) -> f64 {
         self.omega_rad_s / std::f64::consts::TAU
+    }
+
+    /// What the mass product reads of it.
+    fn weighed(&self) -> Weighed<'_> {
+        Weighed {
+            waves: &self.waves,
+            pieces: &self.pieces,
+        }
     }
 }
 
@@ -173,6 +181,18 @@ impl ModeSet {
 
         let mut i = rigid_count;
         while i < frequencies.len() {
+            // Four simple modes in a row are found together.
+            if let Some(four) = frequencies.get(i..i + 4)
+                && four.windows(2).all(|w| w[0] != w[1])
+                && frequencies.get(i + 4) != Some(&four[3])
+                && (i == rigid_count || frequencies[i - 1] != four[0])
+                && let Some(modes) =
+                    set.simple_modes_together(&disc, [four[0], four[1], four[2], four[3]], i + 1)
+            {
+                set.modes.extend(modes);
+                i += 4;
+                continue;
+            }
             let omega = frequencies[i];
             let cluster = frequencies[i..].iter().take_while(|&&w| w == omega).count();
             let shapes = set.flexible_modes(&disc, omega, cluster, i + 1)?;
@@ -409,7 +429,18 @@ impl ModeSet {
     /// because each piece is shorter than a wavelength and the rule has
     /// points to spare.
     fn inner_product(&self, a: &Mode, b: &Mode) -> f64 {
-        let lumped: f64 = (0..self.joints.len())
+        let [distributed] = distributed_mass_products(
+            &self.segments,
+            &self.first_piece,
+            [a.weighed()],
+            [b.weighed()],
+        );
+        distributed + self.lumped_mass_product(a, b)
+    }
+
+    /// Σ (m y_a y_b + J θ_a θ_b) over what is attached at the joints.
+    fn lumped_mass_product(&self, a: &Mode, b: &Mode) -> f64 {
+        (0..self.joints.len())
             .filter(|&j| {
                 self.joints[j].mass_kg != 0.0 || self.joints[j].rotary_inertia_kg_m2 != 0.0
             })
@@ -421,47 +452,7 @@ impl ModeSet {
                 self.joints[j].mass_kg * za[0] * zb[0]
                     + self.joints[j].rotary_inertia_kg_m2 * za[1] * zb[1]
             })
-            .sum();
-        self.distributed_mass_product(a, b) + lumped
-    }
-
-    /// ∫ (μ y_a y_b + ρI θ_a θ_b) dx over the beam. On a piece,
-    /// [y, θ] = R p(ξ): R the first two rows of the piece's basis, and
-    /// p = [α₀, β₀, α₁, β₁](ξ) of the segment's waves, the same on all its
-    /// pieces. So a piece gives μ R₀ᵃ G R₀ᵇᵀ + ρI R₁ᵃ G R₁ᵇᵀ with the
-    /// segment's G = ∫ p_a p_bᵀ dξ, sampled once for all its pieces.
-    fn distributed_mass_product(&self, a: &Mode, b: &Mode) -> f64 {
-        // A mode's own norm (the common case) evaluates it once.
-        let same = std::ptr::eq(a, b);
-        let mut total = 0.0;
-        for (si, s) in self.segments.iter().enumerate() {
-            let (wa, wb) = (&a.waves[si], &b.waves[si]);
-            let mut gram = Matrix4::zeros();
-            for (xi, w) in self.rule(si, a, b) {
-                let pa = wa.propagation(xi).as_vector();
-                let pb = if same {
-                    pa
-                } else {
-                    wb.propagation(xi).as_vector()
-                };
-                gram += (pa * w) * pb.transpose();
-            }
-            let eq = &s.equations;
-            let first = self.first_piece[si];
-            for (ma, mb) in a.pieces[first..first + s.piece_count]
-                .iter()
-                .zip(&b.pieces[first..first + s.piece_count])
-            {
-                let along = |row: usize| {
-                    (ma.fixed_rows::<1>(row) * gram * mb.fixed_rows::<1>(row).transpose())[0]
-                };
-                total += eq.mass_per_length * along(0);
-                if eq.rotary_inertia != 0.0 {
-                    total += eq.rotary_inertia * along(1);
-                }
-            }
-        }
-        total
+            .sum()
     }
 
     /// ∫ μ y dx over the beam, the same way: a piece gives μ R₀ ∫ p dξ.
@@ -484,12 +475,8 @@ impl ModeSet {
     /// spare for both modes' wavelengths (exact to rounding: a piece is
     /// shorter than a wavelength).
     fn rule(&self, si: usize, a: &Mode, b: &Mode) -> impl Iterator<Item = (f64, f64)> {
-        let wavenumber = (-a.waves[si].waves.p2)
-            .sqrt()
-            .max((-b.waves[si].waves.p2).sqrt());
         let length = self.segments[si].piece_length_m;
-        let points = ((wavenumber * length).ceil() as usize + 8).clamp(8, 64);
-        GaussLegendre::get(points).on_interval(length)
+        piece_rule(&a.waves[si], &b.waves[si], length).on_interval(length)
     }
 
     /// Gram–Schmidt in the mass inner product (one pass for a simple mode:
@@ -538,18 +525,18 @@ impl ModeSet {
         }
     }
 
-    /// The (not yet normalised) modes at a natural frequency of multiplicity
-    /// `multiplicity`, from the orthonormalised sweep: the null vector(s) of
-    /// the singular block — the right end's, or a clamped intermediate
-    /// support's, whose span then vibrates alone — carried back through the
-    /// sweep's steps.
-    fn flexible_modes(
+    /// The states at the count's joints of the modes at a natural frequency
+    /// of multiplicity `multiplicity` (and the waves of each segment there),
+    /// from the orthonormalised sweep: the null vector(s) of the singular
+    /// block — the right end's, or a clamped intermediate support's, whose
+    /// span then vibrates alone — carried back through the sweep's steps.
+    fn joint_states(
         &self,
         disc: &Discretization,
         omega: f64,
         multiplicity: usize,
         mode_number: usize,
-    ) -> Result<Vec<Mode>, ModalError> {
+    ) -> Result<JointStates, ModalError> {
         let not_resolved = |reason: &str| ModalError::NotResolved {
             mode: mode_number,
             frequency_hz: omega / std::f64::consts::TAU,
@@ -599,7 +586,7 @@ impl ModeSet {
         }
 
         let waves = self.waves_at(omega);
-        let mut modes = Vec::with_capacity(nulls.len());
+        let mut of_each_mode = Vec::with_capacity(nulls.len());
         for (end, null) in nulls {
             // z_{p−1} = Z_{p−1} back_p c_p, from the span's end back; the
             // pieces beyond it are at rest.
@@ -612,42 +599,114 @@ impl ModeSet {
                 c = sweep.back[p] * c;
                 states[p] = (sweep.bases[p] * c).component_div(&sweep.scale);
             }
-            // Carry each joint's state forward, within its own piece, to the
-            // start of every evaluation piece it holds.
-            let mut pieces = Vec::with_capacity(self.first_piece.last().map_or(0, |&f| f + 1));
-            let mut first_state = 0;
-            // The fine pieces' waves are the coarse ones' (the same
-            // equations), with their series already tabulated.
-            for ((coarse, fine), waves) in disc.segments.iter().zip(&self.segments).zip(&waves) {
-                let a = coarse.equations.system_matrix(omega);
-                // The basis of the coarse piece the last fine one started in:
-                // consecutive fine pieces mostly share it.
-                let mut coarse_basis: Option<(usize, Matrix4<f64>)> = None;
-                for p in 0..fine.piece_count {
-                    let local = p as f64 * fine.piece_length_m;
-                    let c = ((local / coarse.piece_length_m) as usize).min(coarse.piece_count - 1);
-                    let xi = local - c as f64 * coarse.piece_length_m;
-                    let basis = match coarse_basis {
-                        Some((held, basis)) if held == c => basis,
-                        _ => krylov_basis_of(&a, &states[first_state + c]),
-                    };
-                    coarse_basis = Some((c, basis));
-                    let z = basis * waves.propagation(xi).as_vector();
-                    pieces.push(krylov_basis_of(&a, &z));
-                }
-                first_state += coarse.piece_count;
-            }
-            if pieces.iter().any(|p| !p.iter().all(|v| v.is_finite())) {
-                return Err(not_resolved("the mode shape is not finite"));
-            }
-            modes.push(Mode {
-                omega_rad_s: omega,
-                waves: waves.clone(),
-                pieces,
-            });
+            of_each_mode.push(states);
+        }
+        Ok(JointStates {
+            waves,
+            of_each_mode,
+        })
+    }
+
+    /// The (not yet normalised) modes at a natural frequency of multiplicity
+    /// `multiplicity`: their joints' states ([`ModeSet::joint_states`]),
+    /// each carried, within its own piece, to the start of every evaluation
+    /// piece it holds.
+    fn flexible_modes(
+        &self,
+        disc: &Discretization,
+        omega: f64,
+        multiplicity: usize,
+        mode_number: usize,
+    ) -> Result<Vec<Mode>, ModalError> {
+        let JointStates {
+            waves,
+            of_each_mode,
+        } = self.joint_states(disc, omega, multiplicity, mode_number)?;
+        let mut modes = Vec::with_capacity(of_each_mode.len());
+        for states in &of_each_mode {
+            let [pieces] = carried(disc, &self.segments, [omega], [states], [&waves]);
+            modes.push(self.finite_mode(omega, waves.clone(), pieces, mode_number)?);
         }
         Ok(modes)
     }
+
+    /// A mode of these pieces, or why not where they are not finite.
+    fn finite_mode(
+        &self,
+        omega: f64,
+        waves: Vec<TabulatedWaves>,
+        pieces: Vec<Matrix4<f64>>,
+        mode_number: usize,
+    ) -> Result<Mode, ModalError> {
+        if pieces.iter().any(|p| !p.iter().all(|v| v.is_finite())) {
+            return Err(ModalError::NotResolved {
+                mode: mode_number,
+                frequency_hz: omega / std::f64::consts::TAU,
+                reason: "the mode shape is not finite".into(),
+            });
+        }
+        Ok(Mode {
+            omega_rad_s: omega,
+            waves,
+            pieces,
+        })
+    }
+
+    /// Simple modes at `omegas`, numbered from `first_mode`, found and
+    /// normalised together ([`super::carry`], one in each lane), or `None`
+    /// where one of them fails (the caller then takes them one by one and
+    /// says which, as it always has).
+    fn simple_modes_together<const N: usize>(
+        &self,
+        disc: &Discretization,
+        omegas: [f64; N],
+        first_mode: usize,
+    ) -> Option<[Mode; N]> {
+        let mut found = Vec::with_capacity(N);
+        for (l, &omega) in omegas.iter().enumerate() {
+            let JointStates {
+                waves,
+                mut of_each_mode,
+            } = self.joint_states(disc, omega, 1, first_mode + l).ok()?;
+            found.push((waves, of_each_mode.pop()?));
+        }
+        let pieces = carried(
+            disc,
+            &self.segments,
+            omegas,
+            std::array::from_fn(|l| found[l].1.as_slice()),
+            std::array::from_fn(|l| found[l].0.as_slice()),
+        );
+        let mut modes = Vec::with_capacity(N);
+        for ((l, pieces), (waves, _)) in pieces.into_iter().enumerate().zip(found) {
+            modes.push(
+                self.finite_mode(omegas[l], waves, pieces, first_mode + l)
+                    .ok()?,
+            );
+        }
+        let weighed: [Weighed; N] = std::array::from_fn(|l| modes[l].weighed());
+        let distributed =
+            distributed_mass_products(&self.segments, &self.first_piece, weighed, weighed);
+        let mut normalised = Vec::with_capacity(N);
+        for (mut m, distributed) in modes.into_iter().zip(distributed) {
+            let norm = (distributed + self.lumped_mass_product(&m, &m)).sqrt();
+            if !(norm > 0.0 && norm.is_finite()) {
+                return None;
+            }
+            for p in &mut m.pieces {
+                *p /= norm;
+            }
+            normalised.push(m);
+        }
+        normalised.try_into().ok()
+    }
+}
+
+/// A natural frequency's waves in each segment and, for each of its
+/// modes, the states at the left end of every piece of the count.
+struct JointStates {
+    waves: Vec<TabulatedWaves>,
+    of_each_mode: Vec<Vec<Vector4<f64>>>,
 }
 
 /// Signs are arbitrary; fix them so that the right end moves positively (or,
@@ -687,5 +746,59 @@ fn fix_sign(mode: &mut Mode, segments: &[SegmentPieces]) {
         for p in &mut mode.pieces {
             *p = -*p;
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scenario::{Draft, PRESETS};
+
+    /// Modes found four at a time are those found one by one, bit for bit:
+    /// every built-in beam (with its supports, bearings and attachments),
+    /// both theories, 8 and 30 modes (the second with two left over),
+    /// each flexible mode's every piece.
+    #[test]
+    fn modes_found_together_are_each_mode_s_own() {
+        let mut compared = 0;
+        for preset in PRESETS {
+            let beam = Draft::preset(preset.name)
+                .expect("preset")
+                .validate()
+                .expect("valid")
+                .beam;
+            for theory in [BeamTheory::Timoshenko, BeamTheory::Euler] {
+                for count in [8, 30] {
+                    let set = ModeSet::compute(&beam, theory, count).expect("modes");
+                    // The discretization `compute` found them on.
+                    let (frequencies, disc) =
+                        natural_frequencies(&beam, theory, count).expect("frequencies");
+                    for (i, &omega) in frequencies.iter().enumerate() {
+                        let simple = frequencies.iter().filter(|&&w| w == omega).count() == 1;
+                        if omega == 0.0 || !simple {
+                            continue;
+                        }
+                        let found = set.flexible_modes(&disc, omega, 1, i + 1).expect("mode");
+                        let mut alone = set.mass_orthonormalised(found).remove(0);
+                        fix_sign(&mut alone, &set.segments);
+                        let together = &set.modes[i];
+                        assert_eq!(alone.pieces.len(), together.pieces.len());
+                        for (a, b) in alone.pieces.iter().zip(&together.pieces) {
+                            for (x, y) in a.iter().zip(b.iter()) {
+                                assert_eq!(
+                                    x.to_bits(),
+                                    y.to_bits(),
+                                    "{}, {theory}, mode {}",
+                                    preset.name,
+                                    i + 1
+                                );
+                            }
+                        }
+                        compared += 1;
+                    }
+                }
+            }
+        }
+        assert!(compared > 500);
     }
 }
