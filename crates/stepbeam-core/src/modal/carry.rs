@@ -21,14 +21,15 @@ type Rows<const N: usize> = [[Lanes<N>; 4]; 4];
 
 /// The bases of N modes on the evaluation pieces `fine`: lane l at
 /// `omegas[l]`, from its states at the left end of every piece of `disc`
-/// (`states[l]`), with its waves of each segment (`waves[l]`).
+/// (`states[l]`), with its waves of each segment (`waves[l]`); and whether
+/// each lane's are all finite.
 pub(super) fn carried<const N: usize>(
     disc: &Discretization,
     fine: &[SegmentPieces],
     omegas: [f64; N],
     states: [&[Vector4<f64>]; N],
     waves: [&[TabulatedWaves]; N],
-) -> [Vec<Matrix4<f64>>; N] {
+) -> ([Vec<Matrix4<f64>>; N], [bool; N]) {
     // The same operations either way (nothing is fused): AVX2 where the
     // CPU has it.
     #[cfg(target_arch = "x86_64")]
@@ -47,7 +48,7 @@ fn carried_avx2<const N: usize>(
     omegas: [f64; N],
     states: [&[Vector4<f64>]; N],
     waves: [&[TabulatedWaves]; N],
-) -> [Vec<Matrix4<f64>>; N] {
+) -> ([Vec<Matrix4<f64>>; N], [bool; N]) {
     carried_with(disc, fine, omegas, states, waves)
 }
 
@@ -58,9 +59,11 @@ fn carried_with<const N: usize>(
     omegas: [f64; N],
     states: [&[Vector4<f64>]; N],
     waves: [&[TabulatedWaves]; N],
-) -> [Vec<Matrix4<f64>>; N] {
+) -> ([Vec<Matrix4<f64>>; N], [bool; N]) {
     let total: usize = fine.iter().map(|s| s.piece_count).sum();
     let mut pieces: [Vec<Matrix4<f64>>; N] = std::array::from_fn(|_| Vec::with_capacity(total));
+    // Σ 0·v over every entry: 0 where all are finite, NaN otherwise.
+    let mut poison = Lanes::splat(0.0);
     let mut first_state = 0;
     for (k, (coarse, fine)) in disc.segments.iter().zip(fine).enumerate() {
         let a = to_rows(omegas.map(|w| coarse.equations.system_matrix(w)));
@@ -89,6 +92,11 @@ fn carried_with<const N: usize>(
             let propagation = propagation(&series, segment_waves, [xi; N]);
             let z = times(&basis, &propagation);
             let basis = krylov_basis(&a, &z);
+            for row in &basis {
+                for &v in row {
+                    poison = poison + v * 0.0;
+                }
+            }
             for (l, modes) in pieces.iter_mut().enumerate() {
                 let mut m = Matrix4::zeros();
                 for (r, row) in basis.iter().enumerate() {
@@ -101,7 +109,7 @@ fn carried_with<const N: usize>(
         }
         first_state += coarse.piece_count;
     }
-    pieces
+    (pieces, poison.0.map(|v| v == 0.0))
 }
 
 /// One mode's pieces and waves, as the mass product reads them.
@@ -263,8 +271,16 @@ fn krylov_basis<const N: usize>(a: &Rows<N>, z: &[Lanes<N>; 4]) -> Rows<N> {
 /// M v, each row summed in order (nalgebra's order, so that a lane is the
 /// one-mode product bit for bit).
 #[inline(always)]
-fn times<T: Real>(m: &[[T; 4]; 4], v: &[T; 4]) -> [T; 4] {
-    std::array::from_fn(|r| dot(&m[r], v))
+fn times<const N: usize>(m: &Rows<N>, v: &[Lanes<N>; 4]) -> [Lanes<N>; 4] {
+    let mut out = [Lanes::splat(0.0); 4];
+    for (o, row) in out.iter_mut().zip(m) {
+        for l in 0..N {
+            o.0[l] = ((row[0].0[l] * v[0].0[l] + row[1].0[l] * v[1].0[l])
+                + row[2].0[l] * v[2].0[l])
+                + row[3].0[l] * v[3].0[l];
+        }
+    }
+    out
 }
 
 /// r M for a row r, each column summed in order.
@@ -276,4 +292,39 @@ fn row_times<T: Real>(r: &[T; 4], m: &[[T; 4]; 4]) -> [T; 4] {
 #[inline(always)]
 fn dot<T: Real>(a: &[T; 4], b: &[T; 4]) -> T {
     ((a[0] * b[0] + a[1] * b[1]) + a[2] * b[2]) + a[3] * b[3]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::{Beam, BeamTheory};
+
+    /// A lane whose states hold an infinity or a NaN is flagged, and only
+    /// that lane: the flag is what refuses a shape that is not finite.
+    #[test]
+    fn a_lane_that_is_not_finite_is_flagged_alone() {
+        let beam = Beam::paper_table1();
+        let omega = 2000.0;
+        let disc = Discretization::new(&beam, BeamTheory::Timoshenko, 1.2 * omega).expect("pieces");
+        let waves: Vec<TabulatedWaves> = disc
+            .segments
+            .iter()
+            .map(|s| TabulatedWaves::new(s.equations.waves(omega)))
+            .collect();
+        let good = vec![Vector4::new(1.0, 0.5, -2.0, 3.0); disc.piece_count()];
+        let mut infinite = good.clone();
+        infinite[2][2] = f64::INFINITY;
+        let mut not_a_number = good.clone();
+        not_a_number[4][0] = f64::NAN;
+        let (pieces, finite) = carried(
+            &disc,
+            &disc.segments,
+            [omega; 4],
+            [&good, &infinite, &good, &not_a_number],
+            [&waves, &waves, &waves, &waves],
+        );
+        assert_eq!(finite, [true, false, true, false]);
+        assert!(pieces[0].iter().all(|p| p.iter().all(|v| v.is_finite())));
+        assert_eq!(pieces[0], pieces[2]);
+    }
 }

@@ -624,32 +624,16 @@ impl ModeSet {
         } = self.joint_states(disc, omega, multiplicity, mode_number)?;
         let mut modes = Vec::with_capacity(of_each_mode.len());
         for states in &of_each_mode {
-            let [pieces] = carried(disc, &self.segments, [omega], [states], [&waves]);
-            modes.push(self.finite_mode(omega, waves.clone(), pieces, mode_number)?);
+            let ([pieces], [finite]) = carried(disc, &self.segments, [omega], [states], [&waves]);
+            modes.push(finite_mode(
+                omega,
+                waves.clone(),
+                pieces,
+                finite,
+                mode_number,
+            )?);
         }
         Ok(modes)
-    }
-
-    /// A mode of these pieces, or why not where they are not finite.
-    fn finite_mode(
-        &self,
-        omega: f64,
-        waves: Vec<TabulatedWaves>,
-        pieces: Vec<Matrix4<f64>>,
-        mode_number: usize,
-    ) -> Result<Mode, ModalError> {
-        if pieces.iter().any(|p| !p.iter().all(|v| v.is_finite())) {
-            return Err(ModalError::NotResolved {
-                mode: mode_number,
-                frequency_hz: omega / std::f64::consts::TAU,
-                reason: "the mode shape is not finite".into(),
-            });
-        }
-        Ok(Mode {
-            omega_rad_s: omega,
-            waves,
-            pieces,
-        })
     }
 
     /// Simple modes at `omegas`, numbered from `first_mode`, found and
@@ -670,7 +654,7 @@ impl ModeSet {
             } = self.joint_states(disc, omega, 1, first_mode + l).ok()?;
             found.push((waves, of_each_mode.pop()?));
         }
-        let pieces = carried(
+        let (pieces, finite) = carried(
             disc,
             &self.segments,
             omegas,
@@ -679,10 +663,7 @@ impl ModeSet {
         );
         let mut modes = Vec::with_capacity(N);
         for ((l, pieces), (waves, _)) in pieces.into_iter().enumerate().zip(found) {
-            modes.push(
-                self.finite_mode(omegas[l], waves, pieces, first_mode + l)
-                    .ok()?,
-            );
+            modes.push(finite_mode(omegas[l], waves, pieces, finite[l], first_mode + l).ok()?);
         }
         let weighed: [Weighed; N] = std::array::from_fn(|l| modes[l].weighed());
         let distributed =
@@ -700,6 +681,28 @@ impl ModeSet {
         }
         normalised.try_into().ok()
     }
+}
+
+/// A mode of these pieces, or why not where they are not `finite`.
+fn finite_mode(
+    omega: f64,
+    waves: Vec<TabulatedWaves>,
+    pieces: Vec<Matrix4<f64>>,
+    finite: bool,
+    mode_number: usize,
+) -> Result<Mode, ModalError> {
+    if !finite {
+        return Err(ModalError::NotResolved {
+            mode: mode_number,
+            frequency_hz: omega / std::f64::consts::TAU,
+            reason: "the mode shape is not finite".into(),
+        });
+    }
+    Ok(Mode {
+        omega_rad_s: omega,
+        waves,
+        pieces,
+    })
 }
 
 /// A natural frequency's waves in each segment and, for each of its
