@@ -363,6 +363,24 @@ impl FieldAtLength {
 
     /// The polynomials of T(ω, `length_m`) for ω up to 1.01 `omega_max`.
     pub fn new(equations: &FieldEquations, length_m: f64, omega_max: f64) -> FieldAtLength {
+        // The same operations either way (nothing is fused): the sums along
+        // the coefficients four wide where the CPU has AVX2.
+        #[cfg(target_arch = "x86_64")]
+        if crate::numerics::has_avx2_fma() {
+            // SAFETY: the CPU has just been found to have both features.
+            return unsafe { Self::new_avx2(equations, length_m, omega_max) };
+        }
+        Self::new_with(equations, length_m, omega_max)
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    fn new_avx2(equations: &FieldEquations, length_m: f64, omega_max: f64) -> FieldAtLength {
+        Self::new_with(equations, length_m, omega_max)
+    }
+
+    #[inline(always)]
+    fn new_with(equations: &FieldEquations, length_m: f64, omega_max: f64) -> FieldAtLength {
         let omega2_limit = (1.01 * omega_max).powi(2);
         let mut table = FieldAtLength {
             equations: *equations,

@@ -94,6 +94,24 @@ pub(super) fn reactions_basis() -> Matrix4x2<f64> {
 /// Sweeps at ω, keeping every joint's basis and the way back (a shape's
 /// sweep; the root finder's evaluations take [`super::compound`]).
 pub fn sweep(disc: &Discretization, omega: f64) -> TransferSweep {
+    // The same operations either way (nothing is fused): AVX2 where the
+    // CPU has it.
+    #[cfg(target_arch = "x86_64")]
+    if crate::numerics::has_avx2_fma() {
+        // SAFETY: the CPU has just been found to have both features.
+        return unsafe { sweep_avx2(disc, omega) };
+    }
+    sweep_with(disc, omega)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn sweep_avx2(disc: &Discretization, omega: f64) -> TransferSweep {
+    sweep_with(disc, omega)
+}
+
+#[inline(always)]
+fn sweep_with(disc: &Discretization, omega: f64) -> TransferSweep {
     let scale = state_scale(disc);
     let mut basis = left_basis(disc, omega, &scale);
     let pieces = disc.piece_count();

@@ -61,6 +61,24 @@ impl Discretization {
     /// rounding). A count's point is so a root finder's bracket end at no
     /// further cost.
     pub fn count_and_determinant(&self, omega: f64) -> Option<(usize, f64)> {
+        // The same operations either way (nothing is fused): AVX2 where the
+        // CPU has it.
+        #[cfg(target_arch = "x86_64")]
+        if crate::numerics::has_avx2_fma() {
+            // SAFETY: the CPU has just been found to have both features.
+            return unsafe { self.count_and_determinant_avx2(omega) };
+        }
+        self.count_and_determinant_with(omega)
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    fn count_and_determinant_avx2(&self, omega: f64) -> Option<(usize, f64)> {
+        self.count_and_determinant_with(omega)
+    }
+
+    #[inline(always)]
+    fn count_and_determinant_with(&self, omega: f64) -> Option<(usize, f64)> {
         let scale = state_scale(self);
         let held_left = self.supports.left.holds_displacements();
         let held_right = self.supports.right.holds_displacements();
