@@ -167,7 +167,8 @@ fn mass_products_with<const N: usize>(
             std::array::from_fn(|l| piece_rule(&a[l].waves[si], &b[l].waves[si], length));
         let most = rules.iter().map(|r| r.nodes.len()).max().unwrap_or(0);
         let (wa, wb) = (a.map(|m| &m.waves[si]), b.map(|m| &m.waves[si]));
-        let (sa, sb) = (WavesInLanes::new(wa), WavesInLanes::new(wb));
+        let sa = WavesInLanes::new(wa);
+        let sb = (!same).then(|| WavesInLanes::new(wb));
         let half = 0.5 * length;
         let mut gram: Rows<N> = [[Lanes::splat(0.0); 4]; 4];
         for i in 0..most {
@@ -180,7 +181,10 @@ fn mass_products_with<const N: usize>(
                 rules[l].weights.get(i).map_or(0.0, |&w| half * w)
             }));
             let pa = propagation(&sa, wa, xi);
-            let pb = if same { pa } else { propagation(&sb, wb, xi) };
+            let pb = match &sb {
+                Some(sb) => propagation(sb, wb, xi),
+                None => pa,
+            };
             for (row, &p) in gram.iter_mut().zip(&pa) {
                 let weighted = p * w;
                 for (g, &q) in row.iter_mut().zip(&pb) {

@@ -236,7 +236,8 @@ fn presolve(
         .collect();
     missing.sort_by(f64::total_cmp);
     missing.dedup();
-    let values = determinants(disc, &missing);
+    let mut values = Vec::with_capacity(missing.len());
+    determinants_into(disc, &missing, &mut values);
     let end = |k: &Known| match missing.binary_search_by(|w| w.total_cmp(&k.0)) {
         Ok(i) if k.2.is_nan() => values[i],
         _ => k.2,
@@ -256,9 +257,11 @@ fn presolve(
             (presolved, search)
         })
         .collect();
+    // Every running search's next frequency, evaluated together, round
+    // after round (the buffers kept from one to the next).
+    let (mut asked, mut omegas, mut values) = (Vec::new(), Vec::new(), Vec::new());
     loop {
-        // Every running search's next frequency, evaluated together.
-        let mut asked: Vec<(usize, f64)> = Vec::new();
+        asked.clear();
         for (i, (presolved, search)) in searches.iter_mut().enumerate() {
             if let Some(s) = search {
                 match s.step() {
@@ -273,9 +276,11 @@ fn presolve(
         if asked.is_empty() {
             break;
         }
-        let omegas: Vec<f64> = asked.iter().map(|&(_, w)| w).collect();
-        for ((i, _), value) in asked.iter().zip(determinants(disc, &omegas)) {
-            if let Some(s) = &mut searches[*i].1 {
+        omegas.clear();
+        omegas.extend(asked.iter().map(|&(_, w)| w));
+        determinants_into(disc, &omegas, &mut values);
+        for (&(i, _), &value) in asked.iter().zip(&values) {
+            if let Some(s) = &mut searches[i].1 {
                 s.supply(value);
             }
         }
@@ -284,9 +289,10 @@ fn presolve(
 }
 
 /// The boundary determinant at each ω, [`DETERMINANTS_AT_ONCE`] at a time
-/// (one left over alone: a call padded with copies would cost more).
-fn determinants(disc: &Discretization, omegas: &[f64]) -> Vec<f64> {
-    let mut values = Vec::with_capacity(omegas.len());
+/// (one left over alone: a call padded with copies would cost more), into
+/// `values`.
+fn determinants_into(disc: &Discretization, omegas: &[f64], values: &mut Vec<f64>) {
+    values.clear();
     for chunk in omegas.chunks(DETERMINANTS_AT_ONCE) {
         if let [w] = chunk {
             values.push(boundary_determinant(disc, *w));
@@ -296,7 +302,6 @@ fn determinants(disc: &Discretization, omegas: &[f64]) -> Vec<f64> {
             std::array::from_fn(|l| chunk.get(l).copied().unwrap_or(chunk[0]));
         values.extend_from_slice(&boundary_determinants(disc, &batch)[..chunk.len()]);
     }
-    values
 }
 
 /// A sign change of `f` just outside [lo, hi] (a bracket inside a band of
