@@ -61,7 +61,8 @@ fn carried_with<const N: usize>(
     waves: [&[TabulatedWaves]; N],
 ) -> ([Vec<Matrix4<f64>>; N], [bool; N]) {
     let total: usize = fine.iter().map(|s| s.piece_count).sum();
-    let mut pieces: [Vec<Matrix4<f64>>; N] = std::array::from_fn(|_| Vec::with_capacity(total));
+    let mut pieces: [Vec<Matrix4<f64>>; N] = std::array::from_fn(|_| vec![Matrix4::zeros(); total]);
+    let mut index = 0;
     // Σ 0·v over every entry: 0 where all are finite, NaN otherwise.
     let mut poison = Lanes::splat(0.0);
     let mut first_state = 0;
@@ -98,14 +99,14 @@ fn carried_with<const N: usize>(
                 }
             }
             for (l, modes) in pieces.iter_mut().enumerate() {
-                let mut m = Matrix4::zeros();
+                let m = &mut modes[index];
                 for (r, row) in basis.iter().enumerate() {
                     for (c, v) in row.iter().enumerate() {
                         m[(r, c)] = v.0[l];
                     }
                 }
-                modes.push(m);
             }
+            index += 1;
         }
         first_state += coarse.piece_count;
     }
