@@ -19,47 +19,45 @@ use crate::numerics::{GaussLegendre, Lanes, Real};
 /// A 4×4 matrix in lanes, by rows.
 type Rows<const N: usize> = [[Lanes<N>; 4]; 4];
 
-/// The bases of N modes on the evaluation pieces `fine`: lane l at
+/// N modes to carry to the evaluation pieces `fine`: lane l at
 /// `omegas[l]`, from its states at the left end of every piece of `disc`
-/// (`states[l]`), with its waves of each segment (`waves[l]`); and whether
-/// each lane's are all finite.
-pub(super) fn carried<const N: usize>(
-    disc: &Discretization,
-    fine: &[SegmentPieces],
-    omegas: [f64; N],
-    states: [&[Vector4<f64>]; N],
-    waves: [&[TabulatedWaves]; N],
-) -> ([Vec<Matrix4<f64>>; N], [bool; N]) {
+/// (`states[l]`), with its waves of each segment (`waves[l]`).
+pub(super) struct Carry<'a, const N: usize> {
+    pub disc: &'a Discretization,
+    pub fine: &'a [SegmentPieces],
+    pub omegas: [f64; N],
+    pub states: [&'a [Vector4<f64>]; N],
+    pub waves: [&'a [TabulatedWaves]; N],
+}
+
+/// Each lane's bases on the evaluation pieces, and whether they are all
+/// finite.
+pub(super) fn carried<const N: usize>(job: &Carry<N>) -> ([Vec<Matrix4<f64>>; N], [bool; N]) {
     // The same operations either way (nothing is fused): AVX2 where the
     // CPU has it.
     #[cfg(target_arch = "x86_64")]
     if crate::numerics::has_avx2_fma() {
         // SAFETY: the CPU has just been found to have both features.
-        return unsafe { carried_avx2(disc, fine, omegas, states, waves) };
+        return unsafe { carried_avx2(job) };
     }
-    carried_with(disc, fine, omegas, states, waves)
+    carried_with(job)
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
-fn carried_avx2<const N: usize>(
-    disc: &Discretization,
-    fine: &[SegmentPieces],
-    omegas: [f64; N],
-    states: [&[Vector4<f64>]; N],
-    waves: [&[TabulatedWaves]; N],
-) -> ([Vec<Matrix4<f64>>; N], [bool; N]) {
-    carried_with(disc, fine, omegas, states, waves)
+fn carried_avx2<const N: usize>(job: &Carry<N>) -> ([Vec<Matrix4<f64>>; N], [bool; N]) {
+    carried_with(job)
 }
 
 #[inline(always)]
-fn carried_with<const N: usize>(
-    disc: &Discretization,
-    fine: &[SegmentPieces],
-    omegas: [f64; N],
-    states: [&[Vector4<f64>]; N],
-    waves: [&[TabulatedWaves]; N],
-) -> ([Vec<Matrix4<f64>>; N], [bool; N]) {
+fn carried_with<const N: usize>(job: &Carry<N>) -> ([Vec<Matrix4<f64>>; N], [bool; N]) {
+    let &Carry {
+        disc,
+        fine,
+        omegas,
+        states,
+        waves,
+    } = job;
     let total: usize = fine.iter().map(|s| s.piece_count).sum();
     let mut pieces: [Vec<Matrix4<f64>>; N] = std::array::from_fn(|_| vec![Matrix4::zeros(); total]);
     let mut index = 0;
@@ -133,32 +131,42 @@ pub(super) fn distributed_mass_products<const N: usize>(
     a: [Weighed; N],
     b: [Weighed; N],
 ) -> [f64; N] {
+    let pairs = Pairs {
+        fine,
+        first_piece,
+        a,
+        b,
+    };
     #[cfg(target_arch = "x86_64")]
     if crate::numerics::has_avx2_fma() {
         // SAFETY: the CPU has just been found to have both features.
-        return unsafe { mass_products_avx2(fine, first_piece, a, b) };
+        return unsafe { mass_products_avx2(&pairs) };
     }
-    mass_products_with(fine, first_piece, a, b)
+    mass_products_with(&pairs)
+}
+
+/// What [`distributed_mass_products`] weighs.
+struct Pairs<'a, const N: usize> {
+    fine: &'a [SegmentPieces],
+    first_piece: &'a [usize],
+    a: [Weighed<'a>; N],
+    b: [Weighed<'a>; N],
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
-fn mass_products_avx2<const N: usize>(
-    fine: &[SegmentPieces],
-    first_piece: &[usize],
-    a: [Weighed; N],
-    b: [Weighed; N],
-) -> [f64; N] {
-    mass_products_with(fine, first_piece, a, b)
+fn mass_products_avx2<const N: usize>(pairs: &Pairs<N>) -> [f64; N] {
+    mass_products_with(pairs)
 }
 
 #[inline(always)]
-fn mass_products_with<const N: usize>(
-    fine: &[SegmentPieces],
-    first_piece: &[usize],
-    a: [Weighed; N],
-    b: [Weighed; N],
-) -> [f64; N] {
+fn mass_products_with<const N: usize>(pairs: &Pairs<N>) -> [f64; N] {
+    let &Pairs {
+        fine,
+        first_piece,
+        a,
+        b,
+    } = pairs;
     // A mode's own norm (the common case) evaluates it once.
     let same = (0..N).all(|l| std::ptr::eq(a[l].pieces, b[l].pieces));
     let mut total = [0.0; N];
@@ -321,13 +329,13 @@ mod tests {
         infinite[2][2] = f64::INFINITY;
         let mut not_a_number = good.clone();
         not_a_number[4][0] = f64::NAN;
-        let (pieces, finite) = carried(
-            &disc,
-            &disc.segments,
-            [omega; 4],
-            [&good, &infinite, &good, &not_a_number],
-            [&waves, &waves, &waves, &waves],
-        );
+        let (pieces, finite) = carried(&Carry {
+            disc: &disc,
+            fine: &disc.segments,
+            omegas: [omega; 4],
+            states: [&good, &infinite, &good, &not_a_number],
+            waves: [&waves, &waves, &waves, &waves],
+        });
         assert_eq!(finite, [true, false, true, false]);
         assert!(pieces[0].iter().all(|p| p.iter().all(|v| v.is_finite())));
         assert_eq!(pieces[0], pieces[2]);

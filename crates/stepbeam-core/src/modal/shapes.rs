@@ -12,7 +12,7 @@
 use nalgebra::{Matrix4, Vector2, Vector4};
 
 use super::ModalError;
-use super::carry::{Weighed, carried, distributed_mass_products, piece_rule};
+use super::carry::{Carry, Weighed, carried, distributed_mass_products, piece_rule};
 use super::pieces::{Discretization, SegmentPieces};
 use super::rigid::rigid_body_motions;
 use super::search::natural_frequencies;
@@ -624,7 +624,13 @@ impl ModeSet {
         } = self.joint_states(disc, omega, multiplicity, mode_number)?;
         let mut modes = Vec::with_capacity(of_each_mode.len());
         for states in &of_each_mode {
-            let ([pieces], [finite]) = carried(disc, &self.segments, [omega], [states], [&waves]);
+            let ([pieces], [finite]) = carried(&Carry {
+                disc,
+                fine: &self.segments,
+                omegas: [omega],
+                states: [states],
+                waves: [&waves],
+            });
             modes.push(finite_mode(
                 omega,
                 waves.clone(),
@@ -654,13 +660,13 @@ impl ModeSet {
             } = self.joint_states(disc, omega, 1, first_mode + l).ok()?;
             found.push((waves, of_each_mode.pop()?));
         }
-        let (pieces, finite) = carried(
+        let (pieces, finite) = carried(&Carry {
             disc,
-            &self.segments,
+            fine: &self.segments,
             omegas,
-            std::array::from_fn(|l| found[l].1.as_slice()),
-            std::array::from_fn(|l| found[l].0.as_slice()),
-        );
+            states: std::array::from_fn(|l| found[l].1.as_slice()),
+            waves: std::array::from_fn(|l| found[l].0.as_slice()),
+        });
         let mut modes = Vec::with_capacity(N);
         for ((l, pieces), (waves, _)) in pieces.into_iter().enumerate().zip(found) {
             modes.push(finite_mode(omegas[l], waves, pieces, finite[l], first_mode + l).ok()?);

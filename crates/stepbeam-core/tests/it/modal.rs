@@ -11,9 +11,9 @@ use stepbeam_core::modal::{
 };
 use stepbeam_core::model::{Beam, BeamTheory, Support, Supports};
 use stepbeam_core::numerics::GaussLegendre;
-use stepbeam_core::scenario::{Draft, PRESETS};
+use stepbeam_core::scenario::Draft;
 
-use crate::support::{assert_relative, uniform_beam};
+use crate::support::{assert_relative, preset_beams, uniform_beam};
 
 fn all_supports() -> impl Iterator<Item = Supports> {
     Support::ALL.into_iter().flat_map(|left| {
@@ -100,12 +100,7 @@ fn field_matrix_is_a_one_parameter_group() {
 #[test]
 fn the_tabulated_field_matrix_equals_the_closed_form_over_its_range() {
     let mut worst = 0.0_f64;
-    for preset in PRESETS {
-        let beam = Draft::preset(preset.name)
-            .expect("preset")
-            .validate()
-            .expect("valid")
-            .beam;
+    for (name, beam) in preset_beams() {
         for theory in [BeamTheory::Timoshenko, BeamTheory::Euler] {
             for count in [8, 30, 100] {
                 let (frequencies, _) =
@@ -124,7 +119,7 @@ fn the_tabulated_field_matrix_equals_the_closed_form_over_its_range() {
                         assert!(
                             error < 1e-13,
                             "{}, {theory}, {count} modes, segment {k}, ω = {omega}: {error:.2e}",
-                            preset.name
+                            name
                         );
                     }
                 }
@@ -147,12 +142,7 @@ fn the_tabulated_field_matrix_equals_the_closed_form_over_its_range() {
 #[test]
 fn determinants_taken_together_are_each_frequency_s_own() {
     let mut compared = 0;
-    for preset in PRESETS {
-        let beam = Draft::preset(preset.name)
-            .expect("preset")
-            .validate()
-            .expect("valid")
-            .beam;
+    for (name, beam) in preset_beams() {
         for theory in [BeamTheory::Timoshenko, BeamTheory::Euler] {
             for count in [8, 30] {
                 let (frequencies, tabulated) =
@@ -174,7 +164,7 @@ fn determinants_taken_together_are_each_frequency_s_own() {
                                 together[lane].to_bits(),
                                 alone.to_bits(),
                                 "{}, {theory}, {count} modes, ω = {omega}: {} together, {alone} alone",
-                                preset.name,
+                                name,
                                 together[lane]
                             );
                             compared += 1;

@@ -1,6 +1,19 @@
 //! Helpers shared by the physics tests.
 
 use stepbeam_core::model::{Beam, Material, Segment, Supports};
+use stepbeam_core::scenario::{Draft, PRESETS};
+
+/// Every built-in scenario's beam, with the scenario's name.
+pub fn preset_beams() -> impl Iterator<Item = (&'static str, Beam)> {
+    PRESETS.iter().map(|preset| {
+        let beam = Draft::preset(preset.name)
+            .expect("preset")
+            .validate()
+            .expect("valid")
+            .beam;
+        (preset.name, beam)
+    })
+}
 
 /// A uniform beam of one or more equal-section segments with the given lengths.
 pub fn uniform_beam(lengths_m: &[f64], inner_m: f64, outer_m: f64, supports: Supports) -> Beam {
