@@ -65,10 +65,7 @@ pub fn natural_frequencies(
             break;
         }
         let evaluated = count_near(&disc, mid, count)?;
-        known.insert(
-            known.partition_point(|(w, _, _)| *w < evaluated.0),
-            evaluated,
-        );
+        insert_known(&mut known, evaluated);
         if evaluated.1 >= count {
             hi_w = evaluated.0;
         } else {
@@ -91,12 +88,10 @@ pub fn natural_frequencies(
     let presolved = presolve(&disc, &mut known, rigid + 1, count)?;
     let mut frequencies = vec![0.0; rigid.min(count)];
     let mut mode = rigid + 1;
-    // Each bisection halves a bracket: 64 per mode reach rounding from any
-    // start; more means counts that do not settle.
     let mut bisections = 0;
     while mode <= count {
         bisections += 1;
-        if bisections > 64 * count + 256 {
+        if bisections > bisection_limit(count) {
             return Err(ModalError::NotResolved {
                 mode,
                 frequency_hz: frequencies.last().copied().unwrap_or(0.0) / std::f64::consts::TAU,
@@ -106,7 +101,7 @@ pub fn natural_frequencies(
         let (lo, hi) = bracket(&known, mode);
         let (lo_w, lo_count, lo_det) = known[lo];
         let (hi_w, hi_count, hi_det) = known[hi];
-        if lo_count == mode - 1 && hi_count == mode && lo_w > 0.0 {
+        if isolates(known[lo], known[hi], mode) {
             let f = |w: f64| boundary_determinant(&disc, w);
             // The root is in (lo, hi]: a count is of the frequencies strictly
             // below. Where hi is itself a root it is the next mode's (this
@@ -150,8 +145,7 @@ pub fn natural_frequencies(
             }
             // Else bisect on; the bracket shrinks to the root either way.
         }
-        let mid = 0.5 * (lo_w + hi_w);
-        if hi_w - lo_w <= 8.0 * f64::EPSILON * hi_w || mid <= lo_w || mid >= hi_w {
+        let Some(mid) = bisection_point(lo_w, hi_w) else {
             // Frequencies closer together than rounding can separate are one
             // multiple frequency.
             let w = 0.5 * (lo_w + hi_w);
@@ -169,10 +163,9 @@ pub fn natural_frequencies(
             frequencies.extend(std::iter::repeat_n(w, multiplicity));
             mode += multiplicity;
             continue;
-        }
+        };
         let evaluated = count_near(&disc, mid, mode)?;
-        let at = known.partition_point(|(w, _, _)| *w < evaluated.0);
-        known.insert(at, evaluated);
+        insert_known(&mut known, evaluated);
     }
     Ok((frequencies, disc))
 }
@@ -206,25 +199,19 @@ fn presolve(
     let mut mode = first;
     let mut bisections = 0;
     // As many passes as the loop allows itself before it gives up.
-    while mode <= count && bisections < 64 * count + 256 {
+    while mode <= count && bisections < bisection_limit(count) {
         bisections += 1;
         let (lo, hi) = bracket(known, mode);
-        let (lo_w, lo_count, _) = known[lo];
-        let (hi_w, hi_count, _) = known[hi];
-        if lo_count == mode - 1 && hi_count == mode && lo_w > 0.0 {
+        if isolates(known[lo], known[hi], mode) {
             brackets.push((mode, known[lo], known[hi]));
             mode += 1;
             continue;
         }
-        let mid = 0.5 * (lo_w + hi_w);
-        if hi_w - lo_w <= 8.0 * f64::EPSILON * hi_w || mid <= lo_w || mid >= hi_w {
+        let Some(mid) = bisection_point(known[lo].0, known[hi].0) else {
             break;
-        }
+        };
         let evaluated = count_near(disc, mid, mode)?;
-        known.insert(
-            known.partition_point(|(w, _, _)| *w < evaluated.0),
-            evaluated,
-        );
+        insert_known(known, evaluated);
     }
     // The ends' determinants the counts did not give (a mode's upper end
     // is often the next one's lower: once).
@@ -324,6 +311,34 @@ fn root_near(f: &impl Fn(f64) -> f64, lo: f64, hi: f64, previous: Option<f64>) -
         widening *= 10.0;
     }
     None
+}
+
+/// Whether the counts at `lo` and `hi` leave mode `mode` alone between
+/// them, with lo above 0, where Brent's method can take it.
+fn isolates(lo: Known, hi: Known, mode: usize) -> bool {
+    lo.1 == mode - 1 && hi.1 == mode && lo.0 > 0.0
+}
+
+/// The midpoint of (lo, hi), or `None` where the two are as close as
+/// rounding lets them be.
+fn bisection_point(lo_w: f64, hi_w: f64) -> Option<f64> {
+    let mid = 0.5 * (lo_w + hi_w);
+    let unsplittable = hi_w - lo_w <= 8.0 * f64::EPSILON * hi_w || mid <= lo_w || mid >= hi_w;
+    (!unsplittable).then_some(mid)
+}
+
+/// Each bisection halves a bracket: 64 per mode reach rounding from any
+/// start; more means counts that do not settle.
+fn bisection_limit(count: usize) -> usize {
+    64 * count + 256
+}
+
+/// A count taken, in its place by ω.
+fn insert_known(known: &mut Vec<Known>, evaluated: Known) {
+    known.insert(
+        known.partition_point(|(w, _, _)| *w < evaluated.0),
+        evaluated,
+    );
 }
 
 /// Indices into `known` of the tightest bracket of mode `mode`:
