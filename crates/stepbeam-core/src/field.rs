@@ -288,14 +288,23 @@ impl<const N: usize> WavesInLanes<N> {
     /// its sum at zero until its own last term (0·x² + c = c, exactly).
     #[inline(always)]
     pub(crate) fn propagation(&self, x: [f64; N]) -> Option<[Lanes<N>; 4]> {
-        // u = |p₂|x² as `Waves::uses_series` and `series_terms` take it,
-        // and which of the longer sweeps each lane needs (1) or not (0).
+        // u = |p₂|x² as `Waves::uses_series` and `series_terms` take it
+        // (their thresholds), and which of the longer sweeps each lane
+        // needs (1) or not (0).
         let mut u = [0.0; N];
         let (mut past_5, mut past_7) = ([0.0; N], [0.0; N]);
         for l in 0..N {
             u[l] = -self.waves[l].p2 * x[l] * x[l];
-            past_5[l] = if u[l] <= 1e-2 { 0.0 } else { 1.0 };
-            past_7[l] = if u[l] <= 1e-1 { 0.0 } else { 1.0 };
+            past_5[l] = if u[l] <= Waves::FIVE_TERMS_UP_TO {
+                0.0
+            } else {
+                1.0
+            };
+            past_7[l] = if u[l] <= Waves::SEVEN_TERMS_UP_TO {
+                0.0
+            } else {
+                1.0
+            };
         }
         if !u.iter().all(|&u| u <= Waves::SERIES_LIMIT) {
             return None;
@@ -547,6 +556,10 @@ impl Waves {
     /// differences would cancel, and 10 terms of the series are exact to rounding.
     const SERIES_LIMIT: f64 = 1.0;
 
+    /// The largest |p| x² at which 5, and 7, terms of the series do.
+    const FIVE_TERMS_UP_TO: f64 = 1e-2;
+    const SEVEN_TERMS_UP_TO: f64 = 1e-1;
+
     pub fn propagation(&self, x: f64) -> Propagation {
         if self.uses_series(x) {
             horner_fixed(
@@ -569,9 +582,9 @@ impl Waves {
     #[inline]
     fn series_terms(&self, x: f64) -> usize {
         let u = -self.p2 * x * x;
-        if u <= 1e-2 {
+        if u <= Self::FIVE_TERMS_UP_TO {
             5
-        } else if u <= 1e-1 {
+        } else if u <= Self::SEVEN_TERMS_UP_TO {
             7
         } else {
             SERIES_TERMS
@@ -598,14 +611,15 @@ impl Waves {
 /// lengths [`Waves::series_terms`] gives as constants (so the loops unroll).
 #[inline(always)]
 fn horner_fixed(series: &Series, terms: usize, x: f64) -> Propagation {
-    match terms {
-        5 => horner::<6>(series, x),
-        7 => horner::<8>(series, x),
+    match horner_length(terms) {
+        6 => horner::<6>(series, x),
+        8 => horner::<8>(series, x),
         _ => horner::<{ SERIES_TERMS + 1 }>(series, x),
     }
 }
 
-/// The coefficients `horner_fixed` sweeps for `terms`.
+/// The coefficients `horner_fixed` sweeps for `terms` (the one place that
+/// says so; the sweep in lanes reads it too).
 fn horner_length(terms: usize) -> usize {
     match terms {
         5 => 6,

@@ -282,7 +282,8 @@ fn krylov_basis<const N: usize>(a: &Rows<N>, z: &[Lanes<N>; 4]) -> Rows<N> {
 }
 
 /// M v, each row summed in order (nalgebra's order, so that a lane is the
-/// one-mode product bit for bit).
+/// one-mode product bit for bit). `dot` of each row in lanes would be the
+/// same arithmetic; written lane by lane, the compiler vectorises it.
 #[inline(always)]
 fn times<const N: usize>(m: &Rows<N>, v: &[Lanes<N>; 4]) -> [Lanes<N>; 4] {
     let mut out = [Lanes::splat(0.0); 4];

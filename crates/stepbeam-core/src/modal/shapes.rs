@@ -181,11 +181,11 @@ impl ModeSet {
 
         let mut i = rigid_count;
         while i < frequencies.len() {
-            // Four simple modes in a row are found together.
+            // Four simple modes in a row are found together (i starts a
+            // cluster, so only the four and the one after them can tie).
             if let Some(four) = frequencies.get(i..i + 4)
                 && four.windows(2).all(|w| w[0] != w[1])
                 && frequencies.get(i + 4) != Some(&four[3])
-                && (i == rigid_count || frequencies[i - 1] != four[0])
                 && let Some(modes) =
                     set.simple_modes_together(&disc, [four[0], four[1], four[2], four[3]], i + 1)
             {
