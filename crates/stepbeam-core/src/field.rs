@@ -27,7 +27,7 @@
 use nalgebra::{Matrix4, Vector4};
 
 use crate::model::{BeamTheory, SectionProperties};
-use crate::numerics::{Lanes, Real, horner_four};
+use crate::numerics::{InLanes, Lanes, Real, horner_four};
 
 /// The constant coefficients of one segment's field equations under one theory.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -497,15 +497,15 @@ impl FieldAtLength {
     }
 
     /// T at N frequencies at once, its entries row by row, each lane
-    /// `field_matrix`'s bit for bit where `multiply_add` is the one
-    /// [`horner_four`] takes on this CPU; `None` unless every ω is within
-    /// the table (then the caller takes them one by one).
+    /// `field_matrix`'s bit for bit where `multiply_add` does in each lane
+    /// what [`horner_four`] does on this CPU; `None` unless every ω is
+    /// within the table (then the caller takes them one by one).
     #[inline(always)]
-    pub(crate) fn field_entries_at<const N: usize>(
+    pub(crate) fn field_entries_at<const N: usize, V: InLanes<N>>(
         &self,
         omegas: &[f64; N],
-        multiply_add: impl Fn(f64, f64, f64) -> f64,
-    ) -> Option<[Lanes<N>; 16]> {
+        multiply_add: impl Fn(V, V, V) -> V,
+    ) -> Option<[V; 16]> {
         let mut w2 = *omegas;
         for w in &mut w2 {
             *w = *w * *w;
@@ -517,19 +517,14 @@ impl FieldAtLength {
         for v in &mut x {
             *v *= self.inverse_limit;
         }
-        let mut sum = [[0.0; N]; 4];
+        let x = V::from_lanes(x);
+        let mut sum = [V::splat(0.0); 4];
         for term in self.coefficients[..self.terms].iter().rev() {
             for (s, &c) in sum.iter_mut().zip(term) {
-                for (lane, &x) in s.iter_mut().zip(&x) {
-                    *lane = multiply_add(*lane, x, c);
-                }
+                *s = multiply_add(*s, x, V::splat(c));
             }
         }
-        let [a0, b0, a1, b1] = sum;
-        Some(
-            self.equations
-                .field_entries(Lanes(w2), [Lanes(a0), Lanes(b0), Lanes(a1), Lanes(b1)]),
-        )
+        Some(self.equations.field_entries(V::from_lanes(w2), sum))
     }
 }
 

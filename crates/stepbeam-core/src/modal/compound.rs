@@ -22,7 +22,7 @@ use nalgebra::{Matrix4, Matrix4x2};
 use super::pieces::Discretization;
 use super::transfer_sweep::{left_basis, scaled_point_matrix, state_scale};
 use crate::model::Hold;
-use crate::numerics::{Lanes, Real};
+use crate::numerics::{InLanes, Lanes, Real};
 
 /// The index pairs (i, j), i < j, in the order of the coordinates.
 const PAIRS: [(usize, usize); 6] = [(0, 1), (0, 2), (0, 3), (1, 2), (1, 3), (2, 3)];
@@ -40,7 +40,7 @@ pub const DETERMINANTS_AT_ONCE: usize = 4;
 /// clamped intermediate supports' det U: the orthonormalised sweep's
 /// value, to rounding.
 pub fn boundary_determinant(disc: &Discretization, omega: f64) -> f64 {
-    let [value] = determinants_in_lanes(disc, &[omega]);
+    let [value] = in_lanes::<1>(disc, &[omega]);
     value
 }
 
@@ -50,10 +50,28 @@ pub fn boundary_determinants(
     disc: &Discretization,
     omegas: &[f64; DETERMINANTS_AT_ONCE],
 ) -> [f64; DETERMINANTS_AT_ONCE] {
-    determinants_in_lanes(disc, omegas)
+    in_lanes(disc, omegas)
 }
 
-fn determinants_in_lanes<const N: usize>(disc: &Discretization, omegas: &[f64; N]) -> [f64; N] {
+/// [`boundary_determinant`] at eight frequencies, each the same value bit
+/// for bit: in one AVX-512 register where the CPU has it (about the cost
+/// of a call of four), else in two calls of four.
+pub fn boundary_determinants_eight(disc: &Discretization, omegas: &[f64; 8]) -> [f64; 8] {
+    #[cfg(target_arch = "x86_64")]
+    if crate::numerics::has_avx512() {
+        // SAFETY: the CPU has just been found to have both features.
+        return unsafe { determinants_avx512(disc, omegas) };
+    }
+    let (low, high) = omegas.split_at(DETERMINANTS_AT_ONCE);
+    let [low, high] = [low, high].map(|half| {
+        let half: [f64; DETERMINANTS_AT_ONCE] = std::array::from_fn(|l| half[l]);
+        in_lanes(disc, &half)
+    });
+    std::array::from_fn(|l| if l < 4 { low[l] } else { high[l - 4] })
+}
+
+/// The sweep in `N` plain lanes (vectorised by the compiler).
+fn in_lanes<const N: usize>(disc: &Discretization, omegas: &[f64; N]) -> [f64; N] {
     // The tables' Horner sweep fuses its multiply-adds where the CPU can,
     // as `horner_four` does.
     #[cfg(target_arch = "x86_64")]
@@ -61,36 +79,47 @@ fn determinants_in_lanes<const N: usize>(disc: &Discretization, omegas: &[f64; N
         // SAFETY: the CPU has just been found to have both features.
         return unsafe { determinants_fma(disc, omegas) };
     }
-    determinants_with(disc, omegas, |a, b, c| a * b + c)
+    determinants_with::<N, Lanes<N>>(disc, omegas, |a, b, c| a * b + c)
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 fn determinants_fma<const N: usize>(disc: &Discretization, omegas: &[f64; N]) -> [f64; N] {
-    determinants_with(disc, omegas, f64::mul_add)
+    determinants_with::<N, Lanes<N>>(disc, omegas, Lanes::mul_add)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f,fma")]
+fn determinants_avx512(disc: &Discretization, omegas: &[f64; 8]) -> [f64; 8] {
+    use crate::numerics::wide::F64x8;
+    determinants_with::<8, F64x8>(disc, omegas, F64x8::mul_add)
 }
 
 /// The sweep in lanes: the field matrices, their compounds and the
-/// products in lanes, the supports' and attachments' matrices lane by lane.
+/// products in lanes, the supports' and attachments' matrices lane by
+/// lane. `multiply_add` is the tables' Horner step.
 #[inline(always)]
-fn determinants_with<const N: usize>(
+fn determinants_with<const N: usize, V: InLanes<N>>(
     disc: &Discretization,
     omegas: &[f64; N],
-    multiply_add: impl Fn(f64, f64, f64) -> f64 + Copy,
+    multiply_add: impl Fn(V, V, V) -> V + Copy,
 ) -> [f64; N] {
     let scale = state_scale(disc);
     let inverse = scale.map(|v| 1.0 / v);
-    let mut p = [Lanes::splat(0.0); 6];
-    for (lane, &w) in omegas.iter().enumerate() {
-        for (v, x) in p.iter_mut().zip(plucker(&left_basis(disc, w, &scale))) {
-            v.0[lane] = x;
+    let starts: [Plucker; N] =
+        std::array::from_fn(|lane| plucker(&left_basis(disc, omegas[lane], &scale)));
+    let mut p = [[0.0; N]; 6];
+    for (lane, start) in starts.iter().enumerate() {
+        for (v, &x) in p.iter_mut().zip(start) {
+            v[lane] = x;
         }
     }
+    let mut p: [V; 6] = in_vectors(&p);
     let mut factor = [1.0; N];
     for (k, s) in disc.segments.iter().enumerate() {
-        let t = field_entries(disc, k, omegas, multiply_add);
+        let t: [V; 16] = disc.field_entries(k, omegas, multiply_add);
         // `in_scaled_units`, entry by entry.
-        let mut scaled = [[Lanes::splat(0.0); 4]; 4];
+        let mut scaled = [[V::splat(0.0); 4]; 4];
         for (r, row) in scaled.iter_mut().enumerate() {
             for (c, entry) in row.iter_mut().enumerate() {
                 *entry = t[4 * r + c] * scale[r] * inverse[c];
@@ -103,17 +132,22 @@ fn determinants_with<const N: usize>(
             let w = if last && !joint.is_nothing() {
                 // The point matrix of what is attached, lane by lane (in
                 // one, its dynamic stiffness may vanish).
-                let mut w = [Lanes::splat(0.0); 6];
+                let (scaled, step, p) = (
+                    scaled.map(|row| in_arrays(&row)),
+                    step.map(|row| in_arrays(&row)),
+                    in_arrays(&p),
+                );
+                let mut w = [[0.0; N]; 6];
                 for (lane, &omega) in omegas.iter().enumerate() {
                     let c = match scaled_point_matrix(joint, omega, &scale) {
                         Some(point) => compound(&(point * lane_matrix(&scaled, lane))),
-                        None => lane_compound(&step, lane),
+                        None => step.map(|row| lane_of(&row, lane)),
                     };
                     for (v, x) in w.iter_mut().zip(apply(&c, &lane_of(&p, lane))) {
-                        v.0[lane] = x;
+                        v[lane] = x;
                     }
                 }
-                w
+                in_vectors(&w)
             } else {
                 apply(&step, &p)
             };
@@ -123,17 +157,18 @@ fn determinants_with<const N: usize>(
                 // components are p₀ᵢ; the reaction adds e_Q: the span of
                 // the two has p₁₃ = p₀₁, p₂₃ = p₀₂ and nothing else.
                 Some(Hold::Pinned) => {
-                    let zero = Lanes::splat(0.0);
+                    let zero = V::splat(0.0);
                     rescaled([zero, zero, zero, zero, w[0], w[1]])
                 }
                 // det U of the states reaching it from an orthonormal
                 // basis (‖p‖ = 1); after it, the reactions e_M, e_Q.
                 Some(Hold::Clamped) => {
+                    let (w0, p) = (w[0].lanes(), in_arrays(&p));
                     for (lane, f) in factor.iter_mut().enumerate() {
-                        *f *= w[0].0[lane] / norm(&lane_of(&p, lane));
+                        *f *= w0[lane] / norm(&lane_of(&p, lane));
                     }
-                    let mut reactions = [Lanes::splat(0.0); 6];
-                    reactions[5] = Lanes::splat(1.0);
+                    let mut reactions = [V::splat(0.0); 6];
+                    reactions[5] = V::splat(1.0);
                     reactions
                 }
             };
@@ -141,37 +176,11 @@ fn determinants_with<const N: usize>(
     }
     let [r0, r1] = disc.supports.right.zero_components();
     let held = PAIRS.iter().position(|&pair| pair == (r0, r1)).unwrap_or(0);
+    let p = in_arrays(&p);
     std::array::from_fn(|lane| {
         let p = lane_of(&p, lane);
         factor[lane] * p[held] / norm(&p)
     })
-}
-
-/// T of a piece of segment `k` at each ω, entries row by row: from the
-/// table in lanes where every ω is within it, else each lane as
-/// [`Discretization::field_matrix`] gives it.
-#[inline(always)]
-fn field_entries<const N: usize>(
-    disc: &Discretization,
-    k: usize,
-    omegas: &[f64; N],
-    multiply_add: impl Fn(f64, f64, f64) -> f64,
-) -> [Lanes<N>; 16] {
-    if let Some(t) = disc
-        .fields
-        .get(k)
-        .and_then(|table| table.field_entries_at(omegas, multiply_add))
-    {
-        return t;
-    }
-    let mut t = [Lanes::splat(0.0); 16];
-    for (lane, &omega) in omegas.iter().enumerate() {
-        let matrix = disc.field_matrix(k, omega);
-        for (i, entry) in t.iter_mut().enumerate() {
-            entry.0[lane] = matrix[(i / 4, i % 4)];
-        }
-    }
-    t
 }
 
 fn plucker(z: &Matrix4x2<f64>) -> Plucker {
@@ -218,41 +227,55 @@ fn norm(p: &Plucker) -> f64 {
 /// In lanes, the largest is found in lanes, and only a lane that strayed
 /// is scaled, by its own power of two.
 #[inline(always)]
-fn rescaled<const N: usize>(p: [Lanes<N>; 6]) -> [Lanes<N>; 6] {
-    let largest = p.iter().fold(Lanes::splat(0.0), |m, v| v.abs_max(m));
+fn rescaled<const N: usize, V: InLanes<N>>(p: [V; 6]) -> [V; 6] {
+    let largest = p.iter().fold(V::splat(0.0), |m, &v| v.abs_max(m)).lanes();
     const FAR: f64 = 2.6e120; // 2^400
     let strayed = |l: f64| l > FAR || (l < 1.0 / FAR && l > 0.0);
-    if !largest.0.iter().any(|&l| strayed(l)) {
+    if !largest.iter().any(|&l| strayed(l)) {
         return p;
     }
-    let mut out = p;
-    for (lane, &l) in largest.0.iter().enumerate() {
+    let mut out = in_arrays(&p);
+    for (lane, &l) in largest.iter().enumerate() {
         if strayed(l) {
             let factor = 2f64.powi(-(l.log2().floor() as i32));
             for v in &mut out {
-                v.0[lane] *= factor;
+                v[lane] *= factor;
             }
         }
     }
-    out
+    in_vectors(&out)
 }
 
-fn lane_of<const N: usize>(p: &[Lanes<N>; 6], lane: usize) -> Plucker {
-    let mut out = [0.0; 6];
-    for (o, v) in out.iter_mut().zip(p) {
-        *o = v.0[lane];
+/// Lane `lane` of each of the values.
+fn lane_of<const N: usize, const M: usize>(values: &[[f64; N]; M], lane: usize) -> [f64; M] {
+    let mut out = [0.0; M];
+    for (o, v) in out.iter_mut().zip(values) {
+        *o = v[lane];
     }
     out
 }
 
-fn lane_compound<const N: usize>(c: &[[Lanes<N>; 6]; 6], lane: usize) -> Compound {
-    let mut out = [[0.0; 6]; 6];
-    for (o, row) in out.iter_mut().zip(c) {
-        *o = lane_of(row, lane);
+/// The values' lanes as arrays (loops, not `map`, which the compiler
+/// leaves out of line here, and the sweep around it unvectorised).
+#[inline(always)]
+fn in_arrays<const N: usize, const M: usize, V: InLanes<N>>(values: &[V; M]) -> [[f64; N]; M] {
+    let mut out = [[0.0; N]; M];
+    for (o, v) in out.iter_mut().zip(values) {
+        *o = v.lanes();
     }
     out
 }
 
-fn lane_matrix<const N: usize>(t: &[[Lanes<N>; 4]; 4], lane: usize) -> Matrix4<f64> {
-    Matrix4::from_fn(|r, c| t[r][c].0[lane])
+/// [`in_arrays`] back.
+#[inline(always)]
+fn in_vectors<const N: usize, const M: usize, V: InLanes<N>>(values: &[[f64; N]; M]) -> [V; M] {
+    let mut out = [V::splat(0.0); M];
+    for (o, &v) in out.iter_mut().zip(values) {
+        *o = V::from_lanes(v);
+    }
+    out
+}
+
+fn lane_matrix<const N: usize>(t: &[[[f64; N]; 4]; 4], lane: usize) -> Matrix4<f64> {
+    Matrix4::from_fn(|r, c| t[r][c][lane])
 }

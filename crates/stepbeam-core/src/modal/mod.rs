@@ -16,7 +16,9 @@ mod wittrick_williams;
 
 use crate::text;
 
-pub use compound::{DETERMINANTS_AT_ONCE, boundary_determinant, boundary_determinants};
+pub use compound::{
+    DETERMINANTS_AT_ONCE, boundary_determinant, boundary_determinants, boundary_determinants_eight,
+};
 pub use pieces::{Discretization, MAX_PIECES, SegmentPieces, TooManyPieces};
 pub use rigid::{rigid_body_mode_count, rigid_body_motions};
 pub use search::natural_frequencies;

@@ -9,6 +9,7 @@ use nalgebra::Matrix4;
 use super::stiffness::longest_piece_without_clamped_modes_m;
 use crate::field::{FieldAtLength, FieldEquations};
 use crate::model::{Attachment, Beam, BeamTheory, Hold, Supports};
+use crate::numerics::InLanes;
 
 /// The most pieces a beam may be cut into; more means a request beyond what
 /// the program resolves (an absurd number of modes for the geometry).
@@ -131,6 +132,40 @@ impl Discretization {
                 s.equations.field_matrix(omega, s.piece_length_m)
             }
         }
+    }
+
+    /// T of a piece of segment `k` at each ω, entries row by row, in
+    /// lanes: from the table where every ω is within it (its Horner step
+    /// `multiply_add`, in each lane what [`crate::numerics::horner_four`]
+    /// does on this CPU), else each lane as [`Discretization::field_matrix`]
+    /// gives it. Either way, lane l is `field_matrix(k, omegas[l])` bit for
+    /// bit.
+    #[inline(always)]
+    pub(super) fn field_entries<const N: usize, V: InLanes<N>>(
+        &self,
+        k: usize,
+        omegas: &[f64; N],
+        multiply_add: impl Fn(V, V, V) -> V,
+    ) -> [V; 16] {
+        if let Some(t) = self
+            .fields
+            .get(k)
+            .and_then(|table| table.field_entries_at(omegas, multiply_add))
+        {
+            return t;
+        }
+        let mut t = [[0.0; N]; 16];
+        for (lane, &omega) in omegas.iter().enumerate() {
+            let matrix = self.field_matrix(k, omega);
+            for (i, entry) in t.iter_mut().enumerate() {
+                entry[lane] = matrix[(i / 4, i % 4)];
+            }
+        }
+        let mut out = [V::splat(0.0); 16];
+        for (o, &lanes) in out.iter_mut().zip(&t) {
+            *o = V::from_lanes(lanes);
+        }
+        out
     }
 
     pub fn piece_count(&self) -> usize {

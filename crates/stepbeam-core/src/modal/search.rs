@@ -7,11 +7,13 @@
 //! is found twice, however close two frequencies are.
 
 use super::ModalError;
-use super::compound::{DETERMINANTS_AT_ONCE, boundary_determinant, boundary_determinants};
+use super::compound::{
+    DETERMINANTS_AT_ONCE, boundary_determinant, boundary_determinants, boundary_determinants_eight,
+};
 use super::pieces::Discretization;
 use super::rigid::rigid_body_mode_count;
 use crate::model::{Beam, BeamTheory};
-use crate::numerics::{Brent, BrentStep, brent};
+use crate::numerics::{Brent, BrentStep, brent, has_avx512};
 
 /// The first `count` natural frequencies (rad/s), lowest first, rigid-body
 /// modes included as 0, and the discretization valid up to the highest.
@@ -275,19 +277,30 @@ fn presolve(
     Ok(searches.into_iter().map(|(p, _)| p).collect())
 }
 
-/// The boundary determinant at each ω, [`DETERMINANTS_AT_ONCE`] at a time
-/// (one left over alone: a call padded with copies would cost more), into
-/// `values`.
+/// The boundary determinant at each ω into `values`: eight at a time
+/// where a call of eight costs about one of four ([`has_avx512`]),
+/// else [`DETERMINANTS_AT_ONCE`] at a time; one left over alone (a call
+/// padded with copies would cost more).
 fn determinants_into(disc: &Discretization, omegas: &[f64], values: &mut Vec<f64>) {
     values.clear();
-    for chunk in omegas.chunks(DETERMINANTS_AT_ONCE) {
-        if let [w] = chunk {
-            values.push(boundary_determinant(disc, *w));
-            continue;
+    let widest = if has_avx512() {
+        8
+    } else {
+        DETERMINANTS_AT_ONCE
+    };
+    for chunk in omegas.chunks(widest) {
+        let padded = |l: usize| chunk.get(l).copied().unwrap_or(chunk[0]);
+        match chunk.len() {
+            1 => values.push(boundary_determinant(disc, chunk[0])),
+            n if n <= DETERMINANTS_AT_ONCE => {
+                let batch: [f64; DETERMINANTS_AT_ONCE] = std::array::from_fn(padded);
+                values.extend_from_slice(&boundary_determinants(disc, &batch)[..n]);
+            }
+            n => {
+                let batch: [f64; 8] = std::array::from_fn(padded);
+                values.extend_from_slice(&boundary_determinants_eight(disc, &batch)[..n]);
+            }
         }
-        let batch: [f64; DETERMINANTS_AT_ONCE] =
-            std::array::from_fn(|l| chunk.get(l).copied().unwrap_or(chunk[0]));
-        values.extend_from_slice(&boundary_determinants(disc, &batch)[..chunk.len()]);
     }
 }
 

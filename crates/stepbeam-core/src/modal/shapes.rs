@@ -17,10 +17,11 @@ use super::pieces::{Discretization, SegmentPieces};
 use super::rigid::rigid_body_motions;
 use super::search::natural_frequencies;
 use super::table::ShapeTable;
-use super::transfer_sweep::{self, boundary_block};
+use super::transfer_sweep::{self, TransferSweep, boundary_block};
 use crate::derived::Derived;
 use crate::field::{FieldEquations, TabulatedWaves};
 use crate::model::{Attachment, Beam, BeamTheory, Supports, stations_m};
+use crate::numerics::has_avx512;
 use crate::statics::StaticBeam;
 
 /// A mode's (or a modal sum's) values at one point.
@@ -179,6 +180,22 @@ impl ModeSet {
             set.modes.push(m);
         }
 
+        // Eight modes' sweeps side by side where one AVX-512 register holds
+        // them (four at a time take theirs as they go otherwise).
+        let mut swept: Vec<Option<TransferSweep>> = frequencies.iter().map(|_| None).collect();
+        if has_avx512() {
+            let mut start = rigid_count;
+            while let Some(eight) = frequencies.get(start..start + 8) {
+                let omegas: [f64; 8] = std::array::from_fn(|l| eight[l]);
+                let Some(sweeps) = transfer_sweep::sweeps(&disc, &omegas) else {
+                    break;
+                };
+                for (slot, sweep) in swept[start..].iter_mut().zip(sweeps) {
+                    *slot = Some(sweep);
+                }
+                start += 8;
+            }
+        }
         let mut i = rigid_count;
         while i < frequencies.len() {
             // Four simple modes in a row are found together (i starts a
@@ -186,8 +203,12 @@ impl ModeSet {
             if let Some(four) = frequencies.get(i..i + 4)
                 && four.windows(2).all(|w| w[0] != w[1])
                 && frequencies.get(i + 4) != Some(&four[3])
-                && let Some(modes) =
-                    set.simple_modes_together(&disc, [four[0], four[1], four[2], four[3]], i + 1)
+                && let Some(modes) = set.simple_modes_together(
+                    &disc,
+                    [four[0], four[1], four[2], four[3]],
+                    i + 1,
+                    &mut swept,
+                )
             {
                 set.modes.extend(modes);
                 i += 4;
@@ -537,12 +558,24 @@ impl ModeSet {
         multiplicity: usize,
         mode_number: usize,
     ) -> Result<JointStates, ModalError> {
+        let sweep = transfer_sweep::sweep(disc, omega);
+        self.joint_states_of(disc, &sweep, omega, multiplicity, mode_number)
+    }
+
+    /// [`ModeSet::joint_states`] from the sweep at ω.
+    fn joint_states_of(
+        &self,
+        disc: &Discretization,
+        sweep: &TransferSweep,
+        omega: f64,
+        multiplicity: usize,
+        mode_number: usize,
+    ) -> Result<JointStates, ModalError> {
         let not_resolved = |reason: &str| ModalError::NotResolved {
             mode: mode_number,
             frequency_hz: omega / std::f64::consts::TAU,
             reason: reason.into(),
         };
-        let sweep = transfer_sweep::sweep(disc, omega);
         let pieces_total = sweep.back.len();
         // Each span of the beam ends at the right end or at a clamped
         // intermediate support, and vibrates alone; at a natural frequency
@@ -651,13 +684,28 @@ impl ModeSet {
         disc: &Discretization,
         omegas: [f64; N],
         first_mode: usize,
+        swept: &mut [Option<TransferSweep>],
     ) -> Option<[Mode; N]> {
+        // The N sweeps side by side where they can be, unless they were
+        // swept already.
+        let mine = &mut swept[first_mode - 1..first_mode - 1 + N];
+        if mine.iter().any(Option::is_none)
+            && let Some(sweeps) = transfer_sweep::sweeps(disc, &omegas)
+        {
+            for (slot, sweep) in mine.iter_mut().zip(sweeps) {
+                *slot = Some(sweep);
+            }
+        }
         let mut found = Vec::with_capacity(N);
         for (l, &omega) in omegas.iter().enumerate() {
             let JointStates {
                 waves,
                 mut of_each_mode,
-            } = self.joint_states(disc, omega, 1, first_mode + l).ok()?;
+            } = match &mine[l] {
+                Some(sweep) => self.joint_states_of(disc, sweep, omega, 1, first_mode + l),
+                None => self.joint_states(disc, omega, 1, first_mode + l),
+            }
+            .ok()?;
             found.push((waves, of_each_mode.pop()?));
         }
         let (pieces, finite) = carried(&Carry {

@@ -19,6 +19,7 @@ use nalgebra::{Matrix2, Matrix4, Matrix4x2, Vector2, Vector4};
 
 use super::pieces::Discretization;
 use crate::model::{Attachment, Hold};
+use crate::numerics::{InLanes, Lanes, Real};
 
 /// The result of one sweep at one ω.
 pub struct TransferSweep {
@@ -157,6 +158,206 @@ fn sweep_with(disc: &Discretization, omega: f64) -> TransferSweep {
     }
 }
 
+/// Sweeps at N frequencies at once, lane l [`sweep`] at `omegas[l]` bit for
+/// bit (its arithmetic in lanes, in nalgebra's order of operations); `None`
+/// where the beam has an intermediate support, whose reductions the caller
+/// then sweeps one frequency at a time. The chain from piece to piece (a QR
+/// step's square roots and divisions) is the same at every frequency: side
+/// by side, several run in about the time of one.
+pub(super) fn sweeps<const N: usize>(
+    disc: &Discretization,
+    omegas: &[f64; N],
+) -> Option<[TransferSweep; N]> {
+    if disc.holds.iter().any(Option::is_some) {
+        return None;
+    }
+    #[cfg(target_arch = "x86_64")]
+    {
+        if N == 8 && crate::numerics::has_avx512() {
+            let eight: [f64; 8] = std::array::from_fn(|l| omegas[l]);
+            // SAFETY: the CPU has just been found to have both features.
+            let swept: Vec<TransferSweep> = unsafe { sweeps_avx512(disc, &eight) }.into();
+            return swept.try_into().ok();
+        }
+        if crate::numerics::has_avx2_fma() {
+            // SAFETY: the CPU has just been found to have both features.
+            return Some(unsafe { sweeps_avx2(disc, omegas) });
+        }
+    }
+    Some(sweeps_with::<N, Lanes<N>>(disc, omegas, |a, b, c| {
+        a * b + c
+    }))
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn sweeps_avx2<const N: usize>(disc: &Discretization, omegas: &[f64; N]) -> [TransferSweep; N] {
+    sweeps_with::<N, Lanes<N>>(disc, omegas, Lanes::mul_add)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f,fma")]
+fn sweeps_avx512(disc: &Discretization, omegas: &[f64; 8]) -> [TransferSweep; 8] {
+    use crate::numerics::wide::F64x8;
+    sweeps_with::<8, F64x8>(disc, omegas, F64x8::mul_add)
+}
+
+/// A 4×2 basis in lanes, by rows.
+type BasisInLanes<V> = [[V; 2]; 4];
+
+/// [`sweep_with`] in lanes; `multiply_add` is the tables' Horner step.
+#[inline(always)]
+fn sweeps_with<const N: usize, V: InLanes<N>>(
+    disc: &Discretization,
+    omegas: &[f64; N],
+    multiply_add: impl Fn(V, V, V) -> V + Copy,
+) -> [TransferSweep; N] {
+    let scale = state_scale(disc);
+    let inverse = scale.map(|v| 1.0 / v);
+    let pieces = disc.piece_count();
+    let mut bases: [Vec<Matrix4x2<f64>>; N] =
+        std::array::from_fn(|_| Vec::with_capacity(pieces + 1));
+    let mut back: [Vec<Matrix2<f64>>; N] = std::array::from_fn(|_| Vec::with_capacity(pieces));
+    let mut start = [[[0.0; N]; 2]; 4];
+    for (l, &omega) in omegas.iter().enumerate() {
+        let left = left_basis(disc, omega, &scale);
+        for (r, row) in start.iter_mut().enumerate() {
+            for (c, entry) in row.iter_mut().enumerate() {
+                entry[l] = left[(r, c)];
+            }
+        }
+        bases[l].push(left);
+    }
+    let mut basis: BasisInLanes<V> = [[V::splat(0.0); 2]; 4];
+    for (row, lanes) in basis.iter_mut().zip(&start) {
+        for (entry, &lanes) in row.iter_mut().zip(lanes) {
+            *entry = V::from_lanes(lanes);
+        }
+    }
+    for (k, s) in disc.segments.iter().enumerate() {
+        let t: [V; 16] = disc.field_entries(k, omegas, multiply_add);
+        // `in_scaled_units`, entry by entry.
+        let mut scaled = [[V::splat(0.0); 4]; 4];
+        for (r, row) in scaled.iter_mut().enumerate() {
+            for (c, entry) in row.iter_mut().enumerate() {
+                *entry = t[4 * r + c] * scale[r] * inverse[c];
+            }
+        }
+        // The last piece's matrix after what is attached at its end, lane
+        // by lane (in one, the attachment's dynamic stiffness may vanish).
+        let joint = &disc.joints[k + 1];
+        let with_point = (!joint.is_nothing()).then(|| {
+            let mut product = [[[0.0; N]; 4]; 4];
+            for (l, &omega) in omegas.iter().enumerate() {
+                let piece = Matrix4::from_fn(|r, c| scaled[r][c].lanes()[l]);
+                let m = match scaled_point_matrix(joint, omega, &scale) {
+                    Some(point) => point * piece,
+                    None => piece,
+                };
+                for (r, row) in product.iter_mut().enumerate() {
+                    for (c, entry) in row.iter_mut().enumerate() {
+                        entry[l] = m[(r, c)];
+                    }
+                }
+            }
+            let mut out = [[V::splat(0.0); 4]; 4];
+            for (row, lanes) in out.iter_mut().zip(&product) {
+                for (entry, &lanes) in row.iter_mut().zip(lanes) {
+                    *entry = V::from_lanes(lanes);
+                }
+            }
+            out
+        });
+        for piece in 0..s.piece_count {
+            let step = match &with_point {
+                Some(m) if piece + 1 == s.piece_count => m,
+                _ => &scaled,
+            };
+            let (q, [r11, r12, r22]) = orthonormalised(&times_basis(step, &basis));
+            let mut q_lanes = [[[0.0; N]; 2]; 4];
+            for (row, lanes) in q_lanes.iter_mut().zip(&q) {
+                for (entry, v) in row.iter_mut().zip(lanes) {
+                    *entry = v.lanes();
+                }
+            }
+            for (l, bases) in bases.iter_mut().enumerate() {
+                bases.push(Matrix4x2::from_fn(|i, j| q_lanes[i][j][l]));
+            }
+            // R⁻¹ as nalgebra's `try_inverse` takes it (zeros where R is
+            // singular), R = [r₁₁ r₁₂; 0 r₂₂].
+            let zero = V::splat(0.0);
+            let determinant = r11 * r22 - zero * r12;
+            let entries = [
+                r22.divided_by(determinant).lanes(),
+                (-r12).divided_by(determinant).lanes(),
+                (-zero).divided_by(determinant).lanes(),
+                r11.divided_by(determinant).lanes(),
+            ];
+            let determinant = determinant.lanes();
+            for (l, back) in back.iter_mut().enumerate() {
+                back.push(if determinant[l] == 0.0 {
+                    Matrix2::zeros()
+                } else {
+                    Matrix2::new(entries[0][l], entries[1][l], entries[2][l], entries[3][l])
+                });
+            }
+            basis = q;
+        }
+    }
+    let (mut bases, mut back) = (bases.into_iter(), back.into_iter());
+    std::array::from_fn(|_| TransferSweep {
+        bases: bases.next().unwrap_or_default(),
+        back: back.next().unwrap_or_default(),
+        scale,
+        clamped: Vec::new(),
+    })
+}
+
+/// T Z in lanes, each entry summed from the first column on, as nalgebra's
+/// product sums it.
+#[inline(always)]
+fn times_basis<V: Real>(t: &[[V; 4]; 4], z: &BasisInLanes<V>) -> BasisInLanes<V> {
+    let mut out = [[V::splat(0.0); 2]; 4];
+    for (o, row) in out.iter_mut().zip(t) {
+        for (j, entry) in o.iter_mut().enumerate() {
+            *entry = ((row[0] * z[0][j] + row[1] * z[1][j]) + row[2] * z[2][j]) + row[3] * z[3][j];
+        }
+    }
+    out
+}
+
+/// [`orthonormalise`] in lanes: Q, and R's r₁₁, r₁₂, r₂₂.
+#[inline(always)]
+fn orthonormalised<const N: usize, V: InLanes<N>>(
+    w: &BasisInLanes<V>,
+) -> (BasisInLanes<V>, [V; 3]) {
+    // nalgebra's dot product of four: (x₀y₀ + x₂y₂) + (x₁y₁ + x₃y₃); its
+    // norm √(0 + x·x).
+    let dot = |x: [V; 4], y: [V; 4]| (x[0] * y[0] + x[2] * y[2]) + (x[1] * y[1] + x[3] * y[3]);
+    let norm = |x: [V; 4]| (V::splat(0.0) + dot(x, x)).sqrt();
+    let a = [w[0][0], w[1][0], w[2][0], w[3][0]];
+    let b = [w[0][1], w[1][1], w[2][1], w[3][1]];
+    let r11 = norm(a);
+    let q1 = a.map(|x| x.divided_by(r11));
+    let mut r12 = dot(q1, b);
+    let mut v = [V::splat(0.0); 4];
+    for ((v, &b), &q) in v.iter_mut().zip(&b).zip(&q1) {
+        *v = b - q * r12;
+    }
+    let again = dot(q1, v);
+    for (v, &q) in v.iter_mut().zip(&q1) {
+        *v = *v - q * again;
+    }
+    r12 = r12 + again;
+    let r22 = norm(v);
+    let q2 = v.map(|x| x.divided_by(r22));
+    let mut q = [[V::splat(0.0); 2]; 4];
+    for (row, (&x, &y)) in q.iter_mut().zip(q1.iter().zip(&q2)) {
+        *row = [x, y];
+    }
+    (q, [r11, r12, r22])
+}
+
 /// The states the left support admits: the unit vectors of its two free
 /// components, through what is attached at x = 0.
 pub(super) fn left_basis(
@@ -223,7 +424,9 @@ pub fn boundary_block(disc: &Discretization, basis: &Matrix4x2<f64>) -> Matrix2<
 }
 
 /// Thin QR of a 4×2 matrix by modified Gram–Schmidt with one
-/// re-orthogonalisation; R has a positive diagonal.
+/// re-orthogonalisation; R has a positive diagonal. Inlined: out of line,
+/// the count's sweep, compiled for AVX2, calls a copy compiled without.
+#[inline(always)]
 pub(super) fn orthonormalise(w: &Matrix4x2<f64>) -> (Matrix4x2<f64>, Matrix2<f64>) {
     let a = w.column(0).into_owned();
     let b = w.column(1).into_owned();
@@ -240,4 +443,93 @@ pub(super) fn orthonormalise(w: &Matrix4x2<f64>) -> (Matrix4x2<f64>, Matrix2<f64
         Matrix4x2::from_columns(&[q1, q2]),
         Matrix2::new(r11, r12, 0.0, r22),
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::{Attachment, BeamTheory};
+    use crate::scenario::{Draft, PRESETS};
+
+    /// The sweeps taken four and eight at a time (eight in one AVX-512
+    /// register where the CPU has it), each lane against the sweep at its
+    /// own ω alone: every basis and every way back, bit for bit, on every
+    /// built-in beam and on the paper's beam with a sprung mass and a
+    /// rotary inertia at a joint, both theories, the pieces tabulated and
+    /// not, the frequencies spread past the table's limit in one call;
+    /// and no answer where the beam has an intermediate support.
+    #[test]
+    fn sweeps_side_by_side_are_each_frequency_s_own() {
+        let mut beams: Vec<_> = PRESETS
+            .iter()
+            .map(|p| {
+                Draft::preset(p.name)
+                    .expect("preset")
+                    .validate()
+                    .expect("valid")
+                    .beam
+            })
+            .collect();
+        let mut attached = Draft::preset("paper")
+            .expect("preset")
+            .validate()
+            .expect("valid")
+            .beam;
+        attached.attachments.push(Attachment {
+            x_m: attached.segments[0].length_m,
+            mass_kg: 3.0,
+            rotary_inertia_kg_m2: 0.02,
+            stiffness_n_per_m: 2e5,
+            rotational_stiffness_n_m_per_rad: 0.0,
+        });
+        beams.push(attached);
+        let mut compared = 0;
+        for beam in &beams {
+            for theory in [BeamTheory::Timoshenko, BeamTheory::Euler] {
+                let top = 12_000.0;
+                let mut disc = Discretization::new(beam, theory, top).expect("pieces");
+                for tabulated in [false, true] {
+                    if tabulated {
+                        disc.tabulate_fields();
+                    }
+                    for i in 0..6 {
+                        let eight: [f64; 8] = std::array::from_fn(|l| {
+                            top * (0.02 + (i as f64 + 6.0 * l as f64) / 46.0)
+                        });
+                        let four: [f64; 4] = std::array::from_fn(|l| eight[2 * l + 1]);
+                        let together = (sweeps(&disc, &eight), sweeps(&disc, &four));
+                        let held = disc.holds.iter().any(Option::is_some);
+                        let (Some(eight_swept), Some(four_swept)) = together else {
+                            assert!(
+                                held,
+                                "no sweeps side by side on a beam without supports inside"
+                            );
+                            continue;
+                        };
+                        assert!(!held);
+                        let pairs = eight
+                            .iter()
+                            .zip(&eight_swept)
+                            .chain(four.iter().zip(&four_swept));
+                        for (&omega, lane) in pairs {
+                            let alone = sweep(&disc, omega);
+                            let bits =
+                                |m: &[f64]| m.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
+                            assert_eq!(lane.bases.len(), alone.bases.len());
+                            assert_eq!(lane.back.len(), alone.back.len());
+                            for (a, b) in lane.bases.iter().zip(&alone.bases) {
+                                assert_eq!(bits(a.as_slice()), bits(b.as_slice()), "ω = {omega}");
+                            }
+                            for (a, b) in lane.back.iter().zip(&alone.back) {
+                                assert_eq!(bits(a.as_slice()), bits(b.as_slice()), "ω = {omega}");
+                            }
+                            assert!(alone.clamped.is_empty() && lane.clamped.is_empty());
+                            compared += 1;
+                        }
+                    }
+                }
+            }
+        }
+        assert!(compared > 1000, "{compared}");
+    }
 }

@@ -151,7 +151,9 @@ impl Discretization {
 /// `scale`), restricted to the displacements not `held`: each held one's row
 /// and column are those of the identity, which adds a positive eigenvalue
 /// and changes no count. `None` where the free displacements cannot be
-/// imposed independently (U singular to rounding).
+/// imposed independently (U singular to rounding). Inlined into the count's
+/// sweep, compiled for AVX2, as [`orthonormalise`] is.
+#[inline(always)]
 fn condensed_stiffness(
     basis: &Matrix4x2<f64>,
     scale: &Vector4<f64>,

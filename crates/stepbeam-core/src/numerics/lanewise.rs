@@ -29,6 +29,19 @@ impl Real for f64 {
     }
 }
 
+/// N values in lanes, to and from plain arrays: what a sweep written for
+/// any number of lanes reads and writes lane by lane.
+pub(crate) trait InLanes<const N: usize>: Real {
+    fn from_lanes(v: [f64; N]) -> Self;
+    fn lanes(self) -> [f64; N];
+    /// The lane-wise largest of |self| and `floor` (f64::max in each lane).
+    fn abs_max(self, floor: Self) -> Self;
+    /// self / other in each lane, correctly rounded.
+    fn divided_by(self, other: Self) -> Self;
+    /// √self in each lane, correctly rounded.
+    fn sqrt(self) -> Self;
+}
+
 /// `N` independent values, one per lane.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct Lanes<const N: usize>(pub [f64; N]);
@@ -42,11 +55,49 @@ impl<const N: usize> Lanes<N> {
         }
         Lanes(out)
     }
+}
 
-    /// The lane-wise largest of |self| and `floor` (f64::max in each lane).
+impl<const N: usize> Lanes<N> {
+    /// self · b + c in each lane, rounded once ([`f64::mul_add`]): the
+    /// tables' Horner step where the CPU fuses it.
     #[inline(always)]
-    pub(crate) fn abs_max(self, floor: Lanes<N>) -> Lanes<N> {
+    pub(crate) fn mul_add(self, b: Lanes<N>, c: Lanes<N>) -> Lanes<N> {
+        let mut out = self.0;
+        for (o, (b, c)) in out.iter_mut().zip(b.0.iter().zip(c.0)) {
+            *o = o.mul_add(*b, c);
+        }
+        Lanes(out)
+    }
+}
+
+impl<const N: usize> InLanes<N> for Lanes<N> {
+    #[inline(always)]
+    fn from_lanes(v: [f64; N]) -> Lanes<N> {
+        Lanes(v)
+    }
+
+    #[inline(always)]
+    fn lanes(self) -> [f64; N] {
+        self.0
+    }
+
+    #[inline(always)]
+    fn abs_max(self, floor: Lanes<N>) -> Lanes<N> {
         self.zip(floor, |v, m| m.max(v.abs()))
+    }
+
+    #[inline(always)]
+    fn divided_by(self, other: Lanes<N>) -> Lanes<N> {
+        self.zip(other, |a, b| a / b)
+    }
+
+    #[inline(always)]
+    fn sqrt(self) -> Lanes<N> {
+        let mut out = self.0;
+        for a in &mut out {
+            *a = a.sqrt();
+        }
+        Lanes(out)
     }
 }
 

@@ -1,7 +1,7 @@
 //! Small numerical tools the physics needs: Gauss–Legendre quadrature, a
 //! bracketing root finder, the dot product of short vectors, four
-//! polynomials at once, and four lanes of AVX2 arithmetic for the
-//! transit's per-step kernels.
+//! polynomials at once, four lanes of AVX2 arithmetic for the transit's
+//! per-step kernels, and eight of AVX-512 for the modal analysis's.
 
 #[cfg(target_arch = "x86_64")]
 pub(crate) mod lanes;
@@ -9,9 +9,11 @@ mod lanewise;
 mod quadrature;
 mod roots;
 mod vector;
+#[cfg(target_arch = "x86_64")]
+pub(crate) mod wide;
 
-pub(crate) use lanewise::{Lanes, Real};
+pub(crate) use lanewise::{InLanes, Lanes, Real};
 pub use quadrature::GaussLegendre;
 pub use roots::{Brent, BrentStep, brent};
 pub(crate) use vector::lanes_total;
-pub use vector::{add_columns, dot, has_avx2_fma, horner_four};
+pub use vector::{add_columns, dot, has_avx2_fma, has_avx512, horner_four};

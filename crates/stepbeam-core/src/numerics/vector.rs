@@ -41,6 +41,21 @@ pub fn has_avx2_fma() -> bool {
     }
 }
 
+/// Whether this CPU has AVX-512F and fused multiply-adds: the kernels
+/// written for eight lanes then hold them in one register, and cost about
+/// what four lanes cost in AVX2.
+#[inline]
+pub fn has_avx512() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        std::arch::is_x86_feature_detected!("avx512f") && std::arch::is_x86_feature_detected!("fma")
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        false
+    }
+}
+
 /// `sum[j] += Σᵢ coefficients[i] · columns[i·p + j]`, p = sum.len(): a
 /// matrix stored by columns times a vector, added. With AVX2 and fused
 /// multiply-adds where the CPU has them.

@@ -226,13 +226,16 @@ proptest! {
     /// bearings' reductions keep two of six coordinates), that is, a
     /// frequency to 10⁻¹⁰ of itself, not a disagreement of the two methods.
     /// 5000 cases passed when this was changed; 24 run each time. The same
-    /// frequencies taken four at a time give each one's value bit for bit.
+    /// frequencies taken four, and eight, at a time give each one's value bit
+    /// for bit.
     #[test]
     fn the_compound_determinant_is_the_orthonormalised_one(
         beam in beam_with_supports(),
         at in 0.05_f64..0.95,
     ) {
-        use stepbeam_core::modal::{Discretization, boundary_determinant, boundary_determinants};
+        use stepbeam_core::modal::{
+            Discretization, boundary_determinant, boundary_determinants, boundary_determinants_eight,
+        };
         use stepbeam_core::model::Attachment;
         let mut beam = beam;
         let length = beam.length_m();
@@ -270,6 +273,12 @@ proptest! {
                     let omegas = std::array::from_fn(|lane| top * (k as f64 + 15.0 * lane as f64 + 0.5) / 60.0);
                     let together = boundary_determinants(&disc, &omegas);
                     for (lane, &w) in omegas.iter().enumerate() {
+                        prop_assert_eq!(together[lane].to_bits(), boundary_determinant(&disc, w).to_bits(), "ω = {}", w);
+                    }
+                    // Eight at a time (one AVX-512 register where the CPU has it).
+                    let eight: [f64; 8] = std::array::from_fn(|lane| top * (k as f64 + 7.5 * lane as f64 + 0.25) / 60.0);
+                    let together = boundary_determinants_eight(&disc, &eight);
+                    for (lane, &w) in eight.iter().enumerate() {
                         prop_assert_eq!(together[lane].to_bits(), boundary_determinant(&disc, w).to_bits(), "ω = {}", w);
                     }
                 }

@@ -7,7 +7,7 @@ use nalgebra::Matrix4;
 use stepbeam_core::field::FieldEquations;
 use stepbeam_core::modal::{
     DETERMINANTS_AT_ONCE, Discretization, ModalValue, ModeSet, boundary_determinant,
-    boundary_determinants, natural_frequencies,
+    boundary_determinants, boundary_determinants_eight, natural_frequencies,
 };
 use stepbeam_core::model::{Beam, BeamTheory, Support, Supports};
 use stepbeam_core::numerics::GaussLegendre;
@@ -157,15 +157,24 @@ fn determinants_taken_together_are_each_frequency_s_own() {
                         let omegas: [f64; DETERMINANTS_AT_ONCE] = std::array::from_fn(|lane| {
                             1.1 * omega_max * ((i as f64 + 0.37 * lane as f64) / 100.0) % 1.1
                         });
+                        // And eight at a time, in one register where the
+                        // CPU has AVX-512 (else two calls of four).
+                        let eight: [f64; 8] = std::array::from_fn(|lane| {
+                            1.1 * omega_max * ((i as f64 + 0.23 * lane as f64) / 100.0) % 1.1
+                        });
                         let together = boundary_determinants(disc, &omegas);
-                        for (lane, &omega) in omegas.iter().enumerate() {
+                        let together_eight = boundary_determinants_eight(disc, &eight);
+                        let pairs = omegas
+                            .iter()
+                            .zip(together)
+                            .chain(eight.iter().zip(together_eight));
+                        for (&omega, together) in pairs {
                             let alone = boundary_determinant(disc, omega);
                             assert_eq!(
-                                together[lane].to_bits(),
+                                together.to_bits(),
                                 alone.to_bits(),
-                                "{}, {theory}, {count} modes, ω = {omega}: {} together, {alone} alone",
+                                "{}, {theory}, {count} modes, ω = {omega}: {together} together, {alone} alone",
                                 name,
-                                together[lane]
                             );
                             compared += 1;
                         }
