@@ -191,7 +191,19 @@ proptest! {
         let elements = mesh_for(&beam, tmm[count - 1] * 1.05);
         let fine = refined(&beam, &elements);
         let model = FemBeam::with_elements(&fine, BeamTheory::Timoshenko, &vec![1; fine.segments.len()]).expect("mesh");
-        let fem = fem_modes(&model, count + 1).expect("fem").omegas_rad_s;
+        // A link far thinner than its ends (a dumbbell's 2.5 mm between two
+        // 50 mm ends) puts λ_max/λ_min of the fine mesh beyond what double
+        // precision resolves: the elements refuse, as they must, and there is
+        // nothing to compare with. The transfer matrices answered above; such
+        // a case is drawn again (proptest fails the test if too many are).
+        let fem = match fem_modes(&model, count + 1) {
+            Ok(modes) => modes.omegas_rad_s,
+            Err(fem::FemError::IllConditioned { .. }) => {
+                prop_assume!(false, "the fine mesh is too ill-conditioned to answer");
+                unreachable!("prop_assume returns")
+            }
+            Err(e) => panic!("fem: {e}"),
+        };
         for i in 0..count {
             if tmm[i] == 0.0 || fem[i] == 0.0 {
                 prop_assert_eq!(tmm[i], fem[i], "rigid-body mode {}", i + 1);
