@@ -187,7 +187,7 @@ struct Presolved {
 /// bracket holds it alone (the same counts, in the same order, since the
 /// root finder adds none), until a mode needs more than counting. Then
 /// Brent's method in all those brackets side by side, their determinants
-/// evaluated [`DETERMINANTS_AT_ONCE`] frequencies at a time: each search
+/// evaluated several frequencies at a time ([`determinants_into`]): each search
 /// takes the iterates it would take alone, so the roots are the same, bit
 /// for bit. What needs more (no sign change in a bracket, frequencies
 /// closer than counting separates) the loop does as before.
