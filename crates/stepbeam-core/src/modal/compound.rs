@@ -22,7 +22,7 @@ use nalgebra::{Matrix4, Matrix4x2};
 use super::pieces::Discretization;
 use super::transfer_sweep::{left_basis, scaled_point_matrix, state_scale};
 use crate::model::Hold;
-use crate::numerics::{InLanes, Lanes, Real};
+use crate::numerics::{InLanes, Lanes, Real, in_arrays, in_vectors, lane_matrix, lane_of};
 
 /// The index pairs (i, j), i < j, in the order of the coordinates.
 const PAIRS: [(usize, usize); 6] = [(0, 1), (0, 2), (0, 3), (1, 2), (1, 3), (2, 3)];
@@ -244,38 +244,4 @@ fn rescaled<const N: usize, V: InLanes<N>>(p: [V; 6]) -> [V; 6] {
         }
     }
     in_vectors(&out)
-}
-
-/// Lane `lane` of each of the values.
-fn lane_of<const N: usize, const M: usize>(values: &[[f64; N]; M], lane: usize) -> [f64; M] {
-    let mut out = [0.0; M];
-    for (o, v) in out.iter_mut().zip(values) {
-        *o = v[lane];
-    }
-    out
-}
-
-/// The values' lanes as arrays (loops, not `map`, which the compiler
-/// leaves out of line here, and the sweep around it unvectorised).
-#[inline(always)]
-fn in_arrays<const N: usize, const M: usize, V: InLanes<N>>(values: &[V; M]) -> [[f64; N]; M] {
-    let mut out = [[0.0; N]; M];
-    for (o, v) in out.iter_mut().zip(values) {
-        *o = v.lanes();
-    }
-    out
-}
-
-/// [`in_arrays`] back.
-#[inline(always)]
-fn in_vectors<const N: usize, const M: usize, V: InLanes<N>>(values: &[[f64; N]; M]) -> [V; M] {
-    let mut out = [V::splat(0.0); M];
-    for (o, &v) in out.iter_mut().zip(values) {
-        *o = V::from_lanes(v);
-    }
-    out
-}
-
-fn lane_matrix<const N: usize>(t: &[[[f64; N]; 4]; 4], lane: usize) -> Matrix4<f64> {
-    Matrix4::from_fn(|r, c| t[r][c][lane])
 }

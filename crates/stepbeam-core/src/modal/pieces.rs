@@ -9,7 +9,7 @@ use nalgebra::Matrix4;
 use super::stiffness::longest_piece_without_clamped_modes_m;
 use crate::field::{FieldAtLength, FieldEquations};
 use crate::model::{Attachment, Beam, BeamTheory, Hold, Supports};
-use crate::numerics::InLanes;
+use crate::numerics::{InLanes, in_vectors};
 
 /// The most pieces a beam may be cut into; more means a request beyond what
 /// the program resolves (an absurd number of modes for the geometry).
@@ -161,11 +161,7 @@ impl Discretization {
                 entry[lane] = matrix[(i / 4, i % 4)];
             }
         }
-        let mut out = [V::splat(0.0); 16];
-        for (o, &lanes) in out.iter_mut().zip(&t) {
-            *o = V::from_lanes(lanes);
-        }
-        out
+        in_vectors(&t)
     }
 
     pub fn piece_count(&self) -> usize {

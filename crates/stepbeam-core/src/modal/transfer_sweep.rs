@@ -19,7 +19,7 @@ use nalgebra::{Matrix2, Matrix4, Matrix4x2, Vector2, Vector4};
 
 use super::pieces::Discretization;
 use crate::model::{Attachment, Hold};
-use crate::numerics::{InLanes, Lanes, Real};
+use crate::numerics::{InLanes, Lanes, Real, in_arrays, in_vectors, lane_matrix};
 
 /// The result of one sweep at one ω.
 pub struct TransferSweep {
@@ -228,12 +228,7 @@ fn sweeps_with<const N: usize, V: InLanes<N>>(
         }
         bases[l].push(left);
     }
-    let mut basis: BasisInLanes<V> = [[V::splat(0.0); 2]; 4];
-    for (row, lanes) in basis.iter_mut().zip(&start) {
-        for (entry, &lanes) in row.iter_mut().zip(lanes) {
-            *entry = V::from_lanes(lanes);
-        }
-    }
+    let mut basis: BasisInLanes<V> = start.map(|row| in_vectors(&row));
     for (k, s) in disc.segments.iter().enumerate() {
         let t: [V; 16] = disc.field_entries(k, omegas, multiply_add);
         // `in_scaled_units`, entry by entry.
@@ -247,9 +242,10 @@ fn sweeps_with<const N: usize, V: InLanes<N>>(
         // by lane (in one, the attachment's dynamic stiffness may vanish).
         let joint = &disc.joints[k + 1];
         let with_point = (!joint.is_nothing()).then(|| {
+            let pieces = scaled.map(|row| in_arrays(&row));
             let mut product = [[[0.0; N]; 4]; 4];
             for (l, &omega) in omegas.iter().enumerate() {
-                let piece = Matrix4::from_fn(|r, c| scaled[r][c].lanes()[l]);
+                let piece = lane_matrix(&pieces, l);
                 let m = match scaled_point_matrix(joint, omega, &scale) {
                     Some(point) => point * piece,
                     None => piece,
@@ -260,13 +256,7 @@ fn sweeps_with<const N: usize, V: InLanes<N>>(
                     }
                 }
             }
-            let mut out = [[V::splat(0.0); 4]; 4];
-            for (row, lanes) in out.iter_mut().zip(&product) {
-                for (entry, &lanes) in row.iter_mut().zip(lanes) {
-                    *entry = V::from_lanes(lanes);
-                }
-            }
-            out
+            product.map(|row| in_vectors(&row))
         });
         for piece in 0..s.piece_count {
             let step = match &with_point {
@@ -274,12 +264,7 @@ fn sweeps_with<const N: usize, V: InLanes<N>>(
                 _ => &scaled,
             };
             let (q, [r11, r12, r22]) = orthonormalised(&times_basis(step, &basis));
-            let mut q_lanes = [[[0.0; N]; 2]; 4];
-            for (row, lanes) in q_lanes.iter_mut().zip(&q) {
-                for (entry, v) in row.iter_mut().zip(lanes) {
-                    *entry = v.lanes();
-                }
-            }
+            let q_lanes = q.map(|row| in_arrays(&row));
             for (l, bases) in bases.iter_mut().enumerate() {
                 bases.push(Matrix4x2::from_fn(|i, j| q_lanes[i][j][l]));
             }

@@ -9,6 +9,8 @@
 
 use std::ops::{Add, Mul, Neg, Sub};
 
+use nalgebra::Matrix4;
+
 /// What the shared code needs of a number: the field operations, a scale
 /// by a plain f64, and a plain f64 made one.
 pub(crate) trait Real:
@@ -48,6 +50,15 @@ pub(crate) struct Lanes<const N: usize>(pub [f64; N]);
 
 impl<const N: usize> Lanes<N> {
     #[inline(always)]
+    fn each(self, op: impl Fn(f64) -> f64) -> Lanes<N> {
+        let mut out = self.0;
+        for a in &mut out {
+            *a = op(*a);
+        }
+        Lanes(out)
+    }
+
+    #[inline(always)]
     fn zip(self, other: Lanes<N>, op: impl Fn(f64, f64) -> f64) -> Lanes<N> {
         let mut out = self.0;
         for (a, b) in out.iter_mut().zip(other.0) {
@@ -55,9 +66,7 @@ impl<const N: usize> Lanes<N> {
         }
         Lanes(out)
     }
-}
 
-impl<const N: usize> Lanes<N> {
     /// self · b + c in each lane, rounded once ([`f64::mul_add`]): the
     /// tables' Horner step where the CPU fuses it.
     #[inline(always)]
@@ -93,11 +102,7 @@ impl<const N: usize> InLanes<N> for Lanes<N> {
 
     #[inline(always)]
     fn sqrt(self) -> Lanes<N> {
-        let mut out = self.0;
-        for a in &mut out {
-            *a = a.sqrt();
-        }
-        Lanes(out)
+        self.each(f64::sqrt)
     }
 }
 
@@ -137,11 +142,7 @@ impl<const N: usize> Neg for Lanes<N> {
     type Output = Lanes<N>;
     #[inline(always)]
     fn neg(self) -> Lanes<N> {
-        let mut out = self.0;
-        for a in &mut out {
-            *a = -*a;
-        }
-        Lanes(out)
+        self.each(|a| -a)
     }
 }
 
@@ -150,6 +151,48 @@ impl<const N: usize> Real for Lanes<N> {
     fn splat(x: f64) -> Lanes<N> {
         Lanes([x; N])
     }
+}
+
+/// The values' lanes as arrays. Loops, not `map`: the compiler leaves a
+/// `map` out of line here, and the sweep around it unvectorised.
+#[inline(always)]
+pub(crate) fn in_arrays<const N: usize, const M: usize, V: InLanes<N>>(
+    values: &[V; M],
+) -> [[f64; N]; M] {
+    let mut out = [[0.0; N]; M];
+    for (o, v) in out.iter_mut().zip(values) {
+        *o = v.lanes();
+    }
+    out
+}
+
+/// [`in_arrays`] back.
+#[inline(always)]
+pub(crate) fn in_vectors<const N: usize, const M: usize, V: InLanes<N>>(
+    values: &[[f64; N]; M],
+) -> [V; M] {
+    let mut out = [V::splat(0.0); M];
+    for (o, &v) in out.iter_mut().zip(values) {
+        *o = V::from_lanes(v);
+    }
+    out
+}
+
+/// Lane `lane` of each of the values.
+pub(crate) fn lane_of<const N: usize, const M: usize>(
+    values: &[[f64; N]; M],
+    lane: usize,
+) -> [f64; M] {
+    let mut out = [0.0; M];
+    for (o, v) in out.iter_mut().zip(values) {
+        *o = v[lane];
+    }
+    out
+}
+
+/// Lane `lane` of a 4×4 matrix in lanes (by rows).
+pub(crate) fn lane_matrix<const N: usize>(t: &[[[f64; N]; 4]; 4], lane: usize) -> Matrix4<f64> {
+    Matrix4::from_fn(|r, c| t[r][c][lane])
 }
 
 #[cfg(test)]

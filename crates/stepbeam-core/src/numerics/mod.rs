@@ -12,7 +12,7 @@ mod vector;
 #[cfg(target_arch = "x86_64")]
 pub(crate) mod wide;
 
-pub(crate) use lanewise::{InLanes, Lanes, Real};
+pub(crate) use lanewise::{InLanes, Lanes, Real, in_arrays, in_vectors, lane_matrix, lane_of};
 pub use quadrature::GaussLegendre;
 pub use roots::{Brent, BrentStep, brent};
 pub(crate) use vector::lanes_total;
