@@ -5,6 +5,7 @@
 
 mod carry;
 mod compound;
+mod estimate;
 mod pieces;
 mod rigid;
 mod search;

@@ -10,6 +10,7 @@ use super::ModalError;
 use super::compound::{
     DETERMINANTS_AT_ONCE, boundary_determinant, boundary_determinants, boundary_determinants_eight,
 };
+use super::estimate::ModeCountEstimate;
 use super::pieces::Discretization;
 use super::rigid::rigid_body_mode_count;
 use crate::model::{Beam, BeamTheory};
@@ -23,7 +24,8 @@ pub fn natural_frequencies(
     count: usize,
 ) -> Result<(Vec<f64>, Discretization), ModalError> {
     let rigid = rigid_body_mode_count(beam);
-    let mut omega_hi = initial_upper_bound(beam, count);
+    let estimate = ModeCountEstimate::new(beam, theory);
+    let mut omega_hi = first_trial(&estimate, beam, count);
     if count <= rigid {
         // Only rigid-body modes asked: they are 0, and nothing is counted.
         return Ok((vec![0.0; count], cut(beam, theory, omega_hi, count)?));
@@ -36,7 +38,7 @@ pub fn natural_frequencies(
         if top.1 >= count {
             break (disc, top);
         }
-        omega_hi *= 2.0;
+        omega_hi = next_trial_above(&estimate, omega_hi, count - top.1);
         if !omega_hi.is_finite() {
             return Err(ModalError::NoUpperBound {
                 mode: count,
@@ -52,13 +54,20 @@ pub fn natural_frequencies(
 
     // The guess can be far above the highest frequency sought, and the
     // pieces are cut for it: narrow it to within 10 % by counting (cheap),
-    // then cut the pieces again for the narrower bound.
-    let (mut lo_w, mut hi_w) = (0.0, top.0);
+    // then cut the pieces again for the narrower bound. The first few
+    // trials are taken where the estimate puts the count-th frequency,
+    // then the bracket is halved (in log ω), whatever the estimate says.
+    let (mut lo_w, mut hi_w, mut hi_count) = (0.0, top.0, top.1);
+    let mut narrowings = 0;
     while hi_w > 1.1 * lo_w && hi_w - lo_w > 1e-9 * hi_w {
-        let mid = if lo_w == 0.0 {
-            0.5 * hi_w
-        } else {
-            lo_w.sqrt() * hi_w.sqrt()
+        narrowings += 1;
+        let guided = (narrowings <= GUIDED_NARROWINGS)
+            .then(|| just_above(&estimate, hi_w, hi_count, count))
+            .filter(|&w| lo_w < w && w < hi_w);
+        let mid = match guided {
+            Some(w) => w,
+            None if lo_w == 0.0 => 0.5 * hi_w,
+            None => lo_w.sqrt() * hi_w.sqrt(),
         };
         // No progress (the bracket at the resolution of the numbers), or a
         // frequency so low its square underflows: the bracket is as narrow
@@ -69,7 +78,7 @@ pub fn natural_frequencies(
         let evaluated = count_near(&disc, mid, count)?;
         insert_known(&mut known, evaluated);
         if evaluated.1 >= count {
-            hi_w = evaluated.0;
+            (hi_w, hi_count) = (evaluated.0, evaluated.1);
         } else {
             lo_w = evaluated.0;
         }
@@ -409,9 +418,45 @@ fn count_near(disc: &Discretization, omega: f64, mode: usize) -> Result<Known, M
     })
 }
 
+/// How many of the narrowing's trials the estimate places.
+const GUIDED_NARROWINGS: usize = 3;
+
+/// The first trial: where the estimate puts one mode more than `count`
+/// (above the count-th frequency of every uniform beam, and of most
+/// stepped ones), else the bound below.
+fn first_trial(estimate: &ModeCountEstimate, beam: &Beam, count: usize) -> f64 {
+    estimate
+        .frequency_at(count as f64 + 1.0, 1.0)
+        .unwrap_or_else(|| initial_upper_bound(beam, count))
+}
+
+/// The next trial above `omega`, where `missing` more frequencies were
+/// wanted: that many more half-wavelengths and one to spare where that is
+/// at least 10 % higher, else twice `omega` (the trials grow without bound).
+fn next_trial_above(estimate: &ModeCountEstimate, omega: f64, missing: usize) -> f64 {
+    let wanted = estimate.at(omega) + missing as f64 + 1.0;
+    match estimate.frequency_at(wanted, omega) {
+        Some(w) if w > 1.1 * omega => w,
+        _ => 2.0 * omega,
+    }
+}
+
+/// A trial just above the `count`-th frequency, from a count `hi_count` ≥
+/// `count` at `hi_w`: that point taken to sit halfway between two of the
+/// estimate's modes, the count-th a quarter mode above its own place, and
+/// no higher than 9 % below `hi_w` (a count below `count` there closes the
+/// 10 % bracket at once).
+fn just_above(estimate: &ModeCountEstimate, hi_w: f64, hi_count: usize, count: usize) -> f64 {
+    let place = estimate.at(hi_w) - (hi_count - count) as f64 - 0.5;
+    let guess = estimate
+        .frequency_at(place + 0.25, hi_w)
+        .unwrap_or(f64::INFINITY);
+    guess.min(hi_w / 1.09)
+}
+
 /// A first guess above the `count`-th frequency, from the Euler frequency of a
 /// uniform free–free beam with the stiffest section and the least mass,
-/// ((n + 1)π/L)² √(EI/μ); doubled by the caller as long as it is too low.
+/// ((n + 1)π/L)² √(EI/μ), where the estimate of the mode count finds none.
 fn initial_upper_bound(beam: &Beam, count: usize) -> f64 {
     let length = beam.length_m();
     let ratio = beam

@@ -513,9 +513,7 @@ impl ModeSet {
             }
             let norm = self.inner_product(&m, &m).sqrt();
             if norm > 0.0 && norm.is_finite() {
-                for p in &mut m.pieces {
-                    *p /= norm;
-                }
+                divide_by_norm(&mut m.pieces, norm);
                 out.push(m);
             }
         }
@@ -728,12 +726,21 @@ impl ModeSet {
             if !(norm > 0.0 && norm.is_finite()) {
                 return None;
             }
-            for p in &mut m.pieces {
-                *p /= norm;
-            }
+            divide_by_norm(&mut m.pieces, norm);
             normalised.push(m);
         }
         normalised.try_into().ok()
+    }
+}
+
+/// Every stored entry divided by the mode's norm, as a product with its
+/// reciprocal: a division per entry is most of what normalising costs
+/// (the divider takes the same cycles an entry at any vector width), and
+/// the product is within an ulp of the quotient.
+fn divide_by_norm(pieces: &mut [Matrix4<f64>], norm: f64) {
+    let reciprocal = 1.0 / norm;
+    for p in pieces {
+        *p *= reciprocal;
     }
 }
 
