@@ -1,10 +1,11 @@
 //! How many natural frequencies lie below ω, estimated from the waves alone
 //! (Weyl's law): z(ω) = Σ L·k(ω)/π over the segments, k the wavenumbers that
 //! propagate at ω. The n-th frequency of a uniform beam sits near z = n − ½
-//! (clamped–free), z = n (pinned–pinned) or z = n + ½ (clamped–clamped); a
-//! stepped one near the same, within a mode or so where intermediate
-//! supports hold it. The search takes its first trial frequencies from this
-//! and then counts exactly: a poor estimate costs counts, never a mode.
+//! (clamped–free), z = n (pinned–pinned) or z = n + ½ (clamped–clamped);
+//! the first 20 of every built-in beam lie within z = n − 2.1 (a heavy
+//! muzzle brake) to n + 1.05 (intermediate supports). The search takes its
+//! first trial frequencies from this and then counts exactly: a poor
+//! estimate costs counts, never a mode.
 
 use crate::field::FieldEquations;
 use crate::model::{Beam, BeamTheory};
