@@ -56,7 +56,8 @@ pub fn natural_frequencies(
     // pieces are cut for it: narrow it to within 10 % by counting (cheap),
     // then cut the pieces again for the narrower bound. The first few
     // trials are taken where the estimate puts the count-th frequency,
-    // then the bracket is halved (in log ω), whatever the estimate says.
+    // then the bracket is halved (in log ω once lo is above 0), whatever
+    // the estimate says.
     let (mut lo_w, mut hi_w, mut hi_count) = (0.0, top.0, top.1);
     let mut narrowings = 0;
     while hi_w > 1.1 * lo_w && hi_w - lo_w > 1e-9 * hi_w {
