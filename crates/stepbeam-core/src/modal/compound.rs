@@ -20,7 +20,9 @@
 use nalgebra::{Matrix4, Matrix4x2};
 
 use super::pieces::Discretization;
-use super::transfer_sweep::{left_basis, scaled_point_matrix, state_scale};
+use super::transfer_sweep::{
+    in_scaled_units_in_lanes, left_basis, scaled_point_matrix, state_scale,
+};
 use crate::model::Hold;
 use crate::numerics::{InLanes, Lanes, Real, in_arrays, in_vectors, lane_matrix, lane_of};
 
@@ -118,13 +120,7 @@ fn determinants_with<const N: usize, V: InLanes<N>>(
     let mut factor = [1.0; N];
     for (k, s) in disc.segments.iter().enumerate() {
         let t: [V; 16] = disc.field_entries(k, omegas, multiply_add);
-        // `in_scaled_units`, entry by entry.
-        let mut scaled = [[V::splat(0.0); 4]; 4];
-        for (r, row) in scaled.iter_mut().enumerate() {
-            for (c, entry) in row.iter_mut().enumerate() {
-                *entry = t[4 * r + c] * scale[r] * inverse[c];
-            }
-        }
+        let scaled = in_scaled_units_in_lanes(&t, &scale, &inverse);
         let step = compound_of_rows(&scaled);
         let joint = &disc.joints[k + 1];
         for piece in 0..s.piece_count {

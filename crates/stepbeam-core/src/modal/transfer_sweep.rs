@@ -231,13 +231,7 @@ fn sweeps_with<const N: usize, V: InLanes<N>>(
     let mut basis: BasisInLanes<V> = start.map(|row| in_vectors(&row));
     for (k, s) in disc.segments.iter().enumerate() {
         let t: [V; 16] = disc.field_entries(k, omegas, multiply_add);
-        // `in_scaled_units`, entry by entry.
-        let mut scaled = [[V::splat(0.0); 4]; 4];
-        for (r, row) in scaled.iter_mut().enumerate() {
-            for (c, entry) in row.iter_mut().enumerate() {
-                *entry = t[4 * r + c] * scale[r] * inverse[c];
-            }
-        }
+        let scaled = in_scaled_units_in_lanes(&t, &scale, &inverse);
         // The last piece's matrix after what is attached at its end, lane
         // by lane (in one, the attachment's dynamic stiffness may vanish).
         let joint = &disc.joints[k + 1];
@@ -395,6 +389,23 @@ pub(super) fn in_scaled_units(t: &Matrix4<f64>, scale: &Vector4<f64>) -> Matrix4
     // The reciprocals once: sixteen divisions cost more than the rest.
     let inverse = scale.map(|v| 1.0 / v);
     Matrix4::from_fn(|r, c| t[(r, c)] * scale[r] * inverse[c])
+}
+
+/// [`in_scaled_units`] in lanes, on T's entries row by row: in each lane
+/// the same products; `inverse` holds the reciprocals of `scale`.
+#[inline(always)]
+pub(super) fn in_scaled_units_in_lanes<V: Real>(
+    t: &[V; 16],
+    scale: &Vector4<f64>,
+    inverse: &Vector4<f64>,
+) -> [[V; 4]; 4] {
+    let mut scaled = [[V::splat(0.0); 4]; 4];
+    for (r, row) in scaled.iter_mut().enumerate() {
+        for (c, entry) in row.iter_mut().enumerate() {
+            *entry = t[4 * r + c] * scale[r] * inverse[c];
+        }
+    }
+    scaled
 }
 
 /// The rows of a basis that the right support sets to zero.
