@@ -17,7 +17,7 @@ pub enum Row {
 }
 
 /// The muzzle (x = L) at one time.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct MuzzleSample {
     pub deflection_m: f64,
     /// ∂y/∂x of the centreline.
@@ -41,7 +41,7 @@ pub struct PointMassTerms {
 
 /// What the transit reads of the beam under one point mass after each
 /// step ([`LoadBasis::point_mass_measures`]).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct PointMassMeasures {
     /// N_w·q̈, N_ψ·q̇, N_w″·q and N_ψ·q: the products of the mass's
     /// transverse acceleration.
@@ -50,6 +50,21 @@ pub struct PointMassMeasures {
     pub deflection_norm: f64,
     /// ½q̇ᵀMq̇ + ½qᵀKq.
     pub energy: f64,
+}
+
+/// One plain step of a run ([`LoadBasis::point_mass_run`]): where the load
+/// is at its end, and its terms there.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PlannedStep {
+    pub position_m: f64,
+    pub point: PointMassTerms,
+}
+
+/// What a step of a run reads of the state it reached.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct StepReadings {
+    pub measures: PointMassMeasures,
+    pub muzzle: MuzzleSample,
 }
 
 /// N_ψ·q̇, N_w″·q and N_ψ·q by `dot`: the products of a mass's convective
@@ -160,6 +175,35 @@ pub trait LoadBasis {
         false
     }
 
+    /// Whether [`Self::point_mass_run`] runs here (the basis steps a point
+    /// mass in one pass and reads its rows cheaply): the transit then runs
+    /// the plain steps between two landings in one call.
+    fn runs_point_mass(&self) -> bool {
+        false
+    }
+
+    /// The plain steps of a run, one per `plan` entry and each of the
+    /// constants `step`, under one point mass: each locates the rows at its
+    /// end ([`Self::locate`], away from any landing), steps
+    /// ([`Self::point_mass_step`]), and reads the new state
+    /// ([`Self::point_mass_measures`], [`Self::muzzle`]) into `readings`,
+    /// its q and q̇ appended to `record` (n each). The very calls a single
+    /// step makes, in its order, so a run is the steps one by one, bit for
+    /// bit, without the transit's bookkeeping between them. `false`, with
+    /// nothing done, where the basis has no such run.
+    fn point_mass_run(
+        &mut self,
+        step: &StepConstants,
+        kinematics: Kinematics,
+        plan: &[PlannedStep],
+        (q, v, a): (&mut [f64], &mut [f64], &mut [f64]),
+        record: (&mut [f64], &mut [f64]),
+        readings: &mut [StepReadings],
+    ) -> bool {
+        self.runs_point_mass()
+            && run_one_by_one(self, step, kinematics, plan, (q, v, a), record, readings)
+    }
+
     /// [`PointMassMeasures`] at the rows last located, in one pass where
     /// the basis has one.
     fn point_mass_measures(&mut self, q: &[f64], v: &[f64], a: &[f64]) -> PointMassMeasures {
@@ -190,4 +234,32 @@ pub trait LoadBasis {
     /// ½q̇ᵀMq̇ + ½qᵀKq.
     fn energy(&mut self, q: &[f64], v: &[f64]) -> f64;
     fn muzzle(&self, q: &[f64], v: &[f64]) -> MuzzleSample;
+}
+
+/// [`LoadBasis::point_mass_run`] by the basis's own calls, step by step:
+/// `false` where it has no one-pass step (a basis has it or not, so it
+/// says so at the first step, before any state has moved).
+pub(super) fn run_one_by_one<B: LoadBasis + ?Sized>(
+    basis: &mut B,
+    step: &StepConstants,
+    kinematics: Kinematics,
+    plan: &[PlannedStep],
+    (q, v, a): (&mut [f64], &mut [f64], &mut [f64]),
+    (q_record, v_record): (&mut [f64], &mut [f64]),
+    readings: &mut [StepReadings],
+) -> bool {
+    let n = q.len();
+    for (k, (planned, reading)) in plan.iter().zip(readings.iter_mut()).enumerate() {
+        basis.locate(planned.position_m, None, kinematics);
+        if !basis.point_mass_step(step, &planned.point, (&mut *q, &mut *v, &mut *a)) {
+            return false;
+        }
+        *reading = StepReadings {
+            measures: basis.point_mass_measures(q, v, a),
+            muzzle: basis.muzzle(q, v),
+        };
+        q_record[k * n..][..n].copy_from_slice(q);
+        v_record[k * n..][..n].copy_from_slice(v);
+    }
+    true
 }

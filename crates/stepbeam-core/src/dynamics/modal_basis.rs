@@ -4,7 +4,10 @@
 //! kinematics) and φᵢ″(s). Every solve of the beam's own is diagonal, so a
 //! step costs O(n).
 
-use super::basis::{LoadBasis, MuzzleSample, PointMassMeasures, PointMassTerms, Row};
+use super::basis::{
+    LoadBasis, MuzzleSample, PlannedStep, PointMassMeasures, PointMassTerms, Row, StepReadings,
+    run_one_by_one,
+};
 use super::load::Kinematics;
 use super::newmark::{StepConstants, corrected, predicted};
 #[cfg(target_arch = "x86_64")]
@@ -21,8 +24,8 @@ pub struct ModalBasis<'m> {
     omega_sq: Vec<f64>,
     /// 2ζᵢωᵢ.
     damping: Vec<f64>,
-    /// The modes at the muzzle (x = L).
-    muzzle_values: Vec<ModalValue>,
+    /// The modes' deflection and slope at the muzzle (x = L).
+    muzzle_rows: [Vec<f64>; 2],
     /// The shapes tabulated (`None` where the table is too large: the
     /// modes are then evaluated exactly).
     table: Option<&'m ShapeTable>,
@@ -47,11 +50,15 @@ impl<'m> ModalBasis<'m> {
         let omegas = modes.omegas_rad_s();
         let mut muzzle_values = vec![ModalValue::default(); n];
         modes.values_at(modes.length_m(), &mut muzzle_values);
+        let muzzle_rows = [
+            muzzle_values.iter().map(|m| m.deflection).collect(),
+            muzzle_values.iter().map(|m| m.slope).collect(),
+        ];
         ModalBasis {
             modes,
             omega_sq: omegas.iter().map(|w| w * w).collect(),
             damping: omegas.iter().map(|w| 2.0 * damping_ratio * w).collect(),
-            muzzle_values,
+            muzzle_rows,
             table: modes.table(),
             rows: ModeRows::zeros(n),
             values: vec![ModalValue::default(); n],
@@ -124,6 +131,12 @@ impl LoadBasis for ModalBasis<'_> {
             self.rows.path_slope[i] = if centreline { v.slope } else { v.rotation };
             self.rows.curvature[i] = v.curvature;
         }
+    }
+
+    /// The modes step a point mass in one pass (with the table, their rows
+    /// are a sweep; without it, the exact evaluation, slower but the same).
+    fn runs_point_mass(&self) -> bool {
+        true
     }
 
     /// A third of the table's sweep.
@@ -209,6 +222,39 @@ impl LoadBasis for ModalBasis<'_> {
         true
     }
 
+    /// The run in one function compiled for AVX2 and FMA where the CPU has
+    /// them and the shapes are tabulated: the calls of a step one by one
+    /// (the table's sweep, the step, the measures, the muzzle) inlined
+    /// into one loop, the same operations in the same order.
+    fn point_mass_run(
+        &mut self,
+        step: &StepConstants,
+        kinematics: Kinematics,
+        plan: &[PlannedStep],
+        state: (&mut [f64], &mut [f64], &mut [f64]),
+        record: (&mut [f64], &mut [f64]),
+        readings: &mut [StepReadings],
+    ) -> bool {
+        #[cfg(target_arch = "x86_64")]
+        if let Some(table) = self.table
+            && crate::numerics::has_avx2_fma()
+        {
+            let args = (table, step, kinematics, plan);
+            // SAFETY: the CPU has just been found to have both features.
+            unsafe {
+                match self.omega_sq.len() {
+                    4 => point_mass_run_groups::<1>(self, args, state, record, readings),
+                    8 => point_mass_run_groups::<2>(self, args, state, record, readings),
+                    12 => point_mass_run_groups::<3>(self, args, state, record, readings),
+                    16 => point_mass_run_groups::<4>(self, args, state, record, readings),
+                    _ => point_mass_run_avx(self, args, state, record, readings),
+                }
+            };
+            return true;
+        }
+        run_one_by_one(self, step, kinematics, plan, state, record, readings)
+    }
+
     /// The five products and the energy in one pass over the modes, each
     /// summed as [`dot`] sums (four lanes, added pairwise, then the rest).
     #[inline]
@@ -241,17 +287,18 @@ impl LoadBasis for ModalBasis<'_> {
     }
 
     fn muzzle(&self, q: &[f64], v: &[f64]) -> MuzzleSample {
-        let mut sample = MuzzleSample {
-            deflection_m: 0.0,
-            slope_rad: 0.0,
-            velocity_m_per_s: 0.0,
-        };
-        for ((m, qi), vi) in self.muzzle_values.iter().zip(q).zip(v) {
-            sample.deflection_m += m.deflection * qi;
-            sample.slope_rad += m.slope * qi;
-            sample.velocity_m_per_s += m.deflection * vi;
-        }
-        sample
+        muzzle_of(&self.muzzle_rows, q, v)
+    }
+}
+
+/// The muzzle's deflection, slope and velocity from the modes' deflection
+/// and slope there, each summed as [`dot`] sums.
+#[inline(always)]
+fn muzzle_of([deflection, slope]: &[Vec<f64>; 2], q: &[f64], v: &[f64]) -> MuzzleSample {
+    MuzzleSample {
+        deflection_m: dot(deflection, q),
+        slope_rad: dot(slope, q),
+        velocity_m_per_s: dot(deflection, v),
     }
 }
 
@@ -292,19 +339,23 @@ fn first_pass_mode(
 }
 
 /// k = (f′ − u·y)/(1 + u·z), f′ = f + m(N_w·w_m + 2ṡN_ψ·w_c): the load's
-/// share of the new displacements, x = y + k z.
+/// share of the new displacements, x = y + k z. u·z does not depend on the
+/// state, so its reciprocal is taken while the state's products are summed
+/// and the step's chain of dependent operations waits on a multiplication,
+/// not a division.
 #[inline(always)]
 fn load_share(
     point: &PointMassTerms,
     [along_w, along_c, u_y, u_z]: [f64; 4],
     multiply_add: impl Fn(f64, f64, f64) -> f64,
 ) -> f64 {
+    let reciprocal = 1.0 / (1.0 + u_z);
     let coefficient = multiply_add(
         point.mass_kg,
         multiply_add(2.0 * point.speed_m_per_s, along_c, along_w),
         point.force_n,
     );
-    (coefficient - u_y) / (1.0 + u_z)
+    (coefficient - u_y) * reciprocal
 }
 
 /// The second pass at mode i: q′ = y + k z, q̈′ = a₀(q′ − q) − a₂q̇ − a₃q̈,
@@ -356,68 +407,261 @@ fn point_mass_step_with(
 #[target_feature(enable = "avx2,fma")]
 fn point_mass_step_avx(
     kernel: &PointMassStep,
+    state: (&mut [f64], &mut [f64], &mut [f64]),
+    scratch: (&mut [f64], &mut [f64]),
+) {
+    // SAFETY: compiled for both features, which the caller checked.
+    unsafe { point_mass_step_lanes(kernel, state, scratch) }
+}
+
+/// [`point_mass_step_avx`]'s body, inlined into each kernel that steps.
+///
+/// # Safety
+/// Only for code compiled for AVX2 and FMA, on a CPU that has them.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+unsafe fn point_mass_step_lanes(
+    kernel: &PointMassStep,
     (q, v, a): (&mut [f64], &mut [f64], &mut [f64]),
     (y, z): (&mut [f64], &mut [f64]),
 ) {
-    use crate::numerics::lanes::F64x4;
-    let n = q.len();
-    let whole = n / 4 * 4;
-    let c = kernel.step;
-    let splat = |x: f64| F64x4::splat(x);
-    let [dw, dp, dk] = kernel.rows.map(whole_groups);
-    let [inv, damp] = kernel.diagonal.map(whole_groups);
-    let [p0, p1, p2] = kernel.point.parts.map(splat);
-    let mut lanes = [F64x4::zero(); 4];
-    {
-        let (q4, v4, a4s) = (whole_groups(q), whole_groups(v), whole_groups(a));
-        let (y4, z4) = (whole_groups_mut(y), whole_groups_mut(z));
-        for (g, (yg, zg)) in y4.iter_mut().zip(z4.iter_mut()).enumerate() {
-            let state = (
-                F64x4::load(&q4[g]),
-                F64x4::load(&v4[g]),
-                F64x4::load(&a4s[g]),
-            );
-            let (deflection, path_slope, curvature) = (
-                F64x4::load(&dw[g]),
-                F64x4::load(&dp[g]),
-                F64x4::load(&dk[g]),
-            );
-            let inverse = F64x4::load(&inv[g]);
-            let (w_m, w_c) = predicted4(c, state);
-            let yi = inverse.mul(F64x4::load(&damp[g]).mul_add(w_c, w_m));
-            let zi = inverse.mul(deflection);
-            let u = p0.mul_add(deflection, p1.mul_add(path_slope, p2.mul(curvature)));
-            yi.store(yg);
-            zi.store(zg);
-            lanes[0] = deflection.mul_add(w_m, lanes[0]);
-            lanes[1] = path_slope.mul_add(w_c, lanes[1]);
-            lanes[2] = u.mul_add(yi, lanes[2]);
-            lanes[3] = u.mul_add(zi, lanes[3]);
+    // SAFETY: the caller's contract.
+    unsafe {
+        use crate::numerics::lanes::F64x4;
+        let n = q.len();
+        let whole = n / 4 * 4;
+        let c = kernel.step;
+        let splat = |x: f64| F64x4::splat(x);
+        let [dw, dp, dk] = kernel.rows.map(whole_groups);
+        let [inv, damp] = kernel.diagonal.map(whole_groups);
+        let [p0, p1, p2] = kernel.point.parts.map(splat);
+        let mut lanes = [F64x4::zero(); 4];
+        {
+            let (q4, v4, a4s) = (whole_groups(q), whole_groups(v), whole_groups(a));
+            let (y4, z4) = (whole_groups_mut(y), whole_groups_mut(z));
+            for (g, (yg, zg)) in y4.iter_mut().zip(z4.iter_mut()).enumerate() {
+                let state = (
+                    F64x4::load(&q4[g]),
+                    F64x4::load(&v4[g]),
+                    F64x4::load(&a4s[g]),
+                );
+                let (deflection, path_slope, curvature) = (
+                    F64x4::load(&dw[g]),
+                    F64x4::load(&dp[g]),
+                    F64x4::load(&dk[g]),
+                );
+                let inverse = F64x4::load(&inv[g]);
+                let (w_m, w_c) = predicted4(c, state);
+                let yi = inverse.mul(F64x4::load(&damp[g]).mul_add(w_c, w_m));
+                let zi = inverse.mul(deflection);
+                let u = p0.mul_add(deflection, p1.mul_add(path_slope, p2.mul(curvature)));
+                yi.store(yg);
+                zi.store(zg);
+                lanes[0] = deflection.mul_add(w_m, lanes[0]);
+                lanes[1] = path_slope.mul_add(w_c, lanes[1]);
+                lanes[2] = u.mul_add(yi, lanes[2]);
+                lanes[3] = u.mul_add(zi, lanes[3]);
+            }
+        }
+        let mut sums = lanes.map(|l| l.sum());
+        for i in whole..n {
+            let state = (&q[..], &v[..], &a[..]);
+            first_pass_mode(kernel, i, state, (y, z), &mut sums, f64::mul_add);
+        }
+        let k = load_share(kernel.point, sums, f64::mul_add);
+        let k4 = splat(k);
+        {
+            let (y4, z4) = (whole_groups(y), whole_groups(z));
+            let q4 = whole_groups_mut(q);
+            let v4 = whole_groups_mut(v);
+            let a4s = whole_groups_mut(a);
+            for (g, ((qg, vg), ag)) in q4.iter_mut().zip(v4).zip(a4s).enumerate() {
+                let old = (F64x4::load(qg), F64x4::load(vg), F64x4::load(ag));
+                let q_next = k4.mul_add(F64x4::load(&z4[g]), F64x4::load(&y4[g]));
+                let (v_next, a_next) = corrected4(c, old, q_next);
+                v_next.store(vg);
+                a_next.store(ag);
+                q_next.store(qg);
+            }
+        }
+        for i in whole..n {
+            second_pass_mode(c, i, k, (y, z), (q, v, a), f64::mul_add);
         }
     }
-    let mut sums = lanes.map(|l| l.sum());
-    for i in whole..n {
-        let state = (&q[..], &v[..], &a[..]);
-        first_pass_mode(kernel, i, state, (y, z), &mut sums, f64::mul_add);
+}
+
+/// [`LoadBasis::point_mass_run`] on the table, compiled for AVX2 and FMA:
+/// what [`ModalBasis::locate`], [`point_mass_step_avx`], [`measures_avx`]
+/// and the muzzle do, step by step, inlined.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn point_mass_run_avx(
+    basis: &mut ModalBasis,
+    (table, step, kinematics, plan): RunArguments,
+    (q, v, a): (&mut [f64], &mut [f64], &mut [f64]),
+    (q_record, v_record): (&mut [f64], &mut [f64]),
+    readings: &mut [StepReadings],
+) {
+    basis.kinematics = kinematics;
+    basis.refresh_inverse_diagonal(step.a0, step.a1);
+    let n = basis.omega_sq.len();
+    let sweep = (kinematics == Kinematics::Centreline, basis.deflection_only);
+    let (q, v, a) = (&mut q[..n], &mut v[..n], &mut a[..n]);
+    let [y, z] = &mut basis.step_scratch;
+    let (y, z) = (&mut y[..n], &mut z[..n]);
+    for (k, (planned, reading)) in plan.iter().zip(readings.iter_mut()).enumerate() {
+        let s = planned.position_m;
+        // SAFETY (here and below): this function is compiled for both
+        // features, which its caller checked.
+        unsafe { table.evaluate_lanes(basis.modes.segment_at(s), s, sweep, &mut basis.rows) };
+        let r = &basis.rows;
+        let rows = [&r.deflection[..n], &r.path_slope[..n], &r.curvature[..n]];
+        let kernel = PointMassStep {
+            rows,
+            diagonal: [&basis.inverse_diagonal[..n], &basis.damping[..n]],
+            step,
+            point: &planned.point,
+        };
+        unsafe { point_mass_step_lanes(&kernel, (q, v, a), (y, z)) };
+        let sums = unsafe { measures_lanes(rows, &basis.omega_sq[..n], (q, v, a)) };
+        *reading = StepReadings {
+            measures: measures_from(sums),
+            muzzle: muzzle_of(&basis.muzzle_rows, q, v),
+        };
+        q_record[k * n..][..n].copy_from_slice(q);
+        v_record[k * n..][..n].copy_from_slice(v);
     }
-    let k = load_share(kernel.point, sums, f64::mul_add);
-    let k4 = splat(k);
-    {
-        let (y4, z4) = (whole_groups(y), whole_groups(z));
-        let q4 = whole_groups_mut(q);
-        let v4 = whole_groups_mut(v);
-        let a4s = whole_groups_mut(a);
-        for (g, ((qg, vg), ag)) in q4.iter_mut().zip(v4).zip(a4s).enumerate() {
-            let old = (F64x4::load(qg), F64x4::load(vg), F64x4::load(ag));
-            let q_next = k4.mul_add(F64x4::load(&z4[g]), F64x4::load(&y4[g]));
-            let (v_next, a_next) = corrected4(c, old, q_next);
-            v_next.store(vg);
-            a_next.store(ag);
-            q_next.store(qg);
+}
+
+/// What a run steps with: the table, the constants, the kinematics, the
+/// plan.
+type RunArguments<'a> = (
+    &'a ShapeTable,
+    &'a StepConstants,
+    Kinematics,
+    &'a [PlannedStep],
+);
+
+/// [`point_mass_run_avx`] for 4·G modes (whole groups of four, no scalar
+/// rest), the state held in registers through the run and the rows swept
+/// into them: the same operations, lane for lane and in the same order, as
+/// [`point_mass_step_lanes`], [`measures_lanes`] and [`muzzle_of`], without
+/// the slices between them.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn point_mass_run_groups<const G: usize>(
+    basis: &mut ModalBasis,
+    (table, c, kinematics, plan): RunArguments,
+    (q, v, a): (&mut [f64], &mut [f64], &mut [f64]),
+    (q_record, v_record): (&mut [f64], &mut [f64]),
+    readings: &mut [StepReadings],
+) {
+    use crate::numerics::lanes::{F64x4, sums4};
+    let n = 4 * G;
+    basis.kinematics = kinematics;
+    basis.refresh_inverse_diagonal(c.a0, c.a1);
+    let sweep = (kinematics == Kinematics::Centreline, basis.deflection_only);
+    let registers = |x: &[f64]| -> [F64x4; G] {
+        let groups = whole_groups(&x[..n]);
+        std::array::from_fn(|g| F64x4::load(&groups[g]))
+    };
+    let [inverse, damping, omega_sq] =
+        [&basis.inverse_diagonal, &basis.damping, &basis.omega_sq].map(|x| registers(x));
+    let [muzzle_deflection, muzzle_slope] =
+        [&basis.muzzle_rows[0], &basis.muzzle_rows[1]].map(|x| registers(x));
+    let [mut qs, mut vs, mut accelerations] = [&*q, &*v, &*a].map(registers);
+    let mut rows = [[F64x4::zero(); G]; 3];
+    for (k, (planned, reading)) in plan.iter().zip(readings.iter_mut()).enumerate() {
+        let s = planned.position_m;
+        // SAFETY: this function is compiled for both features, which its
+        // caller checked.
+        rows = unsafe { table.evaluate_groups::<G>(basis.modes.segment_at(s), s, sweep) };
+        let [deflection, path_slope, curvature] = rows;
+        // The first pass, as `point_mass_step_lanes`.
+        let [p0, p1, p2] = planned.point.parts.map(|x| F64x4::splat(x));
+        let mut lanes = [F64x4::zero(); 4];
+        let mut y = [F64x4::zero(); G];
+        let mut z = [F64x4::zero(); G];
+        for g in 0..G {
+            let (w_m, w_c) = predicted4(c, (qs[g], vs[g], accelerations[g]));
+            y[g] = inverse[g].mul(damping[g].mul_add(w_c, w_m));
+            z[g] = inverse[g].mul(deflection[g]);
+            let u = p0.mul_add(
+                deflection[g],
+                p1.mul_add(path_slope[g], p2.mul(curvature[g])),
+            );
+            lanes[0] = deflection[g].mul_add(w_m, lanes[0]);
+            lanes[1] = path_slope[g].mul_add(w_c, lanes[1]);
+            lanes[2] = u.mul_add(y[g], lanes[2]);
+            lanes[3] = u.mul_add(z[g], lanes[3]);
+        }
+        let k_share = F64x4::splat(load_share(&planned.point, sums4(lanes), f64::mul_add));
+        // The second pass, and the measures of `measures_lanes`.
+        let mut measured = [F64x4::zero(); 6];
+        let mut muzzle = [F64x4::zero(); 3];
+        for g in 0..G {
+            let q_next = k_share.mul_add(z[g], y[g]);
+            let (v_next, a_next) = corrected4(c, (qs[g], vs[g], accelerations[g]), q_next);
+            (qs[g], vs[g], accelerations[g]) = (q_next, v_next, a_next);
+            let terms = [
+                deflection[g].mul(a_next),
+                path_slope[g].mul(v_next),
+                curvature[g].mul(q_next),
+                path_slope[g].mul(q_next),
+                deflection[g].mul(deflection[g]),
+                v_next.mul(v_next).add(omega_sq[g].mul(q_next).mul(q_next)),
+            ];
+            for (m, t) in measured.iter_mut().zip(terms) {
+                *m = m.add(t);
+            }
+            let muzzle_terms = [
+                muzzle_deflection[g].mul(q_next),
+                muzzle_slope[g].mul(q_next),
+                muzzle_deflection[g].mul(v_next),
+            ];
+            for (m, t) in muzzle.iter_mut().zip(muzzle_terms) {
+                *m = m.add(t);
+            }
+        }
+        // `measure_total` adds the rest (none here) to the lanes' totals,
+        // from 0; `dot` adds an empty sum, −0, which changes nothing.
+        let [m0, m1, m2, m3] = sums4([measured[0], measured[1], measured[2], measured[3]]);
+        let [m4, m5, deflection_m, slope_rad] =
+            sums4([measured[4], measured[5], muzzle[0], muzzle[1]]);
+        let velocity_m_per_s = muzzle[2].sum();
+        let sums: MeasureSums = [m0, m1, m2, m3, m4, m5].map(|m| m + 0.0);
+        *reading = StepReadings {
+            measures: measures_from(sums),
+            muzzle: MuzzleSample {
+                deflection_m,
+                slope_rad,
+                velocity_m_per_s,
+            },
+        };
+        let (q_out, v_out) = (
+            whole_groups_mut(&mut q_record[k * n..][..n]),
+            whole_groups_mut(&mut v_record[k * n..][..n]),
+        );
+        for g in 0..G {
+            qs[g].store(&mut q_out[g]);
+            vs[g].store(&mut v_out[g]);
         }
     }
-    for i in whole..n {
-        second_pass_mode(c, i, k, (y, z), (q, v, a), f64::mul_add);
+    // The state reached, and the rows at its step (as `locate` leaves them).
+    for (x, registers) in [(q, qs), (v, vs), (a, accelerations)] {
+        for (out, r) in whole_groups_mut(&mut x[..n]).iter_mut().zip(registers) {
+            r.store(out);
+        }
+    }
+    let r = &mut basis.rows;
+    for (out, registers) in [&mut r.deflection, &mut r.path_slope, &mut r.curvature]
+        .into_iter()
+        .zip(rows)
+        .take(if basis.deflection_only { 1 } else { 3 })
+    {
+        for (o, reg) in whole_groups_mut(&mut out[..n]).iter_mut().zip(registers) {
+            reg.store(o);
+        }
     }
 }
 
@@ -498,40 +742,58 @@ fn measures_avx(
     omega_sq: &[f64],
     state: (&[f64], &[f64], &[f64]),
 ) -> MeasureSums {
-    use crate::numerics::lanes::F64x4;
-    let (q, v, a) = state;
-    let [dw, dp, dk] = rows.map(whole_groups);
-    let (q4, v4, a4, w4) = (
-        whole_groups(q),
-        whole_groups(v),
-        whole_groups(a),
-        whole_groups(omega_sq),
-    );
-    let mut sums = [F64x4::zero(); 6];
-    for g in 0..w4.len() {
-        let (qg, vg, ag) = (
-            F64x4::load(&q4[g]),
-            F64x4::load(&v4[g]),
-            F64x4::load(&a4[g]),
+    // SAFETY: compiled for both features, which the caller checked.
+    unsafe { measures_lanes(rows, omega_sq, state) }
+}
+
+/// [`measures_avx`]'s body, inlined into each kernel that measures.
+///
+/// # Safety
+/// Only for code compiled for AVX2 and FMA, on a CPU that has them.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+unsafe fn measures_lanes(
+    rows: [&[f64]; 3],
+    omega_sq: &[f64],
+    state: (&[f64], &[f64], &[f64]),
+) -> MeasureSums {
+    // SAFETY: the caller's contract.
+    unsafe {
+        use crate::numerics::lanes::F64x4;
+        let (q, v, a) = state;
+        let [dw, dp, dk] = rows.map(whole_groups);
+        let (q4, v4, a4, w4) = (
+            whole_groups(q),
+            whole_groups(v),
+            whole_groups(a),
+            whole_groups(omega_sq),
         );
-        let (deflection, path_slope) = (F64x4::load(&dw[g]), F64x4::load(&dp[g]));
-        let terms = [
-            deflection.mul(ag),
-            path_slope.mul(vg),
-            F64x4::load(&dk[g]).mul(qg),
-            path_slope.mul(qg),
-            deflection.mul(deflection),
-            vg.mul(vg).add(F64x4::load(&w4[g]).mul(qg).mul(qg)),
-        ];
-        for (s, t) in sums.iter_mut().zip(terms) {
-            *s = s.add(t);
+        let mut sums = [F64x4::zero(); 6];
+        for g in 0..w4.len() {
+            let (qg, vg, ag) = (
+                F64x4::load(&q4[g]),
+                F64x4::load(&v4[g]),
+                F64x4::load(&a4[g]),
+            );
+            let (deflection, path_slope) = (F64x4::load(&dw[g]), F64x4::load(&dp[g]));
+            let terms = [
+                deflection.mul(ag),
+                path_slope.mul(vg),
+                F64x4::load(&dk[g]).mul(qg),
+                path_slope.mul(qg),
+                deflection.mul(deflection),
+                vg.mul(vg).add(F64x4::load(&w4[g]).mul(qg).mul(qg)),
+            ];
+            for (s, t) in sums.iter_mut().zip(terms) {
+                *s = s.add(t);
+            }
         }
+        let mut lanes = [[0.0; 4]; 6];
+        for (lane, s) in lanes.iter_mut().zip(sums) {
+            s.store(lane);
+        }
+        measure_total(lanes, rows, omega_sq, state)
     }
-    let mut lanes = [[0.0; 4]; 6];
-    for (lane, s) in lanes.iter_mut().zip(sums) {
-        s.store(lane);
-    }
-    measure_total(lanes, rows, omega_sq, state)
 }
 
 #[cfg(all(test, target_arch = "x86_64"))]

@@ -29,7 +29,8 @@
 //! the beam's own plus one more rank-one term.
 
 use super::basis::{
-    LoadBasis, MuzzleSample, PointMassTerms, Row, convective_products, riding_products,
+    LoadBasis, MuzzleSample, PlannedStep, PointMassTerms, Row, StepReadings, convective_products,
+    riding_products,
 };
 use super::contact::{PatchPoint, locate_patch, patch_point, woodbury};
 use super::load::{LoadModel, MovingLoad};
@@ -71,6 +72,8 @@ pub enum Event {
 struct AtLoad {
     speed: f64,
     acceleration: f64,
+    /// [`MovingMass::static_path`] under the lead.
+    lead_path: [f64; 2],
 }
 
 impl AtLoad {
@@ -122,6 +125,26 @@ pub struct MovingMass<B: LoadBasis> {
     /// The droop under the lead as its path sees it, (y, y″, ψ), as last
     /// located; zeros without self-weight.
     lead_droop: [f64; 3],
+    /// A run's steps and what the basis read after each
+    /// ([`Self::run_plain`]), allocated once.
+    plan: Vec<PlannedStep>,
+    plan_at: Vec<AtLoad>,
+    readings: Vec<StepReadings>,
+}
+
+/// The most plain steps one run takes ([`MovingMass::run_plain`]): its
+/// scratch is allocated with the system.
+pub const RUN_STEPS: usize = 64;
+
+/// What the transit reads after one plain step of a run: the load's force
+/// on the beam, its load vector's norm, the beam's energy
+/// ([`MovingMass::after_step`]) and the muzzle.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct PlainStep {
+    pub force_n: f64,
+    pub load_norm: f64,
+    pub energy: f64,
+    pub muzzle: MuzzleSample,
 }
 
 impl<B: LoadBasis> MovingMass<B> {
@@ -161,6 +184,9 @@ impl<B: LoadBasis> MovingMass<B> {
             spring_rows: None,
             gravity: load.transverse_gravity_m_per_s2(),
             lead_droop: [0.0; 3],
+            plan: Vec::with_capacity(RUN_STEPS),
+            plan_at: Vec::with_capacity(RUN_STEPS),
+            readings: vec![StepReadings::default(); RUN_STEPS],
             load,
         }
     }
@@ -262,15 +288,23 @@ impl<B: LoadBasis> MovingMass<B> {
                 let region = self.region(s);
                 self.basis.locate(s, region, self.load.kinematics);
             }
-            self.lead_droop = self.droop_along(s).unwrap_or([0.0; 3]);
-            let motion = &self.load.motion;
-            self.located_at = AtLoad {
-                speed: motion.speed_at_m_per_s(t_s),
-                acceleration: motion.acceleration_at_m_per_s2(t_s),
-            };
+            self.located_at = self.load_at(t_s, s);
             self.located_for = Some(key);
         }
         Some(self.located_at)
+    }
+
+    /// The lead's kinematics at t, with it at s, and the droop under it
+    /// (into `lead_droop`).
+    #[inline]
+    fn load_at(&mut self, t_s: f64, s_m: f64) -> AtLoad {
+        self.lead_droop = self.droop_along(s_m).unwrap_or([0.0; 3]);
+        let motion = &self.load.motion;
+        AtLoad {
+            speed: motion.speed_at_m_per_s(t_s),
+            acceleration: motion.acceleration_at_m_per_s2(t_s),
+            lead_path: self.lead_static_path(),
+        }
     }
 
     /// Every bearing point of the loads on the beam with the lead at s, and
@@ -427,7 +461,7 @@ impl<B: LoadBasis> MovingMass<B> {
         let mut force = m * self.gravity;
         if self.inertial() {
             let convective = Self::convective(at, [p_v, k_q, p_q]);
-            force -= m * (n_a + convective + at.over_droop(self.lead_static_path()));
+            force -= m * (n_a + convective + at.over_droop(at.lead_path));
         }
         force
     }
@@ -457,6 +491,75 @@ impl<B: LoadBasis> MovingMass<B> {
             self.load.mass_kg * measures.deflection_norm,
             measures.energy,
         )
+    }
+
+    /// Plain steps to each of `times_s` (at most [`RUN_STEPS`], between two
+    /// landings, every one of the constants `step`), in one call to the
+    /// basis ([`LoadBasis::point_mass_run`]) where the single point mass is
+    /// on the beam and the basis runs it: each step's readings into
+    /// `steps`, its q and q̇ into `record` (n each). The same calls, in the
+    /// same order, as stepping to each time and reading
+    /// [`Self::after_step`] and [`Self::muzzle`]: the same numbers. `false`,
+    /// with nothing done, where there is no such run.
+    pub fn run_plain(
+        &mut self,
+        times_s: &[f64],
+        step: &StepConstants,
+        (q, v, a): (&mut [f64], &mut [f64], &mut [f64]),
+        record: (&mut [f64], &mut [f64]),
+        steps: &mut [PlainStep],
+    ) -> bool {
+        let runs = !self.general
+            && self.side.is_none()
+            && self.basis.runs_point_mass()
+            && self.phases.contains(&Phase::On)
+            && times_s.len() <= RUN_STEPS;
+        if !runs {
+            return false;
+        }
+        let (mut plan, mut kinematics_at) = (
+            std::mem::take(&mut self.plan),
+            std::mem::take(&mut self.plan_at),
+        );
+        plan.clear();
+        kinematics_at.clear();
+        for &t in times_s {
+            let s = self.load.motion.position_m(t);
+            let at = self.load_at(t, s);
+            plan.push(PlannedStep {
+                position_m: s,
+                point: self.point_mass_terms(&at, step.a0, step.a1),
+            });
+            kinematics_at.push(at);
+        }
+        let n = self.basis.dimension();
+        let kinematics = self.load.kinematics;
+        let ran = self.basis.point_mass_run(
+            step,
+            kinematics,
+            &plan,
+            (&mut q[..n], &mut v[..n], &mut a[..n]),
+            record,
+            &mut self.readings,
+        );
+        // The rows are the last step's now (or, had the basis refused
+        // midway, nobody's): located afresh unless they are known.
+        self.located_for = None;
+        if ran && let (Some(&t_last), Some(&at_last)) = (times_s.last(), kinematics_at.last()) {
+            self.located_for = Some((t_last, None, self.generation));
+            self.located_at = at_last;
+            let m = self.load.mass_kg;
+            for ((at, reading), out) in kinematics_at.iter().zip(&self.readings).zip(steps) {
+                *out = PlainStep {
+                    force_n: self.point_mass_force_n(at, reading.measures.riding),
+                    load_norm: m * reading.measures.deflection_norm,
+                    energy: reading.measures.energy,
+                    muzzle: reading.muzzle,
+                };
+            }
+        }
+        (self.plan, self.plan_at) = (plan, kinematics_at);
+        ran
     }
 
     /// Σ m‖N_w(s)‖_{M⁻¹} over the loads at t (the sprung mass at its lead):
@@ -695,7 +798,7 @@ impl<B: LoadBasis> SecondOrderSystem for MovingMass<B> {
             let dot = |r, x: &[f64]| b.dot(r, x);
             coefficient -= m
                 * (Self::convective(&at, convective_products(dot, q, v))
-                    + at.over_droop(self.lead_static_path()));
+                    + at.over_droop(at.lead_path));
         }
         self.basis.scatter(Row::Deflection, coefficient, a);
         self.basis.solve_mass(a);
@@ -779,7 +882,7 @@ impl<B: LoadBasis> MovingMass<B> {
         let m = self.load.mass_kg;
         if self.inertial() {
             PointMassTerms {
-                force_n: m * self.gravity - m * at.over_droop(self.lead_static_path()),
+                force_n: m * self.gravity - m * at.over_droop(at.lead_path),
                 mass_kg: m,
                 speed_m_per_s: at.speed,
                 parts: [

@@ -162,6 +162,13 @@ impl Newmark {
         }
     }
 
+    /// The constants a step of length `dt` takes where they are those of
+    /// the last step (10⁻¹² longer or shorter at most, see [`Self::step`]);
+    /// `None` where it would make its own.
+    pub fn held_constants(&self, dt: f64) -> Option<StepConstants> {
+        ((self.constants.dt - dt).abs() <= 1e-12 * dt).then_some(self.constants)
+    }
+
     /// Advances `state` to `t_next_s` (any step length: the last step of a
     /// transit is shortened to land on the exit).
     pub fn step(
@@ -174,7 +181,7 @@ impl Newmark {
         // bits; they keep the constants (and the system its factorisation)
         // of the first, a step 10⁻¹² longer or shorter.
         let dt = t_next_s - state.t_s;
-        if !((self.constants.dt - dt).abs() <= 1e-12 * dt) {
+        if self.held_constants(dt).is_none() {
             self.constants = StepConstants::new(self.parameters, dt);
         }
         let constants = self.constants;

@@ -6,7 +6,7 @@
 use super::basis::{LoadBasis, MuzzleSample};
 use super::load::MovingLoad;
 use super::modal_basis::ModalBasis;
-use super::moving_mass::{Event, MovingMass, Side};
+use super::moving_mass::{Event, MovingMass, PlainStep, RUN_STEPS, Side};
 use super::newmark::{Newmark, NewmarkParameters, NewmarkState, SecondOrderSystem};
 use crate::modal::{ModalValue, ModeSet};
 use crate::text;
@@ -258,6 +258,10 @@ pub struct Transit<B: LoadBasis> {
     energy_bound: f64,
     /// Σ m‖N(s)‖ at the current time.
     load_norm: f64,
+    /// A run's times and what each step of it read ([`Self::run_plain`]),
+    /// allocated once.
+    run_times: Vec<f64>,
+    run_steps: Vec<PlainStep>,
 }
 
 /// A step shorter than this share of Δt is merged into the one before:
@@ -400,6 +404,8 @@ impl<B: LoadBasis> Transit<B> {
             load_forces_n,
             energy_bound: 0.0,
             load_norm,
+            run_times: Vec::with_capacity(RUN_STEPS),
+            run_steps: vec![PlainStep::default(); RUN_STEPS],
         })
     }
 
@@ -542,9 +548,22 @@ impl<B: LoadBasis> Transit<B> {
             self.system
                 .after_step(t_next, (&s.q, &s.v, &s.a), &mut self.load_forces_n)
         };
-        // Divergence, caught as it starts: the energy against the most a
-        // moving weight could have put in (trapezoidal in time, 100 times
-        // in amplitude to spare). The inertia terms may add some, not that.
+        self.check_energy(t_before, t_next, norm, energy)?;
+        Ok(true)
+    }
+
+    /// Divergence, caught as it starts, after a step from `t_before` to
+    /// `t_next` that left the load vector's norm `norm` and the beam's
+    /// energy `energy`: the energy against the most a moving weight could
+    /// have put in (trapezoidal in time, 100 times in amplitude to spare).
+    /// The inertia terms may add some, not that.
+    fn check_energy(
+        &mut self,
+        t_before: f64,
+        t_next: f64,
+        norm: f64,
+        energy: f64,
+    ) -> Result<(), TransitError> {
         let g = self.system.transverse_gravity_m_per_s2();
         self.energy_bound +=
             g * 0.5 * (self.load_norm + norm) * (t_next - t_before) / std::f64::consts::SQRT_2;
@@ -562,7 +581,82 @@ impl<B: LoadBasis> Transit<B> {
                 ratio: energy / (self.energy_bound * self.energy_bound),
             });
         }
-        Ok(true)
+        Ok(())
+    }
+
+    /// The plain steps ahead — points of the grid before the next landing
+    /// and the end, of the step length whose constants the stepper holds —
+    /// in one call where the system runs them ([`MovingMass::run_plain`]),
+    /// each recorded into `result` as [`run_to_end`] records a step: the
+    /// same numbers as [`Self::step`] one by one, without its bookkeeping
+    /// between them. The number run; 0 where the steps go one by one.
+    fn run_plain(&mut self, result: &mut TransitResult) -> Result<usize, TransitError> {
+        let dt = self.settings.time_step_s;
+        let target = self
+            .breaks
+            .get(self.next_break)
+            .map_or(self.end_time_s, |b| b.time_s);
+        let mut t_before = self.state.t_s;
+        let Some(constants) = self
+            .newmark
+            .held_constants(self.next_grid_time_s() - t_before)
+        else {
+            return Ok(0);
+        };
+        self.run_times.clear();
+        while self.run_times.len() < RUN_STEPS {
+            let t = self
+                .grid
+                .time_s(self.grid_index + 1 + self.run_times.len() as u64);
+            let previous = self.run_times.last().copied().unwrap_or(t_before);
+            // Where `step` would land on a break, or make new constants.
+            if !(target - t > MERGED_GAP * dt)
+                || self.newmark.held_constants(t - previous).is_none()
+            {
+                break;
+            }
+            self.run_times.push(t);
+        }
+        let count = self.run_times.len();
+        if count == 0 {
+            return Ok(0);
+        }
+        let n = result.dimension;
+        let start = result.displacements.len();
+        result.displacements.resize(start + count * n, 0.0);
+        result.velocities.resize(start + count * n, 0.0);
+        let s = &mut self.state;
+        let ran = self.system.run_plain(
+            &self.run_times,
+            &constants,
+            (&mut s.q, &mut s.v, &mut s.a),
+            (
+                &mut result.displacements[start..],
+                &mut result.velocities[start..],
+            ),
+            &mut self.run_steps[..count],
+        );
+        if !ran {
+            result.displacements.truncate(start);
+            result.velocities.truncate(start);
+            return Ok(0);
+        }
+        // A run is the single point mass's: its force is the loads' total.
+        debug_assert_eq!(self.load_forces_n.len(), 1);
+        for j in 0..count {
+            let (t, step) = (self.run_times[j], self.run_steps[j]);
+            self.check_energy(t_before, t, step.load_norm, step.energy)?;
+            t_before = t;
+            self.load_forces_n[0] = step.force_n;
+            result.times_s.push(t);
+            result.muzzle.push(step.muzzle);
+            result.load_force_n.push(step.force_n);
+            result.bearing_forces_n.push(step.force_n);
+        }
+        self.state.t_s = t_before;
+        self.grid_index += count as u64;
+        self.landed_on_exit = false;
+        Ok(count)
     }
 }
 
@@ -610,7 +704,16 @@ pub fn simulate(
 }
 
 /// Runs any transit to its end, recording every step.
-pub fn run_to_end<B: LoadBasis>(mut transit: Transit<B>) -> Result<TransitResult, TransitError> {
+pub fn run_to_end<B: LoadBasis>(transit: Transit<B>) -> Result<TransitResult, TransitError> {
+    run_to_end_with(transit, true)
+}
+
+/// [`run_to_end`], its plain steps run together where `plain_runs`, else
+/// one by one (what the tests hold the runs to).
+fn run_to_end_with<B: LoadBasis>(
+    mut transit: Transit<B>,
+    plain_runs: bool,
+) -> Result<TransitResult, TransitError> {
     let n = transit.system.basis().dimension();
     let loads = transit.system.load_count();
     // The bound the transit was checked against: every landing off the
@@ -647,7 +750,13 @@ pub fn run_to_end<B: LoadBasis>(mut transit: Transit<B>) -> Result<TransitResult
         }
     };
     record(&transit, &mut result);
-    while transit.step()? {
+    loop {
+        if plain_runs && transit.run_plain(&mut result)? > 0 {
+            continue;
+        }
+        if !transit.step()? {
+            break;
+        }
         record(&transit, &mut result);
     }
     Ok(result)
@@ -760,4 +869,93 @@ impl TransitResult {
 /// λ_I = |y_I − y_g| / |y_g| × 100 % (paper Eq. 38); `None` where y_g = 0.
 pub fn inertia_coefficient_percent(inertial_m: f64, gravity_only_m: f64) -> Option<f64> {
     (gravity_only_m != 0.0).then(|| ((inertial_m - gravity_only_m) / gravity_only_m).abs() * 100.0)
+}
+
+#[cfg(test)]
+mod tests {
+    use std::sync::Arc;
+
+    use super::*;
+    use crate::dynamics::{Kinematics, LoadModel, LoadMotion};
+    use crate::model::{Beam, BeamTheory};
+    use crate::statics::SelfWeight;
+
+    /// Loads that take each branch of the plain run: the paper's, without
+    /// inertia, on the centreline, accelerating from a standstill with a
+    /// mass of its own, over the droop of the self-weight, damped and
+    /// followed after the exit, and on a time step whose grid misses the
+    /// crossings, with other Newmark constants.
+    fn cases(beam: &Beam) -> Vec<(&'static str, MovingLoad, TransitSettings)> {
+        let paper = MovingLoad::paper();
+        let default = TransitSettings::default();
+        let mut centreline = paper.clone();
+        centreline.kinematics = Kinematics::Centreline;
+        let mut accelerating = paper.clone();
+        accelerating.motion = LoadMotion::uniform(0.0, 0.0, 1.25e4);
+        accelerating.mass_kg = 40.0;
+        let drooped = MovingLoad {
+            self_weight: true,
+            droop: Some(Arc::new(
+                SelfWeight::new(beam, BeamTheory::Timoshenko, 9.81).expect("droop"),
+            )),
+            ..paper.clone()
+        };
+        let damped = TransitSettings {
+            damping_ratio: 0.02,
+            free_vibration_s: 0.01,
+            ..default
+        };
+        let off_grid = TransitSettings {
+            time_step_s: 1.7e-4,
+            newmark: NewmarkParameters {
+                beta: 0.3025,
+                gamma: 0.6,
+            },
+            ..default
+        };
+        vec![
+            ("the paper's", paper.clone(), default),
+            (
+                "gravity-only",
+                paper.with_model(LoadModel::GravityOnly),
+                default,
+            ),
+            ("centreline", centreline, default),
+            ("accelerating", accelerating, default),
+            ("over the droop", drooped, default),
+            ("damped, then free", paper.clone(), damped),
+            ("off the grid", paper, off_grid),
+        ]
+    }
+
+    #[test]
+    fn a_run_of_plain_steps_is_the_steps_one_by_one_to_the_bit() {
+        let beam = Beam::paper_table1();
+        // 4, 8, 12 and 16 modes take the kernel that holds the state in
+        // registers; 3 and 6 the one over slices with a scalar rest.
+        for count in [3, 4, 6, 8, 12, 16] {
+            for theory in [BeamTheory::Timoshenko, BeamTheory::Euler] {
+                let modes = ModeSet::compute(&beam, theory, count).expect("modes");
+                for (name, load, settings) in cases(&beam) {
+                    let transit = || Transit::modal(&modes, &load, &settings).expect("transit");
+                    let together = run_to_end_with(transit(), true).expect("transit");
+                    let one_by_one = run_to_end_with(transit(), false).expect("transit");
+                    // Debug prints each number to its last bit, and −0 apart.
+                    assert_eq!(
+                        format!("{together:?}"),
+                        format!("{one_by_one:?}"),
+                        "{name}, {count} modes, {}",
+                        theory.name()
+                    );
+                    // And the runs did run: the first after the first
+                    // step, which makes the stepper's constants.
+                    let mut stepping = transit();
+                    let mut record = run_to_end_with(transit(), true).expect("transit");
+                    assert!(stepping.step().expect("step"));
+                    let steps = stepping.run_plain(&mut record).expect("run");
+                    assert!(steps > 10, "{name}, {count} modes: {steps} steps run");
+                }
+            }
+        }
+    }
 }

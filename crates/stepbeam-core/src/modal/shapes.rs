@@ -292,6 +292,7 @@ impl ModeSet {
     }
 
     /// The segment holding x (on a step: the one on its right).
+    #[inline]
     pub fn segment_at(&self, x_m: f64) -> usize {
         self.segments
             .iter()

@@ -211,6 +211,73 @@ impl ShapeTable {
         horner(block, t, components, outs, |a, t, c| a * t + c);
     }
 
+    /// [`Self::evaluate`], or [`Self::evaluate_deflection`] where
+    /// `deflection_only`, for a kernel compiled for AVX2 and FMA: the same
+    /// sweep, inlined into it.
+    ///
+    /// # Safety
+    /// Only for code compiled for AVX2 and FMA, on a CPU that has them.
+    #[cfg(target_arch = "x86_64")]
+    #[inline(always)]
+    pub(crate) unsafe fn evaluate_lanes(
+        &self,
+        segment: usize,
+        x_m: f64,
+        (centreline, deflection_only): (bool, bool),
+        rows: &mut ModeRows,
+    ) {
+        let (block, t) = self.piece(segment, x_m);
+        // SAFETY: the caller's contract.
+        unsafe {
+            if deflection_only {
+                horner_lanes(block, t, [DEFLECTION], [&mut rows.deflection[..]]);
+            } else {
+                let slope = if centreline { SLOPE } else { ROTATION };
+                horner_lanes(block, t, [DEFLECTION, slope, CURVATURE], rows.all_mut());
+            }
+        }
+    }
+
+    /// [`Self::evaluate_lanes`] for 4·G modes, into registers: the three
+    /// rows, a register per group of four (the two others zero where
+    /// `deflection_only`, as [`ModeRows::zeros`] leaves them).
+    ///
+    /// # Safety
+    /// Only for code compiled for AVX2 and FMA, on a CPU that has them.
+    #[cfg(target_arch = "x86_64")]
+    #[inline(always)]
+    pub(crate) unsafe fn evaluate_groups<const G: usize>(
+        &self,
+        segment: usize,
+        x_m: f64,
+        (centreline, deflection_only): (bool, bool),
+    ) -> [[crate::numerics::lanes::F64x4; G]; 3] {
+        use crate::numerics::lanes::F64x4;
+        let (block, t) = self.piece(segment, x_m);
+        let slope = if centreline { SLOPE } else { ROTATION };
+        let components = [DEFLECTION, slope, CURVATURE];
+        let rows_swept = if deflection_only { 1 } else { 3 };
+        // SAFETY: the caller's contract.
+        unsafe {
+            let t = F64x4::splat(t);
+            let mut rows = [[F64x4::zero(); G]; 3];
+            let (groups, _) = block.as_chunks::<GROUP>();
+            for (g, group) in groups.iter().enumerate().take(G) {
+                for (row, &c) in rows.iter_mut().zip(&components).take(rows_swept) {
+                    let (terms, _) =
+                        group[c * TERMS * LANES..][..TERMS * LANES].as_chunks::<LANES>();
+                    // As `horner_lanes`, term for term.
+                    let mut acc = F64x4::load(&terms[DEGREE]);
+                    for term in terms[..DEGREE].iter().rev() {
+                        acc = acc.mul_add(t, F64x4::load(term));
+                    }
+                    row[g] = acc;
+                }
+            }
+            rows
+        }
+    }
+
     /// Every mode's deflection φ at x in segment `segment` (x clamped into
     /// it), into `out`: φ is continuous across the steps, so on one either
     /// side's segment gives it.
@@ -260,20 +327,39 @@ fn horner_fma<const K: usize>(
     block: &[f64],
     t: f64,
     components: [usize; K],
+    outs: [&mut [f64]; K],
+) {
+    // SAFETY: compiled for both features, which the caller checked.
+    unsafe { horner_lanes(block, t, components, outs) }
+}
+
+/// [`horner_fma`]'s body, inlined into each kernel that sweeps the table.
+///
+/// # Safety
+/// Only for code compiled for AVX2 and FMA, on a CPU that has them.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+unsafe fn horner_lanes<const K: usize>(
+    block: &[f64],
+    t: f64,
+    components: [usize; K],
     mut outs: [&mut [f64]; K],
 ) {
-    use crate::numerics::lanes::F64x4;
-    let t = F64x4::splat(t);
-    let (groups, _) = block.as_chunks::<GROUP>();
-    for (g, group) in groups.iter().enumerate() {
-        for (out, &c) in outs.iter_mut().zip(&components) {
-            let (terms, _) = group[c * TERMS * LANES..][..TERMS * LANES].as_chunks::<LANES>();
-            let mut acc = F64x4::load(&terms[DEGREE]);
-            for term in terms[..DEGREE].iter().rev() {
-                acc = acc.mul_add(t, F64x4::load(term));
+    // SAFETY: the caller's contract.
+    unsafe {
+        use crate::numerics::lanes::F64x4;
+        let t = F64x4::splat(t);
+        let (groups, _) = block.as_chunks::<GROUP>();
+        for (g, group) in groups.iter().enumerate() {
+            for (out, &c) in outs.iter_mut().zip(&components) {
+                let (terms, _) = group[c * TERMS * LANES..][..TERMS * LANES].as_chunks::<LANES>();
+                let mut acc = F64x4::load(&terms[DEGREE]);
+                for term in terms[..DEGREE].iter().rev() {
+                    acc = acc.mul_add(t, F64x4::load(term));
+                }
+                let (out, _) = out[g * LANES..].as_chunks_mut::<LANES>();
+                acc.store(&mut out[0]);
             }
-            let (out, _) = out[g * LANES..].as_chunks_mut::<LANES>();
-            acc.store(&mut out[0]);
         }
     }
 }

@@ -11,8 +11,10 @@
 //! tests hold it to, bit for bit.
 
 use std::arch::x86_64::{
-    __m256d, _mm256_add_pd, _mm256_fmadd_pd, _mm256_loadu_pd, _mm256_mul_pd, _mm256_set1_pd,
-    _mm256_setzero_pd, _mm256_storeu_pd, _mm256_sub_pd, _mm256_xor_pd,
+    __m256d, _mm_add_pd, _mm_add_sd, _mm_cvtsd_f64, _mm_unpackhi_pd, _mm256_add_pd,
+    _mm256_castpd256_pd128, _mm256_extractf128_pd, _mm256_fmadd_pd, _mm256_hadd_pd,
+    _mm256_loadu_pd, _mm256_mul_pd, _mm256_permute2f128_pd, _mm256_set1_pd, _mm256_setzero_pd,
+    _mm256_storeu_pd, _mm256_sub_pd, _mm256_xor_pd,
 };
 
 /// A slice's whole groups of four: what a kernel loads a register at a
@@ -94,10 +96,43 @@ impl F64x4 {
     #[inline]
     #[target_feature(enable = "avx2,fma")]
     pub(crate) fn sum(self) -> f64 {
-        let mut l = [0.0; 4];
-        self.store(&mut l);
-        super::lanes_total(l)
+        // In registers (a round trip through memory would stall a step's
+        // chain): [l₀ + l₂, l₁ + l₃], then the pair.
+        let pairs = _mm_add_pd(
+            _mm256_castpd256_pd128(self.0),
+            _mm256_extractf128_pd::<1>(self.0),
+        );
+        _mm_cvtsd_f64(_mm_add_sd(pairs, _mm_unpackhi_pd(pairs, pairs)))
     }
+}
+
+/// [`F64x4::sum`] of four registers at once, each added in its order
+/// ((l₀ + l₂) + (l₁ + l₃)), so each is that sum to the bit: the lanes two
+/// and two across the pairs, then each pair's halves side by side.
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+pub(crate) fn sums4([a, b, c, d]: [F64x4; 4]) -> [f64; 4] {
+    // [a₀ + a₂, a₁ + a₃, b₀ + b₂, b₁ + b₃], and c's and d's.
+    let ab = _mm256_add_pd(
+        _mm256_permute2f128_pd::<0x20>(a.0, b.0),
+        _mm256_permute2f128_pd::<0x31>(a.0, b.0),
+    );
+    let cd = _mm256_add_pd(
+        _mm256_permute2f128_pd::<0x20>(c.0, d.0),
+        _mm256_permute2f128_pd::<0x31>(c.0, d.0),
+    );
+    // [a, c, b, d].
+    let totals = _mm256_hadd_pd(ab, cd);
+    let (low, high) = (
+        _mm256_castpd256_pd128(totals),
+        _mm256_extractf128_pd::<1>(totals),
+    );
+    [
+        _mm_cvtsd_f64(low),
+        _mm_cvtsd_f64(high),
+        _mm_cvtsd_f64(_mm_unpackhi_pd(low, low)),
+        _mm_cvtsd_f64(_mm_unpackhi_pd(high, high)),
+    ]
 }
 
 /// Whether this CPU runs the AVX kernels, for their tests: where it does
@@ -128,4 +163,32 @@ pub(crate) fn test_values(count: usize, seed: u64) -> Vec<f64> {
             sign * 10f64.powf(6.0 * unit - 3.0)
         })
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_sums_in_registers_are_the_lanes_added_as_dot_adds_them() {
+        if !runs_the_kernels("no sum in registers") {
+            return;
+        }
+        for seed in 0..50 {
+            let values = test_values(16, 900 + seed);
+            let lanes: Vec<[f64; 4]> = whole_groups(&values).to_vec();
+            let expected = lanes.iter().map(|&l| super::super::lanes_total(l));
+            // SAFETY: the CPU has both features (checked above).
+            let (one_by_one, four): (Vec<f64>, [f64; 4]) = unsafe {
+                let registers: [F64x4; 4] = std::array::from_fn(|k| F64x4::load(&lanes[k]));
+                (
+                    registers.iter().map(|r| r.sum()).collect(),
+                    sums4(registers),
+                )
+            };
+            let expected: Vec<f64> = expected.collect();
+            assert_eq!(one_by_one, expected, "seed {seed}");
+            assert_eq!(four.to_vec(), expected, "seed {seed}");
+        }
+    }
 }
