@@ -291,6 +291,14 @@ impl ModeSet {
         self.locate_in(self.segment_at(x_m), x_m)
     }
 
+    /// Where each segment ends, as [`Self::segment_at`] compares x with it.
+    pub fn segment_ends_m(&self) -> Vec<f64> {
+        self.segments
+            .iter()
+            .map(|s| s.x_start_m + s.piece_length_m * s.piece_count as f64)
+            .collect()
+    }
+
     /// The segment holding x (on a step: the one on its right).
     #[inline]
     pub fn segment_at(&self, x_m: f64) -> usize {

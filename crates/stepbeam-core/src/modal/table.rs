@@ -37,6 +37,8 @@ pub const MAX_TABLE_BYTES: f64 = (1u64 << 26) as f64;
 #[derive(Debug, Clone, PartialEq)]
 struct TableSegment {
     x_start_m: f64,
+    /// piece_length_m × piece_count, the length x is clamped into.
+    length_m: f64,
     piece_length_m: f64,
     /// 1/piece_length_m: a multiplication where a division would stall.
     pieces_per_m: f64,
@@ -121,9 +123,11 @@ impl ShapeTable {
                 return None;
             }
             let count = count as usize;
+            let piece_length_m = length / count as f64;
             segments.push(TableSegment {
                 x_start_m: s.x_start_m,
-                piece_length_m: length / count as f64,
+                length_m: piece_length_m * count as f64,
+                piece_length_m,
                 pieces_per_m: count as f64 / length,
                 piece_count: count,
                 first_piece: pieces,
@@ -299,8 +303,7 @@ impl ShapeTable {
     #[inline(always)]
     fn piece(&self, segment: usize, x_m: f64) -> (&[f64], f64) {
         let seg = &self.segments[segment];
-        let length = seg.piece_length_m * seg.piece_count as f64;
-        let local = (x_m - seg.x_start_m).clamp(0.0, length);
+        let local = (x_m - seg.x_start_m).clamp(0.0, seg.length_m);
         let piece = ((local * seg.pieces_per_m) as usize).min(seg.piece_count - 1);
         let t = local - (piece as f64 + 0.5) * seg.piece_length_m;
         let size = self.modes.div_ceil(LANES) * GROUP;
