@@ -493,6 +493,15 @@ impl<B: LoadBasis> MovingMass<B> {
         )
     }
 
+    /// Whether [`Self::run_plain`] runs now: the single point mass on the
+    /// beam, away from a landing, on a basis that runs it.
+    pub fn runs_plain(&self) -> bool {
+        !self.general
+            && self.side.is_none()
+            && self.basis.runs_point_mass()
+            && self.phases.contains(&Phase::On)
+    }
+
     /// Plain steps to each of `times_s` (at most [`RUN_STEPS`], between two
     /// landings, every one of the constants `step`), in one call to the
     /// basis ([`LoadBasis::point_mass_run`]) where the single point mass is
@@ -509,12 +518,7 @@ impl<B: LoadBasis> MovingMass<B> {
         record: (&mut [f64], &mut [f64]),
         steps: &mut [PlainStep],
     ) -> bool {
-        let runs = !self.general
-            && self.side.is_none()
-            && self.basis.runs_point_mass()
-            && self.phases.contains(&Phase::On)
-            && times_s.len() <= RUN_STEPS;
-        if !runs {
+        if !(self.runs_plain() && times_s.len() <= RUN_STEPS) {
             return false;
         }
         let (mut plan, mut kinematics_at) = (

@@ -162,11 +162,19 @@ impl Newmark {
         }
     }
 
-    /// The constants a step of length `dt` takes where they are those of
-    /// the last step (10⁻¹² longer or shorter at most, see [`Self::step`]);
-    /// `None` where it would make its own.
-    pub fn held_constants(&self, dt: f64) -> Option<StepConstants> {
-        ((self.constants.dt - dt).abs() <= 1e-12 * dt).then_some(self.constants)
+    /// Whether a step of length `dt` keeps the constants of the last one
+    /// (10⁻¹² longer or shorter at most, see [`Self::step`]).
+    pub fn holds_constants_for(&self, dt: f64) -> bool {
+        (self.constants.dt - dt).abs() <= 1e-12 * dt
+    }
+
+    /// The constants a step of length `dt` takes: the last step's where it
+    /// keeps them, else its own, made now and kept for the steps after.
+    pub fn constants_for(&mut self, dt: f64) -> StepConstants {
+        if !self.holds_constants_for(dt) {
+            self.constants = StepConstants::new(self.parameters, dt);
+        }
+        self.constants
     }
 
     /// Advances `state` to `t_next_s` (any step length: the last step of a
@@ -180,11 +188,7 @@ impl Newmark {
         // Steps of one length on a grid of times kΔt differ in their last
         // bits; they keep the constants (and the system its factorisation)
         // of the first, a step 10⁻¹² longer or shorter.
-        let dt = t_next_s - state.t_s;
-        if self.held_constants(dt).is_none() {
-            self.constants = StepConstants::new(self.parameters, dt);
-        }
-        let constants = self.constants;
+        let constants = self.constants_for(t_next_s - state.t_s);
         let n = state.q.len();
         let (q, v, a) = (&mut state.q[..n], &mut state.v[..n], &mut state.a[..n]);
         if system.step_in_one_pass(t_next_s, &constants, (&mut *q, &mut *v, &mut *a)) {

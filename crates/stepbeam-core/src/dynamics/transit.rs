@@ -597,30 +597,29 @@ impl<B: LoadBasis> Transit<B> {
             .get(self.next_break)
             .map_or(self.end_time_s, |b| b.time_s);
         let mut t_before = self.state.t_s;
-        let Some(constants) = self
-            .newmark
-            .held_constants(self.next_grid_time_s() - t_before)
-        else {
+        let first = self.next_grid_time_s();
+        // Where `step` would land on a break.
+        let plain = |t: f64| target - t > MERGED_GAP * dt;
+        if !(plain(first) && self.system.runs_plain()) {
             return Ok(0);
-        };
+        }
+        // The first step makes its constants where its length is new (the
+        // step back onto the grid after a crossing, or the first of all),
+        // as `step` would; the run ends where a step would make others.
+        let constants = self.newmark.constants_for(first - t_before);
         self.run_times.clear();
+        self.run_times.push(first);
         while self.run_times.len() < RUN_STEPS {
             let t = self
                 .grid
                 .time_s(self.grid_index + 1 + self.run_times.len() as u64);
             let previous = self.run_times.last().copied().unwrap_or(t_before);
-            // Where `step` would land on a break, or make new constants.
-            if !(target - t > MERGED_GAP * dt)
-                || self.newmark.held_constants(t - previous).is_none()
-            {
+            if !plain(t) || !self.newmark.holds_constants_for(t - previous) {
                 break;
             }
             self.run_times.push(t);
         }
         let count = self.run_times.len();
-        if count == 0 {
-            return Ok(0);
-        }
         let n = result.dimension;
         let start = result.displacements.len();
         result.displacements.resize(start + count * n, 0.0);
@@ -947,11 +946,9 @@ mod tests {
                         "{name}, {count} modes, {}",
                         theory.name()
                     );
-                    // And the runs did run: the first after the first
-                    // step, which makes the stepper's constants.
+                    // And the runs did run, the first from the start.
                     let mut stepping = transit();
                     let mut record = run_to_end_with(transit(), true).expect("transit");
-                    assert!(stepping.step().expect("step"));
                     let steps = stepping.run_plain(&mut record).expect("run");
                     assert!(steps > 10, "{name}, {count} modes: {steps} steps run");
                 }
