@@ -585,8 +585,7 @@ impl<B: LoadBasis> Transit<B> {
     }
 
     /// The plain steps ahead — points of the grid before the next landing
-    /// and the end, of the step length whose constants the stepper holds —
-    /// in one call where the system runs them ([`MovingMass::run_plain`]),
+    /// and the end, all of the first one's Newmark constants — in one call where the system runs them ([`MovingMass::run_plain`]),
     /// each recorded into `result` as [`run_to_end`] records a step: the
     /// same numbers as [`Self::step`] one by one, without its bookkeeping
     /// between them. The number run; 0 where the steps go one by one.
