@@ -42,8 +42,6 @@ pub struct ModalBasis<'m> {
     step_scratch: [Vec<f64>; 2],
     /// Whether only N_w is located ([`LoadBasis::locate_deflection_only`]).
     deflection_only: bool,
-    /// [`ModeSet::segment_ends_m`], looked up at every step.
-    segment_ends_m: Vec<f64>,
 }
 
 impl<'m> ModalBasis<'m> {
@@ -69,7 +67,6 @@ impl<'m> ModalBasis<'m> {
             inverse_for: (f64::NAN, f64::NAN),
             step_scratch: [vec![0.0; n], vec![0.0; n]],
             deflection_only: false,
-            segment_ends_m: modes.segment_ends_m(),
         }
     }
 
@@ -117,7 +114,7 @@ impl LoadBasis for ModalBasis<'_> {
     #[inline]
     fn locate(&mut self, s_m: f64, region: Option<usize>, kinematics: Kinematics) {
         self.kinematics = kinematics;
-        let segment = region.unwrap_or_else(|| segment_at(&self.segment_ends_m, s_m));
+        let segment = region.unwrap_or_else(|| self.modes.segment_at(s_m));
         let centreline = kinematics == Kinematics::Centreline;
         if let Some(table) = self.table {
             if self.deflection_only {
@@ -303,15 +300,6 @@ fn muzzle_of([deflection, slope]: &[Vec<f64>; 2], q: &[f64], v: &[f64]) -> Muzzl
         slope_rad: dot(slope, q),
         velocity_m_per_s: dot(deflection, v),
     }
-}
-
-/// [`ModeSet::segment_at`] from the segments' ends ([`ModeSet::segment_ends_m`]).
-#[inline(always)]
-fn segment_at(ends_m: &[f64], s_m: f64) -> usize {
-    ends_m
-        .iter()
-        .position(|&end| s_m < end)
-        .unwrap_or(ends_m.len() - 1)
 }
 
 /// What [`ModalBasis::point_mass_step`] works on, the slices all of one
@@ -525,7 +513,7 @@ fn point_mass_run_avx(
         let s = planned.position_m;
         // SAFETY (here and below): this function is compiled for both
         // features, which its caller checked.
-        let segment = segment_at(&basis.segment_ends_m, s);
+        let segment = basis.modes.segment_at(s);
         unsafe { table.evaluate_lanes(segment, s, sweep, &mut basis.rows) };
         let r = &basis.rows;
         let rows = [&r.deflection[..n], &r.path_slope[..n], &r.curvature[..n]];
@@ -588,7 +576,7 @@ fn point_mass_run_groups<const G: usize>(
         let s = planned.position_m;
         // SAFETY: this function is compiled for both features, which its
         // caller checked.
-        let segment = segment_at(&basis.segment_ends_m, s);
+        let segment = basis.modes.segment_at(s);
         rows = unsafe { table.evaluate_groups::<G>(segment, s, sweep) };
         let [deflection, path_slope, curvature] = rows;
         // The first pass, as `point_mass_step_lanes`.

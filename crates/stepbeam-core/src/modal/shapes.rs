@@ -118,6 +118,9 @@ pub struct ModeSet {
     supports: Supports,
     length_m: f64,
     segments: Vec<SegmentPieces>,
+    /// Where each segment ends, x_start + piece_length × piece_count:
+    /// [`Self::segment_at`] runs at every step of a transit.
+    segment_ends_m: Vec<f64>,
     /// Global index of each segment's first piece.
     first_piece: Vec<usize>,
     modes: Vec<Mode>,
@@ -155,11 +158,16 @@ impl ModeSet {
             n += s.piece_count;
         }
         let length_m = beam.length_m();
+        let segment_ends_m = segments
+            .iter()
+            .map(|s| s.x_start_m + s.piece_length_m * s.piece_count as f64)
+            .collect();
         let mut set = ModeSet {
             theory,
             supports: beam.supports,
             length_m,
             segments,
+            segment_ends_m,
             first_piece,
             modes: Vec::with_capacity(count),
             rigid_body_modes: 0,
@@ -291,20 +299,12 @@ impl ModeSet {
         self.locate_in(self.segment_at(x_m), x_m)
     }
 
-    /// Where each segment ends, as [`Self::segment_at`] compares x with it.
-    pub fn segment_ends_m(&self) -> Vec<f64> {
-        self.segments
-            .iter()
-            .map(|s| s.x_start_m + s.piece_length_m * s.piece_count as f64)
-            .collect()
-    }
-
     /// The segment holding x (on a step: the one on its right).
     #[inline]
     pub fn segment_at(&self, x_m: f64) -> usize {
-        self.segments
+        self.segment_ends_m
             .iter()
-            .position(|s| x_m < s.x_start_m + s.piece_length_m * s.piece_count as f64)
+            .position(|&end| x_m < end)
             .unwrap_or(self.segments.len() - 1)
     }
 
