@@ -223,9 +223,10 @@ impl LoadBasis for ModalBasis<'_> {
     }
 
     /// The run in one function compiled for AVX2 and FMA where the CPU has
-    /// them and the shapes are tabulated: the calls of a step one by one
-    /// (the table's sweep, the step, the measures, the muzzle) inlined
-    /// into one loop, the same operations in the same order.
+    /// them, the shapes are tabulated and the modes fill whole groups of
+    /// four (4, 8, 12 or 16): the calls of a step one by one (the table's
+    /// sweep, the step, the measures, the muzzle) in one loop, the same
+    /// operations in the same order. Otherwise the calls themselves.
     fn point_mass_run(
         &mut self,
         step: &StepConstants,
@@ -247,7 +248,12 @@ impl LoadBasis for ModalBasis<'_> {
                     8 => point_mass_run_groups::<2>(self, args, state, record, readings),
                     12 => point_mass_run_groups::<3>(self, args, state, record, readings),
                     16 => point_mass_run_groups::<4>(self, args, state, record, readings),
-                    _ => point_mass_run_avx(self, args, state, record, readings),
+                    // Other counts step one by one, each call its AVX kernel.
+                    _ => {
+                        return run_one_by_one(
+                            self, step, kinematics, plan, state, record, readings,
+                        );
+                    }
                 }
             };
             return true;
@@ -490,50 +496,6 @@ unsafe fn point_mass_step_lanes(
     }
 }
 
-/// [`LoadBasis::point_mass_run`] on the table, compiled for AVX2 and FMA:
-/// what [`ModalBasis::locate`], [`point_mass_step_avx`], [`measures_avx`]
-/// and the muzzle do, step by step, inlined.
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2,fma")]
-fn point_mass_run_avx(
-    basis: &mut ModalBasis,
-    (table, step, kinematics, plan): RunArguments,
-    (q, v, a): (&mut [f64], &mut [f64], &mut [f64]),
-    (q_record, v_record): (&mut [f64], &mut [f64]),
-    readings: &mut [StepReadings],
-) {
-    basis.kinematics = kinematics;
-    basis.refresh_inverse_diagonal(step.a0, step.a1);
-    let n = basis.omega_sq.len();
-    let sweep = (kinematics == Kinematics::Centreline, basis.deflection_only);
-    let (q, v, a) = (&mut q[..n], &mut v[..n], &mut a[..n]);
-    let [y, z] = &mut basis.step_scratch;
-    let (y, z) = (&mut y[..n], &mut z[..n]);
-    for (k, (planned, reading)) in plan.iter().zip(readings.iter_mut()).enumerate() {
-        let s = planned.position_m;
-        // SAFETY (here and below): this function is compiled for both
-        // features, which its caller checked.
-        let segment = basis.modes.segment_at(s);
-        unsafe { table.evaluate_lanes(segment, s, sweep, &mut basis.rows) };
-        let r = &basis.rows;
-        let rows = [&r.deflection[..n], &r.path_slope[..n], &r.curvature[..n]];
-        let kernel = PointMassStep {
-            rows,
-            diagonal: [&basis.inverse_diagonal[..n], &basis.damping[..n]],
-            step,
-            point: &planned.point,
-        };
-        unsafe { point_mass_step_lanes(&kernel, (q, v, a), (y, z)) };
-        let sums = unsafe { measures_lanes(rows, &basis.omega_sq[..n], (q, v, a)) };
-        *reading = StepReadings {
-            measures: measures_from(sums),
-            muzzle: muzzle_of(&basis.muzzle_rows, q, v),
-        };
-        q_record[k * n..][..n].copy_from_slice(q);
-        v_record[k * n..][..n].copy_from_slice(v);
-    }
-}
-
 /// What a run steps with: the table, the constants, the kinematics, the
 /// plan.
 type RunArguments<'a> = (
@@ -543,11 +505,12 @@ type RunArguments<'a> = (
     &'a [PlannedStep],
 );
 
-/// [`point_mass_run_avx`] for 4·G modes (whole groups of four, no scalar
-/// rest), the state held in registers through the run and the rows swept
-/// into them: the same operations, lane for lane and in the same order, as
-/// [`point_mass_step_lanes`], [`measures_lanes`] and [`muzzle_of`], without
-/// the slices between them.
+/// [`LoadBasis::point_mass_run`] on the table for 4·G modes (whole groups
+/// of four, no scalar rest), compiled for AVX2 and FMA, the state held in
+/// registers through the run and the rows swept into them: the same
+/// operations, lane for lane and in the same order, as [`ModalBasis::locate`],
+/// [`point_mass_step_lanes`], [`measures_lanes`] and [`muzzle_of`] one step
+/// after another, without the slices between them.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 fn point_mass_run_groups<const G: usize>(

@@ -930,7 +930,7 @@ mod tests {
     fn a_run_of_plain_steps_is_the_steps_one_by_one_to_the_bit() {
         let beam = Beam::paper_table1();
         // 4, 8, 12 and 16 modes take the kernel that holds the state in
-        // registers; 3 and 6 the one over slices with a scalar rest.
+        // registers; 3 and 6 the single step's calls one after another.
         for count in [3, 4, 6, 8, 12, 16] {
             for theory in [BeamTheory::Timoshenko, BeamTheory::Euler] {
                 let modes = ModeSet::compute(&beam, theory, count).expect("modes");

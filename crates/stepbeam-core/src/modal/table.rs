@@ -216,35 +216,10 @@ impl ShapeTable {
     }
 
     /// [`Self::evaluate`], or [`Self::evaluate_deflection`] where
-    /// `deflection_only`, for a kernel compiled for AVX2 and FMA: the same
-    /// sweep, inlined into it.
-    ///
-    /// # Safety
-    /// Only for code compiled for AVX2 and FMA, on a CPU that has them.
-    #[cfg(target_arch = "x86_64")]
-    #[inline(always)]
-    pub(crate) unsafe fn evaluate_lanes(
-        &self,
-        segment: usize,
-        x_m: f64,
-        (centreline, deflection_only): (bool, bool),
-        rows: &mut ModeRows,
-    ) {
-        let (block, t) = self.piece(segment, x_m);
-        // SAFETY: the caller's contract.
-        unsafe {
-            if deflection_only {
-                horner_lanes(block, t, [DEFLECTION], [&mut rows.deflection[..]]);
-            } else {
-                let slope = if centreline { SLOPE } else { ROTATION };
-                horner_lanes(block, t, [DEFLECTION, slope, CURVATURE], rows.all_mut());
-            }
-        }
-    }
-
-    /// [`Self::evaluate_lanes`] for 4·G modes, into registers: the three
-    /// rows, a register per group of four (the two others zero where
-    /// `deflection_only`, as [`ModeRows::zeros`] leaves them).
+    /// `deflection_only`, for 4·G modes into registers, for a kernel
+    /// compiled for AVX2 and FMA: the three rows, a register per group of
+    /// four (the two others zero where `deflection_only`, as
+    /// [`ModeRows::zeros`] leaves them).
     ///
     /// # Safety
     /// Only for code compiled for AVX2 and FMA, on a CPU that has them.
