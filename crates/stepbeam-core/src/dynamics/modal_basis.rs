@@ -14,7 +14,7 @@ use super::newmark::{StepConstants, corrected, predicted};
 use super::newmark::{corrected4, predicted4};
 use crate::modal::{ModalValue, ModeRows, ModeSet, ShapeTable};
 #[cfg(target_arch = "x86_64")]
-use crate::numerics::lanes::{whole_groups, whole_groups_mut};
+use crate::numerics::lanes::{F64x4, whole_groups, whole_groups_mut};
 use crate::numerics::{dot, lanes_total};
 
 /// A mode set with modal damping ζ, as a basis.
@@ -433,14 +433,13 @@ unsafe fn point_mass_step_lanes(
 ) {
     // SAFETY: the caller's contract.
     unsafe {
-        use crate::numerics::lanes::F64x4;
         let n = q.len();
         let whole = n / 4 * 4;
         let c = kernel.step;
         let splat = |x: f64| F64x4::splat(x);
         let [dw, dp, dk] = kernel.rows.map(whole_groups);
         let [inv, damp] = kernel.diagonal.map(whole_groups);
-        let [p0, p1, p2] = kernel.point.parts.map(splat);
+        let parts = kernel.point.parts.map(splat);
         let mut lanes = [F64x4::zero(); 4];
         {
             let (q4, v4, a4s) = (whole_groups(q), whole_groups(v), whole_groups(a));
@@ -456,17 +455,17 @@ unsafe fn point_mass_step_lanes(
                     F64x4::load(&dp[g]),
                     F64x4::load(&dk[g]),
                 );
-                let inverse = F64x4::load(&inv[g]);
-                let (w_m, w_c) = predicted4(c, state);
-                let yi = inverse.mul(F64x4::load(&damp[g]).mul_add(w_c, w_m));
-                let zi = inverse.mul(deflection);
-                let u = p0.mul_add(deflection, p1.mul_add(path_slope, p2.mul(curvature)));
+                let diagonal = [F64x4::load(&inv[g]), F64x4::load(&damp[g])];
+                let (yi, zi) = first_pass_group(
+                    c,
+                    parts,
+                    diagonal,
+                    [deflection, path_slope, curvature],
+                    state,
+                    &mut lanes,
+                );
                 yi.store(yg);
                 zi.store(zg);
-                lanes[0] = deflection.mul_add(w_m, lanes[0]);
-                lanes[1] = path_slope.mul_add(w_c, lanes[1]);
-                lanes[2] = u.mul_add(yi, lanes[2]);
-                lanes[3] = u.mul_add(zi, lanes[3]);
             }
         }
         let mut sums = lanes.map(|l| l.sum());
@@ -520,7 +519,7 @@ fn point_mass_run_groups<const G: usize>(
     (q_record, v_record): (&mut [f64], &mut [f64]),
     readings: &mut [StepReadings],
 ) {
-    use crate::numerics::lanes::{F64x4, sums4};
+    use crate::numerics::lanes::sums4;
     let n = 4 * G;
     basis.kinematics = kinematics;
     basis.refresh_inverse_diagonal(c.a0, c.a1);
@@ -543,22 +542,22 @@ fn point_mass_run_groups<const G: usize>(
         rows = unsafe { table.evaluate_groups::<G>(segment, s, sweep) };
         let [deflection, path_slope, curvature] = rows;
         // The first pass, as `point_mass_step_lanes`.
-        let [p0, p1, p2] = planned.point.parts.map(|x| F64x4::splat(x));
+        let parts = planned.point.parts.map(|x| F64x4::splat(x));
         let mut lanes = [F64x4::zero(); 4];
         let mut y = [F64x4::zero(); G];
         let mut z = [F64x4::zero(); G];
         for g in 0..G {
-            let (w_m, w_c) = predicted4(c, (qs[g], vs[g], accelerations[g]));
-            y[g] = inverse[g].mul(damping[g].mul_add(w_c, w_m));
-            z[g] = inverse[g].mul(deflection[g]);
-            let u = p0.mul_add(
-                deflection[g],
-                p1.mul_add(path_slope[g], p2.mul(curvature[g])),
-            );
-            lanes[0] = deflection[g].mul_add(w_m, lanes[0]);
-            lanes[1] = path_slope[g].mul_add(w_c, lanes[1]);
-            lanes[2] = u.mul_add(y[g], lanes[2]);
-            lanes[3] = u.mul_add(z[g], lanes[3]);
+            // SAFETY: as above.
+            (y[g], z[g]) = unsafe {
+                first_pass_group(
+                    c,
+                    parts,
+                    [inverse[g], damping[g]],
+                    [deflection[g], path_slope[g], curvature[g]],
+                    (qs[g], vs[g], accelerations[g]),
+                    &mut lanes,
+                )
+            };
         }
         let k_share = F64x4::splat(load_share(&planned.point, sums4(lanes), f64::mul_add));
         // The second pass, and the measures of `measures_lanes`.
@@ -568,14 +567,14 @@ fn point_mass_run_groups<const G: usize>(
             let q_next = k_share.mul_add(z[g], y[g]);
             let (v_next, a_next) = corrected4(c, (qs[g], vs[g], accelerations[g]), q_next);
             (qs[g], vs[g], accelerations[g]) = (q_next, v_next, a_next);
-            let terms = [
-                deflection[g].mul(a_next),
-                path_slope[g].mul(v_next),
-                curvature[g].mul(q_next),
-                path_slope[g].mul(q_next),
-                deflection[g].mul(deflection[g]),
-                v_next.mul(v_next).add(omega_sq[g].mul(q_next).mul(q_next)),
-            ];
+            // SAFETY: as above.
+            let terms = unsafe {
+                measure_terms4(
+                    [deflection[g], path_slope[g], curvature[g]],
+                    omega_sq[g],
+                    (q_next, v_next, a_next),
+                )
+            };
             for (m, t) in measured.iter_mut().zip(terms) {
                 *m = m.add(t);
             }
@@ -698,6 +697,63 @@ fn measures_with(
     measure_total(lanes, rows, omega_sq, state)
 }
 
+/// The first pass over one group of four modes, a register each: w_m and
+/// w_c from the state, y = D⁻¹(w_m + C w_c), z = D⁻¹N_w and u, and what each
+/// of the four sums gains (into `lanes`): what [`first_pass_mode`] does,
+/// for every kernel that steps four modes a register.
+///
+/// # Safety
+/// Only for code compiled for AVX2 and FMA, on a CPU that has them.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+unsafe fn first_pass_group(
+    c: &StepConstants,
+    [p0, p1, p2]: [F64x4; 3],
+    [inverse, damping]: [F64x4; 2],
+    [deflection, path_slope, curvature]: [F64x4; 3],
+    state: (F64x4, F64x4, F64x4),
+    lanes: &mut [F64x4; 4],
+) -> (F64x4, F64x4) {
+    // SAFETY: the caller's contract.
+    unsafe {
+        let (w_m, w_c) = predicted4(c, state);
+        let y = inverse.mul(damping.mul_add(w_c, w_m));
+        let z = inverse.mul(deflection);
+        let u = p0.mul_add(deflection, p1.mul_add(path_slope, p2.mul(curvature)));
+        lanes[0] = deflection.mul_add(w_m, lanes[0]);
+        lanes[1] = path_slope.mul_add(w_c, lanes[1]);
+        lanes[2] = u.mul_add(y, lanes[2]);
+        lanes[3] = u.mul_add(z, lanes[3]);
+        (y, z)
+    }
+}
+
+/// What one group of four modes adds to each of the measures' sums, a
+/// register each ([`measure_terms`] four lanes at once, no fused
+/// operations).
+///
+/// # Safety
+/// Only for code compiled for AVX2 and FMA, on a CPU that has them.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+unsafe fn measure_terms4(
+    [deflection, path_slope, curvature]: [F64x4; 3],
+    omega_sq: F64x4,
+    (q, v, a): (F64x4, F64x4, F64x4),
+) -> [F64x4; 6] {
+    // SAFETY: the caller's contract.
+    unsafe {
+        [
+            deflection.mul(a),
+            path_slope.mul(v),
+            curvature.mul(q),
+            path_slope.mul(q),
+            deflection.mul(deflection),
+            v.mul(v).add(omega_sq.mul(q).mul(q)),
+        ]
+    }
+}
+
 /// [`measures_with`] four lanes a register: the same multiplications and
 /// additions (no fused ones), so the same sums.
 #[cfg(target_arch = "x86_64")]
@@ -724,7 +780,6 @@ unsafe fn measures_lanes(
 ) -> MeasureSums {
     // SAFETY: the caller's contract.
     unsafe {
-        use crate::numerics::lanes::F64x4;
         let (q, v, a) = state;
         let [dw, dp, dk] = rows.map(whole_groups);
         let (q4, v4, a4, w4) = (
@@ -740,15 +795,12 @@ unsafe fn measures_lanes(
                 F64x4::load(&v4[g]),
                 F64x4::load(&a4[g]),
             );
-            let (deflection, path_slope) = (F64x4::load(&dw[g]), F64x4::load(&dp[g]));
-            let terms = [
-                deflection.mul(ag),
-                path_slope.mul(vg),
-                F64x4::load(&dk[g]).mul(qg),
-                path_slope.mul(qg),
-                deflection.mul(deflection),
-                vg.mul(vg).add(F64x4::load(&w4[g]).mul(qg).mul(qg)),
+            let group_rows = [
+                F64x4::load(&dw[g]),
+                F64x4::load(&dp[g]),
+                F64x4::load(&dk[g]),
             ];
+            let terms = measure_terms4(group_rows, F64x4::load(&w4[g]), (qg, vg, ag));
             for (s, t) in sums.iter_mut().zip(terms) {
                 *s = s.add(t);
             }

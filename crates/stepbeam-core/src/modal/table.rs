@@ -243,14 +243,7 @@ impl ShapeTable {
             let (groups, _) = block.as_chunks::<GROUP>();
             for (g, group) in groups.iter().enumerate().take(G) {
                 for (row, &c) in rows.iter_mut().zip(&components).take(rows_swept) {
-                    let (terms, _) =
-                        group[c * TERMS * LANES..][..TERMS * LANES].as_chunks::<LANES>();
-                    // As `horner_lanes`, term for term.
-                    let mut acc = F64x4::load(&terms[DEGREE]);
-                    for term in terms[..DEGREE].iter().rev() {
-                        acc = acc.mul_add(t, F64x4::load(term));
-                    }
-                    row[g] = acc;
+                    row[g] = horner4(group, c, t);
                 }
             }
             rows
@@ -330,15 +323,34 @@ unsafe fn horner_lanes<const K: usize>(
         let (groups, _) = block.as_chunks::<GROUP>();
         for (g, group) in groups.iter().enumerate() {
             for (out, &c) in outs.iter_mut().zip(&components) {
-                let (terms, _) = group[c * TERMS * LANES..][..TERMS * LANES].as_chunks::<LANES>();
-                let mut acc = F64x4::load(&terms[DEGREE]);
-                for term in terms[..DEGREE].iter().rev() {
-                    acc = acc.mul_add(t, F64x4::load(term));
-                }
                 let (out, _) = out[g * LANES..].as_chunks_mut::<LANES>();
-                acc.store(&mut out[0]);
+                horner4(group, c, t).store(&mut out[0]);
             }
         }
+    }
+}
+
+/// Component `c` of one group's four modes at t, by Horner's rule on the
+/// group's coefficients: what every kernel that sweeps the table computes.
+///
+/// # Safety
+/// Only for code compiled for AVX2 and FMA, on a CPU that has them.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+unsafe fn horner4(
+    group: &[f64; GROUP],
+    c: usize,
+    t: crate::numerics::lanes::F64x4,
+) -> crate::numerics::lanes::F64x4 {
+    use crate::numerics::lanes::F64x4;
+    let (terms, _) = group[c * TERMS * LANES..][..TERMS * LANES].as_chunks::<LANES>();
+    // SAFETY: the caller's contract.
+    unsafe {
+        let mut acc = F64x4::load(&terms[DEGREE]);
+        for term in terms[..DEGREE].iter().rev() {
+            acc = acc.mul_add(t, F64x4::load(term));
+        }
+        acc
     }
 }
 
