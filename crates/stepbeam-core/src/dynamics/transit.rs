@@ -608,15 +608,16 @@ impl<B: LoadBasis> Transit<B> {
         let constants = self.newmark.constants_for(first - t_before);
         self.run_times.clear();
         self.run_times.push(first);
+        let mut previous = first;
         while self.run_times.len() < RUN_STEPS {
             let t = self
                 .grid
                 .time_s(self.grid_index + 1 + self.run_times.len() as u64);
-            let previous = self.run_times.last().copied().unwrap_or(t_before);
             if !plain(t) || !self.newmark.holds_constants_for(t - previous) {
                 break;
             }
             self.run_times.push(t);
+            previous = t;
         }
         let count = self.run_times.len();
         let n = result.dimension;
