@@ -21,11 +21,11 @@ use crate::numerics::{dot, lanes_total};
 #[derive(Debug, Clone)]
 pub struct ModalBasis<'m> {
     modes: &'m ModeSet,
-    omega_sq: Vec<f64>,
+    omega_sq: &'m [f64],
     /// 2ζᵢωᵢ.
     damping: Vec<f64>,
     /// The modes' deflection and slope at the muzzle (x = L).
-    muzzle_rows: [Vec<f64>; 2],
+    muzzle_rows: &'m [Vec<f64>; 2],
     /// The shapes tabulated (`None` where the table is too large: the
     /// modes are then evaluated exactly).
     table: Option<&'m ShapeTable>,
@@ -47,18 +47,16 @@ pub struct ModalBasis<'m> {
 impl<'m> ModalBasis<'m> {
     pub fn new(modes: &'m ModeSet, damping_ratio: f64) -> ModalBasis<'m> {
         let n = modes.len();
-        let omegas = modes.omegas_rad_s();
-        let mut muzzle_values = vec![ModalValue::default(); n];
-        modes.values_at(modes.length_m(), &mut muzzle_values);
-        let muzzle_rows = [
-            muzzle_values.iter().map(|m| m.deflection).collect(),
-            muzzle_values.iter().map(|m| m.slope).collect(),
-        ];
+        let constants = modes.transit_constants();
         ModalBasis {
             modes,
-            omega_sq: omegas.iter().map(|w| w * w).collect(),
-            damping: omegas.iter().map(|w| 2.0 * damping_ratio * w).collect(),
-            muzzle_rows,
+            omega_sq: &constants.omega_sq,
+            damping: modes
+                .modes()
+                .iter()
+                .map(|m| 2.0 * damping_ratio * m.omega_rad_s)
+                .collect(),
+            muzzle_rows: &constants.muzzle_rows,
             table: modes.table(),
             rows: ModeRows::zeros(n),
             values: vec![ModalValue::default(); n],
@@ -165,7 +163,7 @@ impl LoadBasis for ModalBasis<'_> {
     fn internal_forces(&mut self, q: &[f64], v: &[f64], out: &mut [f64]) {
         for ((o, (&c, &k)), (&qi, &vi)) in out
             .iter_mut()
-            .zip(self.damping.iter().zip(&self.omega_sq))
+            .zip(self.damping.iter().zip(self.omega_sq))
             .zip(q.iter().zip(v))
         {
             *o = -c * vi - k * qi;
@@ -293,7 +291,7 @@ impl LoadBasis for ModalBasis<'_> {
     }
 
     fn muzzle(&self, q: &[f64], v: &[f64]) -> MuzzleSample {
-        muzzle_of(&self.muzzle_rows, q, v)
+        muzzle_of(self.muzzle_rows, q, v)
     }
 }
 
@@ -529,7 +527,7 @@ fn point_mass_run_groups<const G: usize>(
         std::array::from_fn(|g| F64x4::load(&groups[g]))
     };
     let [inverse, damping, omega_sq] =
-        [&basis.inverse_diagonal, &basis.damping, &basis.omega_sq].map(|x| registers(x));
+        [&basis.inverse_diagonal[..], &basis.damping, basis.omega_sq].map(&registers);
     let [muzzle_deflection, muzzle_slope] =
         [&basis.muzzle_rows[0], &basis.muzzle_rows[1]].map(|x| registers(x));
     let [mut qs, mut vs, mut accelerations] = [&*q, &*v, &*a].map(registers);

@@ -217,7 +217,7 @@ impl<B: LoadBasis> MovingMass<B> {
     pub fn landings(&self) -> Vec<(f64, Event)> {
         let length = self.basis.length_m();
         let half_patch = 0.5 * self.load.patch_length_m(length).unwrap_or(0.0);
-        let mut out = Vec::new();
+        let mut out = Vec::with_capacity(self.bearing.len() * (self.cuts.len() + 2));
         for (j, &(d, _)) in self.bearing.iter().enumerate() {
             if self.phases[j] == Phase::Waiting {
                 out.push((d - half_patch, Event::Enters(j)));

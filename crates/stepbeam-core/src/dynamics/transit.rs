@@ -176,7 +176,7 @@ fn landing_times<B: LoadBasis>(
         })
         .collect();
     timed.sort_by(|a, b| a.0.total_cmp(&b.0));
-    let mut breaks: Vec<Break> = Vec::new();
+    let mut breaks: Vec<Break> = Vec::with_capacity(timed.len());
     for (t, event) in timed {
         match breaks.last_mut() {
             Some(b) if t - b.time_s <= MERGED_GAP * time_step_s => {

@@ -134,6 +134,18 @@ pub struct ModeSet {
     /// The shapes tabulated for the transit, built on first use and shared
     /// by every transit on the set (`None`: too large to keep).
     table: Derived<Option<ShapeTable>>,
+    /// ωᵢ² and the modes at the muzzle, found once with the modes: every
+    /// transit on the set reads them, and a study makes a million transits
+    /// (boxed: a mode set is held by value beside a mesh).
+    transit_constants: Box<TransitConstants>,
+}
+
+/// What every transit on a mode set reads of it, one value per mode.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct TransitConstants {
+    pub omega_sq: Vec<f64>,
+    /// The modes' deflection and slope at the muzzle (x = L).
+    pub muzzle_rows: [Vec<f64>; 2],
 }
 
 impl ModeSet {
@@ -174,6 +186,8 @@ impl ModeSet {
             statics: None,
             joints: disc.joints.clone(),
             table: Derived::default(),
+            // Found below, once the modes are.
+            transit_constants: Box::default(),
         };
         let rigid = rigid_body_motions(beam);
         set.statics = rigid.is_empty().then(|| StaticBeam::new(beam, theory));
@@ -240,6 +254,7 @@ impl ModeSet {
         for m in &mut set.modes {
             fix_sign(m, &set.segments);
         }
+        set.transit_constants = Box::new(set.find_transit_constants());
         Ok(set)
     }
 
@@ -289,6 +304,10 @@ impl ModeSet {
         let mut set = self.clone();
         set.modes.truncate(count);
         set.table = Derived::default();
+        let c = &mut set.transit_constants;
+        for row in std::iter::once(&mut c.omega_sq).chain(&mut c.muzzle_rows) {
+            row.truncate(count);
+        }
         set.rigid_body_modes = set.rigid_body_modes.min(count);
         set
     }
@@ -346,6 +365,27 @@ impl ModeSet {
     /// `None` where the table would be too large to keep.
     pub fn table(&self) -> Option<&ShapeTable> {
         self.table.get_or_init(|| ShapeTable::build(self)).as_ref()
+    }
+
+    /// ωᵢ² and the muzzle's rows.
+    pub fn transit_constants(&self) -> &TransitConstants {
+        &self.transit_constants
+    }
+
+    fn find_transit_constants(&self) -> TransitConstants {
+        let mut muzzle = vec![ModalValue::default(); self.len()];
+        self.values_at(self.length_m, &mut muzzle);
+        TransitConstants {
+            omega_sq: self
+                .modes
+                .iter()
+                .map(|m| m.omega_rad_s * m.omega_rad_s)
+                .collect(),
+            muzzle_rows: [
+                muzzle.iter().map(|m| m.deflection).collect(),
+                muzzle.iter().map(|m| m.slope).collect(),
+            ],
+        }
     }
 
     pub(super) fn segment_pieces(&self) -> &[SegmentPieces] {
@@ -873,5 +913,26 @@ mod tests {
             }
         }
         assert!(compared > 500);
+    }
+
+    /// The constants the transit reads are the modes' own: ω² and the
+    /// exact values at x = L, mode for mode, on the set and on every
+    /// truncation of it.
+    #[test]
+    fn transit_constants_are_the_modes_at_the_muzzle() {
+        let beam = Beam::paper_table1();
+        let set = ModeSet::compute(&beam, BeamTheory::Timoshenko, 8).expect("modes");
+        for count in [8, 5, 1] {
+            let set = set.truncated(count);
+            let c = set.transit_constants();
+            assert_eq!(c.omega_sq.len(), count);
+            for (i, mode) in set.modes().iter().enumerate() {
+                let at_muzzle = set.value(i, beam.length_m());
+                assert_eq!(c.omega_sq[i], mode.omega_rad_s * mode.omega_rad_s);
+                assert_eq!(c.muzzle_rows[0][i], at_muzzle.deflection);
+                assert_eq!(c.muzzle_rows[1][i], at_muzzle.slope);
+            }
+            assert!(c.muzzle_rows.iter().all(|r| r.len() == count));
+        }
     }
 }
