@@ -302,6 +302,46 @@ fn a_beam_sweep_recomputes_the_modes_per_value() {
     assert!((y[0] / y[2] - 1.0).abs() > 1e-3, "{y:?}");
 }
 
+/// A sweep without probes keeps no history of its transits, only their
+/// exits; with probes it keeps them whole. The exit columns are the same to
+/// the bit either way (loads of every kind, on the modes and on elements).
+#[test]
+fn the_exit_columns_do_not_depend_on_keeping_the_histories() {
+    for method in [
+        TIMOSHENKO,
+        Method::FiniteElements {
+            elements_per_segment: 3,
+        },
+    ] {
+        let axes = || {
+            vec![
+                Axis::parse("mass=5,40").unwrap(),
+                Axis::parse("speed=150,600").unwrap(),
+            ]
+        };
+        let exits_only = Sweep::new(Scenario::default(), method, axes()).unwrap();
+        assert!(exits_only.probes_m().is_empty(), "a cantilever has none");
+        let probed = Scenario {
+            probes_m: vec![2.0],
+            ..Scenario::default()
+        };
+        let with_probes = Sweep::new(probed, method, axes()).unwrap();
+        let (a, b) = (run(&exits_only), run(&with_probes));
+        let exit_columns = a.columns.len();
+        assert!(exit_columns >= 10 && b.columns.len() > exit_columns);
+        assert!(a.points.len() == 4 && b.points.len() == 4);
+        for (p, q) in a.points.iter().zip(&b.points) {
+            assert!(p.failure.is_none(), "{:?}", p.failure);
+            assert_eq!(
+                format!("{:?}", p.outputs),
+                format!("{:?}", &q.outputs[..exit_columns]),
+                "point {}",
+                exits_only.describe(p.index)
+            );
+        }
+    }
+}
+
 /// Cancelling keeps the points done, in grid order, and says so.
 #[test]
 fn a_cancelled_sweep_keeps_the_points_done() {

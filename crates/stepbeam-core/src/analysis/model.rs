@@ -3,7 +3,8 @@
 
 use super::{AnalysisError, Method};
 use crate::dynamics::{
-    LoadComparison, MovingLoad, PointFields, TransitResult, TransitSettings, simulate,
+    ExitResponse, LoadComparison, MovingLoad, PointFields, TransitResult, TransitSettings,
+    simulate, simulate_exit,
 };
 use crate::fem::{self, FemBeam, fem_modes};
 use crate::modal::{ModeSet, rigid_body_mode_count};
@@ -76,12 +77,31 @@ impl BeamModel {
         load: &MovingLoad,
         settings: &TransitSettings,
     ) -> Result<LoadComparison, AnalysisError> {
-        // A mesh's transit takes milliseconds (a banded solve of every
-        // degree of freedom each step), a modal one tens of microseconds.
-        let side_by_side = matches!(self, BeamModel::Elements(_));
-        LoadComparison::with(load, self.muzzle_moves(), side_by_side, |l| {
+        LoadComparison::with(load, self.muzzle_moves(), self.side_by_side(), |l| {
             self.transit(l, settings)
         })
+    }
+
+    /// [`Self::transits`], keeping only the muzzle at exit of each (the
+    /// same steps and checks, no history).
+    pub fn exits(
+        &self,
+        load: &MovingLoad,
+        settings: &TransitSettings,
+    ) -> Result<LoadComparison<ExitResponse>, AnalysisError> {
+        LoadComparison::with(load, self.muzzle_moves(), self.side_by_side(), |l| {
+            Ok(match self {
+                BeamModel::Modes(modes) => simulate_exit(modes, l, settings)?,
+                BeamModel::Elements(mesh) => fem::simulate_exit(mesh, l, settings)?,
+            })
+        })
+    }
+
+    /// Whether the two load models' transits run on two threads: a mesh's
+    /// take milliseconds (a banded solve of every degree of freedom each
+    /// step), a modal one tens of microseconds.
+    fn side_by_side(&self) -> bool {
+        matches!(self, BeamModel::Elements(_))
     }
 
     /// Whether the right end's deflection is free (a muzzle).

@@ -218,6 +218,17 @@ impl Analysis {
         Ok(analysis)
     }
 
+    /// The muzzle at exit under both load models, and nothing else: what a
+    /// study without probes reads of a point (the load, steps and checks
+    /// of [`Self::on_beam`], with no history kept).
+    pub fn exits_on_beam(
+        beam: &AnalysedBeam,
+        scenario: &Scenario,
+    ) -> Result<LoadComparison<ExitResponse>, AnalysisError> {
+        let load = with_droop(scenario, beam.model.theory())?;
+        beam.model.exits(&load, &scenario.solver.transit)
+    }
+
     /// The natural frequencies of the scenario's model (Hz), rigid-body
     /// modes first, at 0.
     pub fn frequencies_hz(&self) -> &[f64] {
@@ -236,6 +247,15 @@ impl Analysis {
     /// The muzzle at exit under a load model.
     pub fn exit(&self, model: LoadModel) -> ExitResponse {
         self.transits.of(model).exit()
+    }
+
+    /// The muzzle at exit under both load models.
+    pub fn exits(&self) -> LoadComparison<ExitResponse> {
+        LoadComparison {
+            inertial: self.transits.inertial.exit(),
+            gravity_only: self.transits.gravity_only.exit(),
+            muzzle_moves: self.transits.muzzle_moves,
+        }
     }
 
     /// λ_I at the muzzle; `None` where the right end is held.

@@ -3,22 +3,42 @@
 
 use super::load::{LoadModel, MovingLoad};
 use super::transit::{
-    TransitError, TransitResult, TransitSettings, inertia_coefficient_percent, simulate,
+    ExitResponse, TransitError, TransitResult, TransitSettings, inertia_coefficient_percent,
+    simulate,
 };
 use crate::modal::ModeSet;
 
 /// The same transit under the inertial load and under gravity alone, and the
-/// inertia coefficient between them.
+/// inertia coefficient between them: each transit's whole history, or
+/// (`LoadComparison<ExitResponse>`) only its muzzle at exit, what a study
+/// reads.
 #[derive(Debug, Clone, PartialEq)]
-pub struct LoadComparison {
-    pub inertial: TransitResult,
-    pub gravity_only: TransitResult,
+pub struct LoadComparison<T = TransitResult> {
+    pub inertial: T,
+    pub gravity_only: T,
     /// Whether the right end's deflection is free (a muzzle), so that λ_I
     /// at it means something.
     pub muzzle_moves: bool,
 }
 
-impl LoadComparison {
+/// What a transit leaves of the muzzle as the load leaves it.
+pub trait Exit {
+    fn exit(&self) -> ExitResponse;
+}
+
+impl Exit for TransitResult {
+    fn exit(&self) -> ExitResponse {
+        TransitResult::exit(self)
+    }
+}
+
+impl Exit for ExitResponse {
+    fn exit(&self) -> ExitResponse {
+        *self
+    }
+}
+
+impl<T: Exit + Send> LoadComparison<T> {
     /// `load` under both load models, each transit by `transit` (on any
     /// model of the beam); `muzzle_moves` whether the right end is free.
     /// The two are independent: `side_by_side`, they run on two cores
@@ -29,8 +49,8 @@ impl LoadComparison {
         load: &MovingLoad,
         muzzle_moves: bool,
         side_by_side: bool,
-        transit: impl Fn(&MovingLoad) -> Result<TransitResult, E> + Sync,
-    ) -> Result<LoadComparison, E> {
+        transit: impl Fn(&MovingLoad) -> Result<T, E> + Sync,
+    ) -> Result<LoadComparison<T>, E> {
         let inertial = || transit(&load.with_model(LoadModel::Inertial));
         let gravity_only = || transit(&load.with_model(LoadModel::GravityOnly));
         let (inertial, gravity_only) = if side_by_side {
@@ -44,16 +64,6 @@ impl LoadComparison {
             gravity_only,
             muzzle_moves,
         })
-    }
-
-    /// Both load models on the modes.
-    pub fn run(
-        modes: &ModeSet,
-        load: &MovingLoad,
-        settings: &TransitSettings,
-    ) -> Result<LoadComparison, TransitError> {
-        let moves = !modes.supports().right.holds_displacements()[0];
-        LoadComparison::with(load, moves, false, |l| simulate(modes, l, settings))
     }
 
     /// λ_I at the muzzle at exit, in percent; `None` where the right end is
@@ -70,10 +80,22 @@ impl LoadComparison {
     }
 
     /// The result of the given load model.
-    pub fn of(&self, model: LoadModel) -> &TransitResult {
+    pub fn of(&self, model: LoadModel) -> &T {
         match model {
             LoadModel::Inertial => &self.inertial,
             LoadModel::GravityOnly => &self.gravity_only,
         }
+    }
+}
+
+impl LoadComparison {
+    /// Both load models on the modes.
+    pub fn run(
+        modes: &ModeSet,
+        load: &MovingLoad,
+        settings: &TransitSettings,
+    ) -> Result<LoadComparison, TransitError> {
+        let moves = !modes.supports().right.holds_displacements()[0];
+        LoadComparison::with(load, moves, false, |l| simulate(modes, l, settings))
     }
 }

@@ -17,7 +17,7 @@ mod transit;
 mod travel;
 
 pub use basis::{LoadBasis, MuzzleSample, PointMassMeasures, PointMassTerms, Row};
-pub use comparison::LoadComparison;
+pub use comparison::{Exit, LoadComparison};
 pub use load::{Follower, Kinematics, LoadModel, MAX_FOLLOWERS, MovingLoad, Suspension};
 pub use modal_basis::ModalBasis;
 pub use motion::LoadMotion;
@@ -29,6 +29,7 @@ pub use probes::{
 };
 pub use transit::{
     ExitResponse, MAX_COORDINATE_STEPS, MAX_RECORD_BYTES, MAX_STEPS, Transit, TransitError,
-    TransitResult, TransitSettings, inertia_coefficient_percent, run_to_end, simulate,
+    TransitResult, TransitSettings, inertia_coefficient_percent, run_to_end, run_to_exit, simulate,
+    simulate_exit,
 };
 pub use travel::{TravelCurve, TravelError};

@@ -589,7 +589,7 @@ impl<B: LoadBasis> Transit<B> {
     /// each recorded into `result` as [`run_to_end`] records a step: the
     /// same numbers as [`Self::step`] one by one, without its bookkeeping
     /// between them. The number run; 0 where the steps go one by one.
-    fn run_plain(&mut self, result: &mut TransitResult) -> Result<usize, TransitError> {
+    fn run_plain(&mut self, record: &mut impl Record) -> Result<usize, TransitError> {
         let dt = self.settings.time_step_s;
         let target = self
             .breaks
@@ -620,24 +620,17 @@ impl<B: LoadBasis> Transit<B> {
             previous = t;
         }
         let count = self.run_times.len();
-        let n = result.dimension;
-        let start = result.displacements.len();
-        result.displacements.resize(start + count * n, 0.0);
-        result.velocities.resize(start + count * n, 0.0);
+        let n = self.system.basis().dimension();
         let s = &mut self.state;
         let ran = self.system.run_plain(
             &self.run_times,
             &constants,
             (&mut s.q, &mut s.v, &mut s.a),
-            (
-                &mut result.displacements[start..],
-                &mut result.velocities[start..],
-            ),
+            record.run_room(count, n),
             &mut self.run_steps[..count],
         );
         if !ran {
-            result.displacements.truncate(start);
-            result.velocities.truncate(start);
+            record.run_refused(count, n);
             return Ok(0);
         }
         // A run is the single point mass's: its force is the loads' total.
@@ -647,10 +640,7 @@ impl<B: LoadBasis> Transit<B> {
             self.check_energy(t_before, t, step.load_norm, step.energy)?;
             t_before = t;
             self.load_forces_n[0] = step.force_n;
-            result.times_s.push(t);
-            result.muzzle.push(step.muzzle);
-            result.load_force_n.push(step.force_n);
-            result.bearing_forces_n.push(step.force_n);
+            record.run_step(t, &step);
         }
         self.state.t_s = t_before;
         self.grid_index += count as u64;
@@ -710,7 +700,7 @@ pub fn run_to_end<B: LoadBasis>(transit: Transit<B>) -> Result<TransitResult, Tr
 /// [`run_to_end`], its plain steps run together where `plain_runs`, else
 /// one by one (what the tests hold the runs to).
 fn run_to_end_with<B: LoadBasis>(
-    mut transit: Transit<B>,
+    transit: Transit<B>,
     plain_runs: bool,
 ) -> Result<TransitResult, TransitError> {
     let n = transit.system.basis().dimension();
@@ -734,44 +724,150 @@ fn run_to_end_with<B: LoadBasis>(
         exit_index: 0,
         exit_time_s: transit.exit_time_s,
     };
-    let record = |t: &Transit<B>, r: &mut TransitResult| {
-        r.times_s.push(t.state.t_s);
-        r.displacements.extend_from_slice(&t.state.q[..n]);
-        r.velocities.extend_from_slice(&t.state.v[..n]);
-        r.muzzle.push(t.muzzle());
-        r.load_force_n.push(t.load_force_n());
-        r.bearing_forces_n.extend_from_slice(&t.load_forces_n);
-        if let Some(z) = t.sprung_displacement_m() {
-            r.sprung_displacement_m.push(z);
-        }
-        if t.landed_on_exit {
-            r.exit_index = r.times_s.len() - 1;
-        }
+    drive(transit, plain_runs, &mut result)?;
+    Ok(result)
+}
+
+/// Runs `transit` to its end, as [`simulate`] does, keeping only the
+/// muzzle at exit: what a study reads of it, with no history recorded.
+pub fn simulate_exit(
+    modes: &ModeSet,
+    load: &MovingLoad,
+    settings: &TransitSettings,
+) -> Result<ExitResponse, TransitError> {
+    run_to_exit(Transit::modal(modes, load, settings)?)
+}
+
+/// Any transit to its end (every step of [`run_to_end`], every check),
+/// keeping only the muzzle at exit.
+pub fn run_to_exit<B: LoadBasis>(transit: Transit<B>) -> Result<ExitResponse, TransitError> {
+    let (load, exit_time_s) = (transit.load.clone(), transit.exit_time_s);
+    let mut record = ExitRecord {
+        exit: transit.muzzle(),
+        run_q: Vec::new(),
+        run_v: Vec::new(),
     };
-    record(&transit, &mut result);
+    drive(transit, true, &mut record)?;
+    Ok(exit_response(&load, exit_time_s, record.exit))
+}
+
+/// The steps of `transit` to its end, each into `record` (the state it
+/// starts from first).
+fn drive<B: LoadBasis>(
+    mut transit: Transit<B>,
+    plain_runs: bool,
+    record: &mut impl Record,
+) -> Result<(), TransitError> {
+    record.step(&transit);
     loop {
-        if plain_runs && transit.run_plain(&mut result)? > 0 {
+        if plain_runs && transit.run_plain(record)? > 0 {
             continue;
         }
         if !transit.step()? {
             break;
         }
-        record(&transit, &mut result);
+        record.step(&transit);
     }
-    Ok(result)
+    Ok(())
+}
+
+/// Where a transit's steps go: the whole history ([`TransitResult`]), or
+/// only the muzzle at exit ([`ExitRecord`]).
+trait Record {
+    /// A step taken alone (or the start): the transit as it ends.
+    fn step<B: LoadBasis>(&mut self, transit: &Transit<B>);
+    /// Room for the q and q̇ of the `count` steps of a run, n values each,
+    /// which the basis writes.
+    fn run_room(&mut self, count: usize, n: usize) -> (&mut [f64], &mut [f64]);
+    /// The basis refused the run: the room made for it is taken back.
+    fn run_refused(&mut self, count: usize, n: usize);
+    /// One step of a run, its q and q̇ written, at time t.
+    fn run_step(&mut self, t_s: f64, step: &PlainStep);
+}
+
+impl Record for TransitResult {
+    fn step<B: LoadBasis>(&mut self, t: &Transit<B>) {
+        let n = self.dimension;
+        self.times_s.push(t.state.t_s);
+        self.displacements.extend_from_slice(&t.state.q[..n]);
+        self.velocities.extend_from_slice(&t.state.v[..n]);
+        self.muzzle.push(t.muzzle());
+        self.load_force_n.push(t.load_force_n());
+        self.bearing_forces_n.extend_from_slice(&t.load_forces_n);
+        if let Some(z) = t.sprung_displacement_m() {
+            self.sprung_displacement_m.push(z);
+        }
+        if t.landed_on_exit {
+            self.exit_index = self.times_s.len() - 1;
+        }
+    }
+
+    fn run_room(&mut self, count: usize, n: usize) -> (&mut [f64], &mut [f64]) {
+        let start = self.displacements.len();
+        self.displacements.resize(start + count * n, 0.0);
+        self.velocities.resize(start + count * n, 0.0);
+        (
+            &mut self.displacements[start..],
+            &mut self.velocities[start..],
+        )
+    }
+
+    fn run_refused(&mut self, count: usize, n: usize) {
+        for x in [&mut self.displacements, &mut self.velocities] {
+            x.truncate(x.len() - count * n);
+        }
+    }
+
+    fn run_step(&mut self, t_s: f64, step: &PlainStep) {
+        self.times_s.push(t_s);
+        self.muzzle.push(step.muzzle);
+        self.load_force_n.push(step.force_n);
+        self.bearing_forces_n.push(step.force_n);
+    }
+}
+
+/// The muzzle as the load left it, and the room a run writes its steps
+/// into (reused by every run).
+struct ExitRecord {
+    exit: MuzzleSample,
+    run_q: Vec<f64>,
+    run_v: Vec<f64>,
+}
+
+impl Record for ExitRecord {
+    fn step<B: LoadBasis>(&mut self, t: &Transit<B>) {
+        // As the history's exit index: the last step that landed on it.
+        if t.landed_on_exit {
+            self.exit = t.muzzle();
+        }
+    }
+
+    fn run_room(&mut self, count: usize, n: usize) -> (&mut [f64], &mut [f64]) {
+        self.run_q.resize(count * n, 0.0);
+        self.run_v.resize(count * n, 0.0);
+        (&mut self.run_q, &mut self.run_v)
+    }
+
+    fn run_refused(&mut self, _count: usize, _n: usize) {}
+
+    fn run_step(&mut self, _t_s: f64, _step: &PlainStep) {}
+}
+
+/// The exit response of `load` leaving at t with the muzzle `m`.
+fn exit_response(load: &MovingLoad, exit_time_s: f64, m: MuzzleSample) -> ExitResponse {
+    ExitResponse {
+        time_s: exit_time_s,
+        deflection_m: m.deflection_m,
+        slope_rad: m.slope_rad,
+        velocity_m_per_s: m.velocity_m_per_s,
+        load_speed_m_per_s: load.motion.speed_at_m_per_s(exit_time_s),
+    }
 }
 
 impl TransitResult {
     /// The muzzle as the load leaves it.
     pub fn exit(&self) -> ExitResponse {
-        let m = self.muzzle[self.exit_index];
-        ExitResponse {
-            time_s: self.exit_time_s,
-            deflection_m: m.deflection_m,
-            slope_rad: m.slope_rad,
-            velocity_m_per_s: m.velocity_m_per_s,
-            load_speed_m_per_s: self.load.motion.speed_at_m_per_s(self.exit_time_s),
-        }
+        exit_response(&self.load, self.exit_time_s, self.muzzle[self.exit_index])
     }
 
     /// The coordinates q at step `index`.
@@ -875,7 +971,7 @@ mod tests {
     use std::sync::Arc;
 
     use super::*;
-    use crate::dynamics::{Kinematics, LoadModel, LoadMotion};
+    use crate::dynamics::{Follower, Kinematics, LoadModel, LoadMotion, Suspension};
     use crate::model::{Beam, BeamTheory};
     use crate::statics::SelfWeight;
 
@@ -953,6 +1049,68 @@ mod tests {
                     assert!(steps > 10, "{name}, {count} modes: {steps} steps run");
                 }
             }
+        }
+    }
+
+    /// A study's transit keeps only the muzzle at exit: it is the whole
+    /// record's exit to the bit, for every case above, a train of loads, a
+    /// sprung mass and a patch, on the modes (run together and one by one)
+    /// and on the elements.
+    #[test]
+    fn the_exit_kept_alone_is_the_whole_record_s() {
+        let beam = Beam::paper_table1();
+        let mut cases = cases(&beam);
+        let paper = MovingLoad::paper();
+        let default = TransitSettings::default();
+        let train = MovingLoad {
+            followers: vec![Follower {
+                offset_m: 0.7,
+                mass_kg: 3.0,
+            }],
+            ..paper.clone()
+        };
+        let sprung = MovingLoad {
+            suspension: Suspension {
+                sprung_mass_kg: 2.0,
+                stiffness_n_per_m: 4e5,
+                damping_n_s_per_m: 50.0,
+            },
+            ..paper.clone()
+        };
+        let patch = MovingLoad {
+            contact_length_m: 0.05,
+            ..paper.clone()
+        };
+        cases.extend([
+            ("a train", train, default),
+            ("sprung", sprung, default),
+            ("a patch", patch, default),
+        ]);
+        let mesh = crate::fem::FemBeam::new(&beam, BeamTheory::Timoshenko, 4).expect("mesh");
+        for count in [3, 8] {
+            for theory in [BeamTheory::Timoshenko, BeamTheory::Euler] {
+                let modes = ModeSet::compute(&beam, theory, count).expect("modes");
+                for (name, load, settings) in &cases {
+                    let transit = || Transit::modal(&modes, load, settings).expect("transit");
+                    let alone = simulate_exit(&modes, load, settings).expect("transit");
+                    let whole = run_to_end_with(transit(), true).expect("transit").exit();
+                    let one_by_one = run_to_end_with(transit(), false).expect("transit").exit();
+                    let what = format!("{name}, {count} modes, {}", theory.name());
+                    assert_eq!(format!("{alone:?}"), format!("{whole:?}"), "{what}");
+                    assert_eq!(format!("{alone:?}"), format!("{one_by_one:?}"), "{what}");
+                    // The exit is the load's, not the start's.
+                    assert!(alone.deflection_m != 0.0 && alone.time_s > 0.0, "{what}");
+                }
+            }
+        }
+        for (name, load, settings) in &cases[..2] {
+            let alone = crate::fem::simulate_exit(&mesh, load, settings).expect("transit");
+            let whole = crate::fem::simulate(&mesh, load, settings).expect("transit");
+            assert_eq!(
+                format!("{alone:?}"),
+                format!("{:?}", whole.exit()),
+                "{name}, elements"
+            );
         }
     }
 }

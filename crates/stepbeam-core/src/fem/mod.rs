@@ -19,4 +19,4 @@ pub use model::{
     DEFAULT_ELEMENTS_PER_SEGMENT, FemBeam, FemError, MAX_ELEMENTS, PlacedElement,
     elements_by_length,
 };
-pub use transit::{FemBasis, RayleighDamping, rayleigh_for, simulate};
+pub use transit::{FemBasis, RayleighDamping, rayleigh_for, simulate, simulate_exit};

@@ -12,8 +12,8 @@ use super::banded::{BandedCholesky, SymmetricBanded};
 use super::modal::{fem_modes, highest_eigenvalue_bound};
 use super::model::{FemBeam, FemError};
 use crate::dynamics::{
-    Kinematics, LoadBasis, MovingLoad, MuzzleSample, Row, Transit, TransitResult, TransitSettings,
-    run_to_end,
+    ExitResponse, Kinematics, LoadBasis, MovingLoad, MuzzleSample, Row, Transit, TransitResult,
+    TransitSettings, run_to_end, run_to_exit,
 };
 use crate::modal::rigid_body_mode_count;
 
@@ -292,7 +292,25 @@ pub fn simulate(
     load: &MovingLoad,
     settings: &TransitSettings,
 ) -> Result<TransitResult, FemError> {
+    Ok(run_to_end(transit(model, load, settings)?)?)
+}
+
+/// [`simulate`], keeping only the muzzle at exit.
+pub fn simulate_exit(
+    model: &FemBeam,
+    load: &MovingLoad,
+    settings: &TransitSettings,
+) -> Result<ExitResponse, FemError> {
+    Ok(run_to_exit(transit(model, load, settings)?)?)
+}
+
+/// A transit on the elements, at its start.
+fn transit<'m>(
+    model: &'m FemBeam,
+    load: &MovingLoad,
+    settings: &TransitSettings,
+) -> Result<Transit<FemBasis<'m>>, FemError> {
     let damping = rayleigh_for(model, settings.damping_ratio)?;
     let basis = FemBasis::new(model, damping)?;
-    Ok(run_to_end(Transit::new(basis, load, settings)?)?)
+    Ok(Transit::new(basis, load, settings)?)
 }

@@ -15,7 +15,7 @@ use super::parameter::{Axis, Parameter, ParameterError};
 use crate::analysis::{
     AnalysedBeam, Analysis, AnalysisError, Comparisons, Method, ProbeStatics, Request,
 };
-use crate::dynamics::LoadModel;
+use crate::dynamics::{ExitResponse, LoadComparison, LoadModel};
 use crate::model::FieldError;
 use crate::scenario::{Scenario, SolverKey};
 use crate::statics::StaticBeam;
@@ -488,7 +488,24 @@ impl Sweep {
 
     /// The point's results, or why there are none.
     fn point(&self, index: usize, beam: &Beam) -> Result<Point, String> {
-        let mut s = self.scenario(index);
+        let s = self.scenario(index);
+        let outputs = if self.probes_m.is_empty() {
+            // Only the exits are read: the transits keep no history.
+            let exits = Analysis::exits_on_beam(&beam.analysed, &s).map_err(|e| e.to_string())?;
+            exit_outputs(&exits)
+        } else {
+            self.outputs_with_probes(s, beam)?
+        };
+        Ok(Point {
+            index,
+            values: self.values(index),
+            outputs,
+            failure: None,
+        })
+    }
+
+    /// The exit columns, then each probe's.
+    fn outputs_with_probes(&self, mut s: Scenario, beam: &Beam) -> Result<Vec<f64>, String> {
         s.probes_m = self.probes_m.clone();
         let base_start = self.base.load.motion.start_position_m();
         let start = s.load.motion.start_position_m();
@@ -501,7 +518,7 @@ impl Sweep {
             method: self.method,
             comparisons: Comparisons::default(),
             envelope: false,
-            probes: !self.probes_m.is_empty(),
+            probes: true,
         };
         let analysis = Analysis::on_beam(
             Arc::clone(&beam.analysed),
@@ -510,23 +527,7 @@ impl Sweep {
             ProbeStatics::Unit(&unit_static),
         )
         .map_err(|e| e.to_string())?;
-        let (inertial, gravity) = (
-            analysis.exit(LoadModel::Inertial),
-            analysis.exit(LoadModel::GravityOnly),
-        );
-        let lambda = analysis.inertia_coefficient_percent().unwrap_or(f64::NAN);
-        let mut outputs = vec![
-            inertial.time_s,
-            inertial.deflection_m,
-            gravity.deflection_m,
-            lambda,
-            inertial.slope_rad,
-            gravity.slope_rad,
-            inertial.velocity_m_per_s,
-            gravity.velocity_m_per_s,
-            inertial.launch_angle_disturbance_rad() * 1e3,
-            gravity.launch_angle_disturbance_rad() * 1e3,
-        ];
+        let mut outputs = exit_outputs(&analysis.exits());
         let selected = s.load.model;
         for probe in &analysis.probes {
             let p = probe.summary(selected);
@@ -541,13 +542,25 @@ impl Sweep {
                 probe.summary(LoadModel::GravityOnly).max_abs_deflection_m,
             ]);
         }
-        Ok(Point {
-            index,
-            values: self.values(index),
-            outputs,
-            failure: None,
-        })
+        Ok(outputs)
     }
+}
+
+/// A point's exit columns, from the muzzle at exit under both load models.
+fn exit_outputs(exits: &LoadComparison<ExitResponse>) -> Vec<f64> {
+    let (inertial, gravity) = (exits.inertial, exits.gravity_only);
+    vec![
+        inertial.time_s,
+        inertial.deflection_m,
+        gravity.deflection_m,
+        exits.inertia_coefficient_percent().unwrap_or(f64::NAN),
+        inertial.slope_rad,
+        gravity.slope_rad,
+        inertial.velocity_m_per_s,
+        gravity.velocity_m_per_s,
+        inertial.launch_angle_disturbance_rad() * 1e3,
+        gravity.launch_angle_disturbance_rad() * 1e3,
+    ]
 }
 
 /// A beam analysed once, shared by the points on it, with each probe's
