@@ -154,13 +154,14 @@ fn check_suspension(
 
 /// The landings of the time grid: each event's time, in order, those
 /// closer than [`MERGED_GAP`] Δt merged into one (at the lead's exit where
-/// that is one of them, so that the exit lands exactly).
+/// that is one of them, so that the exit lands exactly); and every event,
+/// in that order, the breaks' ranges index.
 fn landing_times<B: LoadBasis>(
     system: &MovingMass<B>,
     load: &MovingLoad,
     exit_time_s: f64,
     time_step_s: f64,
-) -> Vec<Break> {
+) -> (Vec<Break>, Vec<Event>) {
     let start = load.motion.start_position_m();
     let mut timed: Vec<(f64, Event)> = system
         .landings()
@@ -177,21 +178,21 @@ fn landing_times<B: LoadBasis>(
         .collect();
     timed.sort_by(|a, b| a.0.total_cmp(&b.0));
     let mut breaks: Vec<Break> = Vec::with_capacity(timed.len());
-    for (t, event) in timed {
+    for (k, &(t, event)) in timed.iter().enumerate() {
         match breaks.last_mut() {
             Some(b) if t - b.time_s <= MERGED_GAP * time_step_s => {
-                b.events.push(event);
+                b.events.end = k + 1;
                 if event == Event::Leaves(0) {
                     b.time_s = t;
                 }
             }
             _ => breaks.push(Break {
                 time_s: t,
-                events: vec![event],
+                events: k..k + 1,
             }),
         }
     }
-    breaks
+    (breaks, timed.into_iter().map(|(_, event)| event).collect())
 }
 
 /// The muzzle when the load leaves it.
@@ -217,8 +218,10 @@ impl ExitResponse {
 #[derive(Debug, Clone, PartialEq)]
 struct Break {
     time_s: f64,
-    /// What happens then (a load enters, leaves, crosses a discontinuity).
-    events: Vec<Event>,
+    /// What happens then (a load enters, leaves, crosses a discontinuity):
+    /// these of the transit's events (one list for all the breaks, not a
+    /// list each: a study builds a million transits).
+    events: std::ops::Range<usize>,
 }
 
 /// A stepping transit, for callers that advance it themselves (the window's
@@ -242,6 +245,8 @@ pub struct Transit<B: LoadBasis> {
     release_time_s: f64,
     end_time_s: f64,
     breaks: Vec<Break>,
+    /// Every break's events, in order.
+    events: Vec<Event>,
     next_break: usize,
     /// Whether the last step landed on the lead's exit.
     landed_on_exit: bool,
@@ -353,7 +358,7 @@ impl<B: LoadBasis> Transit<B> {
         }
         let dimension = basis.dimension();
         let mut system = MovingMass::new(basis, load.clone());
-        let breaks = landing_times(&system, load, exit_time_s, settings.time_step_s);
+        let (breaks, events) = landing_times(&system, load, exit_time_s, settings.time_step_s);
         let steps = step_bound(end_time_s, settings.time_step_s, breaks.len());
         if steps.is_nan() || steps > MAX_STEPS as f64 {
             return Err(TransitError::TooManySteps { steps });
@@ -397,6 +402,7 @@ impl<B: LoadBasis> Transit<B> {
             release_time_s,
             end_time_s,
             breaks,
+            events,
             next_break: 0,
             landed_on_exit: false,
             grid_index: 0,
@@ -531,9 +537,9 @@ impl<B: LoadBasis> Transit<B> {
             // The equations change here (a load crosses a discontinuity,
             // enters, or leaves): restart the acceleration from them so the
             // next step does not carry the old one.
-            for event in &self.breaks[self.next_break].events {
-                self.system.apply(*event);
-                self.landed_on_exit |= *event == Event::Leaves(0);
+            for &event in &self.events[self.breaks[self.next_break].events.clone()] {
+                self.system.apply(event);
+                self.landed_on_exit |= event == Event::Leaves(0);
             }
             self.next_break += 1;
             self.system.set_side(Some(Side::After));
@@ -818,6 +824,9 @@ impl Record for TransitResult {
         }
     }
 
+    // Inlined into the run's loop, as the pushes were before a record
+    // took them (called apart, they cost some 10 instructions a step more).
+    #[inline(always)]
     fn run_step(&mut self, t_s: f64, step: &PlainStep) {
         self.times_s.push(t_s);
         self.muzzle.push(step.muzzle);
