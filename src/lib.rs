@@ -19,9 +19,9 @@ pub mod present;
 pub mod render;
 
 /// The program's allocator, in every binary built on this crate (the
-/// command line, the window, the benchmarks and the tests): a study runs a
-/// million short transits, each setting up and dropping some fifty small
-/// buffers, and mimalloc's per-thread free lists serve those at about a
+/// command line, the window, the benchmarks and the tests): a study runs
+/// millions of short transits, each setting up and dropping some thirty
+/// small buffers, and mimalloc's per-thread free lists serve those at about a
 /// tenth of a study's instructions less than the system allocator (glibc's
 /// spills them past its per-thread cache). `stepbeam-core` leaves the
 /// choice to whoever embeds it.

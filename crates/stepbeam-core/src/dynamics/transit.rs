@@ -154,8 +154,8 @@ fn check_suspension(
 
 /// The landings of the time grid: each event's time, in order, those
 /// closer than [`MERGED_GAP`] Δt merged into one (at the lead's exit where
-/// that is one of them, so that the exit lands exactly); and every event,
-/// in that order, the breaks' ranges index.
+/// that is one of them, so that the exit lands exactly); and the list of
+/// every event, in that order, into which the breaks' ranges point.
 fn landing_times<B: LoadBasis>(
     system: &MovingMass<B>,
     load: &MovingLoad,
@@ -219,8 +219,8 @@ impl ExitResponse {
 struct Break {
     time_s: f64,
     /// What happens then (a load enters, leaves, crosses a discontinuity):
-    /// these of the transit's events (one list for all the breaks, not a
-    /// list each: a study builds a million transits).
+    /// this range of the transit's list of events (one list for all the
+    /// breaks, not one each: a study builds millions of transits).
     events: std::ops::Range<usize>,
 }
 
@@ -591,10 +591,11 @@ impl<B: LoadBasis> Transit<B> {
     }
 
     /// The plain steps ahead — points of the grid before the next landing
-    /// and the end, all of the first one's Newmark constants — in one call where the system runs them ([`MovingMass::run_plain`]),
-    /// each recorded into `result` as [`run_to_end`] records a step: the
-    /// same numbers as [`Self::step`] one by one, without its bookkeeping
-    /// between them. The number run; 0 where the steps go one by one.
+    /// and the end, all of the first one's Newmark constants — in one call
+    /// where the system runs them ([`MovingMass::run_plain`]), each into
+    /// `record` as a step taken alone would go: the same numbers as
+    /// [`Self::step`] one by one, without its bookkeeping between them. The
+    /// number run; 0 where the steps go one by one.
     fn run_plain(&mut self, record: &mut impl Record) -> Result<usize, TransitError> {
         let dt = self.settings.time_step_s;
         let target = self
