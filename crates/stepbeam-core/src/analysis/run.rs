@@ -249,15 +249,6 @@ impl Analysis {
         self.transits.of(model).exit()
     }
 
-    /// The muzzle at exit under both load models.
-    pub fn exits(&self) -> LoadComparison<ExitResponse> {
-        LoadComparison {
-            inertial: self.transits.inertial.exit(),
-            gravity_only: self.transits.gravity_only.exit(),
-            muzzle_moves: self.transits.muzzle_moves,
-        }
-    }
-
     /// λ_I at the muzzle; `None` where the right end is held.
     pub fn inertia_coefficient_percent(&self) -> Option<f64> {
         self.transits.inertia_coefficient_percent()

@@ -79,6 +79,15 @@ impl<T: Exit + Send> LoadComparison<T> {
         )
     }
 
+    /// The muzzle at exit under both load models.
+    pub fn exits(&self) -> LoadComparison<ExitResponse> {
+        LoadComparison {
+            inertial: self.inertial.exit(),
+            gravity_only: self.gravity_only.exit(),
+            muzzle_moves: self.muzzle_moves,
+        }
+    }
+
     /// The result of the given load model.
     pub fn of(&self, model: LoadModel) -> &T {
         match model {

@@ -29,8 +29,8 @@
 //! the beam's own plus one more rank-one term.
 
 use super::basis::{
-    LoadBasis, MuzzleSample, PlannedStep, PointMassTerms, Row, StepReadings, convective_products,
-    riding_products,
+    LoadBasis, MuzzleSample, PlannedStep, PointMassMeasures, PointMassTerms, Row, StepReadings,
+    convective_products, riding_products,
 };
 use super::contact::{PatchPoint, locate_patch, patch_point, woodbury};
 use super::load::{LoadModel, MovingLoad};
@@ -485,9 +485,19 @@ impl<B: LoadBasis> MovingMass<B> {
         };
         let n = self.basis.dimension();
         let measures = self.basis.point_mass_measures(&q[..n], &v[..n], &a[..n]);
+        let (force_n, load_norm, energy) = self.point_mass_readout(&at, &measures);
         forces.iter_mut().for_each(|f| *f = 0.0);
-        forces[0] = self.point_mass_force_n(&at, measures.riding);
+        forces[0] = force_n;
+        (load_norm, energy)
+    }
+
+    /// The single point mass's force on the beam, its load vector's norm
+    /// and the beam's energy, from the basis's measures after a step: what
+    /// [`Self::after_step`] and each step of [`Self::run_plain`] read.
+    #[inline]
+    fn point_mass_readout(&self, at: &AtLoad, measures: &PointMassMeasures) -> (f64, f64, f64) {
         (
+            self.point_mass_force_n(at, measures.riding),
             self.load.mass_kg * measures.deflection_norm,
             measures.energy,
         )
@@ -552,12 +562,12 @@ impl<B: LoadBasis> MovingMass<B> {
         if ran && let (Some(&t_last), Some(&at_last)) = (times_s.last(), kinematics_at.last()) {
             self.located_for = Some((t_last, None, self.generation));
             self.located_at = at_last;
-            let m = self.load.mass_kg;
             for ((at, reading), out) in kinematics_at.iter().zip(&self.readings).zip(steps) {
+                let (force_n, load_norm, energy) = self.point_mass_readout(at, &reading.measures);
                 *out = PlainStep {
-                    force_n: self.point_mass_force_n(at, reading.measures.riding),
-                    load_norm: m * reading.measures.deflection_norm,
-                    energy: reading.measures.energy,
+                    force_n,
+                    load_norm,
+                    energy,
                     muzzle: reading.muzzle,
                 };
             }

@@ -527,7 +527,7 @@ impl Sweep {
             ProbeStatics::Unit(&unit_static),
         )
         .map_err(|e| e.to_string())?;
-        let mut outputs = exit_outputs(&analysis.exits());
+        let mut outputs = exit_outputs(&analysis.transits.exits());
         let selected = s.load.model;
         for probe in &analysis.probes {
             let p = probe.summary(selected);
