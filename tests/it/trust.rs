@@ -183,6 +183,36 @@ fn an_overflowing_load_is_refused() {
     refused(&o, "beyond what double precision holds");
 }
 
+/// Item 3. A load so heavy that the coupled mass matrix would leave only
+/// rounding is refused, with the mass that would run; in a study, the point
+/// that meets it names it.
+#[test]
+fn a_load_too_heavy_for_double_precision_is_refused() {
+    let o = stepbeam(&["run", "--mass", "1e12"]);
+    refused(&o, "rounding noise");
+    assert!(
+        stderr(&o).contains("Use at most 2.28006e10 kg"),
+        "{}",
+        stderr(&o)
+    );
+    let out = folder("too-heavy").join("sweep");
+    let o = stepbeam(&[
+        "sweep",
+        "--vary",
+        "mass=1e10:1e11:9e10",
+        "--no-plots",
+        "--output",
+        path_str(&out),
+    ]);
+    refused(&o, "rounding noise");
+    let csv =
+        std::fs::read_to_string(out.join("sweep.csv")).expect("the points that ran are written");
+    assert!(
+        csv.contains("rounding noise"),
+        "the failed row says why: {csv}"
+    );
+}
+
 /// Item 4. A write that fails half way (here a file-size limit of 1 kB in
 /// a child shell) leaves the old file whole and no temporary behind, and
 /// exits 1 with a message.

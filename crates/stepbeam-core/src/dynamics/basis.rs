@@ -118,6 +118,10 @@ pub trait LoadBasis {
     fn scatter(&self, row: Row, c: f64, x: &mut [f64]);
     /// ‖N_w‖ in the M⁻¹ norm, or a bound on it.
     fn deflection_norm(&self) -> f64;
+    /// Whether [`Self::deflection_norm`] is the norm itself, not a bound.
+    fn deflection_norm_is_exact(&self) -> bool {
+        true
+    }
     /// out = −(K q + C v).
     fn internal_forces(&mut self, q: &[f64], v: &[f64], out: &mut [f64]);
     /// x ← M⁻¹ x.

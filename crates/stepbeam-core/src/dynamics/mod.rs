@@ -28,8 +28,8 @@ pub use probes::{
     ProbeSummary, beam_at_step, default_probes, summarise,
 };
 pub use transit::{
-    ExitResponse, MAX_COORDINATE_STEPS, MAX_RECORD_BYTES, MAX_STEPS, Transit, TransitError,
-    TransitResult, TransitSettings, inertia_coefficient_percent, run_to_end, run_to_exit, simulate,
-    simulate_exit,
+    ExitResponse, MAX_COORDINATE_STEPS, MAX_MASS_COUPLING, MAX_RECORD_BYTES, MAX_STEPS, Transit,
+    TransitError, TransitResult, TransitSettings, inertia_coefficient_percent, run_to_end,
+    run_to_exit, simulate, simulate_exit,
 };
 pub use travel::{TravelCurve, TravelError};

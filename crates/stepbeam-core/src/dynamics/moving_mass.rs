@@ -136,6 +136,17 @@ pub struct MovingMass<B: LoadBasis> {
 /// scratch is allocated with the system.
 pub const RUN_STEPS: usize = 64;
 
+/// The points [`MovingMass::most_coupled_point`] looks at, evenly along the
+/// beam (and its end).
+pub const COUPLING_SAMPLES: usize = 400;
+
+/// rowᵀM⁻¹row.
+fn mass_norm_squared<B: LoadBasis>(basis: &mut B, row: &[f64]) -> f64 {
+    let mut solved = row.to_vec();
+    basis.solve_mass(&mut solved);
+    dot(row, &solved)
+}
+
 /// What the transit reads after one plain step of a run: the load's force
 /// on the beam, its load vector's norm, the beam's energy
 /// ([`MovingMass::after_step`]) and the muzzle.
@@ -596,6 +607,81 @@ impl<B: LoadBasis> MovingMass<B> {
             _ => 0.0,
         };
         points + sprung
+    }
+
+    /// Σ m‖N_w‖²_{M⁻¹} over the points that bear with inertia, as last
+    /// located: what they add to the mass matrix, on its own scale. With
+    /// M⁻¹ the scale, M + Σ m N_w N_wᵀ is conditioned at most one more than
+    /// this, and every solve with it loses as many times double
+    /// precision. 0 for a load without inertia. From the basis's norm, so a
+    /// bound where that is one ([`Self::exact_mass_coupling`] is not);
+    /// `load_norm` is the point mass's m‖N_w‖ where it bears alone.
+    #[inline]
+    pub fn mass_coupling(&self, load_norm: f64) -> f64 {
+        if !self.inertial() {
+            return 0.0;
+        }
+        if self.general {
+            return self.contacts_coupling();
+        }
+        let m = self.load.mass_kg;
+        if m > 0.0 {
+            load_norm * load_norm / m
+        } else {
+            0.0
+        }
+    }
+
+    /// [`Self::mass_coupling`] of the points bearing.
+    fn contacts_coupling(&self) -> f64 {
+        self.contacts
+            .iter()
+            .map(|(_, p)| p.mass_kg * p.deflection_norm * p.deflection_norm)
+            .sum()
+    }
+
+    /// [`Self::mass_coupling`] with each ‖N_w‖²_{M⁻¹} = N_wᵀM⁻¹N_w solved
+    /// for, at the rows the basis holds (the step's, where it steps one by
+    /// one): what the check asks where the bound alone would refuse.
+    pub fn exact_mass_coupling(&mut self) -> f64 {
+        if !self.inertial() {
+            return 0.0;
+        }
+        let mut row = vec![0.0; self.basis.dimension()];
+        if !self.general {
+            self.basis.scatter(Row::Deflection, 1.0, &mut row);
+            return self.load.mass_kg * mass_norm_squared(&mut self.basis, &row);
+        }
+        let mut total = 0.0;
+        for (_, p) in &self.contacts {
+            row.fill(0.0);
+            p.scatter(Row::Deflection, 1.0, &mut row);
+            total += p.mass_kg * mass_norm_squared(&mut self.basis, &row);
+        }
+        total
+    }
+
+    /// Where on the beam its modal mass is least, and ‖N_w‖²_{M⁻¹} there
+    /// (its reciprocal): the most a unit point mass couples, sought over
+    /// [`COUPLING_SAMPLES`] points and the beam's end. The rows are located
+    /// afresh after.
+    pub fn most_coupled_point(&mut self) -> (f64, f64) {
+        let length_m = self.basis.length_m();
+        let kinematics = self.load.kinematics;
+        let mut row = vec![0.0; self.basis.dimension()];
+        let mut most = (length_m, 0.0);
+        for k in 0..=COUPLING_SAMPLES {
+            let x_m = length_m * k as f64 / COUPLING_SAMPLES as f64;
+            self.basis.locate(x_m, None, kinematics);
+            row.fill(0.0);
+            self.basis.scatter(Row::Deflection, 1.0, &mut row);
+            let squared = mass_norm_squared(&mut self.basis, &row);
+            if squared > most.1 {
+                most = (x_m, squared);
+            }
+        }
+        self.located_for = None;
+        most
     }
 
     pub fn energy(&mut self, q: &[f64], v: &[f64]) -> f64 {

@@ -4,7 +4,7 @@
 //! ([`ModalBasis`]), or the finite elements (`fem`).
 
 use super::basis::{LoadBasis, MuzzleSample};
-use super::load::MovingLoad;
+use super::load::{LoadModel, MovingLoad};
 use super::modal_basis::ModalBasis;
 use super::moving_mass::{Event, MovingMass, PlainStep, RUN_STEPS, Side};
 use super::newmark::{Newmark, NewmarkParameters, NewmarkState, SecondOrderSystem};
@@ -48,6 +48,12 @@ impl Default for TransitSettings {
 /// How far the response may exceed the energy the load can put in (see
 /// [`Transit::step`]): 100 times in amplitude.
 const DIVERGENCE_MARGIN: f64 = 100.0;
+
+/// The most the loads' inertia may add to the mass matrix, on its own
+/// scale ([`MovingMass::mass_coupling`]): each solve loses that many times
+/// double precision, 2·10⁻⁷ of the response here, under the six
+/// significant digits the results are given to.
+pub const MAX_MASS_COUPLING: f64 = 1e9;
 
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum TransitError {
@@ -103,6 +109,28 @@ pub enum TransitError {
         /// Steps forced by crossings of the model's discontinuities.
         crossings: usize,
     },
+    #[error(
+        "at x = {} m (t = {} s) the {} kg bearing on the beam add {} times the beam's own modal mass under them to the mass matrix, more than the {} up to which double precision still gives the response to six significant digits: its numbers would be rounding noise. Use at most {} kg in all: that much keeps within the limit anywhere on this beam (the modal mass is least at x = {} m; fewer modes or elements raise it)",
+        text::number(*x_m),
+        text::number(*time_s),
+        text::number(*mass_kg),
+        text::number(*coupling),
+        text::number(MAX_MASS_COUPLING),
+        text::number(*largest_mass_kg),
+        text::number(*most_coupled_x_m)
+    )]
+    IllConditioned {
+        /// The masses bearing on the beam, in all.
+        mass_kg: f64,
+        /// Σ m‖N_w‖²_{M⁻¹} there.
+        coupling: f64,
+        x_m: f64,
+        time_s: f64,
+        /// The largest point mass within the limit anywhere on the beam.
+        largest_mass_kg: f64,
+        /// Where the beam's modal mass is least.
+        most_coupled_x_m: f64,
+    },
     #[error("there are no modes to integrate")]
     NoModes,
     #[error(
@@ -150,6 +178,19 @@ fn check_suspension(
         });
     }
     Ok(())
+}
+
+/// [`Transit::coupling_norm_limit`] for `load`.
+fn coupling_norm_limit(load: &MovingLoad) -> f64 {
+    if load.model != LoadModel::Inertial {
+        return f64::INFINITY;
+    }
+    let least = load
+        .bearing_masses()
+        .map(|(_, m)| m)
+        .filter(|&m| m > 0.0)
+        .fold(f64::INFINITY, f64::min);
+    MAX_MASS_COUPLING * least
 }
 
 /// The landings of the time grid: each event's time, in order, those
@@ -263,6 +304,10 @@ pub struct Transit<B: LoadBasis> {
     energy_bound: f64,
     /// Σ m‖N(s)‖ at the current time.
     load_norm: f64,
+    /// The load vector's norm² past which its mass coupling may pass
+    /// [`MAX_MASS_COUPLING`]: Σ m‖N_w‖² ≤ (Σ m‖N_w‖)²/m_least, so below
+    /// MAX_MASS_COUPLING·m_least it cannot; ∞ for a load without inertia.
+    coupling_norm_limit: f64,
     /// A run's times and what each step of it read ([`Self::run_plain`]),
     /// allocated once.
     run_times: Vec<f64>,
@@ -410,6 +455,7 @@ impl<B: LoadBasis> Transit<B> {
             load_forces_n,
             energy_bound: 0.0,
             load_norm,
+            coupling_norm_limit: coupling_norm_limit(load),
             run_times: Vec::with_capacity(RUN_STEPS),
             run_steps: vec![PlainStep::default(); RUN_STEPS],
         })
@@ -587,7 +633,44 @@ impl<B: LoadBasis> Transit<B> {
                 ratio: energy / (self.energy_bound * self.energy_bound),
             });
         }
+        if norm * norm > self.coupling_norm_limit {
+            return self.check_mass_coupling(norm, t_next);
+        }
         Ok(())
+    }
+
+    /// Refuses a load whose inertia swamps the beam's at t_next, its load
+    /// vector's norm `norm` past [`Self::coupling_norm_limit`]: the
+    /// coupling from the basis's norm, then solved for where that is a
+    /// bound (such a basis steps one by one, so its rows are the step's).
+    #[cold]
+    #[inline(never)]
+    fn check_mass_coupling(&mut self, norm: f64, t_next: f64) -> Result<(), TransitError> {
+        let bound = self.system.mass_coupling(norm);
+        if !(bound > MAX_MASS_COUPLING) {
+            return Ok(());
+        }
+        let coupling = if self.system.basis().deflection_norm_is_exact() {
+            bound
+        } else {
+            self.system.exact_mass_coupling()
+        };
+        if !(coupling > MAX_MASS_COUPLING) {
+            return Ok(());
+        }
+        let (most_coupled_x_m, norm_squared) = self.system.most_coupled_point();
+        Err(TransitError::IllConditioned {
+            mass_kg: self.load.bearing_masses().map(|(_, m)| m).sum(),
+            coupling,
+            x_m: self
+                .load
+                .motion
+                .position_m(t_next)
+                .min(self.system.basis().length_m()),
+            time_s: t_next,
+            largest_mass_kg: MAX_MASS_COUPLING / norm_squared,
+            most_coupled_x_m,
+        })
     }
 
     /// The plain steps ahead — points of the grid before the next landing

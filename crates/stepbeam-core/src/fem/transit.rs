@@ -192,6 +192,10 @@ impl LoadBasis for FemBasis<'_> {
         (squared / self.least_mass_eigenvalue).sqrt()
     }
 
+    fn deflection_norm_is_exact(&self) -> bool {
+        false
+    }
+
     fn internal_forces(&mut self, q: &[f64], v: &[f64], out: &mut [f64]) {
         let [mut cv, mut scratch] = std::mem::take(&mut self.work);
         self.model.stiffness.multiply(q, out);

@@ -586,3 +586,106 @@ fn deflected_shape_matches_the_muzzle_history() {
         );
     }
 }
+
+/// The refusal of a load so heavy that rounding would be the answer: past
+/// MAX_MASS_COUPLING times the beam's modal mass under it. On the modes
+/// that modal mass is 1/Σφᵢ², least at the muzzle of a cantilever, so the
+/// largest mass the refusal names is MAX_MASS_COUPLING/Σφᵢ(L)², from the
+/// exact evaluation of the shapes (not the table the transit reads); a
+/// mass just below it runs, as a point or spread over a patch, and a load
+/// without inertia has no such limit (it is linear in its mass, to
+/// rounding).
+#[test]
+fn a_load_too_heavy_for_double_precision_is_refused_with_the_mass_that_runs() {
+    use stepbeam_core::dynamics::{MAX_MASS_COUPLING, TransitError};
+    let beam = Beam::paper_table1();
+    let modes = ModeSet::compute(&beam, BeamTheory::Timoshenko, 8).expect("modes");
+    let length = beam.length_m();
+    let mut at_muzzle = vec![ModalValue::default(); modes.len()];
+    modes.values_at(length, &mut at_muzzle);
+    let norm_squared: f64 = at_muzzle.iter().map(|v| v.deflection * v.deflection).sum();
+    let largest = MAX_MASS_COUPLING / norm_squared;
+    let settings = TransitSettings::default();
+    let mut load = MovingLoad::paper();
+    load.mass_kg = 3.0 * largest;
+    match simulate(&modes, &load, &settings) {
+        Err(TransitError::IllConditioned {
+            coupling,
+            largest_mass_kg,
+            most_coupled_x_m,
+            mass_kg,
+            ..
+        }) => {
+            assert!(coupling > MAX_MASS_COUPLING, "{coupling}");
+            assert_eq!(mass_kg, load.mass_kg);
+            assert_relative("largest mass", largest_mass_kg, largest, 1e-9);
+            assert_eq!(most_coupled_x_m, length);
+        }
+        other => panic!("refused as ill-conditioned, not {other:?}"),
+    }
+    load.mass_kg = 0.999 * largest;
+    simulate(&modes, &load, &settings).expect("just within the limit");
+    // Spread over a patch, its points' couplings add up to the same check.
+    load.contact_length_m = 0.1;
+    simulate(&modes, &load, &settings).expect("a patch within the limit");
+    load.mass_kg = 3.0 * largest;
+    let refused = simulate(&modes, &load, &settings);
+    assert!(
+        matches!(refused, Err(TransitError::IllConditioned { .. })),
+        "a patch past the limit: {refused:?}"
+    );
+    load.contact_length_m = 0.0;
+    // Without inertia the mass is a factor of the answer.
+    load.model = LoadModel::GravityOnly;
+    load.mass_kg = 1e20;
+    let heavy = simulate(&modes, &load, &settings)
+        .expect("no limit")
+        .exit()
+        .deflection_m;
+    load.mass_kg = 10.0;
+    let light = simulate(&modes, &load, &settings)
+        .expect("paper")
+        .exit()
+        .deflection_m;
+    assert_relative("linear in the mass", heavy / 1e20, light / 10.0, 1e-12);
+}
+
+/// On the elements the basis's norm is only a bound, |N|/√λ_min(M), far
+/// above N_wᵀM⁻¹N_w at the muzzle; the refusal solves for the norm where
+/// the bound would refuse, so a mass the bound alone would refuse runs, and
+/// the largest mass named is MAX_MASS_COUPLING/(M⁻¹)ₜₜ at the muzzle's
+/// deflection, from a dense inverse of the mass matrix.
+#[test]
+fn on_the_elements_the_heavy_load_limit_is_the_solved_norm_not_its_bound() {
+    use stepbeam_core::dynamics::{MAX_MASS_COUPLING, TransitError};
+    use stepbeam_core::fem::{self, FemBeam};
+    let beam = Beam::paper_table1();
+    let model = FemBeam::new(&beam, BeamTheory::Timoshenko, 4).expect("mesh");
+    let mass = model.mass.to_dense();
+    let tip = model.elements.last().expect("elements").dofs[2].expect("a free muzzle");
+    let inverse = mass
+        .clone()
+        .try_inverse()
+        .expect("a mass matrix is invertible");
+    let largest = MAX_MASS_COUPLING / inverse[(tip, tip)];
+    let least_eigenvalue = mass.symmetric_eigenvalues().min();
+    // The bound's limit (|N_w| = 1 at a node) is well below: the check
+    // that only the bound would refuse 0.99 of the largest.
+    assert!(MAX_MASS_COUPLING * least_eigenvalue < 0.5 * largest);
+    let settings = TransitSettings::default();
+    let mut load = MovingLoad::paper();
+    load.mass_kg = 0.99 * largest;
+    fem::simulate(&model, &load, &settings).expect("within the solved limit");
+    load.mass_kg = 3.0 * largest;
+    match fem::simulate(&model, &load, &settings) {
+        Err(fem::FemError::Transit(TransitError::IllConditioned {
+            largest_mass_kg,
+            most_coupled_x_m,
+            ..
+        })) => {
+            assert_relative("largest mass", largest_mass_kg, largest, 1e-9);
+            assert_eq!(most_coupled_x_m, beam.length_m());
+        }
+        other => panic!("refused as ill-conditioned, not {other:?}"),
+    }
+}
