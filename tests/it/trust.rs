@@ -181,6 +181,16 @@ fn conditionally_stable_newmark_is_refused_above_its_limit() {
 fn an_overflowing_load_is_refused() {
     let o = stepbeam(&["run", "--mass", "1e300"]);
     refused(&o, "beyond what double precision holds");
+    // A suspension so soft that its static compression (1e301 m) leaves
+    // the response no number: said so, not called an instability.
+    let o = stepbeam(&[
+        "run",
+        "--sprung-mass",
+        "10",
+        "--suspension-stiffness",
+        "1e-300",
+    ]);
+    refused(&o, "no longer a number");
 }
 
 /// Item 3. A load so heavy that the coupled mass matrix would leave only

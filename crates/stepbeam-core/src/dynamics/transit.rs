@@ -77,6 +77,11 @@ pub enum TransitError {
     )]
     Overflow { force_n: f64, time_s: f64 },
     #[error(
+        "at t = {} s the response is no longer a number: an input is beyond what double precision carries through the transit (a weight, a stiffness, or a suspension so soft that its static compression m_s·g/k overflows); no result is given",
+        text::number(*time_s)
+    )]
+    NotFinite { time_s: f64 },
+    #[error(
         "Newmark β = {}, γ = {} is stable for every time step only where 2β ≥ γ ≥ ½; otherwise Δt must keep ω·Δt below {} for the highest mode in use ({} Hz), and Δt = {} s does not: the largest stable time step is {} s. Use a smaller time step, or β = 0.25, γ = 0.5 (the average acceleration rule)",
         text::number(*beta),
         text::number(*gamma),
@@ -626,6 +631,9 @@ impl<B: LoadBasis> Transit<B> {
                 force_n: self.load.total_mass_kg() * g,
                 time_s: t_next,
             });
+        }
+        if energy.is_nan() {
+            return Err(TransitError::NotFinite { time_s: t_next });
         }
         if !(energy <= allowed) {
             return Err(TransitError::Diverged {
