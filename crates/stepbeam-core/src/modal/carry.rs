@@ -59,8 +59,8 @@ fn carried_with<const N: usize>(job: &Carry<N>) -> ([Vec<Matrix4<f64>>; N], [boo
         waves,
     } = job;
     let total: usize = fine.iter().map(|s| s.piece_count).sum();
-    let mut pieces: [Vec<Matrix4<f64>>; N] = std::array::from_fn(|_| vec![Matrix4::zeros(); total]);
-    let mut index = 0;
+    // Filled piece by piece, in order (not zeroed first).
+    let mut pieces: [Vec<Matrix4<f64>>; N] = std::array::from_fn(|_| Vec::with_capacity(total));
     // Σ 0·v over every entry: 0 where all are finite, NaN otherwise.
     let mut poison = Lanes::splat(0.0);
     let mut first_state = 0;
@@ -97,14 +97,8 @@ fn carried_with<const N: usize>(job: &Carry<N>) -> ([Vec<Matrix4<f64>>; N], [boo
                 }
             }
             for (l, modes) in pieces.iter_mut().enumerate() {
-                let m = &mut modes[index];
-                for (r, row) in basis.iter().enumerate() {
-                    for (c, v) in row.iter().enumerate() {
-                        m[(r, c)] = v.0[l];
-                    }
-                }
+                modes.push(Matrix4::from_fn(|r, c| basis[r][c].0[l]));
             }
-            index += 1;
         }
         first_state += coarse.piece_count;
     }
