@@ -307,7 +307,7 @@ impl<B: LoadBasis> MovingMass<B> {
 
     /// The lead's kinematics at t, with it at s, and the droop under it
     /// (into `lead_droop`).
-    #[inline]
+    #[inline(always)]
     fn load_at(&mut self, t_s: f64, s_m: f64) -> AtLoad {
         self.lead_droop = self.droop_along(s_m).unwrap_or([0.0; 3]);
         let motion = &self.load.motion;
