@@ -9,7 +9,7 @@ use std::sync::mpsc::{Receiver, RecvTimeoutError, Sender, SyncSender, TrySendErr
 use std::time::{Duration, Instant};
 
 use super::protocol::{Command, Comparisons, DEFAULT_SLOW_MOTION, Event, Frame};
-use crate::analysis::{self, Analysis, Method, Request};
+use crate::analysis::{self, Analysis, BeamCache, Method, Request};
 use crate::fem::DEFAULT_ELEMENTS_PER_SEGMENT;
 use crate::scenario::Scenario;
 
@@ -47,6 +47,8 @@ pub(super) struct Worker {
     current: Option<Playing>,
     /// The last scenario asked for (re-analysed when the comparisons change).
     scenario: Option<Scenario>,
+    /// Its beams, analysed: a change of the load alone takes them again.
+    beams: BeamCache,
     /// When the playback clock last advanced.
     clock_read: Instant,
 }
@@ -87,6 +89,7 @@ impl Worker {
             generation: 0,
             current: None,
             scenario: None,
+            beams: BeamCache::new(),
             clock_read: Instant::now(),
         }
     }
@@ -102,8 +105,12 @@ impl Worker {
         self.scenario = Some(scenario.clone());
         let checked = match scenario.validate().first() {
             Some(e) => Err(e.to_string()),
-            None => Analysis::run(&scenario, &request(&scenario, self.settings.comparisons))
-                .map_err(|e| e.to_string()),
+            None => Analysis::run_with(
+                &scenario,
+                &request(&scenario, self.settings.comparisons),
+                &mut self.beams,
+            )
+            .map_err(|e| e.to_string()),
         };
         match checked {
             Ok(analysis) => {

@@ -5,10 +5,12 @@
 //! summaries, the statics and the envelope — computed in one place
 //! ([`Analysis::run`]), with typed errors.
 
+mod beams;
 mod model;
 mod reactions;
 mod run;
 
+pub use beams::BeamCache;
 pub use model::{BeamModel, ENVELOPE_STATIONS, frequencies_hz};
 pub use reactions::SupportReaction;
 pub use run::{

@@ -2,6 +2,7 @@
 
 use std::sync::Arc;
 
+use super::beams::BeamCache;
 use super::model::{BeamModel, ENVELOPE_STATIONS};
 use super::{AnalysisError, Method};
 use crate::dynamics::{
@@ -158,8 +159,19 @@ const STATIC_PATH_SAMPLES: usize = 400;
 impl Analysis {
     /// The analysis of `scenario` (checked) as `request` asks.
     pub fn run(scenario: &Scenario, request: &Request) -> Result<Analysis, AnalysisError> {
-        let beam = Arc::new(AnalysedBeam::build(scenario, request.method)?);
-        Analysis::on_beam(beam, scenario, request, ProbeStatics::Exact)
+        Analysis::run_with(scenario, request, &mut BeamCache::new())
+    }
+
+    /// [`Self::run`], its beams (the scenario's and the comparisons') taken
+    /// from `beams` where they are there, and kept there: the same
+    /// analysis, without finding the same modes again.
+    pub fn run_with(
+        scenario: &Scenario,
+        request: &Request,
+        beams: &mut BeamCache,
+    ) -> Result<Analysis, AnalysisError> {
+        let beam = beams.get(scenario, request.method)?;
+        Analysis::on_beam_with(beam, scenario, request, ProbeStatics::Exact, beams)
     }
 
     /// The same, on a beam already analysed for the scenario (a study whose
@@ -169,6 +181,23 @@ impl Analysis {
         scenario: &Scenario,
         request: &Request,
         probe_statics: ProbeStatics<'_>,
+    ) -> Result<Analysis, AnalysisError> {
+        Analysis::on_beam_with(
+            beam,
+            scenario,
+            request,
+            probe_statics,
+            &mut BeamCache::new(),
+        )
+    }
+
+    /// [`Self::on_beam`], the comparisons' beams from `beams`.
+    fn on_beam_with(
+        beam: Arc<AnalysedBeam>,
+        scenario: &Scenario,
+        request: &Request,
+        probe_statics: ProbeStatics<'_>,
+        beams: &mut BeamCache,
     ) -> Result<Analysis, AnalysisError> {
         let settings = &scenario.solver.transit;
         let load = with_droop(scenario, beam.model.theory())?;
@@ -181,10 +210,12 @@ impl Analysis {
             .map(|elements_per_segment| Method::FiniteElements {
                 elements_per_segment,
             });
-        let compared = |method: Option<Method>| {
-            method
-                .map(|m| Compared::run(scenario, m, request.probes))
-                .transpose()
+        let mut compared = |method: Option<Method>| -> Result<Option<Compared>, AnalysisError> {
+            let Some(method) = method else {
+                return Ok(None);
+            };
+            let beam = beams.get(scenario, method)?;
+            Compared::on_beam(&beam, scenario, method, request.probes).map(Some)
         };
         let transits = beam.model.transits(&load, settings)?;
         let probes = if request.probes {
@@ -305,17 +336,31 @@ impl Compared {
         method: Method,
         with_probes: bool,
     ) -> Result<Compared, AnalysisError> {
-        let beam = AnalysedBeam::build(scenario, method)?;
+        Compared::on_beam(
+            &AnalysedBeam::build(scenario, method)?,
+            scenario,
+            method,
+            with_probes,
+        )
+    }
+
+    /// [`Self::run`] on the scenario's beam by `method`, analysed already.
+    pub fn on_beam(
+        beam: &AnalysedBeam,
+        scenario: &Scenario,
+        method: Method,
+        with_probes: bool,
+    ) -> Result<Compared, AnalysisError> {
         let load = with_droop(scenario, beam.model.theory())?;
         let transits = beam.model.transits(&load, &scenario.solver.transit)?;
         let probes = if with_probes {
-            probes(scenario, &beam, &transits, ProbeStatics::Exact)?
+            probes(scenario, beam, &transits, ProbeStatics::Exact)?
         } else {
             Vec::new()
         };
         Ok(Compared {
             method,
-            frequencies_hz: beam.frequencies_hz,
+            frequencies_hz: beam.frequencies_hz.clone(),
             transits,
             probes,
         })

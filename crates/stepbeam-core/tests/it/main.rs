@@ -5,6 +5,7 @@
 #![allow(clippy::unwrap_used)] // a failed unwrap is a failed test
 
 mod allocation;
+mod analysis;
 mod attachments;
 mod dynamics;
 mod fem;
