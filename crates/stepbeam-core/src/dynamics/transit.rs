@@ -605,16 +605,17 @@ impl<B: LoadBasis> Transit<B> {
             self.system
                 .after_step(t_next, (&s.q, &s.v, &s.a), &mut self.load_forces_n)
         };
-        self.check_energy(t_before, t_next, norm, energy)?;
+        self.check_step(t_before, t_next, norm, energy)?;
         Ok(true)
     }
 
-    /// Divergence, caught as it starts, after a step from `t_before` to
-    /// `t_next` that left the load vector's norm `norm` and the beam's
-    /// energy `energy`: the energy against the most a moving weight could
-    /// have put in (trapezoidal in time, 100 times in amplitude to spare).
-    /// The inertia terms may add some, not that.
-    fn check_energy(
+    /// The checks after a step from `t_before` to `t_next` that left the
+    /// load vector's norm `norm` and the beam's energy `energy`: divergence,
+    /// caught as it starts (the energy against the most a moving weight
+    /// could have put in, trapezoidal in time, 100 times in amplitude to
+    /// spare; the inertia terms may add some, not that), numbers that are
+    /// no longer numbers, and a load whose inertia swamps the beam's.
+    fn check_step(
         &mut self,
         t_before: f64,
         t_next: f64,
@@ -735,7 +736,7 @@ impl<B: LoadBasis> Transit<B> {
         debug_assert_eq!(self.load_forces_n.len(), 1);
         for j in 0..count {
             let (t, step) = (self.run_times[j], self.run_steps[j]);
-            self.check_energy(t_before, t, step.load_norm, step.energy)?;
+            self.check_step(t_before, t, step.load_norm, step.energy)?;
             t_before = t;
             self.load_forces_n[0] = step.force_n;
             record.run_step(t, &step);
