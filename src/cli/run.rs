@@ -9,7 +9,7 @@ use super::output::{
     tidy, transit_summary, trim_number,
 };
 use super::{CliError, Format, Method, RunArgs, load_scenario};
-use crate::analysis::{Analysis, Comparisons, KinematicsSpread, Request};
+use crate::analysis::{Analysis, Comparisons, KinematicsSpread, Request, TimeStepSpread};
 use crate::dynamics::{Envelope, ExitResponse, Field, LoadComparison, LoadModel, ProbeSummary};
 use crate::export;
 use crate::files::{StagedFolder, check_outputs};
@@ -105,6 +105,7 @@ pub fn execute(args: &RunArgs, out: &mut Out<'_>) -> Result<(), CliError> {
             .map_err(write_error(dir))?;
     }
     let spread = analysis.kinematics_spread();
+    let time_step = analysis.time_step_spread();
     // Over intermediate supports, every support's reaction; at the ends
     // alone the envelope's shear there is the reaction already.
     let reactions = if scenario.beam.intermediate_supports.is_empty() {
@@ -114,6 +115,7 @@ pub fn execute(args: &RunArgs, out: &mut Out<'_>) -> Result<(), CliError> {
     };
     let report = Report {
         spread,
+        time_step,
         reactions: &reactions,
         scenario,
         method: loaded.method,
@@ -134,6 +136,8 @@ pub fn execute(args: &RunArgs, out: &mut Out<'_>) -> Result<(), CliError> {
 struct Report<'a> {
     /// Where the paper's kinematics has not converged in the modes.
     spread: Option<KinematicsSpread>,
+    /// Where halving Δt moves the result.
+    time_step: Option<TimeStepSpread>,
     /// The supports' reactions under the selected load model.
     reactions: &'a [crate::analysis::SupportReaction],
     scenario: &'a Scenario,
@@ -281,6 +285,41 @@ impl Report<'_> {
                 k.centreline_m * scale
             );
         }
+        if let Some(t) = self.time_step {
+            self.print_time_step_note(&t, out);
+        }
+    }
+
+    /// What halving Δt moved, and what to do.
+    fn print_time_step_note(&self, t: &TimeStepSpread, out: &mut Out<'_>) {
+        let (unit, scale) = deflection_unit(t.halved_m);
+        let result = match self.probes.first() {
+            Some(p) if !self.comparison.muzzle_moves => {
+                format!("largest deflection at x = {} m", trim_number(p.x_m))
+            }
+            _ => "exit deflection".to_string(),
+        };
+        say!(out);
+        say!(
+            out,
+            "Note: Δt = {} ms does not resolve this transit. With Δt halved:",
+            trim_number(t.time_step_s * 1e3)
+        );
+        say!(
+            out,
+            "  {result}: {:.4} → {:.4} {unit} ({:+.2} %)",
+            t.result_m * scale,
+            t.halved_m * scale,
+            (t.halved_m - t.result_m) / t.result_m.abs() * 100.0,
+        );
+        if let Some((at, halved)) = t.inertia_coefficient_percent {
+            say!(out, "  λ_I: {at:.3} → {halved:.3} %");
+        }
+        say!(
+            out,
+            "Newmark's error falls as Δt² (with γ = ½): halve --time-step until the\n\
+             change no longer shows."
+        );
     }
 
     fn print_probes(&self, out: &mut Out<'_>) {
@@ -596,6 +635,17 @@ impl Report<'_> {
                 "paper_m": json_number(k.paper_m),
                 "centreline_m": json_number(k.centreline_m),
                 "relative": json_number(k.spread),
+            })),
+            "time_step_spread": self.time_step.map_or(serde_json::Value::Null, |t| json!({
+                "time_step_s": json_number(t.time_step_s),
+                "result_m": json_number(t.result_m),
+                "halved_m": json_number(t.halved_m),
+                "relative": json_number(t.spread),
+                "inertia_coefficient_percent": t.inertia_coefficient_percent
+                    .map_or(serde_json::Value::Null, |(at, halved)| json!({
+                        "at_time_step": json_number(at),
+                        "halved_time_step": json_number(halved),
+                    })),
             })),
         });
         if !self.reactions.is_empty() {

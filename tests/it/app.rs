@@ -91,6 +91,33 @@ fn a_new_scenario_restarts_the_transit() {
     );
 }
 
+/// A fast load at the paper's Δt is analysed with a note saying that
+/// halving Δt moves its result (as `stepbeam run` notes it); the paper's
+/// own scenario has none.
+#[test]
+fn a_time_step_too_long_for_the_load_comes_with_a_note() {
+    let sim = simulation();
+    let first = sim.wait_for_event(WAIT, |e| matches!(e, Event::Prepared { generation: 1, .. }));
+    assert!(
+        matches!(first, Some(Event::Prepared { note: None, .. })),
+        "{first:?}"
+    );
+    let mut fast = Scenario::default();
+    fast.load.motion.speed_m_per_s = 750.0;
+    sim.send(Command::SetScenario(Box::new(fast)));
+    let prepared = sim.wait_for_event(WAIT, |e| matches!(e, Event::Prepared { generation: 2, .. }));
+    let Some(Event::Prepared {
+        note: Some(note), ..
+    }) = prepared
+    else {
+        panic!("no note: {prepared:?}");
+    };
+    assert!(
+        note.contains("Not converged in Δt: halving it moves the result +1.13 % and λ_I from 9.414 to 9.025 %."),
+        "{note}"
+    );
+}
+
 /// A paused window that is slow to take its frames (software rendering
 /// takes 150 ms a frame) still gets the new analysis: its first frame,
 /// dropped while the queue is full, is sent again until there is room.

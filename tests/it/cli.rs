@@ -95,6 +95,49 @@ fn run_json_has_the_exit_response_and_inertia_coefficient() {
     assert!(v["launch_angle_disturbance_mrad"].is_f64());
 }
 
+/// A projectile at 750 m/s crosses the barrel in 27 of the paper's steps,
+/// which leave λ_I 6.6 % high: `run` says so below the results, with what
+/// halving Δt moves, and the JSON carries the same numbers; the paper's
+/// 100 m/s and the same 750 m/s at Δt = 20 µs have no such note.
+#[test]
+fn run_notes_a_time_step_that_does_not_resolve_the_transit() {
+    let o = stepbeam(&["run", "--speed", "750"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = stdout(&o);
+    assert!(
+        text.contains("Note: Δt = 0.2 ms does not resolve this transit. With Δt halved:")
+            && text.contains("  exit deflection: 0.7618 → 0.7704 µm (+1.13 %)")
+            && text.contains("  λ_I: 9.414 → 9.025 %"),
+        "{text}"
+    );
+    let v = json(&stepbeam(&["run", "--speed", "750", "--format", "json"]));
+    let spread = &v["time_step_spread"];
+    assert_eq!(spread["result_m"], v["exit"]["deflection_m"], "{v}");
+    assert_eq!(
+        spread["inertia_coefficient_percent"]["at_time_step"],
+        v["inertia_coefficient_percent"]
+    );
+    let halved = json(&stepbeam(&[
+        "run",
+        "--speed",
+        "750",
+        "--time-step",
+        "1e-4",
+        "--format",
+        "json",
+    ]));
+    assert_eq!(spread["halved_m"], halved["exit"]["deflection_m"]);
+    for args in [
+        &["run"][..],
+        &["run", "--speed", "750", "--time-step", "2e-5"],
+    ] {
+        let o = stepbeam(args);
+        assert!(!stdout(&o).contains("does not resolve"), "{args:?}");
+        let v = json(&stepbeam(&[args, &["--format", "json"]].concat()));
+        assert!(v["time_step_spread"].is_null(), "{args:?}");
+    }
+}
+
 /// `--load gravity` makes the gravity-only response the reported one.
 #[test]
 fn run_load_flag_selects_the_reported_model() {

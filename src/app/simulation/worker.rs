@@ -115,12 +115,7 @@ impl Worker {
         match checked {
             Ok(analysis) => {
                 self.generation += 1;
-                let note = analysis.kinematics_spread().map(|k| {
-                    format!(
-                        "Not converged in the modes: a point mass under the paper's kinematics is {:+.2} % from the centreline kinematics. Choose centreline, or a contact length of a few calibres.",
-                        k.spread * 100.0
-                    )
-                });
+                let note = convergence_note(&analysis);
                 self.current = Some(Playing {
                     analysis: Arc::new(analysis),
                     generation: self.generation,
@@ -284,5 +279,33 @@ impl Worker {
             // Half a cycle a second.
             mode_phase: (std::f64::consts::PI * mode_clock.elapsed().as_secs_f64()).sin(),
         })
+    }
+}
+
+/// What the user should know of a result that has not converged, in Δt or
+/// in the modes (one more check each: see [`Analysis::time_step_spread`]
+/// and [`Analysis::kinematics_spread`]). The step's first: it moves λ_I
+/// the more, and the message bar shows the start of a long note.
+fn convergence_note(analysis: &Analysis) -> Option<String> {
+    let time_step = analysis.time_step_spread().map(|t| {
+        let inertia = t
+            .inertia_coefficient_percent
+            .map_or(String::new(), |(at, halved)| {
+                format!(" and λ_I from {at:.3} to {halved:.3} %")
+            });
+        format!(
+            "Not converged in Δt: halving it moves the result {:+.2} %{inertia}. Choose a smaller Δt.",
+            (t.halved_m - t.result_m) / t.result_m.abs() * 100.0
+        )
+    });
+    let modes = analysis.kinematics_spread().map(|k| {
+        format!(
+            "Not converged in the modes: a point mass under the paper's kinematics is {:+.2} % from the centreline kinematics. Choose centreline, or a contact length of a few calibres.",
+            k.spread * 100.0
+        )
+    });
+    match (time_step, modes) {
+        (Some(time_step), Some(modes)) => Some(format!("{time_step} {modes}")),
+        (time_step, modes) => time_step.or(modes),
     }
 }

@@ -9,6 +9,7 @@ mod beams;
 mod model;
 mod reactions;
 mod run;
+mod time_step;
 
 pub use beams::BeamCache;
 pub use model::{BeamModel, ENVELOPE_STATIONS, frequencies_hz};
@@ -17,6 +18,7 @@ pub use run::{
     AnalysedBeam, Analysis, Compared, Comparisons, KINEMATICS_SPREAD, KinematicsSpread, Probe,
     ProbeStatics, Request,
 };
+pub use time_step::{TIME_STEP_SPREAD, TIME_STEP_SPREAD_INERTIA, TimeStepSpread};
 
 use crate::dynamics::{MAX_RECORD_BYTES, TransitError};
 use crate::fem::FemError;

@@ -19,4 +19,5 @@ mod scenario;
 mod support;
 mod table;
 mod table4;
+mod time_step;
 mod weight;
