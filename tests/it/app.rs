@@ -91,31 +91,66 @@ fn a_new_scenario_restarts_the_transit() {
     );
 }
 
-/// A fast load at the paper's Δt is analysed with a note saying that
-/// halving Δt moves its result (as `stepbeam run` notes it); the paper's
-/// own scenario has none.
+/// A fast load at the paper's Δt is analysed, then noted: halving Δt moves
+/// its result (as `stepbeam run` notes it). The note comes after the
+/// analysis, found off the simulation thread; the paper's own scenario
+/// gets none.
 #[test]
 fn a_time_step_too_long_for_the_load_comes_with_a_note() {
     let sim = simulation();
-    let first = sim.wait_for_event(WAIT, |e| matches!(e, Event::Prepared { generation: 1, .. }));
-    assert!(
-        matches!(first, Some(Event::Prepared { note: None, .. })),
-        "{first:?}"
-    );
     let mut fast = Scenario::default();
     fast.load.motion.speed_m_per_s = 750.0;
     sim.send(Command::SetScenario(Box::new(fast)));
-    let prepared = sim.wait_for_event(WAIT, |e| matches!(e, Event::Prepared { generation: 2, .. }));
-    let Some(Event::Prepared {
-        note: Some(note), ..
-    }) = prepared
-    else {
-        panic!("no note: {prepared:?}");
+    let mut seen = Vec::new();
+    let noted = sim.wait_for_event(WAIT, |e| {
+        seen.push(e.clone());
+        matches!(e, Event::Noted { generation: 2, .. })
+    });
+    let Some(Event::Noted { note, .. }) = noted else {
+        panic!("no note: {seen:?}");
     };
     assert!(
-        note.contains("Not converged in Δt: halving it moves the result +1.13 % and λ_I from 9.414 to 9.025 %."),
+        note.starts_with(
+            "Not converged in Δt: halving it moves the result +1.13 % and λ_I from 9.414 to 9.025 %."
+        ),
         "{note}"
     );
+    assert!(
+        seen.iter()
+            .any(|e| matches!(e, Event::Prepared { generation: 2, .. })),
+        "prepared first: {seen:?}"
+    );
+    assert!(
+        !seen
+            .iter()
+            .any(|e| matches!(e, Event::Noted { generation: 1, .. })),
+        "{seen:?}"
+    );
+    let late = sim.wait_for_event(Duration::from_secs(1), |e| {
+        matches!(e, Event::Noted { generation: 1, .. })
+    });
+    assert_eq!(late, None, "the paper's scenario is resolved");
+}
+
+/// The window shows the note of the analysis it plays, and not one that
+/// comes late for an analysis since replaced.
+#[test]
+fn a_note_for_a_replaced_analysis_is_not_shown() {
+    let mut state = AppState::new(Scenario::default());
+    let prepared = |generation| Event::Prepared {
+        generation,
+        latency: Duration::ZERO,
+    };
+    let noted = |generation, note: &str| Event::Noted {
+        generation,
+        note: note.into(),
+    };
+    state.event(&prepared(2));
+    state.event(&prepared(3));
+    state.event(&noted(2, "of the second"));
+    assert_ne!(state.messages.latest_note(), Some("of the second"));
+    state.event(&noted(3, "of the third"));
+    assert_eq!(state.messages.latest_note(), Some("of the third"));
 }
 
 /// A paused window that is slow to take its frames (software rendering

@@ -119,6 +119,8 @@ pub struct AppState {
     pub messages: Messages,
     /// A scenario was sent and its analysis has not come back.
     pub computing: bool,
+    /// The latest analysis come back: a note for an older one is stale.
+    prepared_generation: u64,
     /// Why the last scenario sent could not be analysed (the view shows the
     /// last one that could).
     pub failure: Option<String>,
@@ -163,6 +165,7 @@ impl AppState {
             saved: scenario,
             messages,
             computing: false,
+            prepared_generation: 0,
             failure: None,
             files: dialogs::Files::default(),
             presentation: false,
@@ -249,10 +252,13 @@ impl AppState {
     /// An event from the simulation.
     pub fn event(&mut self, event: &Event) {
         match event {
-            Event::Prepared { note, .. } => {
+            Event::Prepared { generation, .. } => {
                 self.computing = false;
                 self.failure = None;
-                if let Some(note) = note {
+                self.prepared_generation = *generation;
+            }
+            Event::Noted { generation, note } => {
+                if *generation == self.prepared_generation {
                     self.messages.note(note.clone());
                 }
             }

@@ -9,6 +9,7 @@ mod worker;
 
 pub use protocol::{Command, Comparisons, DEFAULT_SLOW_MOTION, Event, Frame};
 
+use std::sync::Arc;
 use std::sync::mpsc::{self, Receiver, Sender};
 use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
@@ -25,11 +26,12 @@ pub struct Simulation {
 }
 
 impl Simulation {
-    /// Starts the thread on `scenario`; `wake` is called (from the thread)
-    /// whenever there is a new frame or event, to ask for a repaint.
+    /// Starts the thread on `scenario`; `wake` is called (from the thread,
+    /// or for a note from rayon's pool) whenever there is a new frame or
+    /// event, to ask for a repaint.
     pub fn spawn(
         scenario: Scenario,
-        wake: impl Fn() + Send + 'static,
+        wake: impl Fn() + Send + Sync + 'static,
     ) -> std::io::Result<Simulation> {
         let (command_tx, command_rx) = mpsc::channel();
         // Two frames in flight at most: a slow window drops, never stalls, the thread.
@@ -38,7 +40,7 @@ impl Simulation {
         let thread = std::thread::Builder::new()
             .name("stepbeam simulation".into())
             .spawn(move || {
-                Worker::new(command_rx, frame_tx, event_tx, Box::new(wake)).run(scenario)
+                Worker::new(command_rx, frame_tx, event_tx, Arc::new(wake)).run(scenario)
             })?;
         Ok(Simulation {
             commands: command_tx,
@@ -83,7 +85,7 @@ impl Simulation {
     pub fn wait_for_event(
         &self,
         timeout: Duration,
-        accept: impl Fn(&Event) -> bool,
+        mut accept: impl FnMut(&Event) -> bool,
     ) -> Option<Event> {
         let deadline = Instant::now() + timeout;
         while let Some(left) = deadline.checked_duration_since(Instant::now()) {

@@ -75,14 +75,13 @@ pub enum Event {
     Done(&'static str),
     /// A scenario could not be analysed; the previous one keeps running.
     Failed(String),
-    /// A new scenario is analysed; `latency` is from its command to here;
-    /// `note` what its user should know of the result (a transit that has
-    /// not converged in the modes).
-    Prepared {
-        generation: u64,
-        latency: Duration,
-        note: Option<String>,
-    },
+    /// A new scenario is analysed; `latency` is from its command to here.
+    Prepared { generation: u64, latency: Duration },
+    /// What the user should know of analysis `generation`'s result: it has
+    /// not converged in Δt or in the modes. Found after it is prepared, off
+    /// the simulation thread (each check runs transits of its own), so it
+    /// comes later than its `Prepared`, or not at all for a stale one.
+    Noted { generation: u64, note: String },
 }
 
 /// One frame: the analysis being played and where in it. No result is

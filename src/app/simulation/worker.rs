@@ -5,6 +5,7 @@
 //! setting, on any adapter.
 
 use std::sync::Arc;
+use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::mpsc::{Receiver, RecvTimeoutError, Sender, SyncSender, TrySendError};
 use std::time::{Duration, Instant};
 
@@ -41,9 +42,14 @@ pub(super) struct Worker {
     pub commands: Receiver<(Command, Instant)>,
     pub frames: SyncSender<Frame>,
     pub events: Sender<Event>,
-    pub wake: Box<dyn Fn() + Send>,
+    pub wake: Arc<dyn Fn() + Send + Sync>,
     settings: Settings,
     generation: u64,
+    /// `generation`, for the notes found off this thread.
+    latest: Arc<AtomicU64>,
+    /// The analysis whose note is looked for once its first frame is out
+    /// (before, its checks would share the CPU with that frame).
+    unnoted: Option<(Arc<Analysis>, u64)>,
     current: Option<Playing>,
     /// The last scenario asked for (re-analysed when the comparisons change).
     scenario: Option<Scenario>,
@@ -72,7 +78,7 @@ impl Worker {
         commands: Receiver<(Command, Instant)>,
         frames: SyncSender<Frame>,
         events: Sender<Event>,
-        wake: Box<dyn Fn() + Send>,
+        wake: Arc<dyn Fn() + Send + Sync>,
     ) -> Worker {
         Worker {
             commands,
@@ -87,11 +93,34 @@ impl Worker {
                 comparisons: Comparisons::default(),
             },
             generation: 0,
+            latest: Arc::new(AtomicU64::new(0)),
+            unnoted: None,
             current: None,
             scenario: None,
             beams: BeamCache::new(),
             clock_read: Instant::now(),
         }
+    }
+
+    /// Sends what the user should know of analysis `generation`'s result
+    /// ([`convergence_note`]) once it is found, from rayon's pool: its
+    /// checks run transits of their own, which the first frame does not
+    /// wait for (a bridge's Δt check takes 7–23 ms), nor the frames after.
+    /// A note for an analysis no longer the latest is not looked for, or
+    /// not sent.
+    fn note_later(&self, analysis: Arc<Analysis>, generation: u64) {
+        let (events, wake) = (self.events.clone(), Arc::clone(&self.wake));
+        let latest = Arc::clone(&self.latest);
+        let current = move || latest.load(Ordering::Relaxed) == generation;
+        rayon::spawn(move || {
+            if current()
+                && let Some(note) = convergence_note(&analysis)
+                && current()
+            {
+                let _ = events.send(Event::Noted { generation, note });
+                wake();
+            }
+        });
     }
 
     fn event(&self, event: Event) {
@@ -115,9 +144,10 @@ impl Worker {
         match checked {
             Ok(analysis) => {
                 self.generation += 1;
-                let note = convergence_note(&analysis);
+                self.latest.store(self.generation, Ordering::Relaxed);
+                let analysis = Arc::new(analysis);
                 self.current = Some(Playing {
-                    analysis: Arc::new(analysis),
+                    analysis: Arc::clone(&analysis),
                     generation: self.generation,
                     time_s: 0.0,
                     finished_at: None,
@@ -125,8 +155,8 @@ impl Worker {
                 self.event(Event::Prepared {
                     generation: self.generation,
                     latency: asked_at.elapsed(),
-                    note,
                 });
+                self.unnoted = Some((analysis, self.generation));
             }
             Err(reason) => self.event(Event::Failed(reason)),
         }
@@ -182,7 +212,12 @@ impl Worker {
                 // again next interval, so that a paused window still gets
                 // the first frame of a new analysis.
                 dirty = match self.frames.try_send(frame) {
-                    Ok(()) => false,
+                    Ok(()) => {
+                        if let Some((analysis, generation)) = self.unnoted.take() {
+                            self.note_later(analysis, generation);
+                        }
+                        false
+                    }
                     Err(TrySendError::Full(_)) => true,
                     Err(TrySendError::Disconnected(_)) => return,
                 };
