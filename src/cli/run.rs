@@ -104,8 +104,11 @@ pub fn execute(args: &RunArgs, out: &mut Out<'_>) -> Result<(), CliError> {
             .commit(&provenance.line(), "complete")
             .map_err(write_error(dir))?;
     }
-    let spread = analysis.kinematics_spread();
-    let time_step = analysis.time_step_spread();
+    // The notes' checks run transits of their own: only for the outputs
+    // that carry them (a table's notes, JSON's fields; not CSV).
+    let noted = args.scenario.format != Format::Csv;
+    let spread = noted.then(|| analysis.kinematics_spread()).flatten();
+    let time_step = noted.then(|| analysis.time_step_spread()).flatten();
     // Over intermediate supports, every support's reaction; at the ends
     // alone the envelope's shear there is the reaction already.
     let reactions = if scenario.beam.intermediate_supports.is_empty() {
@@ -310,7 +313,7 @@ impl Report<'_> {
             "  {result}: {:.4} → {:.4} {unit} ({:+.2} %)",
             t.result_m * scale,
             t.halved_m * scale,
-            (t.halved_m - t.result_m) / t.result_m.abs() * 100.0,
+            t.change_percent(),
         );
         if let Some((at, halved)) = t.inertia_coefficient_percent {
             say!(out, "  λ_I: {at:.3} → {halved:.3} %");
@@ -640,7 +643,7 @@ impl Report<'_> {
                 "time_step_s": json_number(t.time_step_s),
                 "result_m": json_number(t.result_m),
                 "halved_m": json_number(t.halved_m),
-                "relative": json_number(t.spread),
+                "relative": json_number(t.spread()),
                 "inertia_coefficient_percent": t.inertia_coefficient_percent
                     .map_or(serde_json::Value::Null, |(at, halved)| json!({
                         "at_time_step": json_number(at),

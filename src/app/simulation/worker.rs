@@ -330,7 +330,7 @@ fn convergence_note(analysis: &Analysis) -> Option<String> {
             });
         format!(
             "Not converged in Δt: halving it moves the result {:+.2} %{inertia}. Choose a smaller Δt.",
-            (t.halved_m - t.result_m) / t.result_m.abs() * 100.0
+            t.change_percent()
         )
     });
     let modes = analysis.kinematics_spread().map(|k| {

@@ -36,14 +36,23 @@ pub struct TimeStepSpread {
     pub result_m: f64,
     /// The same with Δt halved.
     pub halved_m: f64,
-    /// (result − halved)/|halved|.
-    pub spread: f64,
     /// λ_I (%) with the scenario's Δt and with it halved, where the muzzle
     /// moves.
     pub inertia_coefficient_percent: Option<(f64, f64)>,
 }
 
 impl TimeStepSpread {
+    /// (result − halved)/|halved|.
+    pub fn spread(&self) -> f64 {
+        (self.result_m - self.halved_m) / self.halved_m.abs()
+    }
+
+    /// What halving Δt moves the result by, in percent of it: the change
+    /// the front ends print.
+    pub fn change_percent(&self) -> f64 {
+        (self.halved_m - self.result_m) / self.result_m.abs() * 100.0
+    }
+
     /// (λ_I − λ_I halved)/|λ_I halved|, where there is a λ_I.
     pub fn inertia_spread(&self) -> Option<f64> {
         self.inertia_coefficient_percent
@@ -90,10 +99,9 @@ impl Analysis {
             time_step_s: scenario.solver.transit.time_step_s,
             result_m,
             halved_m,
-            spread: (result_m - halved_m) / halved_m.abs(),
             inertia_coefficient_percent,
         };
-        let beyond = spread.spread.abs() > TIME_STEP_SPREAD
+        let beyond = spread.spread().abs() > TIME_STEP_SPREAD
             || spread
                 .inertia_spread()
                 .is_some_and(|s| s.abs() > TIME_STEP_SPREAD_INERTIA);

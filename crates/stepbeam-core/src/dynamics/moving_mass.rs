@@ -147,6 +147,13 @@ fn mass_norm_squared<B: LoadBasis>(basis: &mut B, row: &[f64]) -> f64 {
     dot(row, &solved)
 }
 
+/// ‖N_w‖²_{M⁻¹} at the rows the basis last located, `row` the room for N_w.
+fn located_norm_squared<B: LoadBasis>(basis: &mut B, row: &mut [f64]) -> f64 {
+    row.fill(0.0);
+    basis.scatter(Row::Deflection, 1.0, row);
+    mass_norm_squared(basis, row)
+}
+
 /// What the transit reads after one plain step of a run: the load's force
 /// on the beam, its load vector's norm, the beam's energy
 /// ([`MovingMass::after_step`]) and the muzzle.
@@ -649,8 +656,7 @@ impl<B: LoadBasis> MovingMass<B> {
         }
         let mut row = vec![0.0; self.basis.dimension()];
         if !self.general {
-            self.basis.scatter(Row::Deflection, 1.0, &mut row);
-            return self.load.mass_kg * mass_norm_squared(&mut self.basis, &row);
+            return self.load.mass_kg * located_norm_squared(&mut self.basis, &mut row);
         }
         let mut total = 0.0;
         for (_, p) in &self.contacts {
@@ -673,9 +679,7 @@ impl<B: LoadBasis> MovingMass<B> {
         for k in 0..=COUPLING_SAMPLES {
             let x_m = length_m * k as f64 / COUPLING_SAMPLES as f64;
             self.basis.locate(x_m, None, kinematics);
-            row.fill(0.0);
-            self.basis.scatter(Row::Deflection, 1.0, &mut row);
-            let squared = mass_norm_squared(&mut self.basis, &row);
+            let squared = located_norm_squared(&mut self.basis, &mut row);
             if squared > most.1 {
                 most = (x_m, squared);
             }

@@ -61,7 +61,7 @@ fn a_fast_load_at_the_papers_time_step_is_flagged_with_what_halving_it_moves() {
         spread.inertia_coefficient_percent,
         Some((lambda, lambda_halved))
     );
-    assert_eq!(spread.spread, (y - y_halved) / y_halved.abs());
+    assert_eq!(spread.spread(), (y - y_halved) / y_halved.abs());
 
     let (y_fine, lambda_fine) = exit_and_inertia(&paper_at(750.0, 5e-6));
     assert!(
