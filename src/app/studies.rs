@@ -326,18 +326,20 @@ impl StudyPanel {
         let Some(k) = r.columns.iter().position(|c| c.name == self.output) else {
             return;
         };
-        let points: Vec<(Vec<f64>, f64)> = r
+        // (the axes' values, the result, whether Δt leaves it unresolved)
+        let points: Vec<(Vec<f64>, f64, bool)> = r
             .shared
             .points
             .lock()
             .map(|points| {
                 points
                     .iter()
-                    .map(|p| (p.values.clone(), p.outputs[k]))
+                    .map(|p| (p.values.clone(), p.outputs[k], p.unresolved.is_some()))
                     .filter(|v| v.1.is_finite())
                     .collect()
             })
             .unwrap_or_default();
+        let unresolved = points.iter().filter(|p| p.2).count();
         let label = r.columns[k].label.clone();
         let axis_name = |p: Parameter| p.axis_label();
         let mut plot = Plot::new("study plot")
@@ -357,11 +359,24 @@ impl StudyPanel {
         }
         match r.parameters.len() {
             1 => {
-                let mut xy: Vec<[f64; 2]> = points.iter().map(|(v, y)| [v[0], *y]).collect();
+                let mut xy: Vec<[f64; 2]> = points.iter().map(|(v, y, _)| [v[0], *y]).collect();
                 xy.sort_by(|a, b| a[0].total_cmp(&b[0]));
+                let loose: Vec<[f64; 2]> = points
+                    .iter()
+                    .filter(|p| p.2)
+                    .map(|(v, y, _)| [v[0], *y])
+                    .collect();
                 plot.show(ui, |plot| {
                     plot.line(Line::new(label.clone(), PlotPoints::from(xy.clone())));
                     plot.points(Points::new("points", PlotPoints::from(xy)).radius(2.5));
+                    if !loose.is_empty() {
+                        plot.points(
+                            Points::new(UNRESOLVED, PlotPoints::from(loose))
+                                .radius(4.5)
+                                .filled(false)
+                                .color(UNRESOLVED_COLOUR),
+                        );
+                    }
                 });
             }
             _ => {
@@ -378,7 +393,7 @@ impl StudyPanel {
                         .map(|i| (edges[i], edges[i + 1]))
                 };
                 plot.show(ui, |plot| {
-                    for (v, value) in &points {
+                    for (v, value, loose) in &points {
                         let (Some((x0, x1)), Some((y0, y1))) =
                             (cell(&r.values[0], &ex, v[0]), cell(&r.values[1], &ey, v[1]))
                         else {
@@ -391,13 +406,19 @@ impl StudyPanel {
                         };
                         let [cr, cg, cb] = palette::viridis(t);
                         let fill = Color32::from_rgb(cr, cg, cb);
+                        // A cell its Δt does not resolve is outlined.
+                        let stroke = if *loose {
+                            egui::Stroke::new(1.5, UNRESOLVED_COLOUR)
+                        } else {
+                            egui::Stroke::new(0.5, fill)
+                        };
                         plot.polygon(
                             Polygon::new(
                                 "",
                                 PlotPoints::from(vec![[x0, y0], [x1, y0], [x1, y1], [x0, y1]]),
                             )
                             .fill_color(fill)
-                            .stroke(egui::Stroke::new(0.5, fill)),
+                            .stroke(stroke),
                         );
                     }
                 });
@@ -406,8 +427,21 @@ impl StudyPanel {
                 }
             }
         }
+        if unresolved > 0 {
+            ui.colored_label(
+                UNRESOLVED_COLOUR,
+                format!(
+                    "{unresolved} of {} points are not resolved by their Δt (marked): choose a smaller Δt to read them",
+                    points.len()
+                ),
+            );
+        }
     }
 }
+
+/// How a point its Δt does not resolve is named and marked.
+const UNRESOLVED: &str = "unresolved in Δt";
+const UNRESOLVED_COLOUR: Color32 = Color32::from_rgb(240, 120, 30);
 
 /// The heat map's colour scale: its result's name, the lowest value, a
 /// bar of the colours, the highest.

@@ -221,12 +221,14 @@ pub fn execute(args: &CompareArgs, out: &mut Out<'_>) -> Result<(), CliError> {
                 );
             }
             say!(out);
-            say!(
-                out,
-                "{}, {} modes",
-                load_summary(scenario),
-                scenario.solver.mode_count
-            );
+            // The modes belong to the transit's line, not to the last
+            // line of the load's (a sprung mass, the followers).
+            let summary = load_summary(scenario);
+            let (first, rest) = summary.split_once('\n').unwrap_or((&summary, ""));
+            say!(out, "{first}, {} modes", scenario.solver.mode_count);
+            if !rest.is_empty() {
+                say!(out, "{rest}");
+            }
             say!(
                 out,
                 "{:<40}{:>14}{:>14}{:>14}",

@@ -810,6 +810,7 @@ pub(crate) fn load_scenario(
         source,
         method,
         elements_per_segment,
+        file: args.scenario.clone(),
     })
 }
 
@@ -820,4 +821,23 @@ pub(crate) struct Loaded {
     pub method: Method,
     /// For the finite elements, whether or not they are the method.
     pub elements_per_segment: usize,
+    /// The scenario's file, where it came from one.
+    pub file: Option<PathBuf>,
+}
+
+impl Loaded {
+    /// Every file read for the scenario (the scenario, its travel table),
+    /// named for a refusal: no output may replace one.
+    pub fn inputs(&self) -> Vec<(&'static str, &std::path::Path)> {
+        let travel = self.scenario.load.motion.travel.as_ref();
+        self.file
+            .iter()
+            .map(|p| ("the scenario", p.as_path()))
+            .chain(
+                travel
+                    .and_then(|t| t.source.as_deref())
+                    .map(|p| ("the travel table", p)),
+            )
+            .collect()
+    }
 }

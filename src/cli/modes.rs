@@ -63,14 +63,12 @@ fn shapes_of<'a>(
 pub fn execute(args: &ModesArgs, out: &mut Out<'_>) -> Result<(), CliError> {
     let loaded = load_scenario(&args.scenario, |_| {})?;
     let (scenario, method) = (&loaded.scenario, loaded.method);
-    let inputs: Vec<&std::path::Path> =
-        args.scenario.scenario.iter().map(|p| p.as_path()).collect();
     let outputs: Vec<(&str, &std::path::Path)> =
         [("--shapes", &args.shapes), ("--plot", &args.plot)]
             .into_iter()
             .filter_map(|(flag, p)| p.as_deref().map(|p| (flag, p)))
             .collect();
-    check_outputs(&inputs, &outputs)?;
+    check_outputs(&loaded.inputs(), &outputs)?;
     check_stations(&args.stations, scenario.beam.length_m())?;
     let model = BeamModel::build(scenario, method)?;
     let count = scenario.solver.mode_count;

@@ -34,15 +34,7 @@ pub fn execute(args: &RenderArgs, out: &mut Out<'_>) -> Result<(), CliError> {
             reason: "stepbeam writes PNG images: name the file .png".into(),
         });
     }
-    check_outputs(
-        &args
-            .scenario
-            .scenario
-            .iter()
-            .map(|p| p.as_path())
-            .collect::<Vec<_>>(),
-        &[("--out", &args.out)],
-    )?;
+    check_outputs(&loaded.inputs(), &[("--out", &args.out)])?;
     let mut scenario = loaded.scenario;
     let length_m = scenario.beam.length_m();
     let t_s = instant_asked(&mut scenario, args.time, args.at_exit)?;

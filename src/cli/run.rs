@@ -9,7 +9,9 @@ use super::output::{
     tidy, transit_summary, trim_number,
 };
 use super::{CliError, Format, Method, RunArgs, load_scenario};
-use crate::analysis::{Analysis, Comparisons, KinematicsSpread, Request, TimeStepSpread};
+use crate::analysis::{
+    Analysis, Checked, Comparisons, KinematicsSpread, Request, TimeStepChange, TimeStepSpread,
+};
 use crate::dynamics::{Envelope, ExitResponse, Field, LoadComparison, LoadModel, ProbeSummary};
 use crate::export;
 use crate::files::{StagedFolder, check_outputs};
@@ -28,15 +30,7 @@ pub fn execute(args: &RunArgs, out: &mut Out<'_>) -> Result<(), CliError> {
     .into_iter()
     .filter_map(|(flag, p)| p.as_deref().map(|p| (flag, p)))
     .collect();
-    check_outputs(
-        &args
-            .scenario
-            .scenario
-            .iter()
-            .map(|p| p.as_path())
-            .collect::<Vec<_>>(),
-        &outputs,
-    )?;
+    check_outputs(&loaded.inputs(), &outputs)?;
     let scenario = &loaded.scenario;
     let analysis = Analysis::run(
         scenario,
@@ -277,46 +271,43 @@ impl Report<'_> {
         if let Some(k) = self.spread {
             let (unit, scale) = deflection_unit(k.centreline_m);
             say!(out);
+            let (same, grows) = match self.method {
+                Method::FiniteElements { .. } => ("mesh", "as the mesh is refined"),
+                Method::TransferMatrix(_) => ("modes", "with the number of modes"),
+            };
             say!(
                 out,
                 "Note: with a point mass and the paper's kinematics the inertial Timoshenko\n\
                  result is {:+.2} % from the centreline kinematics' ({:.4} {unit}) on the same\n\
-                 modes, and it grows with the number of modes: the centripetal term samples\n\
-                 the kink a point puts in the centreline. --kinematics centreline converges;\n\
-                 so does a contact length of a few calibres (--contact-length).",
+                 {same}, and it grows {grows}: the centripetal term samples\n\
+                 the kink a point puts in the centreline, and the paper's model has no\n\
+                 point-mass limit (over a contact length ℓ its excess grows as\n\
+                 m·v²/(ℓ·kGA)). --kinematics centreline converges; so does a contact\n\
+                 length (--contact-length).",
                 k.spread * 100.0,
                 k.centreline_m * scale
             );
         }
-        if let Some(t) = self.time_step {
-            self.print_time_step_note(&t, out);
+        if let Some(t) = &self.time_step {
+            self.print_time_step_note(t, out);
         }
     }
 
     /// What halving Δt moved, and what to do.
     fn print_time_step_note(&self, t: &TimeStepSpread, out: &mut Out<'_>) {
-        let (unit, scale) = deflection_unit(t.halved_m);
-        let result = match self.probes.first() {
-            Some(p) if !self.comparison.muzzle_moves => {
-                format!("largest deflection at x = {} m", trim_number(p.x_m))
-            }
-            _ => "exit deflection".to_string(),
-        };
         say!(out);
         say!(
             out,
             "Note: Δt = {} ms does not resolve this transit. With Δt halved:",
             trim_number(t.time_step_s * 1e3)
         );
-        say!(
-            out,
-            "  {result}: {:.4} → {:.4} {unit} ({:+.2} %)",
-            t.result_m * scale,
-            t.halved_m * scale,
-            t.change_percent(),
-        );
-        if let Some((at, halved)) = t.inertia_coefficient_percent {
-            say!(out, "  λ_I: {at:.3} → {halved:.3} %");
+        for c in &t.changes {
+            let mark = if c.beyond() {
+                ""
+            } else {
+                "  (within tolerance)"
+            };
+            say!(out, "  {}{mark}", time_step_change_line(c, self.probes));
         }
         say!(
             out,
@@ -433,6 +424,14 @@ impl Report<'_> {
             out,
             "(signed: y positive along gravity, M = EI θ′ positive where the beam hogs, Q = −M′)"
         );
+        if !crate::model::is_held(&self.scenario.beam) {
+            // No static solution to complete the modes with.
+            say!(
+                out,
+                "(the supports do not hold the beam, so M and Q are the plain sum of the modes,\n \
+                 which converges slowly in them: compare with more --modes)"
+            );
+        }
         if !self.reactions.is_empty() {
             say!(out);
             say!(
@@ -639,17 +638,7 @@ impl Report<'_> {
                 "centreline_m": json_number(k.centreline_m),
                 "relative": json_number(k.spread),
             })),
-            "time_step_spread": self.time_step.map_or(serde_json::Value::Null, |t| json!({
-                "time_step_s": json_number(t.time_step_s),
-                "result_m": json_number(t.result_m),
-                "halved_m": json_number(t.halved_m),
-                "relative": json_number(t.spread()),
-                "inertia_coefficient_percent": t.inertia_coefficient_percent
-                    .map_or(serde_json::Value::Null, |(at, halved)| json!({
-                        "at_time_step": json_number(at),
-                        "halved_time_step": json_number(halved),
-                    })),
-            })),
+            "time_step_spread": self.time_step.as_ref().map_or(serde_json::Value::Null, time_step_json),
         });
         if !self.reactions.is_empty() {
             value["support_reactions"] = self
@@ -730,4 +719,59 @@ fn envelope_json(envelope: &Envelope) -> serde_json::Value {
         );
     }
     serde_json::Value::Object(out)
+}
+
+/// One compared value as the note prints it: "exit deflection: 0.7618 →
+/// 0.7704 µm (+1.13 %)".
+fn time_step_change_line(c: &TimeStepChange, probes: &[ProbeSummary]) -> String {
+    let label = match (c.checked, probes.first()) {
+        (Checked::PeakDeflection, Some(p)) => {
+            format!("largest deflection at x = {} m", trim_number(p.x_m))
+        }
+        (checked, _) => checked.label().to_string(),
+    };
+    let (unit, scale, digits) = match c.checked {
+        Checked::ExitDeflection | Checked::PeakDeflection => {
+            let (unit, scale) = deflection_unit(c.halved);
+            (unit, scale, 4)
+        }
+        Checked::ExitSlope => ("µrad", 1e6, 4),
+        Checked::ExitVelocity => ("mm/s", 1e3, 4),
+        Checked::LaunchAngle => ("mrad", 1e3, 4),
+        Checked::InertiaCoefficient => {
+            return format!("{label}: {:.3} → {:.3} %", c.value, c.halved);
+        }
+    };
+    // Four significant digits at least, as the table shows larger values.
+    let largest = (c.value * scale).abs().max((c.halved * scale).abs());
+    let digits = if largest > 0.0 && largest < 1.0 {
+        (digits + (-largest.log10()).floor() as usize).min(12)
+    } else {
+        digits
+    };
+    format!(
+        "{label}: {:.digits$} → {:.digits$} {unit} ({:+.2} %)",
+        c.value * scale,
+        c.halved * scale,
+        c.change_percent(),
+    )
+}
+
+/// The check's numbers in a run's JSON.
+fn time_step_json(t: &TimeStepSpread) -> serde_json::Value {
+    let mut changes = serde_json::Map::new();
+    for c in &t.changes {
+        changes.insert(
+            c.checked.key().into(),
+            json!({
+                "at_time_step": json_number(c.value),
+                "halved_time_step": json_number(c.halved),
+                "beyond_tolerance": c.beyond(),
+            }),
+        );
+    }
+    json!({
+        "time_step_s": json_number(t.time_step_s),
+        "values": changes,
+    })
 }

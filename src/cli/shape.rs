@@ -2,8 +2,6 @@
 //! rotation, bending moment and shear force along it — as a table, CSV or
 //! JSON, and as a plot.
 
-use std::path::Path;
-
 use super::flags::apply_load_flags;
 use super::out::{Out, say};
 use super::output::{
@@ -22,7 +20,6 @@ const DEFAULT_INTERVALS: usize = 40;
 
 pub fn execute(args: &ShapeArgs, out: &mut Out<'_>) -> Result<(), CliError> {
     let loaded = load_scenario(&args.scenario, |draft| apply_load_flags(&args.load, draft))?;
-    let inputs: Vec<&Path> = args.scenario.scenario.iter().map(|p| p.as_path()).collect();
     if let Some(plot) = &args.plot {
         if !plot
             .extension()
@@ -34,7 +31,7 @@ pub fn execute(args: &ShapeArgs, out: &mut Out<'_>) -> Result<(), CliError> {
                 reason: "stepbeam writes PNG images: name the file .png".into(),
             });
         }
-        check_outputs(&inputs, &[("--plot", plot)])?;
+        check_outputs(&loaded.inputs(), &[("--plot", plot)])?;
     }
     let mut scenario = loaded.scenario;
     check_stations(&args.stations, scenario.beam.length_m())?;

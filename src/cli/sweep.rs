@@ -115,6 +115,16 @@ pub fn execute(args: &SweepArgs, out: &mut Out<'_>) -> Result<(), CliError> {
             for path in &written {
                 say!(out, "wrote {}", path.display());
             }
+            let mut unresolved = result.points.iter().filter(|p| p.unresolved.is_some());
+            let first = unresolved
+                .next()
+                .map(|p| format!("{}: {}", result.describe(p), p.reason()));
+            print_unresolved(
+                first.is_some() as usize + unresolved.count(),
+                result.points.len(),
+                first.as_deref(),
+                out,
+            );
         }
         Format::Csv => {
             let mut writer = csv::Writer::from_writer(&mut *out);
@@ -196,6 +206,12 @@ fn streamed(
     );
     say!(out);
     say!(out, "wrote {}", args.output.join("sweep.csv").display());
+    print_unresolved(
+        summary.unresolved,
+        summary.done,
+        summary.first_unresolved.as_deref(),
+        out,
+    );
     if summary.cancelled {
         return Err(CliError::Interrupted {
             done: summary.done,
@@ -337,8 +353,27 @@ fn print_table(result: &SweepResult, out: &mut Out<'_>) {
                 say_part!(out, "{:>26}", "—");
             }
         }
+        if p.unresolved.is_some() {
+            say_part!(out, "  unresolved in Δt");
+        }
         say!(out);
     }
+}
+
+/// The note under a study some of whose points their Δt does not
+/// resolve: how many, the first, and what to do.
+fn print_unresolved(unresolved: usize, done: usize, first: Option<&str>, out: &mut Out<'_>) {
+    let Some(first) = first.filter(|_| unresolved > 0) else {
+        return;
+    };
+    say!(out);
+    say!(
+        out,
+        "Note: {unresolved} of {done} points are not resolved by their Δt (status\n\
+         \"unresolved\" in the CSV, with what halving Δt moves). The first:\n  {first}.\n\
+         Newmark's error falls as Δt²: give a smaller --time-step, or sweep time_step\n\
+         at the fastest point to choose one."
+    );
 }
 
 /// Up to 9 significant digits, no trailing zeros: a grid value as typed.
@@ -369,12 +404,9 @@ fn sweep_json(result: &SweepResult) -> serde_json::Value {
                 .cloned()
                 .zip(p.values.iter().chain(&p.outputs).map(|&v| json_number(v)))
                 .collect();
-            object.insert(
-                "status".into(),
-                (if p.failure.is_some() { "failed" } else { "ok" }).into(),
-            );
-            if let Some(reason) = &p.failure {
-                object.insert("reason".into(), reason.clone().into());
+            object.insert("status".into(), p.status().into());
+            if !p.reason().is_empty() {
+                object.insert("reason".into(), p.reason().into());
             }
             serde_json::Value::Object(object)
         })

@@ -110,9 +110,7 @@ fn a_time_step_too_long_for_the_load_comes_with_a_note() {
         panic!("no note: {seen:?}");
     };
     assert!(
-        note.starts_with(
-            "Not converged in Δt: halving it moves the result +1.13 % and λ_I from 9.414 to 9.025 %."
-        ),
+        note.starts_with("Not converged in Δt: halving it moves the exit slope +8.04 %."),
         "{note}"
     );
     assert!(

@@ -111,12 +111,16 @@ fn run_notes_a_time_step_that_does_not_resolve_the_transit() {
         "{text}"
     );
     let v = json(&stepbeam(&["run", "--speed", "750", "--format", "json"]));
-    let spread = &v["time_step_spread"];
-    assert_eq!(spread["result_m"], v["exit"]["deflection_m"], "{v}");
+    let spread = &v["time_step_spread"]["values"];
+    assert_eq!(
+        spread["exit_deflection_m"]["at_time_step"], v["exit"]["deflection_m"],
+        "{v}"
+    );
     assert_eq!(
         spread["inertia_coefficient_percent"]["at_time_step"],
         v["inertia_coefficient_percent"]
     );
+    assert_eq!(spread["exit_slope_rad"]["beyond_tolerance"], true);
     let halved = json(&stepbeam(&[
         "run",
         "--speed",
@@ -126,7 +130,14 @@ fn run_notes_a_time_step_that_does_not_resolve_the_transit() {
         "--format",
         "json",
     ]));
-    assert_eq!(spread["halved_m"], halved["exit"]["deflection_m"]);
+    assert_eq!(
+        spread["exit_deflection_m"]["halved_time_step"],
+        halved["exit"]["deflection_m"]
+    );
+    assert_eq!(
+        spread["exit_velocity_m_per_s"]["halved_time_step"],
+        halved["exit"]["velocity_m_per_s"]
+    );
     for args in [
         &["run"][..],
         &["run", "--speed", "750", "--time-step", "2e-5"],
@@ -248,11 +259,18 @@ fn run_on_a_stepped_girder_writes_its_envelope_and_probe_history() {
          max_shear_n,time_of_max_shear_s,min_shear_n,time_of_min_shear_s,\
          static_max_deflection_m,dynamic_amplification"
     );
-    // 201 stations and the two steps (at 8 m and 22 m), from 0 to L.
-    assert_eq!(rows.len(), 1 + 203);
+    // 201 stations and the two steps (at 8 m and 22 m) on both sides
+    // (a hair to the left, and on the step), from 0 to L.
+    assert_eq!(rows.len(), 1 + 205);
     let number = |r: &[String], c: usize| r[c].parse::<f64>().expect("a number");
     assert_eq!(number(&rows[1], 0), 0.0);
-    assert_eq!(number(&rows[203], 0), 30.0);
+    assert_eq!(number(&rows[205], 0), 30.0);
+    let left_of = |x: f64| {
+        rows[1..]
+            .iter()
+            .any(|r| number(r, 0) < x && number(r, 0) > x - 1e-6)
+    };
+    assert!(left_of(8.0) && left_of(22.0));
     assert!(rows.iter().any(|r| r[0] == "8") && rows.iter().any(|r| r[0] == "22"));
     let midspan = rows
         .iter()

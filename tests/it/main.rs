@@ -6,6 +6,7 @@
 
 mod app;
 mod cli;
+mod files_and_messages;
 mod panels;
 mod present;
 mod readme;

@@ -327,17 +327,24 @@ fn the_exit_columns_do_not_depend_on_keeping_the_histories() {
         };
         let with_probes = Sweep::new(probed, method, axes()).unwrap();
         let (a, b) = (run(&exits_only), run(&with_probes));
-        let exit_columns = a.columns.len();
-        assert!(exit_columns >= 10 && b.columns.len() > exit_columns);
+        // The exit columns: all of the first sweep's, its Δt check (the
+        // last, which the probed sweep makes on the same exits) included.
+        let names: Vec<&str> = a.columns.iter().map(|c| c.name.as_str()).collect();
+        assert!(names.len() >= 11 && b.columns.len() > names.len());
         assert!(a.points.len() == 4 && b.points.len() == 4);
         for (p, q) in a.points.iter().zip(&b.points) {
             assert!(p.failure.is_none(), "{:?}", p.failure);
+            let of_b: Vec<f64> = names
+                .iter()
+                .map(|n| q.outputs[b.column(n).expect("the same column")])
+                .collect();
             assert_eq!(
                 format!("{:?}", p.outputs),
-                format!("{:?}", &q.outputs[..exit_columns]),
+                format!("{of_b:?}"),
                 "point {}",
                 exits_only.describe(p.index)
             );
+            assert_eq!(p.unresolved, q.unresolved);
         }
     }
 }

@@ -403,7 +403,7 @@ fn requests_beyond_memory_or_time_are_refused_at_once() {
         "many.toml:1:1: probes = 100000 points: at most 64 observation points",
     );
     if Path::new("/dev/zero").exists() {
-        refused(&stepbeam(&["run", "/dev/zero"]), "larger than 8 MiB");
+        refused(&stepbeam(&["run", "/dev/zero"]), "it is not a regular file");
     }
 }
 
@@ -436,8 +436,10 @@ fn a_failing_sweep_point_keeps_the_others() {
     let csv = crate::support::csv_file(&out.join("sweep.csv"));
     let rows: Vec<&str> = csv.lines().collect();
     assert!(rows[0].ends_with(",status,reason"), "{}", rows[0]);
+    // Computed, and checked in Δt (the conditionally stable β leaves its
+    // velocity unresolved, which the status says).
     assert!(
-        rows[1].starts_with("8,") && rows[1].contains(",ok,"),
+        rows[1].starts_with("8,") && (rows[1].contains(",ok,") || rows[1].contains(",unresolved,")),
         "{}",
         rows[1]
     );

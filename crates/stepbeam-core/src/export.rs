@@ -307,8 +307,8 @@ fn write_sweep_row<W: std::io::Write>(
         write_exact(&mut cell, *v);
         writer.write_field(&cell)?;
     }
-    writer.write_field(if p.failure.is_some() { "failed" } else { "ok" })?;
-    writer.write_field(p.failure.as_deref().unwrap_or(""))?;
+    writer.write_field(p.status())?;
+    writer.write_field(p.reason())?;
     // An empty record ends the one the fields began.
     writer.write_record(None::<&[u8]>)?;
     Ok(())

@@ -8,18 +8,31 @@ use std::fs;
 use std::io::{self, BufWriter, Write};
 use std::path::{Path, PathBuf};
 
-/// Writes `path` through `fill`, atomically.
+/// Writes `path` through `fill`, atomically: a temporary in the folder of
+/// the file it replaces, renamed over it once complete.
+///
+/// What is not a regular file is not replaced by one: a FIFO or a
+/// character device (a pipe, a terminal, `/dev/null`) is written to
+/// directly, as a stream is; a symbolic link is followed, and its target
+/// replaced in the target's own folder; a block device, a socket or a
+/// folder is refused.
 pub fn write_atomically(
     path: &Path,
     fill: impl FnOnce(&mut dyn Write) -> io::Result<()>,
 ) -> io::Result<()> {
+    let path = &match destination(path)? {
+        Destination::Stream => {
+            let file = fs::OpenOptions::new().write(true).open(path)?;
+            let mut writer = BufWriter::new(file);
+            fill(&mut writer)?;
+            return writer.flush();
+        }
+        Destination::File(target) => target,
+    };
     let folder = match path.parent() {
         Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
         _ => PathBuf::from("."),
     };
-    if path.is_dir() {
-        return Err(io::Error::other("it is a folder, not a file"));
-    }
     let prefix = format!(
         ".{}.",
         path.file_name()
@@ -37,6 +50,104 @@ pub fn write_atomically(
     // On failure the temporary is dropped, which deletes it.
     temporary.persist(path).map_err(|e| e.error)?;
     Ok(())
+}
+
+/// Where an output goes.
+enum Destination {
+    /// A stream (a FIFO, a character device): written to where it is.
+    Stream,
+    /// A regular file, or none yet, at this path (symbolic links followed):
+    /// replaced whole.
+    File(PathBuf),
+}
+
+/// The most symbolic links followed from an output's path.
+const MAX_LINKS: usize = 40;
+
+fn destination(path: &Path) -> io::Result<Destination> {
+    let mut path = path.to_path_buf();
+    for _ in 0..MAX_LINKS {
+        let Ok(meta) = fs::symlink_metadata(&path) else {
+            // Nothing there yet: a new file.
+            return Ok(Destination::File(path));
+        };
+        let kind = meta.file_type();
+        if kind.is_symlink() {
+            let link = fs::read_link(&path)?;
+            path = match path.parent() {
+                Some(parent) if link.is_relative() => parent.join(link),
+                _ => link,
+            };
+            continue;
+        }
+        if kind.is_file() {
+            return Ok(Destination::File(path));
+        }
+        if kind.is_dir() {
+            return Err(io::Error::other("it is a folder, not a file"));
+        }
+        if is_stream(&kind) {
+            return Ok(Destination::Stream);
+        }
+        return Err(io::Error::other(
+            "it is neither a file, a FIFO nor a character device (a block device or a socket), and stepbeam does not write over it",
+        ));
+    }
+    Err(io::Error::other(
+        "too many symbolic links in a row (a loop?)",
+    ))
+}
+
+#[cfg(unix)]
+fn is_stream(kind: &fs::FileType) -> bool {
+    use std::os::unix::fs::FileTypeExt;
+    kind.is_fifo() || kind.is_char_device()
+}
+
+#[cfg(not(unix))]
+fn is_stream(_kind: &fs::FileType) -> bool {
+    false
+}
+
+/// Why an input file cannot be read.
+#[derive(Debug, thiserror::Error)]
+pub enum InputError {
+    #[error("{0}")]
+    Io(#[from] io::Error),
+    #[error(
+        "it is not a regular file (a FIFO, a device or a socket); stepbeam reads its inputs from files"
+    )]
+    NotAFile,
+    #[error("it is a folder, not a file")]
+    Folder,
+    #[error("it is larger than {} MiB", limit_bytes >> 20)]
+    TooLarge { limit_bytes: u64 },
+}
+
+/// The bytes of the regular file at `path` (symbolic links followed), at
+/// most `limit_bytes`: a FIFO or a device is refused before it is opened
+/// (opening a FIFO waits for a writer; `/dev/zero` never ends), and a
+/// file is read through a reader capped one byte past the limit.
+pub fn read_input(path: &Path, limit_bytes: u64) -> Result<Vec<u8>, InputError> {
+    use std::io::Read;
+    let meta = fs::metadata(path)?;
+    if meta.is_dir() {
+        return Err(InputError::Folder);
+    }
+    if !meta.is_file() {
+        return Err(InputError::NotAFile);
+    }
+    let file = fs::File::open(path)?;
+    // What was opened, in case the path changed since it was looked at.
+    if !file.metadata()?.is_file() {
+        return Err(InputError::NotAFile);
+    }
+    let mut bytes = Vec::new();
+    file.take(limit_bytes + 1).read_to_end(&mut bytes)?;
+    if bytes.len() as u64 > limit_bytes {
+        return Err(InputError::TooLarge { limit_bytes });
+    }
+    Ok(bytes)
 }
 
 /// Gives a temporary the permissions of the file it replaces, else
@@ -85,8 +196,13 @@ pub fn comparable(path: &Path) -> PathBuf {
 /// Why a set of outputs cannot be written as asked.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum PathClash {
-    #[error("{flag} {path}: that is the scenario being read; writing it would destroy the input")]
-    IsInput { flag: String, path: String },
+    #[error("{flag} {path}: that is {input} being read; writing it would destroy the input")]
+    IsInput {
+        flag: String,
+        path: String,
+        /// Which input: "the scenario", "the travel table".
+        input: String,
+    },
     #[error("{flag} {path}: {other} writes the same file")]
     SameAsOther {
         flag: String,
@@ -95,20 +211,29 @@ pub enum PathClash {
     },
 }
 
-/// Refuses outputs that are one of the inputs or the same as each other:
-/// each output is (flag, path).
-pub fn check_outputs(inputs: &[&Path], outputs: &[(&str, &Path)]) -> Result<(), PathClash> {
-    let inputs: Vec<PathBuf> = inputs.iter().map(|p| comparable(p)).collect();
-    let mut seen: Vec<(&str, PathBuf)> = Vec::new();
+/// Refuses outputs that are one of the inputs or the same as each other,
+/// by the file each resolves to (symbolic links, `..` and hard links
+/// seen through): each output is (flag, path). A stream (a FIFO, a
+/// character device) may take several outputs.
+pub fn check_outputs(inputs: &[(&str, &Path)], outputs: &[(&str, &Path)]) -> Result<(), PathClash> {
+    let inputs: Vec<(&str, FileIdentity)> = inputs
+        .iter()
+        .map(|&(what, p)| (what, FileIdentity::of(p)))
+        .collect();
+    let mut seen: Vec<(&str, FileIdentity)> = Vec::new();
     for &(flag, path) in outputs {
-        let c = comparable(path);
-        if inputs.contains(&c) {
+        let c = FileIdentity::of(path);
+        if c.is_stream {
+            continue;
+        }
+        if let Some((input, _)) = inputs.iter().find(|(_, i)| i.same(&c)) {
             return Err(PathClash::IsInput {
                 flag: flag.into(),
                 path: path.display().to_string(),
+                input: (*input).into(),
             });
         }
-        if let Some((other, _)) = seen.iter().find(|(_, p)| *p == c) {
+        if let Some((other, _)) = seen.iter().find(|(_, p)| p.same(&c)) {
             return Err(PathClash::SameAsOther {
                 flag: flag.into(),
                 path: path.display().to_string(),
@@ -118,6 +243,41 @@ pub fn check_outputs(inputs: &[&Path], outputs: &[(&str, &Path)]) -> Result<(), 
         seen.push((flag, c));
     }
     Ok(())
+}
+
+/// What a path resolves to: its comparable path and, where the file
+/// exists, its device and inode (two names of one file).
+#[derive(Debug, Clone, PartialEq)]
+struct FileIdentity {
+    path: PathBuf,
+    inode: Option<(u64, u64)>,
+    is_stream: bool,
+}
+
+impl FileIdentity {
+    fn of(path: &Path) -> FileIdentity {
+        let meta = fs::metadata(path).ok();
+        FileIdentity {
+            path: comparable(path),
+            inode: meta.as_ref().and_then(inode),
+            is_stream: meta.is_some_and(|m| is_stream(&m.file_type())),
+        }
+    }
+
+    fn same(&self, other: &FileIdentity) -> bool {
+        self.path == other.path || (self.inode.is_some() && self.inode == other.inode)
+    }
+}
+
+#[cfg(unix)]
+fn inode(meta: &fs::Metadata) -> Option<(u64, u64)> {
+    use std::os::unix::fs::MetadataExt;
+    Some((meta.dev(), meta.ino()))
+}
+
+#[cfg(not(unix))]
+fn inode(_meta: &fs::Metadata) -> Option<(u64, u64)> {
+    None
 }
 
 /// The file in an output folder that lists what stepbeam wrote there, and

@@ -7,14 +7,24 @@ use nalgebra::{DMatrix, DVector, Vector4};
 
 use crate::derived::Derived;
 use crate::field::FieldEquations;
-use crate::model::{Beam, BeamTheory, Supports};
+use crate::model::{Beam, BeamTheory, Supports, is_held};
 
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum StaticError {
     #[error(
-        "the supports ({left}–{right}) let the beam move as a rigid body, so a static load has no static deflection"
+        "the supports ({left}–{right}{}) let the beam move as a rigid body, so a static load has no static deflection",
+        if *has_springs { ", and springs softer than 1e-10·EI/L³ taken as none" } else { "" }
     )]
-    NotHeld { left: String, right: String },
+    NotHeld {
+        left: String,
+        right: String,
+        /// Whether springs to the ground were there (and too soft to hold it).
+        has_springs: bool,
+    },
+    #[error(
+        "the static solution could not be found: its conditions at the supports are singular to rounding (supports too close together, or springs too stiff or too soft beside the beam)"
+    )]
+    Singular,
 }
 
 /// A beam's static response to a point force.
@@ -23,17 +33,30 @@ pub struct StaticBeam {
     /// (equations, x at the left end, length) of each segment, cut at the
     /// attachments.
     segments: Vec<(FieldEquations, f64, f64)>,
-    /// The springs to the ground at each joint (k, k_r): `springs[0]` at
-    /// x = 0, `springs[k + 1]` at the right end of segment k.
-    springs: Vec<[f64; 2]>,
+    /// The number of joints: `0` at x = 0, `k + 1` at the right end of
+    /// segment k.
+    joints: usize,
     /// The intermediate supports: (joint, x, what it holds).
     holds: Vec<(usize, f64, [bool; 2])>,
+    /// The springs to the ground: (joint, x, [k, k_r]), each a component
+    /// no support holds there (a held one's spring carries nothing). Their
+    /// forces are unknowns of the solve with the condition y = ΔQ/k
+    /// (θ = ΔM/k_r), as a support's reaction is with y = 0: carried as a
+    /// jump k·y instead, a stiff spring's force would be the difference
+    /// of two large numbers, and two springs of 10¹³ N/m on a short beam
+    /// left the deflection 8·10⁻⁴ off.
+    springs: Vec<(usize, f64, [f64; 2])>,
     /// The mass attached at each joint (kg), for the self-weight.
     joint_masses: Vec<f64>,
     /// The transverse gravity the beam's own weight loads it with (m/s²;
     /// 0: weightless, the point force's problem alone).
     weight_g: f64,
     supports: Supports,
+    /// Whether the supports hold the beam ([`is_held`]): else there is no
+    /// static solution.
+    held: bool,
+    /// Whether the beam has springs to the ground (for the refusal's words).
+    has_springs: bool,
     length_m: f64,
     /// The boundary conditions' factored system, built on first use.
     boundary: Derived<Result<BoundarySystem, StaticError>>,
@@ -45,26 +68,47 @@ struct BoundarySystem {
     lu: nalgebra::LU<f64, nalgebra::Dyn, nalgebra::Dyn>,
     /// Each unknown's column norm (the columns were scaled to one).
     norms: Vec<f64>,
+    /// Each condition's row norm after that (the rows scaled to one, so
+    /// that the pivots compare like with like).
+    row_norms: Vec<f64>,
     /// (joint, 0 for M or 1 for Q) of each reaction, after the left end's two.
     reactions: Vec<(usize, usize)>,
 }
 
 impl StaticBeam {
     pub fn new(beam: &Beam, theory: BeamTheory) -> StaticBeam {
+        // Judged on the beam as given: jointed, its supports and springs
+        // become joints.
+        let held = is_held(beam);
+        let has_springs = beam.attachments.iter().any(|a| a.has_springs());
         let jointed = beam.jointed();
         let joint_masses = jointed.joints.iter().map(|a| a.mass_kg).collect();
-        let springs = jointed
-            .joints
-            .iter()
-            .map(|a| a.dynamic_stiffness(0.0))
-            .collect();
         let beam = &jointed.beam;
         let boundaries = beam.segment_boundaries_m();
-        let holds = jointed
+        let holds: Vec<(usize, f64, [bool; 2])> = jointed
             .holds
             .iter()
             .enumerate()
             .filter_map(|(j, h)| h.map(|h| (j, boundaries[j], h.holds())))
+            .collect();
+        let last = jointed.joints.len() - 1;
+        let springs = jointed
+            .joints
+            .iter()
+            .enumerate()
+            .filter_map(|(j, a)| {
+                // What the supports hold here (an end's, an intermediate one's).
+                let end = match j {
+                    0 => beam.supports.left.holds_displacements(),
+                    j if j == last => beam.supports.right.holds_displacements(),
+                    _ => [false; 2],
+                };
+                let hold = holds.iter().find(|h| h.0 == j).map_or([false; 2], |h| h.2);
+                let [k, k_r] = a.dynamic_stiffness(0.0);
+                let free = |held: bool, k: f64| if held || !(k > 0.0) { 0.0 } else { k };
+                let kept = [free(end[0] || hold[0], k), free(end[1] || hold[1], k_r)];
+                (kept != [0.0; 2]).then_some((j, boundaries[j], kept))
+            })
             .collect();
         let mut x = 0.0;
         let segments = beam
@@ -78,11 +122,14 @@ impl StaticBeam {
             .collect();
         StaticBeam {
             segments,
+            joints: last + 1,
             springs,
             holds,
             joint_masses,
             weight_g: 0.0,
             supports: beam.supports,
+            held,
+            has_springs,
             length_m: x,
             boundary: Derived::default(),
         }
@@ -114,6 +161,7 @@ impl StaticBeam {
         let g = if weighted { self.weight_g } else { 0.0 };
         // Inside one segment, clear of its joints (the common case of a
         // sweep along stations): one field matrix, nothing attached.
+        // (`through_joint` below is the joint's jump written once.)
         if let Some((eq, start, _)) = self.segments.iter().find(|s| to < s.1 + s.2)
             && from > *start
         {
@@ -123,17 +171,7 @@ impl StaticBeam {
             }
             return z;
         }
-        let spring = |z: &mut Vector4<f64>, j: usize| {
-            let [k, k_theta] = self.springs[j];
-            z[3] += k * z[0];
-            z[2] += k_theta * z[1];
-            if let Some([m, q]) = reactions.get(j) {
-                z[2] += m;
-                z[3] += q;
-            }
-            // An attached mass's weight, a force along y: Q jumps by −F.
-            z[3] -= self.joint_masses[j] * g;
-        };
+        let spring = |z: &mut Vector4<f64>, j: usize| *z = self.through_joint(*z, j, reactions, g);
         if from <= 0.0 && to > 0.0 {
             spring(&mut z, 0);
         }
@@ -152,6 +190,36 @@ impl StaticBeam {
             }
         }
         z
+    }
+
+    /// The state across joint j (a support's or a spring's reactions from
+    /// `reactions`, an attached mass's weight under `g`).
+    fn through_joint(
+        &self,
+        mut z: Vector4<f64>,
+        j: usize,
+        reactions: &[[f64; 2]],
+        g: f64,
+    ) -> Vector4<f64> {
+        if let Some([m, q]) = reactions.get(j) {
+            z[2] += m;
+            z[3] += q;
+        }
+        // An attached mass's weight, a force along y: Q jumps by −F.
+        z[3] -= self.joint_masses[j] * g;
+        z
+    }
+
+    /// The interior joint at x, where there is one (within 10⁻¹² L): its
+    /// index and its x.
+    fn interior_joint_at(&self, x_m: f64) -> Option<(usize, f64)> {
+        let tolerance = 1e-12 * self.length_m;
+        let last = self.segments.len() - 1;
+        self.segments[..last]
+            .iter()
+            .enumerate()
+            .find(|(_, (_, start, length))| (start + length - x_m).abs() <= tolerance)
+            .map(|(i, (_, start, length))| (i + 1, start + length))
     }
 
     /// The state [y, θ, M, Q] at x with a force `force_n` (along y) at `a_m`.
@@ -272,10 +340,22 @@ impl StaticBeam {
             let (eq, start, length) = &self.segments[segment];
             let end = start + length;
             if !(anchor.0 > *start && x < end) {
+                let from = at;
                 z = self.carry(z, at, x, &r);
                 anchor = (x, z);
                 at = x;
-                visit(Reached::One(j, z));
+                // A station on an interior joint reads its right side, as
+                // the modes located there do (the segment on the right):
+                // a support's reactions, a spring's force are crossed —
+                // where the carry, which crosses those in [from, x), has
+                // not (x a hair past the joint).
+                let shown = match self.interior_joint_at(x) {
+                    Some((joint, at_m)) if !(from <= at_m && at_m < x) => {
+                        self.through_joint(z, joint, &r, self.weight_g)
+                    }
+                    _ => z,
+                };
+                visit(Reached::One(j, shown));
                 j += 1;
                 continue;
             }
@@ -320,15 +400,19 @@ impl StaticBeam {
         to_m: f64,
         samples: usize,
     ) -> Result<Vec<f64>, StaticError> {
-        self.train_deflection_envelope_m(&[(0.0, force_n)], xs_m, from_m, to_m, samples)
+        let load = StandingLoad {
+            forces: &[(0.0, force_n)],
+            patch_m: None,
+        };
+        self.train_deflection_envelope_m(&load, xs_m, from_m, to_m, samples)
     }
 
-    /// The same for a train of forces (offset behind the lead, N), the lead
-    /// in [from, to] (past L while the train is on the beam): at each lead
-    /// position the forces on the beam superposed.
+    /// The same for a train of loads (each a point or a patch), the lead
+    /// in [from, to] (past L while the train, or the lead's patch, is on
+    /// the beam): at each lead position the loads on the beam superposed.
     pub fn train_deflection_envelope_m(
         &self,
-        forces: &[(f64, f64)],
+        load: &StandingLoad<'_>,
         xs_m: &[f64],
         from_m: f64,
         to_m: f64,
@@ -336,26 +420,24 @@ impl StaticBeam {
     ) -> Result<Vec<f64>, StaticError> {
         let mut envelope = vec![0.0_f64; xs_m.len()];
         let mut positions = self.load_positions(from_m, to_m, samples, None);
-        let train = forces.iter().map(|f| f.0).fold(0.0, f64::max);
-        if train > 0.0 {
-            // The lead beyond L while the others cross, and every load's
-            // own steps.
+        let overhang = load.overhang_m();
+        if overhang > 0.0 {
+            // The lead beyond L while the others (or its patch's trailing
+            // part) cross, and every load's own steps.
             let extra = samples.max(1) as f64;
-            positions.extend((1..=samples).map(|k| self.length_m + train * k as f64 / extra));
-            for &(d, _) in forces {
+            positions.extend((1..=samples).map(|k| self.length_m + overhang * k as f64 / extra));
+            for &(d, _) in load.forces {
                 positions.extend(self.segments.iter().map(|s| s.1 + d));
             }
-            positions.retain(|&a| a >= from_m && a <= to_m.max(self.length_m) + train);
+            positions.retain(|&a| a >= from_m && a <= to_m.max(self.length_m) + overhang);
             positions.sort_by(f64::total_cmp);
         }
         let mut total = vec![0.0_f64; xs_m.len()];
+        let mut bearing = Vec::new();
         for a in positions {
             total.iter_mut().for_each(|t| *t = 0.0);
-            for &(d, f) in forces {
-                let at = a - d;
-                if !(0.0..=self.length_m).contains(&at) {
-                    continue;
-                }
+            self.bearing_forces(load, a, None, &mut bearing);
+            for &(at, f) in &bearing {
                 for (t, z) in total.iter_mut().zip(self.states_along(f, at, xs_m)?) {
                     *t += z[0];
                 }
@@ -365,6 +447,58 @@ impl StaticBeam {
             }
         }
         Ok(envelope)
+    }
+
+    /// The point forces (x, N) that `load` with its lead at `lead_m`
+    /// presses the beam with: each point force where it is on the beam;
+    /// each patch's part on the beam (its weight per metre times that
+    /// length, as the transit bears it) by Gauss–Legendre on pieces cut
+    /// at the joints and at `cut_m`. A static influence line is cubic
+    /// between those (the kinks of joints, supports and the point read),
+    /// so three points a piece integrate it exactly.
+    pub fn bearing_forces(
+        &self,
+        load: &StandingLoad<'_>,
+        lead_m: f64,
+        cut_m: Option<f64>,
+        out: &mut Vec<(f64, f64)>,
+    ) {
+        out.clear();
+        let length = self.length_m;
+        for &(d, force) in load.forces {
+            let at = lead_m - d;
+            let Some(patch) = load.patch_m else {
+                if (0.0..=length).contains(&at) {
+                    out.push((at, force));
+                }
+                continue;
+            };
+            let (lo, hi) = ((at - 0.5 * patch).max(0.0), (at + 0.5 * patch).min(length));
+            if !(hi > lo) {
+                continue;
+            }
+            let mut edges = vec![lo];
+            edges.extend(
+                self.segments
+                    .iter()
+                    .map(|s| s.1)
+                    .chain(cut_m)
+                    .filter(|&c| c > lo && c < hi),
+            );
+            edges.push(hi);
+            edges.sort_by(f64::total_cmp);
+            let per_metre = force / patch;
+            let rule = crate::numerics::GaussLegendre::get(PATCH_POINTS_PER_PIECE);
+            for w in edges.windows(2) {
+                let (a, b) = (w[0], w[1]);
+                if b > a {
+                    out.extend(
+                        rule.on_interval(b - a)
+                            .map(|(xi, weight)| (a + xi, per_metre * weight)),
+                    );
+                }
+            }
+        }
     }
 
     /// Evenly spaced positions over [from, to] with the steps (and `x_m`)
@@ -405,16 +539,20 @@ impl StaticBeam {
             .get_or_init(|| self.boundary_system())
             .as_ref()
             .map_err(Clone::clone)?;
-        let joints = self.springs.len();
+        let joints = self.joints;
         let particular = self.conditions(
             Vector4::zeros(),
             &vec![[0.0; 2]; joints],
             Some((force_n, a)),
         );
+        let rhs = DVector::from_fn(particular.len(), |r, _| {
+            -particular[r] / system.row_norms[r]
+        });
         let coefficients = system
             .lu
-            .solve(&(-particular))
-            .ok_or_else(|| self.not_held())?;
+            .solve(&rhs)
+            .filter(|c| c.iter().all(|v| v.is_finite()))
+            .ok_or(StaticError::Singular)?;
         let free = self.supports.left.free_components();
         let mut z0 = Vector4::zeros();
         let mut jumps = vec![[0.0; 2]; joints];
@@ -435,20 +573,24 @@ impl StaticBeam {
         StaticError::NotHeld {
             left: self.supports.left.name().into(),
             right: self.supports.right.name().into(),
+            has_springs: self.has_springs,
         }
     }
 
     /// (joint, component of the jump: 0 for M, 1 for Q) per reaction of
-    /// the intermediate supports.
+    /// the intermediate supports, then of the springs.
     fn reactions(&self) -> Vec<(usize, usize)> {
-        self.holds
-            .iter()
-            .flat_map(|&(j, _, [y, theta])| {
-                [(theta, (j, 0)), (y, (j, 1))]
-                    .into_iter()
-                    .filter_map(|(held, r)| held.then_some(r))
-            })
-            .collect()
+        let held = self.holds.iter().flat_map(|&(j, _, [y, theta])| {
+            [(theta, (j, 0)), (y, (j, 1))]
+                .into_iter()
+                .filter_map(|(held, r)| held.then_some(r))
+        });
+        let sprung = self.springs.iter().flat_map(|&(j, _, [k, k_r])| {
+            [(k_r > 0.0, (j, 0)), (k > 0.0, (j, 1))]
+                .into_iter()
+                .filter_map(|(sprung, r)| sprung.then_some(r))
+        });
+        held.chain(sprung).collect()
     }
 
     /// The held displacements and the right end's zero components for a
@@ -465,7 +607,7 @@ impl StaticBeam {
             Some((f, a)) if x > a => carry(carry(z0, 0.0, a) + shear_jump(f), a, x),
             _ => carry(z0, 0.0, x),
         };
-        let mut out = Vec::with_capacity(2 + self.holds.len() * 2);
+        let mut out = Vec::with_capacity(2 + (self.holds.len() + self.springs.len()) * 2);
         for &(_, x, [y, theta]) in &self.holds {
             let z = state(x);
             if y {
@@ -473,6 +615,18 @@ impl StaticBeam {
             }
             if theta {
                 out.push(z[1]);
+            }
+        }
+        // A spring's force is its stiffness times the displacement: in the
+        // order of `reactions`, the rotation's first.
+        for &(j, x, [k, k_r]) in &self.springs {
+            let z = state(x);
+            let [moment, shear] = jumps[j];
+            if k_r > 0.0 {
+                out.push(z[1] - moment / k_r);
+            }
+            if k > 0.0 {
+                out.push(z[0] - shear / k);
             }
         }
         // The force acts even where it stands at the right end itself.
@@ -490,8 +644,15 @@ impl StaticBeam {
     /// components, the reactions), its columns scaled to one and
     /// factored: the same wherever the force is, so built once.
     fn boundary_system(&self) -> Result<BoundarySystem, StaticError> {
+        // Whether it is held is the supports' rank on the rigid motions,
+        // not this system's determinant: its rows are displacements and
+        // rotations, its columns forces and moments, and a stiff spring
+        // or a short span makes it small on a beam held firmly.
+        if !self.held {
+            return Err(self.not_held());
+        }
         let free = self.supports.left.free_components();
-        let joints = self.springs.len();
+        let joints = self.joints;
         let reactions = self.reactions();
         let n = 2 + reactions.len();
         let columns: Vec<DVector<f64>> = (0..n)
@@ -507,19 +668,24 @@ impl StaticBeam {
                 self.conditions(z0, &jumps, None)
             })
             .collect();
-        // Columns scaled to one, the determinant compared with 1: a
-        // dependent set of conditions is a beam its supports do not hold.
+        // Columns scaled to one, then rows: the unknowns and the
+        // conditions are of different units.
         let norms: Vec<f64> = columns
             .iter()
             .map(|c| c.norm().max(f64::MIN_POSITIVE))
             .collect();
         let scaled = DMatrix::from_fn(n, n, |r, c| columns[c][r] / norms[c]);
-        if !(scaled.determinant().abs() > 1e-12) {
-            return Err(self.not_held());
+        let row_norms: Vec<f64> = (0..n)
+            .map(|r| scaled.row(r).norm().max(f64::MIN_POSITIVE))
+            .collect();
+        let scaled = DMatrix::from_fn(n, n, |r, c| scaled[(r, c)] / row_norms[r]);
+        if !scaled.iter().all(|v| v.is_finite()) {
+            return Err(StaticError::Singular);
         }
         Ok(BoundarySystem {
             lu: scaled.lu(),
             norms,
+            row_norms,
             reactions,
         })
     }
@@ -537,32 +703,36 @@ impl StaticBeam {
     /// the best sample.
     pub fn max_deflection_over_path(
         &self,
-        forces: &[(f64, f64)],
+        load: &StandingLoad<'_>,
         x_m: f64,
         from_m: f64,
         to_m: f64,
     ) -> Result<(f64, f64), StaticError> {
         let length = self.length_m;
-        let (from, to) = (
-            from_m.max(0.0),
-            to_m.min(length + self.train_offset(forces)),
-        );
-        let samples = 256 * forces.len().max(1);
+        let (from, to) = (from_m.max(0.0), to_m.min(length + load.overhang_m()));
+        let samples = 256 * load.forces.len().max(1);
         let mut positions: Vec<f64> = (0..=samples)
             .map(|k| from + (to - from) * k as f64 / samples as f64)
             .collect();
-        for &(d, _) in forces {
+        // A point's influence line has kinks where it crosses a joint or
+        // x (a patch's is smooth there: its edges are where it bends).
+        let half = 0.5 * load.patch_m.unwrap_or(0.0);
+        for &(d, _) in load.forces {
             let kinks = self.segments.iter().map(|s| s.1).chain([0.0, x_m, length]);
-            positions.extend(kinks.map(|k| k + d).filter(|&a| a > from && a < to));
+            positions.extend(
+                kinks
+                    .flat_map(|k| [k + d - half, k + d + half])
+                    .filter(|&a| a > from && a < to),
+            );
         }
         positions.sort_by(f64::total_cmp);
+        let bearing = std::cell::RefCell::new(Vec::new());
         let value = |a: f64| -> Result<f64, StaticError> {
+            let mut bearing = bearing.borrow_mut();
+            self.bearing_forces(load, a, Some(x_m), &mut bearing);
             let mut y = 0.0;
-            for &(d, f) in forces {
-                let at = a - d;
-                if (0.0..=length).contains(&at) {
-                    y += self.deflection_m(f, at, x_m)?;
-                }
+            for &(at, f) in bearing.iter() {
+                y += self.deflection_m(f, at, x_m)?;
             }
             Ok(y.abs())
         };
@@ -592,9 +762,26 @@ impl StaticBeam {
         let v = value(mid)?;
         Ok(if v > best.0 { (v, mid) } else { best })
     }
+}
 
-    fn train_offset(&self, forces: &[(f64, f64)]) -> f64 {
-        forces.iter().map(|f| f.0).fold(0.0, f64::max)
+/// Gauss points a piece of a patch between kinks (exact for cubics).
+const PATCH_POINTS_PER_PIECE: usize = 3;
+
+/// A load standing on the beam: forces behind a lead, each at a point or
+/// spread evenly over a patch centred on it.
+#[derive(Debug, Clone, Copy)]
+pub struct StandingLoad<'a> {
+    /// (offset behind the lead, m; force along y, N), the lead first.
+    pub forces: &'a [(f64, f64)],
+    /// The contact length each bears over (m); `None`: points.
+    pub patch_m: Option<f64>,
+}
+
+impl StandingLoad<'_> {
+    /// How far past L the lead goes while some of the load still bears:
+    /// the train's length and half the patch.
+    pub fn overhang_m(&self) -> f64 {
+        self.forces.iter().map(|f| f.0).fold(0.0, f64::max) + 0.5 * self.patch_m.unwrap_or(0.0)
     }
 }
 
@@ -645,6 +832,31 @@ impl SelfWeight {
             z0,
             reactions,
         })
+    }
+
+    /// The jump of the droop's centreline slope y′ = θ + Q/kGA across a
+    /// joint at x (kGA changes at a step, Q at a support, a spring or a
+    /// mass); 0 away from a joint.
+    pub fn slope_jump_rad(&self, x_m: f64) -> f64 {
+        let b = &self.beam;
+        let tolerance = 1e-9 * b.length_m;
+        let Some(i) = b
+            .segments
+            .iter()
+            .position(|(_, start, length)| (start + length - x_m).abs() <= tolerance)
+        else {
+            return 0.0;
+        };
+        let Some(right) = b.segments.get(i + 1) else {
+            return 0.0;
+        };
+        let left = b.segments[i];
+        let x = left.1 + left.2;
+        let z_left = b.carry(self.z0, 0.0, x, &self.reactions);
+        // Just past the joint: its springs, reactions and weights crossed.
+        let z_right = b.carry(z_left, x, x + tolerance, &self.reactions);
+        (z_right[1] + right.0.shear_compliance * z_right[3])
+            - (z_left[1] + left.0.shear_compliance * z_left[3])
     }
 
     /// The droop at x (on a joint, its right side).

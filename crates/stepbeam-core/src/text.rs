@@ -33,6 +33,20 @@ pub fn number_to(x: f64, digits: usize) -> String {
     }
 }
 
+/// `a` and `b` to six significant digits, or as many more as it takes
+/// for the two texts to differ where the numbers do (a bound and a value
+/// just over it: `4.0000001` against `4`, not `4` against `4`).
+pub fn apart(a: f64, b: f64) -> (String, String) {
+    let mut digits = 6;
+    loop {
+        let (x, y) = (number_to(a, digits), number_to(b, digits));
+        if x != y || a == b || digits >= 17 {
+            return (x, y);
+        }
+        digits += 1;
+    }
+}
+
 /// `x` for a file: the shortest text that reads back as exactly `x`, plain
 /// between 1e-4 and 1e6 and with an exponent outside (`5.62225337335275e-23`,
 /// not 23 zeros); an exact zero (either sign) as `0`; empty where there is

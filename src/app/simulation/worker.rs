@@ -10,7 +10,7 @@ use std::sync::mpsc::{Receiver, RecvTimeoutError, Sender, SyncSender, TrySendErr
 use std::time::{Duration, Instant};
 
 use super::protocol::{Command, Comparisons, DEFAULT_SLOW_MOTION, Event, Frame};
-use crate::analysis::{self, Analysis, BeamCache, Method, Request};
+use crate::analysis::{self, Analysis, BeamCache, Checked, Method, Request};
 use crate::fem::DEFAULT_ELEMENTS_PER_SEGMENT;
 use crate::scenario::Scenario;
 
@@ -322,16 +322,17 @@ impl Worker {
 /// and [`Analysis::kinematics_spread`]). The step's first: it moves λ_I
 /// the more, and the message bar shows the start of a long note.
 fn convergence_note(analysis: &Analysis) -> Option<String> {
-    let time_step = analysis.time_step_spread().map(|t| {
-        let inertia = t
-            .inertia_coefficient_percent
-            .map_or(String::new(), |(at, halved)| {
-                format!(" and λ_I from {at:.3} to {halved:.3} %")
-            });
-        format!(
-            "Not converged in Δt: halving it moves the result {:+.2} %{inertia}. Choose a smaller Δt.",
-            t.change_percent()
-        )
+    let time_step = analysis.time_step_spread().and_then(|t| {
+        let worst = t.worst()?;
+        let moved = match worst.checked {
+            Checked::InertiaCoefficient => {
+                format!("λ_I from {:.3} to {:.3} %", worst.value, worst.halved)
+            }
+            checked => format!("the {} {:+.2} %", checked.label(), worst.change_percent()),
+        };
+        Some(format!(
+            "Not converged in Δt: halving it moves {moved}. Choose a smaller Δt."
+        ))
     });
     let modes = analysis.kinematics_spread().map(|k| {
         format!(

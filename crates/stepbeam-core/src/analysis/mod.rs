@@ -18,7 +18,11 @@ pub use run::{
     AnalysedBeam, Analysis, Compared, Comparisons, KINEMATICS_SPREAD, KinematicsSpread, Probe,
     ProbeStatics, Request,
 };
-pub use time_step::{TIME_STEP_SPREAD, TIME_STEP_SPREAD_INERTIA, TimeStepSpread};
+pub use time_step::{
+    Checked, StudyResult, TIME_STEP_SPREAD, TIME_STEP_SPREAD_INERTIA,
+    TIME_STEP_SPREAD_INERTIA_POINTS, TIME_STEP_SPREAD_RATE, TimeStepChange, TimeStepSpread,
+    study_check,
+};
 
 use crate::dynamics::{MAX_RECORD_BYTES, TransitError};
 use crate::fem::FemError;

@@ -7,12 +7,12 @@ use super::model::{BeamModel, ENVELOPE_STATIONS};
 use super::{AnalysisError, Method};
 use crate::dynamics::{
     Envelope, ExitResponse, Kinematics, LoadComparison, LoadModel, MAX_RECORD_BYTES, MovingLoad,
-    ProbeHistory, ProbeSummary, TransitResult, inertia_coefficient_percent, simulate,
+    ProbeHistory, ProbeSummary, TransitResult, inertia_coefficient_percent,
 };
 use crate::fem::DEFAULT_ELEMENTS_PER_SEGMENT;
 use crate::model::BeamTheory;
 use crate::scenario::Scenario;
-use crate::statics::StaticBeam;
+use crate::statics::{StandingLoad, StaticBeam};
 
 /// The other models to run the same scenario on, beside its own.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -300,9 +300,14 @@ fn static_envelope_m(
     envelope: &Envelope,
 ) -> Option<Vec<f64>> {
     let xs: Vec<f64> = envelope.points.iter().map(|p| p.x_m).collect();
+    let forces = load.static_forces_n();
+    let standing = StandingLoad {
+        forces: &forces,
+        patch_m: load.patch_length_m(statics.length_m()),
+    };
     statics
         .train_deflection_envelope_m(
-            &load.static_forces_n(),
+            &standing,
             &xs,
             load.motion.start_position_m(),
             statics.length_m(),
@@ -388,6 +393,10 @@ fn probes(
     }
     let load = &scenario.load;
     let forces = load.static_forces_n();
+    let standing = StandingLoad {
+        forces: &forces,
+        patch_m: load.patch_length_m(beam.statics.length_m()),
+    };
     // A unit influence scales to one load only; a train's is its own.
     let probe_statics = match probe_statics {
         ProbeStatics::Unit(_) if forces.len() > 1 => ProbeStatics::Exact,
@@ -400,15 +409,19 @@ fn probes(
         .map(|(j, &x)| {
             let of = |m: LoadModel| ProbeHistory::of(transits.of(m), beam.model.fields(), x);
             let histories = [of(LoadModel::Inertial), of(LoadModel::GravityOnly)];
-            // The static maximum is the same for both load models (m g).
+            // The static maximum is the same for both load models (m g);
+            // at a support it is 0 (and the amplification undefined), not
+            // the rounding the solution leaves there.
+            let held = scenario.beam.deflection_held_at(x);
             let static_max = match probe_statics {
+                _ if held => Some(0.0),
                 ProbeStatics::Exact => beam
                     .statics
                     .max_deflection_over_path(
-                        &forces,
+                        &standing,
                         x,
                         load.motion.start_position_m(),
-                        beam.statics.length_m() + load.train_length_m(),
+                        beam.statics.length_m() + standing.overhang_m(),
                     )
                     .ok()
                     .map(|s| s.0),
@@ -424,7 +437,8 @@ fn probes(
             let inertia_coefficient_percent = inertia_coefficient_percent(
                 summaries[0].max_abs_deflection_m,
                 summaries[1].max_abs_deflection_m,
-            );
+            )
+            .filter(|_| !held);
             Probe {
                 x_m: x,
                 histories,
@@ -464,8 +478,8 @@ impl Analysis {
     pub fn kinematics_spread(&self) -> Option<KinematicsSpread> {
         let s = &self.scenario;
         let length = s.beam.length_m();
-        let modes = self.beam.model.modes()?;
-        if modes.theory() != BeamTheory::Timoshenko
+        let model = &self.beam.model;
+        if model.theory() != BeamTheory::Timoshenko
             || s.load.kinematics != Kinematics::Paper
             || s.load.patch_length_m(length).is_some()
         {
@@ -473,21 +487,21 @@ impl Analysis {
         }
         // The load as the transits ran it (with its droop, where it has one).
         let inertial = self.transits.inertial.load.with_model(LoadModel::Inertial);
-        let centreline = simulate(
-            modes,
-            &MovingLoad {
-                kinematics: Kinematics::Centreline,
-                ..inertial.clone()
-            },
-            &s.solver.transit,
-        )
-        .ok()?;
+        let centreline = model
+            .transit(
+                &MovingLoad {
+                    kinematics: Kinematics::Centreline,
+                    ..inertial.clone()
+                },
+                &s.solver.transit,
+            )
+            .ok()?;
         let paper = &self.transits.inertial;
         let (paper_m, centreline_m) = if self.muzzle_moves() {
             (paper.exit().deflection_m, centreline.exit().deflection_m)
         } else {
             let x = self.probes.first()?.x_m;
-            let peak = |r: &TransitResult| ProbeHistory::of(r, modes, x).peak().0;
+            let peak = |r: &TransitResult| ProbeHistory::of(r, model.fields(), x).peak().0;
             (peak(paper), peak(&centreline))
         };
         let spread = (paper_m - centreline_m) / centreline_m.abs();

@@ -16,6 +16,23 @@ pub enum Row {
     Curvature,
 }
 
+/// N_w at a discontinuity and the jump of N_w′ across it, dense
+/// ([`LoadBasis::slope_jump`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct SlopeJump {
+    pub deflection: Vec<f64>,
+    pub jump: Vec<f64>,
+}
+
+impl SlopeJump {
+    /// The jump where it is more than rounding of the slopes it is the
+    /// difference of (`largest`: the larger slope row's largest entry).
+    pub fn if_any(deflection: Vec<f64>, jump: Vec<f64>, largest: f64) -> Option<SlopeJump> {
+        let biggest = jump.iter().fold(0.0_f64, |m, j| m.max(j.abs()));
+        (biggest > 1e-12 * largest).then_some(SlopeJump { deflection, jump })
+    }
+}
+
 /// The muzzle (x = L) at one time.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct MuzzleSample {
@@ -104,6 +121,25 @@ pub trait LoadBasis {
     /// stepped beam, a mesh's nodes. They split the beam into regions
     /// 0 ..= len.
     fn discontinuities_m(&self) -> Vec<f64>;
+    /// Across discontinuity `cut` (an index into
+    /// [`Self::discontinuities_m`]): N_w there and the jump of the
+    /// centreline's slope N_w′ (right less left), each dense, one value
+    /// per coordinate; `None` where the slope is continuous there (an
+    /// Euler–Bernoulli beam's always is). A Timoshenko centreline's slope
+    /// y′ = θ + Q/kGA jumps where kGA does (a step) and, in the elements,
+    /// where the shear changes from one element to the next (every node):
+    /// there y″ holds the jump times a Dirac, and a mass's centripetal
+    /// term m ṡ² y″ a point term (docs/theory.md §3).
+    fn slope_jump(&mut self, _cut: usize) -> Option<SlopeJump> {
+        None
+    }
+    /// Whether discontinuity `cut` is a joint of the beam itself (a step,
+    /// an attachment, a support), where the paper's model takes the
+    /// curvature on either side and not the Dirac of the slope's jump;
+    /// a mesh's nodes inside a segment are not.
+    fn cut_is_joint(&self, _cut: usize) -> bool {
+        true
+    }
     /// Evaluates the rows at s, in region `region` (a crossing's left or
     /// right limit), or with `None` in the region holding s.
     fn locate(&mut self, s_m: f64, region: Option<usize>, kinematics: Kinematics);

@@ -214,6 +214,27 @@ impl MovingLoad {
         (self.contact_length_m > 1e-9 * length_m).then_some(self.contact_length_m)
     }
 
+    /// Whether the contact patch is shorter than the distance the load
+    /// covers in one step of `time_step_s` somewhere on a beam of
+    /// `length_m`: the steps then cannot follow it onto and off the beam,
+    /// and it is run as the point it tends to (which the steps follow to
+    /// second order in Δt, as they follow a patch they resolve).
+    pub fn patch_shorter_than_a_step(&self, length_m: f64, time_step_s: f64) -> bool {
+        let Some(patch) = self.patch_length_m(length_m) else {
+            return false;
+        };
+        let until = self.exit_time_s(length_m).unwrap_or(0.0);
+        patch < self.motion.fastest_speed_m_per_s(until) * time_step_s
+    }
+
+    /// The same load bearing at a point (its contact length 0).
+    pub fn as_point(&self) -> MovingLoad {
+        MovingLoad {
+            contact_length_m: 0.0,
+            ..self.clone()
+        }
+    }
+
     /// When the load has left a beam of `length_m`: a point as it passes
     /// the right end; a patch once its trailing edge has (its centre ℓ/2
     /// beyond), so that a vanishing patch leaves as the point does.

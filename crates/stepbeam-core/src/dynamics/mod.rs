@@ -16,7 +16,7 @@ mod probes;
 mod transit;
 mod travel;
 
-pub use basis::{LoadBasis, MuzzleSample, PointMassMeasures, PointMassTerms, Row};
+pub use basis::{LoadBasis, MuzzleSample, PointMassMeasures, PointMassTerms, Row, SlopeJump};
 pub use comparison::{Exit, LoadComparison};
 pub use load::{Follower, Kinematics, LoadModel, MAX_FOLLOWERS, MovingLoad, Suspension};
 pub use modal_basis::ModalBasis;

@@ -5,8 +5,8 @@
 //! step costs O(n).
 
 use super::basis::{
-    LoadBasis, MuzzleSample, PlannedStep, PointMassMeasures, PointMassTerms, Row, StepReadings,
-    run_one_by_one,
+    LoadBasis, MuzzleSample, PlannedStep, PointMassMeasures, PointMassTerms, Row, SlopeJump,
+    StepReadings, run_one_by_one,
 };
 use super::load::Kinematics;
 use super::newmark::{StepConstants, corrected, predicted};
@@ -105,6 +105,31 @@ impl LoadBasis for ModalBasis<'_> {
     /// The steps between segments: φ″ (and φ′) jump there.
     fn discontinuities_m(&self) -> Vec<f64> {
         self.modes.steps_m()
+    }
+
+    /// φ′ = ψ + Q/kGA jumps at a step, where kGA does.
+    fn slope_jump(&mut self, cut: usize) -> Option<SlopeJump> {
+        let x = *self.modes.steps_m().get(cut)?;
+        let n = self.dimension();
+        let mut left = vec![ModalValue::default(); n];
+        let mut right = vec![ModalValue::default(); n];
+        self.modes
+            .values_at_location(self.modes.locate_in(cut, x), &mut left);
+        self.modes
+            .values_at_location(self.modes.locate_in(cut + 1, x), &mut right);
+        let largest = left
+            .iter()
+            .chain(&right)
+            .fold(0.0_f64, |m, v| m.max(v.slope.abs()));
+        SlopeJump::if_any(
+            right.iter().map(|v| v.deflection).collect(),
+            right
+                .iter()
+                .zip(&left)
+                .map(|(r, l)| r.slope - l.slope)
+                .collect(),
+            largest,
+        )
     }
 
     /// On a step the two sides' fields differ (φ″, φ′ jump), and s(t) at a

@@ -52,6 +52,24 @@ impl LoadMotion {
         }
     }
 
+    /// The fastest |ṡ| from t = 0 to `until_s`: at the ends for a constant
+    /// acceleration; for a travel curve, also at each of its rows and
+    /// between them, where the speed between rows peaks.
+    pub fn fastest_speed_m_per_s(&self, until_s: f64) -> f64 {
+        let until = until_s.max(0.0);
+        let ends = self
+            .speed_at_m_per_s(0.0)
+            .abs()
+            .max(self.speed_at_m_per_s(until).abs());
+        let Some(curve) = &self.travel else {
+            return ends;
+        };
+        curve
+            .sample_times_s(until)
+            .map(|t| self.speed_at_m_per_s(t).abs())
+            .fold(ends, f64::max)
+    }
+
     /// Where the load starts: the travel curve's first row, or `start_m`.
     pub fn start_position_m(&self) -> f64 {
         self.travel.as_ref().map_or(self.start_m, |c| c.start_m())

@@ -29,8 +29,8 @@
 //! the beam's own plus one more rank-one term.
 
 use super::basis::{
-    LoadBasis, MuzzleSample, PlannedStep, PointMassMeasures, PointMassTerms, Row, StepReadings,
-    convective_products, riding_products,
+    LoadBasis, MuzzleSample, PlannedStep, PointMassMeasures, PointMassTerms, Row, SlopeJump,
+    StepReadings, convective_products, riding_products,
 };
 use super::contact::{PatchPoint, locate_patch, patch_point, woodbury};
 use super::load::{LoadModel, MovingLoad};
@@ -63,8 +63,8 @@ pub enum Event {
     Enters(usize),
     /// Load j leaves it.
     Leaves(usize),
-    /// A load crosses a discontinuity of the rows.
-    Crosses,
+    /// Load `load` crosses discontinuity `cut` of the rows.
+    Crosses { load: usize, cut: usize },
 }
 
 /// The load's kinematic state at one time, with the rows located for it.
@@ -112,12 +112,24 @@ pub struct MovingMass<B: LoadBasis> {
     generation: u64,
     /// M⁻¹N_w or K₀⁻¹N_w, made by the solves.
     scratch: Vec<f64>,
+    /// A crossing's velocity jump, made by [`Self::cross`] (kept: the time
+    /// loop allocates nothing).
+    impulse: Vec<f64>,
     /// Whether the bearing is written as a list of points (a patch,
     /// followers or a sprung mass); else the lead is the paper's single
     /// point, on the basis's own rows.
     general: bool,
     /// Every bearing point of every load on the beam, with its load's index.
     contacts: Vec<(usize, PatchPoint)>,
+    /// Where the centreline's slope jumps at a discontinuity (by cut), for
+    /// a load with inertia: a point crossing it takes an impulse, a patch
+    /// over it a point term ([`LoadBasis::slope_jump`]).
+    slope_jumps: Vec<Option<SlopeJump>>,
+    /// The droop's own slope jump at each cut (a step: Q/kGA jumps).
+    droop_jumps: Vec<f64>,
+    /// The discontinuities under the patches on the beam: (load, cut, the
+    /// patch's mass per metre), where the slope jumps.
+    jumps_under: Vec<(usize, usize, f64)>,
     /// Where the sprung mass acts, while the lead is on the beam.
     spring_rows: Option<SpringRows>,
     /// g·cos(elevation): gravity across the beam.
@@ -187,8 +199,32 @@ impl<B: LoadBasis> MovingMass<B> {
         if !general && load.model == LoadModel::GravityOnly {
             basis.locate_deflection_only();
         }
+        let cuts = basis.discontinuities_m();
+        // The centreline's path takes every jump of its slope; the paper's
+        // model takes the curvature as the beam's joints give it on either
+        // side, so only a mesh's own nodes (where the elements' shear steps
+        // for the distributed γ′ they leave out inside).
+        let centreline = load.kinematics == super::load::Kinematics::Centreline;
+        let slope_jumps: Vec<Option<SlopeJump>> = (0..cuts.len())
+            .map(|k| {
+                let wanted =
+                    load.model == LoadModel::Inertial && (centreline || !basis.cut_is_joint(k));
+                wanted.then(|| basis.slope_jump(k)).flatten()
+            })
+            .collect();
+        let droop_jumps = cuts
+            .iter()
+            .enumerate()
+            .map(|(k, &c)| match (&load.droop, &slope_jumps[k]) {
+                (Some(d), Some(_)) => d.slope_jump_rad(c),
+                _ => 0.0,
+            })
+            .collect();
         MovingMass {
-            cuts: basis.discontinuities_m(),
+            cuts,
+            slope_jumps,
+            droop_jumps,
+            jumps_under: Vec::new(),
             basis,
             bearing,
             phases,
@@ -197,6 +233,7 @@ impl<B: LoadBasis> MovingMass<B> {
             located_at: AtLoad::default(),
             generation: 0,
             scratch: vec![0.0; n],
+            impulse: vec![0.0; n],
             general,
             contacts: Vec::new(),
             spring_rows: None,
@@ -240,7 +277,12 @@ impl<B: LoadBasis> MovingMass<B> {
             if self.phases[j] == Phase::Waiting {
                 out.push((d - half_patch, Event::Enters(j)));
             }
-            out.extend(self.cuts.iter().map(|&c| (c + d, Event::Crosses)));
+            out.extend(
+                self.cuts
+                    .iter()
+                    .enumerate()
+                    .map(|(cut, &c)| (c + d, Event::Crosses { load: j, cut })),
+            );
             out.push((length + half_patch + d, Event::Leaves(j)));
         }
         out
@@ -257,7 +299,7 @@ impl<B: LoadBasis> MovingMass<B> {
         let (j, phase) = match event {
             Event::Enters(j) => (j, Phase::On),
             Event::Leaves(j) => (j, Phase::Gone),
-            Event::Crosses => return,
+            Event::Crosses { .. } => return,
         };
         if let Some(p) = self.phases.get_mut(j) {
             *p = phase;
@@ -329,6 +371,7 @@ impl<B: LoadBasis> MovingMass<B> {
     /// the sprung mass's rows.
     fn locate_contacts(&mut self, s_m: f64) {
         self.contacts.clear();
+        self.jumps_under.clear();
         self.spring_rows = None;
         let length = self.basis.length_m();
         let patch = self.load.patch_length_m(length);
@@ -341,6 +384,14 @@ impl<B: LoadBasis> MovingMass<B> {
             let (d, mass) = self.bearing[j];
             let x = s_m - d;
             // Unit mass first: the points' shares of the load.
+            if let Some(l) = patch {
+                let (lo, hi) = ((x - 0.5 * l).max(0.0), (x + 0.5 * l).min(length));
+                for (k, &c) in self.cuts.iter().enumerate() {
+                    if c > lo && c < hi && self.slope_jumps[k].is_some() {
+                        self.jumps_under.push((j, k, mass / l));
+                    }
+                }
+            }
             let mut points = match patch {
                 Some(l) => locate_patch(&mut self.basis, x, l, 1.0, kinematics),
                 None => {
@@ -465,9 +516,106 @@ impl<B: LoadBasis> MovingMass<B> {
             }
             out[*j] += f;
         }
+        if inertial {
+            for (j, term) in self.jump_terms(&at, qb) {
+                out[j] -= term;
+            }
+        }
         if let Some(f) = self.spring_force_n(&at, q, v) {
             out[0] += f;
         }
+    }
+
+    /// Each patch's centripetal point terms where it lies over a jump of
+    /// the slope: (load, w ṡ² ([y′]·q + the droop's [y′])), w its mass per
+    /// metre — the part of ∫ w ṡ² y″ over the patch that y″'s Dirac
+    /// carries there, on N_w at the discontinuity.
+    fn jump_terms<'a>(
+        &'a self,
+        at: &'a AtLoad,
+        q: &'a [f64],
+    ) -> impl Iterator<Item = (usize, f64)> + 'a {
+        self.jumps_under
+            .iter()
+            .filter_map(move |&(j, k, per_metre)| {
+                let jump = self.slope_jumps[k].as_ref()?;
+                let slope = dot(&jump.jump, q) + self.droop_jumps[k];
+                Some((j, per_metre * at.speed * at.speed * slope))
+            })
+    }
+
+    /// A point load crossing a discontinuity where the centreline's slope
+    /// jumps: the Dirac of its centripetal term m ṡ² y″, over the instant
+    /// it takes, is an impulse −m ṡ [y′] on the beam there (the mass's
+    /// own transverse velocity ṡy′ jumps by ṡ[y′]), so that
+    /// M(t) Δq̇ = −m ṡ ([y′]·q + the droop's [y′]) N_wᵀ, with M(t) the
+    /// beam's mass and the loads' on it. Nothing for a patch (its point
+    /// terms carry the jump as it passes), a load without inertia, or a
+    /// cut where the slope is continuous. The rows are located at t, on
+    /// the side the transit has set.
+    pub fn cross(&mut self, t_s: f64, event: Event, q: &[f64], v: &mut [f64]) {
+        let Event::Crosses { load, cut } = event else {
+            return;
+        };
+        let length = self.basis.length_m();
+        if !self.inertial()
+            || self.load.patch_length_m(length).is_some()
+            || self.phases.get(load) != Some(&Phase::On)
+        {
+            return;
+        }
+        if self.slope_jumps.get(cut).is_none_or(Option::is_none) {
+            return;
+        }
+        let Some(at) = self.at(t_s) else {
+            return;
+        };
+        let Some(jump) = self.slope_jumps[cut].as_ref() else {
+            return;
+        };
+        let n = self.basis.dimension();
+        let mass = self.bearing[load].1;
+        let c = -mass * at.speed * (dot(&jump.jump, &q[..n]) + self.droop_jumps[cut]);
+        let mut dv = std::mem::take(&mut self.impulse);
+        for (d, w) in dv.iter_mut().zip(&jump.deflection) {
+            *d = c * w;
+        }
+        self.solve_coupled_mass(&mut dv);
+        for (vi, d) in v[..n].iter_mut().zip(&dv) {
+            *vi += d;
+        }
+        self.impulse = dv;
+    }
+
+    /// x ← M(t)⁻¹x, M(t) = M + Σ m_g N_gᵀN_g over the points bearing, at
+    /// the rows last located.
+    fn solve_coupled_mass(&mut self, x: &mut [f64]) {
+        self.basis.solve_mass(x);
+        if !self.general {
+            let mut z = std::mem::take(&mut self.scratch);
+            z.iter_mut().for_each(|v| *v = 0.0);
+            self.basis.scatter(Row::Deflection, 1.0, &mut z);
+            self.basis.solve_mass(&mut z);
+            self.basis
+                .rank_one_correction([self.load.mass_kg, 0.0, 0.0], &z, x);
+            self.scratch = z;
+            return;
+        }
+        let z: Vec<Vec<f64>> = self
+            .contacts
+            .iter()
+            .map(|(_, p)| {
+                let mut z = p.deflection.clone();
+                self.basis.solve_mass(&mut z);
+                z
+            })
+            .collect();
+        let u: Vec<Vec<f64>> = self
+            .contacts
+            .iter()
+            .map(|(_, p)| p.combination([1.0, 0.0, 0.0]))
+            .collect();
+        woodbury(&u, &z, x);
     }
 
     /// The single point mass's force on the beam from the products of its
@@ -742,6 +890,21 @@ impl<B: LoadBasis> MovingMass<B> {
             }
             p.scatter(Row::Deflection, coefficient, &mut a[..n]);
         }
+        if inertial {
+            let terms: Vec<(usize, f64)> = self
+                .jumps_under
+                .iter()
+                .zip(self.jump_terms(at, qb))
+                .map(|(&(_, k, _), (_, term))| (k, term))
+                .collect();
+            for (k, term) in terms {
+                if let Some(jump) = &self.slope_jumps[k] {
+                    for (ai, d) in a[..n].iter_mut().zip(&jump.deflection) {
+                        *ai -= term * d;
+                    }
+                }
+            }
+        }
         let spring = self.spring_force_n(at, q, v);
         if let (Some(f), Some(rows)) = (spring, &self.spring_rows) {
             for (ai, r) in a[..n].iter_mut().zip(&rows.deflection) {
@@ -798,6 +961,17 @@ impl<B: LoadBasis> MovingMass<B> {
                             - at.over_droop(p.static_path));
                 }
                 p.scatter(Row::Deflection, coefficient, &mut x[..n]);
+            }
+            if inertial {
+                // The droop's part of the point terms over the jumps.
+                for &(_, k, per_metre) in &self.jumps_under {
+                    if let Some(jump) = &self.slope_jumps[k] {
+                        let c = -per_metre * at.speed * at.speed * self.droop_jumps[k];
+                        for (xi, d) in x[..n].iter_mut().zip(&jump.deflection) {
+                            *xi += c * d;
+                        }
+                    }
+                }
             }
         }
         // The sprung mass's row, −r·x_b + d·z = rhs_z, eliminated:
@@ -858,6 +1032,14 @@ impl<B: LoadBasis> MovingMass<B> {
                 ])
             })
             .collect();
+        // The point terms over the jumps: K(t) gains w ṡ² N_wᵀ[y′].
+        for &(_, k, per_metre) in &self.jumps_under {
+            if let Some(jump) = &self.slope_jumps[k] {
+                let c = per_metre * at.speed * at.speed;
+                lefts.push(jump.deflection.clone());
+                u.push(jump.jump.iter().map(|j| c * j).collect());
+            }
+        }
         if let (Some((_, d, r)), Some(rows), Some(s)) =
             (&eliminated, &self.spring_rows, self.load.sprung())
         {

@@ -7,7 +7,7 @@ use super::transit::TransitResult;
 use crate::modal::{ModalValue, ModeSet};
 use crate::model::{Support, Supports};
 use crate::numerics::{add_columns, dot};
-use crate::statics::{StateSums, StaticBeam, StaticError};
+use crate::statics::{StandingLoad, StateSums, StaticBeam, StaticError};
 
 /// The observation points when none are asked for: the free end if there is
 /// one (the muzzle first), else midspan.
@@ -544,14 +544,18 @@ pub fn summarise(
 ) -> Vec<ProbeSummary> {
     let load = &result.load;
     let forces = load.static_forces_n();
+    let standing = StandingLoad {
+        forces: &forces,
+        patch_m: load.patch_length_m(statics.length_m()),
+    };
     histories
         .iter()
         .map(|h| {
             let statics: Result<(f64, f64), StaticError> = statics.max_deflection_over_path(
-                &forces,
+                &standing,
                 h.x_m,
                 load.motion.start_position_m(),
-                statics.length_m() + load.train_length_m(),
+                statics.length_m() + standing.overhang_m(),
             );
             ProbeSummary::from_history(result, h, statics.ok().map(|s| s.0))
         })
@@ -583,6 +587,10 @@ impl Extremes {
         }
     }
 }
+
+/// How far left of a step the envelope reads its left side, in lengths of
+/// the beam.
+const ENVELOPE_SIDE: f64 = 1e-9;
 
 /// One field of the envelope.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -735,7 +743,12 @@ impl Envelope {
         let mut xs: Vec<f64> = (0..=stations)
             .map(|k| length * k as f64 / stations as f64)
             .collect();
-        xs.extend(fields.steps_m());
+        // Each step read on both sides: a point on it is its right side's,
+        // and a support's reaction or a spring's force puts a jump there
+        // (a clamped support's hogging moment is its left span's).
+        let steps = fields.steps_m();
+        xs.extend(steps.iter().map(|&x| (x - ENVELOPE_SIDE * length).max(0.0)));
+        xs.extend(steps);
         xs.sort_by(f64::total_cmp);
         xs.dedup();
         let mut recovery = Recovery::new(result, fields, xs.clone());

@@ -380,6 +380,13 @@ impl<B: LoadBasis> Transit<B> {
         settings: &TransitSettings,
     ) -> Result<Transit<B>, TransitError> {
         let length_m = basis.length_m();
+        let as_point;
+        let load = if load.patch_shorter_than_a_step(length_m, settings.time_step_s) {
+            as_point = load.as_point();
+            &as_point
+        } else {
+            load
+        };
         let exit_time_s = load
             .exit_time_s(length_m)
             .ok_or(TransitError::NeverExits { length_m })?;
@@ -588,12 +595,19 @@ impl<B: LoadBasis> Transit<B> {
             // The equations change here (a load crosses a discontinuity,
             // enters, or leaves): restart the acceleration from them so the
             // next step does not carry the old one.
-            for &event in &self.events[self.breaks[self.next_break].events.clone()] {
+            let events = self.breaks[self.next_break].events.clone();
+            for &event in &self.events[events.clone()] {
                 self.system.apply(event);
                 self.landed_on_exit |= event == Event::Leaves(0);
             }
             self.next_break += 1;
             self.system.set_side(Some(Side::After));
+            // A point crossing a jump of the centreline's slope takes its
+            // impulse, on the side it enters.
+            for &event in &self.events[events] {
+                let s = &mut self.state;
+                self.system.cross(t_next, event, &s.q, &mut s.v);
+            }
             if !self.is_finished() {
                 self.state.recompute_acceleration(&mut self.system);
             }

@@ -155,6 +155,16 @@ impl TravelCurve {
         self.slopes[self.slopes.len() - 1]
     }
 
+    /// Each row's time up to `until_s` and four times between each two:
+    /// where a cubic's speed is looked at for its peak.
+    pub fn sample_times_s(&self, until_s: f64) -> impl Iterator<Item = f64> + '_ {
+        self.times_s
+            .windows(2)
+            .take_while(move |w| w[0] <= until_s)
+            .flat_map(|w| (0..5).map(move |k| w[0] + (w[1] - w[0]) * k as f64 / 5.0))
+            .filter(move |&t| t <= until_s)
+    }
+
     /// The interval [k, k+1] holding t, clamped to the table.
     fn interval(&self, t_s: f64) -> usize {
         let last = self.times_s.len() - 2;

@@ -12,8 +12,8 @@ use super::banded::{BandedCholesky, SymmetricBanded};
 use super::modal::{fem_modes, highest_eigenvalue_bound};
 use super::model::{FemBeam, FemError};
 use crate::dynamics::{
-    ExitResponse, Kinematics, LoadBasis, MovingLoad, MuzzleSample, Row, Transit, TransitResult,
-    TransitSettings, run_to_end, run_to_exit,
+    ExitResponse, Kinematics, LoadBasis, MovingLoad, MuzzleSample, Row, SlopeJump, Transit,
+    TransitResult, TransitSettings, run_to_end, run_to_exit,
 };
 use crate::modal::rigid_body_mode_count;
 
@@ -150,6 +150,43 @@ impl LoadBasis for FemBasis<'_> {
     /// The nodes: the FE curvature (and slope, across steps) jumps there.
     fn discontinuities_m(&self) -> Vec<f64> {
         self.model.nodes_m()
+    }
+
+    /// The slope w′ = θ − γ of each element at the node they share: γ is
+    /// the element's own, constant in it, so w′ jumps at every node of a
+    /// Timoshenko mesh (Euler's elements share θ = w′ there).
+    fn slope_jump(&mut self, cut: usize) -> Option<SlopeJump> {
+        let (left, right) = (
+            self.model.elements.get(cut)?,
+            self.model.elements.get(cut + 1)?,
+        );
+        let n = self.model.size;
+        let mut deflection = vec![0.0; n];
+        let mut jump = vec![0.0; n];
+        let add = |out: &mut [f64], dofs: &[Option<usize>; 4], row: &RowVector4<f64>, c: f64| {
+            for (d, r) in dofs.iter().zip(row.iter()) {
+                if let Some(i) = d {
+                    out[*i] += c * r;
+                }
+            }
+        };
+        let left_slope = left.element.slope(left.element.length_m);
+        let right_slope = right.element.slope(0.0);
+        add(
+            &mut deflection,
+            &right.dofs,
+            &right.element.deflection(0.0),
+            1.0,
+        );
+        add(&mut jump, &right.dofs, &right_slope, 1.0);
+        add(&mut jump, &left.dofs, &left_slope, -1.0);
+        let largest = left_slope.amax().max(right_slope.amax());
+        SlopeJump::if_any(deflection, jump, largest)
+    }
+
+    fn cut_is_joint(&self, cut: usize) -> bool {
+        let segment = |e: usize| self.model.elements.get(e).map(|p| p.segment);
+        segment(cut) != segment(cut + 1)
     }
 
     fn locate(&mut self, s_m: f64, region: Option<usize>, kinematics: Kinematics) {

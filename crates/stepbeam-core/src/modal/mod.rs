@@ -7,7 +7,6 @@ mod carry;
 mod compound;
 mod estimate;
 mod pieces;
-mod rigid;
 mod search;
 mod shapes;
 mod stiffness;
@@ -17,11 +16,11 @@ mod wittrick_williams;
 
 use crate::text;
 
+pub use crate::model::{SPRING_HOLDS_RELATIVE, is_held, rigid_body_mode_count, rigid_body_motions};
 pub use compound::{
     DETERMINANTS_AT_ONCE, boundary_determinant, boundary_determinants, boundary_determinants_eight,
 };
 pub use pieces::{Discretization, MAX_PIECES, SegmentPieces, TooManyPieces};
-pub use rigid::{rigid_body_mode_count, rigid_body_motions};
 pub use search::natural_frequencies;
 pub use shapes::{Location, ModalValue, Mode, ModeSet};
 pub use stiffness::{PieceStiffness, longest_piece_without_clamped_modes_m};

@@ -6,18 +6,29 @@
 //! i-th value of ω at which the count steps up, so no mode is skipped and none
 //! is found twice, however close two frequencies are.
 
-use super::ModalError;
 use super::compound::{
     DETERMINANTS_AT_ONCE, boundary_determinant, boundary_determinants, boundary_determinants_eight,
 };
 use super::estimate::ModeCountEstimate;
 use super::pieces::Discretization;
-use super::rigid::rigid_body_mode_count;
-use crate::model::{Beam, BeamTheory};
+use super::{MAX_MODES, ModalError};
+use crate::model::{Beam, BeamTheory, rigid_body_mode_count};
 use crate::numerics::{Brent, BrentStep, brent, has_avx512};
+
+/// Two roots closer than this (relative) are one repeated root: the
+/// determinant's own rounding moves a root of a repeated frequency (two
+/// identical spans either side of a clamped support) by a few parts in
+/// 10¹¹, and shapes taken apart at two such roots would be taken on one
+/// span twice.
+pub const REPEATED_ROOT_RELATIVE: f64 = 1e-9;
 
 /// The first `count` natural frequencies (rad/s), lowest first, rigid-body
 /// modes included as 0, and the discretization valid up to the highest.
+///
+/// A repeated frequency is given once per mode, every copy the same
+/// value; where the `count`-th frequency is repeated, every copy is
+/// given (the list is then longer than `count`), so that the shapes of a
+/// repeated root can be chosen whole, the same whatever the count.
 pub fn natural_frequencies(
     beam: &Beam,
     theory: BeamTheory,
@@ -101,7 +112,39 @@ pub fn natural_frequencies(
     let mut frequencies = vec![0.0; rigid.min(count)];
     let mut mode = rigid + 1;
     let mut bisections = 0;
-    while mode <= count {
+    // Grows where the count-th frequency turns out to be repeated.
+    let mut count = count;
+    loop {
+        if mode > count {
+            // Every copy of a repeated count-th frequency is wanted: is
+            // there a frequency within rounding above the last?
+            merge_repeated(&mut frequencies);
+            let Some(&top) = frequencies.last().filter(|&&w| w > 0.0) else {
+                break;
+            };
+            let above = top * (1.0 + 2.0 * REPEATED_ROOT_RELATIVE);
+            let known_above = known
+                .iter()
+                .any(|&(w, c, _)| w >= above && c <= frequencies.len());
+            if known_above {
+                break;
+            }
+            if above > disc.omega_max {
+                // The pieces were cut for just below: cut for above.
+                disc = cut(beam, theory, above, count)?;
+                disc.tabulate_fields();
+                for k in &mut known {
+                    k.2 = f64::NAN;
+                }
+            }
+            let evaluated = count_near(&disc, above, mode)?;
+            insert_known(&mut known, evaluated);
+            if evaluated.1 <= frequencies.len() || evaluated.1 > MAX_MODES {
+                break;
+            }
+            count = evaluated.1;
+            continue;
+        }
         bisections += 1;
         if bisections > bisection_limit(count) {
             return Err(ModalError::NotResolved {
@@ -171,15 +214,52 @@ pub fn natural_frequencies(
                             .into(),
                 });
             }
-            let multiplicity = hi_count.min(count) + 1 - mode;
+            // Every copy, also past `count`: a repeated root is taken whole.
+            let multiplicity = hi_count + 1 - mode;
             frequencies.extend(std::iter::repeat_n(w, multiplicity));
             mode += multiplicity;
             continue;
         };
         let evaluated = count_near(&disc, mid, mode)?;
+        if !(lo_w < evaluated.0 && evaluated.0 < hi_w) {
+            // The count is undefined at the middle and the nudge left the
+            // bracket: within rounding of a repeated root (a span clamped
+            // at its support is at its own frequency there), which
+            // counting can narrow no further. Where the bracket is that
+            // narrow, it holds one repeated root, every copy of it.
+            if hi_w - lo_w <= REPEATED_ROOT_RELATIVE * hi_w && lo_count + 1 == mode {
+                frequencies.extend(std::iter::repeat_n(mid, hi_count - lo_count));
+                mode = hi_count + 1;
+                continue;
+            }
+            return Err(ModalError::NotResolved {
+                mode,
+                frequency_hz: mid / std::f64::consts::TAU,
+                reason: "the count of frequencies below a trial one is undefined there".into(),
+            });
+        }
         insert_known(&mut known, evaluated);
     }
     Ok((frequencies, disc))
+}
+
+/// Each run of frequencies within [`REPEATED_ROOT_RELATIVE`] of its first
+/// made one repeated root: every copy its mean.
+fn merge_repeated(frequencies: &mut [f64]) {
+    let mut start = 0;
+    while start < frequencies.len() {
+        let first = frequencies[start];
+        let end = start
+            + frequencies[start..]
+                .iter()
+                .take_while(|&&w| w - first <= REPEATED_ROOT_RELATIVE * w)
+                .count();
+        if end - start > 1 {
+            let mean = frequencies[start..end].iter().sum::<f64>() / (end - start) as f64;
+            frequencies[start..end].fill(mean);
+        }
+        start = end;
+    }
 }
 
 /// A mode's bracket and what Brent's method found in it.
@@ -223,6 +303,10 @@ fn presolve(
             break;
         };
         let evaluated = count_near(disc, mid, mode)?;
+        if !(known[lo].0 < evaluated.0 && evaluated.0 < known[hi].0) {
+            // Nudged out of the bracket: the loop decides what that is.
+            break;
+        }
         insert_known(known, evaluated);
     }
     // The ends' determinants the counts did not give (a mode's upper end

@@ -14,13 +14,12 @@ use nalgebra::{Matrix4, Vector2, Vector4};
 use super::ModalError;
 use super::carry::{Carry, Weighed, carried, distributed_mass_products, piece_rule};
 use super::pieces::{Discretization, SegmentPieces};
-use super::rigid::rigid_body_motions;
 use super::search::natural_frequencies;
 use super::table::ShapeTable;
 use super::transfer_sweep::{self, TransferSweep, boundary_block};
 use crate::derived::Derived;
 use crate::field::{FieldEquations, TabulatedWaves};
-use crate::model::{Attachment, Beam, BeamTheory, Supports, stations_m};
+use crate::model::{Attachment, Beam, BeamTheory, Supports, rigid_body_motions, stations_m};
 use crate::numerics::has_avx512;
 use crate::statics::StaticBeam;
 
@@ -127,7 +126,7 @@ pub struct ModeSet {
     rigid_body_modes: usize,
     /// The exact static solution, where the supports hold the beam: what
     /// the truncated modes leave out of a point force's response.
-    statics: Option<StaticBeam>,
+    statics: Option<Box<StaticBeam>>,
     /// What is attached at each joint (`joints[0]` at x = 0, `joints[k + 1]`
     /// at the right end of segment k): their masses join the inner product.
     joints: Vec<Attachment>,
@@ -190,7 +189,9 @@ impl ModeSet {
             transit_constants: Box::default(),
         };
         let rigid = rigid_body_motions(beam);
-        set.statics = rigid.is_empty().then(|| StaticBeam::new(beam, theory));
+        set.statics = rigid
+            .is_empty()
+            .then(|| Box::new(StaticBeam::new(beam, theory)));
         let rigid_count = rigid.len().min(count);
         set.rigid_body_modes = rigid_count;
         let rigid_modes: Vec<Mode> = rigid.iter().map(|&ab| set.rigid_mode(ab)).collect();
@@ -251,6 +252,9 @@ impl ModeSet {
             set.modes.extend(shapes.into_iter().take(cluster));
             i += cluster;
         }
+        // The rest of a repeated root cut by `count` was found so that
+        // the ones kept are those any larger count keeps.
+        set.modes.truncate(count);
         for m in &mut set.modes {
             fix_sign(m, &set.segments);
         }
@@ -288,7 +292,7 @@ impl ModeSet {
 
     /// The beam's exact static solution; `None` where it can move as a rigid body.
     pub fn statics(&self) -> Option<&StaticBeam> {
-        self.statics.as_ref()
+        self.statics.as_deref()
     }
 
     pub fn omegas_rad_s(&self) -> Vec<f64> {
@@ -656,11 +660,15 @@ impl ModeSet {
             candidates.push((nearness, joint, nulls));
         }
         candidates.sort_by(|a, b| a.0.total_cmp(&b.0));
-        let nulls: Vec<(usize, Vector2<f64>)> = candidates
+        let mut nulls: Vec<(usize, Vector2<f64>)> = candidates
             .iter()
             .flat_map(|(_, joint, nulls)| nulls.iter().map(|n| (*joint, *n)))
             .take(multiplicity)
             .collect();
+        // The spans of a repeated root are singular alike, to rounding:
+        // which is nearest is noise, so they are taken from left to right
+        // (the shapes, and their order, the same whatever else is asked).
+        nulls.sort_by_key(|&(joint, _)| joint);
         if nulls.is_empty() {
             return Err(not_resolved("the sweep of transfer matrices overflowed"));
         }

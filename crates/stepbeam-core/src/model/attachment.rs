@@ -114,6 +114,17 @@ pub struct JointedBeam {
 const SNAP: f64 = 1e-9;
 
 impl Beam {
+    /// Whether a support holds the deflection at x (an end's, or an
+    /// intermediate one within [`SNAP`] of the length): there the
+    /// deflection is 0 at every instant, and a ratio of it is undefined.
+    pub fn deflection_held_at(&self, x_m: f64) -> bool {
+        let length = self.length_m();
+        let near = |at: f64| (x_m - at).abs() <= SNAP * length;
+        (near(0.0) && self.supports.left.holds_displacements()[0])
+            || (near(length) && self.supports.right.holds_displacements()[0])
+            || self.intermediate_supports.iter().any(|s| near(s.x_m))
+    }
+
     /// The observation points when none are asked for: the free end if
     /// there is one, else midspan — or, over intermediate supports, the
     /// middle of each span.

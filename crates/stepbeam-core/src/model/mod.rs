@@ -3,6 +3,7 @@
 mod attachment;
 mod beam;
 mod material;
+mod rigid;
 mod validate;
 
 pub use attachment::{
@@ -12,4 +13,5 @@ pub use beam::{
     Beam, BeamTheory, EndNames, Section, SectionProperties, Segment, Support, Supports, stations_m,
 };
 pub use material::{Material, ShearCoefficient, cowper_hollow_circle, cowper_rectangle};
+pub use rigid::{SPRING_HOLDS_RELATIVE, is_held, rigid_body_mode_count, rigid_body_motions};
 pub use validate::{FieldError, NumberRule, check_number, validate_material};

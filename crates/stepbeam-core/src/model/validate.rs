@@ -50,7 +50,34 @@ pub fn check_number(
     value: f64,
     rule: NumberRule,
 ) -> Option<FieldError> {
-    let bad = |reason: String| Some(FieldError::new(field(), text::number(value), reason));
+    // The value to as many digits as it takes to differ from a bound it
+    // breaks (90.0000001 against 90, not 90 against 90).
+    let shown = match rule {
+        NumberRule::Range { min, max } | NumberRule::OpenRange { min, max } => {
+            let nearest = if (value - min).abs() < (value - max).abs() {
+                min
+            } else {
+                max
+            };
+            text::apart(value, nearest).0
+        }
+        NumberRule::Whole { min, max } => {
+            let nearest = if (value - min as f64).abs() < (value - max as f64).abs() {
+                min as f64
+            } else {
+                max as f64
+            };
+            let apart = text::apart(value, nearest).0;
+            // A fraction shows as one: 2.0000001, not 2.
+            if value.fract() != 0.0 && apart == text::number(value.round()) {
+                text::apart(value, value.round()).0
+            } else {
+                apart
+            }
+        }
+        _ => text::number(value),
+    };
+    let bad = |reason: String| Some(FieldError::new(field(), shown, reason));
     if !value.is_finite() {
         return bad("must be a finite number".into());
     }

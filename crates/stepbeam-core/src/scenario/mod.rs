@@ -284,3 +284,14 @@ impl Draft {
 pub(crate) fn shown(x: f64) -> String {
     text::number(x)
 }
+
+/// `x` in full (the shortest text that reads back as it): a value that
+/// six digits would show equal to what it is compared with.
+pub(crate) fn shown_exactly(x: f64) -> String {
+    let text = text::exact(x);
+    if text.is_empty() {
+        text::number(x)
+    } else {
+        text
+    }
+}

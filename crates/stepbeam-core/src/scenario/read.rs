@@ -4,7 +4,6 @@
 //! bad value — is reported at once, each with its line and column.
 
 use std::collections::HashMap;
-use std::io::Read;
 use std::path::Path;
 
 use toml::Spanned;
@@ -26,23 +25,17 @@ impl Draft {
             path: shown.clone(),
             source,
         };
-        let file = std::fs::File::open(path).map_err(read_error)?;
-        if file.metadata().is_ok_and(|m| m.is_dir()) {
-            return Err(read_error(std::io::Error::other(
-                "it is a folder, not a scenario file",
-            )));
-        }
-        // Read at most one byte past the limit: /dev/zero is refused, not read.
-        let mut bytes = Vec::new();
-        file.take(MAX_FILE_BYTES + 1)
-            .read_to_end(&mut bytes)
-            .map_err(read_error)?;
-        if bytes.len() as u64 > MAX_FILE_BYTES {
-            return Err(ScenarioError::TooLarge {
-                path: shown,
-                limit_bytes: MAX_FILE_BYTES,
-            });
-        }
+        let bytes = crate::files::read_input(path, MAX_FILE_BYTES).map_err(|e| match e {
+            crate::files::InputError::Io(source) => read_error(source),
+            crate::files::InputError::TooLarge { limit_bytes } => ScenarioError::TooLarge {
+                path: shown.clone(),
+                limit_bytes,
+            },
+            crate::files::InputError::Folder => {
+                read_error(std::io::Error::other("it is a folder, not a scenario file"))
+            }
+            crate::files::InputError::NotAFile => read_error(std::io::Error::other(e.to_string())),
+        })?;
         let text = String::from_utf8(bytes).map_err(|e| ScenarioError::Syntax {
             origin: first_bad_byte(e.as_bytes(), &shown),
             message: "the file is not UTF-8 text (a scenario is a TOML text file)".into(),

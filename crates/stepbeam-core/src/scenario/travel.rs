@@ -12,20 +12,12 @@ pub const MAX_TRAVEL_ROWS: usize = 1_000_000;
 /// The curve in `path`, or what is wrong with it, saying where.
 pub fn read_travel(path: &Path) -> Result<TravelCurve, String> {
     let shown = path.display();
-    let bytes = std::fs::metadata(path)
-        .map_err(|e| format!("cannot read the travel table {shown}: {e}"))?
-        .len();
-    if bytes > super::MAX_FILE_BYTES * 8 {
-        return Err(format!(
-            "the travel table {shown} is larger than {} MiB",
-            (super::MAX_FILE_BYTES * 8) >> 20
-        ));
-    }
+    let bytes = crate::files::read_input(path, super::MAX_FILE_BYTES * 8)
+        .map_err(|e| format!("cannot read the travel table {shown}: {e}"))?;
     let mut reader = csv::ReaderBuilder::new()
         .comment(Some(b'#'))
         .trim(csv::Trim::All)
-        .from_path(path)
-        .map_err(|e| format!("cannot read the travel table {shown}: {e}"))?;
+        .from_reader(bytes.as_slice());
     let headers = reader
         .headers()
         .map_err(|e| format!("{shown}: {e}"))?

@@ -17,6 +17,14 @@ pub enum ParameterError {
     NotANumber { name: String, text: String },
     #[error("{name}: {reason}")]
     BadRange { name: String, reason: String },
+    #[error(
+        "{name}: segment {index} is a {section} section, which has no such dimension (a tube has inner_diameter and outer_diameter; a rectangle width, height and wall; properties area and second_moment_of_area)"
+    )]
+    NotOfSection {
+        name: String,
+        index: usize,
+        section: &'static str,
+    },
     #[error("segment {index} does not exist: the beam has {count} segment{}", if *count == 1 { "" } else { "s" })]
     NoSuchSegment { index: usize, count: usize },
     #[error("follower {index} does not exist: the load has {count} follower{} ([[load.follower]] in the scenario)", if *count == 1 { "" } else { "s" })]
@@ -121,7 +129,7 @@ impl Axis {
             if steps + 1.0 > MAX_AXIS_VALUES as f64 {
                 return Err(bad(format!(
                     "{} values, more than the limit of {MAX_AXIS_VALUES}",
-                    steps + 1.0
+                    crate::text::number(steps + 1.0)
                 )));
             }
             // from + k·step, not repeated sums: no drift over long axes;
@@ -160,6 +168,15 @@ impl Axis {
                     count: scenario.beam.segments.len(),
                 })
             }
+            (Some(i), NumberField::Segment(_, key))
+                if !section_has(&scenario.beam.segments[i].section, key) =>
+            {
+                Err(ParameterError::NotOfSection {
+                    name: self.parameter.path(),
+                    index: i + 1,
+                    section: scenario.beam.segments[i].section.name(),
+                })
+            }
             (_, NumberField::Load(LoadKey::Speed | LoadKey::Acceleration | LoadKey::Start))
                 if scenario.load.motion.travel.is_some() =>
             {
@@ -187,5 +204,23 @@ impl Axis {
             }
             _ => Ok(()),
         }
+    }
+}
+
+/// Whether a segment of this section has the dimension `key` varies (a
+/// length and a material value every section has).
+fn section_has(section: &crate::model::Section, key: SegmentKey) -> bool {
+    use crate::model::Section;
+    match key {
+        SegmentKey::InnerDiameter | SegmentKey::OuterDiameter => {
+            matches!(section, Section::Tube)
+        }
+        SegmentKey::Width | SegmentKey::Height | SegmentKey::Wall => {
+            matches!(section, Section::Rectangle { .. })
+        }
+        SegmentKey::Area | SegmentKey::SecondMoment => {
+            matches!(section, Section::Properties { .. })
+        }
+        SegmentKey::Length | SegmentKey::Material(_) => true,
     }
 }

@@ -13,12 +13,13 @@ use rayon::prelude::*;
 
 use super::parameter::{Axis, Parameter, ParameterError};
 use crate::analysis::{
-    AnalysedBeam, Analysis, AnalysisError, Comparisons, Method, ProbeStatics, Request,
+    AnalysedBeam, Analysis, AnalysisError, Comparisons, Method, ProbeStatics, Request, StudyResult,
+    TimeStepChange, TimeStepSpread, study_check,
 };
 use crate::dynamics::{ExitResponse, LoadComparison, LoadModel};
 use crate::model::FieldError;
 use crate::scenario::{Scenario, SolverKey};
-use crate::statics::StaticBeam;
+use crate::statics::{StandingLoad, StaticBeam};
 
 /// The most points a sweep may keep in memory ([`Sweep::run`]: the window,
 /// plots, JSON).
@@ -86,6 +87,30 @@ pub struct Point {
     /// Why the point could not be computed (its outputs are then NaN);
     /// `None` for a point computed.
     pub failure: Option<String>,
+    /// Where its Δt does not resolve it: what halving Δt would move, and
+    /// by how much (its numbers are then not to be read as converged).
+    pub unresolved: Option<String>,
+}
+
+impl Point {
+    /// Its status column: `ok`, `unresolved` (in Δt) or `failed`.
+    pub fn status(&self) -> &'static str {
+        if self.failure.is_some() {
+            "failed"
+        } else if self.unresolved.is_some() {
+            "unresolved"
+        } else {
+            "ok"
+        }
+    }
+
+    /// Its reason column: why it failed, or why it is not resolved.
+    pub fn reason(&self) -> &str {
+        self.failure
+            .as_deref()
+            .or(self.unresolved.as_deref())
+            .unwrap_or("")
+    }
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -132,6 +157,10 @@ pub struct StreamSummary {
     pub failed: usize,
     /// The first of those, described, with its reason.
     pub first_failure: Option<String>,
+    /// Of the points done, those their Δt does not resolve.
+    pub unresolved: usize,
+    /// The first of those, described, with what halving Δt moves.
+    pub first_unresolved: Option<String>,
     /// Cancelled before every point was done.
     pub cancelled: bool,
     /// The sink asked to stop.
@@ -331,6 +360,10 @@ impl Sweep {
                 ),
             ]);
         }
+        c.push(Column::new(
+            "time_step_change_percent",
+            "what halving Δt moves the least resolved result by (% of its size)",
+        ));
         c
     }
 
@@ -413,6 +446,7 @@ impl Sweep {
                         values: self.values(index),
                         outputs: vec![f64::NAN; columns],
                         failure: Some(reason),
+                        unresolved: None,
                     });
                     done(&point);
                     let prepared = prepare(&point);
@@ -431,6 +465,12 @@ impl Sweep {
                             point.failure.as_deref().unwrap_or("")
                         )
                     });
+                }
+                if let Some(note) = &point.unresolved {
+                    summary.unresolved += 1;
+                    summary
+                        .first_unresolved
+                        .get_or_insert_with(|| format!("{}: {note}", self.describe(point.index)));
                 }
                 if !sink(point, prepared) {
                     summary.stopped = true;
@@ -464,55 +504,87 @@ impl Sweep {
     fn beam(&self, index: usize) -> Result<Beam, String> {
         let scenario = self.scenario(index);
         let analysed = AnalysedBeam::build(&scenario, self.method).map_err(|e| e.to_string())?;
-        let unit_static_m =
-            self.unit_static_m(&analysed.statics, scenario.load.motion.start_position_m());
+        let path = UnitPath::of(&scenario, &analysed.statics);
+        let unit_static_m = self.unit_static_m(&analysed.statics, path);
         Ok(Beam {
             analysed: Arc::new(analysed),
             unit_static_m,
+            unit_path: path,
         })
     }
 
-    /// Each probe's largest static deflection under a unit force anywhere
-    /// from `start_m` to the end (`None` where the beam is not held).
-    fn unit_static_m(&self, statics: &StaticBeam, start_m: f64) -> Vec<Option<f64>> {
+    /// Each probe's largest static deflection under a unit load (a point,
+    /// or spread over the contact patch) anywhere from the path's start to
+    /// where it leaves (`None` where the beam is not held).
+    fn unit_static_m(&self, statics: &StaticBeam, path: UnitPath) -> Vec<Option<f64>> {
+        let standing = StandingLoad {
+            forces: &[(0.0, 1.0)],
+            patch_m: path.patch_m,
+        };
         self.probes_m
             .iter()
             .map(|&x| {
                 statics
-                    .max_deflection_over_path(&[(0.0, 1.0)], x, start_m, statics.length_m())
+                    .max_deflection_over_path(
+                        &standing,
+                        x,
+                        path.start_m,
+                        statics.length_m() + standing.overhang_m(),
+                    )
                     .ok()
                     .map(|m| m.0)
             })
             .collect()
     }
 
-    /// The point's results, or why there are none.
+    /// The point's results, or why there are none, and its Δt's check.
     fn point(&self, index: usize, beam: &Beam) -> Result<Point, String> {
         let s = self.scenario(index);
-        let outputs = if self.probes_m.is_empty() {
+        let (mut outputs, check) = if self.probes_m.is_empty() {
             // Only the exits are read: the transits keep no history.
             let exits = Analysis::exits_on_beam(&beam.analysed, &s).map_err(|e| e.to_string())?;
-            exit_outputs(&exits)
+            let check = study_check(&beam.analysed, &s, StudyResult::Exits(&exits));
+            (exit_outputs(&exits), check)
         } else {
-            self.outputs_with_probes(s, beam)?
+            self.outputs_with_probes(&s, beam)?
         };
+        let (change_percent, unresolved) = match check {
+            Ok(check) => {
+                let worst = check.worst().copied();
+                let change = worst.map_or(f64::NAN, |w| {
+                    (w.halved - w.value) / w.scale.max(f64::MIN_POSITIVE) * 100.0
+                });
+                let note = check
+                    .unresolved()
+                    .then(|| worst.map(|w| unresolved_note(&check, &w)))
+                    .flatten();
+                (change, note)
+            }
+            Err(e) => (f64::NAN, Some(format!("its Δt could not be checked: {e}"))),
+        };
+        outputs.push(change_percent);
         Ok(Point {
             index,
             values: self.values(index),
             outputs,
             failure: None,
+            unresolved,
         })
     }
 
-    /// The exit columns, then each probe's.
-    fn outputs_with_probes(&self, mut s: Scenario, beam: &Beam) -> Result<Vec<f64>, String> {
+    /// The exit columns, then each probe's; and the Δt's check.
+    fn outputs_with_probes(
+        &self,
+        base: &Scenario,
+        beam: &Beam,
+    ) -> Result<(Vec<f64>, Result<TimeStepSpread, AnalysisError>), String> {
+        let mut s = base.clone();
         s.probes_m = self.probes_m.clone();
-        let base_start = self.base.load.motion.start_position_m();
-        let start = s.load.motion.start_position_m();
-        let unit_static = if start == base_start {
+        let path = UnitPath::of(&s, &beam.analysed.statics);
+        let unit_static = if path == beam.unit_path {
             beam.unit_static_m.clone()
         } else {
-            self.unit_static_m(&beam.analysed.statics, start)
+            self.unit_static_m(&beam.analysed.statics, path)
         };
         let request = Request {
             method: self.method,
@@ -527,8 +599,17 @@ impl Sweep {
             ProbeStatics::Unit(&unit_static),
         )
         .map_err(|e| e.to_string())?;
-        let mut outputs = exit_outputs(&analysis.transits.exits());
+        let exits = analysis.transits.exits();
+        let mut outputs = exit_outputs(&exits);
         let selected = s.load.model;
+        let checked = match analysis.probes.first() {
+            Some(first) if !analysis.muzzle_moves() => StudyResult::Peak {
+                x_m: first.x_m,
+                deflection_m: first.summary(selected).max_abs_deflection_m,
+            },
+            _ => StudyResult::Exits(&exits),
+        };
+        let check = study_check(&beam.analysed, &s, checked);
         for probe in &analysis.probes {
             let p = probe.summary(selected);
             outputs.extend([
@@ -542,8 +623,20 @@ impl Sweep {
                 probe.summary(LoadModel::GravityOnly).max_abs_deflection_m,
             ]);
         }
-        Ok(outputs)
+        Ok((outputs, check))
     }
+}
+
+/// What a point's reason column says where its Δt does not resolve it.
+fn unresolved_note(check: &TimeStepSpread, worst: &TimeStepChange) -> String {
+    let scale = worst.scale.max(f64::MIN_POSITIVE);
+    format!(
+        "Δt = {} s does not resolve it: halving Δt moves the {} by {:+.3} % of its size, past its tolerance of {} %",
+        crate::text::number(check.time_step_s),
+        worst.checked.label(),
+        (worst.halved - worst.value) / scale * 100.0,
+        crate::text::number(worst.threshold() / scale * 100.0),
+    )
 }
 
 /// A point's exit columns, from the muzzle at exit under both load models.
@@ -568,6 +661,8 @@ fn exit_outputs(exits: &LoadComparison<ExitResponse>) -> Vec<f64> {
 struct Beam {
     analysed: Arc<AnalysedBeam>,
     unit_static_m: Vec<Option<f64>>,
+    /// The path `unit_static_m` is for.
+    unit_path: UnitPath,
 }
 
 /// Whether a parameter is worth a log axis when plotted (Δt spans decades).
@@ -578,4 +673,21 @@ pub fn log_axis(parameter: Parameter, values: &[f64]) -> bool {
             (lo.min(v), hi.max(v))
         });
     parameter == Parameter::Solver(SolverKey::TimeStep) && lo > 0.0 && hi / lo >= 20.0
+}
+
+/// What a unit load's static maximum at a probe depends on besides the
+/// beam: where the load starts and what it bears over.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct UnitPath {
+    start_m: f64,
+    patch_m: Option<f64>,
+}
+
+impl UnitPath {
+    fn of(scenario: &Scenario, statics: &StaticBeam) -> UnitPath {
+        UnitPath {
+            start_m: scenario.load.motion.start_position_m(),
+            patch_m: scenario.load.patch_length_m(statics.length_m()),
+        }
+    }
 }

@@ -370,8 +370,8 @@ fn a_contact_length_makes_the_inertial_transit_converge() {
         point,
         "a contact of 10⁻¹² m is the point"
     );
-    // A patch shorter than a step's travel comes off the beam within one
-    // step: it approaches the point as Δt does (first order).
+    // A patch shorter than a step's travel would come off the beam within
+    // one step: it is run as the point.
     let gap = |dt: f64| {
         let fine = TransitSettings {
             time_step_s: dt,
@@ -387,7 +387,7 @@ fn a_contact_length_makes_the_inertial_transit_converge() {
     };
     let (coarse, fine) = (gap(2e-4), gap(2e-5));
     assert!(
-        fine < 1e-4 && fine < coarse / 5.0,
+        coarse == 0.0 && fine == 0.0,
         "1 µm patch: {coarse:.1e} at 0.2 ms, {fine:.1e} at 0.02 ms"
     );
 

@@ -117,3 +117,41 @@ proptest! {
         read(&text)?;
     }
 }
+
+/// The reader against what is not a file: a device that never ends, one
+/// that is empty, a FIFO no one writes to, a folder, a name that is not
+/// there. Each is refused, at once (a FIFO is not opened: opening it
+/// would wait for a writer), with the path named.
+#[test]
+fn special_files_are_refused_at_once() {
+    let dir = std::env::temp_dir().join(format!("stepbeam-fuzz-special-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let fifo = dir.join("pipe.toml");
+    let made = std::process::Command::new("mkfifo")
+        .arg(&fifo)
+        .status()
+        .is_ok_and(|s| s.success());
+    let mut paths = vec![
+        std::path::PathBuf::from("/dev/zero"),
+        std::path::PathBuf::from("/dev/null"),
+        dir.clone(),
+        dir.join("missing.toml"),
+    ];
+    if made {
+        paths.push(fifo);
+    }
+    for path in paths {
+        let (sender, receiver) = std::sync::mpsc::channel();
+        let read = path.clone();
+        std::thread::spawn(move || {
+            let _ = sender.send(Draft::from_file(&read).map(|_| ()));
+        });
+        let result = receiver
+            .recv_timeout(std::time::Duration::from_secs(10))
+            .unwrap_or_else(|_| panic!("{} still being read after 10 s", path.display()));
+        let error = result.expect_err("refused").to_string();
+        assert!(error.contains(&path.display().to_string()), "{error}");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}

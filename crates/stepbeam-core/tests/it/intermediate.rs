@@ -289,8 +289,8 @@ proptest! {
 
 /// The check of the transit: the two-span girder preset, its pier
 /// and a 2 t attachment at the first span's middle, modes against the
-/// elements within 1 % on the largest deflection there (gravity-only with
-/// both converged, inertial at matched resolution); and the scenario keys
+/// elements within 1 % on the largest deflection there (gravity-only and
+/// inertial on the centreline, both converged); and the scenario keys
 /// read, write back, and refuse a support at an end.
 #[test]
 fn a_continuous_girder_transit_agrees_between_modes_and_elements() {
@@ -314,7 +314,12 @@ fn a_continuous_girder_transit_agrees_between_modes_and_elements() {
         ..TransitSettings::default()
     };
     let at_quarter = |model: &BeamModel, load_model: LoadModel| {
-        let load = scenario.load.with_model(load_model);
+        // The centreline kinematics, on which both converge (the paper's
+        // point mass has no limit in either).
+        let load = stepbeam_core::dynamics::MovingLoad {
+            kinematics: stepbeam_core::dynamics::Kinematics::Centreline,
+            ..scenario.load.with_model(load_model)
+        };
         let result = model.transit(&load, &settings).unwrap();
         let history = ProbeHistory::of(&result, model.fields(), 7.5);
         history

@@ -78,9 +78,14 @@ fn a_travel_table_reproduces_constant_acceleration() {
         );
         assert_relative("exit slope", t.slope_rad, e.slope_rad, 2e-3);
     }
-    // And the finite elements on the same table (1 %): gravity-only with
-    // both converged (60 modes, 20 elements a segment), inertial at matched
-    // resolution (48 modes, 10 elements), as the point mass's own check.
+    // And the finite elements on the same table (1 %): gravity-only and
+    // inertial on the centreline, both converged (60 modes, 20 elements a
+    // segment; 48 and 10) at a Δt that resolves the transit (it leaves at
+    // 400 m/s), as the point mass's own check.
+    let settings = TransitSettings {
+        time_step_s: 2e-5,
+        ..settings
+    };
     let all = paper_modes(60);
     for (model, modes, per_segment) in [
         (LoadModel::GravityOnly, 60, 20),
@@ -90,7 +95,10 @@ fn a_travel_table_reproduces_constant_acceleration() {
             FemBeam::new(&Beam::paper_table1(), BeamTheory::Timoshenko, per_segment).unwrap(),
         );
         let modal = BeamModel::Modes(all.truncated(modes));
-        let load = table.with_model(model);
+        let load = MovingLoad {
+            kinematics: stepbeam_core::dynamics::Kinematics::Centreline,
+            ..table.with_model(model)
+        };
         let (m, f) = (
             modal.transit(&load, &settings).unwrap().exit(),
             fem.transit(&load, &settings).unwrap().exit(),

@@ -8,6 +8,7 @@ mod allocation;
 mod analysis;
 mod attachments;
 mod dynamics;
+mod features_meet;
 mod fem;
 mod fuzz;
 mod intermediate;

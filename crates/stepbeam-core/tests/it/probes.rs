@@ -13,7 +13,7 @@ use stepbeam_core::fem::{BandedCholesky, FemBeam, simulate as fem_simulate};
 use stepbeam_core::modal::ModeSet;
 use stepbeam_core::model::{Beam, BeamTheory, Material, Segment, Support, Supports};
 use stepbeam_core::scenario::{Draft, Scenario};
-use stepbeam_core::statics::{StateSums, StaticBeam, StaticError};
+use stepbeam_core::statics::{StandingLoad, StateSums, StaticBeam, StaticError};
 
 use crate::support::{assert_relative, uniform_beam};
 
@@ -279,7 +279,15 @@ fn the_static_envelope_is_the_refined_maximum_at_each_point() {
         .unwrap();
     for (x, e) in xs.iter().zip(&envelope) {
         let (refined, _) = statics
-            .max_deflection_over_path(&[(0.0, 1e4)], *x, 0.0, 10.0)
+            .max_deflection_over_path(
+                &StandingLoad {
+                    forces: &[(0.0, 1e4)],
+                    patch_m: None,
+                },
+                *x,
+                0.0,
+                10.0,
+            )
             .unwrap();
         assert_relative(&format!("static envelope at {x}"), *e, refined, 1e-5);
     }
@@ -479,8 +487,9 @@ fn the_envelope_is_the_largest_of_the_histories() {
     let transit = TransitSettings::default();
     let result = simulate(&modes, &load, &transit).unwrap();
     let envelope = Envelope::of(&result, &modes, 40);
-    // 41 stations, and the two steps (which fall on stations here).
-    assert_eq!(envelope.points.len(), 41);
+    // 41 stations, the two steps (which fall on stations here), and a
+    // point a hair to the left of each step (its left side).
+    assert_eq!(envelope.points.len(), 43);
     for p in envelope.points.iter().step_by(7) {
         let h = ProbeHistory::of(&result, &modes, p.x_m);
         let highest = |v: &[f64]| v.iter().copied().fold(f64::NEG_INFINITY, f64::max);
@@ -493,7 +502,18 @@ fn the_envelope_is_the_largest_of_the_histories() {
             ("shear", &h.shear_n, p.shear_n),
         ] {
             let scale = history.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
-            if scale == 0.0 {
+            // A held point's deflection is rounding (the pinned ends'):
+            // nothing to compare there.
+            let beam_scale = envelope
+                .points
+                .iter()
+                .map(|q| match field {
+                    "deflection" => q.deflection_m.largest_abs(),
+                    "moment" => q.moment_n_m.largest_abs(),
+                    _ => q.shear_n.largest_abs(),
+                })
+                .fold(0.0_f64, f64::max);
+            if scale <= 1e-9 * beam_scale {
                 continue;
             }
             let what = format!("{field} envelope at {}", p.x_m);
@@ -564,12 +584,14 @@ fn the_envelope_is_the_largest_of_the_histories() {
 fn finite_elements_and_modes_agree_on_the_midspan_amplification() {
     // The same heavy inertial load on the stepped girder by the modal model
     // and by direct integration on 20 elements per segment: the midspan
-    // amplification to 1 %.
+    // amplification to 1 %, on the centreline (the paper's point mass has
+    // no limit in either).
     let beam = stepped_girder(PINNED);
     let scenario = Scenario {
         beam,
         load: MovingLoad {
             mass_kg: 5000.0,
+            kinematics: stepbeam_core::dynamics::Kinematics::Centreline,
             ..MovingLoad::paper()
         },
         ..Scenario::default()

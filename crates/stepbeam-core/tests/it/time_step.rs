@@ -1,7 +1,7 @@
 //! Whether Δt resolves the transit ([`Analysis::time_step_spread`]): the
 //! check against transits with steps many times finer, run here apart.
 
-use stepbeam_core::analysis::{Analysis, Request, TIME_STEP_SPREAD, TimeStepSpread};
+use stepbeam_core::analysis::{Analysis, Checked, Request, TIME_STEP_SPREAD, TimeStepSpread};
 use stepbeam_core::dynamics::{LoadModel, LoadMotion};
 use stepbeam_core::scenario::{Draft, Scenario};
 
@@ -56,12 +56,17 @@ fn a_fast_load_at_the_papers_time_step_is_flagged_with_what_halving_it_moves() {
     let (y_halved, lambda_halved) = exit_and_inertia(&paper_at(750.0, 1e-4));
     let (y, lambda) = exit_and_inertia(&at);
     assert_eq!(spread.time_step_s, 2e-4);
-    assert_eq!((spread.result_m, spread.halved_m), (y, y_halved));
+    let deflection = spread.change(Checked::ExitDeflection).expect("compared");
+    assert_eq!((deflection.value, deflection.halved), (y, y_halved));
+    assert!(deflection.beyond());
+    let inertia = spread
+        .change(Checked::InertiaCoefficient)
+        .expect("compared");
+    assert_eq!((inertia.value, inertia.halved), (lambda, lambda_halved));
     assert_eq!(
-        spread.inertia_coefficient_percent,
-        Some((lambda, lambda_halved))
+        deflection.change_percent(),
+        (y_halved - y) / y.abs() * 100.0
     );
-    assert_eq!(spread.spread(), (y - y_halved) / y_halved.abs());
 
     let (y_fine, lambda_fine) = exit_and_inertia(&paper_at(750.0, 5e-6));
     assert!(
@@ -90,14 +95,70 @@ fn on_a_bridge_the_midspans_largest_deflection_is_checked() {
     let mut train = Draft::preset("axle-train").expect("preset").scenario;
     let largest = |s: &Scenario| analysis(s).probes[0].summaries[0].max_abs_deflection_m;
     let spread = analysis(&train).time_step_spread().expect("flagged");
-    assert_eq!(spread.inertia_coefficient_percent, None);
-    assert_eq!(spread.result_m.abs(), largest(&train));
+    assert_eq!(spread.changes.len(), 1);
+    let peak = spread.change(Checked::PeakDeflection).expect("compared");
+    assert_eq!(peak.value.abs(), largest(&train));
     let coarse = train.solver.transit.time_step_s;
     train.solver.transit.time_step_s = coarse / 2.0;
-    assert_eq!(spread.halved_m.abs(), largest(&train));
+    assert_eq!(peak.halved.abs(), largest(&train));
     train.solver.transit.time_step_s = coarse / 10.0;
     let fine = largest(&train);
-    assert!(((spread.result_m.abs() - fine) / fine).abs() > 2e-3);
+    assert!(((peak.value.abs() - fine) / fine).abs() > 2e-3);
     train.solver.transit.time_step_s = coarse / 4.0;
     assert_eq!(analysis(&train).time_step_spread(), None);
+}
+
+/// A study checks each of its points as `run` checks a transit (Δt
+/// halved, the same thresholds): over a grid of speeds and masses on
+/// barrels and bridges (the right end free or held) a point is flagged
+/// exactly where `run` flags it, with the same numbers.
+#[test]
+fn a_study_flags_every_point_halving_flags() {
+    use stepbeam_core::analysis::Method;
+    use stepbeam_core::studies::{Axis, Sweep};
+    let mut flagged = 0;
+    for (preset, speeds) in [
+        ("paper", "100,250,400,550,700,850,1000"),
+        ("table4-4m-thick", "100,300,500,700,900"),
+        ("table4-8m-slender", "50,150,300,600"),
+        ("stepped-girder", "10,25,50,100"),
+        ("fryba", "20,50,100,200"),
+    ] {
+        let base = Draft::preset(preset)
+            .expect("preset")
+            .validate()
+            .expect("valid");
+        let masses = format!(
+            "{},{},{}",
+            base.load.mass_kg * 0.1,
+            base.load.mass_kg,
+            base.load.mass_kg * 5.0
+        );
+        let axes = vec![
+            Axis::parse(&format!("speed={speeds}")).expect("axis"),
+            Axis::parse(&format!("mass={masses}")).expect("axis"),
+        ];
+        let method = Method::TransferMatrix(base.solver.theory);
+        let sweep = Sweep::new(base.clone(), method, axes).expect("sweep");
+        let cancel = std::sync::atomic::AtomicBool::new(false);
+        let result = sweep.run(&|_| {}, &cancel).expect("runs");
+        for point in &result.points {
+            assert!(point.failure.is_none(), "{preset}: {:?}", point.failure);
+            let mut s = sweep.scenario(point.index);
+            s.probes_m = sweep.probes_m().to_vec();
+            let halving = analysis(&s).time_step_spread();
+            let study = point.unresolved.is_some();
+            assert_eq!(
+                halving.is_some(),
+                study,
+                "{preset}, {}: halving {halving:?}, the study {:?}",
+                sweep.describe(point.index),
+                point.unresolved
+            );
+            if study {
+                flagged += 1;
+            }
+        }
+    }
+    assert!(flagged > 10, "{flagged}");
 }
