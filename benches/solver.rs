@@ -7,6 +7,10 @@
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
+
+/// The program's allocator (its `main.rs` sets it): measured as it runs.
+#[global_allocator]
+static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
 use stepbeam::dynamics::{
     Envelope, LoadComparison, MovingLoad, ProbeHistory, TransitSettings, simulate,
 };

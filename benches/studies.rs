@@ -11,6 +11,10 @@ use std::hint::black_box;
 use std::sync::atomic::AtomicBool;
 
 use criterion::{Criterion, criterion_group, criterion_main};
+
+/// The program's allocator (its `main.rs` sets it): measured as it runs.
+#[global_allocator]
+static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
 use stepbeam::studies::paper;
 
 fn papers_grids(c: &mut Criterion) {

@@ -7,8 +7,8 @@
 //! `stepbeam::modal` is `stepbeam_core::modal`.
 
 pub use stepbeam_core::{
-    analysis, dynamics, export, fem, files, modal, model, numerics, provenance, scenario, statics,
-    studies, text,
+    analysis, dynamics, export, fem, files, modal, model, provenance, scenario, statics, studies,
+    text,
 };
 
 pub mod app;
@@ -17,13 +17,3 @@ pub mod palette;
 pub mod plots;
 pub mod present;
 pub mod render;
-
-/// The program's allocator, in every binary built on this crate (the
-/// command line, the window, the benchmarks and the tests): a study runs
-/// millions of short transits, each setting up and dropping some thirty
-/// small buffers, and mimalloc's per-thread free lists serve those at about a
-/// tenth of a study's instructions less than the system allocator (glibc's
-/// spills them past its per-thread cache). `stepbeam-core` leaves the
-/// choice to whoever embeds it.
-#[global_allocator]
-static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;

@@ -5,6 +5,16 @@ use std::process::ExitCode;
 use clap::Parser;
 use stepbeam::cli::{Cli, execute};
 
+/// The program's allocator: a study runs millions of short transits, each
+/// setting up and dropping some thirty small buffers, and mimalloc's
+/// per-thread free lists serve those at about a tenth of a study's
+/// instructions less than the system allocator (glibc's spills them past
+/// its per-thread cache). The libraries leave the choice to whoever embeds
+/// them; the benchmarks of the studies choose it too, to measure what the
+/// program does.
+#[global_allocator]
+static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
+
 fn main() -> ExitCode {
     ignore_file_size_signal();
     give_mesa_a_runtime_dir();

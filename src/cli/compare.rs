@@ -264,12 +264,20 @@ pub fn execute(args: &CompareArgs, out: &mut Out<'_>) -> Result<(), CliError> {
                     cell(q.values[2])
                 );
             }
-            say!(
-                out,
-                "\nThe inertial Timoshenko figures depend on the resolution: under a point mass\n\
-                 the centreline has a shear kink, and the centripetal term mṡ²y″ samples it\n\
-                 (README, \"Known limits\"). Gravity-only and Euler figures converge."
-            );
+            // Only the paper's kinematics under a point mass lacks a limit.
+            let point = scenario
+                .load
+                .patch_length_m(scenario.beam.length_m())
+                .is_none();
+            if point && scenario.load.kinematics == crate::dynamics::Kinematics::Paper {
+                say!(
+                    out,
+                    "\nThe inertial Timoshenko figures depend on the resolution: under a point mass\n\
+                     the centreline has a shear kink, and the centripetal term mṡ²y″ samples it\n\
+                     (docs/guide.md, \"Known limits\"). Gravity-only and Euler figures converge;\n\
+                     so do the centreline kinematics and a contact length."
+                );
+            }
         }
         Format::Json => {
             let list = |f: &[f64]| f.iter().map(|&x| json_number(x)).collect::<Vec<_>>();

@@ -362,12 +362,20 @@ fn the_window_shows_what_render_draws() {
 }
 
 /// Frames the window does not read are dropped: the thread never blocks
-/// on them and keeps answering.
+/// on them and keeps answering. (Waits for the thread to say it dropped
+/// one, not for a time.)
 #[test]
 fn an_unread_frame_channel_never_blocks_the_simulation() {
     let sim = simulation();
     sim.send(Command::SetSlowMotion(0.2));
-    std::thread::sleep(Duration::from_millis(400));
+    let deadline = std::time::Instant::now() + WAIT;
+    while sim.frames_dropped() < 3 {
+        assert!(
+            std::time::Instant::now() < deadline,
+            "no frame dropped in {WAIT:?}"
+        );
+        std::thread::yield_now();
+    }
     sim.send(Command::Pause);
     done(&sim, "pause");
 }

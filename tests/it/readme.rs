@@ -1,32 +1,60 @@
-//! Every `$ stepbeam …` example of the README, run and compared with what
-//! the README shows, so that the README cannot drift from the program.
+//! Every `$ stepbeam …` example of the README and of every document in
+//! `docs/`, run and compared with what it shows, so that no document can
+//! drift from the program.
 //!
 //! In a ```text block, a line `$ stepbeam ARGS` is a command, and the lines
 //! up to the next command or the block's end are what it prints (standard
 //! output, then standard error). `…` stands for anything: a line that is
 //! only `…` for any number of lines, and `…` inside a line for any text
 //! there. Each command runs in a fresh folder, where `barrel.toml` is the
-//! paper's beam with a typing error in it (the README's bad-input example).
+//! paper's beam with a typing error in it (the errors document's bad-input example).
 
 use std::path::Path;
 use std::process::Command;
 
-const README: &str = include_str!("../../README.md");
+/// The documents whose examples are run: (name, text).
+const DOCUMENTS: [(&str, &str); 8] = [
+    ("README.md", include_str!("../../README.md")),
+    ("docs/guide.md", include_str!("../../docs/guide.md")),
+    ("docs/scenario.md", include_str!("../../docs/scenario.md")),
+    ("docs/errors.md", include_str!("../../docs/errors.md")),
+    (
+        "docs/architecture.md",
+        include_str!("../../docs/architecture.md"),
+    ),
+    (
+        "docs/performance.md",
+        include_str!("../../docs/performance.md"),
+    ),
+    ("docs/theory.md", include_str!("../../docs/theory.md")),
+    (
+        "docs/verification.md",
+        include_str!("../../docs/verification.md"),
+    ),
+];
 const ELLIPSIS: &str = "…";
 
 /// One example: the command's arguments and the lines it should print.
 struct Example {
+    document: &'static str,
     line: usize,
     args: Vec<String>,
     expected: Vec<String>,
 }
 
 fn examples() -> Vec<Example> {
+    DOCUMENTS
+        .iter()
+        .flat_map(|&(name, text)| examples_of(name, text))
+        .collect()
+}
+
+fn examples_of(document: &'static str, text: &str) -> Vec<Example> {
     let mut out: Vec<Example> = Vec::new();
     let mut in_text = false;
     // Whether the last example is still open: its block has not ended.
     let mut open = false;
-    for (i, line) in README.lines().enumerate() {
+    for (i, line) in text.lines().enumerate() {
         if line.starts_with("```") {
             in_text = !in_text && line.trim() == "```text";
             open = false;
@@ -37,6 +65,7 @@ fn examples() -> Vec<Example> {
         }
         if let Some(command) = line.strip_prefix("$ stepbeam") {
             out.push(Example {
+                document,
                 line: i + 1,
                 args: command.split_whitespace().map(str::to_string).collect(),
                 expected: Vec::new(),
@@ -82,7 +111,7 @@ fn lines_match(pattern: &[String], actual: &[&str]) -> bool {
     }
 }
 
-/// The README's bad-input example file: the paper's beam with segment 3's
+/// The errors document's example file: the paper's beam with segment 3's
 /// outer diameter typed as −0.3.
 fn write_barrel(folder: &Path) {
     let paper = include_str!("../../assets/paper-table1.toml");
@@ -99,12 +128,19 @@ fn write_barrel(folder: &Path) {
 }
 
 #[test]
-fn every_readme_example_prints_what_the_readme_shows() {
+fn every_documented_example_prints_what_the_document_shows() {
     let examples = examples();
     assert!(
-        examples.len() >= 10,
-        "only {} examples found in the README",
+        examples.len() >= 20,
+        "only {} examples found in the documents",
         examples.len()
+    );
+    assert!(
+        examples
+            .iter()
+            .filter(|e| e.document == "README.md")
+            .count()
+            >= 5
     );
     let mut failures = Vec::new();
     for (n, example) in examples.iter().enumerate() {
@@ -132,7 +168,8 @@ fn every_readme_example_prints_what_the_readme_shows() {
         let actual: Vec<&str> = printed.trim_end().lines().map(str::trim_end).collect();
         if !lines_match(&expected, &actual) {
             failures.push(format!(
-                "README line {}: `stepbeam {}`\n--- README shows:\n{}\n--- the program prints:\n{}",
+                "{} line {}: `stepbeam {}`\n--- it shows:\n{}\n--- the program prints:\n{}",
+                example.document,
                 example.line,
                 example.args.join(" "),
                 expected.join("\n"),
@@ -156,4 +193,37 @@ fn the_ellipsis_matches_what_it_should_and_nothing_else() {
     assert!(lines_match(&pattern, &["a", "b", "c", "d"]));
     assert!(lines_match(&pattern, &["a", "d"]));
     assert!(!lines_match(&pattern, &["a", "b", "c"]));
+}
+
+/// Where docs/scenario.md holds the reference made from the registry.
+const KEYS_BEGIN: &str = "<!-- every key: made from the field registry, kept by the tests -->";
+const KEYS_END: &str = "<!-- end of every key -->";
+
+/// `docs/scenario.md`'s table of every key is the field registry's, so
+/// that the document misses no key and keeps no stale one
+/// (`UPDATE_DOCS=1` writes it afresh).
+#[test]
+fn the_scenario_reference_is_the_registry() {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/scenario.md");
+    let text = std::fs::read_to_string(&path).unwrap();
+    let (Some(begin), Some(end)) = (text.find(KEYS_BEGIN), text.find(KEYS_END)) else {
+        panic!("docs/scenario.md has no {KEYS_BEGIN} … {KEYS_END} block");
+    };
+    let held = &text[begin + KEYS_BEGIN.len()..end];
+    let made = stepbeam::scenario::reference_markdown();
+    if held.trim() != made.trim() {
+        if std::env::var_os("UPDATE_DOCS").is_some() {
+            let updated = format!(
+                "{}{KEYS_BEGIN}\n{}\n{}",
+                &text[..begin],
+                made.trim(),
+                &text[end..]
+            );
+            std::fs::write(&path, updated).unwrap();
+        } else {
+            panic!(
+                "docs/scenario.md's keys differ from the registry (UPDATE_DOCS=1 writes them):\n{made}"
+            );
+        }
+    }
 }

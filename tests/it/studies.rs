@@ -382,17 +382,23 @@ fn a_cancelled_sweep_keeps_the_points_done() {
     }
 }
 
-/// Ctrl-C on the command line: the points done are written, exit status 130.
+/// Ctrl-C on the command line: the points done are written, exit status
+/// 130. The interrupt is sent once the study has written rows (its CSV,
+/// streamed into the folder it stages beside the target, has grown past
+/// its first buffer), not after a guess at the time that takes.
 #[test]
 fn ctrl_c_writes_the_points_done() {
     let dir = temp_path("sweep-interrupted");
+    let _ = std::fs::remove_dir_all(&dir);
+    let parent = dir.parent().expect("a parent").to_path_buf();
+    let staged_prefix = format!(".{}.", dir.file_name().expect("a name").to_string_lossy());
     let child = std::process::Command::new(env!("CARGO_BIN_EXE_stepbeam"))
         .args([
             "sweep",
             "--vary",
             "mass=1:1000:1",
             "--vary",
-            "speed=100:299:1",
+            "speed=100:1099:1",
             "--modes",
             "12",
             "--no-plots",
@@ -403,9 +409,29 @@ fn ctrl_c_writes_the_points_done() {
         .stderr(std::process::Stdio::piped())
         .spawn()
         .expect("the binary starts");
-    // Long enough for some points on a loaded machine (the whole grid
-    // takes over 10 s at the README's rate), short of all of them.
-    std::thread::sleep(std::time::Duration::from_millis(3000));
+    // The bytes written so far into the staged folder's files.
+    let written = || -> u64 {
+        let Ok(entries) = std::fs::read_dir(&parent) else {
+            return 0;
+        };
+        entries
+            .flatten()
+            .filter(|e| e.file_name().to_string_lossy().starts_with(&staged_prefix))
+            .filter_map(|e| std::fs::read_dir(e.path()).ok())
+            .flatten()
+            .flatten()
+            .filter_map(|f| f.metadata().ok())
+            .map(|m| m.len())
+            .sum()
+    };
+    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(120);
+    while written() < 64 * 1024 {
+        assert!(
+            std::time::Instant::now() < deadline,
+            "no rows written in 120 s"
+        );
+        std::thread::yield_now();
+    }
     // The shell's own kill: no procps needed on a bare machine.
     let status = std::process::Command::new("sh")
         .args(["-c", &format!("kill -INT {}", child.id())])
@@ -416,12 +442,12 @@ fn ctrl_c_writes_the_points_done() {
     let err = String::from_utf8_lossy(&output.stderr);
     assert_eq!(output.status.code(), Some(130), "{err}");
     assert!(
-        err.contains("interrupted:") && err.contains("of 200000 points done"),
+        err.contains("interrupted:") && err.contains("of 1000000 points done"),
         "{err}"
     );
     let (_, rows) = read_csv(&dir.join("sweep.csv"));
     assert!(
-        !rows.is_empty() && rows.len() < 200_000,
+        !rows.is_empty() && rows.len() < 1_000_000,
         "{} rows",
         rows.len()
     );
@@ -429,7 +455,7 @@ fn ctrl_c_writes_the_points_done() {
     // hands out the grid in blocks, so not only a prefix is done.
     let place = |r: &Vec<String>| {
         let (m, v): (f64, f64) = (r[0].parse().unwrap(), r[1].parse().unwrap());
-        (m - 1.0) * 200.0 + (v - 100.0)
+        (m - 1.0) * 1000.0 + (v - 100.0)
     };
     assert!(rows.windows(2).all(|w| place(&w[0]) < place(&w[1])));
     std::fs::remove_dir_all(&dir).unwrap();

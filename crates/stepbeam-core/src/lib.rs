@@ -11,9 +11,20 @@
 //! scenario for every front end; [`studies`] sweeps parameters over grids;
 //! [`export`] and [`files`] write results whole. The theory is in
 //! `docs/theory.md`, its checks in `docs/verification.md`.
+//!
+//! What a program needs is at the root: a custom two-segment cantilever's
+//! first three frequencies and one transit of a 10 kg mass at 100 m/s
+//! (`examples/two_segments.rs`, which the tests run):
+//!
+//! ```
+#![doc = include_str!("../examples/two_segments.rs")]
+//! ```
+//!
+//! A whole scenario (a file, a preset, its checks, every result the
+//! command line prints) goes through [`Draft`] and [`Analysis`].
 
 pub mod analysis;
-pub mod derived;
+pub(crate) mod derived;
 pub mod dynamics;
 pub mod export;
 pub mod fem;
@@ -27,3 +38,15 @@ pub mod scenario;
 pub mod statics;
 pub mod studies;
 pub mod text;
+
+pub use analysis::{Analysis, AnalysisError, Method, Request};
+pub use dynamics::{
+    ExitResponse, Kinematics, LoadModel, MovingLoad, TransitError, TransitResult, TransitSettings,
+    simulate,
+};
+pub use modal::{ModalError, ModeSet};
+pub use model::{
+    Attachment, Beam, BeamTheory, Hold, IntermediateSupport, InvalidBeam, Material, Section,
+    Segment, ShearCoefficient, Support, Supports,
+};
+pub use scenario::{Draft, PRESETS, Scenario, ScenarioError};

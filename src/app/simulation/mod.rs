@@ -10,6 +10,7 @@ mod worker;
 pub use protocol::{Command, Comparisons, DEFAULT_SLOW_MOTION, Event, Frame};
 
 use std::sync::Arc;
+use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::mpsc::{self, Receiver, Sender};
 use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
@@ -23,6 +24,8 @@ pub struct Simulation {
     frames: Receiver<Frame>,
     events: Receiver<Event>,
     thread: Option<JoinHandle<()>>,
+    /// How many frames the thread has dropped on a full queue.
+    dropped: Arc<AtomicU64>,
 }
 
 impl Simulation {
@@ -37,16 +40,17 @@ impl Simulation {
         // Two frames in flight at most: a slow window drops, never stalls, the thread.
         let (frame_tx, frame_rx) = mpsc::sync_channel(2);
         let (event_tx, event_rx) = mpsc::channel();
+        let worker = Worker::new(command_rx, frame_tx, event_tx, Arc::new(wake));
+        let dropped = Arc::clone(&worker.dropped);
         let thread = std::thread::Builder::new()
             .name("stepbeam simulation".into())
-            .spawn(move || {
-                Worker::new(command_rx, frame_tx, event_tx, Arc::new(wake)).run(scenario)
-            })?;
+            .spawn(move || worker.run(scenario))?;
         Ok(Simulation {
             commands: command_tx,
             frames: frame_rx,
             events: event_rx,
             thread: Some(thread),
+            dropped,
         })
     }
 
@@ -58,6 +62,12 @@ impl Simulation {
     /// The newest frame, if any arrived since the last call.
     pub fn latest_frame(&self) -> Option<Frame> {
         self.frames.try_iter().last()
+    }
+
+    /// How many frames the thread has dropped because the window had not
+    /// taken the ones before (the queue holds two).
+    pub fn frames_dropped(&self) -> u64 {
+        self.dropped.load(Ordering::Relaxed)
     }
 
     pub fn events(&self) -> Vec<Event> {

@@ -57,6 +57,8 @@ pub(super) struct Worker {
     beams: BeamCache,
     /// When the playback clock last advanced.
     clock_read: Instant,
+    /// Frames dropped on a full queue (the window slow to take them).
+    pub dropped: Arc<AtomicU64>,
 }
 
 /// The request the window's analysis makes: the scenario's own theory, its
@@ -99,6 +101,7 @@ impl Worker {
             scenario: None,
             beams: BeamCache::new(),
             clock_read: Instant::now(),
+            dropped: Arc::new(AtomicU64::new(0)),
         }
     }
 
@@ -218,7 +221,10 @@ impl Worker {
                         }
                         false
                     }
-                    Err(TrySendError::Full(_)) => true,
+                    Err(TrySendError::Full(_)) => {
+                        self.dropped.fetch_add(1, Ordering::Relaxed);
+                        true
+                    }
                     Err(TrySendError::Disconnected(_)) => return,
                 };
                 (self.wake)();

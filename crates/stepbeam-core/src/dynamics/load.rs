@@ -243,6 +243,17 @@ impl MovingLoad {
         self.motion.exit_time_s(length_m + 0.5 * patch)
     }
 
+    /// A point mass of `mass_kg` at `speed_m_per_s` from the left end,
+    /// inertial, under 9.81 m/s² (the paper's load, [`MovingLoad::paper`],
+    /// is 10 kg at 100 m/s).
+    pub fn at_speed(mass_kg: f64, speed_m_per_s: f64) -> MovingLoad {
+        MovingLoad {
+            mass_kg,
+            motion: LoadMotion::uniform(0.0, speed_m_per_s, 0.0),
+            ..MovingLoad::paper()
+        }
+    }
+
     /// The paper's load: 10 kg at 100 m/s from the breech, inertial.
     pub fn paper() -> MovingLoad {
         MovingLoad {

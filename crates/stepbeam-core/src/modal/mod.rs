@@ -31,6 +31,9 @@ pub const MAX_MODES: usize = 100;
 
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum ModalError {
+    /// The beam has problems of its own (a length, a section, a material).
+    #[error(transparent)]
+    Invalid(#[from] crate::model::InvalidBeam),
     #[error(
         "{requested} mode{} of this beam reach {} Hz, where segment {segment} ({} m long) alone would have to be cut into {} pieces to count the modes exactly (at most {MAX_PIECES} in all); {}",
         if *requested == 1 { "" } else { "s" },

@@ -114,11 +114,21 @@ pub fn natural_frequencies(
     let mut bisections = 0;
     // Grows where the count-th frequency turns out to be repeated.
     let mut count = count;
+    // Counting splits a repeated root into copies a rounding apart only
+    // where spans vibrate apart (a clamped intermediate support between
+    // them); elsewhere a repeated root is one count step of two, found whole.
+    let apart = beam
+        .intermediate_supports
+        .iter()
+        .any(|s| s.hold == crate::model::Hold::Clamped);
     loop {
         if mode > count {
             // Every copy of a repeated count-th frequency is wanted: is
             // there a frequency within rounding above the last?
             merge_repeated(&mut frequencies);
+            if !apart {
+                break;
+            }
             let Some(&top) = frequencies.last().filter(|&&w| w > 0.0) else {
                 break;
             };

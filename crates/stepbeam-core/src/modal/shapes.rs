@@ -150,6 +150,12 @@ pub struct TransitConstants {
 impl ModeSet {
     /// The first `count` modes, rigid-body modes first (at 0 rad/s).
     pub fn compute(beam: &Beam, theory: BeamTheory, count: usize) -> Result<ModeSet, ModalError> {
+        // A beam is checked before anything is computed on it: built by
+        // hand it may not have been.
+        let problems = beam.validate();
+        if !problems.is_empty() {
+            return Err(crate::model::InvalidBeam { problems }.into());
+        }
         let (frequencies, disc) = natural_frequencies(beam, theory, count)?;
         let segments = evaluation_pieces(&disc, frequencies.last().copied().unwrap_or(0.0));
         // Each mode keeps a 4×4 basis per piece: estimated before it is made.

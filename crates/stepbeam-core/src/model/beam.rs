@@ -322,7 +322,58 @@ pub struct Beam {
     pub intermediate_supports: Vec<super::IntermediateSupport>,
 }
 
+/// Why a beam cannot be built: every problem of its segments and materials.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("the beam is not valid: {}", problems.iter().map(ToString::to_string).collect::<Vec<_>>().join("; "))]
+pub struct InvalidBeam {
+    /// Each problem, naming its field as a scenario file does.
+    pub problems: Vec<super::FieldError>,
+}
+
+impl Segment {
+    /// A tube of the paper's steel ([`Material::PAPER_STEEL`]): `length_m`
+    /// long, bore `bore_m` (0 for a solid one) and outer diameter `outer_m`.
+    pub fn tube(length_m: f64, bore_m: f64, outer_m: f64) -> Segment {
+        Segment {
+            length_m,
+            inner_diameter_m: bore_m,
+            outer_diameter_m: outer_m,
+            section: Section::Tube,
+            material: Material::PAPER_STEEL,
+        }
+    }
+
+    /// The same segment of another material.
+    pub fn of(self, material: Material) -> Segment {
+        Segment { material, ..self }
+    }
+}
+
 impl Beam {
+    /// A beam of `segments` (from the left end) on `supports`, with no
+    /// attachments or intermediate supports, checked: every problem of
+    /// its lengths, sections and materials, or the beam.
+    pub fn new(segments: Vec<Segment>, supports: Supports) -> Result<Beam, InvalidBeam> {
+        let beam = Beam {
+            segments,
+            supports,
+            attachments: Vec::new(),
+            intermediate_supports: Vec::new(),
+        };
+        beam.checked()
+    }
+
+    /// This beam, where [`Beam::validate`] finds nothing wrong.
+    pub fn checked(self) -> Result<Beam, InvalidBeam> {
+        let problems = self.validate();
+        if problems.is_empty() {
+            Ok(self)
+        } else {
+            Err(InvalidBeam { problems })
+        }
+    }
+
+    /// The beam's length L (m), the sum of its segments'.
     pub fn length_m(&self) -> f64 {
         self.segments.iter().map(|s| s.length_m).sum()
     }

@@ -10,7 +10,8 @@ pub use attachment::{
     Attachment, Hold, IntermediateSupport, JointedBeam, MAX_ATTACHMENTS, MAX_INTERMEDIATE_SUPPORTS,
 };
 pub use beam::{
-    Beam, BeamTheory, EndNames, Section, SectionProperties, Segment, Support, Supports, stations_m,
+    Beam, BeamTheory, EndNames, InvalidBeam, Section, SectionProperties, Segment, Support,
+    Supports, stations_m,
 };
 pub use material::{Material, ShearCoefficient, cowper_hollow_circle, cowper_rectangle};
 pub use rigid::{SPRING_HOLDS_RELATIVE, is_held, rigid_body_mode_count, rigid_body_motions};

@@ -51,8 +51,9 @@ pub fn check_number(
     rule: NumberRule,
 ) -> Option<FieldError> {
     // The value to as many digits as it takes to differ from a bound it
-    // breaks (90.0000001 against 90, not 90 against 90).
-    let shown = match rule {
+    // breaks (90.0000001 against 90, not 90 against 90); made only for a
+    // problem (a study checks a million scenarios, nearly all sound).
+    let shown = || match rule {
         NumberRule::Range { min, max } | NumberRule::OpenRange { min, max } => {
             let nearest = if (value - min).abs() < (value - max).abs() {
                 min
@@ -77,7 +78,7 @@ pub fn check_number(
         }
         _ => text::number(value),
     };
-    let bad = |reason: String| Some(FieldError::new(field(), shown, reason));
+    let bad = |reason: String| Some(FieldError::new(field(), shown(), reason));
     if !value.is_finite() {
         return bad("must be a finite number".into());
     }
@@ -138,6 +139,23 @@ impl NumberRule {
     }
 }
 
+/// Whether [`validate_material`] would find nothing, without naming a
+/// field (the common case, and a study's million times).
+fn material_is_sound(m: &Material) -> bool {
+    let k_sound = match m.shear_coefficient {
+        ShearCoefficient::Value(k) => k.is_finite() && k > 0.0 && k <= 1.0,
+        ShearCoefficient::Cowper => true,
+    };
+    m.youngs_modulus_pa.is_finite()
+        && m.youngs_modulus_pa > 0.0
+        && m.poisson_ratio.is_finite()
+        && m.poisson_ratio > -1.0
+        && m.poisson_ratio < 0.5
+        && m.density_kg_per_m3.is_finite()
+        && m.density_kg_per_m3 > 0.0
+        && k_sound
+}
+
 /// The material checks, reported under `prefix` (`material` or `segment.N`).
 pub fn validate_material(prefix: &str, m: &Material) -> Vec<FieldError> {
     let mut errors = Vec::new();
@@ -180,10 +198,13 @@ impl Beam {
     pub fn validate(&self) -> Vec<FieldError> {
         let mut errors = self.validate_geometry();
         for (i, s) in self.segments.iter().enumerate() {
-            errors.extend(validate_material(
-                &format!("segment.{}", i + 1),
-                &s.material,
-            ));
+            // The field's name is made only for a problem.
+            if !material_is_sound(&s.material) {
+                errors.extend(validate_material(
+                    &format!("segment.{}", i + 1),
+                    &s.material,
+                ));
+            }
         }
         errors
     }

@@ -14,6 +14,7 @@ pub(crate) mod wide;
 
 pub(crate) use lanewise::{InLanes, Lanes, Real, in_arrays, in_vectors, lane_matrix, lane_of};
 pub use quadrature::GaussLegendre;
-pub use roots::{Brent, BrentStep, brent};
+pub use roots::brent;
+pub(crate) use roots::{Brent, BrentStep};
 pub(crate) use vector::lanes_total;
-pub use vector::{add_columns, dot, has_avx2_fma, has_avx512, horner_four};
+pub(crate) use vector::{add_columns, dot, has_avx2_fma, has_avx512, horner_four};

@@ -1161,6 +1161,35 @@ impl NameField {
         }
     }
 
+    /// Every spelling it takes, the canonical one of each first:
+    /// "clamped (fixed), pinned (hinged, simply-supported), …".
+    pub fn spellings(self) -> String {
+        fn of<T>(names: &Names<T>) -> String {
+            names
+                .entries
+                .iter()
+                .map(|(s, _)| match s {
+                    [one] => format!("`{one}`"),
+                    [first, rest @ ..] => format!(
+                        "`{first}` ({})",
+                        rest.iter()
+                            .map(|r| format!("`{r}`"))
+                            .collect::<Vec<_>>()
+                            .join(", ")
+                    ),
+                    [] => String::new(),
+                })
+                .collect::<Vec<_>>()
+                .join(", ")
+        }
+        match self {
+            NameField::LeftSupport | NameField::RightSupport => of(&SUPPORTS),
+            NameField::LoadModel => of(&LOAD_MODELS),
+            NameField::Kinematics => of(&KINEMATICS),
+            NameField::Theory => of(&THEORIES),
+        }
+    }
+
     /// The names it takes, canonical ones listed.
     pub fn listed(self) -> String {
         match self {

@@ -12,6 +12,7 @@ pub mod fields;
 mod origin;
 mod presets;
 mod read;
+mod reference;
 mod travel;
 mod validate;
 mod write;
@@ -25,6 +26,7 @@ pub use fields::{
 pub use origin::{Origin, Problem};
 pub use presets::{PRESETS, Preset};
 pub use read::MAX_FILE_BYTES;
+pub use reference::reference_markdown;
 pub use travel::{MAX_TRAVEL_ROWS, read_travel};
 
 use crate::dynamics::{MovingLoad, TransitSettings};

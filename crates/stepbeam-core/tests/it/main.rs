@@ -10,6 +10,7 @@ mod attachments;
 mod dynamics;
 mod features_meet;
 mod fem;
+mod front_door;
 mod fuzz;
 mod intermediate;
 mod loads;
