@@ -8,11 +8,14 @@ cd "$(dirname "$0")/.."
 # Debian packages the tests need, installed when missing:
 #   mesa-vulkan-drivers  Mesa's llvmpipe, a Vulkan device on the CPU, for the
 #                        render tests and their golden images;
-#   xvfb, xauth          a virtual X display (xvfb-run) for the window's test.
+#   xvfb, xauth          a virtual X display (xvfb-run) for the window's test;
+#   python3-venv         a virtual environment for the Python package's tests
+#                        (where the Python on the PATH cannot make one).
 need=()
 ls /usr/share/vulkan/icd.d/lvp_icd*.json >/dev/null 2>&1 || need+=(mesa-vulkan-drivers)
 command -v xvfb-run >/dev/null 2>&1 || need+=(xvfb)
 command -v xauth >/dev/null 2>&1 || need+=(xauth)
+python3 -c 'import ensurepip, venv' >/dev/null 2>&1 || need+=(python3-venv)
 if [ ${#need[@]} -gt 0 ]; then
     sudo=""
     [ "$(id -u)" -eq 0 ] || sudo="sudo"
@@ -34,5 +37,18 @@ fi
 cargo fmt --all --check
 cargo clippy --workspace --all-targets --release --locked -- -D warnings
 
-# Every test of both crates: the physics (stepbeam-core) and the program.
+# Every test of the Rust crates: the physics (stepbeam-core) and the
+# program. The Python package's crate has no Rust tests: it is tested
+# from Python, below.
 cargo test --workspace --release --locked
+
+# The Python package, as a user installs it: a virtual environment of its
+# own (under target/, so that a clean build starts afresh), the package
+# built and installed from its directory with its test dependencies, then
+# pytest. The comparisons with the command line use the binary built above.
+venv=target/python-venv
+[ -x "$venv/bin/python" ] || python3 -m venv "$venv"
+"$venv/bin/python" -m pip install --quiet --upgrade pip
+# A local directory is built and installed afresh each time.
+"$venv/bin/python" -m pip install --quiet "./crates/stepbeam-py[test]"
+STEPBEAM_BIN="$PWD/target/release/stepbeam" "$venv/bin/python" -m pytest -q -p no:cacheprovider crates/stepbeam-py/tests

@@ -7,8 +7,8 @@
 //! `stepbeam::modal` is `stepbeam_core::modal`.
 
 pub use stepbeam_core::{
-    analysis, dynamics, export, fem, files, modal, model, provenance, scenario, statics, studies,
-    text,
+    analysis, dynamics, export, fem, files, modal, model, provenance, records, scenario, statics,
+    studies, text,
 };
 
 pub mod app;

@@ -1,51 +1,43 @@
 //! `stepbeam modes`: the natural frequencies, each mode's participation in
 //! transverse translation, and (on request) the shapes as CSV and PNG.
 
-use std::f64::consts::TAU;
-
 use super::out::{Out, say};
-use super::output::{beam_summary, check_stations, json_number, provenance, provenance_json};
+use super::output::{beam_summary, check_stations, json_text, provenance};
 use super::{CliError, Format, ModesArgs, load_scenario};
 use crate::analysis::BeamModel;
 use crate::export;
 use crate::files::{StagedFolder, check_outputs};
 use crate::modal::ModeSet;
 use crate::plots::shapes::write_mode_plots;
+use crate::records::ModesRecord;
 use crate::text::exact;
 
-/// One mode's row: its frequency and, where the model has shapes, its
-/// participation factor Γ (kg^½), effective mass Γ² (kg) and the running
-/// share of the beam's mass.
+/// One mode's row of the record: its frequency, whether it is a
+/// rigid-body mode, and where the model has shapes its participation factor
+/// Γ (√kg), effective mass Γ² (kg) and the running share of the beam's mass.
 struct Row {
     hz: f64,
+    rad_per_s: f64,
     rigid: bool,
     participation: Option<(f64, f64, f64)>,
 }
 
-/// The model holds the scenario's number of modes (`count`), so its mode
-/// set is used as it is.
-fn rows(model: &BeamModel, count: usize) -> Result<Vec<Row>, CliError> {
-    let (hz, rigid) = model.frequencies_hz(count)?;
-    let participation: Option<Vec<(f64, f64, f64)>> = model.modes().map(|modes| {
-        let mass = modes.mass_kg();
-        let mut sum = 0.0;
-        (0..modes.len())
-            .map(|i| {
-                let gamma = modes.translation_participation(i);
-                sum += gamma * gamma;
-                (gamma, gamma * gamma, 100.0 * sum / mass)
-            })
-            .collect()
-    });
-    Ok(hz
-        .iter()
-        .enumerate()
-        .map(|(i, &hz)| Row {
-            hz,
-            rigid: i < rigid,
-            participation: participation.as_ref().and_then(|p| p.get(i).copied()),
+fn rows(r: &ModesRecord) -> Vec<Row> {
+    (0..r.frequencies_hz.len())
+        .map(|i| Row {
+            hz: r.frequencies_hz[i],
+            rad_per_s: r.angular_frequencies_rad_per_s[i],
+            rigid: i < r.rigid_body_modes,
+            participation: match (
+                r.participation_factors_sqrt_kg[i],
+                r.effective_masses_kg[i],
+                r.cumulative_effective_mass_percent[i],
+            ) {
+                (Some(g), Some(m), Some(s)) => Some((g, m, s)),
+                _ => None,
+            },
         })
-        .collect())
+        .collect()
 }
 
 fn shapes_of<'a>(
@@ -72,8 +64,15 @@ pub fn execute(args: &ModesArgs, out: &mut Out<'_>) -> Result<(), CliError> {
     check_stations(&args.stations, scenario.beam.length_m())?;
     let model = BeamModel::build(scenario, method)?;
     let count = scenario.solver.mode_count;
-    let rows = rows(&model, count)?;
     let made = provenance(scenario);
+    let record = ModesRecord::of(
+        &model,
+        method,
+        count,
+        scenario.beam.supports,
+        (&made).into(),
+    )?;
+    let rows = rows(&record);
     if let Some(path) = &args.shapes {
         let modes = shapes_of(&model, "--shapes", path)?;
         let stations = if args.stations.is_empty() {
@@ -145,7 +144,7 @@ pub fn execute(args: &ModesArgs, out: &mut Out<'_>) -> Result<(), CliError> {
                         "{:>5}  {:>16.4}  {:>16.4}  {:>12.4}  {:>18.4}  {:>8.2}{note}",
                         i + 1,
                         r.hz,
-                        r.hz * TAU,
+                        r.rad_per_s,
                         // An antisymmetric mode's Γ is rounding, of either sign.
                         super::output::tidy(gamma),
                         mass,
@@ -156,7 +155,7 @@ pub fn execute(args: &ModesArgs, out: &mut Out<'_>) -> Result<(), CliError> {
                         "{:>5}  {:>16.4}  {:>16.4}{note}",
                         i + 1,
                         r.hz,
-                        r.hz * TAU
+                        r.rad_per_s
                     ),
                 }
             }
@@ -172,7 +171,7 @@ pub fn execute(args: &ModesArgs, out: &mut Out<'_>) -> Result<(), CliError> {
                 say!(
                     out,
                     "(Γ = {gamma} of the mass-normalised shape; effective mass Γ², Σ its running share of {whose} {} kg)",
-                    crate::text::number_to(model.modes().map_or(0.0, ModeSet::mass_kg), 5)
+                    crate::text::number_to(record.beam_mass_kg.unwrap_or(0.0), 5)
                 );
             }
         }
@@ -194,39 +193,12 @@ pub fn execute(args: &ModesArgs, out: &mut Out<'_>) -> Result<(), CliError> {
                     "{},{},{},{},{g},{m},{s}",
                     i + 1,
                     exact(r.hz),
-                    exact(r.hz * TAU),
+                    exact(r.rad_per_s),
                     r.rigid
                 );
             }
         }
-        Format::Json => {
-            let optional = |f: fn(&(f64, f64, f64)) -> f64| {
-                rows.iter()
-                    .map(|r| {
-                        r.participation
-                            .as_ref()
-                            .map_or(serde_json::Value::Null, |p| json_number(f(p)))
-                    })
-                    .collect::<Vec<_>>()
-            };
-            let json = serde_json::json!({
-                "model": method.name(),
-                "frequencies_hz": rows.iter().map(|r| json_number(r.hz)).collect::<Vec<_>>(),
-                "angular_frequencies_rad_per_s":
-                    rows.iter().map(|r| json_number(r.hz * TAU)).collect::<Vec<_>>(),
-                "rigid_body_modes": rows.iter().filter(|r| r.rigid).count(),
-                "participation_factors_sqrt_kg": optional(|p| p.0),
-                "effective_masses_kg": optional(|p| p.1),
-                "cumulative_effective_mass_percent": optional(|p| p.2),
-                "beam_mass_kg": model.modes().map_or(serde_json::Value::Null, |m| json_number(m.mass_kg())),
-                "supports": {
-                    "left": scenario.beam.supports.left.name(),
-                    "right": scenario.beam.supports.right.name(),
-                },
-                "provenance": provenance_json(&made),
-            });
-            say!(out, "{json:#}");
-        }
+        Format::Json => say!(out, "{}", json_text(&record)),
     }
     Ok(())
 }

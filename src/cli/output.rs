@@ -3,6 +3,7 @@
 use super::Method;
 use crate::model::Beam;
 use crate::provenance::Provenance;
+use crate::records::ShapeRecord;
 use crate::scenario::Scenario;
 
 /// One line describing the analysis: method, segments, length, supports.
@@ -167,13 +168,13 @@ pub fn provenance(scenario: &Scenario) -> Provenance {
     Provenance::new(scenario, &words.join(" "))
 }
 
-/// What made a JSON result, as its `provenance` object.
-pub fn provenance_json(p: &Provenance) -> serde_json::Value {
-    serde_json::json!({
-        "program": p.program,
-        "scenario_sha256": p.scenario_sha256,
-        "command": p.command,
-    })
+/// A record as the JSON a command prints: pretty, two spaces, NaN as null.
+pub fn json_text<T: serde::Serialize>(record: &T) -> String {
+    // Through a `Value`, so that keys come sorted as they always have;
+    // a record's maps are keyed by strings: serialising it cannot fail.
+    serde_json::to_value(record)
+        .and_then(|v| serde_json::to_string_pretty(&v))
+        .unwrap_or_default()
 }
 
 /// Stations along the beam a user gave (`--stations`), each on it (0 to L).
@@ -199,9 +200,7 @@ pub fn instant_asked(
     time_s: Option<f64>,
     at_exit: bool,
 ) -> Result<f64, super::CliError> {
-    let length = scenario.beam.length_m();
-    // Validated: the load exits.
-    let exit_s = scenario.load.exit_time_s(length).unwrap_or(0.0);
+    let exit_s = ShapeRecord::exit_time_s(scenario);
     let t_s = match time_s {
         _ if at_exit => exit_s,
         Some(t) if t.is_finite() && t >= 0.0 => t,
@@ -214,7 +213,6 @@ pub fn instant_asked(
         }
         None => exit_s,
     };
-    let transit = &mut scenario.solver.transit;
-    transit.free_vibration_s = transit.free_vibration_s.max(t_s - exit_s);
+    ShapeRecord::reach(scenario, t_s);
     Ok(t_s)
 }

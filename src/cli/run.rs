@@ -1,22 +1,18 @@
 //! `stepbeam run`: one transit, inertial and gravity-only side by side.
 
-use serde_json::json;
-
 use super::flags::apply_load_flags;
 use super::out::{Out, say};
 use super::output::{
-    attachments_summary, deflection_unit, json_number, load_summary, provenance, provenance_json,
-    tidy, transit_summary, trim_number,
+    attachments_summary, deflection_unit, json_text, load_summary, provenance, tidy,
+    transit_summary, trim_number,
 };
 use super::{CliError, Format, Method, RunArgs, load_scenario};
-use crate::analysis::{
-    Analysis, Checked, Comparisons, KinematicsSpread, Request, TimeStepChange, TimeStepSpread,
-};
+use crate::analysis::{Analysis, Checked, Comparisons, Request, TimeStepChange, TimeStepSpread};
 use crate::dynamics::{Envelope, ExitResponse, Field, LoadComparison, LoadModel, ProbeSummary};
 use crate::export;
 use crate::files::{StagedFolder, check_outputs};
 use crate::plots::shapes::write_transit_plots;
-use crate::provenance::Provenance;
+use crate::records::{RunNotes, RunRecord};
 use crate::scenario::Scenario;
 use crate::text::exact;
 
@@ -101,42 +97,39 @@ pub fn execute(args: &RunArgs, out: &mut Out<'_>) -> Result<(), CliError> {
     // The notes' checks run transits of their own: only for the outputs
     // that carry them (a table's notes, JSON's fields; not CSV).
     let noted = args.scenario.format != Format::Csv;
-    let spread = noted.then(|| analysis.kinematics_spread()).flatten();
-    let time_step = noted.then(|| analysis.time_step_spread()).flatten();
-    // Over intermediate supports, every support's reaction; at the ends
-    // alone the envelope's shear there is the reaction already.
-    let reactions = if scenario.beam.intermediate_supports.is_empty() {
-        Vec::new()
+    let notes = if noted {
+        RunNotes::of(&analysis)
     } else {
-        analysis.support_reactions()
+        RunNotes {
+            support_reactions: RunNotes::reactions(&analysis),
+            ..RunNotes::default()
+        }
     };
     let report = Report {
-        spread,
-        time_step,
-        reactions: &reactions,
+        notes: &notes,
         scenario,
         method: loaded.method,
         comparison: &analysis.transits,
         probes: &probes,
         probe_inertia: &probe_inertia,
         envelope: &envelope,
-        provenance: &provenance,
     };
     match args.scenario.format {
         Format::Table => report.print_table(&loaded.source, out),
         Format::Csv => report.print_csv(out),
-        Format::Json => say!(out, "{:#}", report.json()),
+        Format::Json => say!(
+            out,
+            "{}",
+            json_text(&RunRecord::of(&analysis, &notes, (&provenance).into()))
+        ),
     }
     Ok(())
 }
 
 struct Report<'a> {
-    /// Where the paper's kinematics has not converged in the modes.
-    spread: Option<KinematicsSpread>,
-    /// Where halving Δt moves the result.
-    time_step: Option<TimeStepSpread>,
-    /// The supports' reactions under the selected load model.
-    reactions: &'a [crate::analysis::SupportReaction],
+    /// The checks on the modes' kinematics and on Δt, and the supports'
+    /// reactions under the selected load model.
+    notes: &'a RunNotes,
     scenario: &'a Scenario,
     method: Method,
     comparison: &'a LoadComparison,
@@ -144,7 +137,6 @@ struct Report<'a> {
     /// λ_I at each probe, on the largest |deflection|.
     probe_inertia: &'a [Option<f64>],
     envelope: &'a Envelope,
-    provenance: &'a Provenance,
 }
 
 impl Report<'_> {
@@ -268,7 +260,7 @@ impl Report<'_> {
         }
         self.print_probes(out);
         self.print_envelope(out);
-        if let Some(k) = self.spread {
+        if let Some(k) = self.notes.kinematics_spread {
             let (unit, scale) = deflection_unit(k.centreline_m);
             say!(out);
             let (same, grows) = match self.method {
@@ -288,7 +280,7 @@ impl Report<'_> {
                 k.centreline_m * scale
             );
         }
-        if let Some(t) = &self.time_step {
+        if let Some(t) = &self.notes.time_step_spread {
             self.print_time_step_note(t, out);
         }
     }
@@ -432,7 +424,7 @@ impl Report<'_> {
                  which converges slowly in them: compare with more --modes)"
             );
         }
-        if !self.reactions.is_empty() {
+        if !self.notes.support_reactions.is_empty() {
             say!(out);
             say!(
                 out,
@@ -449,7 +441,7 @@ impl Report<'_> {
                 "min",
                 "t (ms)"
             );
-            for r in self.reactions {
+            for r in &self.notes.support_reactions {
                 say!(
                     out,
                     "{:>14}  {:<13}{:>12.4}{:>11.4}{:>12.4}{:>11.4}",
@@ -578,7 +570,7 @@ impl Report<'_> {
             }
         }
         // Over intermediate supports, each support's reaction.
-        for (i, r) in self.reactions.iter().enumerate() {
+        for (i, r) in self.notes.support_reactions.iter().enumerate() {
             let n = i + 1;
             header.extend(
                 ["x_m", "max_n", "max_time_s", "min_n", "min_time_s"]
@@ -595,130 +587,6 @@ impl Report<'_> {
         say!(out, "{}", header.join(","));
         say!(out, "{}", row.join(","));
     }
-
-    fn json(&self) -> serde_json::Value {
-        let s = self.scenario;
-        let exit_json = |e: &ExitResponse| {
-            json!({
-                "time_s": json_number(e.time_s),
-                "deflection_m": json_number(e.deflection_m),
-                "slope_rad": json_number(e.slope_rad),
-                "velocity_m_per_s": json_number(e.velocity_m_per_s),
-                "load_speed_m_per_s": json_number(e.load_speed_m_per_s),
-                "launch_angle_disturbance_mrad": json_number(e.launch_angle_disturbance_rad() * 1e3),
-            })
-        };
-        let selected = self.selected();
-        let mut value = json!({
-            "model": self.method.name(),
-            "load_model": s.load.model.name(),
-            "kinematics": s.load.kinematics.name(),
-            "modes": s.solver.mode_count,
-            "time_step_s": s.solver.transit.time_step_s,
-            "exit": exit_json(&selected),
-            "inertial_exit_deflection_m": json_number(self.comparison.inertial.exit().deflection_m),
-            "gravity_only_exit_deflection_m":
-                json_number(self.comparison.gravity_only.exit().deflection_m),
-            "inertia_coefficient_percent":
-                self.comparison.inertia_coefficient_percent().map_or(serde_json::Value::Null, json_number),
-            "launch_angle_disturbance_mrad": json_number(selected.launch_angle_disturbance_rad() * 1e3),
-            "inertial": exit_json(&self.comparison.inertial.exit()),
-            "gravity_only": exit_json(&self.comparison.gravity_only.exit()),
-            "probes": self
-                .probes
-                .iter()
-                .zip(self.probe_inertia)
-                .map(|(p, lambda)| probe_json(p, *lambda))
-                .collect::<Vec<_>>(),
-            "envelope": envelope_json(self.envelope),
-
-            "provenance": provenance_json(self.provenance),
-            "kinematics_spread": self.spread.map_or(serde_json::Value::Null, |k| json!({
-                "paper_m": json_number(k.paper_m),
-                "centreline_m": json_number(k.centreline_m),
-                "relative": json_number(k.spread),
-            })),
-            "time_step_spread": self.time_step.as_ref().map_or(serde_json::Value::Null, time_step_json),
-        });
-        if !self.reactions.is_empty() {
-            value["support_reactions"] = self
-                .reactions
-                .iter()
-                .map(|r| {
-                    json!({
-                        "x_m": json_number(r.x_m),
-                        "support": r.which,
-                        "max_n": json_number(r.max_n),
-                        "max_time_s": json_number(r.max_time_s),
-                        "min_n": json_number(r.min_n),
-                        "min_time_s": json_number(r.min_time_s),
-                        "moment_n_m": r.moment_n_m.map_or(serde_json::Value::Null, |[h, l]| json!({
-                            "max": json_number(h),
-                            "min": json_number(l),
-                        })),
-                    })
-                })
-                .collect();
-        }
-        // Only where the beam's own weight is on: the droop and the totals.
-        if let Some(d) = &self.comparison.inertial.load.droop {
-            let end = d.at(s.beam.length_m());
-            value["self_weight"] = json!({
-                "transverse_gravity_m_per_s2": json_number(s.load.transverse_gravity_m_per_s2()),
-                "droop_at_right_end_deflection_m": json_number(end.deflection_m),
-                "droop_at_right_end_slope_rad": json_number(end.slope_rad),
-                "total_exit_deflection_m": json_number(selected.deflection_m + end.deflection_m),
-                "total_exit_slope_rad": json_number(selected.slope_rad + end.slope_rad),
-                "total_launch_angle_mrad":
-                    json_number((selected.launch_angle_disturbance_rad() + end.slope_rad) * 1e3),
-                "probes_droop_m": self
-                    .probes
-                    .iter()
-                    .map(|p| json_number(d.at(p.x_m).deflection_m))
-                    .collect::<Vec<_>>(),
-            });
-        }
-        value
-    }
-}
-
-fn optional_number(v: Option<f64>) -> serde_json::Value {
-    v.map_or(serde_json::Value::Null, json_number)
-}
-
-fn probe_json(p: &ProbeSummary, inertia_percent: Option<f64>) -> serde_json::Value {
-    json!({
-        "inertia_coefficient_percent": optional_number(inertia_percent),
-        "x_m": json_number(p.x_m),
-        "max_abs_deflection_m": json_number(p.max_abs_deflection_m),
-        "time_of_max_s": json_number(p.time_of_max_s),
-        "exit_deflection_m": json_number(p.exit_deflection_m),
-        "static_max_deflection_m": optional_number(p.static_max_deflection_m),
-        "dynamic_amplification": optional_number(p.dynamic_amplification),
-    })
-}
-
-/// Per field, the largest and smallest values along the beam, where and when.
-fn envelope_json(envelope: &Envelope) -> serde_json::Value {
-    let mut out = serde_json::Map::new();
-    for field in Field::ALL {
-        let extreme = |e: Option<(f64, f64, f64)>| match e {
-            Some((value, x_m, time_s)) => json!({
-                "value": json_number(value),
-                "x_m": json_number(x_m),
-                "time_s": json_number(time_s),
-            }),
-            None => serde_json::Value::Null,
-        };
-        out.insert(
-            field.column().to_string(),
-            json!({
-                "max": extreme(envelope.highest(field)),
-                "min": extreme(envelope.lowest(field)),
-            }),
-        );
-    }
-    serde_json::Value::Object(out)
 }
 
 /// One compared value as the note prints it: "exit deflection: 0.7618 →
@@ -755,23 +623,4 @@ fn time_step_change_line(c: &TimeStepChange, probes: &[ProbeSummary]) -> String 
         c.halved * scale,
         c.change_percent(),
     )
-}
-
-/// The check's numbers in a run's JSON.
-fn time_step_json(t: &TimeStepSpread) -> serde_json::Value {
-    let mut changes = serde_json::Map::new();
-    for c in &t.changes {
-        changes.insert(
-            c.checked.key().into(),
-            json!({
-                "at_time_step": json_number(c.value),
-                "halved_time_step": json_number(c.halved),
-                "beyond_tolerance": c.beyond(),
-            }),
-        );
-    }
-    json!({
-        "time_step_s": json_number(t.time_step_s),
-        "values": changes,
-    })
 }

@@ -5,18 +5,16 @@
 use super::flags::apply_load_flags;
 use super::out::{Out, say};
 use super::output::{
-    check_stations, deflection_unit, instant_asked, json_number, load_summary, provenance,
-    provenance_json, tidy, transit_summary,
+    check_stations, deflection_unit, instant_asked, json_text, load_summary, provenance, tidy,
+    transit_summary,
 };
 use super::{CliError, Format, ShapeArgs, load_scenario};
 use crate::analysis::{Analysis, Comparisons, Request};
-use crate::dynamics::{PointState, beam_at_step};
+use crate::dynamics::PointState;
 use crate::files::check_outputs;
 use crate::plots::shapes::write_beam_at;
+use crate::records::ShapeRecord;
 use crate::text::{exact, number};
-
-/// Default stations: every L/40 and every step of section.
-const DEFAULT_INTERVALS: usize = 40;
 
 pub fn execute(args: &ShapeArgs, out: &mut Out<'_>) -> Result<(), CliError> {
     let loaded = load_scenario(&args.scenario, |draft| apply_load_flags(&args.load, draft))?;
@@ -45,25 +43,20 @@ pub fn execute(args: &ShapeArgs, out: &mut Out<'_>) -> Result<(), CliError> {
             probes: false,
         },
     )?;
-    let result = analysis.shown();
-    // The recorded step nearest the time asked.
-    let k = result
-        .times_s
-        .iter()
-        .enumerate()
-        .min_by(|a, b| (a.1 - t_s).abs().total_cmp(&(b.1 - t_s).abs()))
-        .map_or(0, |(k, _)| k);
-    let time_s = result.times_s[k];
-    let stations = if args.stations.is_empty() {
-        scenario.beam.stations_m(DEFAULT_INTERVALS)
-    } else {
-        let mut xs = args.stations.clone();
-        xs.sort_by(f64::total_cmp);
-        xs
-    };
-    let states = beam_at_step(result, analysis.beam.model.fields(), &stations, k);
-    let load_at = result.load_position_m(k);
     let made = provenance(&scenario);
+    let record = ShapeRecord::of(&analysis, t_s, &args.stations, (&made).into());
+    let time_s = record.time_s;
+    let load_at = record.load_position_m;
+    let states: Vec<PointState> = (0..record.x_m.len())
+        .map(|i| PointState {
+            x_m: record.x_m[i],
+            deflection_m: record.deflection_m[i],
+            rotation_rad: record.rotation_rad[i],
+            velocity_m_per_s: record.velocity_m_per_s[i],
+            moment_n_m: record.moment_n_m[i],
+            shear_n: record.shear_n[i],
+        })
+        .collect();
     let model = scenario.load.model.name();
     if let Some(plot) = &args.plot {
         write_beam_at(
@@ -148,24 +141,7 @@ pub fn execute(args: &ShapeArgs, out: &mut Out<'_>) -> Result<(), CliError> {
                 );
             }
         }
-        Format::Json => {
-            let column = |f: fn(&PointState) -> f64| {
-                states.iter().map(|p| json_number(f(p))).collect::<Vec<_>>()
-            };
-            let json = serde_json::json!({
-                "time_s": json_number(time_s),
-                "load_model": model,
-                "load_position_m": load_at.map_or(serde_json::Value::Null, json_number),
-                "x_m": column(|p| p.x_m),
-                "deflection_m": column(|p| p.deflection_m),
-                "rotation_rad": column(|p| p.rotation_rad),
-                "velocity_m_per_s": column(|p| p.velocity_m_per_s),
-                "moment_n_m": column(|p| p.moment_n_m),
-                "shear_n": column(|p| p.shear_n),
-                "provenance": provenance_json(&made),
-            });
-            say!(out, "{json:#}");
-        }
+        Format::Json => say!(out, "{}", json_text(&record)),
     }
     Ok(())
 }

@@ -12,12 +12,14 @@
 use std::path::Path;
 use std::process::Command;
 
-/// The documents whose examples are run: (name, text).
-const DOCUMENTS: [(&str, &str); 8] = [
+/// The documents whose examples are run: (name, text). (Their Python
+/// examples are run by the Python package's tests.)
+const DOCUMENTS: [(&str, &str); 9] = [
     ("README.md", include_str!("../../README.md")),
     ("docs/guide.md", include_str!("../../docs/guide.md")),
     ("docs/scenario.md", include_str!("../../docs/scenario.md")),
     ("docs/errors.md", include_str!("../../docs/errors.md")),
+    ("docs/python.md", include_str!("../../docs/python.md")),
     (
         "docs/architecture.md",
         include_str!("../../docs/architecture.md"),

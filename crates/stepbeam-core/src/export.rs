@@ -3,22 +3,11 @@
 use std::path::Path;
 use std::sync::atomic::AtomicBool;
 
-use crate::dynamics::{Envelope, Field, ProbeHistory, TransitResult};
+use crate::dynamics::{Envelope, ProbeHistory, TransitResult};
 use crate::modal::{ModalValue, ModeSet};
 use crate::model::Supports;
 use crate::studies::{Axis, Column, Point, StreamSummary, Sweep, SweepResult};
 use crate::text::{exact, write_exact};
-
-/// The header of the columns of one observation point at x.
-pub fn probe_columns(x_m: f64) -> [String; 5] {
-    [
-        format!("deflection_at_{}m_m", exact(x_m)),
-        format!("rotation_at_{}m_rad", exact(x_m)),
-        format!("velocity_at_{}m_m_per_s", exact(x_m)),
-        format!("moment_at_{}m_n_m", exact(x_m)),
-        format!("shear_at_{}m_n", exact(x_m)),
-    ]
-}
 
 /// The first line of every CSV file written: `# ` and what made the file
 /// (the program, the scenario's digest, the command), so that a file found
@@ -32,25 +21,10 @@ pub fn write_comment(file: &mut dyn std::io::Write, comment: &str) -> std::io::R
     writeln!(file, "# {}", comment.replace(['\n', '\r'], " "))
 }
 
-/// The right end's history columns, named by what the end is
-/// (`muzzle_…` on a barrel, `right_end_…` otherwise); a held right end has
-/// only its slope (its deflection and velocity are 0).
-fn right_end_columns(supports: Supports) -> Vec<String> {
-    let prefix = supports.end_names().right.replace(' ', "_");
-    let names: &[&str] = if supports.right_end_held() {
-        &["slope_rad"]
-    } else {
-        &["deflection_m", "slope_rad", "velocity_m_per_s"]
-    };
-    names.iter().map(|n| format!("{prefix}_{n}")).collect()
-}
-
 /// The right end's history and the histories at the observation points,
-/// one row per time step: the right end's columns (see
-/// `right_end_columns`), then five per point, named by its x
-/// (`deflection_at_2m_m`, `rotation_at_2m_rad`, `velocity_at_2m_m_per_s`,
-/// `moment_at_2m_n_m`, `shear_at_2m_n`). Numbers as [`crate::text::exact`] writes
-/// them; the load's position is empty once it has left.
+/// one row per time step, the columns of [`crate::records::history_table`].
+/// Numbers as [`crate::text::exact`] writes them; the load's position is
+/// empty once it has left.
 pub fn write_history(
     path: &Path,
     comment: &str,
@@ -60,54 +34,9 @@ pub fn write_history(
 ) -> std::io::Result<()> {
     crate::files::write_atomically(path, |file| {
         write_comment(file, comment)?;
-        write_history_to(
-            &mut csv::Writer::from_writer(file),
-            supports,
-            result,
-            probes,
-        )
+        crate::records::history_table(supports, result, probes)
+            .write_csv(&mut csv::Writer::from_writer(file))
     })
-}
-
-/// The history's rows into any CSV writer.
-fn write_history_to<W: std::io::Write>(
-    writer: &mut csv::Writer<W>,
-    supports: Supports,
-    result: &TransitResult,
-    probes: &[ProbeHistory],
-) -> std::io::Result<()> {
-    let mut header: Vec<String> = vec!["time_s".into(), "load_position_m".into()];
-    header.extend(right_end_columns(supports));
-    for p in probes {
-        header.extend(probe_columns(p.x_m));
-    }
-    writer.write_record(&header).map_err(std::io::Error::from)?;
-    let held = supports.right_end_held();
-    let mut row = Vec::with_capacity(header.len());
-    for (i, (t, m)) in result.times_s.iter().zip(&result.muzzle).enumerate() {
-        row.clear();
-        row.push(exact(*t));
-        row.push(result.load_position_m(i).map_or(String::new(), exact));
-        if held {
-            row.push(exact(m.slope_rad));
-        } else {
-            row.extend([m.deflection_m, m.slope_rad, m.velocity_m_per_s].map(exact));
-        }
-        for p in probes {
-            row.extend(
-                [
-                    p.deflection_m[i],
-                    p.rotation_rad[i],
-                    p.velocity_m_per_s[i],
-                    p.moment_n_m[i],
-                    p.shear_n[i],
-                ]
-                .map(exact),
-            );
-        }
-        writer.write_record(&row).map_err(std::io::Error::from)?;
-    }
-    writer.flush()
 }
 
 /// The envelope as CSV, one row per point along the beam: for deflection,
@@ -124,56 +53,9 @@ pub fn write_envelope(
 ) -> std::io::Result<()> {
     crate::files::write_atomically(path, |file| {
         write_comment(file, comment)?;
-        write_envelope_to(
-            &mut csv::Writer::from_writer(file),
-            envelope,
-            static_deflection_m,
-        )
+        crate::records::envelope_table(envelope, static_deflection_m)
+            .write_csv(&mut csv::Writer::from_writer(file))
     })
-}
-
-/// The envelope file's columns.
-pub fn envelope_columns() -> Vec<String> {
-    let mut header = vec!["x_m".to_string()];
-    for field in Field::ALL {
-        let (c, n) = (field.column(), field.name());
-        header.extend([
-            format!("max_{c}"),
-            format!("time_of_max_{n}_s"),
-            format!("min_{c}"),
-            format!("time_of_min_{n}_s"),
-        ]);
-    }
-    header.extend([
-        "static_max_deflection_m".into(),
-        "dynamic_amplification".into(),
-    ]);
-    header
-}
-
-fn write_envelope_to<W: std::io::Write>(
-    writer: &mut csv::Writer<W>,
-    envelope: &Envelope,
-    static_deflection_m: Option<&[f64]>,
-) -> std::io::Result<()> {
-    writer
-        .write_record(envelope_columns())
-        .map_err(std::io::Error::from)?;
-    for (i, p) in envelope.points.iter().enumerate() {
-        let statics = static_deflection_m.map(|s| s[i]);
-        let ratio = statics
-            .filter(|s| *s > 0.0)
-            .map(|s| p.deflection_m.largest_abs() / s);
-        let mut row = vec![exact(p.x_m)];
-        for field in Field::ALL {
-            let e = p.of(field);
-            row.extend([e.max, e.max_time_s, e.min, e.min_time_s].map(exact));
-        }
-        row.push(statics.map_or(String::new(), exact));
-        row.push(ratio.map_or(String::new(), exact));
-        writer.write_record(&row).map_err(std::io::Error::from)?;
-    }
-    writer.flush()
 }
 
 /// The mode shapes as CSV, one row per station: `x_m`, then four columns

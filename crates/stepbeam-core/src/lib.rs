@@ -9,7 +9,8 @@
 //! the beam, with [`statics`] for the exact static solution; [`fem`] is
 //! the independent finite-element reference; [`analysis`] runs one
 //! scenario for every front end; [`studies`] sweeps parameters over grids;
-//! [`export`] and [`files`] write results whole. The theory is in
+//! [`records`] names its results once for every output (JSON, Python,
+//! CSV columns); [`export`] and [`files`] write results whole. The theory is in
 //! `docs/theory.md`, its checks in `docs/verification.md`.
 //!
 //! What a program needs is at the root: a custom two-segment cantilever's
@@ -34,6 +35,7 @@ pub mod modal;
 pub mod model;
 pub mod numerics;
 pub mod provenance;
+pub mod records;
 pub mod scenario;
 pub mod statics;
 pub mod studies;

@@ -1200,6 +1200,15 @@ impl NameField {
         }
     }
 
+    /// The refusal of a value (as shown) that is not one of its names.
+    pub fn not_one_of(self, shown: &str) -> crate::model::FieldError {
+        crate::model::FieldError::new(
+            self.path(),
+            shown,
+            format!("must be one of {}", self.listed()),
+        )
+    }
+
     /// Sets the field from a name; `false` (and nothing changed) when the
     /// name is not one of its own.
     pub fn set(self, s: &mut Scenario, name: &str) -> bool {

@@ -165,6 +165,25 @@ impl Draft {
         self.set_origin(&field.path(), flag);
     }
 
+    /// Sets a number from `origin` (a program's call: `Scenario.replace`),
+    /// noting it as the value's origin.
+    pub fn set_number(&mut self, field: NumberField, value: f64, origin: &str) {
+        field.set(&mut self.scenario, value);
+        self.set_origin(&field.path(), origin);
+    }
+
+    /// Sets a name field from `origin`; a name that is not one of its own
+    /// is a problem, reported with the scenario's when it is checked.
+    pub fn set_name(&mut self, field: NameField, name: &str, origin: &str) {
+        self.set_origin(field.path(), origin);
+        if !field.set(&mut self.scenario, name) {
+            self.flag_problems.push(Problem {
+                origin: Origin::Flag(origin.into()),
+                error: field.not_one_of(&format!("{name:?}")),
+            });
+        }
+    }
+
     /// The load's travel from the table at `path` (read now), given by `flag`.
     pub fn set_travel_from_flag(&mut self, path: &std::path::Path, flag: &str) {
         self.set_origin("load.travel", flag);

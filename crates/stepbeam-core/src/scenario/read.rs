@@ -447,12 +447,10 @@ impl Reader<'_> {
         match value.get_ref() {
             DeValue::String(name) => {
                 if !field.set(&mut self.scenario, name) {
-                    self.problem(
+                    self.problems.push(Problem {
                         origin,
-                        field.path(),
-                        &format!("{name:?}"),
-                        format!("must be one of {listed}"),
-                    );
+                        error: field.not_one_of(&format!("{name:?}")),
+                    });
                 }
             }
             _ => {

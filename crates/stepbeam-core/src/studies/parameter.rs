@@ -144,6 +144,27 @@ impl Axis {
         } else {
             values.split(',').map(number).collect::<Result<_, _>>()?
         };
+        Axis::of(parameter, values)
+    }
+
+    /// An axis from its values as given (a program's list): from 1 to
+    /// [`MAX_AXIS_VALUES`] of them, finite, whole where the parameter is.
+    pub fn new(name: &str, values: Vec<f64>) -> Result<Axis, ParameterError> {
+        let parameter = parse_parameter(name)?;
+        if let Some(v) = values.iter().find(|v| !v.is_finite()) {
+            return Err(ParameterError::NotANumber {
+                name: parameter.path(),
+                text: v.to_string(),
+            });
+        }
+        Axis::of(parameter, values)
+    }
+
+    fn of(parameter: Parameter, values: Vec<f64>) -> Result<Axis, ParameterError> {
+        let bad = |reason: String| ParameterError::BadRange {
+            name: parameter.path(),
+            reason,
+        };
         if values.is_empty() || values.len() > MAX_AXIS_VALUES {
             return Err(bad(format!(
                 "needs from 1 to {MAX_AXIS_VALUES} values, got {}",

@@ -181,6 +181,26 @@ impl Sweep {
     /// scenario's, or midspan where the right end is held (the muzzle's
     /// results are then 0); none otherwise: the muzzle columns cover it.
     pub fn new(base: Scenario, method: Method, axes: Vec<Axis>) -> Result<Sweep, SweepError> {
+        Sweep::checked_over(base, method, axes, None)
+    }
+
+    /// [`Self::new`], only the points of `range` checked: a chunk of a
+    /// study split across machines, which runs those alone.
+    pub fn new_in(
+        base: Scenario,
+        method: Method,
+        axes: Vec<Axis>,
+        range: std::ops::Range<usize>,
+    ) -> Result<Sweep, SweepError> {
+        Sweep::checked_over(base, method, axes, Some(range))
+    }
+
+    fn checked_over(
+        base: Scenario,
+        method: Method,
+        axes: Vec<Axis>,
+        range: Option<std::ops::Range<usize>>,
+    ) -> Result<Sweep, SweepError> {
         if !(1..=2).contains(&axes.len()) {
             return Err(SweepError::AxisCount(axes.len()));
         }
@@ -212,7 +232,8 @@ impl Sweep {
         };
         // Every point checked (in parallel: a million take seconds), the
         // first bad one in grid order named.
-        let first_bad = (0..sweep.len())
+        let range = range.unwrap_or(0..sweep.len());
+        let first_bad = (range.start.min(sweep.len())..range.end.min(sweep.len()))
             .into_par_iter()
             .filter_map(|index| {
                 let problem = sweep.scenario(index).validate().into_iter().next()?;
@@ -411,15 +432,30 @@ impl Sweep {
         prepare: &(dyn Fn(&Point) -> T + Sync),
         sink: &mut dyn FnMut(Point, T) -> bool,
     ) -> StreamSummary {
+        self.run_range_in_order(0..self.len(), done, cancel, prepare, sink)
+    }
+
+    /// [`Self::run_in_order`] over the points of `range` alone (grid
+    /// indices; past the end is cut): a chunk of a study split across
+    /// machines. A point's result does not depend on the chunk it is run in.
+    pub fn run_range_in_order<T: Send>(
+        &self,
+        range: std::ops::Range<usize>,
+        done: &(dyn Fn(&Point) + Sync),
+        cancel: &AtomicBool,
+        prepare: &(dyn Fn(&Point) -> T + Sync),
+        sink: &mut dyn FnMut(Point, T) -> bool,
+    ) -> StreamSummary {
         // The beams: one per combination of the values of the axes that
         // change it, built for the blocks that need them and kept while
         // they do (a load-only sweep builds one).
         let mut beams: HashMap<usize, Option<Result<Beam, String>>> = HashMap::new();
         let columns = self.columns().len();
         let mut summary = StreamSummary::default();
-        let mut start = 0;
-        while start < self.len() && !summary.cancelled {
-            let end = (start + BLOCK_POINTS).min(self.len());
+        let stop = range.end.min(self.len());
+        let mut start = range.start.min(stop);
+        while start < stop && !summary.cancelled {
+            let end = (start + BLOCK_POINTS).min(stop);
             let mut needed: Vec<usize> = (start..end).map(|i| self.beam_of(i)).collect();
             needed.sort_unstable();
             needed.dedup();
