@@ -4,7 +4,7 @@
 
 use glam::{Mat4, Vec3};
 
-use super::mesh::clamped_wall_half_size;
+use super::proportions::clamped_wall_half_size;
 
 /// How far the two caption lines over the 3D view reach down from its top,
 /// with a margin (points): the camera frames the beam below them, and the

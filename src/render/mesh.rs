@@ -12,6 +12,7 @@ use std::f32::consts::PI;
 use bytemuck::{Pod, Zeroable};
 use glam::Vec3;
 
+use super::proportions::clamped_wall_half_size;
 use super::scene::{AttachmentMark, EndSupport, Scene, SegmentGeometry};
 use crate::palette as colors;
 
@@ -795,14 +796,6 @@ fn intermediate_supports(mesh: &mut Mesh, scene: &Scene) {
             _ => wedge(mesh, x as f32, r, d, color),
         }
     }
-}
-
-/// Half the size of the wall drawn at a clamped end of outer radius
-/// `end_radius_m`, on a beam whose largest diameter is `max_diameter_m`.
-pub fn clamped_wall_half_size(max_diameter_m: f32, end_radius_m: f32) -> Vec3 {
-    let d = max_diameter_m;
-    let half_height = 1.5 * end_radius_m.max(0.35 * d);
-    Vec3::new(0.12 * d, half_height, half_height)
 }
 
 /// A wall for a clamped end, a wedge for a pinned one, guides for a sliding

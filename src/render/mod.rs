@@ -9,6 +9,7 @@ mod camera;
 pub mod headless;
 mod mesh;
 mod overlay;
+mod proportions;
 mod renderer;
 mod scene;
 

@@ -6,10 +6,38 @@
 
 use std::sync::Arc;
 
-use super::run::AnalysedBeam;
+use super::model::BeamModel;
 use super::{AnalysisError, Method};
 use crate::model::Beam;
 use crate::scenario::Scenario;
+use crate::statics::StaticBeam;
+
+/// A beam analysed for transits: its model, statics and frequencies,
+/// shared by every analysis of a load on it (a study's points).
+#[derive(Debug, Clone)]
+pub struct AnalysedBeam {
+    pub model: BeamModel,
+    /// The exact static solution of the beam, under the model's theory.
+    pub statics: StaticBeam,
+    /// The first `solver.modes` natural frequencies of the model.
+    pub frequencies_hz: Vec<f64>,
+    pub rigid_body_modes: usize,
+}
+
+impl AnalysedBeam {
+    /// The scenario's beam by `method`.
+    pub fn build(scenario: &Scenario, method: Method) -> Result<AnalysedBeam, AnalysisError> {
+        let model = BeamModel::build(scenario, method)?;
+        let (frequencies_hz, rigid_body_modes) =
+            model.frequencies_hz(scenario.solver.mode_count)?;
+        Ok(AnalysedBeam {
+            statics: StaticBeam::new(&scenario.beam, model.theory()),
+            model,
+            frequencies_hz,
+            rigid_body_modes,
+        })
+    }
+}
 
 /// One analysed beam, by what it was built from: all that
 /// [`AnalysedBeam::build`] reads of a scenario.

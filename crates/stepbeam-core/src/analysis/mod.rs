@@ -11,12 +11,12 @@ mod reactions;
 mod run;
 mod time_step;
 
-pub use beams::BeamCache;
+pub use beams::{AnalysedBeam, BeamCache};
 pub use model::{BeamModel, ENVELOPE_STATIONS, frequencies_hz};
 pub use reactions::SupportReaction;
 pub use run::{
-    AnalysedBeam, Analysis, Compared, Comparisons, KINEMATICS_SPREAD, KinematicsSpread, Probe,
-    ProbeStatics, Request,
+    Analysis, Compared, Comparisons, KINEMATICS_SPREAD, KinematicsSpread, Probe, ProbeStatics,
+    Request,
 };
 pub use time_step::{
     Checked, StudyResult, TIME_STEP_SPREAD, TIME_STEP_SPREAD_INERTIA,

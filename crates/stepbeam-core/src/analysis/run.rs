@@ -2,8 +2,8 @@
 
 use std::sync::Arc;
 
-use super::beams::BeamCache;
-use super::model::{BeamModel, ENVELOPE_STATIONS};
+use super::beams::{AnalysedBeam, BeamCache};
+use super::model::ENVELOPE_STATIONS;
 use super::{AnalysisError, Method};
 use crate::dynamics::{
     Envelope, ExitResponse, Kinematics, LoadComparison, LoadModel, MAX_RECORD_BYTES, MovingLoad,
@@ -106,33 +106,6 @@ pub enum ProbeStatics<'a> {
     /// Per probe, the largest static deflection under a unit force on the
     /// load's path (`None` where the beam is not held).
     Unit(&'a [Option<f64>]),
-}
-
-/// A beam analysed for transits: its model, statics and frequencies,
-/// shared by every analysis of a load on it (a study's points).
-#[derive(Debug, Clone)]
-pub struct AnalysedBeam {
-    pub model: BeamModel,
-    /// The exact static solution of the beam, under the model's theory.
-    pub statics: StaticBeam,
-    /// The first `solver.modes` natural frequencies of the model.
-    pub frequencies_hz: Vec<f64>,
-    pub rigid_body_modes: usize,
-}
-
-impl AnalysedBeam {
-    /// The scenario's beam by `method`.
-    pub fn build(scenario: &Scenario, method: Method) -> Result<AnalysedBeam, AnalysisError> {
-        let model = BeamModel::build(scenario, method)?;
-        let (frequencies_hz, rigid_body_modes) =
-            model.frequencies_hz(scenario.solver.mode_count)?;
-        Ok(AnalysedBeam {
-            statics: StaticBeam::new(&scenario.beam, model.theory()),
-            model,
-            frequencies_hz,
-            rigid_body_modes,
-        })
-    }
 }
 
 /// Everything a view of one scenario needs.

@@ -19,7 +19,8 @@
 //! a thick barrel at 100 m/s does.)
 
 use super::AnalysisError;
-use super::run::{AnalysedBeam, Analysis, with_droop};
+use super::beams::AnalysedBeam;
+use super::run::{Analysis, with_droop};
 use crate::dynamics::{ExitResponse, LoadComparison, LoadModel, ProbeHistory, TransitResult};
 use crate::scenario::Scenario;
 

@@ -374,7 +374,13 @@ impl ModeSet {
     /// The shapes tabulated for the transit (built on the first call), or
     /// `None` where the table would be too large to keep.
     pub fn table(&self) -> Option<&ShapeTable> {
-        self.table.get_or_init(|| ShapeTable::build(self)).as_ref()
+        self.table
+            .get_or_init(|| {
+                ShapeTable::build(&self.segments, &self.omegas_rad_s(), |i, segment, x_m| {
+                    self.exact_state(i, self.locate_in(segment, x_m))
+                })
+            })
+            .as_ref()
     }
 
     /// ωᵢ² and the muzzle's rows.
@@ -396,10 +402,6 @@ impl ModeSet {
                 muzzle.iter().map(|m| m.slope).collect(),
             ],
         }
-    }
-
-    pub(super) fn segment_pieces(&self) -> &[SegmentPieces] {
-        &self.segments
     }
 
     /// The state [y, θ, M, Q] of mode `index` at a located point, exactly.

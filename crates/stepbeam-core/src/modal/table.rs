@@ -3,7 +3,7 @@
 //! mode's state [y, θ, M, Q] about the piece's centre, stored mode-fastest
 //! so that one Horner sweep evaluates all the modes at once.
 //!
-//! The exact evaluation ([`ModeSet::values_at`]) carries the state through
+//! The exact evaluation (`ModeSet::values_at`) carries the state through
 //! T(ω, ξ) by a power series per mode; the transit asks for all the modes at
 //! one point hundreds of times, and the table's sweep costs a few vector
 //! multiply-adds per mode instead. The polynomial's coefficients are exact
@@ -14,7 +14,7 @@
 
 use nalgebra::Vector4;
 
-use super::shapes::ModeSet;
+use super::pieces::SegmentPieces;
 
 /// The polynomials' degree.
 const DEGREE: usize = 7;
@@ -99,15 +99,21 @@ pub struct ShapeTable {
 }
 
 impl ShapeTable {
-    /// The table of `set`, or `None` where it would take more than
-    /// [`MAX_TABLE_BYTES`].
-    pub fn build(set: &ModeSet) -> Option<ShapeTable> {
-        let n = set.len();
+    /// The table of the modes `omegas` (rad/s) on the segments `pieces`,
+    /// each mode's exact state at a point given by `exact_state(mode,
+    /// segment, x_m)`; `None` where it would take more than
+    /// [`MAX_TABLE_BYTES`]. (The mode set passes its own evaluation, so
+    /// that the table needs nothing of it.)
+    pub fn build(
+        pieces_of: &[SegmentPieces],
+        omegas: &[f64],
+        exact_state: impl Fn(usize, usize, f64) -> Vector4<f64>,
+    ) -> Option<ShapeTable> {
+        let n = omegas.len();
         let groups = n.div_ceil(LANES);
-        let omegas = set.omegas_rad_s();
         let mut segments = Vec::new();
         let mut pieces = 0;
-        for s in set.segment_pieces() {
+        for s in pieces_of {
             let length = s.piece_length_m * s.piece_count as f64;
             let wavenumber = omegas
                 .iter()
@@ -139,14 +145,13 @@ impl ShapeTable {
         }
         let block = groups * GROUP;
         let mut coefficients = vec![0.0; pieces * block];
-        for (si, (seg, s)) in segments.iter().zip(set.segment_pieces()).enumerate() {
+        for (si, (seg, s)) in segments.iter().zip(pieces_of).enumerate() {
             for p in 0..seg.piece_count {
                 let centre = seg.x_start_m + (p as f64 + 0.5) * seg.piece_length_m;
-                let location = set.locate_in(si, centre);
                 let out = &mut coefficients[(seg.first_piece + p) * block..][..block];
                 let eq = &s.equations;
                 for (i, &omega) in omegas.iter().enumerate() {
-                    let mut z = set.exact_state(i, location);
+                    let mut z = exact_state(i, si, centre);
                     let a = eq.system_matrix(omega);
                     let shear_inertia = eq.shear_compliance * eq.mass_per_length * omega * omega;
                     let mut factorial = 1.0;
@@ -410,7 +415,8 @@ mod tests {
     #[test]
     fn the_deflection_alone_is_the_full_sweeps() {
         let beam = crate::model::Beam::paper_table1();
-        let set = ModeSet::compute(&beam, crate::model::BeamTheory::Timoshenko, 7).expect("modes");
+        let set = super::super::ModeSet::compute(&beam, crate::model::BeamTheory::Timoshenko, 7)
+            .expect("modes");
         let table = set.table().expect("a table");
         for (segment, x) in [(0, 0.0), (0, 0.31), (2, 1.9), (4, 4.0)] {
             let (mut full, mut alone) = (ModeRows::zeros(7), ModeRows::zeros(7));

@@ -93,7 +93,7 @@ pub(super) fn reactions_basis() -> Matrix4x2<f64> {
 }
 
 /// Sweeps at ω, keeping every joint's basis and the way back (a shape's
-/// sweep; the root finder's evaluations take [`super::compound`]).
+/// sweep; the root finder's evaluations take the compound matrices, `compound.rs`).
 pub fn sweep(disc: &Discretization, omega: f64) -> TransferSweep {
     // The same operations either way (nothing is fused): AVX2 where the
     // CPU has it.
