@@ -516,20 +516,30 @@ fn count_near(disc: &Discretization, omega: f64, mode: usize) -> Result<Known, M
 /// How many of the narrowing's trials the estimate places.
 const GUIDED_NARROWINGS: usize = 3;
 
-/// The first trial: where the estimate puts one mode more than `count`
+/// The first trial: where the estimate puts 1.3 modes more than `count`
 /// (above the count-th frequency of every uniform beam, and of most
-/// stepped ones), else the bound below.
+/// stepped ones), else the bound below. Off the estimate's whole, half and
+/// quarter numbers: at those lie a uniform beam's natural frequencies
+/// exactly (pinned–pinned at whole ones, clamped–clamped at halves), and
+/// a bracket whose top is a root to rounding lost that root's neighbour (a
+/// pinned–pinned beam of 1.45 µm gave its 37th frequency as its 36th), or
+/// a part clamped at a joint could not be counted there.
 fn first_trial(estimate: &ModeCountEstimate, beam: &Beam, count: usize) -> f64 {
     estimate
-        .frequency_at(count as f64 + 1.0, 1.0)
+        .frequency_at(count as f64 + TRIAL_OFFSET, 1.0)
         .unwrap_or_else(|| initial_upper_bound(beam, count))
 }
 
+/// How far above a whole count of half-wavelengths the trials are put: no
+/// multiple of a quarter (see [`first_trial`]).
+const TRIAL_OFFSET: f64 = 1.3;
+
 /// The next trial above `omega`, where `missing` more frequencies were
-/// wanted: that many more half-wavelengths and one to spare where that is
-/// at least 10 % higher, else twice `omega` (the trials grow without bound).
+/// wanted: that many more half-wavelengths and 1.3 to spare (off the
+/// estimate's quarter numbers, as [`first_trial`]) where that is at least
+/// 10 % higher, else twice `omega` (the trials grow without bound).
 fn next_trial_above(estimate: &ModeCountEstimate, omega: f64, missing: usize) -> f64 {
-    let wanted = estimate.at(omega) + missing as f64 + 1.0;
+    let wanted = estimate.at(omega).round() + missing as f64 + TRIAL_OFFSET;
     match estimate.frequency_at(wanted, omega) {
         Some(w) if w > 1.1 * omega => w,
         _ => 2.0 * omega,

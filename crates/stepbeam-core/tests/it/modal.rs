@@ -718,3 +718,38 @@ fn rounding_does_not_pick_a_mode_s_sign() {
         }
     }
 }
+
+/// However many modes are asked, the last is the beam's own: a uniform
+/// pinned–pinned Euler beam's n-th frequency is (nπ/L)²√(EI/μ), so its
+/// estimate lands the search's first trial on a natural frequency; from
+/// there the 36 modes of a 1.45 µm beam once came out as modes 1–35 and
+/// 37. Every count from 1 to 40, on it and on a beam of 2.5 m, against the
+/// closed form (1e-9).
+#[test]
+fn the_last_mode_asked_is_the_beams_own_whatever_the_count() {
+    let pinned = Supports {
+        left: Support::Pinned,
+        right: Support::Pinned,
+    };
+    for (length_m, inner_m, outer_m) in [
+        (
+            1.449_444_523_461_367_7e-6,
+            3.640_630_963_733_246e-4,
+            2.190_676_016_475_244e-3,
+        ),
+        (2.5, 0.1, 0.2),
+    ] {
+        let beam = uniform_beam(&[length_m], inner_m, outer_m, pinned);
+        let p = beam.segments[0].section();
+        let scale = (p.bending_stiffness_n_m2 / p.mass_per_length_kg_per_m).sqrt();
+        for count in 1..=40 {
+            let modes = ModeSet::compute(&beam, BeamTheory::Euler, count).expect("modes");
+            let last = modes.omegas_rad_s()[count - 1];
+            let exact = (count as f64 * PI / length_m).powi(2) * scale;
+            assert!(
+                ((last - exact) / exact).abs() < 1e-9,
+                "L = {length_m} m, {count} modes: the last is {last}, mode {count} is {exact}"
+            );
+        }
+    }
+}
