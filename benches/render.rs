@@ -52,6 +52,7 @@ fn scene() -> Scene {
         } else {
             CurveStyle::Solid
         },
+        key: None,
     };
     Scene {
         camera: OrbitCamera::framing(

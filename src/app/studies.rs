@@ -10,13 +10,13 @@ use std::sync::{Arc, Mutex};
 use std::thread::JoinHandle;
 
 use egui::{Color32, Ui};
-use egui_plot::{Line, Plot, PlotPoints, Points, Polygon};
+use egui_plot::{GridInput, GridMark, HoverPosition, Line, Plot, PlotPoints, Points, Polygon};
 
 use crate::analysis::Method;
 use crate::palette;
-use crate::plots::chart::edges;
+use crate::render::nice_ticks;
 use crate::scenario::{LoadKey, MaterialKey, Scenario, SegmentKey, SolverKey};
-use crate::studies::{Axis, Column, Parameter, Point, Sweep};
+use crate::studies::{Axis, Column, Parameter, Point, Sweep, SweepResult};
 
 /// The points of a study so far, shared with its thread.
 #[derive(Default)]
@@ -30,6 +30,8 @@ struct Shared {
 /// A study running (or run) in the background.
 struct Running {
     shared: Arc<Shared>,
+    /// The scenario the axes vary (for an export's provenance).
+    scenario: Scenario,
     columns: Vec<Column>,
     parameters: Vec<Parameter>,
     /// Each axis's values, in order.
@@ -95,6 +97,10 @@ pub struct StudyPanel {
     message: String,
     /// Frame the plot again on the next draw.
     reset_view: bool,
+    /// The plot in a window of its own, larger.
+    larger: bool,
+    /// "Export CSV…" was pressed: the window's file dialog takes it.
+    export_asked: bool,
 }
 
 impl Default for StudyPanel {
@@ -111,6 +117,8 @@ impl Default for StudyPanel {
             running: None,
             message: String::new(),
             reset_view: false,
+            larger: false,
+            export_asked: false,
         }
     }
 }
@@ -204,6 +212,7 @@ impl StudyPanel {
             .ok();
         self.running = Some(Running {
             shared,
+            scenario: scenario.clone(),
             columns,
             parameters: ranges.iter().map(|r| r.parameter).collect(),
             values,
@@ -239,6 +248,16 @@ impl StudyPanel {
                 .labelled_by(label.id)
                 .on_hover_text("A grid over two parameters, as `stepbeam sweep --vary A --vary B`");
             ui.end_row();
+            if !two
+                && self.second.is_some()
+                && self
+                    .running
+                    .as_ref()
+                    .is_some_and(|r| r.parameters.len() == 2)
+            {
+                // The heat map goes with its second parameter.
+                self.forget();
+            }
             if two && self.second.is_none() {
                 let mut r = Range {
                     parameter: Parameter::Load(LoadKey::Speed),
@@ -303,6 +322,17 @@ impl StudyPanel {
                 {
                     self.reset_view = true;
                 }
+                ui.toggle_value(&mut self.larger, "Larger")
+                    .on_hover_text("The plot in a window of its own, to size as you like");
+                if ui
+                    .small_button("Export CSV…")
+                    .on_hover_text(
+                        "The points so far, with the columns of `stepbeam sweep`'s sweep.csv",
+                    )
+                    .clicked()
+                {
+                    self.export_asked = true;
+                }
             }
         });
         let red = Color32::from_rgb(230, 60, 60);
@@ -315,11 +345,69 @@ impl StudyPanel {
         {
             ui.add(egui::Label::new(egui::RichText::new(e).color(red)).wrap());
         }
-        self.plot(ui);
+        self.plot(ui, "study plot", 220.0);
+        if self.larger && self.running.is_some() {
+            let mut open = true;
+            egui::Window::new("Study")
+                .open(&mut open)
+                .default_size([820.0, 600.0])
+                .resizable(true)
+                .show(ui.ctx(), |ui| {
+                    let height = (ui.available_height() - 60.0).max(200.0);
+                    self.plot(ui, "study plot, larger", height);
+                });
+            self.larger = open;
+        }
         start
     }
 
-    fn plot(&mut self, ui: &mut Ui) {
+    /// Whether "Export CSV…" was pressed since the last ask (once).
+    pub fn take_export_request(&mut self) -> bool {
+        std::mem::take(&mut self.export_asked)
+    }
+
+    /// The points so far as `stepbeam sweep`'s CSV (in grid order), after
+    /// a `#` line of provenance or, without `comment_line`, with it beside
+    /// the file; the number of points written.
+    pub fn export_to(&self, path: &std::path::Path, comment_line: bool) -> Result<usize, String> {
+        let Some(r) = &self.running else {
+            return Err("no study has run yet".into());
+        };
+        let mut points: Vec<Point> = r
+            .shared
+            .points
+            .lock()
+            .map_err(|_| "the study's points are not readable".to_string())?
+            .clone();
+        points.sort_by_key(|p| p.index);
+        let result = SweepResult {
+            axes: r
+                .parameters
+                .iter()
+                .zip(&r.values)
+                .map(|(&parameter, values)| Axis {
+                    parameter,
+                    values: values.clone(),
+                })
+                .collect(),
+            columns: r.columns.clone(),
+            cancelled: points.len() < r.total,
+            total: r.total,
+            muzzle_moves: !r.scenario.beam.supports.right_end_held(),
+            points,
+        };
+        let provenance = crate::provenance::Provenance::new(&r.scenario, "the window's study");
+        let comment = if comment_line {
+            provenance.line()
+        } else {
+            crate::export::write_sidecar(path, &provenance).map_err(|e| e.to_string())?;
+            String::new()
+        };
+        crate::export::write_sweep(path, &comment, &result).map_err(|e| e.to_string())?;
+        Ok(result.points.len())
+    }
+
+    fn plot(&mut self, ui: &mut Ui, id: &str, height: f32) {
         let Some(r) = &self.running else {
             return;
         };
@@ -342,8 +430,8 @@ impl StudyPanel {
         let unresolved = points.iter().filter(|p| p.2).count();
         let label = r.columns[k].label.clone();
         let axis_name = |p: Parameter| p.axis_label();
-        let mut plot = Plot::new("study plot")
-            .height(220.0)
+        let mut plot = Plot::new(id)
+            .height(height)
             .x_axis_label(axis_name(r.parameters[0]))
             .y_axis_label(match r.parameters.get(1) {
                 Some(&p) => axis_name(p),
@@ -351,14 +439,28 @@ impl StudyPanel {
             })
             // The wheel scrolls the panel; Ctrl and the wheel, or a drag,
             // zoom and pan; double-click frames.
-            .allow_scroll(false)
-            .x_axis_formatter(|mark, _| crate::text::number_to(mark.value, 4))
-            .y_axis_formatter(|mark, _| crate::text::number_to(mark.value, 4));
+            .allow_scroll(false);
         if std::mem::take(&mut self.reset_view) {
             plot = plot.reset();
         }
         match r.parameters.len() {
             1 => {
+                // About six round ticks an axis, each labelled.
+                let name = label.clone();
+                let plot = plot
+                    .x_grid_spacer(round_ticks)
+                    .y_grid_spacer(round_ticks)
+                    .x_axis_formatter(|mark, _| crate::text::number_to(mark.value, 4))
+                    .y_axis_formatter(|mark, _| crate::text::number_to(mark.value, 4))
+                    .label_formatter(move |hover| {
+                        let p = hover_position(hover);
+                        Some(format!(
+                            "{} = {}\n{name} = {}",
+                            r.parameters[0],
+                            crate::text::number_to(p.x, 4),
+                            crate::text::number_to(p.y, 4)
+                        ))
+                    });
                 let mut xy: Vec<[f64; 2]> = points.iter().map(|(v, y, _)| [v[0], *y]).collect();
                 xy.sort_by(|a, b| a[0].total_cmp(&b[0]));
                 let loose: Vec<[f64; 2]> = points
@@ -385,17 +487,54 @@ impl StudyPanel {
                     .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| {
                         (lo.min(p.1), hi.max(p.1))
                     });
-                let (ex, ey) = (edges(&r.values[0]), edges(&r.values[1]));
-                let cell = |values: &[f64], edges: &[f64], v: f64| {
-                    values
-                        .iter()
-                        .position(|&c| c == v)
-                        .map(|i| (edges[i], edges[i + 1]))
+                // Cells of one size by index, ticked at the values computed:
+                // a grid of 5, 10, 20, 50 kg is four rows of one height.
+                let (xs, ys) = (r.values[0].clone(), r.values[1].clone());
+                let index_of = |values: &[f64], v: f64| values.iter().position(|&c| c == v);
+                let cell = |values: &[f64], v: f64| {
+                    index_of(values, v).map(|i| (i as f64 - 0.5, i as f64 + 0.5))
                 };
+                let (tick_xs, tick_ys) = (xs.clone(), ys.clone());
+                let (label_xs, label_ys) = (xs.clone(), ys.clone());
+                let grid: Vec<(usize, usize, f64)> = points
+                    .iter()
+                    .filter_map(|(v, value, _)| {
+                        Some((index_of(&xs, v[0])?, index_of(&ys, v[1])?, *value))
+                    })
+                    .collect();
+                let (px, py, name) = (r.parameters[0], r.parameters[1], label.clone());
+                let plot = plot
+                    .x_grid_spacer(move |input| index_ticks(input, tick_xs.len()))
+                    .y_grid_spacer(move |input| index_ticks(input, tick_ys.len()))
+                    .x_axis_formatter(move |mark, _| value_at(&label_xs, mark.value))
+                    .y_axis_formatter(move |mark, _| value_at(&label_ys, mark.value))
+                    .label_formatter(move |hover| {
+                        // The cell under the pointer: its two values and its result.
+                        let p = hover_position(hover);
+                        let (i, j) = (p.x.round(), p.y.round());
+                        if !(i >= 0.0 && j >= 0.0) {
+                            return Some(String::new());
+                        }
+                        let (i, j) = (i as usize, j as usize);
+                        let (Some(x), Some(y)) = (xs.get(i), ys.get(j)) else {
+                            return Some(String::new());
+                        };
+                        let result = grid
+                            .iter()
+                            .find(|c| c.0 == i && c.1 == j)
+                            .map_or("not computed yet".to_string(), |c| {
+                                crate::text::number_to(c.2, 4)
+                            });
+                        Some(format!(
+                            "{px} = {}\n{py} = {}\n{name} = {result}",
+                            crate::text::number_to(*x, 4),
+                            crate::text::number_to(*y, 4)
+                        ))
+                    });
                 plot.show(ui, |plot| {
                     for (v, value, loose) in &points {
                         let (Some((x0, x1)), Some((y0, y1))) =
-                            (cell(&r.values[0], &ex, v[0]), cell(&r.values[1], &ey, v[1]))
+                            (cell(&r.values[0], v[0]), cell(&r.values[1], v[1]))
                         else {
                             continue;
                         };
@@ -443,26 +582,99 @@ impl StudyPanel {
 const UNRESOLVED: &str = "unresolved in Δt";
 const UNRESOLVED_COLOUR: Color32 = Color32::from_rgb(240, 120, 30);
 
-/// The heat map's colour scale: its result's name, the lowest value, a
-/// bar of the colours, the highest.
+/// The heat map's colour scale: its result's name, then a bar of the
+/// colours ticked at round values between the lowest and the highest.
 fn colour_scale(ui: &mut Ui, label: &str, lo: f64, hi: f64) {
     ui.label(label);
-    ui.horizontal(|ui| {
-        ui.label(crate::text::number_to(lo, 4));
-        let (rect, _) = ui.allocate_exact_size(egui::vec2(120.0, 12.0), egui::Sense::hover());
-        let steps = 24;
-        for k in 0..steps {
-            let [r, g, b] = palette::viridis(k as f64 / (steps - 1) as f64);
-            let x0 = rect.left() + rect.width() * k as f32 / steps as f32;
-            let x1 = rect.left() + rect.width() * (k + 1) as f32 / steps as f32;
-            ui.painter().rect_filled(
-                egui::Rect::from_min_max(egui::pos2(x0, rect.top()), egui::pos2(x1, rect.bottom())),
-                0.0,
-                Color32::from_rgb(r, g, b),
-            );
+    let width = ui.available_width().clamp(160.0, 320.0);
+    let (rect, _) = ui.allocate_exact_size(egui::vec2(width, 30.0), egui::Sense::hover());
+    let bar = egui::Rect::from_min_size(rect.min, egui::vec2(width, 12.0));
+    let steps = 48;
+    for k in 0..steps {
+        let [r, g, b] = palette::viridis(k as f64 / (steps - 1) as f64);
+        let x0 = bar.left() + bar.width() * k as f32 / steps as f32;
+        let x1 = bar.left() + bar.width() * (k + 1) as f32 / steps as f32;
+        ui.painter().rect_filled(
+            egui::Rect::from_min_max(egui::pos2(x0, bar.top()), egui::pos2(x1, bar.bottom())),
+            0.0,
+            Color32::from_rgb(r, g, b),
+        );
+    }
+    let ink = ui.visuals().text_color();
+    for t in nice_ticks(lo, hi, 5)
+        .into_iter()
+        .filter(|t| *t >= lo && *t <= hi)
+    {
+        let x = bar.left() + bar.width() * ((t - lo) / (hi - lo).max(f64::MIN_POSITIVE)) as f32;
+        ui.painter().line_segment(
+            [
+                egui::pos2(x, bar.bottom()),
+                egui::pos2(x, bar.bottom() + 4.0),
+            ],
+            egui::Stroke::new(1.0, ink),
+        );
+        ui.painter().text(
+            egui::pos2(x, bar.bottom() + 5.0),
+            egui::Align2::CENTER_TOP,
+            crate::text::number_to(t, 4),
+            egui::FontId::proportional(11.0),
+            ink,
+        );
+    }
+}
+
+/// Where the pointer is, near a point or not.
+fn hover_position(hover: &HoverPosition<'_>) -> egui_plot::PlotPoint {
+    match hover {
+        HoverPosition::NearDataPoint { position, .. } | HoverPosition::Elsewhere { position } => {
+            *position
         }
-        ui.label(crate::text::number_to(hi, 4));
-    });
+    }
+}
+
+/// About six round ticks over the visible range, all of one weight (so
+/// that each is labelled).
+fn round_ticks(input: GridInput) -> Vec<GridMark> {
+    let (lo, hi) = input.bounds;
+    let ticks = nice_ticks(lo, hi, 6);
+    let step = match ticks.as_slice() {
+        [a, b, ..] => b - a,
+        _ => (hi - lo).abs().max(f64::MIN_POSITIVE),
+    };
+    ticks
+        .into_iter()
+        .map(|value| GridMark {
+            value,
+            step_size: step,
+        })
+        .collect()
+}
+
+/// Ticks at whole indices (a heat map's cells), every one up to ten of
+/// them, else every few.
+fn index_ticks(input: GridInput, count: usize) -> Vec<GridMark> {
+    let every = count.div_ceil(10).max(1);
+    let (lo, hi) = input.bounds;
+    (0..count)
+        .step_by(every)
+        .map(|i| i as f64)
+        .filter(|&v| v >= lo - 0.5 && v <= hi + 0.5)
+        .map(|value| GridMark {
+            value,
+            step_size: every as f64,
+        })
+        .collect()
+}
+
+/// The computed value at a whole index `at`, as a tick reads; nothing
+/// between.
+fn value_at(values: &[f64], at: f64) -> String {
+    let i = at.round();
+    if (at - i).abs() < 1e-6 && i >= 0.0 && (i as usize) < values.len() {
+        crate::text::number_to(values[i as usize], 4)
+    } else {
+        String::new()
+    }
 }
 
 /// The rows of one axis: the parameter, from, to, steps.

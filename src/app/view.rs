@@ -59,6 +59,8 @@ pub struct ViewState {
     pub show_previous: bool,
     /// The analysis shown before the last change of the scenario.
     pub previous: Option<Arc<Analysis>>,
+    /// A scenario from outside was set: its first frame starts afresh.
+    afresh: bool,
     /// The analysis shown when a drag began: every change the drag makes is
     /// a change from it, not from the drag's last step.
     before_drag: Option<Arc<Analysis>>,
@@ -80,6 +82,7 @@ impl Default for ViewState {
             held_range_m: None,
             show_previous: true,
             previous: None,
+            afresh: false,
             before_drag: None,
             drag_ended: false,
         }
@@ -114,6 +117,30 @@ impl ViewState {
         }
     }
 
+    /// A scenario from outside (a preset, a file): nothing of the last
+    /// one carries over. No faint run of another structure, the default
+    /// framing, the exaggeration fitted again, and a held scale (still
+    /// held) taken afresh from the new scenario's first frame.
+    pub fn start_afresh(&mut self) {
+        self.camera = None;
+        self.previous = None;
+        self.before_drag = None;
+        self.drag_ended = false;
+        self.held_range_m = None;
+        self.exaggeration = Exaggeration::Auto;
+        self.afresh = true;
+    }
+
+    /// The held scale fitted again to `frame` (the presentation bar's
+    /// Re-fit: a heavy load set it, a light one now looks flat).
+    pub fn refit(&mut self, frame: Option<&Frame>) {
+        self.held_range_m = None;
+        self.exaggeration = Exaggeration::Auto;
+        if self.hold_scale {
+            self.set_hold(true, frame);
+        }
+    }
+
     /// A drag in the window began, with `shown` on screen.
     pub fn drag_began(&mut self, shown: Option<Arc<Analysis>>) {
         self.before_drag = shown;
@@ -135,7 +162,11 @@ impl ViewState {
     /// the reason returned) where it would draw the new result beyond a
     /// fifth of the beam's length.
     pub fn new_analysis(&mut self, old: Option<&Frame>, new: &Frame) -> Option<String> {
-        if let Some(old) = old
+        let changed = old.is_none_or(|old| old.analysis.scenario != new.analysis.scenario);
+        if self.afresh && changed {
+            // The first frame of a scenario from outside: no "before".
+            self.afresh = false;
+        } else if let Some(old) = old
             && old.analysis.scenario != new.analysis.scenario
         {
             let before = self

@@ -28,6 +28,8 @@ pub struct Options {
     pub source: Source,
     /// Milliseconds of the transit per second of wall time.
     pub slow_motion_ms_per_s: f64,
+    /// Or a lesson's pace: the transit lasts this many seconds on screen.
+    pub pace_s: Option<f64>,
     /// Close after this many frames (the smoke test of CI).
     pub exit_after_frames: Option<u64>,
     /// Keep each drawn frame's caption and wall time (for a test that
@@ -40,6 +42,7 @@ impl Default for Options {
         Options {
             source: Source::Preset("paper".into()),
             slow_motion_ms_per_s: super::simulation::DEFAULT_SLOW_MOTION * 1e3,
+            pace_s: None,
             exit_after_frames: None,
             log_frames: false,
         }
@@ -100,6 +103,9 @@ pub fn run(scenario: Scenario, options: Options) -> Result<Summary, WindowError>
     .map_err(|e| WindowError::NoDisplay(format!("cannot start the simulation thread: {e}")))?;
     let mut state = AppState::from_source(scenario, options.source.clone());
     state.set_slow_motion(options.slow_motion_ms_per_s);
+    if let Some(pace_s) = options.pace_s {
+        state.set_pace(Some(pace_s));
+    }
     let mut app = App {
         state,
         simulation,

@@ -25,7 +25,7 @@ pub fn execute(args: &CompareArgs, out: &mut Out<'_>) -> Result<(), CliError> {
     let f = &record.frequencies_hz;
     let frequencies = [f.fem.as_slice(), &f.timoshenko, &f.euler];
     let quantities = &record.quantities;
-    let end = scenario.beam.supports.end_names().right;
+    let end = scenario.beam.end_names().right;
     match args.scenario.format {
         Format::Csv => {
             // One long table: a row per quantity (per mode for the

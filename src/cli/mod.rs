@@ -23,7 +23,7 @@ use clap::{Args, Parser, Subcommand, ValueEnum};
 use out::{Out, say};
 
 use crate::analysis::AnalysisError;
-use crate::app::panels::{SLOW_MOTION_RANGE_MS_PER_S, Source};
+use crate::app::panels::{PACE_RANGE_S, SLOW_MOTION_RANGE_MS_PER_S, Source};
 use crate::app::window::{Options as WindowOptions, WindowError};
 use crate::dynamics::{Kinematics, LoadModel, TransitError};
 use crate::fem::{DEFAULT_ELEMENTS_PER_SEGMENT, FemError, MAX_ELEMENTS};
@@ -136,6 +136,11 @@ pub struct GuiArgs {
     /// 40 ms transit plays in 4 s.
     #[arg(long, value_name = "MS_PER_S")]
     pub slow_motion: Option<f64>,
+    /// A lesson's pace: the transit (t = 0 to the load's exit) lasts this
+    /// many seconds on screen, whatever the speed and the beam, from 0.5 to
+    /// 600 (e.g. 4; instead of --slow-motion).
+    #[arg(long, value_name = "SECONDS", conflicts_with = "slow_motion")]
+    pub pace: Option<f64>,
     /// Close after this many frames and print what was drawn (for tests).
     #[arg(long, hide = true, value_name = "N")]
     pub exit_after_frames: Option<u64>,
@@ -160,6 +165,11 @@ pub struct ModesArgs {
     /// normalised, with the nodes marked (transfer matrices only).
     #[arg(long, value_name = "DIR")]
     pub plot: Option<PathBuf>,
+    /// Start CSV files with the header, without the `#` line of provenance
+    /// (for Excel and MATLAB's default import); the provenance is then
+    /// written beside each file as NAME.provenance.json.
+    #[arg(long)]
+    pub no_comment: bool,
 }
 
 #[derive(Debug, Args)]
@@ -190,6 +200,11 @@ pub struct RunArgs {
     /// models, and the envelope along the beam.
     #[arg(long, value_name = "DIR")]
     pub plot: Option<PathBuf>,
+    /// Start CSV files with the header, without the `#` line of provenance
+    /// (for Excel and MATLAB's default import); the provenance is then
+    /// written beside each file as NAME.provenance.json.
+    #[arg(long)]
+    pub no_comment: bool,
 }
 
 /// The load and time-integration flags of `run`, `compare`, `shape` and
@@ -327,6 +342,11 @@ pub struct SweepArgs {
     /// first mode); the first --vary must be the speed.
     #[arg(long)]
     pub speed_parameter: bool,
+    /// Start CSV files with the header, without the `#` line of provenance
+    /// (for Excel and MATLAB's default import); the provenance is then
+    /// written beside each file as NAME.provenance.json.
+    #[arg(long)]
+    pub no_comment: bool,
 }
 
 /// `stepbeam paper`: the paper's studies and a report of its claims.
@@ -677,6 +697,7 @@ fn execute_to(cli: Cli, out: &mut Out<'_>) -> Result<(), CliError> {
                 scenario: None,
                 preset: None,
                 slow_motion: None,
+                pace: None,
                 exit_after_frames: None,
                 log_frames: false,
             },
@@ -726,9 +747,21 @@ fn gui(args: &GuiArgs, out: &mut Out<'_>) -> Result<(), CliError> {
             });
         }
     };
+    let (shortest, longest) = PACE_RANGE_S;
+    let pace_s = match args.pace {
+        Some(pace) if !(shortest..=longest).contains(&pace) => {
+            return Err(CliError::Flag {
+                flag: "--pace",
+                value: crate::text::number(pace),
+                reason: format!("must be from {shortest} to {longest} s for the transit"),
+            });
+        }
+        pace => pace,
+    };
     let options = WindowOptions {
         source,
         slow_motion_ms_per_s,
+        pace_s,
         exit_after_frames: args.exit_after_frames,
         log_frames: args.log_frames,
     };

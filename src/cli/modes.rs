@@ -2,7 +2,7 @@
 //! transverse translation, and (on request) the shapes as CSV and PNG.
 
 use super::out::{Out, say};
-use super::output::{beam_summary, check_stations, json_text, provenance};
+use super::output::{Stamp, beam_summary, check_stations, json_text, provenance};
 use super::{CliError, Format, ModesArgs, load_scenario};
 use crate::analysis::BeamModel;
 use crate::export;
@@ -80,7 +80,12 @@ pub fn execute(args: &ModesArgs, out: &mut Out<'_>) -> Result<(), CliError> {
         } else {
             args.stations.clone()
         };
-        export::write_mode_shapes(path, &made.line(), modes, &stations).map_err(|source| {
+        let stamp = Stamp {
+            provenance: &made,
+            no_comment: args.no_comment,
+        };
+        let comment = stamp.csv_comment(path)?;
+        export::write_mode_shapes(path, &comment, modes, &stations).map_err(|source| {
             CliError::Write {
                 path: path.display().to_string(),
                 source,

@@ -155,6 +155,32 @@ pub fn tidy(x: f64) -> f64 {
 }
 
 /// What made this output: the command line as typed.
+/// What made the outputs of one command, and how its CSV files say so.
+#[derive(Debug, Clone, Copy)]
+pub struct Stamp<'a> {
+    pub provenance: &'a Provenance,
+    /// `--no-comment`: the provenance beside each CSV file, not in it.
+    pub no_comment: bool,
+}
+
+impl Stamp<'_> {
+    /// The comment line a CSV file at `path` starts with: the provenance,
+    /// or, with `--no-comment`, none, the provenance then written beside
+    /// the file ([`crate::export::write_sidecar`]) before it.
+    pub fn csv_comment(&self, path: &std::path::Path) -> Result<String, super::CliError> {
+        if !self.no_comment {
+            return Ok(self.provenance.line());
+        }
+        crate::export::write_sidecar(path, self.provenance).map_err(|source| {
+            super::CliError::Write {
+                path: crate::export::sidecar_path(path).display().to_string(),
+                source,
+            }
+        })?;
+        Ok(String::new())
+    }
+}
+
 pub fn provenance(scenario: &Scenario) -> Provenance {
     let mut words = vec!["stepbeam".to_string()];
     words.extend(std::env::args_os().skip(1).map(|a| {

@@ -5,7 +5,7 @@ use std::collections::HashMap;
 use std::time::Instant;
 
 use super::out::{Out, say};
-use super::output::{provenance, transit_summary};
+use super::output::{Stamp, provenance, transit_summary};
 use super::sweep::write_outputs;
 use super::{CliError, PaperArgs, progress};
 use crate::files::StagedFolder;
@@ -45,7 +45,10 @@ pub fn execute(args: &PaperArgs, out: &mut Out<'_>) -> Result<(), CliError> {
             &[],
             false,
             &folder,
-            &provenance(study.sweep.base()),
+            Stamp {
+                provenance: &provenance(study.sweep.base()),
+                no_comment: false,
+            },
             &transit_summary(
                 study.sweep.base(),
                 crate::analysis::Method::TransferMatrix(crate::model::BeamTheory::Timoshenko),

@@ -3,7 +3,7 @@
 use super::flags::apply_load_flags;
 use super::out::{Out, say};
 use super::output::{
-    attachments_summary, deflection_unit, json_text, load_summary, provenance, tidy,
+    Stamp, attachments_summary, deflection_unit, json_text, load_summary, provenance, tidy,
     transit_summary, trim_number,
 };
 use super::{CliError, Format, Method, RunArgs, load_scenario};
@@ -54,6 +54,10 @@ pub fn execute(args: &RunArgs, out: &mut Out<'_>) -> Result<(), CliError> {
         .clone()
         .unwrap_or_else(|| (Envelope { points: Vec::new() }, None));
     let provenance = provenance(scenario);
+    let stamp = Stamp {
+        provenance: &provenance,
+        no_comment: args.no_comment,
+    };
     let write_error = |path: &std::path::Path| {
         let path = path.display().to_string();
         move |source| CliError::Write { path, source }
@@ -66,8 +70,8 @@ pub fn execute(args: &RunArgs, out: &mut Out<'_>) -> Result<(), CliError> {
             .collect();
         export::write_history(
             path,
-            &provenance.line(),
-            scenario.beam.supports,
+            &stamp.csv_comment(path)?,
+            &scenario.beam,
             selected,
             &histories,
         )
@@ -76,7 +80,7 @@ pub fn execute(args: &RunArgs, out: &mut Out<'_>) -> Result<(), CliError> {
     if let Some(path) = &args.envelope {
         export::write_envelope(
             path,
-            &provenance.line(),
+            &stamp.csv_comment(path)?,
             &envelope,
             static_envelope.as_deref(),
         )
@@ -167,7 +171,7 @@ impl Report<'_> {
         let mark = |model: LoadModel| if load.model == model { " *" } else { "  " };
         let heading = format!(
             "{:<34}{:>14}{}{:>14}{}",
-            format!("{} (x = L) at exit", s.beam.supports.end_names().right),
+            format!("{} (x = L) at exit", s.beam.end_names().right),
             "inertial",
             mark(LoadModel::Inertial),
             "gravity-only",
@@ -191,6 +195,9 @@ impl Report<'_> {
         row("  slope (µrad)", 1e6, |e| e.slope_rad);
         if moves {
             row("  transverse velocity (mm/s)", 1e3, |e| e.velocity_m_per_s);
+        }
+        // A launch angle is a barrel's (its projectile leaves the muzzle).
+        if moves && self.scenario.beam.end_names().barrel {
             row("  launch-angle disturbance (mrad)", 1e3, |e| {
                 e.launch_angle_disturbance_rad()
             });
@@ -217,7 +224,7 @@ impl Report<'_> {
             "(y positive along gravity; * the load model selected with --load)"
         );
         if let Some(droop) = &self.comparison.inertial.load.droop {
-            let names = s.beam.supports.end_names();
+            let names = s.beam.end_names();
             let at_end = droop.at(s.beam.length_m());
             say!(out);
             say!(

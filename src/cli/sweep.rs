@@ -7,12 +7,11 @@ use serde_json::json;
 
 use super::flags::apply_load_flags;
 use super::out::{Out, say, say_part};
-use super::output::{json_number, provenance, transit_summary};
+use super::output::{Stamp, json_number, provenance, transit_summary};
 use super::{CliError, Format, SweepArgs, load_scenario, progress};
 use crate::export;
 use crate::files::StagedFolder;
 use crate::plots::{Metric, XAxis, default_metrics, write_figures};
-use crate::provenance::Provenance;
 use crate::studies::{Axis, Sweep, SweepResult};
 
 pub fn execute(args: &SweepArgs, out: &mut Out<'_>) -> Result<(), CliError> {
@@ -82,7 +81,10 @@ pub fn execute(args: &SweepArgs, out: &mut Out<'_>) -> Result<(), CliError> {
         &metrics,
         args.no_plots,
         staged.path(),
-        &provenance(&loaded.scenario),
+        Stamp {
+            provenance: &provenance(&loaded.scenario),
+            no_comment: args.no_comment,
+        },
         &transit_summary(&loaded.scenario, loaded.method),
         x_axis.as_ref(),
     )?;
@@ -185,7 +187,12 @@ fn streamed(
     })?;
     let csv = staged.path().join("sweep.csv");
     let provenance = provenance(&loaded.scenario);
-    let (summary, took) = progress::run_streamed(sweep, "sweep", &csv, &provenance.line())?;
+    let stamp = Stamp {
+        provenance: &provenance,
+        no_comment: args.no_comment,
+    };
+    let comment = stamp.csv_comment(&csv)?;
+    let (summary, took) = progress::run_streamed(sweep, "sweep", &csv, &comment)?;
     commit_run(
         staged,
         &args.output,
@@ -263,17 +270,19 @@ pub(crate) fn write_outputs(
     metrics: &[Metric],
     no_plots: bool,
     dir: &Path,
-    provenance: &Provenance,
+    stamp: Stamp<'_>,
     beam: &str,
     x_axis: Option<&XAxis>,
 ) -> Result<Vec<std::path::PathBuf>, CliError> {
+    let provenance = stamp.provenance;
     let write_error = |source| CliError::Write {
         path: dir.display().to_string(),
         source,
     };
     std::fs::create_dir_all(dir).map_err(write_error)?;
     let csv = dir.join("sweep.csv");
-    export::write_sweep(&csv, &provenance.line(), result).map_err(|source| CliError::Write {
+    let comment = stamp.csv_comment(&csv)?;
+    export::write_sweep(&csv, &comment, result).map_err(|source| CliError::Write {
         path: csv.display().to_string(),
         source,
     })?;

@@ -10,6 +10,8 @@ use std::sync::Once;
 use plotters::coord::ranged1d::{AsRangedCoord, ValueFormatter};
 use plotters::prelude::*;
 
+use super::smooth::Smooth;
+
 /// Pixels of every plot.
 pub const SIZE: (u32, u32) = (1200, 760);
 
@@ -44,6 +46,9 @@ pub struct LineChart {
     pub series: Vec<Series>,
     /// A logarithmic x axis (a time step over decades).
     pub log_x: bool,
+    /// A deflection, positive along gravity: drawn downward, as the beam
+    /// droops and as the window draws it (the axis label says "+ down").
+    pub y_down: bool,
     /// A small line along the foot: what made the plot (the beam, the
     /// program, the scenario's digest, the command).
     pub footer: String,
@@ -113,12 +118,12 @@ fn render(
     path: &Path,
     (w, h): (u32, u32),
     footer: &str,
-    draw: impl FnOnce(DrawingArea<BitMapBackend<'_>, plotters::coord::Shift>) -> Result<(), String>,
+    draw: impl FnOnce(DrawingArea<Smooth<'_>, plotters::coord::Shift>) -> Result<(), String>,
 ) -> Result<(), PlotError> {
     fonts();
     let mut pixels = vec![255u8; (w * h * 3) as usize];
     {
-        let root = BitMapBackend::with_buffer(&mut pixels, (w, h)).into_drawing_area();
+        let root = Smooth::with_buffer(&mut pixels, (w, h)).into_drawing_area();
         let lines = footer_lines(footer, w);
         let (main, foot) = root.split_vertically(h - FOOTER_HEIGHT * lines.len().max(1) as u32);
         draw(main).map_err(|e| draw_error(path, e))?;
@@ -179,7 +184,7 @@ fn tick(v: f64) -> String {
     }
 }
 
-type Area<'a> = DrawingArea<BitMapBackend<'a>, plotters::coord::Shift>;
+type Area<'a> = DrawingArea<Smooth<'a>, plotters::coord::Shift>;
 
 /// Pixels above a chart for its title.
 const TITLE_HEIGHT: u32 = 52;
@@ -329,7 +334,7 @@ pub fn write_stacked_charts(
 }
 
 fn line_chart_on<X>(
-    root: DrawingArea<BitMapBackend<'_>, plotters::coord::Shift>,
+    root: DrawingArea<Smooth<'_>, plotters::coord::Shift>,
     chart: &LineChart,
     x: X,
     y: Range<f64>,
@@ -338,14 +343,47 @@ where
     X: AsRangedCoord<Value = f64>,
     X::CoordDescType: ValueFormatter<f64>,
 {
+    // Positive down: the values drawn negated, their ticks labelled back.
+    let flipped;
+    let (chart, y) = if chart.y_down {
+        flipped = LineChart {
+            series: chart
+                .series
+                .iter()
+                .map(|s| Series {
+                    points: s.points.iter().map(|&(x, y)| (x, -y)).collect(),
+                    ..s.clone()
+                })
+                .collect(),
+            ..chart.clone()
+        };
+        (&flipped, -y.end..-y.start)
+    } else {
+        (chart, y)
+    };
+    let sign = if chart.y_down { -1.0 } else { 1.0 };
     root.fill(&WHITE).map_err(|e| e.to_string())?;
+    // Many curves (a family over a second parameter): the legend beside
+    // the plot, every curve in it, the axis not stretched to make room.
+    let beside = chart.series.len() > SIDE_LEGEND_FROM;
+    let (root, side) = if beside {
+        let width = root.dim_in_pixel().0;
+        let (plot, side) = root.split_horizontally(width.saturating_sub(SIDE_LEGEND_WIDTH));
+        (plot, Some(side))
+    } else {
+        (root, None)
+    };
     // The plotting area's height (less the title, margins and x labels),
     // by which a legend's rows take their share.
     let plot_height_px = root
         .dim_in_pixel()
         .1
         .saturating_sub(TITLE_HEIGHT + 2 * 24 + 64);
-    let y = with_room_for_legend(chart, y, plot_height_px);
+    let y = if beside {
+        y
+    } else {
+        with_room_for_legend(chart, y, plot_height_px)
+    };
     let y_range = y.clone();
     let x_ticks = ticks_over(&padded_range(
         chart
@@ -372,7 +410,7 @@ where
         .x_label_formatter(&|v| {
             if chart.log_x { tick(*v) } else { x_ticks(v) }
         })
-        .y_label_formatter(&y_ticks)
+        .y_label_formatter(&|v| y_ticks(&(sign * v)))
         .draw()
         .map_err(|e| e.to_string())?;
     for s in &chart.series {
@@ -403,13 +441,19 @@ where
             }
             .map_err(|e| e.to_string())?;
             if k == 0 {
-                drawn
-                    .label(&s.label)
-                    .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 28, y)], style));
+                // The sample drawn as the curve is: two dashes, or a line.
+                let gap = if s.dashed { 8 } else { 0 };
+                drawn.label(&s.label).legend(move |(x, y)| {
+                    EmptyElement::at((x, y))
+                        + PathElement::new(vec![(0, 0), (10, 0)], style)
+                        + PathElement::new(vec![(10 + gap, 0), (28, 0)], style)
+                });
             }
         }
     }
-    if chart.series.len() > 1 {
+    if let Some(side) = side {
+        side_legend(&side, &chart.series)?;
+    } else if chart.series.len() > 1 {
         c.configure_series_labels()
             .background_style(WHITE.mix(0.9))
             .border_style(GRID)
@@ -419,6 +463,29 @@ where
             .map_err(|e| e.to_string())?;
     }
     root.present().map_err(|e| e.to_string())
+}
+
+/// More curves than this: the legend beside the plot.
+const SIDE_LEGEND_FROM: usize = 6;
+/// The width (pixels) of a legend beside the plot.
+const SIDE_LEGEND_WIDTH: u32 = 250;
+
+/// Every series' sample and label, a row each, down the strip beside the
+/// plot (below the title's height, so that the first row faces the plot's
+/// top).
+fn side_legend(area: &Area<'_>, series: &[Series]) -> Result<(), String> {
+    let font = (FONT, 18).into_font().color(&INK);
+    for (i, s) in series.iter().enumerate() {
+        let y = TITLE_HEIGHT as i32 + 30 + 28 * i as i32;
+        let color = RGBColor(s.color[0], s.color[1], s.color[2]);
+        let style = ShapeStyle::from(color).stroke_width(3);
+        let gap = if s.dashed { 8 } else { 0 };
+        area.draw(&PathElement::new(vec![(8, y), (18, y)], style))
+            .and_then(|()| area.draw(&PathElement::new(vec![(18 + gap, y), (36, y)], style)))
+            .and_then(|()| area.draw_text(&s.label, &font, (44, y - 10)))
+            .map_err(|e| e.to_string())?;
+    }
+    Ok(())
 }
 
 /// The corner of the plot the curves leave emptiest, for the legend (about
@@ -522,7 +589,19 @@ pub fn write_heat_map(path: &Path, map: &HeatMap) -> Result<(), PlotError> {
     } else {
         (0.0, 1.0)
     };
-    let (xe, ye) = (edges(&map.xs), edges(&map.ys));
+    // Cells of one size by index, ticked at the values computed (at most
+    // about ten of them): a grid of 5, 10, 20 and 50 kg is four rows, not
+    // bands with edges at 15, 35 and 75 kg.
+    let label_at = |values: &[f64], v: f64| -> String {
+        let i = v.round();
+        if (v - i).abs() < 1e-6 && i >= 0.0 && (i as usize) < values.len() {
+            tick(values[i as usize])
+        } else {
+            String::new()
+        }
+    };
+    let (nx, ny) = (map.xs.len().max(1), map.ys.len().max(1));
+    let (x_cells, y_cells) = (-0.5..nx as f64 - 0.5, -0.5..ny as f64 - 0.5);
     render(path, SIZE, &map.footer, |root| {
         root.fill(&WHITE).map_err(|e| e.to_string())?;
         let (main, bar) = root.split_horizontally(SIZE.0 - 180);
@@ -531,7 +610,7 @@ pub fn write_heat_map(path: &Path, map: &HeatMap) -> Result<(), PlotError> {
             .margin(24)
             .x_label_area_size(64)
             .y_label_area_size(110)
-            .build_cartesian_2d(xe[0]..xe[xe.len() - 1], ye[0]..ye[ye.len() - 1])
+            .build_cartesian_2d(x_cells, y_cells)
             .map_err(|e| e.to_string())?;
         c.configure_mesh()
             .disable_mesh()
@@ -540,11 +619,13 @@ pub fn write_heat_map(path: &Path, map: &HeatMap) -> Result<(), PlotError> {
             .y_desc(plain(&map.y_label))
             .label_style((FONT, 18).into_font().color(&INK))
             .axis_desc_style((FONT, 21).into_font().color(&INK))
-            .x_label_formatter(&|v| tick(*v))
-            .y_label_formatter(&|v| tick(*v))
+            // Whole indices only (plotters picks round steps of them).
+            .x_labels(nx.min(10))
+            .y_labels(ny.min(10))
+            .x_label_formatter(&|v| label_at(&map.xs, *v))
+            .y_label_formatter(&|v| label_at(&map.ys, *v))
             .draw()
             .map_err(|e| e.to_string())?;
-        let nx = map.xs.len();
         c.draw_series(map.values.iter().enumerate().map(|(k, &v)| {
             let (row, col) = (k / nx, k % nx);
             let color = if v.is_finite() {
@@ -553,10 +634,8 @@ pub fn write_heat_map(path: &Path, map: &HeatMap) -> Result<(), PlotError> {
             } else {
                 RGBColor(200, 200, 200)
             };
-            Rectangle::new(
-                [(xe[col], ye[row]), (xe[col + 1], ye[row + 1])],
-                color.filled(),
-            )
+            let (x, y) = (col as f64, row as f64);
+            Rectangle::new([(x - 0.5, y - 0.5), (x + 0.5, y + 0.5)], color.filled())
         }))
         .map_err(|e| e.to_string())?;
 
@@ -599,4 +678,66 @@ pub fn write_heat_map(path: &Path, map: &HeatMap) -> Result<(), PlotError> {
         .map_err(|e| e.to_string())?;
         root.present().map_err(|e| e.to_string())
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{HeatMap, write_heat_map};
+
+    fn read_png(path: &std::path::Path) -> (u32, u32, Vec<u8>) {
+        let decoder = png::Decoder::new(std::io::BufReader::new(
+            std::fs::File::open(path).expect("written"),
+        ));
+        let mut reader = decoder.read_info().expect("a PNG");
+        let mut pixels = vec![0; reader.output_buffer_size().expect("a size")];
+        let info = reader.next_frame(&mut pixels).expect("a frame");
+        (info.width, info.height, pixels)
+    }
+
+    /// A grid of four uneven masses (5, 10, 20, 50 kg) is drawn as four
+    /// rows of one height, not as bands with edges halfway between the
+    /// values (which made the 50 kg row six times the 5 kg one).
+    #[test]
+    fn a_heat_maps_values_are_cells_of_one_size() {
+        let path = std::env::temp_dir().join(format!("stepbeam-map-{}.png", std::process::id()));
+        let (xs, ys) = (vec![100.0, 200.0, 300.0], vec![5.0, 10.0, 20.0, 50.0]);
+        write_heat_map(
+            &path,
+            &HeatMap {
+                title: "map".into(),
+                x_label: "speed (m/s)".into(),
+                y_label: "mass (kg)".into(),
+                value_label: "value".into(),
+                // Each row its own value, so that a row is one colour.
+                values: (0..12).map(|k| (k / 3) as f64).collect(),
+                xs,
+                ys,
+                footer: String::new(),
+            },
+        )
+        .expect("drawn");
+        let (w, h, pixels) = read_png(&path);
+        // Down a column through the middle of the map, where the colour
+        // changes: the rows' edges.
+        let x = w / 3;
+        let colour = |y: u32| {
+            let i = ((y * w + x) * 3) as usize;
+            [pixels[i], pixels[i + 1], pixels[i + 2]]
+        };
+        let changes: Vec<u32> = (1..h).filter(|&y| colour(y) != colour(y - 1)).collect();
+        // The map's top and bottom edges and the three between the rows.
+        assert!(changes.len() >= 5, "{changes:?}");
+        let rows: Vec<u32> = changes
+            .windows(2)
+            .map(|p| p[1] - p[0])
+            .filter(|&d| d > 20)
+            .collect();
+        assert_eq!(rows.len(), 4, "{changes:?}");
+        let (lo, hi) = (
+            rows.iter().min().expect("rows"),
+            rows.iter().max().expect("rows"),
+        );
+        assert!(hi - lo <= 2, "rows {rows:?} px");
+        let _ = std::fs::remove_file(path);
+    }
 }

@@ -258,6 +258,7 @@ pub fn write_figures(
                         y_label: y_label.clone(),
                         series,
                         log_x: log_axis(axis.parameter, &axis.values),
+                        y_down: false,
                         footer: footer.to_string(),
                     },
                 )?;
@@ -265,7 +266,8 @@ pub fn write_figures(
             }
             [a, b] => {
                 // The family: one curve per chosen value of the second axis.
-                let picks = chosen(b, 10);
+                // Up to 16, each in the legend (beside the plot past six).
+                let picks = chosen(b, 16);
                 let series = picks
                     .iter()
                     .enumerate()
@@ -304,6 +306,7 @@ pub fn write_figures(
                         y_label: y_label.clone(),
                         series,
                         log_x: log_axis(a.parameter, &a.values),
+                        y_down: false,
                         footer: footer.to_string(),
                     },
                 )?;

@@ -5,6 +5,7 @@
 pub mod chart;
 pub mod figures;
 pub mod shapes;
+mod smooth;
 
 pub use chart::PlotError;
 pub use figures::{Metric, XAxis, default_metrics, write_figures};

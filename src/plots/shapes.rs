@@ -88,6 +88,7 @@ pub fn write_mode_plots(
                 y_label: "shape / its largest value".into(),
                 series,
                 log_x: false,
+                y_down: false,
                 footer: format!("{beam} · {footer}"),
             },
         )?;
@@ -128,7 +129,7 @@ pub fn write_transit_plots(
     footer: &str,
 ) -> Result<Vec<PathBuf>, PlotError> {
     let footer = format!("{beam} · {footer}");
-    let names = analysis.scenario.beam.supports.end_names();
+    let names = analysis.scenario.beam.end_names();
     let (inertial, gravity) = (&analysis.transits.inertial, &analysis.transits.gravity_only);
     let times = [inertial.times_s.as_slice(), gravity.times_s.as_slice()];
     let mut written = Vec::new();
@@ -140,16 +141,14 @@ pub fn write_transit_plots(
         let largest = values.iter().flatten().fold(0.0_f64, |m, v| m.max(v.abs()));
         let (unit, scale) = deflection_unit(largest);
         let path = dir.join(format!("{}-deflection.png", names.right.replace(' ', "-")));
-        write_line_chart(
+        write_history_pair(
             &path,
-            &LineChart {
-                title: format!("The {}'s deflection, {what}", names.right),
-                x_label: "time t (ms)".into(),
-                y_label: format!("deflection ({unit}, + along gravity)"),
-                series: both_models(names.right, times, [&values[0], &values[1]], scale),
-                log_x: false,
-                footer: footer.clone(),
-            },
+            &format!("The {}'s deflection, {what}", names.right),
+            both_models(names.right, times, [&values[0], &values[1]], scale),
+            unit,
+            [&values[0], &values[1]],
+            times,
+            &footer,
         )?;
         written.push(path);
     }
@@ -166,16 +165,14 @@ pub fn write_transit_plots(
         let (unit, scale) = deflection_unit(largest);
         let x = crate::text::number(probe.x_m);
         let path = dir.join(format!("point-{}-deflection.png", j + 1));
-        write_line_chart(
+        write_history_pair(
             &path,
-            &LineChart {
-                title: format!("Deflection at x = {x} m, {what}"),
-                x_label: "time t (ms)".into(),
-                y_label: format!("deflection ({unit}, + along gravity)"),
-                series: both_models(&format!("x = {x} m"), times, values, scale),
-                log_x: false,
-                footer: footer.clone(),
-            },
+            &format!("Deflection at x = {x} m, {what}"),
+            both_models(&format!("x = {x} m"), times, values, scale),
+            unit,
+            values,
+            times,
+            &footer,
         )?;
         written.push(path);
     }
@@ -218,7 +215,7 @@ pub fn write_transit_plots(
             panel(
                 Field::Deflection,
                 &format!("Envelope, {model} load, {what}: deflection"),
-                format!("y ({unit}, + along gravity)"),
+                format!("y ({unit}, + down, along gravity)"),
                 scale,
             ),
             panel(Field::Moment, "bending moment", "M (kN·m)".into(), 1e-3),
@@ -231,12 +228,63 @@ pub fn write_transit_plots(
     Ok(written)
 }
 
+/// A deflection's history under both load models (`series`, in `unit`),
+/// and below it, on its own axis, the inertial minus the gravity-only one:
+/// the two curves lie within a few per cent of each other, and λ_I is
+/// their difference.
+fn write_history_pair(
+    path: &Path,
+    title: &str,
+    series: Vec<Series>,
+    unit: &str,
+    values_m: [&[f64]; 2],
+    times_s: [&[f64]; 2],
+    footer: &str,
+) -> Result<(), PlotError> {
+    // The two records share their time steps up to the shorter's end.
+    let steps = values_m[0].len().min(values_m[1].len());
+    let difference_m: Vec<f64> = (0..steps)
+        .map(|k| values_m[0][k] - values_m[1][k])
+        .collect();
+    let largest = difference_m.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+    let (difference_unit, difference_scale) = deflection_unit(largest);
+    let history = |title: &str, y_label: String, series: Vec<Series>| LineChart {
+        title: title.to_string(),
+        x_label: "time t (ms)".into(),
+        y_label,
+        series,
+        log_x: false,
+        y_down: true,
+        footer: String::new(),
+    };
+    let charts = [
+        history(title, format!("deflection ({unit}, + down)"), series),
+        history(
+            "inertial minus gravity only",
+            format!("difference ({difference_unit}, + down)"),
+            vec![Series {
+                label: "inertial − gravity only".into(),
+                color: palette::INERTIAL,
+                points: times_s[0][..steps]
+                    .iter()
+                    .zip(&difference_m)
+                    .map(|(t, d)| (t * 1e3, d * difference_scale))
+                    .collect(),
+                dashed: false,
+            }],
+        ),
+    ];
+    super::chart::write_stacked_charts(path, &charts, footer)
+}
+
 /// A chart of `series` along the beam (x in m), for a stack whose footer
 /// is drawn once below it.
 fn along_beam(title: &str, y_label: String, series: Vec<Series>) -> LineChart {
     LineChart {
         title: title.to_string(),
         x_label: "x along the beam (m)".into(),
+        // A deflection's label says "+ down": drawn so.
+        y_down: y_label.contains("+ down"),
         y_label,
         series,
         log_x: false,
@@ -271,7 +319,7 @@ pub fn write_beam_at(
     let charts = [
         panel(
             &format!("The beam at {when}: deflection"),
-            format!("y ({unit}, + along gravity)"),
+            format!("y ({unit}, + down, along gravity)"),
             &|p| p.deflection_m * scale,
             palette::INERTIAL,
         ),

@@ -68,6 +68,7 @@ pub fn mode_scene(
                 .map(|p| (p.0, normalised(p.1, peak)))
                 .collect(),
             style: CurveStyle::Solid,
+            key: None,
         },
         PlotCurve {
             label: "ψ(x) / max |ψ|, section rotation".into(),
@@ -77,6 +78,7 @@ pub fn mode_scene(
                 .map(|p| (p.0, normalised(p.2, peak_rotation)))
                 .collect(),
             style: CurveStyle::Dashed,
+            key: None,
         },
     ];
     let marks_x = if peak > 0.0 {

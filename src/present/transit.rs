@@ -8,8 +8,8 @@ use crate::analysis::{Analysis, Probe};
 use crate::dynamics::{LoadModel, TransitResult};
 use crate::palette;
 use crate::render::{
-    BeamGeometry, CurveStyle, OrbitCamera, Plot, PlotCurve, ProbeMarker, Quantity, Scene, Snapshot,
-    ViewShape, probe_label,
+    BeamGeometry, CurveStyle, LegendKey, OrbitCamera, Plot, PlotCurve, ProbeMarker, Quantity,
+    Scene, Snapshot, ViewShape, probe_label,
 };
 use crate::text;
 
@@ -134,6 +134,7 @@ struct Source<'a> {
     label: String,
     color: [u8; 3],
     style: CurveStyle,
+    key: Option<LegendKey>,
     times_s: &'a [f64],
     values: Series<'a>,
 }
@@ -158,6 +159,7 @@ impl Source<'_> {
             color: self.color,
             points: up_to(self.times_s, self.values(), until_s),
             style: self.style,
+            key: self.key.clone(),
         }
     }
 }
@@ -223,7 +225,7 @@ fn comparisons<'a>(analysis: &'a Analysis, curves: &[Curve]) -> Vec<Comparison<'
 /// comparisons asked; and the points plotted.
 fn sources<'a>(analysis: &'a Analysis, curves: &[Curve]) -> (Vec<Source<'a>>, Vec<f64>) {
     let selected = analysis.scenario.load.model;
-    let names = analysis.scenario.beam.supports.end_names();
+    let names = analysis.scenario.beam.end_names();
     let length = analysis.scenario.beam.length_m();
     let models = comparisons(analysis, curves);
     let muzzle = analysis.muzzle_moves() && !models.is_empty();
@@ -240,6 +242,16 @@ fn sources<'a>(analysis: &'a Analysis, curves: &[Curve]) -> (Vec<Source<'a>>, Ve
             CurveStyle::Dashed
         }
     };
+    // Beyond the two load models (a theory compared too), the curves are
+    // told apart as a table is: each model by its line style, each place
+    // by its colour, and the legend lists each once.
+    let grouped = models.len() > 2;
+    let grouped_style = |c: &Comparison, own: bool| match c.name {
+        "Euler–Bernoulli" => CurveStyle::Dotted,
+        "finite elements" => CurveStyle::DashDot,
+        _ if own => CurveStyle::Solid,
+        _ => CurveStyle::Dashed,
+    };
     if muzzle {
         for (i, c) in models.iter().enumerate() {
             let (name, color, result, model) = (c.name, c.color, c.result, c.model);
@@ -248,10 +260,20 @@ fn sources<'a>(analysis: &'a Analysis, curves: &[Curve]) -> (Vec<Source<'a>>, Ve
             } else {
                 format!("{}, {name}", names.right)
             };
+            let own = i == 0 && model == selected;
             out.push(Source {
                 label,
-                color,
-                style: style(i == 0 && model == selected),
+                color: if grouped { palette::INERTIAL } else { color },
+                style: if grouped {
+                    grouped_style(c, own)
+                } else {
+                    style(own)
+                },
+                key: grouped.then(|| LegendKey {
+                    place: names.right.to_string(),
+                    model: name,
+                    main: own,
+                }),
                 times_s: &result.times_s,
                 values: Series::Muzzle(result),
             });
@@ -275,13 +297,23 @@ fn sources<'a>(analysis: &'a Analysis, curves: &[Curve]) -> (Vec<Source<'a>>, Ve
             out.push(Source {
                 label,
                 // The point's colour for its own result under either load
-                // model; another theory's colour for a comparison with it.
-                color: if std::ptr::eq(probes, &analysis.probes[..]) {
+                // model; another theory's colour for a comparison with it
+                // (grouped: the point's colour for all, styles tell them).
+                color: if grouped || std::ptr::eq(probes, &analysis.probes[..]) {
                     palette::probe(j)
                 } else {
                     color
                 },
-                style: style(own),
+                style: if grouped {
+                    grouped_style(c, own)
+                } else {
+                    style(own)
+                },
+                key: grouped.then(|| LegendKey {
+                    place: probe_label(*x),
+                    model: name,
+                    main: own,
+                }),
                 times_s: &result.times_s,
                 values: Series::Probe(&p.history(model).deflection_m),
             });
@@ -378,7 +410,7 @@ pub fn transit_scene(analysis: &Analysis, t_s: f64, settings: &SceneSettings) ->
     let scenario = &analysis.scenario;
     let geometry = beam_geometry(&scenario.beam);
     let shown = analysis.shown();
-    let names = scenario.beam.supports.end_names();
+    let names = scenario.beam.end_names();
     let length = geometry.length_m();
     let view = &settings.view;
     let (sources, plotted) = sources(analysis, &settings.curves);
@@ -426,6 +458,7 @@ pub fn transit_scene(analysis: &Analysis, t_s: f64, settings: &SceneSettings) ->
             let mut c = s.curve(t_s);
             c.label = "before the last change".into();
             c.style = CurveStyle::Faint;
+            c.key = None;
             curves.push(c);
         }
         if previous.scenario.beam == scenario.beam {

@@ -23,11 +23,19 @@ pub struct FrameLayout {
     pub plot: PlotLayout,
 }
 
+/// The height (points) the plot's panel takes on a short frame, up to half
+/// of it: the legend, the plot and its axis.
+const MIN_PLOT_PANEL_POINTS: f32 = 230.0;
+
 impl FrameLayout {
     /// The 3D view on top, the plot below, sized for a frame of `size_px`.
     pub fn new(size_px: [u32; 2], pixels_per_point: f32) -> FrameLayout {
         let size = vec2(size_px[0] as f32, size_px[1] as f32) / pixels_per_point;
-        let split = 0.60 * size.y;
+        // The plot's panel takes 40 %, and on a short frame (a projector's
+        // 720 px at the presentation's zoom) up to half, so that its legend
+        // and axes leave it a readable height.
+        let plot_panel = (0.40 * size.y).max((0.50 * size.y).min(MIN_PLOT_PANEL_POINTS));
+        let split = size.y - plot_panel;
         let viewport = Rect::from_min_size(Pos2::ZERO, vec2(size.x, split));
         let margin_left = 78.0;
         // The legend's rows go between the panel's top and this.
@@ -584,8 +592,26 @@ fn with_unit(title: &str, unit: &str) -> String {
 fn stroke_of(style: CurveStyle, c: [u8; 3]) -> Stroke {
     match style {
         CurveStyle::Solid => Stroke::new(2.4, color(c)),
-        CurveStyle::Dashed => Stroke::new(1.6, color(c)),
+        CurveStyle::Dashed | CurveStyle::Dotted | CurveStyle::DashDot => Stroke::new(1.6, color(c)),
         CurveStyle::Faint => Stroke::new(1.6, FAINT),
+    }
+}
+
+/// `points` as `style` draws them: a line, dashes, dots, or dash and dot.
+fn styled_line(out: &mut Vec<Shape>, points: &[Pos2], style: CurveStyle, stroke: Stroke) {
+    match style {
+        CurveStyle::Solid => out.push(Shape::line(points.to_vec(), PathStroke::from(stroke))),
+        CurveStyle::Dashed => out.extend(Shape::dashed_line(points, stroke, 7.0, 4.0)),
+        CurveStyle::Dotted => out.extend(Shape::dotted_line(points, stroke.color, 4.0, 1.1)),
+        // Dash, gap, dot, gap: a long and a short dash alternating.
+        CurveStyle::DashDot => out.extend(Shape::dashed_line_with_offset(
+            points,
+            stroke,
+            &[9.0, 2.0],
+            &[3.0, 3.0],
+            0.0,
+        )),
+        CurveStyle::Faint => out.extend(Shape::dashed_line(points, stroke, 4.0, 4.0)),
     }
 }
 
@@ -595,7 +621,7 @@ fn plot_curves(out: &mut Vec<Shape>, plot: &Plot, p: &PlotLayout) {
     let mut order: Vec<&PlotCurve> = plot.curves.iter().collect();
     order.sort_by_key(|c| match c.style {
         CurveStyle::Faint => 0,
-        CurveStyle::Dashed => 1,
+        CurveStyle::Dashed | CurveStyle::Dotted | CurveStyle::DashDot => 1,
         CurveStyle::Solid => 2,
     });
     for c in &order {
@@ -609,11 +635,7 @@ fn plot_curves(out: &mut Vec<Shape>, plot: &Plot, p: &PlotLayout) {
             continue;
         }
         let stroke = stroke_of(c.style, c.color);
-        match c.style {
-            CurveStyle::Solid => out.push(Shape::line(points.clone(), PathStroke::from(stroke))),
-            CurveStyle::Dashed => out.extend(Shape::dashed_line(&points, stroke, 7.0, 4.0)),
-            CurveStyle::Faint => out.extend(Shape::dashed_line(&points, stroke, 4.0, 4.0)),
-        }
+        styled_line(out, &points, c.style, stroke);
         if let Some(&last) = points.last() {
             let radius = if c.style == CurveStyle::Solid {
                 3.5
@@ -649,22 +671,72 @@ fn plot_curves(out: &mut Vec<Shape>, plot: &Plot, p: &PlotLayout) {
     }
 }
 
-/// A legend entry: its curve and its text, measured.
+/// What a legend entry shows.
+enum Swatch {
+    /// A curve: its own style and colour, label and value.
+    Curve(usize),
+    /// A model, where curves are grouped: its line style in ink.
+    Model(&'static str, CurveStyle),
+    /// A place, where curves are grouped: its colour, and the value of its
+    /// own curve (`main`).
+    Place { label: String, main: usize },
+}
+
+/// A legend entry: what it shows, measured.
 struct LegendEntry {
-    curve: usize,
+    swatch: Swatch,
     width: f32,
 }
 
 fn legend_entries(plot: &Plot, writer: &Writer) -> Vec<LegendEntry> {
-    plot.curves
-        .iter()
-        .enumerate()
-        .map(|(i, c)| LegendEntry {
-            curve: i,
-            // The swatch, the label and room for its value.
-            width: 32.0 + writer.galley(&c.label, 12.0, INK).size().x + 86.0,
-        })
-        .collect()
+    let measure = |label: &str, value: bool| {
+        32.0 + writer.galley(label, 12.0, INK).size().x + if value { 86.0 } else { 14.0 }
+    };
+    let grouped = plot.curves.iter().any(|c| c.key.is_some());
+    if !grouped {
+        return plot
+            .curves
+            .iter()
+            .enumerate()
+            .map(|(i, c)| LegendEntry {
+                swatch: Swatch::Curve(i),
+                // The swatch, the label and room for its value.
+                width: measure(&c.label, true),
+            })
+            .collect();
+    }
+    // Each model once, by its style; each place once, by its colour; the
+    // run before the last change as itself.
+    let mut entries: Vec<LegendEntry> = Vec::new();
+    let mut models: Vec<&'static str> = Vec::new();
+    for c in &plot.curves {
+        if let Some(k) = &c.key
+            && !models.contains(&k.model)
+        {
+            models.push(k.model);
+            entries.push(LegendEntry {
+                swatch: Swatch::Model(k.model, c.style),
+                width: measure(k.model, false),
+            });
+        }
+    }
+    for (i, c) in plot.curves.iter().enumerate() {
+        match &c.key {
+            Some(k) if k.main => entries.push(LegendEntry {
+                swatch: Swatch::Place {
+                    label: k.place.clone(),
+                    main: i,
+                },
+                width: measure(&k.place, true),
+            }),
+            Some(_) => {}
+            None => entries.push(LegendEntry {
+                swatch: Swatch::Curve(i),
+                width: measure(&c.label, false),
+            }),
+        }
+    }
+    entries
 }
 
 /// The entries of each legend row, filling rows of `width` points.
@@ -696,35 +768,52 @@ fn draw_legend(
     writer: &Writer,
 ) {
     let decimals = decimals_of(step_of(&nice_ticks(p.y_range.0, p.y_range.1, 5))) + 2;
+    // A curve's last value, to the axis's precision.
+    let value_of = |c: &PlotCurve| {
+        c.points
+            .last()
+            .filter(|(_, v)| plot.legend_values && v.is_finite())
+            .map_or(String::new(), |&(_, v)| {
+                let unit = if p.unit.is_empty() {
+                    String::new()
+                } else {
+                    format!(" {}", p.unit)
+                };
+                format!("  {}{unit}", fixed(v * p.unit_per_m, decimals))
+            })
+    };
     for (r, row) in rows.iter().enumerate() {
         let y = top + 17.0 * r as f32 + 4.0;
         let mut x = p.rect.left();
         for &i in row {
             let entry = &entries[i];
-            let c = &plot.curves[entry.curve];
-            let stroke = stroke_of(c.style, c.color);
             let swatch = [pos2(x, y), pos2(x + 26.0, y)];
-            match c.style {
-                CurveStyle::Solid => out.push(Shape::line_segment(swatch, stroke)),
-                _ => out.extend(Shape::dashed_line(&swatch, stroke, 5.0, 3.0)),
-            }
-            let value = c
-                .points
-                .last()
-                .filter(|(_, v)| plot.legend_values && v.is_finite())
-                .map_or(String::new(), |&(_, v)| {
-                    let unit = if p.unit.is_empty() {
-                        String::new()
-                    } else {
-                        format!(" {}", p.unit)
-                    };
-                    format!("  {}{unit}", fixed(v * p.unit_per_m, decimals))
-                });
+            let text = match &entry.swatch {
+                Swatch::Curve(k) => {
+                    let c = &plot.curves[*k];
+                    styled_line(out, &swatch, c.style, stroke_of(c.style, c.color));
+                    format!("{}{}", c.label, value_of(c))
+                }
+                Swatch::Model(model, style) => {
+                    styled_line(out, &swatch, *style, Stroke::new(1.8, INK));
+                    (*model).to_string()
+                }
+                Swatch::Place { label, main } => {
+                    let c = &plot.curves[*main];
+                    styled_line(
+                        out,
+                        &swatch,
+                        CurveStyle::Solid,
+                        stroke_of(CurveStyle::Solid, c.color),
+                    );
+                    format!("{label}{}", value_of(c))
+                }
+            };
             writer.text(
                 out,
                 pos2(x + 32.0, y),
                 Align2::LEFT_CENTER,
-                &format!("{}{value}", c.label),
+                &text,
                 12.0,
                 INK,
             );

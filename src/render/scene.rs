@@ -153,6 +153,11 @@ pub enum CurveStyle {
     Solid,
     /// A comparison (the other load model, another theory): dashed.
     Dashed,
+    /// The Euler–Bernoulli comparison where curves are told apart by style
+    /// (several points and theories): dotted.
+    Dotted,
+    /// The finite elements' comparison, likewise: dash and dot.
+    DashDot,
     /// The run before the last change: thin, pale and dashed.
     Faint,
 }
@@ -167,6 +172,22 @@ pub struct PlotCurve {
     /// (x, y) in the plot's data units (s or m; m or a ratio).
     pub points: Vec<(f64, f64)>,
     pub style: CurveStyle,
+    /// Where several points are each drawn under several models: which
+    /// point and which model the curve is, so that the legend lists each
+    /// model once by its line style and each point once by its colour.
+    pub key: Option<LegendKey>,
+}
+
+/// A curve's place in a legend of models by style and points by colour.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LegendKey {
+    /// "muzzle", "x = 2 m".
+    pub place: String,
+    /// "inertial", "Euler–Bernoulli".
+    pub model: &'static str,
+    /// The place's own result (the selected load model, the scenario's
+    /// theory): its value is the one the legend gives for the place.
+    pub main: bool,
 }
 
 /// What the plot's vertical axis measures.

@@ -211,7 +211,9 @@ fn the_exported_history_is_the_command_lines() {
     let sim = Simulation::spawn(scenario, || {}).expect("the thread starts");
     let frame = sim.wait_for_frame(WAIT, |_| true).expect("running");
     let exported = crate::support::temp_path("window-history.csv");
-    frame.write_history(&exported).expect("writes the CSV");
+    frame
+        .write_history(&exported, true)
+        .expect("writes the CSV");
     let from_cli = crate::support::temp_path("run-history.csv");
     let cli = from_cli.to_str().expect("a UTF-8 temp path");
     let out = crate::support::stepbeam(&["run", "--probe", "2", "--probe", "4", "--history", cli]);
@@ -235,6 +237,20 @@ fn the_exported_history_is_the_command_lines() {
         crate::support::csv_file(&from_cli),
         "the same rows, below the line that says what made each"
     );
+    // Without the # line: the same table from its first line, the
+    // provenance beside it.
+    let plain = crate::support::temp_path("window-history-plain.csv");
+    frame.write_history(&plain, false).expect("writes the CSV");
+    assert_eq!(
+        std::fs::read_to_string(&plain).expect("written"),
+        window_csv
+    );
+    let sidecar = stepbeam::export::sidecar_path(&plain);
+    let provenance = std::fs::read_to_string(&sidecar).expect("the sidecar");
+    assert!(provenance.contains("the window's Export"), "{provenance}");
+    for path in [plain, sidecar] {
+        let _ = std::fs::remove_file(path);
+    }
     let _ = std::fs::remove_file(exported);
     let _ = std::fs::remove_file(from_cli);
 }
@@ -846,4 +862,50 @@ fn the_window_refuses_a_rate_it_cannot_play() {
         err.contains("--slow-motion") && err.contains("real time"),
         "{err}"
     );
+}
+
+/// A lesson's pace (`gui --pace 4`): the transit, t = 0 to the exit, lasts
+/// 4 ± 0.5 s on screen whether it takes 10 ms (the paper's barrel at
+/// 400 m/s) or 750 ms (the stepped girder at 40 m/s). Measured by the
+/// frames' own clock readings, from the first frame after t = 0 to the
+/// first at the exit; the two play side by side.
+#[test]
+fn a_pace_plays_any_transit_in_the_time_set() {
+    use stepbeam::scenario::Draft;
+    let mut fast = Scenario::default();
+    fast.load.motion.speed_m_per_s = 400.0;
+    let girder = Draft::preset("stepped-girder")
+        .expect("preset")
+        .validate()
+        .expect("valid");
+    let measure = |scenario: Scenario| {
+        std::thread::spawn(move || {
+            let sim = Simulation::spawn(scenario, || {}).expect("the thread starts");
+            sim.send(Command::Pause);
+            sim.send(Command::SetPace(Some(4.0)));
+            done(&sim, "set pace");
+            sim.send(Command::Reset);
+            sim.send(Command::Play);
+            let first = sim
+                .wait_for_frame(WAIT, |f| f.playing && f.time_s > 0.0)
+                .expect("playing");
+            let exit_s = first.analysis.shown().exit_time_s;
+            let exit = sim
+                .wait_for_frame(WAIT, |f| f.time_s >= exit_s)
+                .expect("reaches the exit");
+            // From t = 0: the first frame is already one tick in.
+            let wall_s =
+                exit.at.duration_since(first.at).as_secs_f64() + first.time_s / exit_s * 4.0;
+            (exit_s, wall_s)
+        })
+    };
+    let runs = [measure(fast), measure(girder)];
+    for run in runs {
+        let (exit_s, wall_s) = run.join().expect("measured");
+        assert!(
+            (wall_s - 4.0).abs() <= 0.5,
+            "a {:.0} ms transit played in {wall_s:.3} s",
+            exit_s * 1e3
+        );
+    }
 }

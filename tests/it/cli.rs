@@ -952,3 +952,68 @@ fn self_weight_totals_are_in_every_format() {
     let plain = stdout(&stepbeam(&["run", "--format", "json"]));
     assert!(!plain.contains("self_weight"));
 }
+
+/// Built-in examples are converged examples: every preset runs with no
+/// note that its Δt or its modes do not resolve the transit (the same
+/// checks the window's message bar reports).
+#[test]
+fn every_preset_runs_converged() {
+    for preset in stepbeam_core::scenario::PRESETS {
+        let o = stepbeam(&["run", "--preset", preset.name, "--format", "json"]);
+        assert!(o.status.success(), "{}: {}", preset.name, stderr(&o));
+        let v = json(&o);
+        for note in ["time_step_spread", "kinematics_spread"] {
+            assert!(v[note].is_null(), "{}: {note} {}", preset.name, v[note]);
+        }
+    }
+}
+
+/// `--no-comment` starts every CSV file with its header (Excel's and
+/// MATLAB's default import take no `#` line) and writes the provenance the
+/// line would have held beside it, as NAME.provenance.json.
+#[test]
+fn no_comment_moves_the_provenance_beside_the_file() {
+    let dir = temp_path("no-comment");
+    std::fs::create_dir_all(&dir).expect("a folder");
+    let (with, without) = (dir.join("with.csv"), dir.join("without.csv"));
+    for (path, extra) in [(&with, None), (&without, Some("--no-comment"))] {
+        let mut args = vec!["run", "--history", path.to_str().expect("utf-8")];
+        args.extend(extra);
+        let o = stepbeam(&args);
+        assert!(o.status.success(), "{}", stderr(&o));
+    }
+    let (commented, plain) = (
+        std::fs::read_to_string(&with).expect("written"),
+        std::fs::read_to_string(&without).expect("written"),
+    );
+    let (comment, rest) = commented.split_once('\n').expect("two lines");
+    assert!(comment.starts_with("# stepbeam "), "{comment}");
+    assert_eq!(plain, rest, "the same table, without its first line");
+    assert!(!dir.join("with.provenance.json").exists());
+    let sidecar: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(dir.join("without.provenance.json")).expect("the sidecar"),
+    )
+    .expect("JSON");
+    assert_eq!(sidecar["file"], "without.csv");
+    let digest = sidecar["provenance"]["scenario_sha256"]
+        .as_str()
+        .expect("a digest");
+    assert!(comment.contains(digest), "{comment} / {sidecar}");
+    assert!(
+        sidecar["provenance"]["command"]
+            .as_str()
+            .is_some_and(|c| c.contains("--no-comment")),
+        "{sidecar}"
+    );
+}
+
+/// A pace outside 0.5–600 s, or beside a slow motion, is refused before a
+/// window opens.
+#[test]
+fn a_pace_out_of_range_is_refused() {
+    let o = stepbeam(&["gui", "--pace", "0.1"]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("--pace"), "{}", stderr(&o));
+    let o = stepbeam(&["gui", "--pace", "4", "--slow-motion", "10"]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+}

@@ -323,3 +323,139 @@ fn attachments_and_intermediate_supports_are_added_and_removed_in_the_panels() {
     let running = &h.state().editor.running.beam;
     assert!(running.attachments.is_empty() && running.intermediate_supports.is_empty());
 }
+
+/// The file dialog draws its folder, file, parent and refresh icons from
+/// emoji glyphs (🗀 🗋 ⬆ ⟲, 📂 💾 in its titles): the window's fonts have
+/// each, so none is drawn as an empty box.
+#[test]
+fn the_file_dialogs_icons_have_glyphs() {
+    let ctx = egui::Context::default();
+    let _ = ctx.run_ui(egui::RawInput::default(), |_| {});
+    let icons = "🗀🗋⬆⟲📂💾📁ℹ";
+    for c in icons.chars() {
+        let drawn = ctx.fonts_mut(|f| f.has_glyph(&egui::FontId::proportional(14.0), c));
+        assert!(drawn, "{c} (U+{:04X}) has no glyph", c as u32);
+    }
+}
+
+/// A preset starts afresh: the first frame of the new structure has no
+/// faint "before" of the last one (a barrel's 127 µm curve over a
+/// girder's), and the exaggeration is fitted again; a change after that
+/// has its "before" as always.
+#[test]
+fn a_preset_does_not_keep_the_last_structures_run() {
+    use stepbeam::app::view::Exaggeration;
+    let barrel = first_frame(Scenario::default());
+    let mut state = AppState::from_source(Scenario::default(), Source::Preset("paper".into()));
+    state.receive(barrel);
+    state.view.exaggeration = Exaggeration::Fixed(1000.0);
+    state.set_scenario(girder(), Source::Preset("stepped-girder".into()));
+    let mut bridge = first_frame(girder());
+    bridge.generation = 2;
+    state.receive(bridge.clone());
+    assert!(
+        state.view.previous.is_none(),
+        "no run of the barrel over the girder"
+    );
+    assert_eq!(state.view.exaggeration, Exaggeration::Auto);
+    // An edit of the girder: its run before is drawn.
+    let mut heavier = girder();
+    heavier.load.mass_kg *= 2.0;
+    let mut next = first_frame(heavier);
+    next.generation = 3;
+    state.receive(next);
+    let previous = state
+        .view
+        .previous
+        .as_ref()
+        .expect("the run before the edit");
+    assert_eq!(previous.scenario, bridge.analysis.scenario);
+}
+
+/// A preset chosen over unsaved edits asks before it replaces them:
+/// "Keep editing" keeps them, "Discard and load" loads the preset.
+#[test]
+fn unsaved_edits_are_not_dropped_without_asking() {
+    let mut h = harness(AppState::from_source(
+        Scenario::default(),
+        Source::Preset("paper".into()),
+    ));
+    h.run();
+    h.get_by_role_and_label(egui::accesskit::Role::Slider, "mass m")
+        .set_value_accesskit(42.0);
+    h.run();
+    assert!(h.state().edited());
+    h.state_mut()
+        .offer_scenario(girder(), Source::Preset("stepped-girder".into()));
+    h.run();
+    assert!(h.state().dialog_open(), "it asks");
+    h.get_by_label("Keep editing").click();
+    h.run();
+    assert!(h.state().edited(), "the edits stay");
+    assert_eq!(h.state().editor.draft.load.mass_kg, 42.0);
+    h.state_mut()
+        .offer_scenario(girder(), Source::Preset("stepped-girder".into()));
+    h.run();
+    h.get_by_label("Discard and load stepped-girder (preset)")
+        .click();
+    h.run();
+    assert!(!h.state().edited());
+    assert_eq!(h.state().editor.draft.load.mass_kg, girder().load.mass_kg);
+    assert!(h.state().window_title().contains("stepped-girder"));
+}
+
+/// The window's study exports what `stepbeam sweep` writes: its columns,
+/// a row per point in grid order, each computed; its provenance in the `#`
+/// line, or beside the file without it.
+#[test]
+fn a_study_exports_the_columns_of_stepbeam_sweep() {
+    use stepbeam::app::studies::StudyPanel;
+    let mut study = StudyPanel::default();
+    study.start(&Scenario::default(), || {});
+    let deadline = std::time::Instant::now() + WAIT;
+    while study.is_running() && std::time::Instant::now() < deadline {
+        std::thread::sleep(Duration::from_millis(5));
+    }
+    assert!(!study.is_running(), "the study finishes");
+    let path = temp_path("study.csv");
+    let points = study.export_to(&path, true).expect("written");
+    let text = std::fs::read_to_string(&path).expect("written");
+    let mut lines = text.lines();
+    assert!(lines.next().is_some_and(|l| l.starts_with("# stepbeam ")));
+    let header = lines.next().expect("a header");
+    let rows: Vec<&str> = lines.collect();
+    assert_eq!(rows.len(), points);
+    assert_eq!(points, study.points_done());
+    // The columns of `stepbeam sweep` over the same parameter.
+    let dir = temp_path("study-sweep");
+    let cli = crate::support::stepbeam(&[
+        "sweep",
+        "--vary",
+        "mass=5,100",
+        "--no-plots",
+        "--output",
+        dir.to_str().expect("utf-8"),
+    ]);
+    assert!(cli.status.success(), "{}", crate::support::stderr(&cli));
+    let swept = crate::support::csv_file(&dir.join("sweep.csv"));
+    assert_eq!(header, swept.lines().next().expect("a header"));
+    // In grid order (mass rising), every point computed.
+    let masses: Vec<f64> = rows
+        .iter()
+        .map(|r| {
+            r.split(',')
+                .next()
+                .expect("a mass")
+                .parse()
+                .expect("a number")
+        })
+        .collect();
+    assert!(masses.windows(2).all(|w| w[0] < w[1]), "{masses:?}");
+    assert!(rows.iter().all(|r| r.contains(",ok,")), "every point ok");
+    // Without the # line: the header first, the provenance beside.
+    let plain = temp_path("study-plain.csv");
+    study.export_to(&plain, false).expect("written");
+    let text = std::fs::read_to_string(&plain).expect("written");
+    assert_eq!(text.lines().next(), Some(header));
+    assert!(stepbeam::export::sidecar_path(&plain).exists());
+}

@@ -51,13 +51,10 @@ fn the_words_follow_the_beam() {
     for text in [&s.title, &s.subtitle, &s.plot.y_title] {
         assert!(!text.contains("muzzle"), "{text}");
     }
-    assert_eq!(
-        Scenario::default().beam.supports.end_names().right,
-        "muzzle"
-    );
+    assert_eq!(Scenario::default().beam.end_names().right, "muzzle");
     let mut pinned = Scenario::default();
     pinned.beam.supports.right = Support::Pinned;
-    let names = pinned.beam.supports.end_names();
+    let names = pinned.beam.end_names();
     assert_eq!(
         (names.left, names.right, names.barrel),
         ("left end", "right end", false)
@@ -110,8 +107,10 @@ fn held_ends_plot_each_points_comparisons() {
                 CurveStyle::Dashed,
                 probe.history(LoadModel::GravityOnly).deflection_m[k],
             ),
+            // A theory compared too: the curves go by style per model
+            // (Euler–Bernoulli dotted) and by colour per point.
             (
-                CurveStyle::Dashed,
+                CurveStyle::Dotted,
                 euler.probes[j].history(LoadModel::Inertial).deflection_m[euler
                     .transits
                     .inertial
@@ -123,6 +122,13 @@ fn held_ends_plot_each_points_comparisons() {
         for (i, (style, value)) in expected.into_iter().enumerate() {
             let curve = &s.plot.curves[3 * j + i];
             assert_eq!(curve.style, style, "{}", curve.label);
+            let key = curve.key.as_ref().expect("grouped in the legend");
+            assert_eq!(key.main, i == 0, "{}", curve.label);
+            assert_eq!(
+                curve.color,
+                s.plot.curves[3 * j].color,
+                "one colour a point"
+            );
             let last = curve.points.last().expect("points").1;
             assert_eq!(last, value, "{}", curve.label);
         }

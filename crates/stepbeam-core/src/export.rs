@@ -5,7 +5,6 @@ use std::sync::atomic::AtomicBool;
 
 use crate::dynamics::{Envelope, ProbeHistory, TransitResult};
 use crate::modal::{ModalValue, ModeSet};
-use crate::model::Supports;
 use crate::studies::{Axis, Column, Point, StreamSummary, Sweep, SweepResult};
 use crate::text::{exact, write_exact};
 
@@ -21,6 +20,36 @@ pub fn write_comment(file: &mut dyn std::io::Write, comment: &str) -> std::io::R
     writeln!(file, "# {}", comment.replace(['\n', '\r'], " "))
 }
 
+/// Where the provenance of a CSV file written without its comment line
+/// goes: beside it, `NAME.provenance.json` for `NAME.csv`.
+pub fn sidecar_path(csv: &Path) -> std::path::PathBuf {
+    csv.with_extension("provenance.json")
+}
+
+/// The provenance of the CSV file at `csv`, as JSON beside it
+/// ([`sidecar_path`]): for readers that take no comment line (Excel,
+/// MATLAB's default import), the trace the `#` line would have held.
+/// Written whole or not at all.
+pub fn write_sidecar(
+    csv: &Path,
+    provenance: &crate::provenance::Provenance,
+) -> std::io::Result<()> {
+    #[derive(serde::Serialize)]
+    struct Sidecar {
+        /// The file it describes, by name (it sits beside it).
+        file: String,
+        provenance: crate::records::ProvenanceRecord,
+    }
+    let sidecar = Sidecar {
+        file: csv
+            .file_name()
+            .map_or_else(String::new, |n| n.to_string_lossy().into_owned()),
+        provenance: provenance.into(),
+    };
+    let text = serde_json::to_string_pretty(&sidecar).map_err(std::io::Error::other)?;
+    crate::files::write_atomically(&sidecar_path(csv), |file| writeln!(file, "{text}"))
+}
+
 /// The right end's history and the histories at the observation points,
 /// one row per time step, the columns of [`crate::records::history_table`].
 /// Numbers as [`crate::text::exact`] writes them; the load's position is
@@ -28,13 +57,13 @@ pub fn write_comment(file: &mut dyn std::io::Write, comment: &str) -> std::io::R
 pub fn write_history(
     path: &Path,
     comment: &str,
-    supports: Supports,
+    beam: &crate::model::Beam,
     result: &TransitResult,
     probes: &[ProbeHistory],
 ) -> std::io::Result<()> {
     crate::files::write_atomically(path, |file| {
         write_comment(file, comment)?;
-        crate::records::history_table(supports, result, probes)
+        crate::records::history_table(beam, result, probes)
             .write_csv(&mut csv::Writer::from_writer(file))
     })
 }

@@ -199,7 +199,7 @@ impl RunOutput {
         let probes: Vec<_> = a.probes.iter().map(|p| p.history(model).clone()).collect();
         table(
             py,
-            &history_table(a.scenario.beam.supports, a.transits.of(model), &probes),
+            &history_table(&a.scenario.beam, a.transits.of(model), &probes),
         )
     }
 

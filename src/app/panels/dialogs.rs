@@ -16,6 +16,8 @@ pub enum FileTask {
     Load,
     Save,
     ExportCsv,
+    /// The study panel's points, as `stepbeam sweep`'s CSV.
+    ExportStudy,
     Screenshot,
     /// A travel table for the load (CSV).
     Travel,
@@ -25,7 +27,7 @@ impl FileTask {
     fn extension(self) -> &'static str {
         match self {
             FileTask::Load | FileTask::Save => "toml",
-            FileTask::ExportCsv | FileTask::Travel => "csv",
+            FileTask::ExportCsv | FileTask::ExportStudy | FileTask::Travel => "csv",
             FileTask::Screenshot => "png",
         }
     }
@@ -77,8 +79,15 @@ pub struct Files {
     pub folder: PathBuf,
     pub screenshot_size: ScreenshotSize,
     dialog: Option<(FileDialog, FileTask)>,
+    /// Whether an exported CSV starts with its `#` line of provenance;
+    /// without it (for Excel and MATLAB's default import) the provenance
+    /// goes beside the file, as `NAME.provenance.json`.
+    pub csv_comment_line: bool,
     /// A path that exists, waiting for "replace?".
     confirm: Option<(PathBuf, FileTask)>,
+    /// A scenario chosen (a preset, a file) while the one on screen has
+    /// unsaved edits, waiting for "discard them?".
+    discard: Option<(Box<crate::scenario::Scenario>, Source)>,
 }
 
 impl Default for Files {
@@ -87,7 +96,9 @@ impl Default for Files {
             folder: std::env::current_dir().unwrap_or_default(),
             screenshot_size: ScreenshotSize::View,
             dialog: None,
+            csv_comment_line: true,
             confirm: None,
+            discard: None,
         }
     }
 }
@@ -125,6 +136,7 @@ impl AppState {
                 }),
             ),
             FileTask::ExportCsv => (FileDialog::save_file(), Some("history.csv".to_string())),
+            FileTask::ExportStudy => (FileDialog::save_file(), Some("study.csv".to_string())),
             FileTask::Screenshot => (
                 FileDialog::save_file(),
                 next_free(&self.files.folder, "stepbeam", "png")
@@ -143,16 +155,17 @@ impl AppState {
             FileTask::Load => "Load a scenario (TOML)",
             FileTask::Save => "Save the scenario (TOML)",
             FileTask::ExportCsv => "Export the transit's history (CSV)",
+            FileTask::ExportStudy => "Export the study (CSV, the columns of stepbeam sweep)",
             FileTask::Screenshot => "Save a screenshot (PNG)",
             FileTask::Travel => "Load the load's travel curve (CSV: time_s,position_m)",
         });
-        if matches!(task, FileTask::Load | FileTask::Travel) {
-            let extension = task.extension();
-            dialog = dialog.show_files_filter(Box::new(move |p: &Path| {
-                p.extension()
-                    .is_some_and(|e| e.eq_ignore_ascii_case(extension))
-            }));
-        }
+        // Only the files of the task's type (folders are always shown), so
+        // that a save does not offer to replace a file of another kind.
+        let extension = task.extension();
+        dialog = dialog.show_files_filter(Box::new(move |p: &Path| {
+            p.extension()
+                .is_some_and(|e| e.eq_ignore_ascii_case(extension))
+        }));
         if let Some(name) = name {
             dialog = dialog.default_filename(name);
         }
@@ -182,6 +195,7 @@ impl AppState {
                 self.files.dialog = None;
             }
         }
+        self.discard_question(ctx);
         if let Some((path, task)) = self.files.confirm.clone() {
             let mut answer = None;
             egui::Modal::new(egui::Id::unique("replace?")).show(ctx, |ui| {
@@ -213,7 +227,55 @@ impl AppState {
 
     /// Whether a dialog or a question is open.
     pub fn dialog_open(&self) -> bool {
-        self.files.dialog.is_some() || self.files.confirm.is_some()
+        self.files.dialog.is_some() || self.files.confirm.is_some() || self.files.discard.is_some()
+    }
+
+    /// A scenario from outside (a preset, a file): shown at once, or, where
+    /// the one on screen has unsaved edits, once the user agrees to drop
+    /// them.
+    pub fn offer_scenario(&mut self, scenario: crate::scenario::Scenario, source: Source) {
+        if self.edited() {
+            self.files.discard = Some((Box::new(scenario), source));
+        } else {
+            self.set_scenario(scenario, source);
+        }
+    }
+
+    /// "Discard the edits?", while a scenario waits for the answer.
+    fn discard_question(&mut self, ctx: &egui::Context) {
+        let Some((_, source)) = &self.files.discard else {
+            return;
+        };
+        let (incoming, mut answer) = (source.name(), None);
+        egui::Modal::new(egui::Id::unique("discard edits?")).show(ctx, |ui| {
+            ui.heading("Discard your edits?");
+            ui.label(format!(
+                "The scenario on screen has changes that are not saved. Load {incoming} in its place?"
+            ));
+            ui.horizontal(|ui| {
+                if ui.button(format!("Discard and load {incoming}")).clicked() {
+                    answer = Some(true);
+                }
+                if ui.button("Keep editing").clicked() {
+                    answer = Some(false);
+                }
+            });
+        });
+        match answer {
+            Some(true) => {
+                if let Some((scenario, source)) = self.files.discard.take() {
+                    self.messages.note(format!("Loaded {}", source.name()));
+                    self.set_scenario(*scenario, source);
+                }
+            }
+            Some(false) => {
+                self.files.discard = None;
+                self.messages.note(
+                    "Nothing loaded: the edits on screen are kept (Save keeps them in a file)",
+                );
+            }
+            None => {}
+        }
     }
 
     fn carry_out(&mut self, task: FileTask, path: &Path) {
@@ -221,6 +283,7 @@ impl AppState {
             FileTask::Load => self.load_from(path),
             FileTask::Save => self.save_to(path),
             FileTask::ExportCsv => self.export_to(path),
+            FileTask::ExportStudy => self.export_study_to(path),
             FileTask::Travel => self.load_travel(path),
             FileTask::Screenshot => self.actions.push(Action::Screenshot {
                 path: path.to_path_buf(),
@@ -243,8 +306,10 @@ impl AppState {
     pub fn load_from(&mut self, path: &Path) {
         match Draft::from_file(path).and_then(Draft::validate) {
             Ok(scenario) => {
-                self.messages.note(format!("Loaded {}", path.display()));
-                self.set_scenario(scenario, Source::File(path.to_path_buf()));
+                if !self.edited() {
+                    self.messages.note(format!("Loaded {}", path.display()));
+                }
+                self.offer_scenario(scenario, Source::File(path.to_path_buf()));
             }
             Err(e) => self.messages.error(format!(
                 "Not loaded: {e}. The scenario on screen is unchanged."
@@ -276,7 +341,7 @@ impl AppState {
     /// The shown transit's history as CSV.
     pub fn export_to(&mut self, path: &Path) {
         match &self.frame {
-            Some(frame) => match frame.write_history(path) {
+            Some(frame) => match frame.write_history(path, self.files.csv_comment_line) {
                 Ok(()) => self.messages.note(format!(
                     "Wrote {} ({} time steps)",
                     path.display(),
@@ -287,6 +352,19 @@ impl AppState {
                     .error(format!("Not written: {}: {e}", path.display())),
             },
             None => self.messages.error("Nothing to export yet: no result"),
+        }
+    }
+
+    /// The study's points as CSV.
+    pub fn export_study_to(&mut self, path: &Path) {
+        match self.study.export_to(path, self.files.csv_comment_line) {
+            Ok(points) => self.messages.note(format!(
+                "Wrote {} ({points} points of the study)",
+                path.display()
+            )),
+            Err(e) => self
+                .messages
+                .error(format!("Not written: {}: {e}", path.display())),
         }
     }
 

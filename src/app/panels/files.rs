@@ -45,6 +45,12 @@ impl AppState {
             {
                 self.open_dialog(FileTask::ExportCsv);
             }
+            ui.checkbox(&mut self.files.csv_comment_line, "# line")
+                .on_hover_text(
+                    "Start the CSV with a # line saying what made it (pandas, numpy and \
+                     MATLAB's CommentStyle skip it). Untick for Excel and MATLAB's default \
+                     import: the provenance then goes beside the file, as NAME.provenance.json",
+                );
             if ui
                 .button("Screenshot…")
                 .on_hover_text("The view and plot as PNG, the same drawing as `stepbeam render`; F12 writes the next numbered file at once")

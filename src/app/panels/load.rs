@@ -37,7 +37,7 @@ pub(super) const LOAD_SLIDERS: [LoadSlider; 3] = [
         range: 0.1..=1000.0,
         logarithmic: true,
         suffix: " kg",
-        classroom: 1.0..=500.0,
+        classroom: 0.0..=100.0,
     },
     LoadSlider {
         field: NumberField::Load(LoadKey::Speed),

@@ -65,11 +65,17 @@ pub enum Action {
 /// The slowest and fastest playback, in ms of the transit per second.
 pub const SLOW_MOTION_RANGE_MS_PER_S: (f64, f64) = (0.1, 1000.0);
 
+/// The shortest and longest a lesson's pace may make a transit (s).
+pub const PACE_RANGE_S: (f64, f64) = (0.5, 600.0);
+
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Playback {
     pub playing: bool,
     /// Milliseconds of the transit per second of wall time (1000: real time).
     pub slow_motion_ms_per_s: f64,
+    /// A lesson's pace, where set: the transit lasts this long (s) on
+    /// screen, whatever its own duration; the slow motion otherwise.
+    pub pace_s: Option<f64>,
     pub looping: bool,
     pub comparisons: Comparisons,
     pub mode: Option<usize>,
@@ -80,6 +86,7 @@ impl Default for Playback {
         Playback {
             playing: true,
             slow_motion_ms_per_s: DEFAULT_SLOW_MOTION * 1e3,
+            pace_s: None,
             looping: true,
             comparisons: Comparisons::default(),
             mode: None,
@@ -224,9 +231,7 @@ impl AppState {
         let s = self.editor.replace(scenario);
         self.saved = s.clone();
         self.source = source;
-        self.view.camera = None;
-        self.view.previous = None;
-        self.view.held_range_m = None;
+        self.view.start_afresh();
         self.study.forget();
         self.send(Command::SetScenario(Box::new(s)));
     }
@@ -581,6 +586,9 @@ impl AppState {
                 if self.study.ui(ui, &scenario) {
                     let ctx = ui.ctx().clone();
                     self.study.start(&scenario, move || ctx.request_repaint());
+                }
+                if self.study.take_export_request() {
+                    self.open_dialog(dialogs::FileTask::ExportStudy);
                 }
             });
         ui.separator();

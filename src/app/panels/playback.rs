@@ -4,7 +4,7 @@
 
 use egui::Ui;
 
-use super::{AppState, SLOW_MOTION_RANGE_MS_PER_S};
+use super::{AppState, PACE_RANGE_S, SLOW_MOTION_RANGE_MS_PER_S};
 use crate::app::simulation::Command;
 use crate::app::view::Exaggeration;
 use crate::present::ViewKind;
@@ -102,12 +102,93 @@ impl AppState {
         });
     }
 
-    /// Sets the playback rate (clamped to the slider's range).
+    /// Sets the playback rate (clamped to the slider's range); it replaces
+    /// a pace.
     pub fn set_slow_motion(&mut self, ms_per_s: f64) {
         let (lo, hi) = SLOW_MOTION_RANGE_MS_PER_S;
         let rate = ms_per_s.clamp(lo, hi);
         self.playback.slow_motion_ms_per_s = rate;
+        self.playback.pace_s = None;
         self.send(Command::SetSlowMotion(rate * 1e-3));
+    }
+
+    /// Sets a lesson's pace (the transit's seconds on screen, clamped to
+    /// [`PACE_RANGE_S`]), or `None` for the slow-motion rate.
+    pub fn set_pace(&mut self, pace_s: Option<f64>) {
+        let (lo, hi) = PACE_RANGE_S;
+        let pace = pace_s.filter(|p| p.is_finite()).map(|p| p.clamp(lo, hi));
+        self.playback.pace_s = pace;
+        match pace {
+            Some(_) => self.send(Command::SetPace(pace)),
+            None => self.set_slow_motion(self.playback.slow_motion_ms_per_s),
+        }
+    }
+
+    /// "the transit lasts [4 s]", and whether it is on: a lesson's pace.
+    pub(super) fn pace_control(&mut self, ui: &mut Ui, text_size: Option<f32>) {
+        let sized = |t: &str| match text_size {
+            Some(size) => egui::RichText::new(t).size(size),
+            None => egui::RichText::new(t),
+        };
+        let mut on = self.playback.pace_s.is_some();
+        let help = "A lesson's pace: the transit, from t = 0 to the load's exit, lasts this many seconds on screen whatever the speed and the beam (the slow motion otherwise)";
+        let toggled = ui
+            .checkbox(&mut on, sized("pace"))
+            .on_hover_text(help)
+            .changed();
+        let mut seconds = self.playback.pace_s.unwrap_or(4.0);
+        let (lo, hi) = PACE_RANGE_S;
+        let dragged = ui
+            .add_enabled(
+                on,
+                egui::DragValue::new(&mut seconds)
+                    .range(lo..=hi)
+                    .speed(0.1)
+                    .suffix(" s"),
+            )
+            .on_hover_text(help)
+            .changed();
+        if toggled || dragged {
+            self.set_pace(on.then_some(seconds));
+        }
+    }
+
+    /// The time scrubber: drag to any moment of the record (pauses).
+    pub(super) fn scrubber(&mut self, ui: &mut Ui, width: f32) {
+        let Some(frame) = &self.frame else {
+            return;
+        };
+        let shown = frame.analysis.shown();
+        let end = shown.times_s.last().copied().unwrap_or(0.0);
+        if !(end > 0.0) {
+            return;
+        }
+        let exit_ms = shown.exit_time_s * 1e3;
+        let mut t_ms = frame.time_s * 1e3;
+        ui.spacing_mut().slider_width = width.max(120.0);
+        let response = ui
+            .add(
+                egui::Slider::new(&mut t_ms, 0.0..=end * 1e3)
+                    .custom_formatter(|v, _| format!("t = {} ms", crate::text::number_to(v, 4)))
+                    .custom_parser(|s| {
+                        s.trim()
+                            .trim_start_matches("t =")
+                            .trim_end_matches("ms")
+                            .trim()
+                            .parse()
+                            .ok()
+                    }),
+            )
+            .on_hover_text(format!(
+                "Drag to any moment of the record (it pauses); the load leaves at t = {} ms",
+                crate::text::number_to(exit_ms, 4)
+            ));
+        if response.changed() {
+            if self.playback.playing {
+                self.toggle_play();
+            }
+            self.send(Command::Seek(t_ms * 1e-3));
+        }
     }
 
     pub(super) fn playback_controls(&mut self, ui: &mut Ui) {
@@ -141,6 +222,11 @@ impl AppState {
             {
                 self.set_slow_motion(1000.0);
             }
+        });
+        ui.horizontal_wrapped(|ui| self.pace_control(ui, None));
+        ui.horizontal(|ui| {
+            let width = ui.available_width() - 90.0;
+            self.scrubber(ui, width);
         });
         if ui
             .checkbox(&mut self.playback.looping, "loop")

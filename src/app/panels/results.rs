@@ -96,7 +96,7 @@ impl AppState {
 }
 
 fn results_table(ui: &mut Ui, p: &Analysis) {
-    let names = p.scenario.beam.supports.end_names();
+    let names = p.scenario.beam.end_names();
     let selected = p.scenario.load.model;
     let columns = columns(p);
     let each = |ui: &mut Ui, f: &dyn Fn(&Column) -> String| {

@@ -145,8 +145,10 @@ impl AppState {
         if let Some(name) = chosen {
             match Draft::preset(name).and_then(Draft::validate) {
                 Ok(s) => {
-                    self.messages.note(format!("Preset {name} loaded"));
-                    self.set_scenario(s, Source::Preset(name.to_string()));
+                    if !self.edited() {
+                        self.messages.note(format!("Preset {name} loaded"));
+                    }
+                    self.offer_scenario(s, Source::Preset(name.to_string()));
                 }
                 Err(e) => self
                     .messages

@@ -17,8 +17,30 @@ pub(super) fn segments_table(ui: &mut Ui, editor: &mut ScenarioEditor) -> bool {
         .striped(true)
         .show(ui, |ui| {
             ui.label("#");
+            // A tube's diameters head their columns where a tube is in the
+            // table; with none, the column says what the rows hold.
+            let tubes = editor
+                .draft
+                .beam
+                .segments
+                .iter()
+                .any(|s| s.section == Section::Tube);
             for key in SegmentKey::GEOMETRY {
                 let spec = key.spec();
+                match key {
+                    SegmentKey::Length => {}
+                    SegmentKey::InnerDiameter if !tubes => {
+                        ui.label("section").on_hover_text(
+                            "Each segment's section; its numbers on the row below (the … menu changes it)",
+                        );
+                        continue;
+                    }
+                    _ if !tubes => {
+                        ui.label("");
+                        continue;
+                    }
+                    _ => {}
+                }
                 ui.label(spec.label)
                     .on_hover_text(format!("{} ({})", spec.help, spec.unit));
             }
@@ -96,7 +118,7 @@ pub(super) fn segments_table(ui: &mut Ui, editor: &mut ScenarioEditor) -> bool {
                         for (name, shape) in section_choices(segment) {
                             if ui
                                 .add_enabled(
-                                    segment.section.name() != name,
+                                    section_kind(segment.section) != name,
                                     egui::Button::new(format!("Section: {name}")),
                                 )
                                 .clicked()
@@ -122,9 +144,12 @@ pub(super) fn segments_table(ui: &mut Ui, editor: &mut ScenarioEditor) -> bool {
                 // of their own.
                 let shape_keys: &[SegmentKey] = match editor.draft.beam.segments[i].section {
                     Section::Tube => &[],
-                    Section::Rectangle { .. } => {
+                    // A solid rectangle has no wall to edit (the menu makes
+                    // it a box).
+                    Section::Rectangle { wall_m, .. } if wall_m > 0.0 => {
                         &[SegmentKey::Width, SegmentKey::Height, SegmentKey::Wall]
                     }
+                    Section::Rectangle { .. } => &[SegmentKey::Width, SegmentKey::Height],
                     Section::Properties { .. } => &[SegmentKey::Area, SegmentKey::SecondMoment],
                 };
                 if !shape_keys.is_empty() {
@@ -202,10 +227,7 @@ pub(super) fn sketch(ui: &mut Ui, scenario: &Scenario) {
     let length: f64 = segments.iter().map(|s| s.length_m).sum();
     let diameter = segments
         .iter()
-        .map(|s| match s.section {
-            Section::Rectangle { height_m, .. } => height_m,
-            _ => s.outer_diameter_m,
-        })
+        .map(|s| drawn_depths_m(s).0)
         .fold(0.0, f64::max);
     if !(length > 0.0 && diameter > 0.0) {
         return;
@@ -216,24 +238,21 @@ pub(super) fn sketch(ui: &mut Ui, scenario: &Scenario) {
     let mid = rect.center().y;
     let mut x = 0.0;
     for s in segments {
-        if !(s.length_m > 0.0 && s.outer_diameter_m > 0.0) {
-            continue;
-        }
         let x0 = rect.left() + (x * sx) as f32;
         let x1 = rect.left() + ((x + s.length_m) * sx) as f32;
-        // A rectangle by its height and its box's inner height; a tube
-        // (or a handbook section's drawn tube) by its diameters.
-        let (outer, inner) = match s.section {
-            Section::Rectangle {
-                height_m, wall_m, ..
-            } => (
-                height_m,
-                (height_m - 2.0 * wall_m).max(0.0) * f64::from(wall_m > 0.0),
-            ),
-            _ => (s.outer_diameter_m, s.inner_diameter_m.max(0.0)),
-        };
+        x += s.length_m.max(0.0);
+        let (outer, inner) = drawn_depths_m(s);
+        if !(s.length_m > 0.0 && outer > 0.0) {
+            continue;
+        }
         let ro = (0.5 * outer * sy) as f32;
-        let ri = (0.5 * inner * sy) as f32;
+        // A thin wall (a box girder's 25 mm of 1.2 m) drawn at least 3 px,
+        // so that it reads as a wall.
+        let ri = if inner > 0.0 {
+            ((0.5 * inner * sy) as f32).min(ro - 3.0).max(0.0)
+        } else {
+            0.0
+        };
         painter.rect_filled(
             egui::Rect::from_min_max(egui::pos2(x0, mid - ro), egui::pos2(x1, mid + ro)),
             0.0,
@@ -246,24 +265,57 @@ pub(super) fn sketch(ui: &mut Ui, scenario: &Scenario) {
                 Color32::from_rgb(235, 238, 242),
             );
         }
-        x += s.length_m;
+    }
+}
+
+/// A segment's depth and its hollow's, as the sketch draws them (m): a
+/// rectangle by its height and a box's inner height, a tube by its
+/// diameters, a handbook section by its drawn tube or, without one, the
+/// solid round of its area.
+fn drawn_depths_m(s: &Segment) -> (f64, f64) {
+    match s.section {
+        Section::Rectangle {
+            height_m, wall_m, ..
+        } => (
+            height_m,
+            (height_m - 2.0 * wall_m).max(0.0) * f64::from(wall_m > 0.0),
+        ),
+        Section::Properties { area_m2, .. } if !(s.outer_diameter_m > 0.0) => {
+            ((4.0 * area_m2.max(0.0) / std::f64::consts::PI).sqrt(), 0.0)
+        }
+        _ => (s.outer_diameter_m, s.inner_diameter_m.max(0.0)),
     }
 }
 
 /// The sections a segment can be changed to, each started from the
 /// segment as it is: a rectangle as wide and deep as the drawn tube, a
 /// handbook section of its A and I, a tube of its drawn diameters.
-fn section_choices(segment: &Segment) -> [(&'static str, Section); 3] {
+fn section_choices(segment: &Segment) -> [(&'static str, Section); 4] {
     let (area_m2, second_moment_m4) = segment.area_and_second_moment();
     let d = segment.outer_diameter_m;
+    let (width_m, height_m) = match segment.section {
+        Section::Rectangle {
+            width_m, height_m, ..
+        } => (width_m, height_m),
+        _ => (d, d),
+    };
     [
         ("tube", Section::Tube),
         (
             "rectangle",
             Section::Rectangle {
-                width_m: d,
-                height_m: d,
+                width_m,
+                height_m,
                 wall_m: 0.0,
+            },
+        ),
+        (
+            "box",
+            Section::Rectangle {
+                width_m,
+                height_m,
+                // A tenth of the smaller side: a box to start from.
+                wall_m: 0.1 * width_m.min(height_m),
             },
         ),
         (
@@ -274,6 +326,17 @@ fn section_choices(segment: &Segment) -> [(&'static str, Section); 3] {
             },
         ),
     ]
+}
+
+/// What the section menu calls a section: tube, rectangle, box or
+/// properties.
+fn section_kind(section: Section) -> &'static str {
+    match section {
+        Section::Tube => "tube",
+        Section::Rectangle { wall_m, .. } if wall_m > 0.0 => "box",
+        Section::Rectangle { .. } => "rectangle",
+        Section::Properties { .. } => "properties",
+    }
 }
 
 /// "rectangle 0.2 × 0.4 m", "box 0.2 × 0.4 m, wall 0.02", "A 0.01 m², I 1e-05 m⁴".

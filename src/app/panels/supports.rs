@@ -10,7 +10,7 @@ use crate::scenario::Scenario;
 
 pub(super) fn supports(ui: &mut Ui, scenario: &mut Scenario) -> bool {
     let mut changed = false;
-    let names = scenario.beam.supports.end_names();
+    let names = scenario.beam.end_names();
     let help = "clamped holds y and θ, pinned y, sliding θ; free holds nothing";
     egui::Grid::new("supports").num_columns(2).show(ui, |ui| {
         for (id, label, help, support) in [

@@ -20,8 +20,13 @@ pub enum Command {
     Step,
     /// Back to t = 0 (keeps playing or paused).
     Reset,
+    /// To this time of the record (s; the scrubber), playing or paused.
+    Seek(f64),
     /// Simulated seconds per wall second.
     SetSlowMotion(f64),
+    /// Wall seconds the transit (to the exit) takes, whatever its length;
+    /// `None` returns to the slow-motion rate.
+    SetPace(Option<f64>),
     /// Start again at the end.
     SetLooping(bool),
     /// Animate natural mode i (from 0) instead of the transit; `None` returns.
@@ -40,7 +45,9 @@ impl Command {
             Command::Pause => "pause",
             Command::Step => "step",
             Command::Reset => "reset",
+            Command::Seek(_) => "seek",
             Command::SetSlowMotion(_) => "set slow motion",
+            Command::SetPace(_) => "set pace",
             Command::SetLooping(_) => "set looping",
             Command::ShowMode(_) => "show mode",
             Command::SetComparisons(_) => "set comparisons",
@@ -122,8 +129,10 @@ impl Frame {
     }
 
     /// The shown transit as CSV: the muzzle's history, then every
-    /// observation point's (the columns of `stepbeam run --history`).
-    pub fn write_history(&self, path: &std::path::Path) -> std::io::Result<()> {
+    /// observation point's (the columns of `stepbeam run --history`),
+    /// after a `#` line of provenance, or, without `comment_line`, with the
+    /// provenance beside the file (`NAME.provenance.json`).
+    pub fn write_history(&self, path: &std::path::Path, comment_line: bool) -> std::io::Result<()> {
         let model = self.analysis.scenario.load.model;
         let histories: Vec<_> = self
             .analysis
@@ -133,10 +142,16 @@ impl Frame {
             .collect();
         let scenario = &self.analysis.scenario;
         let provenance = crate::provenance::Provenance::new(scenario, "the window's Export");
+        let comment = if comment_line {
+            provenance.line()
+        } else {
+            crate::export::write_sidecar(path, &provenance)?;
+            String::new()
+        };
         crate::export::write_history(
             path,
-            &provenance.line(),
-            scenario.beam.supports,
+            &comment,
+            &scenario.beam,
             self.analysis.shown(),
             &histories,
         )

@@ -18,12 +18,18 @@ use crate::scenario::Scenario;
 const FRAME_INTERVAL: Duration = Duration::from_millis(8);
 /// Pause at the end of a transit before looping.
 const LOOP_PAUSE: Duration = Duration::from_millis(900);
+/// Hold on the exit (the load leaving the beam) where free vibration
+/// follows: the moment a lesson is about, which would otherwise flash by.
+const EXIT_HOLD: Duration = Duration::from_millis(1200);
 
 /// Playback settings that survive a new scenario.
 #[derive(Debug, Clone, Copy)]
 struct Settings {
     playing: bool,
     slow_motion: f64,
+    /// Wall seconds the transit (t = 0 to the exit) takes on screen,
+    /// whatever its own duration; `None`: the slow-motion rate.
+    pace_s: Option<f64>,
     looping: bool,
     mode: Option<usize>,
     comparisons: Comparisons,
@@ -36,6 +42,18 @@ struct Playing {
     time_s: f64,
     /// When the transit reached its end (for the pause before looping).
     finished_at: Option<Instant>,
+    /// When playback reached the exit (for the hold there); `None` before.
+    at_exit_since: Option<Instant>,
+}
+
+impl Playing {
+    /// Back to `time_s`, the end and exit holds to come again.
+    fn seek(&mut self, time_s: f64) {
+        let end = self.analysis.shown().times_s.last().copied().unwrap_or(0.0);
+        self.time_s = time_s.clamp(0.0, end);
+        self.finished_at = None;
+        self.at_exit_since = None;
+    }
 }
 
 pub(super) struct Worker {
@@ -90,6 +108,7 @@ impl Worker {
             settings: Settings {
                 playing: true,
                 slow_motion: DEFAULT_SLOW_MOTION,
+                pace_s: None,
                 looping: true,
                 mode: None,
                 comparisons: Comparisons::default(),
@@ -154,6 +173,7 @@ impl Worker {
                     generation: self.generation,
                     time_s: 0.0,
                     finished_at: None,
+                    at_exit_since: None,
                 });
                 self.event(Event::Prepared {
                     generation: self.generation,
@@ -248,20 +268,30 @@ impl Worker {
                         p.time_s = 0.0;
                     }
                     let next = times.partition_point(|&t| t <= p.time_s);
-                    p.time_s = times.get(next).copied().unwrap_or(end);
-                    p.finished_at = None;
+                    p.seek(times.get(next).copied().unwrap_or(end));
                 }
             }
             Command::Reset => {
                 if let Some(p) = &mut self.current {
-                    p.time_s = 0.0;
-                    p.finished_at = None;
+                    p.seek(0.0);
                 }
             }
+            Command::Seek(time_s) if time_s.is_finite() => {
+                if let Some(p) = &mut self.current {
+                    p.seek(time_s);
+                }
+            }
+            Command::Seek(_) => {}
             Command::SetSlowMotion(rate) if rate.is_finite() && rate > 0.0 => {
                 s.slow_motion = rate;
+                s.pace_s = None;
             }
             Command::SetSlowMotion(_) => {}
+            Command::SetPace(Some(pace_s)) if pace_s.is_finite() && pace_s > 0.0 => {
+                s.pace_s = Some(pace_s);
+            }
+            Command::SetPace(Some(_)) => {}
+            Command::SetPace(None) => s.pace_s = None,
             Command::SetLooping(looping) => s.looping = looping,
             Command::ShowMode(mode) => s.mode = mode,
             Command::SetComparisons(c) => {
@@ -291,15 +321,29 @@ impl Worker {
         if !s.playing || s.mode.is_some() {
             return false;
         }
-        let end = p.analysis.shown().times_s.last().copied().unwrap_or(0.0);
+        let shown = p.analysis.shown();
+        let end = shown.times_s.last().copied().unwrap_or(0.0);
+        let exit = shown.exit_time_s.min(end);
+        let rate = s.pace_s.map_or(s.slow_motion, |pace| exit.max(1e-9) / pace);
         if p.time_s < end {
-            p.time_s = (p.time_s + wall_s * s.slow_motion).min(end);
+            // Free vibration follows: stop on the exit a moment first.
+            if exit < end && p.time_s < exit {
+                let next = p.time_s + wall_s * rate;
+                p.time_s = next.min(exit);
+                return true;
+            }
+            if exit < end && p.time_s == exit {
+                let since = *p.at_exit_since.get_or_insert_with(Instant::now);
+                if since.elapsed() < EXIT_HOLD {
+                    return false;
+                }
+            }
+            p.time_s = (p.time_s + wall_s * rate).min(end);
             return true;
         }
         let since = *p.finished_at.get_or_insert_with(Instant::now);
         if s.looping && since.elapsed() >= LOOP_PAUSE {
-            p.time_s = 0.0;
-            p.finished_at = None;
+            p.seek(0.0);
             return true;
         }
         false
@@ -340,9 +384,16 @@ fn convergence_note(analysis: &Analysis) -> Option<String> {
             "Not converged in Δt: halving it moves {moved}. Choose a smaller Δt."
         ))
     });
+    // Advice in the structure's words: a projectile bears on a few
+    // calibres of bore, a wheel on its contact patch.
+    let patch = if analysis.scenario.beam.end_names().barrel {
+        "a contact length of a few calibres"
+    } else {
+        "a contact length (the wheel's or pad's)"
+    };
     let modes = analysis.kinematics_spread().map(|k| {
         format!(
-            "Not converged in the modes: a point mass under the paper's kinematics is {:+.2} % from the centreline kinematics. Choose centreline, or a contact length of a few calibres.",
+            "Not converged in the modes: a point mass under the paper's kinematics is {:+.2} % from the centreline kinematics. Choose centreline, or {patch}.",
             k.spread * 100.0
         )
     });

@@ -250,21 +250,27 @@ impl Supports {
         right: Support::Free,
     };
 
-    /// What the ends are called: a barrel's breech and muzzle for a
-    /// cantilever (clamped at x = 0, free at x = L), else left and right end.
-    pub fn end_names(self) -> EndNames {
-        if self == Supports::CANTILEVER {
-            EndNames {
+    /// What the ends are called, for a beam of tubes (`tubes`) or not: a
+    /// barrel's breech and muzzle for a cantilever of tubes (clamped at
+    /// x = 0, free at x = L), a cantilever's root and tip for any other
+    /// cantilever, else left and right end. [`Beam::end_names`] asks.
+    pub fn end_names(self, tubes: bool) -> EndNames {
+        match (self == Supports::CANTILEVER, tubes) {
+            (true, true) => EndNames {
                 left: "breech",
                 right: "muzzle",
                 barrel: true,
-            }
-        } else {
-            EndNames {
+            },
+            (true, false) => EndNames {
+                left: "root",
+                right: "tip",
+                barrel: false,
+            },
+            (false, _) => EndNames {
                 left: "left end",
                 right: "right end",
                 barrel: false,
-            }
+            },
         }
     }
 
@@ -282,8 +288,8 @@ pub struct EndNames {
     pub left: &'static str,
     /// x = L.
     pub right: &'static str,
-    /// A gun barrel (a cantilever): its load leaves at a muzzle, with a
-    /// launch angle.
+    /// A gun barrel (a cantilever of tubes): its load leaves at a muzzle,
+    /// with a launch angle.
     pub barrel: bool,
 }
 
@@ -371,6 +377,14 @@ impl Beam {
         } else {
             Err(InvalidBeam { problems })
         }
+    }
+
+    /// What its ends are called: a barrel's breech and muzzle where it is
+    /// a cantilever of tubes, a root and tip for another cantilever (a
+    /// solid rectangle), else left and right end.
+    pub fn end_names(&self) -> EndNames {
+        let tubes = self.segments.iter().all(|s| s.section == Section::Tube);
+        self.supports.end_names(tubes)
     }
 
     /// The beam's length L (m), the sum of its segments'.

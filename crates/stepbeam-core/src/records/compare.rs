@@ -96,7 +96,7 @@ impl CompareRecord {
         let quantities = transit_quantities(
             [&fem.transits, &analysis.transits, &euler.transits],
             [&fem.probes, &analysis.probes, &euler.probes],
-            scenario.beam.supports.end_names().right,
+            scenario.beam.end_names().right,
         );
         let by_model = |k: usize| -> BTreeMap<String, Option<f64>> {
             quantities

@@ -1,7 +1,7 @@
 //! Named columns of equal length: a transit's history, a study's grid.
 
 use crate::dynamics::{Envelope, Field, ProbeHistory, TransitResult};
-use crate::model::Supports;
+use crate::model::Beam;
 use crate::text::exact;
 
 /// Columns of numbers, each named with its unit (`time_s`,
@@ -50,9 +50,9 @@ impl Table {
 
 /// The right end's history columns, named by what the end is
 /// (`muzzle_deflection_m`): only its slope where it is held.
-pub fn right_end_columns(supports: Supports) -> Vec<String> {
-    let prefix = supports.end_names().right.replace(' ', "_");
-    let names: &[&str] = if supports.right_end_held() {
+pub fn right_end_columns(beam: &Beam) -> Vec<String> {
+    let prefix = beam.end_names().right.replace(' ', "_");
+    let names: &[&str] = if beam.supports.right_end_held() {
         &["slope_rad"]
     } else {
         &["deflection_m", "slope_rad", "velocity_m_per_s"]
@@ -76,7 +76,8 @@ pub fn probe_columns(x_m: f64) -> [String; 5] {
 /// A transit's history, one row per recorded time: the time, the load's
 /// position (NaN once it has left), the right end's columns, then five per
 /// observation point.
-pub fn history_table(supports: Supports, result: &TransitResult, probes: &[ProbeHistory]) -> Table {
+pub fn history_table(beam: &Beam, result: &TransitResult, probes: &[ProbeHistory]) -> Table {
+    let supports = beam.supports;
     let mut table = Table::default();
     table.push("time_s", result.times_s.clone());
     table.push(
@@ -85,7 +86,7 @@ pub fn history_table(supports: Supports, result: &TransitResult, probes: &[Probe
             .map(|i| result.load_position_m(i).unwrap_or(f64::NAN))
             .collect(),
     );
-    let names = right_end_columns(supports);
+    let names = right_end_columns(beam);
     let muzzle = &result.muzzle;
     if supports.right_end_held() {
         table.push(

@@ -89,10 +89,11 @@ fn a_fast_load_at_the_papers_time_step_is_flagged_with_what_halving_it_moves() {
 /// Where the right end is held, the result is the first observation
 /// point's largest deflection: the axle train's midspan at Δt = 1 ms
 /// moves 0.19 % with the step halved (0.26 % from steps ten times finer),
-/// and with 0.25 ms it is resolved.
+/// and with 0.25 ms (the preset's) it is resolved.
 #[test]
 fn on_a_bridge_the_midspans_largest_deflection_is_checked() {
     let mut train = Draft::preset("axle-train").expect("preset").scenario;
+    train.solver.transit.time_step_s = 1e-3;
     let largest = |s: &Scenario| analysis(s).probes[0].summaries[0].max_abs_deflection_m;
     let spread = analysis(&train).time_step_spread().expect("flagged");
     assert_eq!(spread.changes.len(), 1);
@@ -124,10 +125,14 @@ fn a_study_flags_every_point_halving_flags() {
         ("stepped-girder", "10,25,50,100"),
         ("fryba", "20,50,100,200"),
     ] {
-        let base = Draft::preset(preset)
+        let mut base = Draft::preset(preset)
             .expect("preset")
             .validate()
             .expect("valid");
+        // The thick beam at the paper's Δt, which leaves points to flag.
+        if preset == "table4-4m-thick" {
+            base.solver.transit.time_step_s = 2e-4;
+        }
         let masses = format!(
             "{},{},{}",
             base.load.mass_kg * 0.1,
