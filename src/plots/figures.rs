@@ -233,6 +233,16 @@ pub fn write_figures(
             &result.columns[first].name,
             columns.iter().flat_map(|&k| all(k)),
         );
+        // A signed deflection (not a largest |y|) is drawn as the window
+        // and the transit plots draw it: positive along gravity, downward.
+        let y_down = {
+            let name = &result.columns[first].name;
+            name.ends_with("deflection_m") && !name.contains("max_abs")
+        };
+        let y_label = match (y_down, y_label.strip_suffix(')')) {
+            (true, Some(head)) => format!("{head}, + down)"),
+            _ => y_label,
+        };
         match result.axes.as_slice() {
             [axis] => {
                 let series = columns
@@ -258,7 +268,7 @@ pub fn write_figures(
                         y_label: y_label.clone(),
                         series,
                         log_x: log_axis(axis.parameter, &axis.values),
-                        y_down: false,
+                        y_down,
                         footer: footer.to_string(),
                     },
                 )?;
@@ -306,7 +316,7 @@ pub fn write_figures(
                         y_label: y_label.clone(),
                         series,
                         log_x: log_axis(a.parameter, &a.values),
-                        y_down: false,
+                        y_down,
                         footer: footer.to_string(),
                     },
                 )?;

@@ -294,6 +294,28 @@ impl Writer<'_> {
         out.push(Shape::galley(rect.min, galley, color));
         rect
     }
+
+    /// The same on a pale rounded plate, so that what lies under it (the
+    /// dashed axis, the load) neither strikes through it nor drowns it.
+    fn plated_text(
+        &self,
+        out: &mut Vec<Shape>,
+        pos: Pos2,
+        anchor: Align2,
+        text: &str,
+        size: f32,
+        color: Color32,
+    ) -> Rect {
+        let galley = self.galley(text, size, color);
+        let rect = anchor.anchor_size(pos, galley.size());
+        out.push(Shape::rect_filled(
+            rect.expand2(vec2(3.0, 1.0)),
+            3.0,
+            Color32::from_rgba_unmultiplied(248, 249, 252, 225),
+        ));
+        out.push(Shape::galley(rect.min, galley, color));
+        rect
+    }
 }
 
 /// The shapes of the 2D layer, and the layout they were drawn to.
@@ -461,7 +483,14 @@ fn view_marks(out: &mut Vec<Shape>, scene: &Scene, layout: &FrameLayout, writer:
         let (y, _) = scene.snapshot.at(probe.x_m);
         let radius = 0.5 * geometry.segment_at(probe.x_m).outer_diameter_m;
         let x = probe.x_m as f32;
-        let top = (-e * y + radius) as f32;
+        // Where the load is over the point (its box rides on a solid beam,
+        // 2.2 radii up and 1.2 either side), the pin starts above it, so
+        // that the load hides neither the pin nor its label.
+        let under_load = scene
+            .load_position_m
+            .is_some_and(|s| (s - probe.x_m).abs() <= 1.3 * radius);
+        let clear = if under_load { 2.3 * radius } else { radius };
+        let top = (-e * y + clear) as f32;
         let ends = (
             project(Vec3::new(x, top, 0.0)),
             project(Vec3::new(x, top + 0.1 * d as f32, 0.0)),
@@ -485,7 +514,7 @@ fn view_marks(out: &mut Vec<Shape>, scene: &Scene, layout: &FrameLayout, writer:
             let cx = head
                 .x
                 .clamp(vp.left() + half + 4.0, vp.right() - half - 4.0);
-            writer.text(
+            writer.plated_text(
                 out,
                 pos2(cx, head.y - 8.0),
                 Align2::CENTER_BOTTOM,

@@ -496,6 +496,24 @@ impl AppState {
             ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
                 ui.toggle_value(&mut self.panels_open[1], "Results")
                     .on_hover_text("Show or fold the playback and results panel");
+                // With the results folded (a small screen), λ_I stays in
+                // sight here.
+                if !self.panels_open[1]
+                    && let Some(lambda) = self
+                        .frame
+                        .as_ref()
+                        .and_then(|f| f.analysis.inertia_coefficient_percent())
+                {
+                    let ink = ui.visuals().strong_text_color();
+                    ui.label(presentation::lambda_i(
+                        &format!(" = {lambda:.3} %"),
+                        14.0,
+                        ink,
+                    ))
+                    .on_hover_text(
+                        "The inertia coefficient at exit (the results panel has the rest)",
+                    );
+                }
             });
         });
     }

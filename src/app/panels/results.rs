@@ -202,8 +202,9 @@ fn results_table(ui: &mut Ui, p: &Analysis) {
                     length(sum),
                     (at_exit / sum - 1.0) * 100.0
                 ))
-                .small()
-                .weak(),
+                // Readable: the body's size less a little, in the text's own
+                // colour (not the weak grey on grey).
+                .size(12.0),
             )
             .wrap(),
         );

@@ -182,9 +182,24 @@ pub(super) fn segments_table(ui: &mut Ui, editor: &mut ScenarioEditor) -> bool {
                 }
                 for key in SegmentKey::GEOMETRY.into_iter().chain(SegmentKey::SHAPE) {
                     if let Some(e) = editor.error(&NumberField::Segment(i, key).path()) {
-                        let key = key.spec().label;
-                        ui.label("");
-                        problem(ui, &format!("{key}: {}", e.reason));
+                        // Under the field it is about: its column in the row
+                        // of the geometry, or in the row of the section's
+                        // numbers (after the number's column).
+                        let column = SegmentKey::GEOMETRY
+                            .iter()
+                            .chain(shape_keys)
+                            .position(|&k| k == key)
+                            .map_or(0, |p| {
+                                if p < SegmentKey::GEOMETRY.len() {
+                                    p
+                                } else {
+                                    p - SegmentKey::GEOMETRY.len()
+                                }
+                            });
+                        for _ in 0..=column {
+                            ui.label("");
+                        }
+                        problem(ui, &format!("{}: {}", key.spec().label, e.reason));
                         ui.end_row();
                     }
                 }
