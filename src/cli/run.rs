@@ -12,9 +12,8 @@ use crate::dynamics::{Envelope, ExitResponse, Field, LoadComparison, LoadModel, 
 use crate::export;
 use crate::files::{StagedFolder, check_outputs};
 use crate::plots::shapes::write_transit_plots;
-use crate::records::{RunNotes, RunRecord};
+use crate::records::{RunNotes, RunRecord, run_summary};
 use crate::scenario::Scenario;
-use crate::text::exact;
 
 pub fn execute(args: &RunArgs, out: &mut Out<'_>) -> Result<(), CliError> {
     let loaded = load_scenario(&args.scenario, |draft| apply_load_flags(&args.load, draft))?;
@@ -120,7 +119,9 @@ pub fn execute(args: &RunArgs, out: &mut Out<'_>) -> Result<(), CliError> {
     };
     match args.scenario.format {
         Format::Table => report.print_table(&loaded.source, out),
-        Format::Csv => report.print_csv(out),
+        Format::Csv => {
+            report.print_csv(&RunRecord::of(&analysis, &notes, (&provenance).into()), out)?
+        }
         Format::Json => say!(
             out,
             "{}",
@@ -144,10 +145,6 @@ struct Report<'a> {
 }
 
 impl Report<'_> {
-    fn selected(&self) -> ExitResponse {
-        self.comparison.of(self.scenario.load.model).exit()
-    }
-
     fn print_table(&self, source: &str, out: &mut Out<'_>) {
         let s = self.scenario;
         let load = &s.load;
@@ -474,125 +471,12 @@ impl Report<'_> {
         }
     }
 
-    /// The table's results as one CSV row: the exit under both load
-    /// models (a held right end: its slope only), λ_I, each observation
-    /// point's results and the envelope's extremes.
-    fn print_csv(&self, out: &mut Out<'_>) {
-        let moves = self.comparison.muzzle_moves;
-        let optional = |v: Option<f64>| v.map_or(String::new(), exact);
-        let mut header: Vec<String> = vec!["load_model".into(), "exit_time_s".into()];
-        let mut row = vec![
-            self.scenario.load.model.name().to_string(),
-            exact(self.selected().time_s),
-        ];
-        for (model, e) in [
-            ("inertial", self.comparison.inertial.exit()),
-            ("gravity_only", self.comparison.gravity_only.exit()),
-        ] {
-            let mut fields = vec![("exit_slope_rad", e.slope_rad)];
-            if moves {
-                fields.extend([
-                    ("exit_deflection_m", e.deflection_m),
-                    ("exit_velocity_m_per_s", e.velocity_m_per_s),
-                    (
-                        "launch_angle_disturbance_mrad",
-                        e.launch_angle_disturbance_rad() * 1e3,
-                    ),
-                ]);
-            }
-            for (name, value) in fields {
-                header.push(format!("{model}_{name}"));
-                row.push(exact(value));
-            }
-        }
-        header.push("inertia_coefficient_percent".into());
-        row.push(optional(self.comparison.inertia_coefficient_percent()));
-        for (i, (p, lambda)) in self.probes.iter().zip(self.probe_inertia).enumerate() {
-            let n = i + 1;
-            header.extend(
-                [
-                    "x_m",
-                    "max_abs_deflection_m",
-                    "time_of_max_s",
-                    "exit_deflection_m",
-                    "static_max_deflection_m",
-                    "dynamic_amplification",
-                    "inertia_coefficient_percent",
-                ]
-                .map(|k| format!("probe{n}_{k}")),
-            );
-            row.extend([
-                exact(p.x_m),
-                exact(p.max_abs_deflection_m),
-                exact(p.time_of_max_s),
-                exact(p.exit_deflection_m),
-                optional(p.static_max_deflection_m),
-                optional(p.dynamic_amplification),
-                optional(*lambda),
-            ]);
-        }
-        for field in Field::ALL {
-            let (c, n) = (field.column(), field.name());
-            for (side, extreme) in [
-                ("max", self.envelope.highest(field)),
-                ("min", self.envelope.lowest(field)),
-            ] {
-                header.extend([
-                    format!("envelope_{side}_{c}"),
-                    format!("envelope_{side}_{n}_x_m"),
-                    format!("envelope_{side}_{n}_time_s"),
-                ]);
-                row.extend(match extreme {
-                    Some((v, x, t)) => [exact(v), exact(x), exact(t)],
-                    None => [String::new(), String::new(), String::new()],
-                });
-            }
-        }
-        // With the beam's own weight: its droop at the right end and at the
-        // points, and the selected model's exit totals.
-        if let Some(d) = &self.comparison.inertial.load.droop {
-            let end = d.at(self.scenario.beam.length_m());
-            let e = self.selected();
-            let mut fields = vec![
-                ("droop_right_end_deflection_m", end.deflection_m),
-                ("droop_right_end_slope_rad", end.slope_rad),
-                ("total_exit_slope_rad", e.slope_rad + end.slope_rad),
-            ];
-            if moves {
-                fields.extend([
-                    ("total_exit_deflection_m", e.deflection_m + end.deflection_m),
-                    (
-                        "total_launch_angle_mrad",
-                        (e.launch_angle_disturbance_rad() + end.slope_rad) * 1e3,
-                    ),
-                ]);
-            }
-            for (name, value) in fields {
-                header.push(name.into());
-                row.push(exact(value));
-            }
-            for (i, p) in self.probes.iter().enumerate() {
-                header.push(format!("probe{}_droop_m", i + 1));
-                row.push(exact(d.at(p.x_m).deflection_m));
-            }
-        }
-        // Over intermediate supports, each support's reaction.
-        for (i, r) in self.notes.support_reactions.iter().enumerate() {
-            let n = i + 1;
-            header.extend(
-                ["x_m", "max_n", "max_time_s", "min_n", "min_time_s"]
-                    .map(|k| format!("support{n}_reaction_{k}")),
-            );
-            row.extend([
-                exact(r.x_m),
-                exact(r.max_n),
-                exact(r.max_time_s),
-                exact(r.min_n),
-                exact(r.min_time_s),
-            ]);
-        }
-        say!(out, "{}", header.join(","));
-        say!(out, "{}", row.join(","));
+    /// The run as one CSV row, the columns made from its record
+    /// ([`crate::records::run_summary`]).
+    fn print_csv(&self, record: &RunRecord, out: &mut Out<'_>) -> Result<(), CliError> {
+        let row = run_summary(record, self.comparison.muzzle_moves);
+        row.write_csv(&mut csv::Writer::from_writer(&mut *out))
+            .map_err(CliError::Stdout)
     }
 }
 

@@ -11,6 +11,7 @@ mod compare;
 mod modes;
 mod run;
 mod shape;
+mod summary;
 mod table;
 
 pub use compare::{
@@ -22,6 +23,7 @@ pub use run::{
     ReactionRecord, RunNotes, RunRecord, SelfWeightRecord, TimeStepRecord, TimeStepValue,
 };
 pub use shape::{DEFAULT_SHAPE_INTERVALS, ShapeRecord};
+pub use summary::{Cell, SummaryRow, run_summary};
 pub use table::{Table, envelope_table, history_table, probe_columns, right_end_columns};
 
 use serde::Serialize;

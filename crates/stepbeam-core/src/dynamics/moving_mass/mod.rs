@@ -28,9 +28,16 @@
 //! equation is eliminated from each solve (it is one scalar), which leaves
 //! the beam's own plus one more rank-one term.
 
+mod coupling;
+mod general;
+mod plain;
+mod point;
+
+use general::mean_rows;
+
 use super::basis::{
-    LoadBasis, MuzzleSample, PlannedStep, PointMassMeasures, PointMassTerms, Row, SlopeJump,
-    StepReadings, convective_products, riding_products,
+    LoadBasis, MuzzleSample, PlannedStep, Row, SlopeJump, StepReadings, convective_products,
+    riding_products,
 };
 use super::contact::{PatchPoint, locate_patch, patch_point, woodbury};
 use super::load::{LoadModel, MovingLoad};
@@ -147,24 +154,6 @@ pub struct MovingMass<B: LoadBasis> {
 /// The most plain steps one run takes ([`MovingMass::run_plain`]): its
 /// scratch is allocated with the system.
 pub const RUN_STEPS: usize = 64;
-
-/// The points [`MovingMass::most_coupled_point`] looks at, evenly along the
-/// beam (and its end).
-pub const COUPLING_SAMPLES: usize = 400;
-
-/// rowᵀM⁻¹row.
-fn mass_norm_squared<B: LoadBasis>(basis: &mut B, row: &[f64]) -> f64 {
-    let mut solved = row.to_vec();
-    basis.solve_mass(&mut solved);
-    dot(row, &solved)
-}
-
-/// ‖N_w‖²_{M⁻¹} at the rows the basis last located, `row` the room for N_w.
-fn located_norm_squared<B: LoadBasis>(basis: &mut B, row: &mut [f64]) -> f64 {
-    row.fill(0.0);
-    basis.scatter(Row::Deflection, 1.0, row);
-    mass_norm_squared(basis, row)
-}
 
 /// What the transit reads after one plain step of a run: the load's force
 /// on the beam, its load vector's norm, the beam's energy
@@ -618,20 +607,6 @@ impl<B: LoadBasis> MovingMass<B> {
         woodbury(&u, &z, x);
     }
 
-    /// The single point mass's force on the beam from the products of its
-    /// riding acceleration N_w·q̈, N_ψ·q̇, N_w″·q, N_ψ·q: m g, less m ÿ
-    /// where it is inertial.
-    #[inline]
-    fn point_mass_force_n(&self, at: &AtLoad, [n_a, p_v, k_q, p_q]: [f64; 4]) -> f64 {
-        let m = self.load.mass_kg;
-        let mut force = m * self.gravity;
-        if self.inertial() {
-            let convective = Self::convective(at, [p_v, k_q, p_q]);
-            force -= m * (n_a + convective + at.over_droop(at.lead_path));
-        }
-        force
-    }
-
     /// What the transit reads after a step to t, in one call: each load's
     /// force into `forces` ([`Self::load_forces_n`]), and the load vector's
     /// norm ([`Self::load_vector_norm`]) and the beam's energy
@@ -657,185 +632,6 @@ impl<B: LoadBasis> MovingMass<B> {
         (load_norm, energy)
     }
 
-    /// The single point mass's force on the beam, its load vector's norm
-    /// and the beam's energy, from the basis's measures after a step: what
-    /// [`Self::after_step`] and each step of [`Self::run_plain`] read.
-    #[inline]
-    fn point_mass_readout(&self, at: &AtLoad, measures: &PointMassMeasures) -> (f64, f64, f64) {
-        (
-            self.point_mass_force_n(at, measures.riding),
-            self.load.mass_kg * measures.deflection_norm,
-            measures.energy,
-        )
-    }
-
-    /// Whether [`Self::run_plain`] runs now: the single point mass on the
-    /// beam, away from a landing, on a basis that runs it.
-    pub fn runs_plain(&self) -> bool {
-        !self.general
-            && self.side.is_none()
-            && self.basis.runs_point_mass()
-            && self.phases.contains(&Phase::On)
-    }
-
-    /// Plain steps to each of `times_s` (at most [`RUN_STEPS`], between two
-    /// landings, every one of the constants `step`), in one call to the
-    /// basis ([`LoadBasis::point_mass_run`]) where the single point mass is
-    /// on the beam and the basis runs it: each step's readings into
-    /// `steps`, its q and q̇ into `record` (n each). The same calls, in the
-    /// same order, as stepping to each time and reading
-    /// [`Self::after_step`] and [`Self::muzzle`]: the same numbers. `false`,
-    /// with nothing done, where there is no such run.
-    pub fn run_plain(
-        &mut self,
-        times_s: &[f64],
-        step: &StepConstants,
-        (q, v, a): (&mut [f64], &mut [f64], &mut [f64]),
-        record: (&mut [f64], &mut [f64]),
-        steps: &mut [PlainStep],
-    ) -> bool {
-        if !(self.runs_plain() && times_s.len() <= RUN_STEPS) {
-            return false;
-        }
-        let (mut plan, mut kinematics_at) = (
-            std::mem::take(&mut self.plan),
-            std::mem::take(&mut self.plan_at),
-        );
-        plan.clear();
-        kinematics_at.clear();
-        for &t in times_s {
-            let s = self.load.motion.position_m(t);
-            let at = self.load_at(t, s);
-            plan.push(PlannedStep {
-                position_m: s,
-                point: self.point_mass_terms(&at, step.a0, step.a1),
-            });
-            kinematics_at.push(at);
-        }
-        let n = self.basis.dimension();
-        let kinematics = self.load.kinematics;
-        let ran = self.basis.point_mass_run(
-            step,
-            kinematics,
-            &plan,
-            (&mut q[..n], &mut v[..n], &mut a[..n]),
-            record,
-            &mut self.readings,
-        );
-        // The rows are the last step's now (or, had the basis refused
-        // midway, nobody's): located afresh unless they are known.
-        self.located_for = None;
-        if ran && let (Some(&t_last), Some(&at_last)) = (times_s.last(), kinematics_at.last()) {
-            self.located_for = Some((t_last, None, self.generation));
-            self.located_at = at_last;
-            for ((at, reading), out) in kinematics_at.iter().zip(&self.readings).zip(steps) {
-                let (force_n, load_norm, energy) = self.point_mass_readout(at, &reading.measures);
-                *out = PlainStep {
-                    force_n,
-                    load_norm,
-                    energy,
-                    muzzle: reading.muzzle,
-                };
-            }
-        }
-        (self.plan, self.plan_at) = (plan, kinematics_at);
-        ran
-    }
-
-    /// Σ m‖N_w(s)‖_{M⁻¹} over the loads at t (the sprung mass at its lead):
-    /// with g, the most force-norm they can press with; 0 with none on.
-    pub fn load_vector_norm(&mut self, t_s: f64) -> f64 {
-        if self.at(t_s).is_none() {
-            return 0.0;
-        }
-        if !self.general {
-            return self.load.mass_kg * self.basis.deflection_norm();
-        }
-        // ‖Σ m_g N_g‖ ≤ Σ m_g‖N_g‖.
-        let points: f64 = self
-            .contacts
-            .iter()
-            .map(|(_, p)| p.mass_kg * p.deflection_norm)
-            .sum();
-        let sprung = match (self.load.sprung(), &self.spring_rows) {
-            (Some(s), Some(rows)) => s.sprung_mass_kg * rows.norm,
-            _ => 0.0,
-        };
-        points + sprung
-    }
-
-    /// Σ m‖N_w‖²_{M⁻¹} over the points that bear with inertia, as last
-    /// located: what they add to the mass matrix, on its own scale. With
-    /// M⁻¹ the scale, M + Σ m N_w N_wᵀ is conditioned at most one more than
-    /// this, and every solve with it loses as many times double
-    /// precision. 0 for a load without inertia. From the basis's norm, so a
-    /// bound where that is one ([`Self::exact_mass_coupling`] is not);
-    /// `load_norm` is the point mass's m‖N_w‖ where it bears alone.
-    #[inline]
-    pub fn mass_coupling(&self, load_norm: f64) -> f64 {
-        if !self.inertial() {
-            return 0.0;
-        }
-        if self.general {
-            return self.contacts_coupling();
-        }
-        let m = self.load.mass_kg;
-        if m > 0.0 {
-            load_norm * load_norm / m
-        } else {
-            0.0
-        }
-    }
-
-    /// [`Self::mass_coupling`] of the points bearing.
-    fn contacts_coupling(&self) -> f64 {
-        self.contacts
-            .iter()
-            .map(|(_, p)| p.mass_kg * p.deflection_norm * p.deflection_norm)
-            .sum()
-    }
-
-    /// [`Self::mass_coupling`] with each ‖N_w‖²_{M⁻¹} = N_wᵀM⁻¹N_w solved
-    /// for, at the rows the basis holds (the step's, where it steps one by
-    /// one): what the check asks where the bound alone would refuse.
-    pub fn exact_mass_coupling(&mut self) -> f64 {
-        if !self.inertial() {
-            return 0.0;
-        }
-        let mut row = vec![0.0; self.basis.dimension()];
-        if !self.general {
-            return self.load.mass_kg * located_norm_squared(&mut self.basis, &mut row);
-        }
-        let mut total = 0.0;
-        for (_, p) in &self.contacts {
-            row.fill(0.0);
-            p.scatter(Row::Deflection, 1.0, &mut row);
-            total += p.mass_kg * mass_norm_squared(&mut self.basis, &row);
-        }
-        total
-    }
-
-    /// Where on the beam its modal mass is least, and ‖N_w‖²_{M⁻¹} there
-    /// (its reciprocal): the most a unit point mass couples, sought over
-    /// [`COUPLING_SAMPLES`] points and the beam's end. The rows are located
-    /// afresh after.
-    pub fn most_coupled_point(&mut self) -> (f64, f64) {
-        let length_m = self.basis.length_m();
-        let kinematics = self.load.kinematics;
-        let mut row = vec![0.0; self.basis.dimension()];
-        let mut most = (length_m, 0.0);
-        for k in 0..=COUPLING_SAMPLES {
-            let x_m = length_m * k as f64 / COUPLING_SAMPLES as f64;
-            self.basis.locate(x_m, None, kinematics);
-            let squared = located_norm_squared(&mut self.basis, &mut row);
-            if squared > most.1 {
-                most = (x_m, squared);
-            }
-        }
-        self.located_for = None;
-        most
-    }
-
     pub fn energy(&mut self, q: &[f64], v: &[f64]) -> f64 {
         let n = self.basis.dimension();
         self.basis.energy(&q[..n], &v[..n])
@@ -844,216 +640,6 @@ impl<B: LoadBasis> MovingMass<B> {
     pub fn muzzle(&self, q: &[f64], v: &[f64]) -> MuzzleSample {
         let n = self.basis.dimension();
         self.basis.muzzle(&q[..n], &v[..n])
-    }
-}
-
-/// The share-weighted mean of the points' rows: where a force spread as
-/// they bear acts; `None` for no points.
-fn mean_rows(points: &[PatchPoint]) -> Option<SpringRows> {
-    let total: f64 = points.iter().map(|p| p.mass_kg).sum();
-    if !(total > 0.0) {
-        return None;
-    }
-    let n = points[0].deflection.len();
-    let mut rows = SpringRows {
-        deflection: vec![0.0; n],
-        path_slope: vec![0.0; n],
-        norm: 0.0,
-    };
-    for p in points {
-        let w = p.mass_kg / total;
-        p.scatter(Row::Deflection, w, &mut rows.deflection);
-        p.scatter(Row::PathSlope, w, &mut rows.path_slope);
-        rows.norm += w * p.deflection_norm;
-    }
-    Some(rows)
-}
-
-/// The bearing written as a list of points: a sum over them where the
-/// point mass has one term, Woodbury where it has Sherman–Morrison, and the
-/// sprung mass's coordinate eliminated.
-impl<B: LoadBasis> MovingMass<B> {
-    /// a = M(t)⁻¹(F − C(t)v − K(t)q), M(t) = M + Σ m_g N_gᵀN_g; `a[..n]`
-    /// holds −(Kq + Cv) on entry.
-    fn general_acceleration(&mut self, at: &AtLoad, q: &[f64], v: &[f64], a: &mut [f64]) {
-        let n = self.basis.dimension();
-        let g = self.gravity;
-        let inertial = self.inertial();
-        let (qb, vb) = (&q[..n], &v[..n]);
-        for (_, p) in &self.contacts {
-            let mut coefficient = p.mass_kg * g;
-            if inertial {
-                let dot = |r, x: &[f64]| p.dot(r, x);
-                coefficient -= p.mass_kg
-                    * (Self::convective(at, convective_products(dot, qb, vb))
-                        + at.over_droop(p.static_path));
-            }
-            p.scatter(Row::Deflection, coefficient, &mut a[..n]);
-        }
-        if inertial {
-            let terms: Vec<(usize, f64)> = self
-                .jumps_under
-                .iter()
-                .zip(self.jump_terms(at, qb))
-                .map(|(&(_, k, _), (_, term))| (k, term))
-                .collect();
-            for (k, term) in terms {
-                if let Some(jump) = &self.slope_jumps[k] {
-                    for (ai, d) in a[..n].iter_mut().zip(&jump.deflection) {
-                        *ai -= term * d;
-                    }
-                }
-            }
-        }
-        let spring = self.spring_force_n(at, q, v);
-        if let (Some(f), Some(rows)) = (spring, &self.spring_rows) {
-            for (ai, r) in a[..n].iter_mut().zip(&rows.deflection) {
-                *ai += f * r;
-            }
-        }
-        self.basis.solve_mass(&mut a[..n]);
-        if inertial {
-            let z: Vec<Vec<f64>> = self
-                .contacts
-                .iter()
-                .map(|(_, p)| {
-                    let mut z = p.deflection.clone();
-                    self.basis.solve_mass(&mut z);
-                    z
-                })
-                .collect();
-            let u: Vec<Vec<f64>> = self
-                .contacts
-                .iter()
-                .map(|(_, p)| p.combination([1.0, 0.0, 0.0]))
-                .collect();
-            woodbury(&u, &z, &mut a[..n]);
-        }
-        if let Some(suspension) = self.load.sprung() {
-            a[n] = match spring {
-                Some(f) if inertial => g - f / suspension.sprung_mass_kg,
-                _ => 0.0,
-            };
-        }
-    }
-
-    /// (K(t) + c_m M(t) + c_c C(t)) x = F + M(t) w_m + C(t) w_c, with
-    /// `x[..n]` holding the beam's own M w_m + C w_c on entry.
-    fn general_solve_effective(
-        &mut self,
-        at: Option<&AtLoad>,
-        c_m: f64,
-        c_c: f64,
-        w_m: &[f64],
-        w_c: &[f64],
-        x: &mut [f64],
-    ) {
-        let n = self.basis.dimension();
-        let g = self.gravity;
-        let inertial = self.inertial();
-        if let Some(at) = at {
-            for (_, p) in &self.contacts {
-                let mut coefficient = p.mass_kg * g;
-                if inertial {
-                    coefficient += p.mass_kg
-                        * (p.dot(Row::Deflection, &w_m[..n])
-                            + 2.0 * at.speed * p.dot(Row::PathSlope, &w_c[..n])
-                            - at.over_droop(p.static_path));
-                }
-                p.scatter(Row::Deflection, coefficient, &mut x[..n]);
-            }
-            if inertial {
-                // The droop's part of the point terms over the jumps.
-                for &(_, k, per_metre) in &self.jumps_under {
-                    if let Some(jump) = &self.slope_jumps[k] {
-                        let c = -per_metre * at.speed * at.speed * self.droop_jumps[k];
-                        for (xi, d) in x[..n].iter_mut().zip(&jump.deflection) {
-                            *xi += c * d;
-                        }
-                    }
-                }
-            }
-        }
-        // The sprung mass's row, −r·x_b + d·z = rhs_z, eliminated:
-        // r = e N̄_w + cṡ N̄_ψ, e = k + c_c c, d = e + c_m m_s.
-        let mut eliminated: Option<(f64, f64, Vec<f64>)> = None;
-        if let Some(suspension) = self.load.sprung().copied() {
-            match (&self.spring_rows, at) {
-                (Some(rows), Some(at)) if inertial => {
-                    let (k, c, m_s) = (
-                        suspension.stiffness_n_per_m,
-                        suspension.damping_n_s_per_m,
-                        suspension.sprung_mass_kg,
-                    );
-                    let delta = dot(&rows.deflection, &w_c[..n]) - w_c[n];
-                    let rhs_z = m_s * g + m_s * w_m[n] - c * delta;
-                    let e = k + c_c * c;
-                    let d = e + c_m * m_s;
-                    let load = c * delta + e / d * rhs_z;
-                    for (xi, r) in x[..n].iter_mut().zip(&rows.deflection) {
-                        *xi += load * r;
-                    }
-                    let r: Vec<f64> = rows
-                        .deflection
-                        .iter()
-                        .zip(&rows.path_slope)
-                        .map(|(w, p)| e * w + c * at.speed * p)
-                        .collect();
-                    eliminated = Some((rhs_z, d, r));
-                }
-                (Some(rows), Some(_)) => {
-                    let weight = suspension.sprung_mass_kg * g;
-                    for (xi, r) in x[..n].iter_mut().zip(&rows.deflection) {
-                        *xi += weight * r;
-                    }
-                    x[n] = w_m[n];
-                }
-                // Off the beam the sprung mass is not followed.
-                _ => x[n] = w_m[n],
-            }
-        }
-        self.basis.solve_effective(c_m, c_c, &mut x[..n]);
-        let Some(at) = at.filter(|_| inertial) else {
-            return;
-        };
-        let mut lefts: Vec<Vec<f64>> = self
-            .contacts
-            .iter()
-            .map(|(_, p)| p.deflection.clone())
-            .collect();
-        let mut u: Vec<Vec<f64>> = self
-            .contacts
-            .iter()
-            .map(|(_, p)| {
-                p.combination([
-                    c_m,
-                    at.acceleration + 2.0 * c_c * at.speed,
-                    at.speed * at.speed,
-                ])
-            })
-            .collect();
-        // The point terms over the jumps: K(t) gains w ṡ² N_wᵀ[y′].
-        for &(_, k, per_metre) in &self.jumps_under {
-            if let Some(jump) = &self.slope_jumps[k] {
-                let c = per_metre * at.speed * at.speed;
-                lefts.push(jump.deflection.clone());
-                u.push(jump.jump.iter().map(|j| c * j).collect());
-            }
-        }
-        if let (Some((_, d, r)), Some(rows), Some(s)) =
-            (&eliminated, &self.spring_rows, self.load.sprung())
-        {
-            let factor = c_m * s.sprung_mass_kg / d;
-            lefts.push(rows.deflection.clone());
-            u.push(r.iter().map(|ri| factor * ri).collect());
-        }
-        for z in &mut lefts {
-            self.basis.solve_effective(c_m, c_c, z);
-        }
-        woodbury(&u, &lefts, &mut x[..n]);
-        if let Some((rhs_z, d, r)) = eliminated {
-            x[n] = (rhs_z + dot(&r, &x[..n])) / d;
-        }
     }
 }
 
@@ -1156,34 +742,5 @@ impl<B: LoadBasis> SecondOrderSystem for MovingMass<B> {
         let n = self.basis.dimension();
         self.basis
             .point_mass_step(step, &point, (&mut q[..n], &mut v[..n], &mut a[..n]))
-    }
-}
-
-impl<B: LoadBasis> MovingMass<B> {
-    /// The single point mass's terms in the effective solve at (c_m, c_c):
-    /// its weight less what running over the droop adds, and u's parts
-    /// m(c_m, s̈ + 2c_cṡ, ṡ²) where it has inertia.
-    #[inline]
-    fn point_mass_terms(&self, at: &AtLoad, c_m: f64, c_c: f64) -> PointMassTerms {
-        let m = self.load.mass_kg;
-        if self.inertial() {
-            PointMassTerms {
-                force_n: m * self.gravity - m * at.over_droop(at.lead_path),
-                mass_kg: m,
-                speed_m_per_s: at.speed,
-                parts: [
-                    m * c_m,
-                    m * (at.acceleration + 2.0 * c_c * at.speed),
-                    m * at.speed * at.speed,
-                ],
-            }
-        } else {
-            PointMassTerms {
-                force_n: m * self.gravity,
-                mass_kg: 0.0,
-                speed_m_per_s: at.speed,
-                parts: [0.0; 3],
-            }
-        }
     }
 }

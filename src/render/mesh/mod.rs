@@ -12,9 +12,13 @@ use std::f32::consts::PI;
 use bytemuck::{Pod, Zeroable};
 use glam::Vec3;
 
-use super::proportions::clamped_wall_half_size;
-use super::scene::{AttachmentMark, EndSupport, Scene, SegmentGeometry};
+mod load;
+mod supports;
+
+use super::scene::{AttachmentMark, Scene, SegmentGeometry};
 use crate::palette as colors;
+use load::{contact_band, projectile, sprung_body};
+use supports::{intermediate_supports, supports};
 
 #[repr(C)]
 #[derive(Debug, Clone, Copy, Pod, Zeroable, PartialEq)]
@@ -307,6 +311,27 @@ fn with_corners(angles: &[f32], profiles: impl IntoIterator<Item = Profile>) -> 
     all
 }
 
+/// Where a load rides on a segment: the radius of the bore it runs in (a
+/// tube's, or the largest circle in a box's hollow), or `None` on a solid
+/// section; and the height of the section's top above its axis.
+fn riding(segment: &SegmentGeometry) -> (Option<f32>, f32) {
+    match Profile::of(segment) {
+        (Profile::Circle(r), inner) => (inner.map(|p| p.radius(0.0)), r),
+        (Profile::Rectangle { half_height, .. }, inner) => (
+            inner.map(|p| match p {
+                Profile::Rectangle {
+                    half_width,
+                    half_height,
+                } => half_width.min(half_height),
+                Profile::Circle(r) => r,
+            }),
+            half_height,
+        ),
+    }
+}
+
+/// The scene's triangles: the beam's segments (cut away where asked), its
+/// supports and attachments, the load.
 pub fn build(scene: &Scene, options: &MeshOptions) -> Mesh {
     let mut mesh = Mesh::default();
     let e = scene.exaggeration;
@@ -445,79 +470,6 @@ fn attachment(mesh: &mut Mesh, scene: &Scene, mark: &AttachmentMark, angles: &[f
         }
         let ground = Vec3::new(x as f32, base.y - height - 0.1 * r, 0.0);
         mesh.cuboid(ground, Vec3::new(1.2 * r, 0.1 * r, 1.2 * r), coil);
-    }
-}
-
-/// A sprung mass over the load at s: a block on a spring (a stack of
-/// coils, wide and narrow in turn) standing on the beam's top, the block
-/// raised or lowered by its own displacement z (exaggerated as the beam's
-/// deflection is), so that the spring stretches and squeezes as it works.
-fn sprung_body(mesh: &mut Mesh, scene: &Scene, s_m: f64, z_m: f64) {
-    let color = linear(colors::PROJECTILE);
-    let coil = linear(colors::SUPPORT);
-    let segment = scene.geometry.segment_at(s_m);
-    let (bore, r) = riding(segment);
-    let (y, _) = scene.snapshot.at(s_m);
-    let base = Frame::at(s_m, y, 0.0, scene.exaggeration);
-    let lifted = Frame::at(s_m, z_m, 0.0, scene.exaggeration);
-    // The top of the beam (or of the load's box on a solid beam), and the
-    // block's underside 2.5 r above where it started.
-    let rest = if bore.is_some() { r } else { 2.2 * r };
-    let floor = base.centre + base.up * rest;
-    let ceiling = lifted.centre + lifted.up * (rest + 2.5 * r);
-    let height = (ceiling - floor).dot(base.up).max(0.3 * r);
-    let coils = 7;
-    for i in 0..coils {
-        let wide = if i % 2 == 0 { 0.7 } else { 0.45 };
-        let centre = floor + base.up * (height * (i as f32 + 0.5) / coils as f32);
-        let half = Vec3::new(wide * r, 0.35 * height / coils as f32, wide * r);
-        mesh.cuboid(centre, half, coil);
-    }
-    let half = Vec3::new(1.6 * r, 0.8 * r, 1.1 * r);
-    mesh.cuboid(floor + base.up * (height + half.y), half, color);
-}
-
-/// Where a load bears over a length: a sleeve just inside the bore (or
-/// just outside a solid beam) over the part of the patch on the beam, in
-/// a lighter shade of the load's colour.
-fn contact_band(mesh: &mut Mesh, scene: &Scene, s_m: f64, angles: &[f32]) {
-    // A lighter shade of the load's colour, so that the shell stands out.
-    let [r, g, b] = colors::PROJECTILE;
-    let color = linear([r, g.saturating_add(90), b.saturating_add(90)]);
-    let length = scene.geometry.length_m();
-    let half = 0.5 * scene.contact_length_m;
-    let (lo, hi) = ((s_m - half).max(0.0), (s_m + half).min(length));
-    if !(hi > lo) {
-        return;
-    }
-    // Piece by piece, each within one segment (its own outline).
-    let mut cuts: Vec<f64> = vec![lo, hi];
-    cuts.extend(
-        scene
-            .geometry
-            .segments
-            .iter()
-            .map(|g| g.x_start_m)
-            .filter(|&x| x > lo && x < hi),
-    );
-    cuts.sort_by(f64::total_cmp);
-    for w in cuts.windows(2) {
-        let segment = scene.geometry.segment_at(0.5 * (w[0] + w[1]));
-        let (outer, inner) = Profile::of(segment);
-        let (sleeve, inward) = match inner {
-            Some(bore) => (bore.scaled(0.97), true),
-            None => (outer.scaled(1.02), false),
-        };
-        let steps = 12;
-        let frames: Vec<Frame> = (0..=steps)
-            .map(|k| {
-                let x = w[0] + (w[1] - w[0]) * k as f64 / steps as f64;
-                let (y, theta) = scene.snapshot.at(x);
-                Frame::at(x, y, theta, scene.exaggeration)
-            })
-            .collect();
-        let ring = with_corners(angles, [sleeve]);
-        surface(mesh, &frames, &ring, sleeve, color, inward);
     }
 }
 
@@ -663,175 +615,5 @@ fn ring_piece(
     } else {
         let [a, b, c, d] = corners;
         mesh.quad([a, d, c, b], normal, color);
-    }
-}
-
-/// The load: a shell in the bore (nose to the muzzle), or, on a solid beam, a
-/// block riding on top.
-/// Where a load rides on a segment: the radius of the bore it runs in (a
-/// tube's, or the largest circle in a box's hollow), or `None` on a solid
-/// section; and the height of the section's top above its axis.
-fn riding(segment: &SegmentGeometry) -> (Option<f32>, f32) {
-    match Profile::of(segment) {
-        (Profile::Circle(r), inner) => (inner.map(|p| p.radius(0.0)), r),
-        (Profile::Rectangle { half_height, .. }, inner) => (
-            inner.map(|p| match p {
-                Profile::Rectangle {
-                    half_width,
-                    half_height,
-                } => half_width.min(half_height),
-                Profile::Circle(r) => r,
-            }),
-            half_height,
-        ),
-    }
-}
-
-fn projectile(mesh: &mut Mesh, scene: &Scene, s_m: f64) {
-    let color = linear(colors::PROJECTILE);
-    let segment = scene.geometry.segment_at(s_m);
-    let (y, theta) = scene.snapshot.at(s_m);
-    let frame = Frame::at(s_m, y, theta, scene.exaggeration);
-    let (bore, top) = riding(segment);
-    if let Some(bore) = bore {
-        let r = 0.9 * bore;
-        let (body, nose) = (2.2 * r, 1.6 * r);
-        // (x along the axis from the load point, radius): a cylinder and an
-        // ogive-like nose towards the muzzle.
-        let profile = [
-            (-0.5 * body, r),
-            (0.5 * body, r),
-            (0.5 * body + 0.5 * nose, 0.7 * r),
-            (0.5 * body + 0.85 * nose, 0.3 * r),
-            (0.5 * body + nose, 0.0),
-        ];
-        let n = 24;
-        for w in profile.windows(2) {
-            let ((x1, r1), (x2, r2)) = (w[0], w[1]);
-            let first = mesh.vertices.len() as u32;
-            for i in 0..=n {
-                let phi = 2.0 * PI * i as f32 / n as f32;
-                // Normal of a surface of revolution: Δx·radial − Δr·axis.
-                let normal = frame.radial(phi) * (x2 - x1) - frame.axis * (r2 - r1);
-                let on = |x: f32, radius: f32| {
-                    frame.centre + x * frame.axis + radius * frame.radial(phi)
-                };
-                mesh.vertex(on(x1, r1), normal, color);
-                mesh.vertex(on(x2, r2), normal, color);
-            }
-            for i in 0..n as u32 {
-                let (a, b, c, d) = (
-                    first + 2 * i,
-                    first + 2 * i + 1,
-                    first + 2 * i + 2,
-                    first + 2 * i + 3,
-                );
-                mesh.indices.extend_from_slice(&[a, c, b, b, c, d]);
-            }
-        }
-        // The base, a disc facing back along the bore.
-        let centre = mesh.vertex(frame.centre - 0.5 * body * frame.axis, -frame.axis, color);
-        let rim = mesh.vertices.len() as u32;
-        for i in 0..=n {
-            let phi = 2.0 * PI * i as f32 / n as f32;
-            mesh.vertex(
-                frame.centre - 0.5 * body * frame.axis + r * frame.radial(phi),
-                -frame.axis,
-                color,
-            );
-        }
-        for i in 0..n as u32 {
-            mesh.indices
-                .extend_from_slice(&[centre, rim + i + 1, rim + i]);
-        }
-    } else {
-        let half = Vec3::new(1.2 * top, 0.6 * top, 0.9 * top);
-        mesh.cuboid(frame.centre + frame.up * (top + half.y), half, color);
-    }
-}
-
-/// A wedge under the beam at x, apex at the bottom of a section of outer
-/// radius r, on a base plate: a pinned support.
-fn wedge(mesh: &mut Mesh, x: f32, r: f32, d: f32, color: [f32; 4]) {
-    let apex = Vec3::new(x, -r, 0.0);
-    let h = 0.9 * r.max(0.25 * d);
-    let (w, z) = (0.6 * h, 0.9 * r.max(0.25 * d));
-    let (a, b) = (apex + Vec3::new(-w, -h, 0.0), apex + Vec3::new(w, -h, 0.0));
-    let zf = Vec3::new(0.0, 0.0, z);
-    mesh.quad(
-        [apex - zf, a - zf, a + zf, apex + zf],
-        Vec3::new(-h, w, 0.0),
-        color,
-    );
-    mesh.quad(
-        [apex + zf, b + zf, b - zf, apex - zf],
-        Vec3::new(h, w, 0.0),
-        color,
-    );
-    mesh.quad([a + zf, a - zf, b - zf, b + zf], -Vec3::Y, color);
-    mesh.quad([apex + zf, a + zf, b + zf, b + zf], Vec3::Z, color);
-    mesh.cuboid(
-        apex + Vec3::new(0.0, -h - 0.06 * h, 0.0),
-        Vec3::new(1.4 * w, 0.06 * h, z),
-        color,
-    );
-}
-
-/// The supports between the ends: a wedge under a pinned one; for a
-/// clamped one, blocks gripping the beam above and below.
-fn intermediate_supports(mesh: &mut Mesh, scene: &Scene) {
-    let color = linear(colors::SUPPORT);
-    let d = scene.geometry.max_outer_diameter_m() as f32;
-    for &(x, kind) in &scene.geometry.intermediate_supports {
-        let segment = scene.geometry.segment_at(x);
-        let (_, r) = riding(segment);
-        match kind {
-            EndSupport::Clamped => {
-                let half = Vec3::new(0.12 * d, 0.5 * r.max(0.35 * d), 1.2 * r.max(0.35 * d));
-                for side in [1.0_f32, -1.0] {
-                    let centre = Vec3::new(x as f32, side * (r + half.y), 0.0);
-                    mesh.cuboid(centre, half, color);
-                }
-            }
-            _ => wedge(mesh, x as f32, r, d, color),
-        }
-    }
-}
-
-/// A wall for a clamped end, a wedge for a pinned one, guides for a sliding
-/// one; nothing for a free end.
-fn supports(
-    mesh: &mut Mesh,
-    scene: &Scene,
-    left: &Frame,
-    first: &SegmentGeometry,
-    right: &Frame,
-    last: &SegmentGeometry,
-) {
-    let color = linear(colors::SUPPORT);
-    let d = scene.geometry.max_outer_diameter_m() as f32;
-    for (support, frame, segment, outward) in [
-        (scene.geometry.supports[0], left, first, -1.0_f32),
-        (scene.geometry.supports[1], right, last, 1.0),
-    ] {
-        let r = 0.5 * segment.outer_diameter_m as f32;
-        let end = frame.centre;
-        match support {
-            EndSupport::Free => {}
-            EndSupport::Clamped => {
-                let half = clamped_wall_half_size(d, r);
-                mesh.cuboid(Vec3::new(end.x + outward * half.x, 0.0, 0.0), half, color);
-            }
-            EndSupport::Pinned => wedge(mesh, end.x, r, d, color),
-            EndSupport::Sliding => {
-                // Guides above and below: the end may move along y, not turn.
-                let half = Vec3::new(0.6 * r, 0.12 * r, 1.2 * r);
-                for side in [1.0_f32, -1.0] {
-                    let centre =
-                        Vec3::new(end.x - outward * 0.6 * r, side * (1.45 * r + half.y), 0.0);
-                    mesh.cuboid(centre, half, color);
-                }
-            }
-        }
     }
 }

@@ -3,272 +3,29 @@
 //! Generic over the basis that carries the load ([`LoadBasis`]): the modes
 //! ([`ModalBasis`]), or the finite elements (`fem`).
 
+mod checks;
+mod errors;
+mod limits;
+mod record;
+mod schedule;
+mod settings;
+
+pub use errors::TransitError;
+pub use limits::{MAX_COORDINATE_STEPS, MAX_MASS_COUPLING, MAX_RECORD_BYTES, MAX_STEPS};
+pub use record::{ExitResponse, TransitResult, inertia_coefficient_percent};
+pub use settings::TransitSettings;
+
+use checks::{check_suspension, coupling_norm_limit};
+use limits::DIVERGENCE_MARGIN;
+use record::{ExitRecord, exit_response};
+use schedule::{Break, Grid, MERGED_GAP, landing_times, step_bound};
+
 use super::basis::{LoadBasis, MuzzleSample};
-use super::load::{LoadModel, MovingLoad};
+use super::load::MovingLoad;
 use super::modal_basis::ModalBasis;
 use super::moving_mass::{Event, MovingMass, PlainStep, RUN_STEPS, Side};
-use super::newmark::{Newmark, NewmarkParameters, NewmarkState, SecondOrderSystem};
-use crate::modal::{ModalValue, ModeSet};
-use crate::text;
-
-/// The most time steps one transit may take (with its free vibration).
-pub const MAX_STEPS: usize = 1_000_000;
-
-/// The most memory one transit's record may take: its coordinates and
-/// velocities at every step (1 GiB; a run keeps two, one per load model).
-pub const MAX_RECORD_BYTES: f64 = (1u64 << 30) as f64;
-
-/// The most work one transit may take, in coordinate-steps (steps × the
-/// model's size): about a minute of integration.
-pub const MAX_COORDINATE_STEPS: f64 = 2e9;
-
-/// How the transit is integrated.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct TransitSettings {
-    pub time_step_s: f64,
-    pub newmark: NewmarkParameters,
-    /// ζ, the same for every mode.
-    pub damping_ratio: f64,
-    /// How long to follow the free vibration after the exit.
-    pub free_vibration_s: f64,
-}
-
-impl Default for TransitSettings {
-    /// The paper's: Δt = 2e-4 s, β = 1/4, γ = 1/2, no damping.
-    fn default() -> Self {
-        TransitSettings {
-            time_step_s: 2e-4,
-            newmark: NewmarkParameters::default(),
-            damping_ratio: 0.0,
-            free_vibration_s: 0.0,
-        }
-    }
-}
-
-/// How far the response may exceed the energy the load can put in (see
-/// [`Transit::step`]): 100 times in amplitude.
-const DIVERGENCE_MARGIN: f64 = 100.0;
-
-/// The most the loads' inertia may add to the mass matrix, on its own
-/// scale ([`MovingMass::mass_coupling`]): each solve loses that many times
-/// double precision, 2·10⁻⁷ of the response here, under the six
-/// significant digits the results are given to.
-pub const MAX_MASS_COUPLING: f64 = 1e9;
-
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-pub enum TransitError {
-    #[error("the load never reaches the end of the beam (x = {} m)", text::number(*length_m))]
-    NeverExits { length_m: f64 },
-    #[error(
-        "the transit would take {} time steps, more than the limit of {MAX_STEPS}; use a larger time step",
-        text::number(*steps)
-    )]
-    TooManySteps { steps: f64 },
-    #[error(
-        "the response grows without bound: at t = {} s the beam's energy is {} times what the load's weight could have put in; the moving mass makes the coupled system unstable here (a speed beyond a critical one, or Δt too large for the load's inertia terms), so there is no result to give",
-        text::number(*time_s),
-        text::number(*ratio)
-    )]
-    Diverged { time_s: f64, ratio: f64 },
-    #[error(
-        "at t = {} s the load's weight ({} N) has driven the response beyond what double precision holds; use a smaller mass or gravity",
-        text::number(*time_s),
-        text::number(*force_n)
-    )]
-    Overflow { force_n: f64, time_s: f64 },
-    #[error(
-        "at t = {} s the response is no longer a number: an input is beyond what double precision carries through the transit (a weight, a stiffness, or a suspension so soft that its static compression m_s·g/k overflows); no result is given",
-        text::number(*time_s)
-    )]
-    NotFinite { time_s: f64 },
-    #[error(
-        "Newmark β = {}, γ = {} is stable for every time step only where 2β ≥ γ ≥ ½; otherwise Δt must keep ω·Δt below {} for the highest mode in use ({} Hz), and Δt = {} s does not: the largest stable time step is {} s. Use a smaller time step, or β = 0.25, γ = 0.5 (the average acceleration rule)",
-        text::number(*beta),
-        text::number(*gamma),
-        text::number(*limit),
-        text::number(*highest_hz),
-        text::number(*time_step_s),
-        text::number(*largest_stable_time_step_s)
-    )]
-    Unstable {
-        beta: f64,
-        gamma: f64,
-        time_step_s: f64,
-        /// The largest stable ω·Δt.
-        limit: f64,
-        highest_hz: f64,
-        largest_stable_time_step_s: f64,
-    },
-    #[error(
-        "the transit would {} ({} steps × {} coordinates), more than the {}; {}",
-        if *bytes > MAX_RECORD_BYTES { format!("store {} of results", text::bytes(*bytes)) } else { "take too long to integrate".to_string() },
-        text::number(*steps),
-        dimension,
-        if *bytes > MAX_RECORD_BYTES { format!("{} a transit may keep", text::bytes(MAX_RECORD_BYTES)) } else { format!("{} coordinate-steps allowed", text::number(MAX_COORDINATE_STEPS)) },
-        if *crossings as f64 > 0.5 * *steps { "every node of the mesh is a crossing the time grid lands on: use fewer elements (--elements-per-segment), or the modes (--model timoshenko)" } else { "use a larger time step, or fewer modes" }
-    )]
-    TooLarge {
-        steps: f64,
-        dimension: usize,
-        bytes: f64,
-        /// Steps forced by crossings of the model's discontinuities.
-        crossings: usize,
-    },
-    #[error(
-        "at x = {} m (t = {} s) the {} kg bearing on the beam add {} times the beam's own modal mass under them to the mass matrix, more than the {} up to which double precision still gives the response to six significant digits: its numbers would be rounding noise. Use at most {} kg in all: that much keeps within the limit anywhere on this beam (the modal mass is least at x = {} m; fewer modes or elements raise it)",
-        text::number(*x_m),
-        text::number(*time_s),
-        text::number(*mass_kg),
-        text::number(*coupling),
-        text::number(MAX_MASS_COUPLING),
-        text::number(*largest_mass_kg),
-        text::number(*most_coupled_x_m)
-    )]
-    IllConditioned {
-        /// The masses bearing on the beam, in all.
-        mass_kg: f64,
-        /// Σ m‖N_w‖²_{M⁻¹} there.
-        coupling: f64,
-        x_m: f64,
-        time_s: f64,
-        /// The largest point mass within the limit anywhere on the beam.
-        largest_mass_kg: f64,
-        /// Where the beam's modal mass is least.
-        most_coupled_x_m: f64,
-    },
-    #[error("there are no modes to integrate")]
-    NoModes,
-    #[error(
-        "the sprung mass's own frequency √(k/m_s) = {} Hz needs Δt ≤ {} s to be followed (ω·Δt ≤ {SUSPENSION_STEP}, {} steps a period), and Δt = {} s is longer; use a smaller time step, or a softer suspension",
-        text::number(*frequency_hz),
-        text::number(*largest_time_step_s),
-        (std::f64::consts::TAU / SUSPENSION_STEP).floor(),
-        text::number(*time_step_s)
-    )]
-    SuspensionUnresolved {
-        frequency_hz: f64,
-        time_step_s: f64,
-        largest_time_step_s: f64,
-    },
-    #[error(
-        "Newmark β = {}, γ = {} is only conditionally stable, and a sprung mass adds a frequency (its wheel hop) the check of the time step does not bound; use β = 0.25, γ = 0.5 (the average acceleration rule, stable for every time step) with a suspension",
-        text::number(*beta),
-        text::number(*gamma)
-    )]
-    SuspensionNeedsStableScheme { beta: f64, gamma: f64 },
-}
-
-/// The largest ω_s·Δt at which the sprung mass's own motion is followed:
-/// the average acceleration rule's period error is (ωΔt)²/12, 2 % here.
-pub const SUSPENSION_STEP: f64 = 0.5;
-
-/// Refuses a suspension the time grid cannot follow.
-fn check_suspension(
-    suspension: &super::load::Suspension,
-    settings: &TransitSettings,
-) -> Result<(), TransitError> {
-    let newmark = settings.newmark;
-    if !newmark.is_unconditionally_stable() {
-        return Err(TransitError::SuspensionNeedsStableScheme {
-            beta: newmark.beta,
-            gamma: newmark.gamma,
-        });
-    }
-    let omega = suspension.frequency_rad_s();
-    if !(omega * settings.time_step_s <= SUSPENSION_STEP) {
-        return Err(TransitError::SuspensionUnresolved {
-            frequency_hz: omega / std::f64::consts::TAU,
-            time_step_s: settings.time_step_s,
-            largest_time_step_s: SUSPENSION_STEP / omega,
-        });
-    }
-    Ok(())
-}
-
-/// [`Transit::coupling_norm_limit`] for `load`.
-fn coupling_norm_limit(load: &MovingLoad) -> f64 {
-    if load.model != LoadModel::Inertial {
-        return f64::INFINITY;
-    }
-    let least = load
-        .bearing_masses()
-        .map(|(_, m)| m)
-        .filter(|&m| m > 0.0)
-        .fold(f64::INFINITY, f64::min);
-    MAX_MASS_COUPLING * least
-}
-
-/// The landings of the time grid: each event's time, in order, those
-/// closer than [`MERGED_GAP`] Δt merged into one (at the lead's exit where
-/// that is one of them, so that the exit lands exactly); and the list of
-/// every event, in that order, into which the breaks' ranges point.
-fn landing_times<B: LoadBasis>(
-    system: &MovingMass<B>,
-    load: &MovingLoad,
-    exit_time_s: f64,
-    time_step_s: f64,
-) -> (Vec<Break>, Vec<Event>) {
-    let start = load.motion.start_position_m();
-    let mut timed: Vec<(f64, Event)> = system
-        .landings()
-        .into_iter()
-        .filter(|&(x, _)| x > start)
-        .filter_map(|(x, event)| {
-            let t = if event == Event::Leaves(0) {
-                Some(exit_time_s)
-            } else {
-                load.motion.arrival_time_s(x)
-            };
-            t.map(|t| (t, event))
-        })
-        .collect();
-    timed.sort_by(|a, b| a.0.total_cmp(&b.0));
-    let mut breaks: Vec<Break> = Vec::with_capacity(timed.len());
-    for (k, &(t, event)) in timed.iter().enumerate() {
-        match breaks.last_mut() {
-            Some(b) if t - b.time_s <= MERGED_GAP * time_step_s => {
-                b.events.end = k + 1;
-                if event == Event::Leaves(0) {
-                    b.time_s = t;
-                }
-            }
-            _ => breaks.push(Break {
-                time_s: t,
-                events: k..k + 1,
-            }),
-        }
-    }
-    (breaks, timed.into_iter().map(|(_, event)| event).collect())
-}
-
-/// The muzzle when the load leaves it.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ExitResponse {
-    pub time_s: f64,
-    pub deflection_m: f64,
-    pub slope_rad: f64,
-    pub velocity_m_per_s: f64,
-    pub load_speed_m_per_s: f64,
-}
-
-impl ExitResponse {
-    /// The direction the load leaves in, from the bore axis: the muzzle slope
-    /// plus the transverse velocity over the exit speed (positive along y,
-    /// i.e. with gravity).
-    pub fn launch_angle_disturbance_rad(&self) -> f64 {
-        self.slope_rad + self.velocity_m_per_s / self.load_speed_m_per_s
-    }
-}
-
-/// A time the grid lands on: where the equations change.
-#[derive(Debug, Clone, PartialEq)]
-struct Break {
-    time_s: f64,
-    /// What happens then (a load enters, leaves, crosses a discontinuity):
-    /// this range of the transit's list of events (one list for all the
-    /// breaks, not one each: a study builds millions of transits).
-    events: std::ops::Range<usize>,
-}
+use super::newmark::{Newmark, NewmarkState, SecondOrderSystem};
+use crate::modal::ModeSet;
 
 /// A stepping transit, for callers that advance it themselves (the window's
 /// simulation thread); [`simulate`] runs one to the end.
@@ -317,41 +74,6 @@ pub struct Transit<B: LoadBasis> {
     /// allocated once.
     run_times: Vec<f64>,
     run_steps: Vec<PlainStep>,
-}
-
-/// A step shorter than this share of Δt is merged into the one before:
-/// a step of 10⁻⁸ Δt gains nothing and costs Newmark's acceleration its
-/// digits (it divides a difference of displacements by Δt²).
-const MERGED_GAP: f64 = 1e-6;
-
-/// The k-th point of the grid kΔt. Where Δt divides a second (1/Δt a whole
-/// number n, as for 0.2 ms) it is k/n, the double nearest the decimal time,
-/// which prints as written (0.0006, where 3 × 0.0002 gives
-/// 0.0006000000000000001); else kΔt.
-#[derive(Debug, Clone, Copy, PartialEq)]
-enum Grid {
-    /// k/n for 1/Δt = n.
-    PerSecond(f64),
-    /// kΔt.
-    Step(f64),
-}
-
-impl Grid {
-    fn new(time_step_s: f64) -> Grid {
-        let per_second = (1.0 / time_step_s).round();
-        if per_second >= 1.0 && (per_second * time_step_s - 1.0).abs() <= 1e-12 {
-            Grid::PerSecond(per_second)
-        } else {
-            Grid::Step(time_step_s)
-        }
-    }
-
-    fn time_s(self, k: u64) -> f64 {
-        match self {
-            Grid::PerSecond(n) => k as f64 / n,
-            Grid::Step(dt) => k as f64 * dt,
-        }
-    }
 }
 
 impl<'m> Transit<ModalBasis<'m>> {
@@ -762,40 +484,6 @@ impl<B: LoadBasis> Transit<B> {
     }
 }
 
-/// The whole history of one transit.
-#[derive(Debug, Clone, PartialEq)]
-pub struct TransitResult {
-    pub load: MovingLoad,
-    pub settings: TransitSettings,
-    /// Coordinates per time: modes, or the free dofs of a mesh.
-    pub dimension: usize,
-    pub times_s: Vec<f64>,
-    /// The coordinates q, `dimension` per time.
-    pub displacements: Vec<f64>,
-    /// q̇, `dimension` per time.
-    pub velocities: Vec<f64>,
-    pub muzzle: Vec<MuzzleSample>,
-    /// The loads' force on the beam at each time (0 after the exit).
-    pub load_force_n: Vec<f64>,
-    /// The loads that bear (the lead and its followers).
-    pub loads: usize,
-    /// Each load's force, `loads` per time, the lead first (with its
-    /// sprung mass's force).
-    pub bearing_forces_n: Vec<f64>,
-    /// The sprung mass's displacement z along y at each time, where there
-    /// is one (else empty).
-    pub sprung_displacement_m: Vec<f64>,
-    pub exit_index: usize,
-    pub exit_time_s: f64,
-}
-
-/// The most states a transit to `end_time_s` records: the grid's points,
-/// the start, and one more for every landing (a crossing, an entry or an
-/// exit off the grid).
-fn step_bound(end_time_s: f64, time_step_s: f64, landings: usize) -> f64 {
-    (end_time_s / time_step_s).ceil() + 1.0 + landings as f64
-}
-
 /// Runs a transit on the modal model from rest to its end.
 pub fn simulate(
     modes: &ModeSet,
@@ -942,14 +630,6 @@ impl Record for TransitResult {
     }
 }
 
-/// The muzzle as the load left it, and the room a run writes its steps
-/// into (reused by every run).
-struct ExitRecord {
-    exit: MuzzleSample,
-    run_q: Vec<f64>,
-    run_v: Vec<f64>,
-}
-
 impl Record for ExitRecord {
     fn step<B: LoadBasis>(&mut self, t: &Transit<B>) {
         // As the history's exit index: the last step that landed on it.
@@ -969,124 +649,12 @@ impl Record for ExitRecord {
     fn run_step(&mut self, _t_s: f64, _step: &PlainStep) {}
 }
 
-/// The exit response of `load` leaving at t with the muzzle `m`.
-fn exit_response(load: &MovingLoad, exit_time_s: f64, m: MuzzleSample) -> ExitResponse {
-    ExitResponse {
-        time_s: exit_time_s,
-        deflection_m: m.deflection_m,
-        slope_rad: m.slope_rad,
-        velocity_m_per_s: m.velocity_m_per_s,
-        load_speed_m_per_s: load.motion.speed_at_m_per_s(exit_time_s),
-    }
-}
-
-impl TransitResult {
-    /// The muzzle as the load leaves it.
-    pub fn exit(&self) -> ExitResponse {
-        exit_response(&self.load, self.exit_time_s, self.muzzle[self.exit_index])
-    }
-
-    /// The coordinates q at step `index`.
-    pub fn coordinates(&self, index: usize) -> &[f64] {
-        &self.displacements[index * self.dimension..(index + 1) * self.dimension]
-    }
-
-    /// q̇ at step `index`.
-    pub fn coordinate_velocities(&self, index: usize) -> &[f64] {
-        &self.velocities[index * self.dimension..(index + 1) * self.dimension]
-    }
-
-    /// q at any time within the transit, by cubic Hermite interpolation of
-    /// (q, q̇) between the two steps around it (exact at the steps).
-    pub fn coordinates_at_time(&self, t_s: f64) -> Vec<f64> {
-        let last = self.times_s.len() - 1;
-        if last == 0 {
-            return self.coordinates(0).to_vec();
-        }
-        let t = t_s.clamp(self.times_s[0], self.times_s[last]);
-        let k = self.times_s.partition_point(|&ti| ti <= t).clamp(1, last);
-        let (t0, t1) = (self.times_s[k - 1], self.times_s[k]);
-        let h = t1 - t0;
-        let u = (t - t0) / h;
-        let (h00, h10, h01, h11) = (
-            (1.0 + 2.0 * u) * (1.0 - u) * (1.0 - u),
-            u * (1.0 - u) * (1.0 - u),
-            u * u * (3.0 - 2.0 * u),
-            u * u * (u - 1.0),
-        );
-        let (q0, q1) = (self.coordinates(k - 1), self.coordinates(k));
-        let (v0, v1) = (
-            self.coordinate_velocities(k - 1),
-            self.coordinate_velocities(k),
-        );
-        (0..self.dimension)
-            .map(|i| h00 * q0[i] + h10 * h * v0[i] + h01 * q1[i] + h11 * h * v1[i])
-            .collect()
-    }
-
-    /// The deflected shape at time t of a modal transit: (deflection, section
-    /// rotation) at each x.
-    pub fn shape_at(&self, modes: &ModeSet, t_s: f64, xs_m: &[f64]) -> Vec<(f64, f64)> {
-        let q = self.coordinates_at_time(t_s);
-        let mut values = vec![ModalValue::default(); modes.len()];
-        xs_m.iter()
-            .map(|&x| {
-                modes.values_at(x, &mut values);
-                values.iter().zip(&q).fold((0.0, 0.0), |(y, r), (v, qi)| {
-                    (y + v.deflection * qi, r + v.rotation * qi)
-                })
-            })
-            .collect()
-    }
-
-    /// The load's position at each recorded time (`None` once it has left).
-    pub fn load_position_m(&self, index: usize) -> Option<f64> {
-        (index <= self.exit_index).then(|| self.load.motion.position_m(self.times_s[index]))
-    }
-
-    /// The sprung mass's displacement from where it started on its spring
-    /// at any time within the transit (linear between steps), where there
-    /// is one.
-    pub fn sprung_displacement_at(&self, t_s: f64) -> Option<f64> {
-        let z = &self.sprung_displacement_m;
-        let (first, last) = (*z.first()?, z.len() - 1);
-        let t = t_s.clamp(self.times_s[0], self.times_s[last]);
-        let k = self
-            .times_s
-            .partition_point(|&ti| ti <= t)
-            .clamp(1, last.max(1));
-        if last == 0 {
-            return Some(0.0);
-        }
-        let (t0, t1) = (self.times_s[k - 1], self.times_s[k]);
-        let u = if t1 > t0 { (t - t0) / (t1 - t0) } else { 1.0 };
-        Some(z[k - 1] + u * (z[k] - z[k - 1]) - first)
-    }
-
-    /// Where each load bears at step `index` and with what force, for the
-    /// loads pressing on the beam then: (x, N).
-    pub fn bearing_at(&self, index: usize) -> Vec<(f64, f64)> {
-        let s = self.load.motion.position_m(self.times_s[index]);
-        let forces = &self.bearing_forces_n[index * self.loads..(index + 1) * self.loads];
-        self.load
-            .bearing_masses()
-            .zip(forces)
-            .filter(|(_, f)| **f != 0.0)
-            .map(|((d, _), f)| (s - d, *f))
-            .collect()
-    }
-}
-
-/// λ_I = |y_I − y_g| / |y_g| × 100 % (paper Eq. 38); `None` where y_g = 0.
-pub fn inertia_coefficient_percent(inertial_m: f64, gravity_only_m: f64) -> Option<f64> {
-    (gravity_only_m != 0.0).then(|| ((inertial_m - gravity_only_m) / gravity_only_m).abs() * 100.0)
-}
-
 #[cfg(test)]
 mod tests {
     use std::sync::Arc;
 
     use super::*;
+    use crate::dynamics::newmark::NewmarkParameters;
     use crate::dynamics::{Follower, Kinematics, LoadModel, LoadMotion, Suspension};
     use crate::model::{Beam, BeamTheory};
     use crate::statics::SelfWeight;
