@@ -375,7 +375,10 @@ impl AppState {
                 .default_size(side)
                 .size_range(220.0..=0.4 * width.max(600.0))
                 .show_collapsible(ui, &mut open[1], |ui| {
-                    egui::ScrollArea::vertical().show(ui, |ui| {
+                    // Wide results (a column per model compared) scroll
+                    // sideways in the panel rather than widen it and
+                    // squeeze the view.
+                    egui::ScrollArea::both().show(ui, |ui| {
                         ui.spacing_mut().slider_width = 90.0;
                         self.control_panel(ui)
                     });

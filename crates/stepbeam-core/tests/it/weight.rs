@@ -145,3 +145,29 @@ fn the_inertial_load_runs_over_the_droop_alike_in_modes_and_elements() {
         .deflection_m;
     assert_relative("modes against elements over the droop", over, f, 1e-2);
 }
+
+/// A load that asks for the beam's own weight but comes without its droop
+/// (a program that builds the load itself and goes round the analysis) is
+/// refused, not run as if the beam were weightless; with its droop it runs.
+#[test]
+fn self_weight_without_its_droop_is_refused() {
+    use stepbeam_core::dynamics::TransitError;
+    let beam = Beam::paper_table1();
+    let modes = ModeSet::compute(&beam, BeamTheory::Timoshenko, 8).expect("modes");
+    let settings = TransitSettings::default();
+    let bare = MovingLoad {
+        self_weight: true,
+        droop: None,
+        ..MovingLoad::paper()
+    };
+    let refused = simulate(&modes, &bare, &settings).expect_err("refused");
+    assert_eq!(refused, TransitError::NoDroop);
+    assert!(refused.to_string().contains("with_droop"), "{refused}");
+    let drooped = MovingLoad {
+        droop: Some(Arc::new(
+            SelfWeight::new(&beam, BeamTheory::Timoshenko, 9.81).expect("held"),
+        )),
+        ..bare
+    };
+    assert!(simulate(&modes, &drooped, &settings).is_ok());
+}

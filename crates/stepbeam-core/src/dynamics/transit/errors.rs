@@ -87,6 +87,10 @@ pub enum TransitError {
         /// Where the beam's modal mass is least.
         most_coupled_x_m: f64,
     },
+    #[error(
+        "the load asks for the beam's own weight (self_weight) but carries no droop to run over; run it through the analysis (stepbeam_core::Analysis), which computes it, or give the load its droop (analysis::with_droop)"
+    )]
+    NoDroop,
     #[error("there are no modes to integrate")]
     NoModes,
     #[error(

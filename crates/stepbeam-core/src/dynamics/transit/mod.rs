@@ -109,6 +109,11 @@ impl<B: LoadBasis> Transit<B> {
         } else {
             load
         };
+        // The droop is derived from the beam: a load that asks for it and
+        // came round the analysis without it would run as if weightless.
+        if load.self_weight && load.droop.is_none() {
+            return Err(TransitError::NoDroop);
+        }
         let exit_time_s = load
             .exit_time_s(length_m)
             .ok_or(TransitError::NeverExits { length_m })?;
