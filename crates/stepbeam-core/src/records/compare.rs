@@ -22,36 +22,48 @@ pub const COMPARED_MODELS: [&str; 3] = ["fem", "timoshenko", "euler"];
 /// order; `None` where it is undefined).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Quantity {
+    /// Its name with its unit (`exit_deflection_m`).
     pub name: String,
+    /// Its label in the table.
     pub label: String,
+    /// Its factor from SI in the table (1e6 for µm).
     pub table_scale: f64,
+    /// A value per model, in [`COMPARED_MODELS`]' order.
     pub values: [Option<f64>; 3],
 }
 
 /// A value per model.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ByModel<T> {
+    /// The finite elements'.
     pub fem: T,
+    /// The Timoshenko transfer matrices'.
     pub timoshenko: T,
+    /// The Euler–Bernoulli transfer matrices'.
     pub euler: T,
 }
 
 /// A value per transfer-matrix model, against the elements.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct AgainstFem<T> {
+    /// The Timoshenko transfer matrices'.
     pub timoshenko: T,
+    /// The Euler–Bernoulli transfer matrices'.
     pub euler: T,
 }
 
 /// The comparison's record.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct CompareRecord {
+    /// The finite elements' mesh: elements on a segment of mean length.
     pub elements_per_segment: usize,
+    /// The natural frequencies (Hz) by model.
     pub frequencies_hz: ByModel<Vec<f64>>,
     /// (f / f_FEM − 1)·100 per mode; `None` where f_FEM is 0.
     pub deviation_from_fem_percent: AgainstFem<Vec<Option<f64>>>,
     /// Per model, each quantity by name.
     pub transit: ByModel<BTreeMap<String, Option<f64>>>,
+    /// What made the record.
     pub provenance: ProvenanceRecord,
     /// The transit's quantities in order, with their labels.
     #[serde(skip)]

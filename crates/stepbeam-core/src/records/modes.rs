@@ -15,7 +15,9 @@ use crate::model::Supports;
 /// The end conditions, by name.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 pub struct SupportsRecord {
+    /// At x = 0: `clamped`, `pinned`, `sliding` or `free`.
     pub left: &'static str,
+    /// At x = L.
     pub right: &'static str,
 }
 
@@ -35,7 +37,9 @@ pub struct ModesRecord {
     pub model: &'static str,
     /// Rigid-body modes first, at 0.
     pub frequencies_hz: Vec<f64>,
+    /// The same as ω (rad/s).
     pub angular_frequencies_rad_per_s: Vec<f64>,
+    /// How many of them are rigid-body modes (at 0).
     pub rigid_body_modes: usize,
     /// Γ = ∫μφ dx (+ Σ m φ at the attachments) of the mass-normalised
     /// shape (√kg); `None` on the finite elements, which give frequencies
@@ -47,7 +51,9 @@ pub struct ModesRecord {
     pub cumulative_effective_mass_percent: Vec<Option<f64>>,
     /// The beam's mass with its attachments; `None` on the finite elements.
     pub beam_mass_kg: Option<f64>,
+    /// The end conditions.
     pub supports: SupportsRecord,
+    /// What made the record.
     pub provenance: ProvenanceRecord,
 }
 
@@ -96,15 +102,20 @@ impl ModesRecord {
 /// force of the shape.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ModeShapes {
+    /// Where along the beam (m from the left end).
     pub stations_m: Vec<f64>,
     /// `[mode][station]`.
     pub deflection: Vec<Vec<f64>>,
+    /// The section rotation ψ, `[mode][station]`.
     pub rotation: Vec<Vec<f64>>,
+    /// The bending moment, `[mode][station]`.
     pub moment: Vec<Vec<f64>>,
+    /// The shear force, `[mode][station]`.
     pub shear: Vec<Vec<f64>>,
 }
 
 impl ModeShapes {
+    /// The shapes of `modes` at `stations_m`.
     pub fn of(modes: &ModeSet, stations_m: &[f64]) -> ModeShapes {
         let n = modes.len();
         let empty = || vec![Vec::with_capacity(stations_m.len()); n];

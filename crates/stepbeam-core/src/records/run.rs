@@ -14,10 +14,15 @@ use crate::dynamics::{Envelope, ExitResponse, Field};
 /// The right end as the load leaves the beam.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct ExitRecord {
+    /// When the load leaves (s, from its start).
     pub time_s: f64,
+    /// The right end's deflection (m, positive along gravity).
     pub deflection_m: f64,
+    /// Its slope (rad).
     pub slope_rad: f64,
+    /// Its transverse velocity (m/s).
     pub velocity_m_per_s: f64,
+    /// The load's speed as it leaves (m/s).
     pub load_speed_m_per_s: f64,
     /// The slope plus the transverse velocity over the exit speed.
     pub launch_angle_disturbance_mrad: f64,
@@ -39,9 +44,13 @@ impl From<ExitResponse> for ExitRecord {
 /// One observation point under the load model selected.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct ProbeRecord {
+    /// Where the point is (m from the left end).
     pub x_m: f64,
+    /// Its largest |deflection| over the record (m).
     pub max_abs_deflection_m: f64,
+    /// When (s).
     pub time_of_max_s: f64,
+    /// Its deflection as the load leaves (m).
     pub exit_deflection_m: f64,
     /// The largest static deflection with the load's weight anywhere on its
     /// path; `None` where the beam is not held statically.
@@ -55,15 +64,20 @@ pub struct ProbeRecord {
 /// One extreme of a field along the beam over the transit.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Extreme {
+    /// The value (in the field's SI unit).
     pub value: f64,
+    /// Where along the beam (m).
     pub x_m: f64,
+    /// When (s).
     pub time_s: f64,
 }
 
 /// A field's largest and smallest values, where and when.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct EnvelopeExtremes {
+    /// The largest value; `None` without an envelope.
     pub max: Option<Extreme>,
+    /// The smallest (most negative).
     pub min: Option<Extreme>,
 }
 
@@ -71,7 +85,9 @@ pub struct EnvelopeExtremes {
 /// two differ past 0.1 %.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct KinematicsSpreadRecord {
+    /// The result under the paper's kinematics (m).
     pub paper_m: f64,
+    /// The same under the centreline's (m).
     pub centreline_m: f64,
     /// (paper − centreline)/|centreline|.
     pub relative: f64,
@@ -80,34 +96,46 @@ pub struct KinematicsSpreadRecord {
 /// A value with the scenario's Δt and with Δt halved.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct TimeStepValue {
+    /// With the scenario's Δt.
     pub at_time_step: f64,
+    /// With Δt halved.
     pub halved_time_step: f64,
+    /// Whether the change is past its tolerance.
     pub beyond_tolerance: bool,
 }
 
 /// The Δt check: each value compared, by its key (`exit_deflection_m`…).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct TimeStepRecord {
+    /// The scenario's Δt (s).
     pub time_step_s: f64,
+    /// Each value compared, by its key.
     pub values: BTreeMap<&'static str, TimeStepValue>,
 }
 
 /// A largest and a smallest value.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct MaxMin {
+    /// The largest.
     pub max: f64,
+    /// The smallest.
     pub min: f64,
 }
 
 /// One support's reaction over the transit.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct ReactionRecord {
+    /// Where the support is (m from the left end).
     pub x_m: f64,
     /// `left end`, `right end`, `intermediate`.
     pub support: &'static str,
+    /// The largest reaction (N, positive against gravity).
     pub max_n: f64,
+    /// When (s).
     pub max_time_s: f64,
+    /// The smallest (N).
     pub min_n: f64,
+    /// When (s).
     pub min_time_s: f64,
     /// A clamped intermediate support's moment reaction (N·m).
     pub moment_n_m: Option<MaxMin>,
@@ -116,11 +144,17 @@ pub struct ReactionRecord {
 /// The beam's droop under its own weight, and the totals with it.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct SelfWeightRecord {
+    /// g·cos(elevation), gravity's part across the beam (m/s²).
     pub transverse_gravity_m_per_s2: f64,
+    /// The droop at the right end (m).
     pub droop_at_right_end_deflection_m: f64,
+    /// Its slope there (rad).
     pub droop_at_right_end_slope_rad: f64,
+    /// The selected load model's exit deflection plus the droop (m).
     pub total_exit_deflection_m: f64,
+    /// The same for the slope (rad).
     pub total_exit_slope_rad: f64,
+    /// The launch angle from the undrooped bore (mrad).
     pub total_launch_angle_mrad: f64,
     /// The droop at each observation point.
     pub probes_droop_m: Vec<f64>,
@@ -130,7 +164,9 @@ pub struct SelfWeightRecord {
 /// the outputs that carry them.
 #[derive(Debug, Clone, Default)]
 pub struct RunNotes {
+    /// The paper's kinematics against the centreline's, where they differ past 0.1 %.
     pub kinematics_spread: Option<KinematicsSpread>,
+    /// The transit against itself with Δt halved, where it moves past the tolerances.
     pub time_step_spread: Option<TimeStepSpread>,
     /// The supports' reactions (over intermediate supports).
     pub support_reactions: Vec<SupportReaction>,
@@ -166,23 +202,34 @@ pub struct RunRecord {
     pub model: &'static str,
     /// The load model selected: `inertial` or `gravity`.
     pub load_model: &'static str,
+    /// `paper` or `centreline`.
     pub kinematics: &'static str,
+    /// The modes integrated.
     pub modes: usize,
+    /// Δt (s).
     pub time_step_s: f64,
     /// The right end at exit under the load model selected.
     pub exit: ExitRecord,
+    /// The right end's exit deflection under the inertial load (m).
     pub inertial_exit_deflection_m: f64,
+    /// The same under gravity alone (m).
     pub gravity_only_exit_deflection_m: f64,
     /// λ_I at the right end; `None` where it is held or the gravity-only
     /// deflection is 0.
     pub inertia_coefficient_percent: Option<f64>,
+    /// The selected model's launch-angle disturbance, slope plus ẏ/v (mrad).
     pub launch_angle_disturbance_mrad: f64,
+    /// The right end at exit under the inertial load.
     pub inertial: ExitRecord,
+    /// The same under gravity alone.
     pub gravity_only: ExitRecord,
+    /// Each observation point, under the selected load model.
     pub probes: Vec<ProbeRecord>,
     /// By field (`deflection_m`, `moment_n_m`, `shear_n`).
     pub envelope: BTreeMap<&'static str, EnvelopeExtremes>,
+    /// The note on the kinematics, where it applies.
     pub kinematics_spread: Option<KinematicsSpreadRecord>,
+    /// The note on Δt, where it applies.
     pub time_step_spread: Option<TimeStepRecord>,
     /// Over intermediate supports, each support's reaction; `None` with
     /// the ends alone (then absent from the JSON, as before records).
@@ -191,6 +238,7 @@ pub struct RunRecord {
     /// Where the beam's own weight is on; absent otherwise.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub self_weight: Option<SelfWeightRecord>,
+    /// What made the record.
     pub provenance: ProvenanceRecord,
 }
 

@@ -21,12 +21,19 @@ pub struct ShapeRecord {
     pub load_model: &'static str,
     /// Where the load is; `None` once it has left.
     pub load_position_m: Option<f64>,
+    /// The stations (m from the left end).
     pub x_m: Vec<f64>,
+    /// The deflection at each (m, positive along gravity).
     pub deflection_m: Vec<f64>,
+    /// The section rotation (rad).
     pub rotation_rad: Vec<f64>,
+    /// The transverse velocity (m/s).
     pub velocity_m_per_s: Vec<f64>,
+    /// The bending moment (N·m).
     pub moment_n_m: Vec<f64>,
+    /// The shear force (N).
     pub shear_n: Vec<f64>,
+    /// What made the record.
     pub provenance: ProvenanceRecord,
 }
 

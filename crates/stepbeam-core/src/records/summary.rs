@@ -18,7 +18,9 @@ pub enum Cell {
 /// Named cells, in order: a header and one row.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct SummaryRow {
+    /// The columns' names, in order.
     pub names: Vec<String>,
+    /// Their values, in the same order.
     pub cells: Vec<Cell>,
 }
 

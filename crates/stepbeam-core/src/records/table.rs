@@ -9,7 +9,9 @@ use crate::text::exact;
 /// position once it has left), which CSV writes as an empty cell.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Table {
+    /// Each column's name, with its unit.
     pub names: Vec<String>,
+    /// The columns, in the same order.
     pub columns: Vec<Vec<f64>>,
 }
 
@@ -19,6 +21,7 @@ impl Table {
         self.columns.first().map_or(0, Vec::len)
     }
 
+    /// Adds the column `name`.
     pub fn push(&mut self, name: impl Into<String>, column: Vec<f64>) {
         self.names.push(name.into());
         self.columns.push(column);
