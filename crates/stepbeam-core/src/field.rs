@@ -341,7 +341,7 @@ impl<const N: usize> WavesInLanes<N> {
 /// λ = ω², for the root finder, which takes a piece's field matrix at some
 /// hundred frequencies and never at another length.
 ///
-/// The series of [`series_coefficients`] at x = h, regrouped by powers of
+/// The series of `series_coefficients` at x = h, regrouped by powers of
 /// λ: g² and a⁴ are polynomials in λ (of degree 1 and 2), so Pₖ and Qₖ are
 /// of degree ≤ k, and each scalar is Σⱼ cⱼλʲ with cⱼ fixed by the segment
 /// and h. Evaluating it is one Horner sweep, where the series at each ω

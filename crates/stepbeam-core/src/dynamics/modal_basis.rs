@@ -285,7 +285,7 @@ impl LoadBasis for ModalBasis<'_> {
     }
 
     /// The five products and the energy in one pass over the modes, each
-    /// summed as [`dot`] sums (four lanes, added pairwise, then the rest).
+    /// summed as `numerics::dot` sums (four lanes, added pairwise, then the rest).
     #[inline]
     fn point_mass_measures(&mut self, q: &[f64], v: &[f64], a: &[f64]) -> PointMassMeasures {
         let n = self.omega_sq.len();
@@ -321,7 +321,7 @@ impl LoadBasis for ModalBasis<'_> {
 }
 
 /// The muzzle's deflection, slope and velocity from the modes' deflection
-/// and slope there, each summed as [`dot`] sums.
+/// and slope there, each summed as `numerics::dot` sums.
 #[inline(always)]
 fn muzzle_of([deflection, slope]: &[Vec<f64>; 2], q: &[f64], v: &[f64]) -> MuzzleSample {
     MuzzleSample {

@@ -59,9 +59,9 @@ impl SymmetricBanded {
         out
     }
 
-    /// y = A x: each yᵢ summed whole, in the order A[i][i]xᵢ, then the
-    /// band left of the diagonal (A[i][i − 1]xᵢ₋₁, …), then below it
-    /// (A[i + 1][i]xᵢ₊₁, …), the order in which a product row by row
+    /// y = A x: each yᵢ summed whole, in the order `A[i][i]`xᵢ, then the
+    /// band left of the diagonal (`A[i][i − 1]`xᵢ₋₁, …), then below it
+    /// (`A[i + 1][i]`xᵢ₊₁, …), the order in which a product row by row
     /// (each off-diagonal entry acting on both sides) adds them. A gather,
     /// not a scatter: no entry of y is read back while it is summed. A
     /// beam's half-bandwidth, 3, has its loops unrolled (a transit on

@@ -115,7 +115,7 @@ const SNAP: f64 = 1e-9;
 
 impl Beam {
     /// Whether a support holds the deflection at x (an end's, or an
-    /// intermediate one within [`SNAP`] of the length): there the
+    /// intermediate one within `SNAP` of the length): there the
     /// deflection is 0 at every instant, and a ratio of it is undefined.
     pub fn deflection_held_at(&self, x_m: f64) -> bool {
         let length = self.length_m();

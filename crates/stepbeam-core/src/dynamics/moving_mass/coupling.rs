@@ -100,7 +100,7 @@ impl<B: LoadBasis> MovingMass<B> {
 
     /// Where on the beam its modal mass is least, and ‖N_w‖²_{M⁻¹} there
     /// (its reciprocal): the most a unit point mass couples, sought over
-    /// [`COUPLING_SAMPLES`] points and the beam's end. The rows are located
+    /// `COUPLING_SAMPLES` (400) points and the beam's end. The rows are located
     /// afresh after.
     pub fn most_coupled_point(&mut self) -> (f64, f64) {
         let length_m = self.basis.length_m();

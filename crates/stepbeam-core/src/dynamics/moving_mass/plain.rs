@@ -15,7 +15,7 @@ impl<B: LoadBasis> MovingMass<B> {
             && self.phases.contains(&Phase::On)
     }
 
-    /// Plain steps to each of `times_s` (at most [`RUN_STEPS`], between two
+    /// Plain steps to each of `times_s` (at most `RUN_STEPS`, between two
     /// landings, every one of the constants `step`), in one call to the
     /// basis ([`LoadBasis::point_mass_run`]) where the single point mass is
     /// on the beam and the basis runs it: each step's readings into

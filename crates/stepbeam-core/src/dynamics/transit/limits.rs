@@ -17,7 +17,7 @@ pub const MAX_COORDINATE_STEPS: f64 = 2e9;
 pub(super) const DIVERGENCE_MARGIN: f64 = 100.0;
 
 /// The most the loads' inertia may add to the mass matrix, on its own
-/// scale ([`MovingMass::mass_coupling`]): each solve loses that many times
+/// scale (`MovingMass::mass_coupling`): each solve loses that many times
 /// double precision, 2·10⁻⁷ of the response here, under the six
 /// significant digits the results are given to.
 pub const MAX_MASS_COUPLING: f64 = 1e9;
