@@ -35,8 +35,8 @@ fn slider_change(c: &mut Criterion, name: &str, fem: bool) {
         .expect("running");
     if fem {
         simulation.send(Command::SetComparisons(Comparisons {
-            fem: true,
-            ..Comparisons::default()
+            fem: Some(stepbeam::fem::DEFAULT_ELEMENTS_PER_SEGMENT),
+            ..stepbeam::app::simulation::SHOWN_AT_START
         }));
         generation += 1;
         simulation

@@ -17,21 +17,7 @@ use crate::render::{OrbitCamera, Scene, ViewShape};
 /// The curves the window shows: the load model selected, then the ones the
 /// comparisons turn on.
 pub fn curves(selected: LoadModel, comparisons: Comparisons) -> Vec<Curve> {
-    let (shown, other) = match selected {
-        LoadModel::Inertial => (Curve::Inertial, Curve::GravityOnly),
-        LoadModel::GravityOnly => (Curve::GravityOnly, Curve::Inertial),
-    };
-    let mut out = vec![shown];
-    if comparisons.gravity_only {
-        out.push(other);
-    }
-    if comparisons.euler {
-        out.push(Curve::Euler);
-    }
-    if comparisons.fem {
-        out.push(Curve::Fem);
-    }
-    out
+    comparisons.curves(selected)
 }
 
 /// The exaggeration: chosen for each analysis, or fixed.

@@ -5,6 +5,7 @@ use std::path::PathBuf;
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
 
+use crate::analysis::Curve;
 use crate::dynamics::{Kinematics, LoadModel};
 use crate::model::{BeamTheory, ShearCoefficient};
 use crate::scenario::{KINEMATICS, LOAD_MODELS, THEORIES};
@@ -365,8 +366,8 @@ pub struct RenderArgs {
     /// Curves of the plot, from: inertial, gravity, euler, fem — at the
     /// muzzle, or where the right end is held at each observation point
     /// (`--probe`).
-    #[arg(long, value_delimiter = ',', value_enum, ignore_case = true, default_values = ["inertial", "gravity"])]
-    pub curves: Vec<CurveArg>,
+    #[arg(long, value_delimiter = ',', value_parser = parse_curve, default_values = ["inertial", "gravity"])]
+    pub curves: Vec<Curve>,
     /// Draw the whole tube instead of the quarter cutaway.
     #[arg(long)]
     pub no_cutaway: bool,
@@ -414,13 +415,14 @@ pub enum ViewArg {
     Side,
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum CurveArg {
-    Inertial,
-    Gravity,
-    Euler,
-    /// The finite-element reference (20 elements per segment).
-    Fem,
+/// A curve by its name (any case): inertial, gravity, euler, fem.
+fn parse_curve(text: &str) -> Result<Curve, String> {
+    Curve::parse(text).ok_or_else(|| {
+        format!(
+            "no such curve; the curves are {}",
+            Curve::ALL.map(Curve::name).join(", ")
+        )
+    })
 }
 
 fn parse_size(text: &str) -> Result<[u32; 2], String> {

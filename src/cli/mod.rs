@@ -22,8 +22,8 @@ mod sweep;
 
 pub use crate::analysis::Method;
 pub use args::{
-    Cli, Command, CompareArgs, CurveArg, Format, GuiArgs, LoadFlags, ModelArg, ModesArgs,
-    PaperArgs, PresetsArgs, RenderArgs, RunArgs, ScenarioArgs, ShapeArgs, SweepArgs, ViewArg,
+    Cli, Command, CompareArgs, Format, GuiArgs, LoadFlags, ModelArg, ModesArgs, PaperArgs,
+    PresetsArgs, RenderArgs, RunArgs, ScenarioArgs, ShapeArgs, SweepArgs, ViewArg,
 };
 pub use errors::CliError;
 

@@ -4,13 +4,10 @@
 use super::flags::apply_load_flags;
 use super::out::{Out, say};
 use super::output::instant_asked;
-use super::{CliError, CurveArg, Format, RenderArgs, ViewArg, load_scenario};
+use super::{CliError, Format, RenderArgs, ViewArg, load_scenario};
 use crate::analysis::{Analysis, Comparisons, Request};
-use crate::fem::DEFAULT_ELEMENTS_PER_SEGMENT;
 use crate::files::check_outputs;
-use crate::present::{
-    Curve, SceneSettings, View, ViewKind, beam_geometry, mode_scene, transit_scene,
-};
+use crate::present::{SceneSettings, View, ViewKind, beam_geometry, mode_scene, transit_scene};
 use crate::render::headless::Headless;
 use crate::render::{FrameLayout, OrbitCamera, Renderer};
 
@@ -51,13 +48,7 @@ pub fn execute(args: &RenderArgs, out: &mut Out<'_>) -> Result<(), CliError> {
         &scenario,
         &Request {
             method: loaded.method,
-            comparisons: Comparisons {
-                euler: args.curves.contains(&CurveArg::Euler),
-                fem: args
-                    .curves
-                    .contains(&CurveArg::Fem)
-                    .then_some(DEFAULT_ELEMENTS_PER_SEGMENT),
-            },
+            comparisons: Comparisons::of_curves(&args.curves),
             envelope: false,
             probes: true,
         },
@@ -73,16 +64,7 @@ pub fn execute(args: &RenderArgs, out: &mut Out<'_>) -> Result<(), CliError> {
         c.distance_m *= distance;
         camera = Some(c);
     }
-    let curves = args
-        .curves
-        .iter()
-        .map(|c| match c {
-            CurveArg::Inertial => Curve::Inertial,
-            CurveArg::Gravity => Curve::GravityOnly,
-            CurveArg::Euler => Curve::Euler,
-            CurveArg::Fem => Curve::Fem,
-        })
-        .collect();
+    let curves = args.curves.clone();
     let mut view = View::of(shape);
     view.camera = camera;
     view.exaggeration = args.exaggeration;

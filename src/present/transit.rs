@@ -13,19 +13,7 @@ use crate::render::{
 };
 use crate::text;
 
-/// A curve of the plot, besides the observation points'.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Curve {
-    /// The muzzle under the inertial load.
-    Inertial,
-    /// The muzzle under gravity alone.
-    GravityOnly,
-    /// The muzzle of the same load model on an Euler–Bernoulli beam (where
-    /// the analysis has that comparison).
-    Euler,
-    /// The same from the finite elements (where the analysis has them).
-    Fem,
-}
+pub use crate::analysis::Curve;
 
 /// Which way the beam is seen.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]

@@ -39,9 +39,9 @@ fn the_simulation_answers_every_command() {
         Command::ShowMode(Some(1)),
         Command::ShowMode(None),
         Command::SetComparisons(Comparisons {
-            gravity_only: true,
+            other_load_model: true,
             euler: true,
-            fem: false,
+            fem: None,
         }),
         Command::SetScenario(Box::new(lighter)),
     ];
@@ -619,9 +619,9 @@ fn observation_points_are_added_and_removed() {
 fn the_comparisons_add_their_columns_to_the_frequency_table() {
     let sim = simulation();
     sim.send(Command::SetComparisons(Comparisons {
-        gravity_only: true,
+        other_load_model: true,
         euler: true,
-        fem: true,
+        fem: Some(stepbeam::fem::DEFAULT_ELEMENTS_PER_SEGMENT),
     }));
     let frame = sim
         .wait_for_frame(WAIT, |f| f.generation == 2)

@@ -73,6 +73,7 @@ fn held_ends_plot_each_points_comparisons() {
         Comparisons {
             euler: true,
             fem: None,
+            ..Comparisons::default()
         },
     );
     let t_s = 0.2;

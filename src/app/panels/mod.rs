@@ -38,7 +38,7 @@ pub use playback::{parse_rate_ms_per_s, rate_text};
 
 use super::editor::ScenarioEditor;
 use super::messages::Messages;
-use super::simulation::{Command, Comparisons, DEFAULT_SLOW_MOTION, Event, Frame};
+use super::simulation::{Command, Comparisons, DEFAULT_SLOW_MOTION, Event, Frame, SHOWN_AT_START};
 use super::studies::StudyPanel;
 use super::view::{ViewState, scene_of};
 use crate::render::{FrameLayout, Scene};
@@ -88,7 +88,7 @@ impl Default for Playback {
             slow_motion_ms_per_s: DEFAULT_SLOW_MOTION * 1e3,
             pace_s: None,
             looping: true,
-            comparisons: Comparisons::default(),
+            comparisons: SHOWN_AT_START,
             mode: None,
         }
     }
@@ -569,26 +569,28 @@ impl AppState {
         ui.separator();
         ui.heading("Compare with");
         let mut c = self.playback.comparisons;
-        ui.checkbox(&mut c.gravity_only, "the other load model")
+        ui.checkbox(&mut c.other_load_model, "the other load model")
             .on_hover_text("A dashed curve of the same transit under the other load model");
         ui.checkbox(&mut c.euler, "Euler–Bernoulli beam")
-            .on_hover_text("A dashed curve of the same transit on an Euler–Bernoulli beam (no shear, no rotary inertia)");
-        ui.checkbox(&mut c.fem, "finite elements").on_hover_text(
-            "A dashed curve from the finite-element reference (Timoshenko elements, 20 per segment)",
+            .on_hover_text("A dotted curve of the same transit on an Euler–Bernoulli beam (no shear, no rotary inertia)");
+        let mut fem = c.fem.is_some();
+        ui.checkbox(&mut fem, "finite elements").on_hover_text(
+            "A dash-dot curve from the finite-element reference (Timoshenko elements, 20 per segment)",
         );
+        c.fem = fem.then_some(crate::fem::DEFAULT_ELEMENTS_PER_SEGMENT);
         if c != self.playback.comparisons {
             let before = self.playback.comparisons;
             self.playback.comparisons = c;
             self.send(Command::SetComparisons(c));
             let mut on = Vec::new();
-            if c.gravity_only && !before.gravity_only {
+            if c.other_load_model && !before.other_load_model {
                 on.push("the other load model, dashed");
             }
             if c.euler && !before.euler {
-                on.push("Euler–Bernoulli, dashed green, with its columns");
+                on.push("Euler–Bernoulli, dotted, with its columns");
             }
-            if c.fem && !before.fem {
-                on.push("the finite elements, dashed purple, with their columns");
+            if c.fem.is_some() && before.fem.is_none() {
+                on.push("the finite elements, dash-dot, with their columns");
             }
             self.messages.note(if on.is_empty() {
                 "Comparison removed".to_string()

@@ -7,7 +7,7 @@
 mod protocol;
 mod worker;
 
-pub use protocol::{Command, Comparisons, DEFAULT_SLOW_MOTION, Event, Frame};
+pub use protocol::{Command, Comparisons, DEFAULT_SLOW_MOTION, Event, Frame, SHOWN_AT_START};
 
 use std::sync::Arc;
 use std::sync::atomic::{AtomicU64, Ordering};

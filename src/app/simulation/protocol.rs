@@ -56,24 +56,15 @@ impl Command {
     }
 }
 
-/// Ghost curves on the muzzle plot, and the columns they add to the
-/// frequency table.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct Comparisons {
-    pub gravity_only: bool,
-    pub euler: bool,
-    pub fem: bool,
-}
+pub use crate::analysis::Comparisons;
 
-impl Default for Comparisons {
-    fn default() -> Self {
-        Comparisons {
-            gravity_only: true,
-            euler: false,
-            fem: false,
-        }
-    }
-}
+/// The comparisons a window starts with: the other load model's curve
+/// beside the selected one's (the elements and Euler–Bernoulli off).
+pub const SHOWN_AT_START: Comparisons = Comparisons {
+    other_load_model: true,
+    euler: false,
+    fem: None,
+};
 
 /// What the simulation tells the window besides frames.
 #[derive(Debug, Clone, PartialEq)]

@@ -9,9 +9,8 @@ use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::mpsc::{Receiver, RecvTimeoutError, Sender, SyncSender, TrySendError};
 use std::time::{Duration, Instant};
 
-use super::protocol::{Command, Comparisons, DEFAULT_SLOW_MOTION, Event, Frame};
-use crate::analysis::{self, Analysis, BeamCache, Checked, Method, Request};
-use crate::fem::DEFAULT_ELEMENTS_PER_SEGMENT;
+use super::protocol::{Command, Comparisons, DEFAULT_SLOW_MOTION, Event, Frame, SHOWN_AT_START};
+use crate::analysis::{Analysis, BeamCache, Checked, Method, Request};
 use crate::scenario::Scenario;
 
 /// Frames are sent at most this often while something moves.
@@ -84,10 +83,7 @@ pub(super) struct Worker {
 fn request(scenario: &Scenario, comparisons: Comparisons) -> Request {
     Request {
         method: Method::TransferMatrix(scenario.solver.theory),
-        comparisons: analysis::Comparisons {
-            euler: comparisons.euler,
-            fem: comparisons.fem.then_some(DEFAULT_ELEMENTS_PER_SEGMENT),
-        },
+        comparisons,
         envelope: false,
         probes: true,
     }
@@ -111,7 +107,7 @@ impl Worker {
                 pace_s: None,
                 looping: true,
                 mode: None,
-                comparisons: Comparisons::default(),
+                comparisons: SHOWN_AT_START,
             },
             generation: 0,
             latest: Arc::new(AtomicU64::new(0)),

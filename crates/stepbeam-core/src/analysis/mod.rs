@@ -6,17 +6,18 @@
 //! ([`Analysis::run`]), with typed errors.
 
 mod beams;
+mod curves;
 mod model;
 mod reactions;
 mod run;
 mod time_step;
 
 pub use beams::{AnalysedBeam, BeamCache};
+pub use curves::{Comparisons, Curve};
 pub use model::{BeamModel, ENVELOPE_STATIONS, frequencies_hz};
 pub use reactions::SupportReaction;
 pub use run::{
-    Analysis, Compared, Comparisons, KINEMATICS_SPREAD, KinematicsSpread, Probe, ProbeStatics,
-    Request,
+    Analysis, Compared, KINEMATICS_SPREAD, KinematicsSpread, Probe, ProbeStatics, Request,
 };
 pub use time_step::{
     Checked, StudyResult, TIME_STEP_SPREAD, TIME_STEP_SPREAD_INERTIA,

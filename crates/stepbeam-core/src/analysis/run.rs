@@ -3,35 +3,16 @@
 use std::sync::Arc;
 
 use super::beams::{AnalysedBeam, BeamCache};
+use super::curves::Comparisons;
 use super::model::ENVELOPE_STATIONS;
 use super::{AnalysisError, Method};
 use crate::dynamics::{
     Envelope, ExitResponse, Kinematics, LoadComparison, LoadModel, MAX_RECORD_BYTES, MovingLoad,
     ProbeHistory, ProbeSummary, TransitResult, inertia_coefficient_percent,
 };
-use crate::fem::DEFAULT_ELEMENTS_PER_SEGMENT;
 use crate::model::BeamTheory;
 use crate::scenario::Scenario;
 use crate::statics::{StandingLoad, StaticBeam};
-
-/// The other models to run the same scenario on, beside its own.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub struct Comparisons {
-    /// Euler–Bernoulli transfer matrices (skipped where the scenario's own
-    /// method is that already).
-    pub euler: bool,
-    /// Timoshenko finite elements, this many on a segment of mean length
-    /// (skipped where the method is the elements already).
-    pub fem: Option<usize>,
-}
-
-impl Comparisons {
-    /// The finite elements with the default mesh.
-    pub fn with_fem(mut self) -> Comparisons {
-        self.fem = Some(DEFAULT_ELEMENTS_PER_SEGMENT);
-        self
-    }
-}
 
 /// What an analysis computes.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -46,6 +46,7 @@ fn an_analysis_on_kept_beams_is_the_analysis_afresh() {
         comparisons: Comparisons {
             euler: true,
             fem: Some(4),
+            ..Comparisons::default()
         },
         envelope: true,
         probes: true,

@@ -141,6 +141,7 @@ pub fn four_models(modes: usize) -> Result<Vec<(&'static str, f64, f64, f64)>, A
             comparisons: Comparisons {
                 euler: true,
                 fem: Some(DEFAULT_ELEMENTS_PER_SEGMENT),
+                ..Comparisons::default()
             },
             envelope: false,
             probes: false,
