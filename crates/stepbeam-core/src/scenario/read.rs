@@ -366,6 +366,16 @@ impl Reader<'_> {
         field.set(&mut self.scenario, v);
     }
 
+    /// The keys a table takes, from the registry: "a, b and c".
+    fn listed(keys: impl IntoIterator<Item = &'static str>) -> String {
+        let keys: Vec<&str> = keys.into_iter().collect();
+        match keys.split_last() {
+            Some((last, [])) => (*last).to_string(),
+            Some((last, rest)) => format!("{} and {last}", rest.join(", ")),
+            None => String::new(),
+        }
+    }
+
     fn unknown_key(&mut self, table: &str, key: &Spanned<std::borrow::Cow<'_, str>>, keys: &str) {
         let origin = self.at(key.span());
         let name = key.get_ref().as_ref();
@@ -410,7 +420,7 @@ impl Reader<'_> {
                 self.unknown_key(
                     "material",
                     key,
-                    "youngs_modulus, poisson_ratio, density and shear_coefficient",
+                    &Self::listed(MaterialKey::ALL.map(|k| k.spec().key)),
                 );
             }
         }
@@ -682,12 +692,18 @@ impl Reader<'_> {
                 "travel" => self.travel(value),
                 "self_weight" => {
                     let origin = self.at(value.span());
-                    self.origins.insert("load.self_weight".into(), origin.clone());
+                    self.origins
+                        .insert("load.self_weight".into(), origin.clone());
                     match value.get_ref() {
                         DeValue::Boolean(b) => self.scenario.load.self_weight = *b,
                         _ => {
                             let text = self.lines.snippet(value.span());
-                            self.problem(origin, "load.self_weight", &text, "must be true or false");
+                            self.problem(
+                                origin,
+                                "load.self_weight",
+                                &text,
+                                "must be true or false",
+                            );
                         }
                     }
                 }
@@ -697,7 +713,17 @@ impl Reader<'_> {
                     None => self.unknown_key(
                         "load",
                         key,
-                        "mass, speed, acceleration, start, gravity, contact_length, sprung_mass, suspension_stiffness, suspension_damping, elevation_deg, self_weight, travel, model, kinematics and [[load.follower]]",
+                        &Self::listed(
+                            LoadKey::ALL
+                                .map(|k| k.spec().key)
+                                .into_iter()
+                                .chain(["self_weight", "travel"])
+                                .chain(
+                                    [NameField::LoadModel, NameField::Kinematics]
+                                        .map(NameField::key),
+                                )
+                                .chain(["[[load.follower]]"]),
+                        ),
                     ),
                 },
             }
@@ -757,7 +783,7 @@ impl Reader<'_> {
                     None => self.unknown_key(
                         &path,
                         key,
-                        "x, mass, rotary_inertia, stiffness and rotational_stiffness",
+                        &Self::listed(AttachmentKey::ALL.map(|k| k.spec().key)),
                     ),
                 }
             }
@@ -797,7 +823,11 @@ impl Reader<'_> {
                     .find(|k| k.spec().key == key.get_ref().as_ref())
                 {
                     Some(k) => self.number_field(NumberField::Follower(i, k), value),
-                    None => self.unknown_key(&path, key, "offset and mass"),
+                    None => self.unknown_key(
+                        &path,
+                        key,
+                        &Self::listed(FollowerKey::ALL.map(|k| k.spec().key)),
+                    ),
                 }
             }
             for k in FollowerKey::ALL {
@@ -824,7 +854,12 @@ impl Reader<'_> {
                     None => self.unknown_key(
                         "solver",
                         key,
-                        "modes, time_step, beta, gamma, damping_ratio, free_vibration and theory",
+                        &Self::listed(
+                            SolverKey::ALL
+                                .map(|k| k.spec().key)
+                                .into_iter()
+                                .chain([NameField::Theory.key()]),
+                        ),
                     ),
                 },
             }

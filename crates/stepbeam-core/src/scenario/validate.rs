@@ -317,7 +317,7 @@ impl Scenario {
         let suspension = &load.suspension;
         if suspension.sprung_mass_kg > 0.0 && suspension.stiffness_n_per_m == 0.0 {
             errors.push(FieldError::new(
-                "load.suspension_stiffness",
+                NumberField::Load(LoadKey::SuspensionStiffness).path(),
                 "0",
                 "must be greater than 0 under a sprung mass: a spring of no stiffness carries nothing",
             ));
@@ -327,7 +327,7 @@ impl Scenario {
             let ratio = suspension.damping_n_s_per_m / critical;
             if ratio > STIFFEST_DAMPER_RATIO {
                 errors.push(FieldError::new(
-                    "load.suspension_damping",
+                    NumberField::Load(LoadKey::SuspensionDamping).path(),
                     shown(suspension.damping_n_s_per_m),
                     format!(
                         "a damping ratio c/(2√(k·m)) of {}, more than {}: a damper that stiff locks the sprung mass to the load, and the solver is left with rounding; add the sprung mass to load.mass instead, or give a damper of at most {} N·s/m",
@@ -340,12 +340,12 @@ impl Scenario {
         }
         if suspension.sprung_mass_kg == 0.0 {
             for (key, value) in [
-                ("suspension_stiffness", suspension.stiffness_n_per_m),
-                ("suspension_damping", suspension.damping_n_s_per_m),
+                (LoadKey::SuspensionStiffness, suspension.stiffness_n_per_m),
+                (LoadKey::SuspensionDamping, suspension.damping_n_s_per_m),
             ] {
                 if value > 0.0 {
                     errors.push(FieldError::new(
-                        format!("load.{key}"),
+                        NumberField::Load(key).path(),
                         shown(value),
                         "is given, but there is no sprung mass for it to carry: set load.sprung_mass, or leave it out",
                     ));
@@ -353,7 +353,7 @@ impl Scenario {
             }
             if load.mass_kg == 0.0 {
                 errors.push(FieldError::new(
-                    "load.mass",
+                    NumberField::Load(LoadKey::Mass).path(),
                     "0",
                     "must be greater than 0 where there is no sprung mass: a load of no mass puts nothing on the beam",
                 ));
@@ -375,7 +375,7 @@ impl Scenario {
         let beta = self.solver.transit.newmark.beta;
         if beta == 0.0 {
             errors.push(FieldError::new(
-                "solver.beta",
+                NumberField::Solver(SolverKey::Beta).path(),
                 "0",
                 "must be greater than 0 (the scheme is implicit in the displacement)",
             ));
@@ -458,7 +458,7 @@ impl Scenario {
         }
         if motion.travel.is_none() && motion.start_m >= length_m {
             return vec![FieldError::new(
-                "load.start",
+                NumberField::Load(LoadKey::Start).path(),
                 shown(motion.start_m),
                 format!(
                     "must be before the end of the beam (L = {} m)",
@@ -468,16 +468,22 @@ impl Scenario {
         }
         if motion.speed_m_per_s >= SPEED_OF_LIGHT_M_PER_S {
             return vec![FieldError::new(
-                "load.speed",
+                NumberField::Load(LoadKey::Speed).path(),
                 shown(motion.speed_m_per_s),
                 "must be below the speed of light (299 792 458 m/s): the model is Newtonian",
             )];
         }
         let Some(exit_s) = self.load.release_time_s(length_m) else {
             let (field, value) = if motion.acceleration_m_per_s2 < 0.0 {
-                ("load.acceleration", motion.acceleration_m_per_s2)
+                (
+                    NumberField::Load(LoadKey::Acceleration).path(),
+                    motion.acceleration_m_per_s2,
+                )
             } else {
-                ("load.speed", motion.speed_m_per_s)
+                (
+                    NumberField::Load(LoadKey::Speed).path(),
+                    motion.speed_m_per_s,
+                )
             };
             let stop = if motion.acceleration_m_per_s2 < 0.0 {
                 let distance = motion.speed_m_per_s.powi(2) / (-2.0 * motion.acceleration_m_per_s2);
@@ -497,8 +503,11 @@ impl Scenario {
         let exit_speed = motion.speed_at_m_per_s(exit_s);
         if exit_speed >= SPEED_OF_LIGHT_M_PER_S {
             let (field, value) = match &motion.travel {
-                Some(curve) => ("load.travel", travel_file(curve)),
-                None => ("load.acceleration", shown(motion.acceleration_m_per_s2)),
+                Some(curve) => ("load.travel".to_string(), travel_file(curve)),
+                None => (
+                    NumberField::Load(LoadKey::Acceleration).path(),
+                    shown(motion.acceleration_m_per_s2),
+                ),
             };
             return vec![FieldError::new(
                 field,
@@ -541,7 +550,7 @@ impl Scenario {
                 .max_by(|a, b| a.1.offset_m.total_cmp(&b.1.offset_m));
             let error = if t.free_vibration_s > exit_s {
                 FieldError::new(
-                    "solver.free_vibration",
+                    NumberField::Solver(SolverKey::FreeVibration).path(),
                     shown(t.free_vibration_s),
                     format!(
                         "{what}; the load leaves at {} s: follow the free vibration for less, or use a larger time step",
@@ -595,7 +604,7 @@ impl Scenario {
                 )
             } else if exit_s / t.time_step_s > 1e5 && t.time_step_s >= 1e-5 {
                 FieldError::new(
-                    "load.speed",
+                    NumberField::Load(LoadKey::Speed).path(),
                     shown(motion.speed_m_per_s),
                     format!(
                         "{what}: {crossing}; use a larger time step, a faster load or a shorter beam"
@@ -603,7 +612,7 @@ impl Scenario {
                 )
             } else {
                 FieldError::new(
-                    "solver.time_step",
+                    NumberField::Solver(SolverKey::TimeStep).path(),
                     shown(t.time_step_s),
                     format!(
                         "{what}; the transit lasts {} s: use a time step of at least {} s",

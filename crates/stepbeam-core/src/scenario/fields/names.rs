@@ -101,6 +101,12 @@ impl NameField {
         }
     }
 
+    /// Its key within its table: `model` of `load.model`.
+    pub fn key(self) -> &'static str {
+        let path = self.path();
+        path.rsplit_once('.').map_or(path, |(_, key)| key)
+    }
+
     /// Every spelling it takes, the canonical one of each first:
     /// "clamped (fixed), pinned (hinged, simply-supported), …".
     pub fn spellings(self) -> String {
