@@ -141,11 +141,6 @@ pub fn trim_number(x: f64) -> String {
     crate::text::number(x)
 }
 
-/// A JSON number, or null for a value that is not finite (JSON has no NaN).
-pub fn json_number(x: f64) -> serde_json::Value {
-    serde_json::Number::from_f64(x).map_or(serde_json::Value::Null, serde_json::Value::Number)
-}
-
 pub use crate::text::deflection_unit;
 
 /// A value printed to four decimals without a sign where it prints as

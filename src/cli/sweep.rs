@@ -3,15 +3,14 @@
 
 use std::path::Path;
 
-use serde_json::json;
-
 use super::flags::apply_load_flags;
 use super::out::{Out, say, say_part};
-use super::output::{Stamp, json_number, provenance, transit_summary};
+use super::output::{Stamp, json_text, provenance, transit_summary};
 use super::{CliError, Format, SweepArgs, load_scenario, progress};
 use crate::export;
 use crate::files::StagedFolder;
 use crate::plots::{Metric, XAxis, default_metrics, write_figures};
+use crate::records::SweepRecord;
 use crate::studies::{Axis, Sweep, SweepResult};
 
 pub fn execute(args: &SweepArgs, out: &mut Out<'_>) -> Result<(), CliError> {
@@ -135,7 +134,7 @@ pub fn execute(args: &SweepArgs, out: &mut Out<'_>) -> Result<(), CliError> {
                 source,
             })?;
         }
-        Format::Json => say!(out, "{:#}", sweep_json(&result)),
+        Format::Json => say!(out, "{}", json_text(&SweepRecord::of(&result))),
     }
     if result.cancelled {
         return Err(CliError::Interrupted {
@@ -395,37 +394,6 @@ fn short(v: f64) -> String {
     } else {
         text.to_string()
     }
-}
-
-fn sweep_json(result: &SweepResult) -> serde_json::Value {
-    let names: Vec<String> = result
-        .axes
-        .iter()
-        .map(|a| a.parameter.column())
-        .chain(result.columns.iter().map(|c| c.name.clone()))
-        .collect();
-    let points: Vec<serde_json::Value> = result
-        .points
-        .iter()
-        .map(|p| {
-            let mut object: serde_json::Map<String, serde_json::Value> = names
-                .iter()
-                .cloned()
-                .zip(p.values.iter().chain(&p.outputs).map(|&v| json_number(v)))
-                .collect();
-            object.insert("status".into(), p.status().into());
-            if !p.reason().is_empty() {
-                object.insert("reason".into(), p.reason().into());
-            }
-            serde_json::Value::Object(object)
-        })
-        .collect();
-    json!({
-        "parameters": result.axes.iter().map(|a| a.parameter.path()).collect::<Vec<_>>(),
-        "points_total": result.total,
-        "cancelled": result.cancelled,
-        "points": points,
-    })
 }
 
 /// The speed as Frýba's speed parameter α = v/v_cr, v_cr = ω₁L/π with ω₁

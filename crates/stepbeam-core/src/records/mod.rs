@@ -12,6 +12,7 @@ mod modes;
 mod run;
 mod shape;
 mod summary;
+mod sweep;
 mod table;
 
 pub use compare::{
@@ -24,6 +25,7 @@ pub use run::{
 };
 pub use shape::{DEFAULT_SHAPE_INTERVALS, ShapeRecord};
 pub use summary::{Cell, SummaryRow, run_summary};
+pub use sweep::{SweepPointRecord, SweepRecord};
 pub use table::{Table, envelope_table, history_table, probe_columns, right_end_columns};
 
 use serde::Serialize;
