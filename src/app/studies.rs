@@ -397,12 +397,8 @@ impl StudyPanel {
             points,
         };
         let provenance = crate::provenance::Provenance::new(&r.scenario, "the window's study");
-        let comment = if comment_line {
-            provenance.line()
-        } else {
-            crate::export::write_sidecar(path, &provenance).map_err(|e| e.to_string())?;
-            String::new()
-        };
+        let comment = crate::export::comment_for(path, &provenance, comment_line)
+            .map_err(|e| e.to_string())?;
         crate::export::write_sweep(path, &comment, &result).map_err(|e| e.to_string())?;
         Ok(result.points.len())
     }

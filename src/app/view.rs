@@ -5,20 +5,13 @@
 
 use std::sync::Arc;
 
-use super::simulation::{Comparisons, Frame};
+use super::simulation::Frame;
 use crate::analysis::Analysis;
-use crate::dynamics::LoadModel;
 use crate::present::{
     Curve, SceneSettings, View, ViewKind, mode_scene, transit_exaggeration, transit_plot_range_m,
     transit_scene,
 };
 use crate::render::{OrbitCamera, Scene, ViewShape};
-
-/// The curves the window shows: the load model selected, then the ones the
-/// comparisons turn on.
-pub fn curves(selected: LoadModel, comparisons: Comparisons) -> Vec<Curve> {
-    comparisons.curves(selected)
-}
 
 /// The exaggeration: chosen for each analysis, or fixed.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -216,7 +209,7 @@ impl ViewState {
 }
 
 fn frame_curves(frame: &Frame) -> Vec<Curve> {
-    curves(frame.analysis.scenario.load.model, frame.comparisons)
+    frame.comparisons.curves(frame.analysis.scenario.load.model)
 }
 
 /// The scene of a frame: the transit at its time (or the mode it animates),

@@ -138,11 +138,8 @@ pub struct ModesArgs {
     /// normalised, with the nodes marked (transfer matrices only).
     #[arg(long, value_name = "DIR")]
     pub plot: Option<PathBuf>,
-    /// Start CSV files with the header, without the `#` line of provenance
-    /// (for Excel and MATLAB's default import); the provenance is then
-    /// written beside each file as NAME.provenance.json.
-    #[arg(long)]
-    pub no_comment: bool,
+    #[command(flatten)]
+    pub csv: CsvFlags,
 }
 
 #[derive(Debug, Args)]
@@ -173,6 +170,13 @@ pub struct RunArgs {
     /// models, and the envelope along the beam.
     #[arg(long, value_name = "DIR")]
     pub plot: Option<PathBuf>,
+    #[command(flatten)]
+    pub csv: CsvFlags,
+}
+
+/// How `run`, `modes` and `sweep` write their CSV files.
+#[derive(Debug, Args)]
+pub struct CsvFlags {
     /// Start CSV files with the header, without the `#` line of provenance
     /// (for Excel and MATLAB's default import); the provenance is then
     /// written beside each file as NAME.provenance.json.
@@ -315,11 +319,8 @@ pub struct SweepArgs {
     /// first mode); the first --vary must be the speed.
     #[arg(long)]
     pub speed_parameter: bool,
-    /// Start CSV files with the header, without the `#` line of provenance
-    /// (for Excel and MATLAB's default import); the provenance is then
-    /// written beside each file as NAME.provenance.json.
-    #[arg(long)]
-    pub no_comment: bool,
+    #[command(flatten)]
+    pub csv: CsvFlags,
 }
 
 /// `stepbeam paper`: the paper's studies and a report of its claims.

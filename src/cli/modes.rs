@@ -82,7 +82,7 @@ pub fn execute(args: &ModesArgs, out: &mut Out<'_>) -> Result<(), CliError> {
         };
         let stamp = Stamp {
             provenance: &made,
-            no_comment: args.no_comment,
+            no_comment: args.csv.no_comment,
         };
         let comment = stamp.csv_comment(path)?;
         export::write_mode_shapes(path, &comment, modes, &stations).map_err(|source| {

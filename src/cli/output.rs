@@ -163,16 +163,12 @@ impl Stamp<'_> {
     /// or, with `--no-comment`, none, the provenance then written beside
     /// the file ([`crate::export::write_sidecar`]) before it.
     pub fn csv_comment(&self, path: &std::path::Path) -> Result<String, super::CliError> {
-        if !self.no_comment {
-            return Ok(self.provenance.line());
-        }
-        crate::export::write_sidecar(path, self.provenance).map_err(|source| {
+        crate::export::comment_for(path, self.provenance, !self.no_comment).map_err(|source| {
             super::CliError::Write {
                 path: crate::export::sidecar_path(path).display().to_string(),
                 source,
             }
-        })?;
-        Ok(String::new())
+        })
     }
 }
 

@@ -55,7 +55,7 @@ pub fn execute(args: &RunArgs, out: &mut Out<'_>) -> Result<(), CliError> {
     let provenance = provenance(scenario);
     let stamp = Stamp {
         provenance: &provenance,
-        no_comment: args.no_comment,
+        no_comment: args.csv.no_comment,
     };
     let write_error = |path: &std::path::Path| {
         let path = path.display().to_string();

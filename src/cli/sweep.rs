@@ -82,7 +82,7 @@ pub fn execute(args: &SweepArgs, out: &mut Out<'_>) -> Result<(), CliError> {
         staged.path(),
         Stamp {
             provenance: &provenance(&loaded.scenario),
-            no_comment: args.no_comment,
+            no_comment: args.csv.no_comment,
         },
         &transit_summary(&loaded.scenario, loaded.method),
         x_axis.as_ref(),
@@ -188,7 +188,7 @@ fn streamed(
     let provenance = provenance(&loaded.scenario);
     let stamp = Stamp {
         provenance: &provenance,
-        no_comment: args.no_comment,
+        no_comment: args.csv.no_comment,
     };
     let comment = stamp.csv_comment(&csv)?;
     let (summary, took) = progress::run_streamed(sweep, "sweep", &csv, &comment)?;

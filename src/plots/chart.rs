@@ -553,29 +553,6 @@ fn with_room_for_legend(chart: &LineChart, y: Range<f64>, plot_height_px: u32) -
     y.start..y.end + span * h / (1.0 - h)
 }
 
-/// The cell edges around sorted centres: midway between neighbours, and
-/// the first and last centres themselves, so that the axis runs over the
-/// values computed and no further (10 to 100 kg, not to 125).
-pub fn edges(centres: &[f64]) -> Vec<f64> {
-    match centres.len() {
-        0 => vec![0.0, 1.0],
-        1 => {
-            let c = centres[0];
-            let h = 0.5 * c.abs().max(1.0);
-            vec![c - h, c + h]
-        }
-        n => {
-            let mut e = Vec::with_capacity(n + 1);
-            e.push(centres[0]);
-            for w in centres.windows(2) {
-                e.push(0.5 * (w[0] + w[1]));
-            }
-            e.push(centres[n - 1]);
-            e
-        }
-    }
-}
-
 pub fn write_heat_map(path: &Path, map: &HeatMap) -> Result<(), PlotError> {
     let (lo, hi) = map
         .values

@@ -154,6 +154,8 @@ impl Source<'_> {
 
 /// One load model or theory whose curves the plot shows.
 struct Comparison<'a> {
+    /// Which curve it is.
+    curve: Curve,
     name: &'static str,
     color: [u8; 3],
     /// The muzzle's transit under this comparison.
@@ -171,6 +173,7 @@ fn comparisons<'a>(analysis: &'a Analysis, curves: &[Curve]) -> Vec<Comparison<'
     for curve in curves {
         let entry = match curve {
             Curve::Inertial => Some(Comparison {
+                curve: Curve::Inertial,
                 name: "inertial",
                 color: palette::INERTIAL,
                 result: &analysis.transits.inertial,
@@ -178,6 +181,7 @@ fn comparisons<'a>(analysis: &'a Analysis, curves: &[Curve]) -> Vec<Comparison<'
                 model: LoadModel::Inertial,
             }),
             Curve::GravityOnly => Some(Comparison {
+                curve: Curve::GravityOnly,
                 name: "gravity only",
                 color: palette::GRAVITY_ONLY,
                 result: &analysis.transits.gravity_only,
@@ -185,6 +189,7 @@ fn comparisons<'a>(analysis: &'a Analysis, curves: &[Curve]) -> Vec<Comparison<'
                 model: LoadModel::GravityOnly,
             }),
             Curve::Euler => analysis.euler.as_ref().map(|c| Comparison {
+                curve: Curve::Euler,
                 name: "Euler–Bernoulli",
                 color: palette::EULER,
                 result: c.transits.of(selected),
@@ -192,6 +197,7 @@ fn comparisons<'a>(analysis: &'a Analysis, curves: &[Curve]) -> Vec<Comparison<'
                 model: selected,
             }),
             Curve::Fem => analysis.fem.as_ref().map(|c| Comparison {
+                curve: Curve::Fem,
                 name: "finite elements",
                 color: palette::FEM,
                 result: c.transits.of(selected),
@@ -234,9 +240,9 @@ fn sources<'a>(analysis: &'a Analysis, curves: &[Curve]) -> (Vec<Source<'a>>, Ve
     // told apart as a table is: each model by its line style, each place
     // by its colour, and the legend lists each once.
     let grouped = models.len() > 2;
-    let grouped_style = |c: &Comparison, own: bool| match c.name {
-        "Euler–Bernoulli" => CurveStyle::Dotted,
-        "finite elements" => CurveStyle::DashDot,
+    let grouped_style = |c: &Comparison, own: bool| match c.curve {
+        Curve::Euler => CurveStyle::Dotted,
+        Curve::Fem => CurveStyle::DashDot,
         _ if own => CurveStyle::Solid,
         _ => CurveStyle::Dashed,
     };

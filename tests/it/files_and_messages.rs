@@ -2,23 +2,11 @@
 //! special file, and messages that blame the right thing with enough
 //! digits: what the command line does with them, as users run it.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
-use crate::support::{csv_file, stderr, stepbeam, temp_path};
-
-/// A folder of its own for one test's files.
-fn folder(name: &str) -> PathBuf {
-    let dir = temp_path(name);
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).expect("temp dir");
-    dir
-}
-
-fn path_str(p: &Path) -> &str {
-    p.to_str().expect("utf-8 path")
-}
+use crate::support::{csv_file, folder, path_str, stderr, stepbeam};
 
 #[track_caller]
 fn refused(o: &std::process::Output, expected: &str) {

@@ -39,6 +39,19 @@ pub fn temp_path(name: &str) -> PathBuf {
     std::env::temp_dir().join(format!("stepbeam-cli-{}-{name}", std::process::id()))
 }
 
+/// A folder of its own for one test's files, empty.
+pub fn folder(name: &str) -> PathBuf {
+    let dir = temp_path(name);
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    dir
+}
+
+/// A path as the argument a command takes.
+pub fn path_str(p: &std::path::Path) -> &str {
+    p.to_str().expect("utf-8 path")
+}
+
 /// A CSV file the program wrote, without its first line, which must say
 /// what made it (`# stepbeam <version> · scenario sha256 <64 hex> · <command>`;
 /// a file of several scenarios, such as Table 4, names them instead).

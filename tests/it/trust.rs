@@ -2,28 +2,16 @@
 //! clear refusal with exit status 2 (1 where the machine fails the request),
 //! never a wrong number, a damaged file, a panic or a hang.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::{Command, Stdio};
 
 use stepbeam::fem::{FemBeam, fem_modes};
 use stepbeam::modal::ModeSet;
 use stepbeam::model::{Beam, BeamTheory, Material, Segment, Supports};
 
-use crate::support::{assert_relative, json, stderr, stdout, stepbeam, temp_path};
+use crate::support::{assert_relative, folder, json, path_str, stderr, stdout, stepbeam};
 
 const PAPER: &str = include_str!("../../assets/paper-table1.toml");
-
-/// A folder of its own for one test's files.
-fn folder(name: &str) -> PathBuf {
-    let dir = temp_path(name);
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).expect("temp dir");
-    dir
-}
-
-fn path_str(p: &Path) -> &str {
-    p.to_str().expect("utf-8 path")
-}
 
 /// The paper's file with segment 2's length replaced.
 fn paper_with_segment_2(length: &str) -> String {

@@ -50,6 +50,21 @@ pub fn write_sidecar(
     crate::files::write_atomically(&sidecar_path(csv), |file| writeln!(file, "{text}"))
 }
 
+/// The comment line a CSV file at `csv` starts with: `provenance`'s line
+/// (as [`write_comment`] writes it), or, without `comment_line`, none, the
+/// provenance then written beside the file first ([`write_sidecar`]).
+pub fn comment_for(
+    csv: &Path,
+    provenance: &crate::provenance::Provenance,
+    comment_line: bool,
+) -> std::io::Result<String> {
+    if comment_line {
+        return Ok(provenance.line());
+    }
+    write_sidecar(csv, provenance)?;
+    Ok(String::new())
+}
+
 /// The right end's history and the histories at the observation points,
 /// one row per time step, the columns of [`crate::records::history_table`].
 /// Numbers as [`crate::text::exact`] writes them; the load's position is

@@ -133,12 +133,7 @@ impl Frame {
             .collect();
         let scenario = &self.analysis.scenario;
         let provenance = crate::provenance::Provenance::new(scenario, "the window's Export");
-        let comment = if comment_line {
-            provenance.line()
-        } else {
-            crate::export::write_sidecar(path, &provenance)?;
-            String::new()
-        };
+        let comment = crate::export::comment_for(path, &provenance, comment_line)?;
         crate::export::write_history(
             path,
             &comment,

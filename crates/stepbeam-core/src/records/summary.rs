@@ -34,14 +34,6 @@ impl SummaryRow {
         self.push(name, Cell::Number(Some(value)));
     }
 
-    /// The value of the column `name`, where there is one.
-    pub fn cell(&self, name: &str) -> Option<&Cell> {
-        self.names
-            .iter()
-            .position(|n| n == name)
-            .map(|i| &self.cells[i])
-    }
-
     /// As CSV: the header, then the row, every number exact
     /// ([`crate::text::exact`]), an undefined one empty.
     pub fn write_csv<W: std::io::Write>(&self, writer: &mut csv::Writer<W>) -> std::io::Result<()> {

@@ -76,23 +76,10 @@ impl<B: LoadBasis> MovingMass<B> {
                 *ai += f * r;
             }
         }
-        self.basis.solve_mass(&mut a[..n]);
         if inertial {
-            let z: Vec<Vec<f64>> = self
-                .contacts
-                .iter()
-                .map(|(_, p)| {
-                    let mut z = p.deflection.clone();
-                    self.basis.solve_mass(&mut z);
-                    z
-                })
-                .collect();
-            let u: Vec<Vec<f64>> = self
-                .contacts
-                .iter()
-                .map(|(_, p)| p.combination([1.0, 0.0, 0.0]))
-                .collect();
-            woodbury(&u, &z, &mut a[..n]);
+            self.solve_coupled_mass(&mut a[..n]);
+        } else {
+            self.basis.solve_mass(&mut a[..n]);
         }
         if let Some(suspension) = self.load.sprung() {
             a[n] = match spring {

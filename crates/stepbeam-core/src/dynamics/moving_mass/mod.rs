@@ -578,7 +578,7 @@ impl<B: LoadBasis> MovingMass<B> {
 
     /// x ← M(t)⁻¹x, M(t) = M + Σ m_g N_gᵀN_g over the points bearing, at
     /// the rows last located.
-    fn solve_coupled_mass(&mut self, x: &mut [f64]) {
+    pub(super) fn solve_coupled_mass(&mut self, x: &mut [f64]) {
         self.basis.solve_mass(x);
         if !self.general {
             let mut z = std::mem::take(&mut self.scratch);
@@ -673,14 +673,10 @@ impl<B: LoadBasis> SecondOrderSystem for MovingMass<B> {
                     + at.over_droop(at.lead_path));
         }
         self.basis.scatter(Row::Deflection, coefficient, a);
-        self.basis.solve_mass(a);
         if inertial {
-            let mut z = std::mem::take(&mut self.scratch);
-            z.iter_mut().for_each(|v| *v = 0.0);
-            self.basis.scatter(Row::Deflection, 1.0, &mut z);
-            self.basis.solve_mass(&mut z);
-            self.basis.rank_one_correction([m, 0.0, 0.0], &z, a);
-            self.scratch = z;
+            self.solve_coupled_mass(a);
+        } else {
+            self.basis.solve_mass(a);
         }
     }
 
